@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(busboy VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Operator console and digital twin for a table-clearing robot cell")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+# Every executable lands in build/bin so the README's commands are the same for all tools.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(BUSBOY_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(BUSBOY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(BUSBOY_WERROR "Treat compiler warnings as errors" OFF)
+
+# Warnings are set here, once, and every target links this interface target.
+add_library(busboy_warnings INTERFACE)
+target_compile_options(busboy_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+if(BUSBOY_WERROR)
+  target_compile_options(busboy_warnings INTERFACE -Werror)
+endif()
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(BUSBOY_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+# The executables. Option parsing lives in small libraries so that tests can reach it.
+add_library(busboy_eval_cli STATIC eval/eval_options.cpp)
+target_include_directories(busboy_eval_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(busboy_eval_cli PUBLIC busboy::core PRIVATE busboy_warnings)
+
+add_executable(busboy-eval eval/main.cpp)
+target_link_libraries(busboy-eval PRIVATE busboy_eval_cli busboy::core busboy_warnings)
+target_compile_definitions(busboy-eval PRIVATE BUSBOY_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,141 @@
+#include "eval/eval_options.h"
+
+#include <charconv>
+#include <set>
+
+#include "planning/policy.h"
+
+namespace busboy {
+namespace {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string current;
+  for (const char c : text) {
+    if (c == ',') {
+      parts.push_back(current);
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  parts.push_back(current);
+  return parts;
+}
+
+template <typename T>
+bool parseNumber(const std::string& text, T& out) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc() && ptr == end && !text.empty();
+}
+
+std::string tierList() {
+  std::string names;
+  for (const Tier t : allTiers()) names += (names.empty() ? "" : ", ") + std::string(toString(t));
+  return names;
+}
+
+}  // namespace
+
+std::string evalHelpText() {
+  return "Usage: busboy-eval [options]\n"
+         "\n"
+         "Runs table-clearing policies over generated scenes on the simulated cell and prints the\n"
+         "paper's Table I (time, objects per trip, failures, ratios against Random) as Markdown.\n"
+         "\n"
+         "Options:\n"
+         "  --tiers LIST       tiers to run, comma-separated, or 'all' (default: all)\n"
+         "                     tiers: " + tierList() + "\n"
+         "  --scene FILE       run on one scene file instead of generated tiers\n"
+         "  --policies LIST    policies, comma-separated (default: random,pull,stack)\n"
+         "  --scenes N         scenes per tier, or runs of --scene FILE (default: 100)\n"
+         "  --seed S           seed of the scenes, the policies and the noise (default: 1)\n"
+         "  --noise on|off     outcome noise; off makes every action succeed as planned (default: on)\n"
+         "  --threads N        worker threads (default: one per hardware thread)\n"
+         "  --json FILE        also write the rows and the configuration as JSON\n"
+         "  --csv FILE         also write the rows as CSV\n"
+         "  --no-progress      do not show progress on standard error\n"
+         "  --version          print the version and exit\n"
+         "  -h, --help         print this help and exit\n"
+         "\n"
+         "Exit status: 0 on success, 1 when a run or a file fails, 2 for bad options.\n";
+}
+
+EvalParse parseEvalOptions(const std::vector<std::string>& args) {
+  EvalParse result;
+  EvalOptions& o = result.options;
+  bool tiers_given = false;
+  const auto fail = [&](std::string message) {
+    result.error = std::move(message);
+    return result;
+  };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    const auto value = [&]() -> std::optional<std::string> {
+      if (i + 1 >= args.size()) return std::nullopt;
+      return args[++i];
+    };
+    if (arg == "-h" || arg == "--help") {
+      o.help = true;
+    } else if (arg == "--version") {
+      o.version = true;
+    } else if (arg == "--no-progress") {
+      o.progress = false;
+    } else if (arg == "--tiers" || arg == "--policies" || arg == "--scenes" || arg == "--seed" ||
+               arg == "--noise" || arg == "--scene" || arg == "--threads" || arg == "--json" ||
+               arg == "--csv") {
+      const auto v = value();
+      if (!v) return fail(arg + " needs a value (see --help)");
+      if (arg == "--tiers") {
+        tiers_given = true;
+        o.tiers.clear();
+        if (*v == "all") {
+          o.tiers.assign(allTiers().begin(), allTiers().end());
+        } else {
+          for (const std::string& name : splitList(*v)) {
+            const auto tier = parseTier(name);
+            if (!tier) return fail("--tiers: unknown tier '" + name + "' (expected all or " + tierList() + ")");
+            o.tiers.push_back(*tier);
+          }
+        }
+      } else if (arg == "--policies") {
+        o.policies.clear();
+        std::set<std::string> seen;
+        for (const std::string& name : splitList(*v)) {
+          bool known = false;
+          for (const auto p : policyNames()) known = known || p == name;
+          if (!known) return fail("--policies: unknown policy '" + name + "' (expected random, pull or stack)");
+          if (!seen.insert(name).second) return fail("--policies: '" + name + "' is listed twice");
+          o.policies.push_back(name);
+        }
+      } else if (arg == "--scenes") {
+        if (!parseNumber(*v, o.scenes) || o.scenes < 1) {
+          return fail("--scenes: expected a whole number of at least 1, got '" + *v + "'");
+        }
+      } else if (arg == "--seed") {
+        if (!parseNumber(*v, o.seed)) return fail("--seed: expected a non-negative whole number, got '" + *v + "'");
+      } else if (arg == "--noise") {
+        if (*v != "on" && *v != "off") return fail("--noise: expected on or off, got '" + *v + "'");
+        o.noise = *v == "on";
+      } else if (arg == "--scene") {
+        o.scene_file = *v;
+      } else if (arg == "--threads") {
+        if (!parseNumber(*v, o.threads) || o.threads < 1) {
+          return fail("--threads: expected a whole number of at least 1, got '" + *v + "'");
+        }
+      } else if (arg == "--json") {
+        o.json_file = *v;
+      } else {
+        o.csv_file = *v;
+      }
+    } else {
+      return fail("unknown argument '" + arg + "' (see --help)");
+    }
+  }
+  if (o.scene_file && tiers_given) return fail("--scene and --tiers exclude each other");
+  if (!o.scene_file && !tiers_given) o.tiers.assign(allTiers().begin(), allTiers().end());
+  return result;
+}
+
+}  // namespace busboy

@@ -1,0 +1,179 @@
+#include "model/table_state.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+
+#include "common/check.h"
+
+namespace busboy {
+
+std::optional<std::size_t> firstUnstableLevel(const Stack& stack, const TablewareDimensions& dims) {
+  for (std::size_t level = 1; level < stack.items.size(); ++level) {
+    if (stackingRadius(stack.items[level].kind, dims) >
+        stackingRadius(stack.items[level - 1].kind, dims)) {
+      return level;
+    }
+  }
+  return std::nullopt;
+}
+
+TableState::TableState(TableSize table, std::vector<Stack> stacks, const TablewareDimensions& dims)
+    : table_(table), stacks_(std::move(stacks)), dims_(dims) {
+  BUSBOY_CHECK(table_.x > 0.0 && table_.y > 0.0, "the table must have a positive size");
+  for (const Stack& s : stacks_) checkStack(s);
+  checkUniqueIds();
+}
+
+const Stack& TableState::stack(std::size_t index) const {
+  BUSBOY_CHECK(index < stacks_.size(), "stack index " + std::to_string(index) + " out of range");
+  return stacks_[index];
+}
+
+const Item& TableState::item(ItemLocation location) const {
+  const Stack& s = stack(location.stack);
+  BUSBOY_CHECK(location.level < s.items.size(),
+               "level " + std::to_string(location.level) + " out of range");
+  return s.items[location.level];
+}
+
+std::size_t TableState::itemCount() const {
+  std::size_t n = 0;
+  for (const Stack& s : stacks_) n += s.items.size();
+  return n;
+}
+
+std::optional<ItemLocation> TableState::locate(std::string_view id) const {
+  for (std::size_t i = 0; i < stacks_.size(); ++i) {
+    for (std::size_t level = 0; level < stacks_[i].items.size(); ++level) {
+      if (stacks_[i].items[level].id == id) return ItemLocation{i, level};
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<Item> TableState::allItems() const {
+  std::vector<Item> items;
+  items.reserve(itemCount());
+  for (const Stack& s : stacks_) items.insert(items.end(), s.items.begin(), s.items.end());
+  return items;
+}
+
+std::vector<Item> TableState::takeFrom(ItemLocation location) {
+  (void)item(location);  // range check
+  Stack& s = stacks_[location.stack];
+  const auto first = s.items.begin() + static_cast<std::ptrdiff_t>(location.level);
+  std::vector<Item> taken(first, s.items.end());
+  s.items.erase(first, s.items.end());
+  if (s.items.empty()) stacks_.erase(stacks_.begin() + static_cast<std::ptrdiff_t>(location.stack));
+  return taken;
+}
+
+void TableState::placeOnTop(std::size_t stack_index, std::vector<Item> items) {
+  BUSBOY_CHECK(stack_index < stacks_.size(), "placeOnTop: no stack " + std::to_string(stack_index));
+  BUSBOY_CHECK(!items.empty(), "placeOnTop: nothing to place");
+  Stack candidate = stacks_[stack_index];
+  candidate.items.insert(candidate.items.end(), items.begin(), items.end());
+  checkStack(candidate);
+  checkNewIds(items);
+  stacks_[stack_index] = std::move(candidate);
+}
+
+std::size_t TableState::addStack(std::vector<Item> items) {
+  Stack s{std::move(items)};
+  checkStack(s);
+  checkNewIds(s.items);
+  stacks_.push_back(std::move(s));
+  return stacks_.size() - 1;
+}
+
+void TableState::moveStack(std::size_t stack_index, Vec2 delta) {
+  BUSBOY_CHECK(stack_index < stacks_.size(), "moveStack: no stack " + std::to_string(stack_index));
+  for (Item& it : stacks_[stack_index].items) {
+    it.x += delta.x;
+    it.y += delta.y;
+  }
+}
+
+void TableState::replaceStack(std::size_t stack_index, Stack stack) {
+  BUSBOY_CHECK(stack_index < stacks_.size(), "replaceStack: no stack " + std::to_string(stack_index));
+  checkStack(stack);
+  Stack old = std::move(stacks_[stack_index]);
+  stacks_[stack_index] = Stack{};
+  try {
+    checkNewIds(stack.items);
+  } catch (...) {
+    stacks_[stack_index] = std::move(old);
+    throw;
+  }
+  stacks_[stack_index] = std::move(stack);
+}
+
+void TableState::checkStack(const Stack& s) const {
+  BUSBOY_CHECK(!s.items.empty(), "a stack must hold at least one item");
+  for (const Item& it : s.items) {
+    BUSBOY_CHECK(!it.id.empty(), "every item needs an id");
+    BUSBOY_CHECK((it.kind == Kind::Utensil) == (it.variant != UtensilVariant::None),
+                 "item '" + it.id + "': utensils and only utensils have a variant");
+    BUSBOY_CHECK(std::isfinite(it.x) && std::isfinite(it.y) && std::isfinite(it.theta),
+                 "item '" + it.id + "' has a non-finite pose");
+  }
+  const auto unstable = firstUnstableLevel(s, dims_);
+  BUSBOY_CHECK(!unstable, "stack with '" + s.items.front().id + "' at the bottom is unstable at '" +
+                              (unstable ? s.items[*unstable].id : std::string()) + "'");
+}
+
+void TableState::checkNewIds(const std::vector<Item>& items) const {
+  std::set<std::string_view> seen;
+  for (const Item& it : items) {
+    BUSBOY_CHECK(seen.insert(it.id).second && !locate(it.id),
+                 "duplicate item id '" + it.id + "'");
+  }
+}
+
+void TableState::checkUniqueIds() const {
+  std::set<std::string_view> seen;
+  for (const Stack& s : stacks_) {
+    for (const Item& it : s.items) {
+      BUSBOY_CHECK(seen.insert(it.id).second, "duplicate item id '" + it.id + "'");
+    }
+  }
+}
+
+std::vector<Footprint> stackFootprints(const Stack& s, const TablewareDimensions& dims) {
+  std::vector<Footprint> out;
+  out.reserve(s.items.size());
+  for (const Item& it : s.items) out.push_back(itemFootprint(it, dims));
+  return out;
+}
+
+double stackGap(const std::vector<Footprint>& a, const std::vector<Footprint>& b) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Footprint& fa : a)
+    for (const Footprint& fb : b) best = std::min(best, gap(fa, fb));
+  return best;
+}
+
+std::optional<std::pair<ItemLocation, ItemLocation>> findOverlap(const TableState& state,
+                                                                 const TablewareDimensions& dims) {
+  const auto& stacks = state.stacks();
+  std::vector<std::vector<Footprint>> prints;
+  prints.reserve(stacks.size());
+  for (const Stack& s : stacks) prints.push_back(stackFootprints(s, dims));
+  for (std::size_t i = 0; i < stacks.size(); ++i) {
+    for (std::size_t j = i + 1; j < stacks.size(); ++j) {
+      for (std::size_t li = 0; li < prints[i].size(); ++li) {
+        for (std::size_t lj = 0; lj < prints[j].size(); ++lj) {
+          if (overlaps(prints[i][li], prints[j][lj])) {
+            return std::pair{ItemLocation{i, li}, ItemLocation{j, lj}};
+          }
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace busboy

@@ -1,0 +1,66 @@
+#include "planning/action.h"
+
+#include "common/format.h"
+
+namespace busboy {
+namespace {
+
+std::string point(const Vec3& p) {
+  return "(" + formatFixed(p.x, 3) + ", " + formatFixed(p.y, 3) + ", " + formatFixed(p.z, 3) + ")";
+}
+
+std::string pose(const GraspPose& g) { return point(g.point) + " theta " + formatFixed(g.theta, 3); }
+
+std::string describeGrasp(const Grasp& g) {
+  std::string targets;
+  for (const std::string& t : g.targets) targets += (targets.empty() ? "" : ", ") + t;
+  return std::string(g.targets.size() > 1 ? "multi-grasp" : "grasp") + " [" + targets + "] at " +
+         pose(g.pose);
+}
+
+std::string describePull(const Pull& p) {
+  return "pull " + p.moved + " toward " + p.toward + " from " + point(p.start) + " theta " +
+         formatFixed(p.theta_start, 3) + " to " + point(p.end) + " theta " +
+         formatFixed(p.theta_end, 3);
+}
+
+std::string describeStack(const StackMove& s) {
+  return "stack " + s.moved + " onto " + s.onto + ": pick at " + pose(s.pick) + ", place at " +
+         point(s.place) + " theta " + formatFixed(s.theta_place, 3);
+}
+
+struct Describer {
+  std::string operator()(const Grasp& g) const { return describeGrasp(g); }
+  std::string operator()(const Pull& p) const { return describePull(p); }
+  std::string operator()(const StackMove& s) const { return describeStack(s); }
+  std::string operator()(const PullGrasp& pg) const {
+    return "pull-grasp: " + describePull(pg.pull) + "; " + describeGrasp(pg.grasp);
+  }
+  std::string operator()(const StackGrasp& sg) const {
+    return "stack-grasp: " + describeStack(sg.stack) + "; " + describeGrasp(sg.grasp);
+  }
+};
+
+}  // namespace
+
+std::string_view actionName(const Action& action) {
+  switch (action.index()) {
+    case 0: return std::get<Grasp>(action).targets.size() > 1 ? "multi-grasp" : "grasp";
+    case 1: return "pull";
+    case 2: return "stack";
+    case 3: return "pull-grasp";
+    case 4: return "stack-grasp";
+  }
+  return "unknown";
+}
+
+std::string describe(const Action& action) { return std::visit(Describer{}, action); }
+
+const Grasp* finalGrasp(const Action& action) {
+  if (const auto* g = std::get_if<Grasp>(&action)) return g;
+  if (const auto* pg = std::get_if<PullGrasp>(&action)) return &pg->grasp;
+  if (const auto* sg = std::get_if<StackGrasp>(&action)) return &sg->grasp;
+  return nullptr;
+}
+
+}  // namespace busboy

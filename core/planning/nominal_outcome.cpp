@@ -1,0 +1,82 @@
+#include "planning/nominal_outcome.h"
+
+#include <stdexcept>
+
+namespace busboy {
+
+ItemLocation requireLocation(const TableState& state, const std::string& id) {
+  const auto loc = state.locate(id);
+  if (!loc) throw std::invalid_argument("no item \"" + id + "\" on the table");
+  return *loc;
+}
+
+Stack stackedResult(const TableState& state, ItemLocation moved, std::size_t onto_stack) {
+  Stack merged = state.stack(onto_stack);
+  const Item& target = merged.top();
+  const Stack& source = state.stack(moved.stack);
+  const Item& lowest = source.items[moved.level];
+  const Vec2 delta = target.centre() - lowest.centre();
+  const bool align_axis = lowest.kind == Kind::Utensil && target.kind == Kind::Utensil;
+  for (std::size_t level = moved.level; level < source.items.size(); ++level) {
+    Item it = source.items[level];
+    it.x += delta.x;
+    it.y += delta.y;
+    if (align_axis && it.kind == Kind::Utensil) it.theta = target.theta;
+    merged.items.push_back(std::move(it));
+  }
+  return merged;
+}
+
+std::vector<Item> applyNominalGrasp(TableState& state, const Grasp& grasp) {
+  std::vector<Item> lifted;
+  for (const std::string& id : grasp.targets) {
+    std::vector<Item> part = state.takeFrom(requireLocation(state, id));
+    lifted.insert(lifted.end(), part.begin(), part.end());
+  }
+  return lifted;
+}
+
+void applyNominalPull(TableState& state, const Pull& pull) {
+  const ItemLocation loc = requireLocation(state, pull.moved);
+  if (loc.level != 0) {
+    throw std::invalid_argument("pull: \"" + pull.moved + "\" is not at the bottom of its stack");
+  }
+  state.moveStack(loc.stack, pull.displacement);
+}
+
+void applyNominalStack(TableState& state, const StackMove& stack) {
+  const ItemLocation moved = requireLocation(state, stack.moved);
+  const ItemLocation onto = requireLocation(state, stack.onto);
+  if (moved.stack == onto.stack) {
+    throw std::invalid_argument("stack: \"" + stack.moved + "\" and \"" + stack.onto +
+                                "\" are in the same stack");
+  }
+  Stack merged = stackedResult(state, moved, onto.stack);
+  const std::string onto_id = stack.onto;
+  state.takeFrom(moved);
+  const ItemLocation target = requireLocation(state, onto_id);
+  const std::size_t keep = state.stack(target.stack).size();
+  state.placeOnTop(target.stack,
+                   std::vector<Item>(merged.items.begin() + static_cast<std::ptrdiff_t>(keep),
+                                     merged.items.end()));
+}
+
+TableState applyNominal(const TableState& state, const Action& action) {
+  TableState next = state;
+  if (const auto* g = std::get_if<Grasp>(&action)) {
+    applyNominalGrasp(next, *g);
+  } else if (const auto* p = std::get_if<Pull>(&action)) {
+    applyNominalPull(next, *p);
+  } else if (const auto* s = std::get_if<StackMove>(&action)) {
+    applyNominalStack(next, *s);
+  } else if (const auto* pg = std::get_if<PullGrasp>(&action)) {
+    applyNominalPull(next, pg->pull);
+    applyNominalGrasp(next, pg->grasp);
+  } else if (const auto* sg = std::get_if<StackGrasp>(&action)) {
+    applyNominalStack(next, sg->stack);
+    applyNominalGrasp(next, sg->grasp);
+  }
+  return next;
+}
+
+}  // namespace busboy

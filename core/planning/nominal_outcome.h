@@ -1,0 +1,28 @@
+// The outcome each primitive is planned for. The outcome simulator with noise off produces
+// exactly this; with noise on it perturbs it. Throws std::invalid_argument when the action
+// names an item that is not on the table.
+#pragma once
+
+#include <vector>
+
+#include "model/table_state.h"
+#include "planning/action.h"
+#include "planning/planning_model.h"
+
+namespace busboy {
+
+// The stack that results from putting `moved` (and what is above it) on top of `onto_stack`:
+// the moved items translate so the moved item is centred on the top item; a utensil put on a
+// utensil also takes its axis.
+Stack stackedResult(const TableState& state, ItemLocation moved, std::size_t onto_stack);
+
+// Removes the grasped units; returns the items lifted, in target order, each bottom to top.
+std::vector<Item> applyNominalGrasp(TableState& state, const Grasp& grasp);
+void applyNominalPull(TableState& state, const Pull& pull);
+void applyNominalStack(TableState& state, const StackMove& stack);
+TableState applyNominal(const TableState& state, const Action& action);
+
+// Where an item id is, or std::invalid_argument naming it.
+ItemLocation requireLocation(const TableState& state, const std::string& id);
+
+}  // namespace busboy

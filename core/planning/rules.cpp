@@ -1,0 +1,248 @@
+#include "planning/rules.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "common/format.h"
+#include "model/stack_geometry.h"
+#include "planning/grasp_candidates.h"
+#include "planning/nominal_outcome.h"
+
+namespace busboy {
+namespace {
+
+// Everything of the table except the stacks in `skip`.
+double clearance(const TableState& state, const std::vector<Footprint>& region,
+                 const std::set<std::size_t>& skip, const TablewareDimensions& dims,
+                 std::string* nearest_id) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < state.stacks().size(); ++k) {
+    if (skip.contains(k)) continue;
+    const Stack& s = state.stack(k);
+    for (const Item& it : s.items) {
+      const Footprint f = itemFootprint(it, dims);
+      for (const Footprint& r : region) {
+        const double g = gap(f, r);
+        if (g < best) {
+          best = g;
+          if (nearest_id) *nearest_id = it.id;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+// Travel of stack A along `path` until it comes within `stop_gap` of stack B, by bisection
+// (the gap shrinks monotonically along the straight approach of two convex shapes).
+double travelUntilGap(const Stack& a, const Stack& b, Vec2 path, double stop_gap,
+                      const TablewareDimensions& dims) {
+  const auto prints_b = stackFootprints(b, dims);
+  const auto gap_at = [&](double lambda) {
+    Stack moved = a;
+    for (Item& it : moved.items) {
+      it.x += lambda * path.x;
+      it.y += lambda * path.y;
+    }
+    return stackGap(stackFootprints(moved, dims), prints_b);
+  };
+  if (gap_at(1.0) >= stop_gap) return 1.0;
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (gap_at(mid) >= stop_gap ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
+Verdict checkGraspUnit(const TableState& state, ItemLocation unit, const PlanningModel& model) {
+  const Stack& s = state.stack(unit.stack);
+  const double spread = lipSpread(s, unit.level, model.cell.tableware);
+  if (spread > model.rules.jaw_height + 1e-12) {
+    return Verdict::no("\"" + state.item(unit).id + "\" and what is above it have a lip spread of " +
+                       formatMetres(spread) + ", beyond the jaw height " + formatMetres(model.rules.jaw_height));
+  }
+  return Verdict::yes();
+}
+
+Verdict checkMultiGrasp(const TableState& state, ItemLocation a, ItemLocation b,
+                        const PlanningModel& model) {
+  const std::string ida = state.item(a).id;
+  const std::string idb = state.item(b).id;
+  if (a.stack == b.stack) return Verdict::no("\"" + ida + "\" and \"" + idb + "\" are in one stack");
+  if (Verdict v = checkGraspUnit(state, a, model); !v) return v;
+  if (Verdict v = checkGraspUnit(state, b, model); !v) return v;
+  const double dz = std::abs(unitGraspHeight(state, a, model) - unitGraspHeight(state, b, model));
+  if (dz > model.rules.multi_grasp_height_threshold + 1e-12) {
+    return Verdict::no("grasp heights of \"" + ida + "\" and \"" + idb + "\" differ by " + formatMetres(dz) +
+                       ", more than " + formatMetres(model.rules.multi_grasp_height_threshold));
+  }
+  const double lateral = multiGraspGeometry(state, a, b, model).lateral_distance;
+  if (!(lateral < model.rules.grasp_opening)) {
+    return Verdict::no("grasp points of \"" + ida + "\" and \"" + idb + "\" are " + formatMetres(lateral) +
+                       " apart, not below the opening " + formatMetres(model.rules.grasp_opening));
+  }
+  return Verdict::yes();
+}
+
+Planned<Pull> planPull(const TableState& state, std::size_t moved_stack, std::size_t toward_stack,
+                       const PlanningModel& model) {
+  using Result = Planned<Pull>;
+  const TablewareDimensions& dims = model.cell.tableware;
+  const RuleParameters& rules = model.rules;
+  if (moved_stack == toward_stack) return Result::refused("a stack cannot be pulled to itself");
+  const Stack& a = state.stack(moved_stack);
+  const Stack& b = state.stack(toward_stack);
+  const ItemLocation ua{moved_stack, 0};
+  const ItemLocation ub{toward_stack, 0};
+  const std::string ida = a.bottom().id;
+  const std::string idb = b.bottom().id;
+  for (const ItemLocation u : {ua, ub}) {
+    if (Verdict v = checkGraspUnit(state, u, model); !v) return Result::refused(v.reason);
+  }
+  const double dz = std::abs(unitGraspHeight(state, ua, model) - unitGraspHeight(state, ub, model));
+  if (dz > rules.multi_grasp_height_threshold + 1e-12) {
+    return Result::refused("no multi-object grasp can follow: grasp heights of \"" + ida +
+                           "\" and \"" + idb + "\" differ by " + formatMetres(dz));
+  }
+  const bool dishes = isDish(a.bottom().kind) && isDish(b.bottom().kind);
+  const bool utensils = !isDish(a.bottom().kind) && !isDish(b.bottom().kind);
+  if (!dishes && !utensils) {
+    return Result::refused("a dish and a utensil cannot be grasped together");
+  }
+  const Vec2 ca = a.bottom().centre();
+  const Vec2 cb = b.bottom().centre();
+  Vec2 target;
+  if (dishes) {
+    const double d = distance(ca, cb);
+    const Vec2 u = (1.0 / d) * (cb - ca);
+    target = cb - (stackOuterRadius(a, dims) + stackOuterRadius(b, dims) + rules.pull_end_gap) * u;
+  } else {
+    // Caging pull: the utensil keeps its axis and ends alongside the other, on its own side.
+    const Vec2 n = perpendicular(direction(b.bottom().theta));
+    const double side = dot(ca - cb, n) >= 0.0 ? 1.0 : -1.0;
+    target = cb + (side * (dims.utensil.width + rules.pull_end_gap)) * n;
+  }
+  const Vec2 path = target - ca;
+  const double lambda = travelUntilGap(a, b, path, rules.pull_end_gap - 1e-9, dims);
+  const Vec2 displacement = lambda * path;
+  if (norm(displacement) < 1e-4) {
+    return Result::refused("\"" + ida + "\" is already against \"" + idb + "\"");
+  }
+  std::vector<Footprint> corridor;
+  std::vector<Footprint> end_prints;
+  for (const Item& it : a.items) {
+    const Footprint f = itemFootprint(it, dims);
+    corridor.push_back(sweep(f, displacement));
+    Item moved = it;
+    moved.x += displacement.x;
+    moved.y += displacement.y;
+    end_prints.push_back(itemFootprint(moved, dims));
+  }
+  for (const Footprint& f : end_prints) {
+    if (tableMargin(f, state.table()) < 0.0) {
+      return Result::refused("\"" + ida + "\" would end off the table");
+    }
+  }
+  std::string blocker;
+  const double free = clearance(state, corridor, {moved_stack, toward_stack}, dims, &blocker);
+  if (!(free > rules.corridor_clearance)) {
+    return Result::refused("\"" + blocker + "\" lies in the corridor from \"" + ida + "\" to \"" +
+                           idb + "\" (" + formatMetres(std::max(free, 0.0)) + " from it)");
+  }
+  TableState after = state;
+  after.moveStack(moved_stack, displacement);
+  const double lateral = multiGraspGeometry(after, ua, ub, model).lateral_distance;
+  if (!(lateral < rules.grasp_opening)) {
+    return Result::refused("after the pull \"" + ida + "\" and \"" + idb + "\" would still be " +
+                           formatMetres(lateral) + " apart");
+  }
+  Pull pull;
+  pull.moved = ida;
+  pull.toward = idb;
+  pull.displacement = displacement;
+  const Vec2 heading = (1.0 / norm(displacement)) * displacement;
+  if (dishes) {
+    // Internal pull: the closed gripper stands inside the dish near the floor and drags it by
+    // the inner wall on the side it moves to.
+    const DishDimensions& dish = dishDimensions(a.bottom().kind, dims);
+    const Vec2 start = ca + (0.5 * dish.base_radius) * heading;
+    const double z = dims.floor_thickness + 0.01;
+    pull.start = {start.x, start.y, z};
+    pull.end = {start.x + displacement.x, start.y + displacement.y, z};
+    pull.theta_start = pull.theta_end =
+        wrapAxisAngle(std::atan2(heading.y, heading.x) + 0.5 * std::numbers::pi);
+  } else {
+    // Caging pull: the open jaws straddle the utensil's middle, across its axis.
+    const double z = unitGraspHeight(state, ua, model);
+    pull.start = {ca.x, ca.y, z};
+    pull.end = {ca.x + displacement.x, ca.y + displacement.y, z};
+    pull.theta_start = pull.theta_end = wrapAxisAngle(a.bottom().theta + 0.5 * std::numbers::pi);
+  }
+  return Result::allowed(std::move(pull));
+}
+
+Planned<StackMove> planStack(const TableState& state, ItemLocation moved, std::size_t onto_stack,
+                             double rim_angle, const PlanningModel& model) {
+  using Result = Planned<StackMove>;
+  const TablewareDimensions& dims = model.cell.tableware;
+  if (moved.stack == onto_stack) return Result::refused("an item cannot be stacked onto its own stack");
+  if (Verdict v = checkGraspUnit(state, moved, model); !v) return Result::refused(v.reason);
+  const Item& lowest = state.item(moved);
+  const Item& target = state.stack(onto_stack).top();
+  const double ra = stackingRadius(lowest.kind, dims);
+  const double rb = stackingRadius(target.kind, dims);
+  if (ra > rb) {
+    return Result::refused("a " + std::string(toString(lowest.kind)) + " (radius " + formatMetres(ra) +
+                           ") cannot go onto a " + std::string(toString(target.kind)) +
+                           " (radius " + formatMetres(rb) + ")");
+  }
+  const Stack merged = stackedResult(state, moved, onto_stack);
+  const std::size_t moved_level = state.stack(onto_stack).size();
+  const double spread = lipSpread(merged, 0, dims);
+  if (spread > model.rules.jaw_height + 1e-12) {
+    return Result::refused("stacking \"" + lowest.id + "\" onto \"" + target.id +
+                           "\" gives a lip spread of " + formatMetres(spread) + ", beyond the jaw height " +
+                           formatMetres(model.rules.jaw_height));
+  }
+  std::vector<Footprint> prints;
+  for (std::size_t level = moved_level; level < merged.items.size(); ++level) {
+    prints.push_back(itemFootprint(merged.items[level], dims));
+  }
+  for (const Footprint& f : prints) {
+    if (tableMargin(f, state.table()) < 0.0) {
+      return Result::refused("\"" + lowest.id + "\" would stick out over the table's edge");
+    }
+  }
+  // The moved part leaves its old place; what stays below it still counts as an obstacle.
+  TableState without = state;
+  without.takeFrom(moved);
+  const auto onto_after = without.locate(target.id);
+  std::string blocker;
+  const double free = clearance(without, prints, {onto_after->stack}, dims, &blocker);
+  if (free < -1e-9) {
+    return Result::refused("\"" + lowest.id + "\" on \"" + target.id + "\" would overlap \"" +
+                           blocker + "\"");
+  }
+  StackMove move;
+  move.moved = lowest.id;
+  move.onto = target.id;
+  move.pick = singleGraspPose(state, moved, rim_angle, model);
+  const Vec2 delta = merged.items[moved_level].centre() - lowest.centre();
+  const double place_z = graspHeight(merged, moved_level, dims, model.cell.gripper);
+  move.place = {move.pick.point.x + delta.x, move.pick.point.y + delta.y, place_z};
+  move.theta_place = move.pick.theta;
+  if (lowest.kind == Kind::Utensil && target.kind == Kind::Utensil) {
+    const Vec2 c = merged.items[moved_level].centre();
+    move.place = {c.x, c.y, place_z};
+    move.theta_place = wrapAxisAngle(target.theta + 0.5 * std::numbers::pi);
+  }
+  return Result::allowed(std::move(move));
+}
+
+}  // namespace busboy

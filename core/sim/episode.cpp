@@ -1,0 +1,58 @@
+#include "sim/episode.h"
+
+#include <algorithm>
+
+#include "common/check.h"
+#include "common/log.h"
+#include "planning/rules.h"
+
+namespace busboy {
+
+EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
+                         const OutcomeSimulator& simulator, const TimeModel& time_model,
+                         std::uint64_t seed, const EpisodeOptions& options,
+                         const StateObserver& observer) {
+  EpisodeResult result;
+  result.policy = std::string(policy.name());
+  result.seed = seed;
+  result.items = static_cast<int>(scene.itemCount());
+  Rng policy_rng(mixSeed(seed, "policy"));
+  Rng outcome_rng(mixSeed(seed, "outcome"));
+  Rng observer_rng(mixSeed(seed, "observer"));
+  const int max_actions = std::max(options.min_actions, options.actions_per_item * result.items);
+
+  TableState truth = scene;
+  while (!truth.empty() && result.actions < max_actions) {
+    const TableState observed = observer.observe(truth, observer_rng);
+    if (observed.empty()) break;  // nothing seen, nothing to do
+    Decision decision = policy.decide(observed, policy_rng);
+    if (options.check_rules) {
+      const Verdict verdict = isAllowed(decision.action, observed, simulator.model());
+      BUSBOY_CHECK(verdict.allowed, "policy '" + result.policy + "' proposed a forbidden action: " +
+                                        describe(decision.action) + ": " + verdict.reason);
+    }
+    const double seconds = time_model.seconds(decision.action, truth);
+    StepOutcome outcome = simulator.apply(truth, decision.action, outcome_rng);
+    ++result.actions;
+    result.trips += outcome.trips;
+    result.binned += static_cast<int>(outcome.binned.size());
+    result.dropped += static_cast<int>(outcome.dropped.size());
+    result.time_s += seconds;
+    truth = outcome.state;
+    if (options.record_actions) {
+      result.records.push_back(ActionRecord{std::move(decision), std::move(outcome), seconds});
+    }
+  }
+  result.left_on_table = static_cast<int>(truth.itemCount());
+  result.failures = result.dropped + result.left_on_table;
+  result.cleared = result.binned == result.items;
+  result.opt = result.trips > 0 ? static_cast<double>(result.binned) / result.trips : 0.0;
+  if (result.left_on_table > 0) {
+    log(LogLevel::Warning, "episode " + std::to_string(seed) + " (" + result.policy + "): " +
+                               std::to_string(result.left_on_table) + " item(s) left after " +
+                               std::to_string(result.actions) + " actions");
+  }
+  return result;
+}
+
+}  // namespace busboy

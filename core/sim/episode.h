@@ -1,0 +1,72 @@
+// One episode: a scene cleared by a policy, action by action, re-perceiving after each one as the
+// paper does (UpdateStateFromImage). Ground truth is the observation until perception closes
+// the loop; the observer is the seam where it will.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/table_state.h"
+#include "planning/policy.h"
+#include "sim/outcome_simulator.h"
+#include "sim/time_model.h"
+
+namespace busboy {
+
+class StateObserver {
+ public:
+  StateObserver() = default;
+  StateObserver(const StateObserver&) = delete;
+  StateObserver& operator=(const StateObserver&) = delete;
+  StateObserver(StateObserver&&) = delete;
+  StateObserver& operator=(StateObserver&&) = delete;
+  virtual ~StateObserver() = default;
+  // What the policy gets to see of the true state.
+  virtual TableState observe(const TableState& truth, Rng& rng) const = 0;
+};
+
+class GroundTruthObserver final : public StateObserver {
+ public:
+  TableState observe(const TableState& truth, Rng&) const override { return truth; }
+};
+
+struct EpisodeOptions {
+  // The episode stops after max(min_actions, actions_per_item * items) actions; whatever is
+  // still on the table then counts as failures.
+  int actions_per_item = 3;
+  int min_actions = 10;
+  // Check every decision against the rules (a forbidden action is a bug: InternalError).
+  bool check_rules = true;
+  // Keep the per-action records (states included); batch evaluation turns this off.
+  bool record_actions = true;
+};
+
+struct ActionRecord {
+  Decision decision;
+  StepOutcome outcome;
+  double seconds = 0.0;
+};
+
+struct EpisodeResult {
+  std::string policy;
+  std::uint64_t seed = 0;
+  int items = 0;          // on the table at the start
+  int actions = 0;
+  int trips = 0;          // visits to the bin
+  int binned = 0;         // items that reached the bin
+  int dropped = 0;        // items lost off the workspace
+  int left_on_table = 0;  // items still there when the episode stopped
+  int failures = 0;       // dropped + left_on_table: items that did not reach the bin
+  bool cleared = false;   // every item reached the bin
+  double time_s = 0.0;
+  double opt = 0.0;       // objects per trip: binned / trips
+  std::vector<ActionRecord> records;
+};
+
+EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
+                         const OutcomeSimulator& simulator, const TimeModel& time_model,
+                         std::uint64_t seed, const EpisodeOptions& options = {},
+                         const StateObserver& observer = GroundTruthObserver{});
+
+}  // namespace busboy

@@ -1,0 +1,128 @@
+#include "sim/evaluation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "common/check.h"
+#include "common/rng.h"
+
+namespace busboy {
+
+SceneSet generateTierScenes(Tier tier, int count, std::uint64_t seed, const CellParameters& cell) {
+  SceneSet set;
+  set.label = std::string(toString(tier));
+  const std::uint64_t tier_seed = mixSeed(seed, toString(tier));
+  for (int i = 0; i < count; ++i) {
+    const std::uint64_t scene_seed = mixSeed(tier_seed, static_cast<std::uint64_t>(i));
+    set.scenes.push_back(generateScene(tier, scene_seed, cell));
+    set.seeds.push_back(scene_seed);
+  }
+  return set;
+}
+
+SceneSet repeatedScene(std::string label, const TableState& scene, int count, std::uint64_t seed) {
+  SceneSet set;
+  set.label = std::move(label);
+  for (int i = 0; i < count; ++i) {
+    set.scenes.push_back(scene);
+    set.seeds.push_back(mixSeed(seed, static_cast<std::uint64_t>(i)));
+  }
+  return set;
+}
+
+std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
+                                    const EvaluationSettings& settings, const PlanningModel& model,
+                                    const TimeModel& time_model,
+                                    const std::function<void(const EvaluationProgress&)>& progress) {
+  std::vector<std::unique_ptr<Policy>> policies;
+  for (const std::string& name : settings.policies) policies.push_back(makePolicy(name, model));
+  const OutcomeSimulator simulator(model, settings.noise);
+
+  struct Task {
+    std::size_t set;
+    std::size_t scene;
+    std::size_t policy;
+  };
+  std::vector<Task> tasks;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    BUSBOY_CHECK(sets[s].scenes.size() == sets[s].seeds.size(), "a scene set needs one seed per scene");
+    for (std::size_t i = 0; i < sets[s].scenes.size(); ++i) {
+      for (std::size_t p = 0; p < policies.size(); ++p) tasks.push_back({s, i, p});
+    }
+  }
+  std::vector<EpisodeResult> results(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    for (std::size_t t = next++; t < tasks.size(); t = next++) {
+      try {
+        const Task& task = tasks[t];
+        results[t] = runEpisode(sets[task.set].scenes[task.scene], *policies[task.policy], simulator,
+                                time_model, sets[task.set].seeds[task.scene], settings.episode);
+      } catch (...) {
+        const std::lock_guard lock(progress_mutex);
+        if (!failure) failure = std::current_exception();
+        next = tasks.size();
+        return;
+      }
+      const std::lock_guard lock(progress_mutex);
+      ++done;
+      if (progress) progress(EvaluationProgress{done, tasks.size()});
+    }
+  };
+  const int thread_count = std::clamp(settings.threads, 1, std::max(1, static_cast<int>(tasks.size())));
+  {
+    std::vector<std::jthread> threads;
+    for (int i = 1; i < thread_count; ++i) threads.emplace_back(worker);
+    worker();
+  }
+  if (failure) std::rethrow_exception(failure);
+
+  std::vector<EvaluationRow> rows;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    std::optional<std::size_t> random_row;
+    const std::size_t first_row = rows.size();
+    for (std::size_t p = 0; p < policies.size(); ++p) {
+      EvaluationRow row;
+      row.tier = sets[s].label;
+      row.policy = settings.policies[p];
+      for (std::size_t t = 0; t < tasks.size(); ++t) {
+        if (tasks[t].set != s || tasks[t].policy != p) continue;
+        const EpisodeResult& r = results[t];
+        ++row.scenes;
+        row.time_s += r.time_s;
+        row.opt += r.opt;
+        row.failures += r.failures;
+        row.cleared += r.cleared ? 1.0 : 0.0;
+        row.trips += r.trips;
+        row.actions += r.actions;
+      }
+      if (row.scenes > 0) {
+        const double n = row.scenes;
+        row.time_s /= n;
+        row.opt /= n;
+        row.cleared /= n;
+        row.trips /= n;
+        row.actions /= n;
+      }
+      if (row.policy == "random") random_row = rows.size();
+      rows.push_back(row);
+    }
+    if (random_row) {
+      const EvaluationRow& base = rows[*random_row];
+      for (std::size_t r = first_row; r < rows.size(); ++r) {
+        if (rows[r].time_s > 0.0) rows[r].time_ratio = base.time_s / rows[r].time_s;
+        if (base.opt > 0.0) rows[r].opt_ratio = rows[r].opt / base.opt;
+      }
+    }
+  }
+  return rows;
+}
+
+}  // namespace busboy

@@ -1,0 +1,66 @@
+// Batch evaluation: policies over sets of scenes, in parallel, summarised like the paper's
+// Table I. Results do not depend on the number of threads: every episode's seed comes from its
+// scene, and rows are assembled in a fixed order.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/table_state.h"
+#include "planning/planning_model.h"
+#include "scenario/tiers.h"
+#include "sim/episode.h"
+#include "sim/noise_model.h"
+#include "sim/time_model.h"
+
+namespace busboy {
+
+struct SceneSet {
+  std::string label;                // the tier name, or the scene file's name
+  std::vector<TableState> scenes;
+  std::vector<std::uint64_t> seeds;  // one per scene: the episode seed of every policy on it
+};
+
+// `count` scenes of a tier; scene i uses seed mixSeed(mixSeed(seed, tier name), i).
+SceneSet generateTierScenes(Tier tier, int count, std::uint64_t seed,
+                            const CellParameters& cell = defaultCell());
+// One scene run `count` times, each with its own episode seed.
+SceneSet repeatedScene(std::string label, const TableState& scene, int count, std::uint64_t seed);
+
+struct EvaluationSettings {
+  std::vector<std::string> policies{"random", "pull", "stack"};
+  NoiseModel noise{};
+  int threads = 1;
+  EpisodeOptions episode{.check_rules = true, .record_actions = false};
+};
+
+struct EvaluationRow {
+  std::string tier;
+  std::string policy;
+  int scenes = 0;
+  double time_s = 0.0;      // mean time to clear (or to stop) per scene, seconds
+  double opt = 0.0;         // mean objects per trip
+  int failures = 0;         // total items that did not reach the bin
+  std::optional<double> time_ratio;  // Random's mean time / this policy's (when Random ran)
+  std::optional<double> opt_ratio;   // this policy's mean OpT / Random's
+  double cleared = 0.0;     // fraction of scenes cleared completely
+  double trips = 0.0;       // mean trips to the bin
+  double actions = 0.0;     // mean actions
+};
+
+struct EvaluationProgress {
+  std::size_t done = 0;
+  std::size_t total = 0;
+};
+
+// Rows in scene-set order, policies in the order given. `progress` is called from worker
+// threads, serialised, after each episode.
+std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
+                                    const EvaluationSettings& settings, const PlanningModel& model,
+                                    const TimeModel& time_model,
+                                    const std::function<void(const EvaluationProgress&)>& progress = {});
+
+}  // namespace busboy

@@ -1,0 +1,76 @@
+#include "sim/report.h"
+
+#include "common/format.h"
+
+namespace busboy {
+namespace {
+
+std::string ratio(const std::optional<double>& r, int decimals) {
+  return r ? formatFixed(*r, decimals) : std::string("n/a");
+}
+
+// RFC 4180: a field with a comma, a quote or a line break is quoted, quotes doubled.
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+}  // namespace
+
+std::string markdownTable(const std::vector<EvaluationRow>& rows) {
+  std::string out =
+      "| Tier | Policy | Scenes | Time (s) | Objects per Trip | Failures | Time Ratio | OpT Ratio | "
+      "Cleared |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string previous_tier;
+  for (const EvaluationRow& row : rows) {
+    const bool baseline = row.policy == "random";
+    out += "| " + (row.tier == previous_tier ? std::string() : row.tier) + " | " + row.policy +
+           " | " + std::to_string(row.scenes) + " | " + formatFixed(row.time_s, 1) + " | " +
+           formatFixed(row.opt, 2) + " | " + std::to_string(row.failures) + " | " +
+           (baseline ? "-" : ratio(row.time_ratio, 2)) + " | " +
+           (baseline ? "-" : ratio(row.opt_ratio, 2)) + " | " +
+           formatFixed(100.0 * row.cleared, 0) + "% |\n";
+    previous_tier = row.tier;
+  }
+  return out;
+}
+
+nlohmann::json evaluationJson(const nlohmann::json& config, const std::vector<EvaluationRow>& rows) {
+  nlohmann::json out;
+  out["config"] = config;
+  out["rows"] = nlohmann::json::array();
+  for (const EvaluationRow& row : rows) {
+    nlohmann::json r;
+    r["tier"] = row.tier;
+    r["policy"] = row.policy;
+    r["scenes"] = row.scenes;
+    r["time_s"] = row.time_s;
+    r["opt"] = row.opt;
+    r["failures"] = row.failures;
+    r["time_ratio"] = row.time_ratio ? nlohmann::json(*row.time_ratio) : nlohmann::json(nullptr);
+    r["opt_ratio"] = row.opt_ratio ? nlohmann::json(*row.opt_ratio) : nlohmann::json(nullptr);
+    r["cleared"] = row.cleared;
+    r["trips"] = row.trips;
+    r["actions"] = row.actions;
+    out["rows"].push_back(std::move(r));
+  }
+  return out;
+}
+
+std::string evaluationCsv(const std::vector<EvaluationRow>& rows) {
+  std::string out = "tier,policy,scenes,time_s,opt,failures,time_ratio,opt_ratio,cleared,trips,actions\n";
+  for (const EvaluationRow& row : rows) {
+    out += csvField(row.tier) + "," + csvField(row.policy) + "," + std::to_string(row.scenes) + "," +
+           formatFixed(row.time_s, 3) + "," + formatFixed(row.opt, 4) + "," +
+           std::to_string(row.failures) + "," +
+           (row.time_ratio ? formatFixed(*row.time_ratio, 4) : std::string()) + "," +
+           (row.opt_ratio ? formatFixed(*row.opt_ratio, 4) : std::string()) + "," +
+           formatFixed(row.cleared, 4) + "," + formatFixed(row.trips, 3) + "," +
+           formatFixed(row.actions, 3) + "\n";
+  }
+  return out;
+}
+
+}  // namespace busboy

@@ -1,0 +1,20 @@
+// The evaluation table in the forms the tools write: Markdown like the paper's Table I, JSON
+// and CSV with one row per tier and policy.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/evaluation.h"
+
+namespace busboy {
+
+std::string markdownTable(const std::vector<EvaluationRow>& rows);
+// {"config": config, "rows": [{"tier", "policy", "scenes", "time_s", "opt", "failures",
+//  "time_ratio", "opt_ratio", "cleared", "trips", "actions"}]}; a missing ratio is null.
+nlohmann::json evaluationJson(const nlohmann::json& config, const std::vector<EvaluationRow>& rows);
+std::string evaluationCsv(const std::vector<EvaluationRow>& rows);
+
+}  // namespace busboy

@@ -1,0 +1,29 @@
+busboy_add_gtest(app_eval_tests test_eval_options.cpp)
+target_link_libraries(app_eval_tests PRIVATE busboy_eval_cli)
+
+# The busboy-eval executable end to end: exit codes, messages, files written.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_cli.cmake)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+function(busboy_cli_test name code regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:busboy-eval>;${ARGN}"
+           -DEXPECT_CODE=${code} "-DEXPECT_OUTPUT=${regex}" -P ${expect})
+endfunction()
+busboy_cli_test(busboy_eval.help 0 "Usage: busboy-eval" --help)
+busboy_cli_test(busboy_eval.unknown_tier 2 "unknown tier '7'" --tiers 7)
+busboy_cli_test(busboy_eval.unknown_option 2 "unknown argument '--fast'" --fast)
+busboy_cli_test(busboy_eval.missing_scene_file 1 "nowhere.json: cannot open" --scene ${data}/nowhere.json)
+busboy_cli_test(busboy_eval.bad_scene_file 1 "items\\[1\\].kind: unknown kind \"plate\""
+                --scene ${data}/unknown_kind.json)
+busboy_cli_test(busboy_eval.scene_file 0 "two_cups_and_a_bowl \\| random"
+                --scene ${data}/two_cups_and_a_bowl.json --scenes 3 --noise off --no-progress)
+busboy_cli_test(busboy_eval.unwritable_json 1 "cannot open for writing"
+                --tiers 1 --scenes 1 --json ${out}/no/such/dir/out.json --no-progress)
+busboy_cli_test(busboy_eval.table 0 "\\| 1 \\| random \\| 5 \\|.*\\| stack \\|"
+                --tiers 0-cups,1,2 --scenes 5 --seed 1 --noise off --no-progress
+                --json ${out}/eval.json --csv ${out}/eval.csv)
+add_test(NAME busboy_eval.json_rows
+         COMMAND ${CMAKE_COMMAND} -DFILE=${out}/eval.json -DROWS=9
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_eval_json.cmake)
+set_tests_properties(busboy_eval.table PROPERTIES FIXTURES_SETUP eval_json)
+set_tests_properties(busboy_eval.json_rows PROPERTIES FIXTURES_REQUIRED eval_json)

@@ -1,0 +1,81 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "eval/eval_options.h"
+
+namespace busboy {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(EvalOptions, DefaultsRunEveryTierWithThePaperPolicies) {
+  const EvalParse parsed = parseEvalOptions({});
+  ASSERT_TRUE(parsed.error.empty()) << parsed.error;
+  EXPECT_EQ(parsed.options.tiers.size(), allTiers().size());
+  EXPECT_EQ(parsed.options.policies, (std::vector<std::string>{"random", "pull", "stack"}));
+  EXPECT_EQ(parsed.options.scenes, 100);
+  EXPECT_EQ(parsed.options.seed, 1u);
+  EXPECT_TRUE(parsed.options.noise);
+}
+
+TEST(EvalOptions, ParsesEveryOption) {
+  const EvalParse parsed =
+      parseEvalOptions({"--tiers", "0-cups,2", "--policies", "stack,random", "--scenes", "7",
+                        "--seed", "99", "--noise", "off", "--threads", "3", "--json", "a.json",
+                        "--csv", "a.csv", "--no-progress"});
+  ASSERT_TRUE(parsed.error.empty()) << parsed.error;
+  const EvalOptions& o = parsed.options;
+  EXPECT_EQ(o.tiers, (std::vector<Tier>{Tier::Cups0, Tier::Two}));
+  EXPECT_EQ(o.policies, (std::vector<std::string>{"stack", "random"}));
+  EXPECT_EQ(o.scenes, 7);
+  EXPECT_EQ(o.seed, 99u);
+  EXPECT_FALSE(o.noise);
+  EXPECT_EQ(o.threads, 3);
+  EXPECT_EQ(o.json_file, "a.json");
+  EXPECT_EQ(o.csv_file, "a.csv");
+  EXPECT_FALSE(o.progress);
+}
+
+TEST(EvalOptions, SceneFileReplacesTheTiers) {
+  const EvalParse parsed = parseEvalOptions({"--scene", "table.json"});
+  ASSERT_TRUE(parsed.error.empty()) << parsed.error;
+  EXPECT_TRUE(parsed.options.tiers.empty());
+  EXPECT_EQ(parsed.options.scene_file, "table.json");
+}
+
+struct BadArguments {
+  std::vector<std::string> args;
+  std::string message;
+};
+
+class EvalOptionsRejects : public ::testing::TestWithParam<BadArguments> {};
+
+TEST_P(EvalOptionsRejects, WithAMessageNamingTheProblem) {
+  const EvalParse parsed = parseEvalOptions(GetParam().args);
+  EXPECT_THAT(parsed.error, HasSubstr(GetParam().message));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadInput, EvalOptionsRejects,
+    ::testing::Values(BadArguments{{"--tiers", "3"}, "unknown tier '3'"},
+                      BadArguments{{"--policies", "greedy"}, "unknown policy 'greedy'"},
+                      BadArguments{{"--policies", "stack,stack"}, "'stack' is listed twice"},
+                      BadArguments{{"--scenes", "0"}, "--scenes: expected a whole number"},
+                      BadArguments{{"--scenes", "12x"}, "got '12x'"},
+                      BadArguments{{"--seed", "-1"}, "--seed: expected"},
+                      BadArguments{{"--noise", "maybe"}, "expected on or off, got 'maybe'"},
+                      BadArguments{{"--threads", "0"}, "--threads"},
+                      BadArguments{{"--scenes"}, "--scenes needs a value"},
+                      BadArguments{{"--frobnicate"}, "unknown argument '--frobnicate'"},
+                      BadArguments{{"--scene", "a.json", "--tiers", "1"}, "exclude each other"}));
+
+TEST(EvalOptions, HelpListsEveryOption) {
+  const std::string help = evalHelpText();
+  for (const char* option : {"--tiers", "--scene", "--policies", "--scenes", "--seed", "--noise",
+                             "--threads", "--json", "--csv", "--help"}) {
+    EXPECT_THAT(help, HasSubstr(option));
+  }
+}
+
+}  // namespace
+}  // namespace busboy

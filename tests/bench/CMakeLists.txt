@@ -1,0 +1,4 @@
+# Google Benchmark programs: figures, not pass/fail tests. They land in build/bin.
+find_package(benchmark REQUIRED)
+add_executable(bench_episodes bench_episodes.cpp)
+target_link_libraries(bench_episodes PRIVATE busboy::core benchmark::benchmark busboy_warnings)

@@ -1,0 +1,200 @@
+// Tests of heights in a stack (model/stack_geometry.h) against the design notes: cup 0.09 tall,
+// bowl 0.06, same-kind nesting rises 0.020, a cup in a bowl stands 0.005 up, a utensil's highest
+// point is 0.015 and a utensil on a utensil rises 0.005; jaw height 0.045, rim grasp depth 0.015.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "common/check.h"
+#include "model/stack_geometry.h"
+#include "model_test_items.h"
+
+namespace busboy {
+namespace {
+
+using test::makeBowl;
+using test::makeCup;
+using test::makeStack;
+using test::makeUtensil;
+using testing::DoubleNear;
+using testing::ElementsAre;
+
+constexpr double kEps = 1e-12;
+const TablewareDimensions& dims() { return defaultCell().tableware; }
+const GripperDimensions& gripper() { return defaultCell().gripper; }
+
+TEST(StackGeometry, DefaultsMatchTheDesignNotes) {
+  EXPECT_DOUBLE_EQ(dims().cup.height, 0.09);
+  EXPECT_DOUBLE_EQ(dims().bowl.height, 0.06);
+  EXPECT_DOUBLE_EQ(dims().cup.rim_radius, 0.045);
+  EXPECT_DOUBLE_EQ(dims().bowl.rim_radius, 0.085);
+  EXPECT_DOUBLE_EQ(dims().same_kind_nesting_rise, 0.020);
+  EXPECT_DOUBLE_EQ(dims().floor_thickness, 0.005);
+  EXPECT_DOUBLE_EQ(dims().utensil.highest_point, 0.015);
+  EXPECT_DOUBLE_EQ(dims().utensil.thickness, 0.005);
+  EXPECT_DOUBLE_EQ(gripper().jaw_height, 0.045);
+  EXPECT_DOUBLE_EQ(gripper().rim_grasp_depth, 0.015);
+  EXPECT_DOUBLE_EQ(gripper().max_opening, 0.085);
+}
+
+TEST(StackGeometry, SingleItems) {
+  const Stack cup = makeStack({makeCup("c")});
+  EXPECT_THAT(baseHeights(cup, dims()), ElementsAre(0.0));
+  EXPECT_THAT(lipHeights(cup, dims()), ElementsAre(DoubleNear(0.09, kEps)));
+  EXPECT_NEAR(stackTopHeight(cup, dims()), 0.09, kEps);
+  EXPECT_NEAR(lipSpread(cup, 0, dims()), 0.0, kEps);
+  EXPECT_EQ(lowestGraspableLevel(cup, dims(), gripper()), 0u);
+  EXPECT_NEAR(graspHeight(cup, 0, dims(), gripper()), 0.075, kEps);
+  EXPECT_NEAR(stackOuterRadius(cup, dims()), 0.045, kEps);
+
+  const Stack bowl = makeStack({makeBowl("b")});
+  EXPECT_THAT(lipHeights(bowl, dims()), ElementsAre(DoubleNear(0.06, kEps)));
+  EXPECT_NEAR(graspHeight(bowl, 0, dims(), gripper()), 0.045, kEps);
+  EXPECT_NEAR(stackOuterRadius(bowl, dims()), 0.085, kEps);
+
+  const Stack fork = makeStack({makeUtensil("f")});
+  EXPECT_THAT(lipHeights(fork, dims()), ElementsAre(DoubleNear(0.015, kEps)));
+  EXPECT_NEAR(graspHeight(fork, 0, dims(), gripper()), 0.015, kEps);
+  EXPECT_NEAR(stackOuterRadius(fork, dims()), 0.009, kEps);
+}
+
+TEST(StackGeometry, ThreeNestedCups) {
+  const Stack s = makeStack({makeCup("c1"), makeCup("c2"), makeCup("c3")});
+  EXPECT_THAT(baseHeights(s, dims()),
+              ElementsAre(DoubleNear(0.0, kEps), DoubleNear(0.02, kEps), DoubleNear(0.04, kEps)));
+  EXPECT_THAT(lipHeights(s, dims()),
+              ElementsAre(DoubleNear(0.09, kEps), DoubleNear(0.11, kEps), DoubleNear(0.13, kEps)));
+  EXPECT_NEAR(stackTopHeight(s, dims()), 0.13, kEps);
+  EXPECT_NEAR(lipSpread(s, 0, dims()), 0.04, kEps);
+  EXPECT_LE(lipSpread(s, 0, dims()), gripper().jaw_height);
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), gripper()), 0u);
+  EXPECT_NEAR(graspHeight(s, 0, dims(), gripper()), 0.13 - 0.015, kEps);
+  EXPECT_NEAR(graspHeight(s, 2, dims(), gripper()), 0.13 - 0.015, kEps);
+  EXPECT_NEAR(lipSpread(s, 1, dims()), 0.02, kEps);
+  EXPECT_NEAR(lipSpread(s, 2, dims()), 0.0, kEps);
+}
+
+TEST(StackGeometry, FourNestedCupsAreGraspableOnlyFromTheSecond) {
+  const Stack s = makeStack({makeCup("c1"), makeCup("c2"), makeCup("c3"), makeCup("c4")});
+  EXPECT_THAT(lipHeights(s, dims()), ElementsAre(DoubleNear(0.09, kEps), DoubleNear(0.11, kEps),
+                                                 DoubleNear(0.13, kEps), DoubleNear(0.15, kEps)));
+  EXPECT_NEAR(lipSpread(s, 0, dims()), 0.06, kEps);
+  EXPECT_GT(lipSpread(s, 0, dims()), gripper().jaw_height);
+  EXPECT_NEAR(lipSpread(s, 1, dims()), 0.04, kEps);
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), gripper()), 1u);
+  EXPECT_NEAR(graspHeight(s, 1, dims(), gripper()), 0.135, kEps);
+}
+
+TEST(StackGeometry, FiveNestedCupsAreGraspableFromTheThird) {
+  const Stack s =
+      makeStack({makeCup("c1"), makeCup("c2"), makeCup("c3"), makeCup("c4"), makeCup("c5")});
+  EXPECT_NEAR(lipSpread(s, 0, dims()), 0.08, kEps);
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), gripper()), 2u);
+}
+
+TEST(StackGeometry, CupInABowlStandsOnTheFloor) {
+  const Stack s = makeStack({makeBowl("b"), makeCup("c")});
+  EXPECT_THAT(baseHeights(s, dims()), ElementsAre(DoubleNear(0.0, kEps), DoubleNear(0.005, kEps)));
+  EXPECT_THAT(lipHeights(s, dims()), ElementsAre(DoubleNear(0.06, kEps), DoubleNear(0.095, kEps)));
+  EXPECT_NEAR(lipSpread(s, 0, dims()), 0.035, kEps);
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), gripper()), 0u);
+  EXPECT_NEAR(graspHeight(s, 0, dims(), gripper()), 0.095 - 0.015, kEps);
+  EXPECT_NEAR(stackTopHeight(s, dims()), 0.095, kEps);
+  EXPECT_NEAR(stackOuterRadius(s, dims()), 0.085, kEps);
+}
+
+TEST(StackGeometry, TwoBowlsAndACupSpreadBeyondTheJaw) {
+  const Stack s = makeStack({makeBowl("b1"), makeBowl("b2"), makeCup("c")});
+  EXPECT_THAT(baseHeights(s, dims()),
+              ElementsAre(DoubleNear(0.0, kEps), DoubleNear(0.02, kEps), DoubleNear(0.025, kEps)));
+  EXPECT_THAT(lipHeights(s, dims()),
+              ElementsAre(DoubleNear(0.06, kEps), DoubleNear(0.08, kEps), DoubleNear(0.115, kEps)));
+  EXPECT_NEAR(lipSpread(s, 0, dims()), 0.055, kEps);
+  EXPECT_GT(lipSpread(s, 0, dims()), gripper().jaw_height);
+  EXPECT_NEAR(lipSpread(s, 1, dims()), 0.035, kEps);
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), gripper()), 1u);
+  EXPECT_NEAR(graspHeight(s, 0, dims(), gripper()), 0.1, kEps);
+}
+
+TEST(StackGeometry, ThreeBowlsAreGraspable) {
+  const Stack s = makeStack({makeBowl("b1"), makeBowl("b2"), makeBowl("b3")});
+  EXPECT_THAT(lipHeights(s, dims()),
+              ElementsAre(DoubleNear(0.06, kEps), DoubleNear(0.08, kEps), DoubleNear(0.10, kEps)));
+  EXPECT_NEAR(lipSpread(s, 0, dims()), 0.04, kEps);
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), gripper()), 0u);
+}
+
+TEST(StackGeometry, UtensilsInADishDoNotCountInTheLipSpread) {
+  const Stack s = makeStack({makeBowl("b"), makeUtensil("f")});
+  EXPECT_THAT(baseHeights(s, dims()), ElementsAre(DoubleNear(0.0, kEps), DoubleNear(0.005, kEps)));
+  EXPECT_THAT(lipHeights(s, dims()), ElementsAre(DoubleNear(0.06, kEps), DoubleNear(0.02, kEps)));
+  EXPECT_NEAR(lipSpread(s, 0, dims()), 0.0, kEps);
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), gripper()), 0u);
+  EXPECT_NEAR(graspHeight(s, 0, dims(), gripper()), 0.045, kEps);
+  EXPECT_NEAR(stackTopHeight(s, dims()), 0.06, kEps);
+  // Grasping only the utensil closes at its highest point.
+  EXPECT_NEAR(lipSpread(s, 1, dims()), 0.0, kEps);
+  EXPECT_NEAR(graspHeight(s, 1, dims(), gripper()), 0.02, kEps);
+
+  const Stack deeper = makeStack({makeBowl("b"), makeCup("c"), makeUtensil("s")});
+  EXPECT_THAT(lipHeights(deeper, dims()),
+              ElementsAre(DoubleNear(0.06, kEps), DoubleNear(0.095, kEps), DoubleNear(0.025, kEps)));
+  EXPECT_NEAR(lipSpread(deeper, 0, dims()), 0.035, kEps);
+  EXPECT_NEAR(graspHeight(deeper, 0, dims(), gripper()), 0.08, kEps);
+  EXPECT_NEAR(graspHeight(deeper, 2, dims(), gripper()), 0.025, kEps);
+}
+
+TEST(StackGeometry, UtensilOnUtensilRisesByItsThickness) {
+  const Stack s = makeStack({makeUtensil("f"), makeUtensil("s", 0.0, 0.0, 1.0)});
+  EXPECT_THAT(baseHeights(s, dims()), ElementsAre(DoubleNear(0.0, kEps), DoubleNear(0.005, kEps)));
+  EXPECT_THAT(lipHeights(s, dims()), ElementsAre(DoubleNear(0.015, kEps), DoubleNear(0.02, kEps)));
+  // With no dish, the spread is over the utensils' tops.
+  EXPECT_NEAR(lipSpread(s, 0, dims()), 0.005, kEps);
+  EXPECT_NEAR(graspHeight(s, 0, dims(), gripper()), 0.02, kEps);
+  EXPECT_NEAR(stackTopHeight(s, dims()), 0.02, kEps);
+  EXPECT_NEAR(stackOuterRadius(s, dims()), 0.009, kEps);
+}
+
+TEST(StackGeometry, GraspHeightIsNeverBelowFiveMillimetres) {
+  GripperDimensions deep = gripper();
+  deep.rim_grasp_depth = 0.2;
+  EXPECT_NEAR(graspHeight(makeStack({makeCup("c")}), 0, dims(), deep), 0.005, kEps);
+  EXPECT_NEAR(graspHeight(makeStack({makeBowl("b"), makeUtensil("f")}), 0, dims(), deep), 0.005,
+              kEps);
+  TablewareDimensions flat = dims();
+  flat.utensil.highest_point = 0.002;
+  EXPECT_NEAR(graspHeight(makeStack({makeUtensil("f")}), 0, flat, gripper()), 0.005, kEps);
+  EXPECT_NEAR(graspHeight(makeStack({makeUtensil("f"), makeUtensil("g")}), 0, flat, gripper()),
+              0.007, kEps);
+}
+
+TEST(StackGeometry, JawHeightBoundaryIsInclusive) {
+  const Stack s = makeStack({makeCup("c1"), makeCup("c2"), makeCup("c3")});
+  GripperDimensions exact = gripper();
+  exact.jaw_height = 0.04;
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), exact), 0u);
+  GripperDimensions short_jaw = gripper();
+  short_jaw.jaw_height = 0.039;
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), short_jaw), 1u);
+  GripperDimensions tiny = gripper();
+  tiny.jaw_height = 0.001;
+  EXPECT_EQ(lowestGraspableLevel(s, dims(), tiny), 2u);
+}
+
+TEST(StackGeometry, CustomDimensionsAreUsed) {
+  TablewareDimensions tall = dims();
+  tall.cup.height = 0.12;
+  tall.same_kind_nesting_rise = 0.03;
+  const Stack s = makeStack({makeCup("c1"), makeCup("c2")});
+  EXPECT_THAT(lipHeights(s, tall), ElementsAre(DoubleNear(0.12, kEps), DoubleNear(0.15, kEps)));
+}
+
+TEST(StackGeometry, LevelsBeyondTheTopAreInternalErrors) {
+  const Stack s = makeStack({makeBowl("b"), makeCup("c")});
+  EXPECT_THROW((void)lipSpread(s, 2, dims()), InternalError);
+  EXPECT_THROW((void)graspHeight(s, 2, dims(), gripper()), InternalError);
+}
+
+}  // namespace
+}  // namespace busboy

@@ -1,0 +1,1 @@
+busboy_add_gtest(core_planning_tests test_rules.cpp test_grasp_candidates.cpp test_policies.cpp test_actions.cpp)

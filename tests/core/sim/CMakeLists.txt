@@ -1,0 +1,1 @@
+busboy_add_gtest(core_sim_tests test_outcome_simulator.cpp test_episode.cpp test_evaluation.cpp)
