@@ -25,6 +25,8 @@ if(BUSBOY_WERROR)
 endif()
 
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)

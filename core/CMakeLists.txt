@@ -4,6 +4,13 @@ add_library(busboy_core STATIC
   common/format.cpp
   common/log.cpp
   common/rng.cpp
+  kinematics/cell_motion.cpp
+  kinematics/inverse_kinematics.cpp
+  kinematics/moves.cpp
+  kinematics/robot_model.cpp
+  kinematics/trapezoid.cpp
+  kinematics/ur_parameters.cpp
+  kinematics/urdf_robot.cpp
   model/cell_parameters.cpp
   model/footprint.cpp
   model/scene_file.cpp
@@ -20,14 +27,20 @@ add_library(busboy_core STATIC
   planning/rules.cpp
   planning/rules_check.cpp
   scenario/tiers.cpp
+  sim/calibration.cpp
   sim/episode.cpp
   sim/evaluation.cpp
+  sim/kinematic_time_model.cpp
   sim/outcome_simulator.cpp
+  sim/paper_table.cpp
   sim/report.cpp
   sim/time_model.cpp
 )
 add_library(busboy::core ALIAS busboy_core)
 target_include_directories(busboy_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(busboy_core
-  PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE busboy_warnings Threads::Threads)
+  PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
+  PRIVATE busboy_warnings Threads::Threads urdfdom::urdfdom_model)
+# Where the URDF and meshes are found when BUSBOY_RESOURCES is not set.
+set_source_files_properties(kinematics/urdf_robot.cpp PROPERTIES
+  COMPILE_DEFINITIONS "BUSBOY_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")

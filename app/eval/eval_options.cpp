@@ -53,6 +53,15 @@ std::string evalHelpText() {
          "  --seed S           seed of the scenes, the policies and the noise (default: 1)\n"
          "  --noise on|off     outcome noise; off makes every action succeed as planned (default: on)\n"
          "  --threads N        worker threads (default: one per hardware thread)\n"
+         "  --time-model M     kinematic (UR5 motion, default) or simple (fixed durations)\n"
+         "  --bin-delay LIST   seconds added each way to the bin, comma-separated; a table for\n"
+         "                     each value (default: 0; the paper's appendix uses 0,3,5)\n"
+         "  --arm ARM          ur5 (default) or ur5e: which cell URDF the kinematic model loads\n"
+         "  --urdf FILE        load this URDF instead of the project's cell\n"
+         "  --mesh-path DIR    where package:// and relative mesh paths resolve (repeatable)\n"
+         "  --paper            show the paper's Table I time and OpT beside each row\n"
+         "  --calibrate        fit the per-action sensing overhead to the paper's Random times\n"
+         "                     and print the fit (runs Random on the paper's tiers)\n"
          "  --json FILE        also write the rows and the configuration as JSON\n"
          "  --csv FILE         also write the rows as CSV\n"
          "  --no-progress      do not show progress on standard error\n"
@@ -82,9 +91,14 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
       o.version = true;
     } else if (arg == "--no-progress") {
       o.progress = false;
+    } else if (arg == "--calibrate") {
+      o.calibrate = true;
+    } else if (arg == "--paper") {
+      o.paper = true;
     } else if (arg == "--tiers" || arg == "--policies" || arg == "--scenes" || arg == "--seed" ||
                arg == "--noise" || arg == "--scene" || arg == "--threads" || arg == "--json" ||
-               arg == "--csv") {
+               arg == "--csv" || arg == "--time-model" || arg == "--bin-delay" || arg == "--arm" ||
+               arg == "--urdf" || arg == "--mesh-path") {
       const auto v = value();
       if (!v) return fail(arg + " needs a value (see --help)");
       if (arg == "--tiers") {
@@ -126,6 +140,27 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
         }
       } else if (arg == "--json") {
         o.json_file = *v;
+      } else if (arg == "--time-model") {
+        if (*v != "kinematic" && *v != "simple") {
+          return fail("--time-model: expected kinematic or simple, got '" + *v + "'");
+        }
+        o.time_model = *v;
+      } else if (arg == "--bin-delay") {
+        o.bin_delays.clear();
+        for (const std::string& item : splitList(*v)) {
+          double delay = 0.0;
+          if (!parseNumber(item, delay) || !(delay >= 0.0) || delay > 3600.0) {
+            return fail("--bin-delay: expected seconds from 0 to 3600, got '" + item + "'");
+          }
+          o.bin_delays.push_back(delay);
+        }
+      } else if (arg == "--arm") {
+        if (*v != "ur5" && *v != "ur5e") return fail("--arm: expected ur5 or ur5e, got '" + *v + "'");
+        o.arm = *v;
+      } else if (arg == "--urdf") {
+        o.urdf_file = *v;
+      } else if (arg == "--mesh-path") {
+        o.mesh_paths.push_back(*v);
       } else {
         o.csv_file = *v;
       }
@@ -134,6 +169,8 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
     }
   }
   if (o.scene_file && tiers_given) return fail("--scene and --tiers exclude each other");
+  if (o.calibrate && o.time_model != "kinematic") return fail("--calibrate needs --time-model kinematic");
+  if (o.calibrate && o.scene_file) return fail("--calibrate runs on the paper's tiers, not on --scene");
   if (!o.scene_file && !tiers_given) o.tiers.assign(allTiers().begin(), allTiers().end());
   return result;
 }

@@ -18,6 +18,13 @@ struct EvalOptions {
   std::uint64_t seed = 1;
   bool noise = true;
   int threads = 0;                         // 0: one per hardware thread
+  std::string time_model = "kinematic";   // or "simple"
+  std::vector<double> bin_delays{0.0};     // seconds each way to the bin; one table per value
+  std::string arm = "ur5";                 // or "ur5e"
+  std::optional<std::string> urdf_file;    // instead of the project's cell URDF for `arm`
+  std::vector<std::string> mesh_paths;     // where package:// and relative mesh paths resolve
+  bool calibrate = false;                  // fit the per-action overhead to the paper's Random times
+  bool paper = false;                      // show the paper's Table I figures beside the rows
   std::optional<std::string> json_file;
   std::optional<std::string> csv_file;
   bool progress = true;

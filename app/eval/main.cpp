@@ -1,16 +1,21 @@
 // busboy-eval: the batch evaluator. Runs policies over the paper's tiers (or one scene file) on
-// the simulated cell and prints Table I.
+// the simulated cell and prints Table I, once per bin delay.
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <thread>
 
+#include "common/format.h"
 #include "common/log.h"
 #include "eval/eval_options.h"
+#include "kinematics/urdf_robot.h"
 #include "model/scene_file.h"
+#include "sim/calibration.h"
 #include "sim/evaluation.h"
+#include "sim/kinematic_time_model.h"
 #include "sim/report.h"
 
 namespace {
@@ -25,13 +30,40 @@ void writeFile(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error(path + ": write error");
 }
 
-nlohmann::json noiseJson(const NoiseModel& n) {
-  return {{"stack_placement_sigma", n.stack_placement_sigma}, {"pull_end_sigma", n.pull_end_sigma},
-          {"pull_rotation_sigma", n.pull_rotation_sigma}, {"grasp_failure_base", n.grasp_failure_base},
-          {"grasp_failure_spread", n.grasp_failure_spread},
-          {"grasp_failure_exponent", n.grasp_failure_exponent}, {"drop_share", n.drop_share},
-          {"multi_grasp_slip", n.multi_grasp_slip}, {"utensil_slip", n.utensil_slip},
-          {"nested_lift", n.nested_lift}};
+std::shared_ptr<const CellMotion> loadCellMotion(const EvalOptions& o, const PlanningModel& model) {
+  std::vector<std::filesystem::path> search(o.mesh_paths.begin(), o.mesh_paths.end());
+  search.push_back(resourceDirectory());
+  const std::filesystem::path urdf = o.urdf_file ? std::filesystem::path(*o.urdf_file) : cellUrdfPath(o.arm);
+  UrdfRobot robot = loadUrdfRobot(urdf, search);
+  return std::make_shared<CellMotion>(std::move(robot.model), model.cell);
+}
+
+std::unique_ptr<TimeModel> makeTimeModel(const EvalOptions& o, const std::shared_ptr<const CellMotion>& motion,
+                                         double bin_delay, double sensing_s) {
+  if (o.time_model == "simple") return std::make_unique<SimpleTimeModel>();
+  KinematicTimeModel::Parameters p;
+  p.bin_delay_s = bin_delay;
+  p.sensing_s = sensing_s;
+  return std::make_unique<KinematicTimeModel>(motion, p);
+}
+
+int calibrate(const EvalOptions& o, const std::vector<SceneSet>& sets, const PlanningModel& model,
+              const std::shared_ptr<const CellMotion>& motion, EvaluationSettings settings) {
+  settings.policies = {"random"};
+  KinematicTimeModel::Parameters p;
+  p.sensing_s = 0.0;
+  const KinematicTimeModel zero(motion, p);
+  const Calibration c = calibrateActionOverhead(evaluate(sets, settings, model, zero));
+  std::cout << "busboy-eval: calibration of the per-action overhead on Random, " << o.scenes
+            << " scenes per tier, seed " << o.seed << ", noise " << (o.noise ? "on" : "off") << "\n\n"
+            << "planning_s = " << formatFixed(p.planning_s, 2) << " s (fixed), fitted sensing_s = "
+            << formatFixed(c.overhead_s, 3) << " s; largest error "
+            << formatFixed(100.0 * c.worst_error, 1) << "%\n\n| Tier | Predicted (s) | Paper (s) | Error |\n|---|---:|---:|---:|\n";
+  for (const CalibratedTier& t : c.tiers) {
+    std::cout << "| " << t.tier << " | " << formatFixed(t.predicted_s, 1) << " | " << formatFixed(t.paper_s, 1)
+              << " | " << formatFixed(100.0 * t.relative_error, 1) << "% |\n";
+  }
+  return 0;
 }
 
 int run(const EvalOptions& o) {
@@ -39,7 +71,7 @@ int run(const EvalOptions& o) {
   std::vector<SceneSet> sets;
   if (o.scene_file) {
     SceneDocument doc = loadScene(*o.scene_file, model.cell);
-    for (const std::string& w : doc.warnings) std::cerr << "busboy-eval: " << *o.scene_file << ": " << w << "\n";
+    for (const std::string& w : doc.warnings) log(LogLevel::Warning, *o.scene_file + ": " + w);
     sets.push_back(repeatedScene(std::filesystem::path(*o.scene_file).stem().string(), doc.state,
                                  o.scenes, o.seed));
   } else {
@@ -49,20 +81,35 @@ int run(const EvalOptions& o) {
   settings.policies = o.policies;
   settings.noise = o.noise ? NoiseModel{} : NoiseModel::off();
   settings.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const SimpleTimeModel time_model;
-  const bool show_progress = o.progress && isatty(STDERR_FILENO);
-  const auto progress = [&](const EvaluationProgress& p) {
-    if (!show_progress) return;
-    if (p.done % 50 != 0 && p.done != p.total) return;
-    std::cerr << "\rbusboy-eval: " << p.done << "/" << p.total << " episodes ("
-              << (100 * p.done / p.total) << "%)" << (p.done == p.total ? "\n" : "") << std::flush;
-  };
-  const std::vector<EvaluationRow> rows = evaluate(sets, settings, model, time_model, progress);
+  const std::shared_ptr<const CellMotion> motion =
+      o.time_model == "kinematic" ? loadCellMotion(o, model) : nullptr;
+  if (o.calibrate) return calibrate(o, sets, model, motion, settings);
 
-  std::cout << "busboy-eval: " << o.scenes << (o.scene_file ? " runs" : " scenes per tier") << ", seed "
-            << o.seed << ", noise " << (o.noise ? "on" : "off") << ", time model "
-            << time_model.name() << "\n\n"
-            << markdownTable(rows);
+  const bool show_progress = o.progress && isatty(STDERR_FILENO);
+  std::vector<EvaluationRow> all_rows;
+  nlohmann::json time_config = nlohmann::json::object();
+  for (std::size_t d = 0; d < o.bin_delays.size(); ++d) {
+    const double delay = o.bin_delays[d];
+    const auto time_model = makeTimeModel(o, motion, delay, KinematicTimeModel::Parameters{}.sensing_s);
+    const auto progress = [&](const EvaluationProgress& p) {
+      if (!show_progress || (p.done % 50 != 0 && p.done != p.total)) return;
+      std::cerr << "\rbusboy-eval: bin delay " << formatFixed(delay, 1) << " s: " << p.done << "/" << p.total
+                << " episodes (" << (100 * p.done / p.total) << "%)" << (p.done == p.total ? "\n" : "") << std::flush;
+    };
+    std::vector<EvaluationRow> rows = evaluate(sets, settings, model, *time_model, progress);
+    for (EvaluationRow& r : rows) r.bin_delay_s = o.time_model == "kinematic" ? delay : 0.0;
+    std::cout << (d == 0 ? "" : "\n") << "busboy-eval: " << o.scenes
+              << (o.scene_file ? " runs" : " scenes per tier") << ", seed " << o.seed << ", noise "
+              << (o.noise ? "on" : "off") << ", time model " << time_model->name();
+    if (motion) std::cout << " (" << motion->robot().parameters().name << "), bin delay " << formatFixed(delay, 1) << " s each way";
+    std::cout << "\n\n" << markdownTable(rows, o.paper && delay == 0.0);
+    if (const auto* k = dynamic_cast<const KinematicTimeModel*>(time_model.get())) {
+      time_config = {{"sensing_s", k->parameters().sensing_s}, {"planning_s", k->parameters().planning_s},
+                     {"arm", motion->robot().parameters().name}};
+    }
+    all_rows.insert(all_rows.end(), rows.begin(), rows.end());
+    if (o.time_model == "simple") break;  // the simple model has no bin delay
+  }
   nlohmann::json config;
   nlohmann::json tiers = nlohmann::json::array();
   for (const Tier t : o.tiers) tiers.push_back(toString(t));
@@ -74,9 +121,11 @@ int run(const EvalOptions& o) {
   config["noise"] = o.noise ? "on" : "off";
   config["noise_model"] = noiseJson(settings.noise);
   config["threads"] = settings.threads;
-  config["time_model"] = time_model.name();
-  if (o.json_file) writeFile(*o.json_file, evaluationJson(config, rows).dump(2) + "\n");
-  if (o.csv_file) writeFile(*o.csv_file, evaluationCsv(rows));
+  config["time_model"] = o.time_model;
+  config["time_model_parameters"] = time_config;
+  config["bin_delays_s"] = o.bin_delays;
+  if (o.json_file) writeFile(*o.json_file, evaluationJson(config, all_rows).dump(2) + "\n");
+  if (o.csv_file) writeFile(*o.csv_file, evaluationCsv(all_rows));
   return 0;
 }
 

@@ -62,7 +62,10 @@ struct CellParameters {
   GripperDimensions gripper{};
   BinGeometry bin{};
   double camera_height = 0.83;  // D455 above the table top, looking down
-  Vec2 robot_base{0.0, -0.40};  // UR5 base in the table frame, on the table plane
+  // UR5 base in the table frame, on the table plane. 2 cm further back than the design notes'
+  // (0, -0.40): there, the table edge within d4 = 0.109 m of the base axis cannot be reached
+  // with the tool pointing down; from here every point of the table can.
+  Vec2 robot_base{0.0, -0.42};
   double tcp_offset = 0.16;     // tool centre point below the flange
 };
 

@@ -39,6 +39,7 @@ struct EvaluationSettings {
 
 struct EvaluationRow {
   std::string tier;
+  double bin_delay_s = 0.0;  // the time model's delay each way to the bin (a label, set by the caller)
   std::string policy;
   int scenes = 0;
   double time_s = 0.0;      // mean time to clear (or to stop) per scene, seconds

@@ -27,9 +27,12 @@ struct NoiseModel {
   double multi_grasp_slip = 0.15;
   // A utensil grasped on its own slips out with this probability (it stays on the table).
   double utensil_slip = 0.02;
-  // A dish nested in one of the same kind sometimes sticks to the one above when that is
-  // grasped, and comes along to the bin: the stack-agnostic baseline then carries two.
-  double nested_lift = 0.3;
+  // When the grasped item sits on others, the item below comes along with this probability,
+  // level by level (nested dishes wedge together; fingers reaching into a bowl for what lies in
+  // it pinch the bowl's wall too). 0.8 reproduces the paper's Table I, where the Random
+  // baseline, which takes the top item of a stack, still brought 1.4 objects per trip to the
+  // bin in Tier 2.
+  double carry_along = 0.8;
 
   static NoiseModel off() {
     return NoiseModel{0.0, 0.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 0.0};
@@ -37,7 +40,7 @@ struct NoiseModel {
   bool isOff() const {
     return stack_placement_sigma == 0.0 && pull_end_sigma == 0.0 && pull_rotation_sigma == 0.0 &&
            grasp_failure_base == 0.0 && grasp_failure_spread == 0.0 && drop_share == 0.0 &&
-           multi_grasp_slip == 0.0 && utensil_slip == 0.0 && nested_lift == 0.0;
+           multi_grasp_slip == 0.0 && utensil_slip == 0.0 && carry_along == 0.0;
   }
 };
 

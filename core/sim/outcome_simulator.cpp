@@ -122,11 +122,9 @@ void OutcomeSimulator::grasp(const Grasp& g, StepOutcome& out, Rng& rng) const {
       }
       out.events.push_back("grasp: the jaws could not reach down to \"" + unit_ids[u] + "\"");
     }
-    if (k > 0 && isDish(stack.items[k].kind) && stack.items[k - 1].kind == stack.items[k].kind &&
-        lipSpread(stack, k - 1, model_.cell.tableware) <= model_.rules.jaw_height &&
-        rng.bernoulli(noise_.nested_lift)) {
+    while (k > 0 && rng.bernoulli(noise_.carry_along)) {
       --k;
-      out.events.push_back("grasp: \"" + stack.items[k].id + "\" stuck to the dish above and came along");
+      out.events.push_back("grasp: \"" + stack.items[k].id + "\" came along with the item above it");
     }
     double p_fail = graspFailureProbability(stack, k);
     if (units.size() == 1 && stack.items[k].kind == Kind::Utensil) p_fail += noise_.utensil_slip;

@@ -1,6 +1,7 @@
 #include "sim/report.h"
 
 #include "common/format.h"
+#include "sim/paper_table.h"
 
 namespace busboy {
 namespace {
@@ -19,10 +20,12 @@ std::string csvField(const std::string& text) {
 
 }  // namespace
 
-std::string markdownTable(const std::vector<EvaluationRow>& rows) {
+std::string markdownTable(const std::vector<EvaluationRow>& rows, bool with_paper) {
   std::string out =
       "| Tier | Policy | Scenes | Time (s) | Objects per Trip | Failures | Time Ratio | OpT Ratio | "
-      "Cleared |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+      "Cleared |";
+  out += with_paper ? " Paper Time (s) | Paper OpT |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+                    : "\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string previous_tier;
   for (const EvaluationRow& row : rows) {
     const bool baseline = row.policy == "random";
@@ -31,10 +34,29 @@ std::string markdownTable(const std::vector<EvaluationRow>& rows) {
            formatFixed(row.opt, 2) + " | " + std::to_string(row.failures) + " | " +
            (baseline ? "-" : ratio(row.time_ratio, 2)) + " | " +
            (baseline ? "-" : ratio(row.opt_ratio, 2)) + " | " +
-           formatFixed(100.0 * row.cleared, 0) + "% |\n";
+           formatFixed(100.0 * row.cleared, 0) + "% |";
+    if (with_paper) {
+      const auto paper = paperRow(row.tier, row.policy);
+      out += paper ? " " + formatFixed(paper->time_s, 1) + " | " + formatFixed(paper->opt, 1) + " |"
+                   : std::string(" | |");
+    }
+    out += "\n";
     previous_tier = row.tier;
   }
   return out;
+}
+
+nlohmann::json noiseJson(const NoiseModel& n) {
+  return {{"stack_placement_sigma", n.stack_placement_sigma},
+          {"pull_end_sigma", n.pull_end_sigma},
+          {"pull_rotation_sigma", n.pull_rotation_sigma},
+          {"grasp_failure_base", n.grasp_failure_base},
+          {"grasp_failure_spread", n.grasp_failure_spread},
+          {"grasp_failure_exponent", n.grasp_failure_exponent},
+          {"drop_share", n.drop_share},
+          {"multi_grasp_slip", n.multi_grasp_slip},
+          {"utensil_slip", n.utensil_slip},
+          {"carry_along", n.carry_along}};
 }
 
 nlohmann::json evaluationJson(const nlohmann::json& config, const std::vector<EvaluationRow>& rows) {
@@ -44,6 +66,7 @@ nlohmann::json evaluationJson(const nlohmann::json& config, const std::vector<Ev
   for (const EvaluationRow& row : rows) {
     nlohmann::json r;
     r["tier"] = row.tier;
+    r["bin_delay_s"] = row.bin_delay_s;
     r["policy"] = row.policy;
     r["scenes"] = row.scenes;
     r["time_s"] = row.time_s;
@@ -60,9 +83,10 @@ nlohmann::json evaluationJson(const nlohmann::json& config, const std::vector<Ev
 }
 
 std::string evaluationCsv(const std::vector<EvaluationRow>& rows) {
-  std::string out = "tier,policy,scenes,time_s,opt,failures,time_ratio,opt_ratio,cleared,trips,actions\n";
+  std::string out =
+      "tier,bin_delay_s,policy,scenes,time_s,opt,failures,time_ratio,opt_ratio,cleared,trips,actions\n";
   for (const EvaluationRow& row : rows) {
-    out += csvField(row.tier) + "," + csvField(row.policy) + "," + std::to_string(row.scenes) + "," +
+    out += csvField(row.tier) + "," + formatFixed(row.bin_delay_s, 1) + "," + csvField(row.policy) + "," + std::to_string(row.scenes) + "," +
            formatFixed(row.time_s, 3) + "," + formatFixed(row.opt, 4) + "," +
            std::to_string(row.failures) + "," +
            (row.time_ratio ? formatFixed(*row.time_ratio, 4) : std::string()) + "," +

@@ -8,10 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/evaluation.h"
+#include "sim/noise_model.h"
 
 namespace busboy {
 
-std::string markdownTable(const std::vector<EvaluationRow>& rows);
+// with_paper adds the paper's Table I time and OpT beside each row that has a counterpart.
+std::string markdownTable(const std::vector<EvaluationRow>& rows, bool with_paper = false);
+nlohmann::json noiseJson(const NoiseModel& noise);
 // {"config": config, "rows": [{"tier", "policy", "scenes", "time_s", "opt", "failures",
 //  "time_ratio", "opt_ratio", "cleared", "trips", "actions"}]}; a missing ratio is null.
 nlohmann::json evaluationJson(const nlohmann::json& config, const std::vector<EvaluationRow>& rows);

@@ -19,11 +19,28 @@ busboy_cli_test(busboy_eval.scene_file 0 "two_cups_and_a_bowl \\| random"
                 --scene ${data}/two_cups_and_a_bowl.json --scenes 3 --noise off --no-progress)
 busboy_cli_test(busboy_eval.unwritable_json 1 "cannot open for writing"
                 --tiers 1 --scenes 1 --json ${out}/no/such/dir/out.json --no-progress)
+busboy_cli_test(busboy_eval.bad_bin_delay 2 "--bin-delay: expected seconds from 0 to 3600, got 'soon'"
+                --bin-delay 0,soon)
+busboy_cli_test(busboy_eval.missing_urdf 1 "nowhere.urdf: cannot open the URDF"
+                --tiers 1 --scenes 1 --urdf ${data}/nowhere.urdf --no-progress)
+busboy_cli_test(busboy_eval.calibrate 0 "fitted sensing_s = [0-9.]+ s; largest error"
+                --calibrate --scenes 10 --no-progress)
+busboy_cli_test(busboy_eval.bin_delays 0 "bin delay 3.0 s each way"
+                --tiers 0-bowls --scenes 3 --bin-delay 0,3 --no-progress --json ${out}/delays.json)
+busboy_cli_test(busboy_eval.simple_time_model 0 "time model simple"
+                --tiers 1 --scenes 3 --time-model simple --no-progress)
+busboy_cli_test(busboy_eval.ur5e 0 "kinematic \\(busboy_cell_ur5e\\)"
+                --tiers 1 --scenes 3 --arm ur5e --no-progress)
 busboy_cli_test(busboy_eval.table 0 "\\| 1 \\| random \\| 5 \\|.*\\| stack \\|"
                 --tiers 0-cups,1,2 --scenes 5 --seed 1 --noise off --no-progress
                 --json ${out}/eval.json --csv ${out}/eval.csv)
 add_test(NAME busboy_eval.json_rows
          COMMAND ${CMAKE_COMMAND} -DFILE=${out}/eval.json -DROWS=9
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_eval_json.cmake)
+add_test(NAME busboy_eval.delay_rows
+         COMMAND ${CMAKE_COMMAND} -DFILE=${out}/delays.json -DROWS=6
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_eval_json.cmake)
+set_tests_properties(busboy_eval.bin_delays PROPERTIES FIXTURES_SETUP delay_json)
+set_tests_properties(busboy_eval.delay_rows PROPERTIES FIXTURES_REQUIRED delay_json)
 set_tests_properties(busboy_eval.table PROPERTIES FIXTURES_SETUP eval_json)
 set_tests_properties(busboy_eval.json_rows PROPERTIES FIXTURES_REQUIRED eval_json)

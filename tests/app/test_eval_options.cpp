@@ -36,6 +36,21 @@ TEST(EvalOptions, ParsesEveryOption) {
   EXPECT_FALSE(o.progress);
 }
 
+TEST(EvalOptions, ParsesTheKinematicOptions) {
+  const EvalParse parsed = parseEvalOptions({"--bin-delay", "0,3,5", "--arm", "ur5e", "--urdf", "cell.urdf",
+                                             "--mesh-path", "a", "--mesh-path", "b", "--paper", "--calibrate"});
+  ASSERT_TRUE(parsed.error.empty()) << parsed.error;
+  const EvalOptions& o = parsed.options;
+  EXPECT_EQ(o.time_model, "kinematic");
+  EXPECT_EQ(o.bin_delays, (std::vector<double>{0.0, 3.0, 5.0}));
+  EXPECT_EQ(o.arm, "ur5e");
+  EXPECT_EQ(o.urdf_file, "cell.urdf");
+  EXPECT_EQ(o.mesh_paths, (std::vector<std::string>{"a", "b"}));
+  EXPECT_TRUE(o.paper);
+  EXPECT_TRUE(o.calibrate);
+  EXPECT_EQ(parseEvalOptions({"--time-model", "simple"}).options.time_model, "simple");
+}
+
 TEST(EvalOptions, SceneFileReplacesTheTiers) {
   const EvalParse parsed = parseEvalOptions({"--scene", "table.json"});
   ASSERT_TRUE(parsed.error.empty()) << parsed.error;
@@ -67,12 +82,18 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArguments{{"--threads", "0"}, "--threads"},
                       BadArguments{{"--scenes"}, "--scenes needs a value"},
                       BadArguments{{"--frobnicate"}, "unknown argument '--frobnicate'"},
-                      BadArguments{{"--scene", "a.json", "--tiers", "1"}, "exclude each other"}));
+                      BadArguments{{"--scene", "a.json", "--tiers", "1"}, "exclude each other"},
+                      BadArguments{{"--bin-delay", "-3"}, "--bin-delay: expected seconds"},
+                      BadArguments{{"--time-model", "fast"}, "expected kinematic or simple, got 'fast'"},
+                      BadArguments{{"--arm", "ur10"}, "--arm: expected ur5 or ur5e, got 'ur10'"},
+                      BadArguments{{"--calibrate", "--time-model", "simple"}, "--calibrate needs"},
+                      BadArguments{{"--calibrate", "--scene", "a.json"}, "--calibrate runs on the paper's tiers"}));
 
 TEST(EvalOptions, HelpListsEveryOption) {
   const std::string help = evalHelpText();
   for (const char* option : {"--tiers", "--scene", "--policies", "--scenes", "--seed", "--noise",
-                             "--threads", "--json", "--csv", "--help"}) {
+                             "--threads", "--json", "--csv", "--help", "--time-model", "--bin-delay",
+                             "--arm", "--urdf", "--mesh-path", "--paper", "--calibrate"}) {
     EXPECT_THAT(help, HasSubstr(option));
   }
 }

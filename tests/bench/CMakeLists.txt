@@ -2,3 +2,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_episodes bench_episodes.cpp)
 target_link_libraries(bench_episodes PRIVATE busboy::core benchmark::benchmark busboy_warnings)
+add_executable(bench_kinematics bench_kinematics.cpp)
+target_link_libraries(bench_kinematics PRIVATE busboy::core benchmark::benchmark busboy_warnings)

@@ -1,5 +1,6 @@
 // Speed of batch evaluation: episodes per second on one thread, the figure that says how far
-// the policies can be evaluated at scale. Run: build/bin/bench_episodes
+// the policies can be evaluated at scale, with the kinematic time model busboy-eval uses by
+// default (and the simple one for comparison). Run: build/bin/bench_episodes
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -9,18 +10,22 @@
 #include "scenario/tiers.h"
 #include "sim/episode.h"
 #include "sim/evaluation.h"
+#include "sim/kinematic_time_model.h"
 
 namespace busboy {
 namespace {
 
 // Episodes of one tier and policy, the scenes generated once up front as busboy-eval does.
 void episodes(benchmark::State& state, Tier tier, const char* policy_name, bool noise,
-              bool check_rules) {
+              bool check_rules, bool kinematic = true) {
   const PlanningModel& model = defaultPlanningModel();
   const SceneSet scenes = generateTierScenes(tier, 64, 1, model.cell);
   const auto policy = makePolicy(policy_name, model);
   const OutcomeSimulator simulator(model, noise ? NoiseModel{} : NoiseModel::off());
-  const SimpleTimeModel time_model;
+  const SimpleTimeModel simple;
+  const KinematicTimeModel kinematics(std::make_shared<const CellMotion>(defaultCellRobot(), model.cell),
+                                      KinematicTimeModel::Parameters{});
+  const TimeModel& time_model = kinematic ? static_cast<const TimeModel&>(kinematics) : simple;
   EpisodeOptions options;
   options.record_actions = false;
   options.check_rules = check_rules;
@@ -36,6 +41,7 @@ void episodes(benchmark::State& state, Tier tier, const char* policy_name, bool 
 
 void BM_Tier2StackEpisode(benchmark::State& s) { episodes(s, Tier::Two, "stack", true, true); }
 void BM_Tier2StackEpisodeNoRuleCheck(benchmark::State& s) { episodes(s, Tier::Two, "stack", true, false); }
+void BM_Tier2StackEpisodeSimpleTime(benchmark::State& s) { episodes(s, Tier::Two, "stack", true, true, false); }
 void BM_Tier2PullEpisode(benchmark::State& s) { episodes(s, Tier::Two, "pull", true, true); }
 void BM_Tier2RandomEpisode(benchmark::State& s) { episodes(s, Tier::Two, "random", true, true); }
 void BM_Tier1StackEpisode(benchmark::State& s) { episodes(s, Tier::One, "stack", true, true); }
@@ -50,6 +56,7 @@ void BM_GenerateTier2Scene(benchmark::State& state) {
 
 BENCHMARK(BM_Tier2StackEpisode)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Tier2StackEpisodeNoRuleCheck)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Tier2StackEpisodeSimpleTime)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Tier2PullEpisode)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Tier2RandomEpisode)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Tier1StackEpisode)->Unit(benchmark::kMicrosecond);

@@ -192,10 +192,11 @@ TEST(Report, CsvHasAHeaderAndOneLinePerRow) {
   const auto& rows = nominalRows();
   const std::vector<std::string> csv = lines(evaluationCsv(rows));
   ASSERT_EQ(csv.size(), rows.size() + 1);
-  EXPECT_EQ(csv[0], "tier,policy,scenes,time_s,opt,failures,time_ratio,opt_ratio,cleared,trips,actions");
+  EXPECT_EQ(csv[0],
+            "tier,bin_delay_s,policy,scenes,time_s,opt,failures,time_ratio,opt_ratio,cleared,trips,actions");
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    EXPECT_EQ(csv[i + 1].rfind(rows[i].tier + "," + rows[i].policy + ",20,", 0), 0U) << csv[i + 1];
-    EXPECT_EQ(std::count(csv[i + 1].begin(), csv[i + 1].end(), ','), 10);
+    EXPECT_EQ(csv[i + 1].rfind(rows[i].tier + ",0.0," + rows[i].policy + ",20,", 0), 0U) << csv[i + 1];
+    EXPECT_EQ(std::count(csv[i + 1].begin(), csv[i + 1].end(), ','), 11);
   }
 }
 

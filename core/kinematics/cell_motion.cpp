@@ -1,0 +1,203 @@
+#include "kinematics/cell_motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "kinematics/inverse_kinematics.h"
+#include "model/stack_geometry.h"
+#include "planning/grasp_candidates.h"
+#include "planning/nominal_outcome.h"
+
+namespace busboy {
+namespace {
+
+Eigen::Isometry3d toolAt(const Vec3& p, double theta, double z) {
+  return topDownToolPose(Eigen::Vector3d(p.x, p.y, z), theta);
+}
+
+// Appends moves to a plan, tracking the joints and the finger opening; after the first step that
+// cannot be reached it records why and ignores the rest.
+class Sequencer {
+ public:
+  Sequencer(const CellMotion& motion, double spacing)
+      : motion_(motion), spacing_(spacing), q_(motion.home()), width_(motion.gripper().stroke) {}
+
+  void moveJ(const std::string& label, const Eigen::Isometry3d& target) {
+    if (!plan_.feasible) return;
+    const IkResult ik = inverseKinematics(motion_.robot(), target);
+    const auto next = solutionInBranch(motion_.robot(), ik, motion_.branch(), q_);
+    if (!next) {
+      return fail(label + ": " + (ik.reason.empty() ? "unreachable in the arm's configuration" : ik.reason));
+    }
+    moveJTo(label, *next);
+  }
+
+  void moveJTo(const std::string& label, const JointVector& target) {
+    if (!plan_.feasible) return;
+    JointMove move(motion_.robot(), q_, target, motion_.limits());
+    add(label, move.duration(), move, target);
+  }
+
+  void moveL(const std::string& label, const Eigen::Isometry3d& target) {
+    if (!plan_.feasible) return;
+    std::string reason;
+    auto move = LinearMove::plan(motion_.robot(), q_, target, motion_.limits(), &reason, spacing_);
+    if (!move) return fail(label + ": " + reason);
+    const JointVector end = move->to();
+    const double duration = move->duration();
+    add(label, duration, std::move(*move), end);
+  }
+
+  void gripper(const std::string& label, double to_width) {
+    if (!plan_.feasible) return;
+    const GripperStroke stroke{width_, to_width, motion_.gripperSeconds(width_, to_width)};
+    width_ = to_width;
+    add(label, stroke.duration, stroke, q_);
+  }
+
+  // Fingers set while the arm travels: no time of their own.
+  void presetGripper(double width) { width_ = width; }
+  void binTrip() { ++plan_.bin_trips; }
+  MotionPlan take() { return std::move(plan_); }
+
+ private:
+  void fail(std::string why) {
+    plan_.feasible = false;
+    plan_.problem = std::move(why);
+  }
+
+  template <typename M>
+  void add(const std::string& label, double duration, M motion, const JointVector& end) {
+    plan_.steps.push_back(MotionStep{label, std::move(motion), duration, end});
+    plan_.duration += duration;
+    q_ = end;
+  }
+
+  const CellMotion& motion_;
+  double spacing_;
+  JointVector q_;
+  double width_;
+  MotionPlan plan_;
+};
+
+// The finger opening once the jaws have closed on what they grasp.
+double closedWidth(const TableState& state, const Grasp& grasp, const PlanningModel& model) {
+  const TablewareDimensions& dims = model.cell.tableware;
+  double width = 0.0;
+  for (const std::string& id : grasp.targets) {
+    const auto loc = state.locate(id);
+    if (!loc) continue;
+    const Stack& s = state.stack(loc->stack);
+    const Item& lowest = s.items[loc->level];
+    if (!isDish(lowest.kind)) {
+      width += dims.utensil.thickness;
+      continue;
+    }
+    for (std::size_t level = loc->level; level < s.size(); ++level) {
+      if (isDish(s.items[level].kind)) width += 2.0 * dishDimensions(s.items[level].kind, dims).wall;
+    }
+  }
+  if (grasp.targets.size() == 2) {
+    const auto a = state.locate(grasp.targets[0]);
+    const auto b = state.locate(grasp.targets[1]);
+    if (a && b) width += multiGraspGeometry(state, *a, *b, model).lateral_distance;
+  }
+  return std::min(width, model.cell.gripper.max_opening);
+}
+
+void graspSteps(Sequencer& seq, const Grasp& g, const TableState& state, const CellMotion& motion,
+                const PlanningModel& model) {
+  const MotionClearances& c = motion.clearances();
+  seq.presetGripper(motion.gripper().stroke);
+  seq.moveJ("approach", toolAt(g.pose.point, g.pose.theta, g.pose.point.z + c.approach_height));
+  seq.moveL("descend", toolAt(g.pose.point, g.pose.theta, g.pose.point.z));
+  seq.gripper("close", closedWidth(state, g, model));
+  seq.moveL("lift", toolAt(g.pose.point, g.pose.theta, g.pose.point.z + c.approach_height));
+  seq.moveJTo("to bin", motion.home());
+  seq.gripper("release", motion.gripper().stroke);
+  seq.binTrip();
+}
+
+void pullSteps(Sequencer& seq, const Pull& p, const TableState& state, const CellMotion& motion,
+               const PlanningModel& model) {
+  const MotionClearances& c = motion.clearances();
+  const auto loc = state.locate(p.moved);
+  const bool caging = loc && state.item(*loc).kind == Kind::Utensil;
+  // Internal pull with the jaws closed; a cage open a little wider than the utensil.
+  seq.presetGripper(caging ? model.cell.tableware.utensil.width + 0.02 : 0.0);
+  seq.moveJ("approach", toolAt(p.start, p.theta_start, p.start.z + c.approach_height));
+  seq.moveL("descend", toolAt(p.start, p.theta_start, p.start.z));
+  seq.moveL("drag", toolAt(p.end, p.theta_end, p.end.z));
+  seq.moveL("lift", toolAt(p.end, p.theta_end, p.end.z + c.approach_height));
+}
+
+void stackSteps(Sequencer& seq, const StackMove& s, const TableState& state, const CellMotion& motion,
+                const PlanningModel& model) {
+  const MotionClearances& c = motion.clearances();
+  const double transfer_z = std::max(s.pick.point.z, s.place.z) + c.approach_height;
+  seq.presetGripper(motion.gripper().stroke);
+  seq.moveJ("approach", toolAt(s.pick.point, s.pick.theta, s.pick.point.z + c.approach_height));
+  seq.moveL("descend", toolAt(s.pick.point, s.pick.theta, s.pick.point.z));
+  const Grasp pick{{s.moved}, s.pick};
+  seq.gripper("close", closedWidth(state, pick, model));
+  seq.moveL("lift", toolAt(s.pick.point, s.pick.theta, transfer_z));
+  seq.moveJ("carry", toolAt(s.place, s.theta_place, transfer_z));
+  seq.moveL("place", toolAt(s.place, s.theta_place, s.place.z));
+  seq.gripper("release", motion.gripper().stroke);
+  seq.moveL("retreat", toolAt(s.place, s.theta_place, transfer_z));
+}
+
+}  // namespace
+
+CellMotion::CellMotion(RobotModel robot, const CellParameters& cell, MotionLimits limits,
+                       GripperTiming gripper, MotionClearances clearances)
+    : robot_(std::move(robot)),
+      planning_(makePlanningModel(cell)),
+      limits_(limits),
+      gripper_(gripper),
+      clearances_(clearances),
+      bin_drop_(topDownToolPose(Eigen::Vector3d(cell.bin.centre.x, cell.bin.centre.y, clearances.bin_drop_height), 0.0)) {
+  // Home: the bin pose with the elbow up, the usual way to work over a table.
+  const IkResult ik = inverseKinematics(robot_, bin_drop_);
+  if (!ik.reachable()) throw std::invalid_argument("the bin drop pose is unreachable: " + ik.reason);
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < ik.solutions.size(); ++i) {
+    const JointVector& q = ik.solutions[i];
+    KinematicsData data;
+    forwardKinematics(robot_, data, q);
+    const double elbow_z = data.frames[2].translation().z();
+    const double score = elbow_z - 1e-3 * (std::abs(q[3]) + std::abs(q[4]) + std::abs(q[5]));
+    if (score > best) {
+      best = score;
+      home_ = q;
+      branch_ = ik.branches[i];
+    }
+  }
+}
+
+double CellMotion::gripperSeconds(double from_width, double to_width) const {
+  return std::abs(to_width - from_width) / gripper_.speed + gripper_.settle_s;
+}
+
+MotionPlan CellMotion::expand(const Action& action, const TableState& before, double spacing) const {
+  Sequencer seq(*this, spacing);
+  if (const auto* g = std::get_if<Grasp>(&action)) {
+    graspSteps(seq, *g, before, *this, planning_);
+  } else if (const auto* p = std::get_if<Pull>(&action)) {
+    pullSteps(seq, *p, before, *this, planning_);
+    seq.moveJTo("home", home_);
+  } else if (const auto* s = std::get_if<StackMove>(&action)) {
+    stackSteps(seq, *s, before, *this, planning_);
+    seq.moveJTo("home", home_);
+  } else if (const auto* pg = std::get_if<PullGrasp>(&action)) {
+    pullSteps(seq, pg->pull, before, *this, planning_);
+    graspSteps(seq, pg->grasp, applyNominal(before, Action{pg->pull}), *this, planning_);
+  } else if (const auto* sg = std::get_if<StackGrasp>(&action)) {
+    stackSteps(seq, sg->stack, before, *this, planning_);
+    graspSteps(seq, sg->grasp, applyNominal(before, Action{sg->stack}), *this, planning_);
+  }
+  return seq.take();
+}
+
+}  // namespace busboy

@@ -1,0 +1,93 @@
+// How the cell's arm executes each planned primitive: the motion sequence of URScript moves and
+// gripper strokes a primitive expands into, with its duration. This is the kinematic ground
+// truth for time: the time model, the executor and the twin's animation all use it.
+//
+// Every action starts and ends at the home pose above the bin, where the arm is out of the
+// camera's view and a trip to the bin ends anyway. Heights are of the tool centre point in the
+// table frame, metres.
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "kinematics/inverse_kinematics.h"
+#include "kinematics/moves.h"
+#include "kinematics/robot_model.h"
+#include "model/cell_parameters.h"
+#include "model/table_state.h"
+#include "planning/action.h"
+#include "planning/planning_model.h"
+
+namespace busboy {
+
+struct GripperTiming {
+  double stroke = 0.085;   // 2F-85 full opening, m
+  double speed = 0.15;     // finger speed, m/s (the 2F-85 moves at 0.02-0.15 m/s)
+  double settle_s = 0.10;  // the fingers' force settling after contact, s
+};
+
+struct MotionClearances {
+  // Above a grasp, pull or place point before descending and after lifting; from there a movej
+  // carries to the bin (every point of the table is reachable top-down up to about 0.2 m).
+  double approach_height = 0.10;
+  double bin_drop_height = 0.35;  // tool height above the bin where it releases (the home pose)
+};
+
+struct GripperStroke {
+  double from_width = 0.0;
+  double to_width = 0.0;
+  double duration = 0.0;
+};
+
+struct MotionStep {
+  std::string label;  // "approach", "descend", "close", "lift", "to bin", "release", ...
+  std::variant<JointMove, LinearMove, GripperStroke> motion;
+  double duration = 0.0;
+  JointVector end{};  // joints at the end of the step
+};
+
+struct MotionPlan {
+  std::vector<MotionStep> steps;
+  double duration = 0.0;  // sum of the steps, seconds
+  int bin_trips = 0;
+  bool feasible = true;
+  std::string problem;    // what could not be reached, when not feasible
+};
+
+class CellMotion {
+ public:
+  CellMotion(RobotModel robot, const CellParameters& cell, MotionLimits limits = {},
+             GripperTiming gripper = {}, MotionClearances clearances = {});
+  CellMotion(const CellMotion&) = default;
+  CellMotion& operator=(const CellMotion&) = delete;
+  CellMotion(CellMotion&&) = default;
+  CellMotion& operator=(CellMotion&&) = delete;
+  ~CellMotion() = default;
+
+  // The motion of `action` from `before` (the state it was planned in), starting at home.
+  // checkpoint_spacing: distance between inverse-kinematics checks along straight moves (m).
+  MotionPlan expand(const Action& action, const TableState& before, double checkpoint_spacing = 0.005) const;
+
+  const RobotModel& robot() const { return robot_; }
+  const JointVector& home() const { return home_; }
+  // The configuration every target is reached in: the home pose's (elbow up).
+  const IkBranch& branch() const { return branch_; }
+  const Eigen::Isometry3d& binDropPose() const { return bin_drop_; }
+  const MotionLimits& limits() const { return limits_; }
+  const GripperTiming& gripper() const { return gripper_; }
+  const MotionClearances& clearances() const { return clearances_; }
+  double gripperSeconds(double from_width, double to_width) const;
+
+ private:
+  RobotModel robot_;
+  PlanningModel planning_;
+  MotionLimits limits_;
+  GripperTiming gripper_;
+  MotionClearances clearances_;
+  Eigen::Isometry3d bin_drop_;
+  JointVector home_{};
+  IkBranch branch_{};
+};
+
+}  // namespace busboy

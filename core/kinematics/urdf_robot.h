@@ -1,0 +1,54 @@
+// Loading the cell's robot from a URDF with urdfdom into the immutable RobotModel.
+//
+// The URDF must hold the UR chain by its usual joint names (shoulder_pan_joint ... wrist_3_joint),
+// revolute about z, with each joint origin in the DH form xyz="a 0 d" rpy="alpha 0 0" (the form
+// the closed-form inverse kinematics relies on), a fixed link "flange" after wrist_3_link and a
+// fixed link "tcp" after the flange. The base's pose is read from the chain of fixed joints above
+// base_link, so the model comes out in the URDF root's frame (the table frame for the cell).
+// Every mesh a visual names must exist: relative paths resolve against the URDF's folder and then
+// each search-path entry, `package://NAME/rest` against each entry as ENTRY/rest and ENTRY/NAME/rest,
+// so a user can point busboy at the official UR description's meshes too.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "kinematics/robot_model.h"
+
+namespace busboy {
+
+class UrdfError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct LinkVisual {
+  std::string link;
+  std::filesystem::path mesh;  // resolved, existing file
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // mesh frame in the link frame
+  std::array<double, 4> rgba{0.7, 0.7, 0.7, 1.0};
+};
+
+struct UrdfRobot {
+  RobotModel model;
+  std::vector<LinkVisual> visuals;
+};
+
+// Resolves a URDF mesh reference; throws UrdfError naming what was searched when none exists.
+std::filesystem::path resolveMeshPath(const std::string& reference, const std::filesystem::path& urdf_dir,
+                                      const std::vector<std::filesystem::path>& search_path);
+
+// Throws UrdfError("<file>: <element>: <what>") for an unreadable or malformed file, a missing
+// joint or link, a joint not in the UR form, or a missing mesh.
+UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf,
+                        const std::vector<std::filesystem::path>& mesh_search_path = {});
+
+// The project's resources/ folder: $BUSBOY_RESOURCES when set, else the source tree's copy.
+std::filesystem::path resourceDirectory();
+// resources/urdf/<arm>_cell.urdf for "ur5" or "ur5e".
+std::filesystem::path cellUrdfPath(const std::string& arm = "ur5");
+
+}  // namespace busboy

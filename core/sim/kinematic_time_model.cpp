@@ -1,0 +1,24 @@
+#include "sim/kinematic_time_model.h"
+
+#include <stdexcept>
+
+namespace busboy {
+
+KinematicTimeModel::KinematicTimeModel(std::shared_ptr<const CellMotion> motion,
+                                       const Parameters& parameters)
+    : motion_(std::move(motion)), p_(parameters) {
+  if (!motion_) throw std::invalid_argument("KinematicTimeModel needs a cell motion model");
+  if (p_.sensing_s < 0.0 || p_.planning_s < 0.0 || p_.bin_delay_s < 0.0) {
+    throw std::invalid_argument("KinematicTimeModel: overheads and delays must not be negative");
+  }
+}
+
+double KinematicTimeModel::seconds(const Action& action, const TableState& before) const {
+  const MotionPlan plan = motion_->expand(action, before, p_.checkpoint_spacing);
+  if (!plan.feasible) {
+    throw std::runtime_error("the arm cannot execute " + describe(action) + ": " + plan.problem);
+  }
+  return p_.sensing_s + p_.planning_s + plan.duration + 2.0 * p_.bin_delay_s * plan.bin_trips;
+}
+
+}  // namespace busboy
