@@ -27,9 +27,11 @@ endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(twin)
 add_subdirectory(app)
 
 if(BUSBOY_BUILD_TESTS)

@@ -6,3 +6,10 @@ target_link_libraries(busboy_eval_cli PUBLIC busboy::core PRIVATE busboy_warning
 add_executable(busboy-eval eval/main.cpp)
 target_link_libraries(busboy-eval PRIVATE busboy_eval_cli busboy::core busboy_warnings)
 target_compile_definitions(busboy-eval PRIVATE BUSBOY_VERSION="${PROJECT_VERSION}")
+
+add_library(busboy_render_cli STATIC render/render_options.cpp)
+target_include_directories(busboy_render_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(busboy_render_cli PUBLIC busboy::core PRIVATE busboy_warnings)
+
+add_executable(busboy-render render/main.cpp)
+target_link_libraries(busboy-render PRIVATE busboy_render_cli busboy::twin busboy::core busboy_warnings)

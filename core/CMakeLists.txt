@@ -19,6 +19,7 @@ add_library(busboy_core STATIC
   model/table_state.cpp
   model/tableware.cpp
   model/vec.cpp
+  perception/rgbd_frame.cpp
   planning/action.cpp
   planning/grasp_candidates.cpp
   planning/nominal_outcome.cpp
@@ -40,7 +41,8 @@ add_library(busboy::core ALIAS busboy_core)
 target_include_directories(busboy_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(busboy_core
   PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE busboy_warnings Threads::Threads urdfdom::urdfdom_model)
+  PRIVATE busboy_warnings Threads::Threads urdfdom::urdfdom_model opencv_core opencv_imgcodecs
+          opencv_imgproc)
 # Where the URDF and meshes are found when BUSBOY_RESOURCES is not set.
 set_source_files_properties(kinematics/urdf_robot.cpp PROPERTIES
   COMPILE_DEFINITIONS "BUSBOY_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")

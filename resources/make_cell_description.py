@@ -124,9 +124,80 @@ def cell_meshes():
               box((s / 2 - wall / 2, 0, rim / 2), (wall, s, rim)), box((-s / 2 + wall / 2, 0, rim / 2), (wall, s, rim)),
               box((0, s / 2 - wall / 2, rim / 2), (s, wall, rim)), box((0, -s / 2 + wall / 2, rim / 2), (s, wall, rim))),
               "open bin, rim at z = 0.15")
+    write_obj("meshes/cell/floor.obj", box((0, 0, -0.765), (4.0, 4.0, 0.01)), "floor under the table")
     write_obj("meshes/cell/d455.obj", box((0, 0, 0), (0.124, 0.029, 0.026)), "RealSense D455 body")
     write_obj("meshes/robotiq_2f85/base.obj", cylinder((0, 0, 0), (0, 0, 0.11), 0.04), "2F-85 body along flange z")
     write_obj("meshes/robotiq_2f85/finger.obj", box((0, 0, 0.135), (0.01, 0.02, 0.05)), "2F-85 finger pad")
+
+
+# --- tableware -------------------------------------------------------------------------
+
+def revolve(profile, segments=48):
+    """Triangles of a closed profile [(r, z), ...] turned about z (r = 0 points stay on the axis)."""
+    verts, faces, rings = [], [], []
+    for r, z in profile:
+        if r == 0:
+            rings.append([len(verts)] * segments)
+            verts.append([0.0, 0.0, z])
+        else:
+            ring = []
+            for k in range(segments):
+                t = 2 * PI * k / segments
+                ring.append(len(verts))
+                verts.append([r * math.cos(t), r * math.sin(t), z])
+            rings.append(ring)
+    for a, b in zip(rings, rings[1:]):
+        for k in range(segments):
+            k2 = (k + 1) % segments
+            if a[k] != a[k2]:
+                faces.append((a[k], a[k2], b[k2]))
+            if b[k] != b[k2]:
+                faces.append((a[k], b[k2], b[k]))
+    return verts, faces
+
+
+def dish(rim, base, height, wall=0.003, floor=0.005):
+    """Outer wall from the foot up to the lip, the lip, the inner wall down to the floor."""
+    return revolve([(0, 0), (base, 0), (rim, height), (rim - wall, height), (base - wall, floor), (0, floor)])
+
+
+def arch(x, half_length=0.085, rise=0.012):
+    """Height of a utensil's underside: it lies on its ends and arches to its highest point in the middle."""
+    return rise * (1 - (x / half_length) ** 2)
+
+
+def extrude(polygon, thickness=0.003):
+    """A convex outline [(x, y), ...] (counter-clockwise) as a slab following the arch."""
+    n = len(polygon)
+    verts = [[x, y, arch(x)] for x, y in polygon] + [[x, y, arch(x) + thickness] for x, y in polygon]
+    faces = [(0, k + 1, k) for k in range(1, n - 1)] + [(n, n + k, n + k + 1) for k in range(1, n - 1)]
+    for k in range(n):
+        k2 = (k + 1) % n
+        faces += [(k, k2, n + k2), (k, n + k2, n + k)]
+    return verts, faces
+
+
+def strip(x0, x1, w0, w1, pieces=6, y=0.0):
+    parts = []
+    for i in range(pieces):
+        a = x0 + (x1 - x0) * i / pieces
+        b = x0 + (x1 - x0) * (i + 1) / pieces
+        wa = w0 + (w1 - w0) * i / pieces
+        wb = w0 + (w1 - w0) * (i + 1) / pieces
+        parts.append(extrude([(a, y - wa / 2), (b, y - wb / 2), (b, y + wb / 2), (a, y + wa / 2)]))
+    return parts
+
+
+def tableware_meshes():
+    write_obj("meshes/tableware/cup.obj", dish(0.045, 0.032, 0.09), "cup: rim radius 0.045, foot 0.032, height 0.09")
+    write_obj("meshes/tableware/bowl.obj", dish(0.085, 0.050, 0.06), "bowl: rim radius 0.085, foot 0.050, height 0.06")
+    fork = strip(-0.085, 0.01, 0.010, 0.012, 8) + strip(0.01, 0.03, 0.012, 0.018, 2) + strip(0.03, 0.045, 0.018, 0.018, 1)
+    for y in (-0.00675, -0.00225, 0.00225, 0.00675):
+        fork += strip(0.045, 0.085, 0.003, 0.0025, 3, y)
+    write_obj("meshes/tableware/fork.obj", merge(*fork), "fork along x, 0.17 x 0.018, highest point 0.015 at the middle")
+    bowl = [(0.06 + 0.025 * math.cos(2 * PI * k / 20), 0.009 * math.sin(2 * PI * k / 20)) for k in range(20)]
+    spoon = strip(-0.085, 0.02, 0.009, 0.010, 8) + strip(0.02, 0.035, 0.010, 0.014, 2) + [extrude(bowl)]
+    write_obj("meshes/tableware/spoon.obj", merge(*spoon), "spoon along x, 0.17 x 0.018, highest point 0.015 at the middle")
 
 
 # --- URDF ---------------------------------------------------------------------------------
@@ -162,6 +233,8 @@ def write_urdf(name, d, a, base_y):
            'resources/make_cell_description.py. Table frame at the centre of the table top, z up. -->\n'
            f'<robot name="busboy_cell_{name}">\n']
     out.append(link("table", "package://busboy/meshes/cell/table.obj", ("table_white", "0.96 0.96 0.96 1")))
+    out.append(link("floor", "package://busboy/meshes/cell/floor.obj", ("floor_grey", "0.55 0.55 0.52 1")))
+    out.append(joint("table_to_floor", "fixed", "table", "floor"))
     out.append(link("bin", "package://busboy/meshes/cell/bin.obj", ("bin_grey", "0.35 0.35 0.38 1")))
     out.append(joint("table_to_bin", "fixed", "table", "bin", (BIN["x"], BIN["y"], 0)))
     out.append(link("camera_link", "package://busboy/meshes/cell/d455.obj", ("camera_grey", "0.2 0.2 0.22 1")))
@@ -196,6 +269,7 @@ def write_urdf(name, d, a, base_y):
 if __name__ == "__main__":
     os.chdir(os.path.dirname(os.path.abspath(__file__)))
     cell_meshes()
+    tableware_meshes()
     for arm, p in ARMS.items():
         arm_meshes(arm, p["d"], p["a"])
         write_urdf(arm, p["d"], p["a"], p["base_y"])

@@ -193,7 +193,26 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
     base = toEigen(link->parent_joint->parent_to_joint_origin_transform) * base;
   }
 
-  UrdfRobot robot{RobotModel(params, base, t.position.z), {}};
+  UrdfRobot robot{RobotModel(params, base, t.position.z), {}, model->getRoot()->name, {}};
+  // The joint tree, parents first (breadth-first from the root).
+  std::vector<urdf::LinkConstSharedPtr> frontier{model->getRoot()};
+  for (std::size_t k = 0; k < frontier.size(); ++k) {
+    for (const auto& child : frontier[k]->child_links) {
+      const auto& j = child->parent_joint;
+      UrdfJoint joint;
+      joint.name = j->name;
+      joint.type = j->type == urdf::Joint::PRISMATIC ? UrdfJoint::Type::Prismatic
+                   : (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
+                       ? UrdfJoint::Type::Revolute
+                       : UrdfJoint::Type::Fixed;
+      joint.parent = j->parent_link_name;
+      joint.child = j->child_link_name;
+      joint.origin = toEigen(j->parent_to_joint_origin_transform);
+      joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+      robot.joints.push_back(std::move(joint));
+      frontier.push_back(child);
+    }
+  }
   std::vector<urdf::LinkSharedPtr> links;
   model->getLinks(links);
   const std::filesystem::path dir = urdf_path.parent_path();
@@ -217,6 +236,26 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
     }
   }
   return robot;
+}
+
+std::map<std::string, Eigen::Isometry3d> linkPoses(const UrdfRobot& robot,
+                                                   const std::map<std::string, double>& joint_values) {
+  std::map<std::string, Eigen::Isometry3d> poses{{robot.root, Eigen::Isometry3d::Identity()}};
+  for (const UrdfJoint& j : robot.joints) {
+    const auto value = joint_values.find(j.name);
+    const double v = value == joint_values.end() ? 0.0 : value->second;
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    if (j.type == UrdfJoint::Type::Revolute) motion.linear() = Eigen::AngleAxisd(v, j.axis.normalized()).toRotationMatrix();
+    if (j.type == UrdfJoint::Type::Prismatic) motion.translation() = v * j.axis.normalized();
+    poses[j.child] = poses.at(j.parent) * j.origin * motion;
+  }
+  return poses;
+}
+
+std::map<std::string, double> armJointValues(const JointVector& q) {
+  std::map<std::string, double> values;
+  for (std::size_t i = 0; i < kArmJoints; ++i) values[kJointNames[i]] = q[i];
+  return values;
 }
 
 std::filesystem::path resourceDirectory() {

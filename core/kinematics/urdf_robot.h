@@ -32,10 +32,29 @@ struct LinkVisual {
   std::array<double, 4> rgba{0.7, 0.7, 0.7, 1.0};
 };
 
+// One joint of the description's tree, for posing every link (fingers, fixed parts) in the twin.
+struct UrdfJoint {
+  enum class Type { Fixed, Revolute, Prismatic };
+  std::string name;
+  Type type = Type::Fixed;
+  std::string parent;
+  std::string child;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // child frame at zero, in the parent's
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+};
+
 struct UrdfRobot {
   RobotModel model;
   std::vector<LinkVisual> visuals;
+  std::string root;               // the tree's root link (the table frame for the cell)
+  std::vector<UrdfJoint> joints;  // parents before children
 };
+
+// Every link's pose in the root frame, for joint values by name (missing joints at 0).
+std::map<std::string, Eigen::Isometry3d> linkPoses(const UrdfRobot& robot,
+                                                   const std::map<std::string, double>& joint_values);
+// The values of the six arm joints by their URDF names.
+std::map<std::string, double> armJointValues(const JointVector& q);
 
 // Resolves a URDF mesh reference; throws UrdfError naming what was searched when none exists.
 std::filesystem::path resolveMeshPath(const std::string& reference, const std::filesystem::path& urdf_dir,

@@ -4,6 +4,13 @@
   <link name="table">
     <visual><geometry><mesh filename="package://busboy/meshes/cell/table.obj"/></geometry><material name="table_white"><color rgba="0.96 0.96 0.96 1"/></material></visual>
   </link>
+  <link name="floor">
+    <visual><geometry><mesh filename="package://busboy/meshes/cell/floor.obj"/></geometry><material name="floor_grey"><color rgba="0.55 0.55 0.52 1"/></material></visual>
+  </link>
+  <joint name="table_to_floor" type="fixed">
+    <parent link="table"/><child link="floor"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
   <link name="bin">
     <visual><geometry><mesh filename="package://busboy/meshes/cell/bin.obj"/></geometry><material name="bin_grey"><color rgba="0.35 0.35 0.38 1"/></material></visual>
   </link>

@@ -1,0 +1,125 @@
+#include "perception/rgbd_frame.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "model/scene_file.h"
+
+namespace busboy {
+
+Eigen::Isometry3d overheadCameraPose(const CellParameters& cell) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(0.0, 0.0, cell.camera_height);
+  pose.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  return pose;
+}
+
+std::optional<Eigen::Vector2d> projectToPixel(const CameraIntrinsics& k, const Eigen::Isometry3d& camera_to_table,
+                                              const Eigen::Vector3d& point_in_table) {
+  const Eigen::Vector3d p = camera_to_table.inverse() * point_in_table;
+  if (p.z() <= 0.0) return std::nullopt;
+  return Eigen::Vector2d(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy);
+}
+
+void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  const std::size_t pixels = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
+  if (frame.color.size() != 3 * pixels || frame.depth_mm.size() != pixels) {
+    throw FrameError(dir.string() + ": the images do not match " + std::to_string(k.width) + " x " +
+                     std::to_string(k.height));
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw FrameError(dir.string() + ": cannot create the folder: " + ec.message());
+  cv::Mat rgb(k.height, k.width, CV_8UC3, const_cast<std::uint8_t*>(frame.color.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  if (!cv::imwrite((dir / "color.png").string(), bgr)) throw FrameError((dir / "color.png").string() + ": cannot write");
+  cv::Mat depth(k.height, k.width, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data()));
+  if (!cv::imwrite((dir / "depth.png").string(), depth)) throw FrameError((dir / "depth.png").string() + ": cannot write");
+  nlohmann::json cam{{"format", "busboy-camera"}, {"version", 1}, {"width", k.width}, {"height", k.height},
+                     {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"depth_unit", "mm"}};
+  nlohmann::json m = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c) row.push_back(frame.camera_to_table.matrix()(r, c));
+    m.push_back(row);
+  }
+  cam["camera_to_table"] = m;
+  std::ofstream out(dir / "camera.json");
+  out << cam.dump(2) << "\n";
+  if (!out) throw FrameError((dir / "camera.json").string() + ": cannot write");
+  if (frame.truth) saveScene(dir / "scene.json", *frame.truth);
+}
+
+void writeColourPng(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb) {
+  if (rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3) {
+    throw FrameError(file.string() + ": the image does not match " + std::to_string(width) + " x " + std::to_string(height));
+  }
+  cv::Mat image(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
+  if (!cv::imwrite(file.string(), bgr)) throw FrameError(file.string() + ": cannot write the PNG");
+}
+
+RgbdFrame readFrame(const std::filesystem::path& dir) {
+  const std::string where = dir.string();
+  RgbdFrame frame;
+  std::ifstream in(dir / "camera.json");
+  if (!in) throw FrameError(where + "/camera.json: cannot open");
+  nlohmann::json cam;
+  try {
+    in >> cam;
+  } catch (const nlohmann::json::exception& e) {
+    throw FrameError(where + "/camera.json: malformed JSON: " + e.what());
+  }
+  try {
+    CameraIntrinsics& k = frame.intrinsics;
+    k.width = cam.at("width").get<int>();
+    k.height = cam.at("height").get<int>();
+    k.fx = cam.at("fx").get<double>();
+    k.fy = cam.at("fy").get<double>();
+    k.cx = cam.at("cx").get<double>();
+    k.cy = cam.at("cy").get<double>();
+    const auto& m = cam.at("camera_to_table");
+    Eigen::Matrix4d t;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) t(r, c) = m.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
+    frame.camera_to_table = Eigen::Isometry3d(t);
+  } catch (const nlohmann::json::exception& e) {
+    throw FrameError(where + "/camera.json: " + e.what());
+  }
+  const CameraIntrinsics& k = frame.intrinsics;
+  if (k.width <= 0 || k.height <= 0 || !(k.fx > 0.0) || !(k.fy > 0.0)) {
+    throw FrameError(where + "/camera.json: width, height, fx and fy must be positive");
+  }
+  const cv::Mat bgr = cv::imread((dir / "color.png").string(), cv::IMREAD_COLOR);
+  if (bgr.empty()) throw FrameError(where + "/color.png: missing or unreadable");
+  const cv::Mat depth = cv::imread((dir / "depth.png").string(), cv::IMREAD_UNCHANGED);
+  if (depth.empty()) throw FrameError(where + "/depth.png: missing or unreadable");
+  if (depth.type() != CV_16UC1) throw FrameError(where + "/depth.png: expected 16-bit single-channel depth");
+  for (const auto& [name, image] : {std::pair{"color.png", bgr}, std::pair{"depth.png", depth}}) {
+    if (image.cols != k.width || image.rows != k.height) {
+      throw FrameError(where + "/" + name + ": " + std::to_string(image.cols) + " x " + std::to_string(image.rows) +
+                       " does not match camera.json's " + std::to_string(k.width) + " x " + std::to_string(k.height));
+    }
+  }
+  if (cv::countNonZero(depth) == 0) throw FrameError(where + "/depth.png: no depth reading at all");
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  frame.color.assign(rgb.data, rgb.data + rgb.total() * 3);
+  frame.depth_mm.resize(depth.total());
+  for (int r = 0; r < depth.rows; ++r) {
+    const auto* row = depth.ptr<std::uint16_t>(r);
+    std::copy(row, row + depth.cols, frame.depth_mm.begin() + static_cast<std::ptrdiff_t>(r) * depth.cols);
+  }
+  if (std::filesystem::exists(dir / "scene.json")) frame.truth = loadScene(dir / "scene.json").state;
+  return frame;
+}
+
+}  // namespace busboy

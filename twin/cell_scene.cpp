@@ -1,0 +1,114 @@
+#include "cell_scene.h"
+
+#include <osg/LightModel>
+#include <osg/Material>
+
+#include "headless_gl.h"
+#include "model/stack_geometry.h"
+
+namespace busboy {
+namespace {
+
+// Dark tableware on the white table, as in the paper's experiments.
+const std::map<std::string, osg::Vec4> kTablewareColours{
+    {"cup", {0.10f, 0.16f, 0.38f, 1.0f}},
+    {"bowl", {0.34f, 0.13f, 0.10f, 1.0f}},
+    {"fork", {0.16f, 0.16f, 0.17f, 1.0f}},
+    {"spoon", {0.20f, 0.19f, 0.16f, 1.0f}},
+};
+
+void setColour(osg::Node& node, const osg::Vec4& rgba) {
+  osg::ref_ptr<osg::Material> material = new osg::Material;
+  material->setDiffuse(osg::Material::FRONT_AND_BACK, rgba);
+  material->setAmbient(osg::Material::FRONT_AND_BACK, rgba * 0.35f);
+  node.getOrCreateStateSet()->setAttributeAndModes(material, osg::StateAttribute::ON);
+}
+
+std::string meshName(const Item& item) {
+  if (item.kind == Kind::Utensil) return item.variant == UtensilVariant::Spoon ? "spoon" : "fork";
+  return std::string(toString(item.kind));
+}
+
+}  // namespace
+
+osg::Matrixd toOsg(const Eigen::Isometry3d& pose) {
+  // OSG's row-vector matrices hold the column-vector matrix's elements in column-major order.
+  const Eigen::Matrix4d m = pose.matrix();
+  return osg::Matrixd(m.data());
+}
+
+Eigen::Isometry3d fromOsg(const osg::Matrixd& matrix) {
+  Eigen::Matrix4d m;
+  std::copy(matrix.ptr(), matrix.ptr() + 16, m.data());
+  return Eigen::Isometry3d(m);
+}
+
+CellScene::CellScene(UrdfRobot robot, const CellParameters& cell, const std::filesystem::path& tableware_dir)
+    : robot_(std::move(robot)), cell_(cell), root_(new osg::Group), tableware_(new osg::Group) {
+  osg::ref_ptr<osg::LightModel> light_model = new osg::LightModel;
+  light_model->setTwoSided(true);
+  root_->getOrCreateStateSet()->setAttributeAndModes(light_model, osg::StateAttribute::ON);
+  // A transform for every link of the tree, so frames without meshes (flange, tcp) are posed too.
+  std::vector<std::string> names{robot_.root};
+  for (const UrdfJoint& j : robot_.joints) names.push_back(j.child);
+  for (const std::string& name : names) {
+    osg::ref_ptr<osg::MatrixTransform> link = new osg::MatrixTransform;
+    link->setName(name);
+    root_->addChild(link);
+    links_[name] = link;
+  }
+  for (const LinkVisual& visual : robot_.visuals) {
+    auto& link = links_[visual.link];
+    if (!link) throw TwinError("visual of '" + visual.link + "', a link outside the joint tree");
+    osg::ref_ptr<osg::MatrixTransform> offset = new osg::MatrixTransform(toOsg(visual.origin));
+    offset->addChild(meshes_.load(visual.mesh));
+    setColour(*offset, osg::Vec4(static_cast<float>(visual.rgba[0]), static_cast<float>(visual.rgba[1]),
+                                 static_cast<float>(visual.rgba[2]), static_cast<float>(visual.rgba[3])));
+    link->addChild(offset);
+  }
+  for (const auto& [name, colour] : kTablewareColours) {
+    osg::ref_ptr<osg::Group> coloured = new osg::Group;
+    coloured->addChild(meshes_.load(tableware_dir / (name + ".obj")));
+    setColour(*coloured, colour);
+    tableware_meshes_[name] = coloured;
+  }
+  root_->addChild(tableware_);
+  setArm(JointVector{}, cell_.gripper.max_opening);
+}
+
+void CellScene::setArm(const JointVector& q, double gripper_width) {
+  arm_ = q;
+  auto values = armJointValues(q);
+  const double half = 0.5 * std::clamp(gripper_width, 0.0, cell_.gripper.max_opening);
+  values["left_finger_joint"] = half;
+  values["right_finger_joint"] = half;
+  const auto poses = linkPoses(robot_, values);
+  for (auto& [name, transform] : links_) {
+    if (const auto it = poses.find(name); it != poses.end()) transform->setMatrix(toOsg(it->second));
+  }
+}
+
+void CellScene::setTable(const TableState& state) {
+  tableware_->removeChildren(0, tableware_->getNumChildren());
+  for (const Stack& stack : state.stacks()) {
+    const std::vector<double> z = baseHeights(stack, cell_.tableware);
+    for (std::size_t level = 0; level < stack.size(); ++level) {
+      const Item& item = stack.items[level];
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translation() = Eigen::Vector3d(item.x, item.y, z[level]);
+      pose.linear() = Eigen::AngleAxisd(item.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      osg::ref_ptr<osg::MatrixTransform> placed = new osg::MatrixTransform(toOsg(pose));
+      placed->setName(item.id);
+      placed->addChild(tableware_meshes_.at(meshName(item)));
+      tableware_->addChild(placed);
+    }
+  }
+}
+
+Eigen::Isometry3d CellScene::linkPose(const std::string& link) const {
+  const auto it = links_.find(link);
+  if (it == links_.end()) throw TwinError("the scene has no link '" + link + "'");
+  return fromOsg(it->second->getMatrix());
+}
+
+}  // namespace busboy

@@ -1,0 +1,50 @@
+#include "mesh_library.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <osg/Geometry>
+
+#include "headless_gl.h"
+
+namespace busboy {
+
+osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
+  if (const auto it = cache_.find(file); it != cache_.end()) return it->second;
+  if (!std::filesystem::is_regular_file(file)) throw TwinError(file.string() + ": mesh file not found");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      file.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
+                         aiProcess_PreTransformVertices);
+  if (!scene || !scene->mRootNode) {
+    throw TwinError(file.string() + ": cannot read the mesh: " + importer.GetErrorString());
+  }
+  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (mesh->mNumFaces == 0) continue;
+    osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      vertices->push_back({mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z});
+      if (mesh->mNormals) normals->push_back({mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z});
+    }
+    osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      if (mesh->mFaces[f].mNumIndices != 3) continue;
+      for (unsigned k = 0; k < 3; ++k) triangles->push_back(mesh->mFaces[f].mIndices[k]);
+    }
+    osg::ref_ptr<osg::Geometry> geometry = new osg::Geometry;
+    geometry->setVertexArray(vertices);
+    if (!normals->empty()) geometry->setNormalArray(normals, osg::Array::BIND_PER_VERTEX);
+    geometry->addPrimitiveSet(triangles);
+    geometry->setUseVertexBufferObjects(true);
+    geode->addDrawable(geometry);
+  }
+  if (geode->getNumDrawables() == 0) throw TwinError(file.string() + ": the mesh holds no triangles");
+  cache_[file] = geode;
+  return geode;
+}
+
+}  // namespace busboy

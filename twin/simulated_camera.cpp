@@ -1,0 +1,68 @@
+#include "simulated_camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace busboy {
+
+osg::Matrixd opticalViewMatrix(const Eigen::Isometry3d& camera_to_table) {
+  // The OpenGL eye looks along -z with y up: the optical frame with y and z flipped.
+  Eigen::Isometry3d eye = camera_to_table;
+  eye.linear() = camera_to_table.linear() * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  return toOsg(eye.inverse());
+}
+
+SimulatedCamera::SimulatedCamera(const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& camera_to_table,
+                                 CameraNoise noise, double near_m, double far_m)
+    : intrinsics_(intrinsics),
+      camera_to_table_(camera_to_table),
+      noise_(noise),
+      near_(near_m),
+      far_(far_m),
+      renderer_(intrinsics.width, intrinsics.height) {
+  Rng table_rng(0x5eed0f4455ULL);
+  normals_.resize(std::size_t{1} << 16);
+  for (float& n : normals_) n = static_cast<float>(table_rng.normal());
+}
+
+RenderedImage SimulatedCamera::renderRaw(const CellScene& scene) {
+  const CameraIntrinsics& k = intrinsics_;
+  return renderer_.render(scene.root(), opticalViewMatrix(camera_to_table_),
+                          pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_));
+}
+
+RgbdFrame SimulatedCamera::capture(const CellScene& scene, Rng& rng, const TableState* truth) {
+  RenderedImage image = renderRaw(scene);
+  RgbdFrame frame;
+  frame.intrinsics = intrinsics_;
+  frame.camera_to_table = camera_to_table_;
+  frame.color = std::move(image.color);
+  frame.depth_mm.resize(image.depth.size());
+  const bool noisy = noise_.enabled;
+  const std::size_t mask = normals_.size() - 1;
+  std::size_t at = rng.below(normals_.size());
+  const std::size_t stride = 2 * rng.below(normals_.size() / 2) + 1;
+  const auto next_normal = [&] {
+    at = (at + stride) & mask;
+    return static_cast<double>(normals_[at]);
+  };
+  const double depth_factor = noise_.depth_noise_factor / intrinsics_.fx;
+  for (std::size_t i = 0; i < image.depth.size(); ++i) {
+    if (image.depth[i] >= 1.0f) {
+      frame.depth_mm[i] = 0;  // nothing there: no reading
+      continue;
+    }
+    double z = linearDepth(image.depth[i], near_, far_);
+    if (noisy) z += next_normal() * z * z * depth_factor;
+    frame.depth_mm[i] = static_cast<std::uint16_t>(std::clamp(z * 1000.0 + 0.5, 0.0, 65535.0));
+  }
+  if (noisy && noise_.colour_sigma > 0.0) {
+    for (std::uint8_t& c : frame.color) {
+      c = static_cast<std::uint8_t>(std::clamp(c + next_normal() * noise_.colour_sigma + 0.5, 0.0, 255.0));
+    }
+  }
+  if (truth) frame.truth = *truth;
+  return frame;
+}
+
+}  // namespace busboy
