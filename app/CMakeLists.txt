@@ -4,7 +4,7 @@ target_include_directories(busboy_eval_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(busboy_eval_cli PUBLIC busboy::core PRIVATE busboy_warnings)
 
 add_executable(busboy-eval eval/main.cpp)
-target_link_libraries(busboy-eval PRIVATE busboy_eval_cli busboy::core busboy_warnings)
+target_link_libraries(busboy-eval PRIVATE busboy_eval_cli busboy::twin busboy::core busboy_warnings)
 target_compile_definitions(busboy-eval PRIVATE BUSBOY_VERSION="${PROJECT_VERSION}")
 
 add_library(busboy_render_cli STATIC render/render_options.cpp)

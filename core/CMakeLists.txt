@@ -4,6 +4,8 @@ add_library(busboy_core STATIC
   common/format.cpp
   common/log.cpp
   common/rng.cpp
+  devices/devices.cpp
+  execution/action_executor.cpp
   kinematics/cell_motion.cpp
   kinematics/inverse_kinematics.cpp
   kinematics/moves.cpp
@@ -30,6 +32,7 @@ add_library(busboy_core STATIC
   scenario/tiers.cpp
   sim/calibration.cpp
   sim/episode.cpp
+  sim/device_runner.cpp
   sim/evaluation.cpp
   sim/kinematic_time_model.cpp
   sim/outcome_simulator.cpp

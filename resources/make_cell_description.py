@@ -99,16 +99,18 @@ def write_obj(path, mesh, comment):
 def arm_meshes(name, d, a):
     """One mesh per link, in that link's frame (the frame joint i turns)."""
     r = 0.06 if name == "ur5" else 0.065
+    # Coaxial housings of neighbouring links differ in radius, so their surfaces never coincide.
     meshes = {
-        "base_link": cylinder((0, 0, 0), (0, 0, 0.08), 0.075),
+        "base_link": merge(cylinder((0, 0, 0), (0, 0, 0.02), 0.09), cylinder((0, 0, 0.02), (0, 0, 0.08), 0.075)),
         # Link i spans to the next joint's origin, Tz(d_i) Tx(a_i) Rx(alpha_i).
-        "shoulder_link": merge(cylinder((0, 0, 0), (0, 0, d[0]), r), cylinder((0, 0, d[0]), (0, -0.14, d[0]), r)),
-        "upper_arm_link": merge(cylinder((0, 0, 0.136), (a[1], 0, 0.136), 0.054), cylinder((0, 0, 0.07), (0, 0, 0.2), r),
-                                cylinder((a[1], 0, 0.03), (a[1], 0, 0.17), r)),
-        "forearm_link": merge(cylinder((0, 0, 0.016), (a[2], 0, 0.016), 0.04), cylinder((a[2], 0, -0.02), (a[2], 0, 0.07), 0.045)),
-        "wrist_1_link": cylinder((0, 0, -0.045), (0, 0, d[3] + 0.045), 0.045),
-        "wrist_2_link": cylinder((0, 0, -0.045), (0, 0, d[4] + 0.03), 0.045),
-        "wrist_3_link": cylinder((0, 0, d[5] - 0.03), (0, 0, d[5]), 0.045),
+        "shoulder_link": merge(cylinder((0, 0, 0.06), (0, 0, d[0] + r), r), cylinder((0, 0, d[0]), (0, -0.06, d[0]), r * 0.97)),
+        "upper_arm_link": merge(cylinder((0, 0, 0.136), (a[1], 0, 0.136), 0.052), cylinder((0, 0, 0.065), (0, 0, 0.2), r * 1.04),
+                                cylinder((a[1], 0, 0.07), (a[1], 0, 0.2), r)),
+        "forearm_link": merge(cylinder((0, 0, 0.016), (a[2], 0, 0.016), 0.038), cylinder((0, 0, -0.03), (0, 0, 0.07), r * 0.92),
+                              cylinder((a[2], 0, -0.03), (a[2], 0, 0.06), 0.046)),
+        "wrist_1_link": merge(cylinder((0, 0, -0.03), (0, 0, d[3] - 0.045), 0.042), cylinder((0, 0, d[3] - 0.045), (0, 0, d[3] + 0.045), 0.045)),
+        "wrist_2_link": merge(cylinder((0, 0, -0.04), (0, 0, d[4] - 0.045), 0.041), cylinder((0, 0, d[4] - 0.045), (0, 0, d[4] + 0.03), 0.0445)),
+        "wrist_3_link": cylinder((0, 0, d[5] - 0.035), (0, 0, d[5]), 0.040),
     }
     for link, mesh in meshes.items():
         write_obj(f"meshes/{name}/{link}.obj", mesh, f"{name} {link}, metres, link frame")

@@ -5,11 +5,16 @@ find_package(assimp REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 add_library(busboy_twin STATIC
+  action_animation.cpp
   cell_scene.cpp
   headless_gl.cpp
   mesh_library.cpp
   offscreen_renderer.cpp
+  scene_overlays.cpp
   simulated_camera.cpp
+  simulated_devices.cpp
+  twin_camera.cpp
+  twin_runner.cpp
 )
 add_library(busboy::twin ALIAS busboy_twin)
 target_include_directories(busboy_twin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

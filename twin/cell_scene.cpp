@@ -6,6 +6,8 @@
 #include "headless_gl.h"
 #include "model/stack_geometry.h"
 
+#include <algorithm>
+
 namespace busboy {
 namespace {
 
@@ -44,7 +46,8 @@ Eigen::Isometry3d fromOsg(const osg::Matrixd& matrix) {
 }
 
 CellScene::CellScene(UrdfRobot robot, const CellParameters& cell, const std::filesystem::path& tableware_dir)
-    : robot_(std::move(robot)), cell_(cell), root_(new osg::Group), tableware_(new osg::Group) {
+    : robot_(std::move(robot)), cell_(cell), root_(new osg::Group), tableware_(new osg::Group),
+      overlays_(new osg::Group) {
   osg::ref_ptr<osg::LightModel> light_model = new osg::LightModel;
   light_model->setTwoSided(true);
   root_->getOrCreateStateSet()->setAttributeAndModes(light_model, osg::StateAttribute::ON);
@@ -73,6 +76,10 @@ CellScene::CellScene(UrdfRobot robot, const CellParameters& cell, const std::fil
     tableware_meshes_[name] = coloured;
   }
   root_->addChild(tableware_);
+  for (unsigned i = 0; i < root_->getNumChildren(); ++i) root_->getChild(i)->setNodeMask(kCellMask);
+  overlays_->setNodeMask(kOverlayMask);
+  root_->addChild(overlays_);
+  ghost_gripper_ = makeGhostGripper();
   setArm(JointVector{}, cell_.gripper.max_opening);
 }
 
@@ -88,21 +95,46 @@ void CellScene::setArm(const JointVector& q, double gripper_width) {
   }
 }
 
-void CellScene::setTable(const TableState& state) {
-  tableware_->removeChildren(0, tableware_->getNumChildren());
+std::vector<PlacedItem> placeItems(const TableState& state, const TablewareDimensions& dims) {
+  std::vector<PlacedItem> items;
   for (const Stack& stack : state.stacks()) {
-    const std::vector<double> z = baseHeights(stack, cell_.tableware);
+    const std::vector<double> z = baseHeights(stack, dims);
     for (std::size_t level = 0; level < stack.size(); ++level) {
       const Item& item = stack.items[level];
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.translation() = Eigen::Vector3d(item.x, item.y, z[level]);
-      pose.linear() = Eigen::AngleAxisd(item.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      osg::ref_ptr<osg::MatrixTransform> placed = new osg::MatrixTransform(toOsg(pose));
-      placed->setName(item.id);
-      placed->addChild(tableware_meshes_.at(meshName(item)));
-      tableware_->addChild(placed);
+      PlacedItem placed{item.id, meshName(item), Eigen::Isometry3d::Identity()};
+      placed.pose.translation() = Eigen::Vector3d(item.x, item.y, z[level]);
+      placed.pose.linear() = Eigen::AngleAxisd(item.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      items.push_back(std::move(placed));
     }
   }
+  return items;
+}
+
+void CellScene::setTable(const TableState& state) { setItems(placeItems(state, cell_.tableware)); }
+
+void CellScene::setItems(const std::vector<PlacedItem>& items) {
+  items_ = items;
+  tableware_->removeChildren(0, tableware_->getNumChildren());
+  for (const PlacedItem& item : items_) {
+    const auto mesh = tableware_meshes_.find(item.mesh);
+    if (mesh == tableware_meshes_.end()) throw TwinError("no tableware mesh '" + item.mesh + "' for '" + item.id + "'");
+    osg::ref_ptr<osg::MatrixTransform> placed = new osg::MatrixTransform(toOsg(item.pose));
+    placed->setName(item.id);
+    placed->addChild(mesh->second);
+    if (std::find(highlighted_.begin(), highlighted_.end(), item.id) != highlighted_.end()) {
+      // The highlight overrides the mesh's own colour.
+      osg::ref_ptr<osg::Material> glow = new osg::Material;
+      glow->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(0.95f, 0.75f, 0.10f, 1.0f));
+      glow->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(0.35f, 0.25f, 0.0f, 1.0f));
+      placed->getOrCreateStateSet()->setAttributeAndModes(glow, osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+    }
+    tableware_->addChild(placed);
+  }
+}
+
+void CellScene::highlight(const std::vector<std::string>& ids) {
+  highlighted_ = ids;
+  setItems(std::vector<PlacedItem>(items_));
 }
 
 Eigen::Isometry3d CellScene::linkPose(const std::string& link) const {

@@ -15,8 +15,24 @@
 #include "mesh_library.h"
 #include "model/cell_parameters.h"
 #include "model/table_state.h"
+#include "planning/action.h"
 
 namespace busboy {
+
+// Node masks: the simulated camera renders the cell only, the console's views the overlays too.
+inline constexpr unsigned kCellMask = 0x1;
+inline constexpr unsigned kOverlayMask = 0x2;
+
+// A tableware item as drawn: its mesh ("cup", "bowl", "fork", "spoon") and the pose of the
+// mesh's frame (the item's underside centre, x along a utensil's axis) in the table frame.
+struct PlacedItem {
+  std::string id;
+  std::string mesh;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+// Every item of a table state where it stands, stacks nested at their heights.
+std::vector<PlacedItem> placeItems(const TableState& state, const TablewareDimensions& dims);
 
 class CellScene {
  public:
@@ -36,6 +52,15 @@ class CellScene {
   const JointVector& arm() const { return arm_; }
   // Replaces the tableware with `state`'s.
   void setTable(const TableState& state);
+  // Replaces the tableware with items at arbitrary poses (carried by the gripper, in the bin).
+  void setItems(const std::vector<PlacedItem>& items);
+  // Draws these items in the highlight colour (an empty list clears it).
+  void highlight(const std::vector<std::string>& ids);
+  // Overlays of a planned action: a ghost gripper at every grasp and pick, an arrow along a
+  // pull, a marker where a stack is placed. Not seen by the simulated camera.
+  void showPlan(const Action& action);
+  void clearPlan();
+  unsigned overlayCount() const { return overlays_->getNumChildren(); }
   // The pose of a link in the table frame as the scene graph holds it (for checks).
   Eigen::Isometry3d linkPose(const std::string& link) const;
 
@@ -45,9 +70,15 @@ class CellScene {
   MeshLibrary meshes_;
   osg::ref_ptr<osg::Group> root_;
   osg::ref_ptr<osg::Group> tableware_;
+  osg::ref_ptr<osg::Group> overlays_;
+  osg::ref_ptr<osg::Node> ghost_gripper_;
+  std::vector<std::string> highlighted_;
+  std::vector<PlacedItem> items_;
   std::map<std::string, osg::ref_ptr<osg::MatrixTransform>> links_;
   std::map<std::string, osg::ref_ptr<osg::Node>> tableware_meshes_;
   JointVector arm_{};
+
+  osg::ref_ptr<osg::Node> makeGhostGripper();
 };
 
 osg::Matrixd toOsg(const Eigen::Isometry3d& pose);

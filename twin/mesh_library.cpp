@@ -1,5 +1,6 @@
 #include "mesh_library.h"
 
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -14,6 +15,8 @@ osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
   if (const auto it = cache_.find(file); it != cache_.end()) return it->second;
   if (!std::filesystem::is_regular_file(file)) throw TwinError(file.string() + ": mesh file not found");
   Assimp::Importer importer;
+  // Smooth only across gentle bends: a box's edges keep their faces' own normals.
+  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
   const aiScene* scene = importer.ReadFile(
       file.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
                          aiProcess_PreTransformVertices);

@@ -33,12 +33,14 @@ OffscreenRenderer::~OffscreenRenderer() {
   viewer_ = nullptr;
 }
 
-RenderedImage OffscreenRenderer::render(osg::Node* scene, const osg::Matrixd& view, const osg::Matrixd& projection) {
+RenderedImage OffscreenRenderer::render(osg::Node* scene, const osg::Matrixd& view, const osg::Matrixd& projection,
+                                        unsigned cull_mask) {
   gl_.makeCurrent();
   if (viewer_->getSceneData() != scene) viewer_->setSceneData(scene);
   osg::Camera* camera = viewer_->getCamera();
   camera->setViewMatrix(view);
   camera->setProjectionMatrix(projection);
+  camera->setCullMask(cull_mask);
   viewer_->frame();
   RenderedImage out;
   out.width = width_;

@@ -33,7 +33,9 @@ class OffscreenRenderer {
 
   // view: the world-to-eye matrix (OpenGL eye: x right, y up, looking along -z), projection:
   // eye to clip. Both in OSG's row-vector convention.
-  RenderedImage render(osg::Node* scene, const osg::Matrixd& view, const osg::Matrixd& projection);
+  // cull_mask selects the node masks drawn (see cell_scene.h).
+  RenderedImage render(osg::Node* scene, const osg::Matrixd& view, const osg::Matrixd& projection,
+                       unsigned cull_mask = ~0u);
   void setClearColour(float r, float g, float b);
   int width() const { return width_; }
   int height() const { return height_; }

@@ -28,7 +28,7 @@ SimulatedCamera::SimulatedCamera(const CameraIntrinsics& intrinsics, const Eigen
 RenderedImage SimulatedCamera::renderRaw(const CellScene& scene) {
   const CameraIntrinsics& k = intrinsics_;
   return renderer_.render(scene.root(), opticalViewMatrix(camera_to_table_),
-                          pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_));
+                          pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_), kCellMask);
 }
 
 RgbdFrame SimulatedCamera::capture(const CellScene& scene, Rng& rng, const TableState* truth) {

@@ -59,6 +59,8 @@ std::string evalHelpText() {
          "  --arm ARM          ur5 (default) or ur5e: which cell URDF the kinematic model loads\n"
          "  --urdf FILE        load this URDF instead of the project's cell\n"
          "  --mesh-path DIR    where package:// and relative mesh paths resolve (repeatable)\n"
+         "  --devices D        direct (the time model, default) or twin: every action executed on\n"
+         "                     the twin's simulated arm and gripper through the executor\n"
          "  --paper            show the paper's Table I time and OpT beside each row\n"
          "  --calibrate        fit the per-action sensing overhead to the paper's Random times\n"
          "                     and print the fit (runs Random on the paper's tiers)\n"
@@ -98,7 +100,7 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
     } else if (arg == "--tiers" || arg == "--policies" || arg == "--scenes" || arg == "--seed" ||
                arg == "--noise" || arg == "--scene" || arg == "--threads" || arg == "--json" ||
                arg == "--csv" || arg == "--time-model" || arg == "--bin-delay" || arg == "--arm" ||
-               arg == "--urdf" || arg == "--mesh-path") {
+               arg == "--urdf" || arg == "--mesh-path" || arg == "--devices") {
       const auto v = value();
       if (!v) return fail(arg + " needs a value (see --help)");
       if (arg == "--tiers") {
@@ -157,6 +159,9 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
       } else if (arg == "--arm") {
         if (*v != "ur5" && *v != "ur5e") return fail("--arm: expected ur5 or ur5e, got '" + *v + "'");
         o.arm = *v;
+      } else if (arg == "--devices") {
+        if (*v != "direct" && *v != "twin") return fail("--devices: expected direct or twin, got '" + *v + "'");
+        o.devices = *v;
       } else if (arg == "--urdf") {
         o.urdf_file = *v;
       } else if (arg == "--mesh-path") {
@@ -169,6 +174,7 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
     }
   }
   if (o.scene_file && tiers_given) return fail("--scene and --tiers exclude each other");
+  if (o.devices == "twin" && o.time_model != "kinematic") return fail("--devices twin needs --time-model kinematic");
   if (o.calibrate && o.time_model != "kinematic") return fail("--calibrate needs --time-model kinematic");
   if (o.calibrate && o.scene_file) return fail("--calibrate runs on the paper's tiers, not on --scene");
   if (!o.scene_file && !tiers_given) o.tiers.assign(allTiers().begin(), allTiers().end());

@@ -17,6 +17,7 @@
 #include "sim/evaluation.h"
 #include "sim/kinematic_time_model.h"
 #include "sim/report.h"
+#include "twin_runner.h"
 
 namespace {
 
@@ -96,12 +97,18 @@ int run(const EvalOptions& o) {
       std::cerr << "\rbusboy-eval: bin delay " << formatFixed(delay, 1) << " s: " << p.done << "/" << p.total
                 << " episodes (" << (100 * p.done / p.total) << "%)" << (p.done == p.total ? "\n" : "") << std::flush;
     };
-    std::vector<EvaluationRow> rows = evaluate(sets, settings, model, *time_model, progress);
+    KinematicTimeModel::Parameters overheads;
+    overheads.bin_delay_s = delay;
+    std::vector<EvaluationRow> rows =
+        o.devices == "twin"
+            ? evaluate(sets, settings, model, [&] { return std::make_unique<TwinRunner>(motion, overheads); }, progress)
+            : evaluate(sets, settings, model, *time_model, progress);
     for (EvaluationRow& r : rows) r.bin_delay_s = o.time_model == "kinematic" ? delay : 0.0;
     std::cout << (d == 0 ? "" : "\n") << "busboy-eval: " << o.scenes
               << (o.scene_file ? " runs" : " scenes per tier") << ", seed " << o.seed << ", noise "
               << (o.noise ? "on" : "off") << ", time model " << time_model->name();
     if (motion) std::cout << " (" << motion->robot().parameters().name << "), bin delay " << formatFixed(delay, 1) << " s each way";
+    if (o.devices == "twin") std::cout << ", actions executed on the twin's devices";
     std::cout << "\n\n" << markdownTable(rows, o.paper && delay == 0.0);
     if (const auto* k = dynamic_cast<const KinematicTimeModel*>(time_model.get())) {
       time_config = {{"sensing_s", k->parameters().sensing_s}, {"planning_s", k->parameters().planning_s},
@@ -124,6 +131,7 @@ int run(const EvalOptions& o) {
   config["time_model"] = o.time_model;
   config["time_model_parameters"] = time_config;
   config["bin_delays_s"] = o.bin_delays;
+  config["devices"] = o.devices;
   if (o.json_file) writeFile(*o.json_file, evaluationJson(config, all_rows).dump(2) + "\n");
   if (o.csv_file) writeFile(*o.csv_file, evaluationCsv(all_rows));
   return 0;

@@ -11,6 +11,8 @@
 #include "model/scene_file.h"
 #include "offscreen_renderer.h"
 #include "perception/rgbd_frame.h"
+#include "planning/nominal_outcome.h"
+#include "planning/policy.h"
 #include "render/render_options.h"
 #include "simulated_camera.h"
 
@@ -50,6 +52,25 @@ int run(const RenderOptions& o) {
   CellScene scene(std::move(robot), cell, resourceDirectory() / "meshes" / "tableware");
   scene.setTable(state);
   scene.setArm(o.joints ? *o.joints : motion.home(), o.gripper_width);
+  if (o.show_plan) {
+    Rng rng(o.seed);
+    const Decision decision = makePolicy(*o.show_plan)->decide(state, rng);
+    scene.showPlan(decision.action);
+    std::vector<std::string> taken;
+    if (const Grasp* g = finalGrasp(decision.action)) {
+      const TableState after_first = std::holds_alternative<Grasp>(decision.action)
+                                         ? state
+                                         : applyNominal(state, std::holds_alternative<PullGrasp>(decision.action)
+                                                                   ? Action{std::get<PullGrasp>(decision.action).pull}
+                                                                   : Action{std::get<StackGrasp>(decision.action).stack});
+      for (const std::string& id : g->targets) {
+        const ItemLocation at = requireLocation(after_first, id);
+        for (std::size_t l = at.level; l < after_first.stack(at.stack).size(); ++l) taken.push_back(after_first.stack(at.stack).items[l].id);
+      }
+    }
+    scene.highlight(taken);
+    std::cout << "busboy-render: " << decision.reason << "\n";
+  }
 
   if (o.bench_frames > 0) {
     SimulatedCamera camera(CameraIntrinsics{}, overheadCameraPose(cell), CameraNoise{o.noise});

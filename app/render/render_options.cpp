@@ -31,6 +31,8 @@ std::string renderHelpText() {
          "  --noise on|off     camera noise (default on)\n"
          "  --arm ARM          ur5 (default) or ur5e\n"
          "  --urdf FILE        another cell description; --mesh-path DIR where its meshes resolve\n"
+         "  --show-plan POLICY draw the next action of random, pull or stack: ghost grippers, pull\n"
+         "                     arrows, drop markers, the items it takes highlighted (overview only)\n"
          "  --size WxH         overview image size (default 1280x720)\n"
          "  --bench N          render N frames of each view and print the median frame times\n"
          "  -h, --help         this help\n";
@@ -98,6 +100,9 @@ RenderParse parseRenderOptions(const std::vector<std::string>& args) {
           o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192) {
         return fail("--size: expected WxH between 16 and 8192, got '" + v + "'");
       }
+    } else if (arg == "--show-plan") {
+      if (v != "random" && v != "pull" && v != "stack") return fail("--show-plan: expected random, pull or stack, got '" + v + "'");
+      o.show_plan = v;
     } else if (arg == "--bench") {
       if (!parseNumber(v, o.bench_frames) || o.bench_frames < 1) return fail("--bench: expected a number of frames, got '" + v + "'");
     } else {

@@ -25,6 +25,7 @@ struct RenderOptions {
   std::vector<std::string> mesh_paths;
   int width = 1280;   // overview image size
   int height = 720;
+  std::optional<std::string> show_plan;  // a policy: draw its next action's overlays
   int bench_frames = 0;  // > 0: time this many frames of each view and print the medians
   bool help = false;
 };

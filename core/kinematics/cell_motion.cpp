@@ -56,8 +56,13 @@ class Sequencer {
     add(label, stroke.duration, stroke, q_);
   }
 
-  // Fingers set while the arm travels: no time of their own.
-  void presetGripper(double width) { width_ = width; }
+  // Fingers set while the arm travels to the next point: a step of no time of its own.
+  void presetGripper(double width) {
+    if (!plan_.feasible || std::abs(width - width_) < 1e-12) return;
+    const GripperStroke stroke{width_, width, 0.0, true};
+    width_ = width;
+    add("set fingers", 0.0, stroke, q_);
+  }
   void binTrip() { ++plan_.bin_trips; }
   MotionPlan take() { return std::move(plan_); }
 
@@ -158,21 +163,27 @@ CellMotion::CellMotion(RobotModel robot, const CellParameters& cell, MotionLimit
       gripper_(gripper),
       clearances_(clearances),
       bin_drop_(topDownToolPose(Eigen::Vector3d(cell.bin.centre.x, cell.bin.centre.y, clearances.bin_drop_height), 0.0)) {
-  // Home: the bin pose with the elbow up, the usual way to work over a table.
+  // Home: the bin pose with the elbow up, the usual way to work over a table, and of the two
+  // shoulder sides the one whose shoulder offset points away from the table, so the upper arm
+  // stays out of the camera's view of the table.
   const IkResult ik = inverseKinematics(robot_, bin_drop_);
   if (!ik.reachable()) throw std::invalid_argument("the bin drop pose is unreachable: " + ik.reason);
-  double best = -std::numeric_limits<double>::infinity();
+  double best_elbow = -std::numeric_limits<double>::infinity();
+  std::vector<double> elbow(ik.solutions.size());
+  std::vector<double> toward_table(ik.solutions.size());
   for (std::size_t i = 0; i < ik.solutions.size(); ++i) {
-    const JointVector& q = ik.solutions[i];
     KinematicsData data;
-    forwardKinematics(robot_, data, q);
-    const double elbow_z = data.frames[2].translation().z();
-    const double score = elbow_z - 1e-3 * (std::abs(q[3]) + std::abs(q[4]) + std::abs(q[5]));
-    if (score > best) {
-      best = score;
-      home_ = q;
-      branch_ = ik.branches[i];
-    }
+    forwardKinematics(robot_, data, ik.solutions[i]);
+    elbow[i] = data.frames[2].translation().z();
+    toward_table[i] = data.frames[1].linear().col(2).y();  // the shoulder axis's pointing into +y
+    best_elbow = std::max(best_elbow, elbow[i]);
+  }
+  double best_side = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < ik.solutions.size(); ++i) {
+    if (elbow[i] < best_elbow - 0.01 || toward_table[i] >= best_side) continue;
+    best_side = toward_table[i];
+    home_ = ik.solutions[i];
+    branch_ = ik.branches[i];
   }
 }
 

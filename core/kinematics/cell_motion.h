@@ -38,6 +38,8 @@ struct GripperStroke {
   double from_width = 0.0;
   double to_width = 0.0;
   double duration = 0.0;
+  // Set while the arm travels to the next point (the fingers finish first): costs no time.
+  bool during_travel = false;
 };
 
 struct MotionStep {

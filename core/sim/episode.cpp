@@ -12,6 +12,14 @@ EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
                          const OutcomeSimulator& simulator, const TimeModel& time_model,
                          std::uint64_t seed, const EpisodeOptions& options,
                          const StateObserver& observer) {
+  TimedRunner runner(time_model);
+  return runEpisode(scene, policy, simulator, runner, seed, options, observer);
+}
+
+EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
+                         const OutcomeSimulator& simulator, ActionRunner& runner,
+                         std::uint64_t seed, const EpisodeOptions& options,
+                         const StateObserver& observer) {
   EpisodeResult result;
   result.policy = std::string(policy.name());
   result.seed = seed;
@@ -31,7 +39,8 @@ EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
       BUSBOY_CHECK(verdict.allowed, "policy '" + result.policy + "' proposed a forbidden action: " +
                                         describe(decision.action) + ": " + verdict.reason);
     }
-    const double seconds = time_model.seconds(decision.action, truth);
+    // Executed as planned, in the state it was decided in.
+    const double seconds = runner.run(decision.action, observed);
     StepOutcome outcome = simulator.apply(truth, decision.action, outcome_rng);
     ++result.actions;
     result.trips += outcome.trips;

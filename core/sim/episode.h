@@ -31,6 +31,31 @@ class GroundTruthObserver final : public StateObserver {
   TableState observe(const TableState& truth, Rng&) const override { return truth; }
 };
 
+// Carries out a decided action in the world and says how long it took, seconds. The plain runner
+// asks a time model; the device runner drives the devices through the executor.
+class ActionRunner {
+ public:
+  ActionRunner() = default;
+  ActionRunner(const ActionRunner&) = delete;
+  ActionRunner& operator=(const ActionRunner&) = delete;
+  ActionRunner(ActionRunner&&) = delete;
+  ActionRunner& operator=(ActionRunner&&) = delete;
+  virtual ~ActionRunner() = default;
+  // Throws std::runtime_error when the action cannot be carried out (a device fault).
+  virtual double run(const Action& action, const TableState& planned_in) = 0;
+};
+
+class TimedRunner final : public ActionRunner {
+ public:
+  explicit TimedRunner(const TimeModel& time_model) : time_model_(time_model) {}
+  double run(const Action& action, const TableState& planned_in) override {
+    return time_model_.seconds(action, planned_in);
+  }
+
+ private:
+  const TimeModel& time_model_;
+};
+
 struct EpisodeOptions {
   // The episode stops after max(min_actions, actions_per_item * items) actions; whatever is
   // still on the table then counts as failures.
@@ -64,6 +89,11 @@ struct EpisodeResult {
   std::vector<ActionRecord> records;
 };
 
+EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
+                         const OutcomeSimulator& simulator, ActionRunner& runner,
+                         std::uint64_t seed, const EpisodeOptions& options = {},
+                         const StateObserver& observer = GroundTruthObserver{});
+// The same with the action times from a time model.
 EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
                          const OutcomeSimulator& simulator, const TimeModel& time_model,
                          std::uint64_t seed, const EpisodeOptions& options = {},

@@ -38,6 +38,13 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
                                     const EvaluationSettings& settings, const PlanningModel& model,
                                     const TimeModel& time_model,
                                     const std::function<void(const EvaluationProgress&)>& progress) {
+  return evaluate(sets, settings, model, [&] { return std::make_unique<TimedRunner>(time_model); }, progress);
+}
+
+std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
+                                    const EvaluationSettings& settings, const PlanningModel& model,
+                                    const RunnerFactory& runners,
+                                    const std::function<void(const EvaluationProgress&)>& progress) {
   std::vector<std::unique_ptr<Policy>> policies;
   for (const std::string& name : settings.policies) policies.push_back(makePolicy(name, model));
   const OutcomeSimulator simulator(model, settings.noise);
@@ -63,8 +70,9 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
     for (std::size_t t = next++; t < tasks.size(); t = next++) {
       try {
         const Task& task = tasks[t];
+        const std::unique_ptr<ActionRunner> runner = runners();
         results[t] = runEpisode(sets[task.set].scenes[task.scene], *policies[task.policy], simulator,
-                                time_model, sets[task.set].seeds[task.scene], settings.episode);
+                                *runner, sets[task.set].seeds[task.scene], settings.episode);
       } catch (...) {
         const std::lock_guard lock(progress_mutex);
         if (!failure) failure = std::current_exception();

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,6 +57,14 @@ struct EvaluationProgress {
   std::size_t done = 0;
   std::size_t total = 0;
 };
+
+// Makes the runner of one episode (each episode gets its own: device runners hold device state).
+using RunnerFactory = std::function<std::unique_ptr<ActionRunner>()>;
+
+std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
+                                    const EvaluationSettings& settings, const PlanningModel& model,
+                                    const RunnerFactory& runners,
+                                    const std::function<void(const EvaluationProgress&)>& progress = {});
 
 // Rows in scene-set order, policies in the order given. `progress` is called from worker
 // threads, serialised, after each episode.

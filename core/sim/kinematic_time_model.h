@@ -16,7 +16,7 @@ class KinematicTimeModel final : public TimeModel {
   struct Parameters {
     // Overheads per action, seconds. sensing_s is the one calibrated against the paper's
     // Table I (Random policy, all tiers); planning_s is the decision time of the policies.
-    double sensing_s = 3.96;
+    double sensing_s = 3.87;
     double planning_s = 0.5;
     double bin_delay_s = 0.0;          // added to and from the bin on every trip, seconds
     double checkpoint_spacing = 0.05;  // m between IK checks along straight moves

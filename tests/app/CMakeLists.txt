@@ -31,6 +31,8 @@ busboy_cli_test(busboy_eval.simple_time_model 0 "time model simple"
                 --tiers 1 --scenes 3 --time-model simple --no-progress)
 busboy_cli_test(busboy_eval.ur5e 0 "kinematic \\(busboy_cell_ur5e\\)"
                 --tiers 1 --scenes 3 --arm ur5e --no-progress)
+busboy_cli_test(busboy_eval.twin_devices 0 "actions executed on the twin's devices"
+                --tiers 1 --scenes 2 --devices twin --noise off --no-progress)
 busboy_cli_test(busboy_eval.table 0 "\\| 1 \\| random \\| 5 \\|.*\\| stack \\|"
                 --tiers 0-cups,1,2 --scenes 5 --seed 1 --noise off --no-progress
                 --json ${out}/eval.json --csv ${out}/eval.csv)
@@ -44,3 +46,22 @@ set_tests_properties(busboy_eval.bin_delays PROPERTIES FIXTURES_SETUP delay_json
 set_tests_properties(busboy_eval.delay_rows PROPERTIES FIXTURES_REQUIRED delay_json)
 set_tests_properties(busboy_eval.table PROPERTIES FIXTURES_SETUP eval_json)
 set_tests_properties(busboy_eval.json_rows PROPERTIES FIXTURES_REQUIRED eval_json)
+
+# busboy-render end to end, with no display: the frame folder, the overview PNG, bad options.
+function(busboy_render_test name code regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:busboy-render>;${ARGN}" -DEXPECT_CODE=${code} "-DEXPECT_OUTPUT=${regex}"
+           -P ${expect})
+endfunction()
+busboy_render_test(busboy_render.camera 0 "wrote .*color.png, depth.png, camera.json, scene.json"
+                   --tier 2 --seed 3 --view camera --out ${out}/frame)
+busboy_render_test(busboy_render.overview 0 "wrote .*overview.png" --tier 1 --seed 2 --view overview
+                   --out ${out}/overview.png --size 640x360)
+busboy_render_test(busboy_render.scene_file 0 "wrote" --scene ${data}/two_cups_and_a_bowl.json
+                   --view camera --out ${out}/frame_file --noise off)
+busboy_render_test(busboy_render.no_out 2 "--out is required" --tier 1)
+busboy_render_test(busboy_render.bad_view 2 "--view: expected camera or overview, got 'side'" --view side --out x)
+busboy_render_test(busboy_render.bad_joints 2 "--joints: expected six angles" --joints 1,2,3 --out x)
+busboy_render_test(busboy_render.bad_scene 1 "items\\[1\\].kind: unknown kind" --scene ${data}/unknown_kind.json
+                   --out ${out}/bad)
+busboy_render_test(busboy_render.missing_urdf 1 "nowhere.urdf: cannot open" --urdf ${data}/nowhere.urdf --out ${out}/x)

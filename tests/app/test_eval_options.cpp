@@ -49,6 +49,7 @@ TEST(EvalOptions, ParsesTheKinematicOptions) {
   EXPECT_TRUE(o.paper);
   EXPECT_TRUE(o.calibrate);
   EXPECT_EQ(parseEvalOptions({"--time-model", "simple"}).options.time_model, "simple");
+  EXPECT_EQ(parseEvalOptions({"--devices", "twin"}).options.devices, "twin");
 }
 
 TEST(EvalOptions, SceneFileReplacesTheTiers) {
@@ -85,6 +86,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArguments{{"--scene", "a.json", "--tiers", "1"}, "exclude each other"},
                       BadArguments{{"--bin-delay", "-3"}, "--bin-delay: expected seconds"},
                       BadArguments{{"--time-model", "fast"}, "expected kinematic or simple, got 'fast'"},
+                      BadArguments{{"--devices", "robot"}, "--devices: expected direct or twin, got 'robot'"},
+                      BadArguments{{"--devices", "twin", "--time-model", "simple"}, "--devices twin needs"},
                       BadArguments{{"--arm", "ur10"}, "--arm: expected ur5 or ur5e, got 'ur10'"},
                       BadArguments{{"--calibrate", "--time-model", "simple"}, "--calibrate needs"},
                       BadArguments{{"--calibrate", "--scene", "a.json"}, "--calibrate runs on the paper's tiers"}));

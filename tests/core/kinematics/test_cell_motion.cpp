@@ -175,18 +175,20 @@ TEST(CellMotion, PullAloneReturnsHomeWithoutABinTrip) {
   ASSERT_TRUE(found.has_value()) << "no pull-grasp decision";
   const auto& [pull_grasp, scene] = *found;
   const MotionPlan plan = cellMotion().expand(Action{pull_grasp.pull}, scene);
-  EXPECT_THAT(labels(plan), ElementsAre("approach", "descend", "drag", "lift", "home"));
+  // The fingers close for the internal pull while the arm travels: a step of no time.
+  EXPECT_THAT(labels(plan), ElementsAre("set fingers", "approach", "descend", "drag", "lift", "home"));
+  EXPECT_EQ(plan.steps[0].duration, 0.0);
   expectWellFormed(plan, cellMotion(), describe(Action{pull_grasp.pull}));
   EXPECT_EQ(plan.bin_trips, 0);
   // The drag ends at the pull's end point.
   const Vec3& end = pull_grasp.pull.end;
-  EXPECT_LT((toolPose(cellMotion().robot(), plan.steps[2].end).translation() - Eigen::Vector3d(end.x, end.y, end.z)).norm(),
+  EXPECT_LT((toolPose(cellMotion().robot(), plan.steps[3].end).translation() - Eigen::Vector3d(end.x, end.y, end.z)).norm(),
             1e-9);
   // Pulled and then grasped: the pull's steps, then a grasp's.
   const MotionPlan both = cellMotion().expand(Action{pull_grasp}, scene);
   expectWellFormed(both, cellMotion(), describe(Action{pull_grasp}));
-  EXPECT_THAT(labels(both), ElementsAre("approach", "descend", "drag", "lift", "approach", "descend", "close",
-                                        "lift", "to bin", "release"));
+  EXPECT_THAT(labels(both), ElementsAre("set fingers", "approach", "descend", "drag", "lift", "set fingers",
+                                        "approach", "descend", "close", "lift", "to bin", "release"));
   EXPECT_EQ(both.bin_trips, 1);
 
   // The time model adds no bin delay to an action without a trip to the bin.
@@ -258,8 +260,8 @@ TEST(KinematicTimeModel, SecondsAreOverheadsPlusMotionPlusBinDelays) {
   ASSERT_TRUE(plan.feasible) << plan.problem;
   ASSERT_EQ(plan.bin_trips, 1);
   EXPECT_EQ(no_delay.name(), "kinematic");
-  EXPECT_NEAR(no_delay.seconds(action, state), 3.96 + 0.5 + plan.duration, 1e-9);
-  EXPECT_NEAR(delayed.seconds(action, state), 3.96 + 0.5 + plan.duration + 2 * 5.0 * 1, 1e-9);
+  EXPECT_NEAR(no_delay.seconds(action, state), p.sensing_s + p.planning_s + plan.duration, 1e-9);
+  EXPECT_NEAR(delayed.seconds(action, state), p.sensing_s + p.planning_s + plan.duration + 2 * 5.0 * 1, 1e-9);
   EXPECT_NEAR(delayed.seconds(action, state) - no_delay.seconds(action, state), 10.0, 1e-9);
 }
 

@@ -113,7 +113,7 @@ TEST(UrdfRobot, VisualsNameExistingMeshes) {
     EXPECT_TRUE(fs::is_regular_file(v.mesh)) << v.link << ": " << v.mesh;
     EXPECT_EQ(v.mesh.extension(), ".obj");
   }
-  const std::set<std::string> expected{"table", "bin", "camera_link", "base_link", "shoulder_link",
+  const std::set<std::string> expected{"table", "floor", "bin", "camera_link", "base_link", "shoulder_link",
                                        "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link",
                                        "wrist_3_link", "gripper_base", "left_finger", "right_finger"};
   EXPECT_EQ(links, expected);
