@@ -21,6 +21,7 @@ add_library(busboy_core STATIC
   model/table_state.cpp
   model/tableware.cpp
   model/vec.cpp
+  perception/height_map.cpp
   perception/rgbd_frame.cpp
   planning/action.cpp
   planning/grasp_candidates.cpp

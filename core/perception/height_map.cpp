@@ -1,0 +1,64 @@
+#include "perception/height_map.h"
+
+#include <cmath>
+#include <limits>
+
+namespace busboy {
+
+std::optional<Eigen::Vector3d> backProject(const RgbdFrame& frame, int u, int v) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  const std::uint16_t mm = frame.depth_mm[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
+                                          static_cast<std::size_t>(u)];
+  if (mm == 0) return std::nullopt;
+  const double z = mm * 0.001;
+  const Eigen::Vector3d optical((u - k.cx) * z / k.fx, (v - k.cy) * z / k.fy, z);
+  return frame.camera_to_table * optical;
+}
+
+HeightMap::HeightMap(const RgbdFrame& frame, const TableSize& table, double cell)
+    : cell_(cell), x0_(-0.5 * table.x), y0_(-0.5 * table.y) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  if (!(cell > 0.0)) throw FrameError("height map: the cell size must be positive");
+  if (frame.depth_mm.size() != static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height)) {
+    throw FrameError("height map: the depth image does not match " + std::to_string(k.width) + " x " +
+                     std::to_string(k.height));
+  }
+  columns_ = static_cast<int>(std::ceil(table.x / cell));
+  rows_ = static_cast<int>(std::ceil(table.y / cell));
+  height_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_),
+                 std::numeric_limits<float>::quiet_NaN());
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      const auto p = backProject(frame, u, v);
+      if (!p) continue;
+      const int c = static_cast<int>(std::floor((p->x() - x0_) / cell));
+      const int r = static_cast<int>(std::floor((p->y() - y0_) / cell));
+      if (c < 0 || r < 0 || c >= columns_ || r >= rows_) continue;
+      float& h = height_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)];
+      if (std::isnan(h) || p->z() > h) h = static_cast<float>(p->z());
+    }
+  }
+}
+
+std::optional<double> HeightMap::at(int column, int row) const {
+  if (column < 0 || row < 0 || column >= columns_ || row >= rows_) return std::nullopt;
+  const float h = height_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(column)];
+  if (std::isnan(h)) return std::nullopt;
+  return h;
+}
+
+std::optional<double> HeightMap::heightAt(double x, double y) const {
+  return at(static_cast<int>(std::floor((x - x0_) / cell_)), static_cast<int>(std::floor((y - y0_) / cell_)));
+}
+
+Eigen::Vector2d HeightMap::cellCentre(int column, int row) const {
+  return {x0_ + (column + 0.5) * cell_, y0_ + (row + 0.5) * cell_};
+}
+
+double HeightMap::coverage() const {
+  std::size_t seen = 0;
+  for (const float h : height_) seen += std::isnan(h) ? 0 : 1;
+  return height_.empty() ? 0.0 : static_cast<double>(seen) / static_cast<double>(height_.size());
+}
+
+}  // namespace busboy
