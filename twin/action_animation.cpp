@@ -46,26 +46,20 @@ ActionAnimation::ActionAnimation(const CellMotion& motion, const Action& action,
     if (label == "release") (stacks && place_ == kNone ? place_ : grasp_release_) = i;
   }
   // What each part of the action moves, read from the state it was planned in.
-  TableState mid = before;
   if (const auto* pg = std::get_if<PullGrasp>(&action)) {
     pulled_ = fromLevelUp(before, pg->pull.moved);
     pull_displacement_ = pg->pull.displacement;
-    mid = applyNominal(before, Action{pg->pull});
   } else if (const auto* p = std::get_if<Pull>(&action)) {
     pulled_ = fromLevelUp(before, p->moved);
     pull_displacement_ = p->displacement;
   } else if (const auto* sg = std::get_if<StackGrasp>(&action)) {
     stacked_ = fromLevelUp(before, sg->stack.moved);
-    mid = applyNominal(before, Action{sg->stack});
   } else if (const auto* s = std::get_if<StackMove>(&action)) {
     stacked_ = fromLevelUp(before, s->moved);
   }
-  mid_ = placeItems(mid, cell.tableware);
-  if (const Grasp* g = finalGrasp(action)) {
-    for (const std::string& id : g->targets) {
-      for (const std::string& lifted : fromLevelUp(mid, id)) lifted_.push_back(lifted);
-    }
-  }
+  GraspTake take = whatTheGraspTakes(before, action);
+  mid_ = placeItems(take.before_grasp, cell.tableware);
+  lifted_ = std::move(take.lifted);
   // The end: the outcome's table, and what reached the bin lying in it, side by side.
   after_ = placeItems(outcome.state, cell.tableware);
   for (std::size_t k = 0; k < outcome.binned.size(); ++k) {

@@ -63,7 +63,11 @@ CellScene::CellScene(UrdfRobot robot, const CellParameters& cell, const std::fil
   for (const LinkVisual& visual : robot_.visuals) {
     auto& link = links_[visual.link];
     if (!link) throw TwinError("visual of '" + visual.link + "', a link outside the joint tree");
-    osg::ref_ptr<osg::MatrixTransform> offset = new osg::MatrixTransform(toOsg(visual.origin));
+    osg::ref_ptr<osg::MatrixTransform> offset = new osg::MatrixTransform(
+        osg::Matrixd::scale(visual.scale.x(), visual.scale.y(), visual.scale.z()) * toOsg(visual.origin));
+    if (visual.scale != Eigen::Vector3d::Ones()) {
+      offset->getOrCreateStateSet()->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
+    }
     offset->addChild(meshes_.load(visual.mesh));
     setColour(*offset, osg::Vec4(static_cast<float>(visual.rgba[0]), static_cast<float>(visual.rgba[1]),
                                  static_cast<float>(visual.rgba[2]), static_cast<float>(visual.rgba[3])));

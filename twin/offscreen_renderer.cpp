@@ -5,9 +5,17 @@
 
 namespace busboy {
 
+namespace {
+// Checked before the context is made, so a bad size is reported as such on any machine.
+int positiveSize(int n) {
+  if (n <= 0) throw TwinError("renderer: the image size must be positive, got " + std::to_string(n));
+  return n;
+}
+}  // namespace
+
 OffscreenRenderer::OffscreenRenderer(int width, int height)
-    : width_(width), height_(height), viewer_(new osgViewer::Viewer), color_(new osg::Image), depth_(new osg::Image) {
-  if (width <= 0 || height <= 0) throw TwinError("renderer: the image size must be positive");
+    : width_(positiveSize(width)), height_(positiveSize(height)), viewer_(new osgViewer::Viewer),
+      color_(new osg::Image), depth_(new osg::Image) {
   gl_.makeCurrent();
   viewer_->setUpViewerAsEmbeddedInWindow(0, 0, width, height);
   viewer_->setThreadingModel(osgViewer::ViewerBase::SingleThreaded);

@@ -4,6 +4,9 @@
 #include <osg/Material>
 #include <osg/ShapeDrawable>
 
+#include <map>
+#include <set>
+
 #include "cell_scene.h"
 #include "headless_gl.h"
 
@@ -58,13 +61,22 @@ osg::ref_ptr<osg::Node> dropMarker(const Vec3& at) {
 
 osg::ref_ptr<osg::Node> CellScene::makeGhostGripper() {
   osg::ref_ptr<osg::Group> ghost = new osg::Group;
+  // Everything hanging below the flange, posed as the URDF says with the fingers open.
+  std::map<std::string, double> open;
   const double half = 0.5 * cell_.gripper.max_opening;
+  std::set<std::string> below_flange{"flange"};
+  for (const UrdfJoint& j : robot_.joints) {
+    if (!below_flange.contains(j.parent)) continue;
+    below_flange.insert(j.child);
+    if (j.type == UrdfJoint::Type::Prismatic) open[j.name] = half;
+  }
+  const auto poses = linkPoses(robot_, open);
+  const Eigen::Isometry3d flange_inverse = poses.at("flange").inverse();
   for (const LinkVisual& v : robot_.visuals) {
-    Eigen::Isometry3d offset = v.origin;
-    if (v.link == "left_finger") offset.translation().x() += half;
-    else if (v.link == "right_finger") offset.translation().x() -= half;
-    else if (v.link != "gripper_base") continue;
-    osg::ref_ptr<osg::MatrixTransform> part = new osg::MatrixTransform(toOsg(offset));
+    if (!below_flange.contains(v.link)) continue;
+    const Eigen::Isometry3d offset = flange_inverse * poses.at(v.link) * v.origin;
+    osg::ref_ptr<osg::MatrixTransform> part = new osg::MatrixTransform(
+        osg::Matrixd::scale(v.scale.x(), v.scale.y(), v.scale.z()) * toOsg(offset));
     part->addChild(meshes_.load(v.mesh));
     ghost->addChild(part);
   }

@@ -47,7 +47,10 @@ RgbdFrame SimulatedCamera::capture(const CellScene& scene, Rng& rng, const Table
     return static_cast<double>(normals_[at]);
   };
   const double depth_factor = noise_.depth_noise_factor / intrinsics_.fx;
+  const std::size_t row_length = static_cast<std::size_t>(intrinsics_.width);
   for (std::size_t i = 0; i < image.depth.size(); ++i) {
+    // A fresh start every row, so the table's period never lines up into a pattern.
+    if (noisy && i % row_length == 0) at = rng.below(normals_.size());
     if (image.depth[i] >= 1.0f) {
       frame.depth_mm[i] = 0;  // nothing there: no reading
       continue;

@@ -13,18 +13,28 @@ void SimulatedClock::advance(double seconds) {
   if (factor_ > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds * factor_));
 }
 
-SimulatedArm::SimulatedArm(RobotModel model, const JointVector& start, std::shared_ptr<SimulatedClock> clock)
-    : model_(std::move(model)), joints_(start), clock_(std::move(clock)) {}
+SimulatedArm::SimulatedArm(RobotModel model, const JointVector& start, std::shared_ptr<SimulatedClock> clock,
+                           MotionLimits limits, double checkpoint_spacing)
+    : model_(std::move(model)), joints_(start), clock_(std::move(clock)), limits_(limits), spacing_(checkpoint_spacing) {}
 
 Eigen::Isometry3d SimulatedArm::toolPose() const { return busboy::toolPose(model_, joints_); }
 
 DeviceResult SimulatedArm::moveJoints(const JointVector& target, double acceleration, double speed) {
   if (status_ != DeviceStatus::Ok) return DeviceResult::failed(status_, "the arm is in " + std::string(toString(status_)));
-  if (!model_.withinLimits(target)) return DeviceResult::failed(DeviceStatus::InvalidCommand, "movej target out of the joint limits");
+  for (std::size_t j = 0; j < kArmJoints; ++j) {
+    const UrParameters& p = model_.parameters();
+    if (target[j] < p.lower[j] || target[j] > p.upper[j]) {
+      return DeviceResult::failed(DeviceStatus::InvalidCommand, "movej: joint " + std::to_string(j + 1) + " target " +
+                                                                    formatFixed(target[j], 3) + " rad is outside the limits");
+    }
+  }
   if (!(acceleration > 0.0) || !(speed > 0.0)) {
     return DeviceResult::failed(DeviceStatus::InvalidCommand, "movej needs a positive acceleration and speed");
   }
-  const JointMove move(model_, joints_, target, MotionLimits{acceleration, speed, 1.2, 0.25});
+  MotionLimits limits = limits_;
+  limits.joint_acceleration = acceleration;
+  limits.joint_speed = speed;
+  const JointMove move(model_, joints_, target, limits);
   clock_->advance(move.duration());
   joints_ = target;
   return DeviceResult::ok();
@@ -36,7 +46,10 @@ DeviceResult SimulatedArm::moveLinear(const Eigen::Isometry3d& target, double ac
     return DeviceResult::failed(DeviceStatus::InvalidCommand, "movel needs a positive acceleration and speed");
   }
   std::string reason;
-  const auto move = LinearMove::plan(model_, joints_, target, MotionLimits{1.4, 1.05, acceleration, speed}, &reason);
+  MotionLimits limits = limits_;
+  limits.linear_acceleration = acceleration;
+  limits.linear_speed = speed;
+  const auto move = LinearMove::plan(model_, joints_, target, limits, &reason, spacing_);
   if (!move) return DeviceResult::failed(DeviceStatus::InvalidCommand, "movel: " + reason);
   clock_->advance(move->duration());
   joints_ = move->to();
@@ -61,7 +74,8 @@ DeviceResult SimulatedGripper::moveTo(double width, double speed, double force, 
   }
   if (wait) clock_->advance(std::abs(width - width_) / speed + settle_);
   // The plan closes onto the thickness of what it grasps: stopping short of shut means contact.
-  detected_ = width < width_ && width > 0.0005;
+  // (A stroke made while the arm travels closes on nothing: only a waited-for close can detect.)
+  detected_ = wait && width < width_ && width > 0.0005;
   width_ = width;
   return DeviceResult::ok();
 }

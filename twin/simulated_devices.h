@@ -26,7 +26,10 @@ class SimulatedClock {
 
 class SimulatedArm final : public Arm {
  public:
-  SimulatedArm(RobotModel model, const JointVector& start, std::shared_ptr<SimulatedClock> clock);
+  // limits: the moves' defaults, each command's a and v replace those of its kind;
+  // checkpoint_spacing: how densely movel checks the line (m), as the plan was checked.
+  SimulatedArm(RobotModel model, const JointVector& start, std::shared_ptr<SimulatedClock> clock,
+               MotionLimits limits = {}, double checkpoint_spacing = 0.005);
 
   JointVector joints() const override { return joints_; }
   Eigen::Isometry3d toolPose() const override;
@@ -42,6 +45,8 @@ class SimulatedArm final : public Arm {
   RobotModel model_;
   JointVector joints_;
   std::shared_ptr<SimulatedClock> clock_;
+  MotionLimits limits_;
+  double spacing_;
   DeviceStatus status_ = DeviceStatus::Ok;
 };
 

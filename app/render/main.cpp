@@ -48,7 +48,12 @@ int run(const RenderOptions& o) {
   search.push_back(resourceDirectory());
   UrdfRobot robot = loadUrdfRobot(o.urdf_file ? std::filesystem::path(*o.urdf_file) : cellUrdfPath(o.arm), search);
   const CellMotion motion(robot.model, cell);
-  const TableState state = o.scene_file ? loadScene(*o.scene_file, cell).state : generateScene(o.tier, o.seed, cell);
+  TableState state = generateScene(o.tier, o.seed, cell);
+  if (o.scene_file) {
+    SceneDocument doc = loadScene(*o.scene_file, cell);
+    for (const std::string& w : doc.warnings) std::cerr << "busboy-render: " << *o.scene_file << ": " << w << "\n";
+    state = std::move(doc.state);
+  }
   CellScene scene(std::move(robot), cell, resourceDirectory() / "meshes" / "tableware");
   scene.setTable(state);
   scene.setArm(o.joints ? *o.joints : motion.home(), o.gripper_width);
@@ -56,19 +61,7 @@ int run(const RenderOptions& o) {
     Rng rng(o.seed);
     const Decision decision = makePolicy(*o.show_plan)->decide(state, rng);
     scene.showPlan(decision.action);
-    std::vector<std::string> taken;
-    if (const Grasp* g = finalGrasp(decision.action)) {
-      const TableState after_first = std::holds_alternative<Grasp>(decision.action)
-                                         ? state
-                                         : applyNominal(state, std::holds_alternative<PullGrasp>(decision.action)
-                                                                   ? Action{std::get<PullGrasp>(decision.action).pull}
-                                                                   : Action{std::get<StackGrasp>(decision.action).stack});
-      for (const std::string& id : g->targets) {
-        const ItemLocation at = requireLocation(after_first, id);
-        for (std::size_t l = at.level; l < after_first.stack(at.stack).size(); ++l) taken.push_back(after_first.stack(at.stack).items[l].id);
-      }
-    }
-    scene.highlight(taken);
+    scene.highlight(whatTheGraspTakes(state, decision.action).lifted);
     std::cout << "busboy-render: " << decision.reason << "\n";
   }
 

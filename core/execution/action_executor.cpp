@@ -19,12 +19,13 @@ ExecutionReport failedReport(ExecutionReport report, DeviceStatus status, std::s
 }  // namespace
 
 ActionExecutor::ActionExecutor(const CellMotion& motion, Arm& arm, Gripper& gripper, Workspace workspace,
-                               double gripper_force)
-    : motion_(motion), arm_(arm), gripper_(gripper), workspace_(workspace), force_(gripper_force) {}
+                               double gripper_force, double checkpoint_spacing)
+    : motion_(motion), arm_(arm), gripper_(gripper), workspace_(workspace), force_(gripper_force),
+      spacing_(checkpoint_spacing) {}
 
 ExecutionReport ActionExecutor::execute(const Action& action, const TableState& planned_in) {
   ExecutionReport report;
-  const MotionPlan plan = motion_.expand(action, planned_in);
+  const MotionPlan plan = motion_.expand(action, planned_in, spacing_);
   report.steps = static_cast<int>(plan.steps.size());
   report.bin_trips = plan.bin_trips;
   if (!plan.feasible) return failedReport(report, DeviceStatus::InvalidCommand, "not executable: " + plan.problem);
@@ -32,8 +33,13 @@ ExecutionReport ActionExecutor::execute(const Action& action, const TableState& 
   const MotionLimits& limits = motion_.limits();
   // Check every target before anything moves, so a bad plan never starts half-way.
   for (const MotionStep& step : plan.steps) {
-    if (!robot.withinLimits(step.end)) {
-      return failedReport(report, DeviceStatus::InvalidCommand, step.label + ": joint target out of limits");
+    for (std::size_t j = 0; j < kArmJoints; ++j) {
+      const UrParameters& p = robot.parameters();
+      if (step.end[j] < p.lower[j] || step.end[j] > p.upper[j]) {
+        return failedReport(report, DeviceStatus::InvalidCommand,
+                            step.label + ": joint " + std::to_string(j + 1) + " target " + formatFixed(step.end[j], 3) +
+                                " rad is outside [" + formatFixed(p.lower[j], 3) + ", " + formatFixed(p.upper[j], 3) + "]");
+      }
     }
     const Eigen::Vector3d p = busboy::toolPose(robot, step.end).translation();
     if (!workspace_.contains(p)) {

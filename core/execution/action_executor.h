@@ -37,8 +37,10 @@ struct ExecutionReport {
 
 class ActionExecutor {
  public:
+  // checkpoint_spacing: how densely straight moves are checked for reachability (m); use the same
+  // as whatever the action's time or feasibility was judged with.
   ActionExecutor(const CellMotion& motion, Arm& arm, Gripper& gripper, Workspace workspace = {},
-                 double gripper_force = 60.0);
+                 double gripper_force = 60.0, double checkpoint_spacing = 0.005);
   ActionExecutor(const ActionExecutor&) = delete;
   ActionExecutor& operator=(const ActionExecutor&) = delete;
   ActionExecutor(ActionExecutor&&) = delete;
@@ -54,6 +56,7 @@ class ActionExecutor {
   Gripper& gripper_;
   Workspace workspace_;
   double force_;
+  double spacing_;
 };
 
 }  // namespace busboy

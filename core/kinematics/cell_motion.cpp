@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/format.h"
 #include "kinematics/inverse_kinematics.h"
 #include "model/stack_geometry.h"
 #include "planning/grasp_candidates.h"
@@ -28,7 +29,10 @@ class Sequencer {
     const IkResult ik = inverseKinematics(motion_.robot(), target);
     const auto next = solutionInBranch(motion_.robot(), ik, motion_.branch(), q_);
     if (!next) {
-      return fail(label + ": " + (ik.reason.empty() ? "unreachable in the arm's configuration" : ik.reason));
+      const Eigen::Vector3d p = target.translation();
+      return fail(label + ": " +
+                  (ik.reason.empty() ? "unreachable in the arm's configuration" : ik.reason) + " (tool at (" +
+                  formatFixed(p.x(), 3) + ", " + formatFixed(p.y(), 3) + ", " + formatFixed(p.z(), 3) + "))");
     }
     moveJTo(label, *next);
   }
@@ -197,6 +201,7 @@ MotionPlan CellMotion::expand(const Action& action, const TableState& before, do
     graspSteps(seq, *g, before, *this, planning_);
   } else if (const auto* p = std::get_if<Pull>(&action)) {
     pullSteps(seq, *p, before, *this, planning_);
+    seq.presetGripper(gripper_.stroke);  // every action starts and ends with the fingers open
     seq.moveJTo("home", home_);
   } else if (const auto* s = std::get_if<StackMove>(&action)) {
     stackSteps(seq, *s, before, *this, planning_);

@@ -1,8 +1,10 @@
 // Closed-form inverse kinematics of a UR arm (the six-axis geometry with three parallel middle
 // joints): joint 1 from the wrist centre's offset d4, joint 5 and 6 from the tool's orientation,
 // joints 2 and 3 as a planar two-link arm, joint 4 from what remains.
-// Every returned solution reproduces the requested tool pose (it is checked by forward
-// kinematics) and lies within the joint limits.
+// Every returned solution reproduces the requested tool pose and lies within the joint limits;
+// solutions found at the edge of acos's domain or at the wrist singularity, where rounding can
+// matter, are checked by forward kinematics. Where two branches give the same joints (at a
+// singularity) the solution is kept once, under the first branch.
 #pragma once
 
 #include <optional>

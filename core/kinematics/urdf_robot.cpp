@@ -128,9 +128,15 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
     static std::mutex parser_mutex;  // console_bridge's handler is process-wide
     const std::lock_guard lock(parser_mutex);
     CollectingHandler handler;
+    // Restored however parseURDF leaves, so console_bridge never keeps a dead handler.
+    struct Restore {
+      ~Restore() { console_bridge::restorePreviousOutputHandler(); }
+    };
     console_bridge::useOutputHandler(&handler);
-    model = urdf::parseURDF(text.str());
-    console_bridge::restorePreviousOutputHandler();
+    {
+      const Restore restore;
+      model = urdf::parseURDF(text.str());
+    }
     if (!model) {
       throw UrdfError(file + ": not a valid URDF" + (handler.messages.empty() ? "" : ": " + handler.messages));
     }
@@ -228,6 +234,7 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
         throw UrdfError(file + ": link '" + link->name + "': " + e.what());
       }
       v.origin = toEigen(visual->origin);
+      v.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
       if (visual->material) {
         const auto& c = visual->material->color;
         v.rgba = {c.r, c.g, c.b, c.a};

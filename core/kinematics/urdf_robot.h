@@ -29,6 +29,7 @@ struct LinkVisual {
   std::string link;
   std::filesystem::path mesh;  // resolved, existing file
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // mesh frame in the link frame
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();           // the URDF's mesh scale (mm meshes: 0.001)
   std::array<double, 4> rgba{0.7, 0.7, 0.7, 1.0};
 };
 

@@ -61,6 +61,22 @@ void applyNominalStack(TableState& state, const StackMove& stack) {
                                      merged.items.end()));
 }
 
+GraspTake whatTheGraspTakes(const TableState& state, const Action& action) {
+  GraspTake take{state, {}};
+  if (const auto* pg = std::get_if<PullGrasp>(&action)) applyNominalPull(take.before_grasp, pg->pull);
+  if (const auto* sg = std::get_if<StackGrasp>(&action)) applyNominalStack(take.before_grasp, sg->stack);
+  if (const auto* p = std::get_if<Pull>(&action)) applyNominalPull(take.before_grasp, *p);
+  if (const auto* s = std::get_if<StackMove>(&action)) applyNominalStack(take.before_grasp, *s);
+  if (const Grasp* g = finalGrasp(action)) {
+    for (const std::string& id : g->targets) {
+      const ItemLocation at = requireLocation(take.before_grasp, id);
+      const Stack& s = take.before_grasp.stack(at.stack);
+      for (std::size_t l = at.level; l < s.size(); ++l) take.lifted.push_back(s.items[l].id);
+    }
+  }
+  return take;
+}
+
 TableState applyNominal(const TableState& state, const Action& action) {
   TableState next = state;
   if (const auto* g = std::get_if<Grasp>(&action)) {

@@ -22,6 +22,15 @@ void applyNominalPull(TableState& state, const Pull& pull);
 void applyNominalStack(TableState& state, const StackMove& stack);
 TableState applyNominal(const TableState& state, const Action& action);
 
+// The state after the first part of a compound action (the pull or the stack), and the ids the
+// action's final grasp lifts there (each target with everything above it); a bare pull or stack
+// lifts nothing.
+struct GraspTake {
+  TableState before_grasp;
+  std::vector<std::string> lifted;
+};
+GraspTake whatTheGraspTakes(const TableState& state, const Action& action);
+
 // Where an item id is, or std::invalid_argument naming it.
 ItemLocation requireLocation(const TableState& state, const std::string& id);
 

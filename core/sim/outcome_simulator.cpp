@@ -116,15 +116,16 @@ void OutcomeSimulator::grasp(const Grasp& g, StepOutcome& out, Rng& rng) const {
   for (std::size_t u = 0; u < units.size(); ++u) {
     const Stack& stack = out.state.stack(units[u].stack);
     std::size_t k = reachLevel(stack, units[u].level, model_);
+    while (k > 0 && rng.bernoulli(noise_.carry_along)) {
+      --k;
+      out.events.push_back("grasp: \"" + stack.items[k].id + "\" came along with the item above it");
+    }
     if (k > units[u].level) {
+      // Only what neither the jaws nor the carry-along took stays behind.
       for (std::size_t level = units[u].level; level < k; ++level) {
         out.left_behind.push_back(stack.items[level].id);
       }
       out.events.push_back("grasp: the jaws could not reach down to \"" + unit_ids[u] + "\"");
-    }
-    while (k > 0 && rng.bernoulli(noise_.carry_along)) {
-      --k;
-      out.events.push_back("grasp: \"" + stack.items[k].id + "\" came along with the item above it");
     }
     double p_fail = graspFailureProbability(stack, k);
     if (units.size() == 1 && stack.items[k].kind == Kind::Utensil) p_fail += noise_.utensil_slip;

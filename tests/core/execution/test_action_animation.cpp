@@ -128,5 +128,25 @@ TEST(ActionAnimation, APulledCupSlidesAndAStackedCupLandsOnItsTarget) {
   EXPECT_NEAR(item(f, move.moved).pose.translation().z(), 0.020, 1e-9);
 }
 
+TEST(ActionAnimation, ABarePullLeavesTheCupWhereItWasDragged) {
+  const TableState before(TableSize{}, {Stack{{dish("cup-1", Kind::Cup, -0.15, 0.0)}}, Stack{{dish("cup-2", Kind::Cup, 0.15, 0.0)}}});
+  Rng rng(1);
+  const Decision decision = makePolicy("pull")->decide(before, rng);
+  ASSERT_TRUE(std::holds_alternative<PullGrasp>(decision.action));
+  const Pull pull = std::get<PullGrasp>(decision.action).pull;
+  const Played p = play(Action{pull}, before);
+  const ActionAnimation animation(motion(), p.action, p.plan, p.before, p.outcome, defaultCell());
+  const Eigen::Vector3d start = item(animation.at(0.0), pull.moved).pose.translation();
+  // During the lift after the drag, and on the way home, the cup stays where it was dragged to.
+  for (const char* label : {"lift", "home"}) {
+    const double t = stepStart(p.plan, label) + 0.5 * step(p.plan, label).duration;
+    const Eigen::Vector3d moved = item(animation.at(t), pull.moved).pose.translation() - start;
+    EXPECT_NEAR(moved.x(), pull.displacement.x, 1e-9) << label;
+    EXPECT_NEAR(moved.y(), pull.displacement.y, 1e-9) << label;
+  }
+  // The fingers, closed for the internal pull, are open again at the end.
+  EXPECT_NEAR(animation.at(animation.duration()).gripper_width, 0.085, 1e-12);
+}
+
 }  // namespace
 }  // namespace busboy

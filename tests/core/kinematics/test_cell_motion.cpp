@@ -176,7 +176,7 @@ TEST(CellMotion, PullAloneReturnsHomeWithoutABinTrip) {
   const auto& [pull_grasp, scene] = *found;
   const MotionPlan plan = cellMotion().expand(Action{pull_grasp.pull}, scene);
   // The fingers close for the internal pull while the arm travels: a step of no time.
-  EXPECT_THAT(labels(plan), ElementsAre("set fingers", "approach", "descend", "drag", "lift", "home"));
+  EXPECT_THAT(labels(plan), ElementsAre("set fingers", "approach", "descend", "drag", "lift", "set fingers", "home"));
   EXPECT_EQ(plan.steps[0].duration, 0.0);
   expectWellFormed(plan, cellMotion(), describe(Action{pull_grasp.pull}));
   EXPECT_EQ(plan.bin_trips, 0);
