@@ -23,6 +23,7 @@ add_library(busboy_core STATIC
   model/vec.cpp
   perception/height_map.cpp
   perception/rgbd_frame.cpp
+  perception/tracker.cpp
   planning/action.cpp
   planning/grasp_candidates.cpp
   planning/nominal_outcome.cpp

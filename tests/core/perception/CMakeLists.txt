@@ -1,0 +1,1 @@
+busboy_add_gtest(core_perception_tests test_tracker.cpp)
