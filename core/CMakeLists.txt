@@ -22,6 +22,7 @@ add_library(busboy_core STATIC
   model/tableware.cpp
   model/vec.cpp
   perception/height_map.cpp
+  perception/item_detector.cpp
   perception/rgbd_frame.cpp
   perception/tracker.cpp
   planning/action.cpp
