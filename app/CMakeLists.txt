@@ -13,3 +13,6 @@ target_link_libraries(busboy_render_cli PUBLIC busboy::core PRIVATE busboy_warni
 
 add_executable(busboy-render render/main.cpp)
 target_link_libraries(busboy-render PRIVATE busboy_render_cli busboy::twin busboy::core busboy_warnings)
+
+add_executable(busboy-detect detect/main.cpp)
+target_link_libraries(busboy-detect PRIVATE busboy::core opencv_core opencv_imgcodecs opencv_imgproc busboy_warnings)

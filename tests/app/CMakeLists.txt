@@ -65,3 +65,23 @@ busboy_render_test(busboy_render.bad_joints 2 "--joints: expected six angles" --
 busboy_render_test(busboy_render.bad_scene 1 "items\\[1\\].kind: unknown kind" --scene ${data}/unknown_kind.json
                    --out ${out}/bad)
 busboy_render_test(busboy_render.missing_urdf 1 "nowhere.urdf: cannot open" --urdf ${data}/nowhere.urdf --out ${out}/x)
+
+# busboy-detect on the frame busboy-render wrote above.
+function(busboy_detect_test name code regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:busboy-detect>;${ARGN}"
+           -DEXPECT_CODE=${code} "-DEXPECT_OUTPUT=${regex}" -P ${expect})
+endfunction()
+busboy_detect_test(busboy_detect.frame 0 "\"format\": \"busboy-scene\".*\"kind\": \"bowl\""
+                   ${out}/frame --annotate ${out}/annotated.png)
+busboy_detect_test(busboy_detect.json 0 ".*" ${out}/frame --json ${out}/detected.json)
+busboy_detect_test(busboy_detect.missing 1 "nowhere/camera.json: cannot open" ${out}/nowhere)
+busboy_detect_test(busboy_detect.no_frame 2 "a frame folder is required")
+busboy_detect_test(busboy_detect.bad_option 2 "unknown argument '--fast'" ${out}/frame --fast)
+set_tests_properties(busboy_render.camera PROPERTIES FIXTURES_SETUP rendered_frame)
+set_tests_properties(busboy_detect.frame busboy_detect.json busboy_detect.bad_option PROPERTIES
+                     FIXTURES_REQUIRED rendered_frame)
+# The detected scene is a valid scene file: busboy-eval runs on it.
+busboy_cli_test(busboy_detect.scene_runs 0 "detected \\| random" --scene ${out}/detected.json --scenes 2
+                --no-progress)
+set_tests_properties(busboy_detect.json PROPERTIES FIXTURES_SETUP detected_scene)
+set_tests_properties(busboy_detect.scene_runs PROPERTIES FIXTURES_REQUIRED detected_scene)
