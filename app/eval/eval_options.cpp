@@ -1,8 +1,8 @@
 #include "eval/eval_options.h"
 
-#include <charconv>
 #include <set>
 
+#include "cli/numbers.h"
 #include "planning/policy.h"
 
 namespace busboy {
@@ -21,13 +21,6 @@ std::vector<std::string> splitList(const std::string& text) {
   }
   parts.push_back(current);
   return parts;
-}
-
-template <typename T>
-bool parseNumber(const std::string& text, T& out) {
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
-  return ec == std::errc() && ptr == end && !text.empty();
 }
 
 std::string tierList() {

@@ -1,18 +1,8 @@
 #include "render/render_options.h"
 
-#include <charconv>
+#include "cli/numbers.h"
 
 namespace busboy {
-namespace {
-
-template <typename T>
-bool parseNumber(const std::string& text, T& out) {
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
-  return ec == std::errc() && ptr == end && !text.empty();
-}
-
-}  // namespace
 
 std::string renderHelpText() {
   return "Usage: busboy-render (--scene FILE | --tier T --seed S) --view camera|overview --out PATH\n"
