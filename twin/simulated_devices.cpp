@@ -21,12 +21,8 @@ Eigen::Isometry3d SimulatedArm::toolPose() const { return busboy::toolPose(model
 
 DeviceResult SimulatedArm::moveJoints(const JointVector& target, double acceleration, double speed) {
   if (status_ != DeviceStatus::Ok) return DeviceResult::failed(status_, "the arm is in " + std::string(toString(status_)));
-  for (std::size_t j = 0; j < kArmJoints; ++j) {
-    const UrParameters& p = model_.parameters();
-    if (target[j] < p.lower[j] || target[j] > p.upper[j]) {
-      return DeviceResult::failed(DeviceStatus::InvalidCommand, "movej: joint " + std::to_string(j + 1) + " target " +
-                                                                    formatFixed(target[j], 3) + " rad is outside the limits");
-    }
+  if (const auto violation = model_.limitViolation(target)) {
+    return DeviceResult::failed(DeviceStatus::InvalidCommand, "movej: target " + *violation);
   }
   if (!(acceleration > 0.0) || !(speed > 0.0)) {
     return DeviceResult::failed(DeviceStatus::InvalidCommand, "movej needs a positive acceleration and speed");

@@ -12,4 +12,10 @@ std::string formatFixed(double value, int decimals) {
 
 std::string formatMetres(double metres) { return formatFixed(metres, 3) + " m"; }
 
+std::string formatPoint(double x, double y, double z) {
+  return "(" + formatFixed(x, 3) + ", " + formatFixed(y, 3) + ", " + formatFixed(z, 3) + ")";
+}
+
+std::string formatPoint(double x, double y) { return "(" + formatFixed(x, 3) + ", " + formatFixed(y, 3) + ")"; }
+
 }  // namespace busboy

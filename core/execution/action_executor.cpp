@@ -5,9 +5,7 @@
 namespace busboy {
 namespace {
 
-std::string where(const Eigen::Vector3d& p) {
-  return "(" + formatFixed(p.x(), 3) + ", " + formatFixed(p.y(), 3) + ", " + formatFixed(p.z(), 3) + ")";
-}
+std::string where(const Eigen::Vector3d& p) { return formatPoint(p.x(), p.y(), p.z()); }
 
 ExecutionReport failedReport(ExecutionReport report, DeviceStatus status, std::string why) {
   report.completed = false;
@@ -33,13 +31,8 @@ ExecutionReport ActionExecutor::execute(const Action& action, const TableState& 
   const MotionLimits& limits = motion_.limits();
   // Check every target before anything moves, so a bad plan never starts half-way.
   for (const MotionStep& step : plan.steps) {
-    for (std::size_t j = 0; j < kArmJoints; ++j) {
-      const UrParameters& p = robot.parameters();
-      if (step.end[j] < p.lower[j] || step.end[j] > p.upper[j]) {
-        return failedReport(report, DeviceStatus::InvalidCommand,
-                            step.label + ": joint " + std::to_string(j + 1) + " target " + formatFixed(step.end[j], 3) +
-                                " rad is outside [" + formatFixed(p.lower[j], 3) + ", " + formatFixed(p.upper[j], 3) + "]");
-      }
+    if (const auto violation = robot.limitViolation(step.end)) {
+      return failedReport(report, DeviceStatus::InvalidCommand, step.label + ": target " + *violation);
     }
     const Eigen::Vector3d p = busboy::toolPose(robot, step.end).translation();
     if (!workspace_.contains(p)) {

@@ -31,8 +31,8 @@ class Sequencer {
     if (!next) {
       const Eigen::Vector3d p = target.translation();
       return fail(label + ": " +
-                  (ik.reason.empty() ? "unreachable in the arm's configuration" : ik.reason) + " (tool at (" +
-                  formatFixed(p.x(), 3) + ", " + formatFixed(p.y(), 3) + ", " + formatFixed(p.z(), 3) + "))");
+                  (ik.reason.empty() ? "unreachable in the arm's configuration" : ik.reason) + " (tool at " +
+                  formatPoint(p.x(), p.y(), p.z()) + ")");
     }
     moveJTo(label, *next);
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/format.h"
 #include "model/cell_parameters.h"
 
 namespace busboy {
@@ -22,6 +23,15 @@ bool RobotModel::withinLimits(const JointVector& q) const {
     if (!(q[i] >= parameters_.lower[i] && q[i] <= parameters_.upper[i])) return false;
   }
   return true;
+}
+
+std::optional<std::string> RobotModel::limitViolation(const JointVector& q) const {
+  for (std::size_t i = 0; i < kArmJoints; ++i) {
+    if (q[i] >= parameters_.lower[i] && q[i] <= parameters_.upper[i]) continue;
+    return "joint " + std::to_string(i + 1) + " at " + formatFixed(q[i], 3) + " rad is outside [" +
+           formatFixed(parameters_.lower[i], 3) + ", " + formatFixed(parameters_.upper[i], 3) + "]";
+  }
+  return std::nullopt;
 }
 
 Eigen::Isometry3d RobotModel::jointTransform(std::size_t i, double theta) const {

@@ -34,6 +34,8 @@ class RobotModel {
   const Eigen::Isometry3d& flangeToTool() const { return flange_to_tool_; }
   double toolOffset() const { return flange_to_tool_.translation().z(); }
   bool withinLimits(const JointVector& q) const;
+  // Which joint breaks its limits and by what value, for messages; nullopt within the limits.
+  std::optional<std::string> limitViolation(const JointVector& q) const;
   // Joint i's DH transform at angle theta.
   Eigen::Isometry3d jointTransform(std::size_t i, double theta) const;
 

@@ -28,7 +28,7 @@ bool fitCircle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d& cent
   return true;
 }
 
-std::string at(const Eigen::Vector2d& p) { return "(" + formatFixed(p.x(), 3) + ", " + formatFixed(p.y(), 3) + ")"; }
+std::string at(const Eigen::Vector2d& p) { return formatPoint(p.x(), p.y()); }
 
 }  // namespace
 

@@ -5,9 +5,7 @@
 namespace busboy {
 namespace {
 
-std::string point(const Vec3& p) {
-  return "(" + formatFixed(p.x, 3) + ", " + formatFixed(p.y, 3) + ", " + formatFixed(p.z, 3) + ")";
-}
+std::string point(const Vec3& p) { return formatPoint(p.x, p.y, p.z); }
 
 std::string pose(const GraspPose& g) { return point(g.point) + " theta " + formatFixed(g.theta, 3); }
 

@@ -16,8 +16,7 @@ double DeviceRunner::run(const Action& action, const TableState& planned_in) {
                              std::to_string(report.steps_sent) + " of " + std::to_string(report.steps) +
                              " steps (" + std::string(toString(report.status)) + "): " + report.failure);
   }
-  return overheads_.sensing_s + overheads_.planning_s + (clock_() - start) +
-         2.0 * overheads_.bin_delay_s * report.bin_trips;
+  return overheads_.actionSeconds(clock_() - start, report.bin_trips);
 }
 
 }  // namespace busboy

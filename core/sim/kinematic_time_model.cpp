@@ -18,7 +18,7 @@ double KinematicTimeModel::seconds(const Action& action, const TableState& befor
   if (!plan.feasible) {
     throw std::runtime_error("the arm cannot execute " + describe(action) + ": " + plan.problem);
   }
-  return p_.sensing_s + p_.planning_s + plan.duration + 2.0 * p_.bin_delay_s * plan.bin_trips;
+  return p_.actionSeconds(plan.duration, plan.bin_trips);
 }
 
 }  // namespace busboy

@@ -20,6 +20,11 @@ class KinematicTimeModel final : public TimeModel {
     double planning_s = 0.5;
     double bin_delay_s = 0.0;          // added to and from the bin on every trip, seconds
     double checkpoint_spacing = 0.05;  // m between IK checks along straight moves
+
+    // An action's time from its motion: the overheads, the motion, the bin delays.
+    double actionSeconds(double motion_s, int bin_trips) const {
+      return sensing_s + planning_s + motion_s + 2.0 * bin_delay_s * bin_trips;
+    }
   };
 
   KinematicTimeModel(std::shared_ptr<const CellMotion> motion, const Parameters& parameters);
