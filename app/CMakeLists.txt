@@ -16,3 +16,7 @@ target_link_libraries(busboy-render PRIVATE busboy_render_cli busboy::twin busbo
 
 add_executable(busboy-detect detect/main.cpp)
 target_link_libraries(busboy-detect PRIVATE busboy::core opencv_core opencv_imgcodecs opencv_imgproc busboy_warnings)
+
+add_executable(busboy-perception-bench perception_bench/main.cpp)
+target_link_libraries(busboy-perception-bench PRIVATE busboy::twin busboy::core busboy_warnings)
+target_include_directories(busboy-perception-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,17 +21,27 @@ add_library(busboy_core STATIC
   model/table_state.cpp
   model/tableware.cpp
   model/vec.cpp
+  perception/circle_fit.cpp
+  perception/detection_score.cpp
+  perception/dish_finder.cpp
   perception/height_map.cpp
   perception/item_detector.cpp
   perception/rgbd_frame.cpp
   perception/tracker.cpp
+  perception/utensil_finder.cpp
+  perception/utensil_shape.cpp
   planning/action.cpp
+  planning/action_cost.cpp
+  planning/clearing_planner.cpp
+  planning/consolidate_policy.cpp
   planning/grasp_candidates.cpp
   planning/nominal_outcome.cpp
   planning/planning_model.cpp
   planning/policies.cpp
   planning/rules.cpp
   planning/rules_check.cpp
+  planning/trip_candidates.cpp
+  scenario/banquet.cpp
   scenario/tiers.cpp
   sim/calibration.cpp
   sim/episode.cpp
@@ -42,6 +52,7 @@ add_library(busboy_core STATIC
   sim/paper_table.cpp
   sim/report.cpp
   sim/time_model.cpp
+  sim/time_model_cost.cpp
 )
 add_library(busboy::core ALIAS busboy_core)
 target_include_directories(busboy_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

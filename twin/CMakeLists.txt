@@ -6,10 +6,12 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 add_library(busboy_twin STATIC
   action_animation.cpp
+  camera_rig.cpp
   cell_scene.cpp
   headless_gl.cpp
   mesh_library.cpp
   offscreen_renderer.cpp
+  perceiving_observer.cpp
   scene_overlays.cpp
   simulated_camera.cpp
   simulated_devices.cpp

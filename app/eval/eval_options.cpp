@@ -39,9 +39,11 @@ std::string evalHelpText() {
          "\n"
          "Options:\n"
          "  --tiers LIST       tiers to run, comma-separated, or 'all' (default: all)\n"
-         "                     tiers: " + tierList() + "\n"
+         "                     tiers: " + tierList() + ", and banquet (60 items on a 2.4 x\n"
+         "                     0.9 m table, beyond the arm's reach: needs --time-model simple)\n"
          "  --scene FILE       run on one scene file instead of generated tiers\n"
-         "  --policies LIST    policies, comma-separated (default: random,pull,stack)\n"
+         "  --policies LIST    policies, comma-separated: random, pull, stack, consolidate\n"
+         "                     (default: random,pull,stack)\n"
          "  --scenes N         scenes per tier, or runs of --scene FILE (default: 100)\n"
          "  --seed S           seed of the scenes, the policies and the noise (default: 1)\n"
          "  --noise on|off     outcome noise; off makes every action succeed as planned (default: on)\n"
@@ -54,6 +56,9 @@ std::string evalHelpText() {
          "  --mesh-path DIR    where package:// and relative mesh paths resolve (repeatable)\n"
          "  --devices D        direct (the time model, default) or twin: every action executed on\n"
          "                     the twin's simulated arm and gripper through the executor\n"
+         "  --perception P     off (default: policies see the true state) or on: every decision\n"
+         "                     made from the state detected in the twin camera's latest frame\n"
+         "                     (needs --devices twin)\n"
          "  --paper            show the paper's Table I time and OpT beside each row\n"
          "  --calibrate        fit the per-action sensing overhead to the paper's Random times\n"
          "                     and print the fit (runs Random on the paper's tiers)\n"
@@ -93,7 +98,7 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
     } else if (arg == "--tiers" || arg == "--policies" || arg == "--scenes" || arg == "--seed" ||
                arg == "--noise" || arg == "--scene" || arg == "--threads" || arg == "--json" ||
                arg == "--csv" || arg == "--time-model" || arg == "--bin-delay" || arg == "--arm" ||
-               arg == "--urdf" || arg == "--mesh-path" || arg == "--devices") {
+               arg == "--urdf" || arg == "--mesh-path" || arg == "--devices" || arg == "--perception") {
       const auto v = value();
       if (!v) return fail(arg + " needs a value (see --help)");
       if (arg == "--tiers") {
@@ -114,7 +119,7 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
         for (const std::string& name : splitList(*v)) {
           bool known = false;
           for (const auto p : policyNames()) known = known || p == name;
-          if (!known) return fail("--policies: unknown policy '" + name + "' (expected random, pull or stack)");
+          if (!known) return fail("--policies: unknown policy '" + name + "' (expected random, pull, stack or consolidate)");
           if (!seen.insert(name).second) return fail("--policies: '" + name + "' is listed twice");
           o.policies.push_back(name);
         }
@@ -155,6 +160,9 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
       } else if (arg == "--devices") {
         if (*v != "direct" && *v != "twin") return fail("--devices: expected direct or twin, got '" + *v + "'");
         o.devices = *v;
+      } else if (arg == "--perception") {
+        if (*v != "on" && *v != "off") return fail("--perception: expected on or off, got '" + *v + "'");
+        o.perception = *v == "on";
       } else if (arg == "--urdf") {
         o.urdf_file = *v;
       } else if (arg == "--mesh-path") {
@@ -168,6 +176,12 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
   }
   if (o.scene_file && tiers_given) return fail("--scene and --tiers exclude each other");
   if (o.devices == "twin" && o.time_model != "kinematic") return fail("--devices twin needs --time-model kinematic");
+  if (o.perception && o.devices != "twin") return fail("--perception on needs --devices twin (the camera is the twin's)");
+  for (const Tier t : o.tiers) {
+    if (t == Tier::Banquet && o.time_model != "simple") {
+      return fail("--tiers banquet needs --time-model simple (the arm cannot reach a 2.4 m table)");
+    }
+  }
   if (o.calibrate && o.time_model != "kinematic") return fail("--calibrate needs --time-model kinematic");
   if (o.calibrate && o.scene_file) return fail("--calibrate runs on the paper's tiers, not on --scene");
   if (!o.scene_file && !tiers_given) o.tiers.assign(allTiers().begin(), allTiers().end());

@@ -24,6 +24,7 @@ struct EvalOptions {
   std::optional<std::string> urdf_file;    // instead of the project's cell URDF for `arm`
   std::vector<std::string> mesh_paths;     // where package:// and relative mesh paths resolve
   std::string devices = "direct";          // or "twin": episodes through the simulated devices
+  bool perception = false;                 // policies see the detected state of rendered frames
   bool calibrate = false;                  // fit the per-action overhead to the paper's Random times
   bool paper = false;                      // show the paper's Table I figures beside the rows
   std::optional<std::string> json_file;

@@ -17,6 +17,8 @@
 #include "sim/evaluation.h"
 #include "sim/kinematic_time_model.h"
 #include "sim/report.h"
+#include "sim/time_model_cost.h"
+#include "perceiving_observer.h"
 #include "twin_runner.h"
 
 namespace {
@@ -86,6 +88,18 @@ int run(const EvalOptions& o) {
       o.time_model == "kinematic" ? loadCellMotion(o, model) : nullptr;
   if (o.calibrate) return calibrate(o, sets, model, motion, settings);
 
+  if (o.perception) {
+    // One camera per worker thread (each holds a GL context), made on the thread's first episode.
+    CameraRigOptions rig;
+    rig.arm = o.arm;
+    if (o.urdf_file) rig.urdf = *o.urdf_file;
+    rig.mesh_paths.assign(o.mesh_paths.begin(), o.mesh_paths.end());
+    settings.observers = [rig]() -> std::unique_ptr<StateObserver> {
+      thread_local std::unique_ptr<CameraRig> camera;
+      if (!camera) camera = std::make_unique<CameraRig>(rig);
+      return std::make_unique<PerceivingObserver>(*camera);
+    };
+  }
   const bool show_progress = o.progress && isatty(STDERR_FILENO);
   std::vector<EvaluationRow> all_rows;
   nlohmann::json time_config = nlohmann::json::object();
@@ -99,9 +113,12 @@ int run(const EvalOptions& o) {
     };
     KinematicTimeModel::Parameters overheads;
     overheads.bin_delay_s = delay;
+    const TimeModelCost cost(*time_model, model, settings.noise);  // consolidate's objective on the twin too
+    EvaluationSettings twin_settings = settings;
+    twin_settings.cost = &cost;
     std::vector<EvaluationRow> rows =
         o.devices == "twin"
-            ? evaluate(sets, settings, model, [&] { return std::make_unique<TwinRunner>(motion, overheads); }, progress)
+            ? evaluate(sets, twin_settings, model, [&] { return std::make_unique<TwinRunner>(motion, overheads); }, progress)
             : evaluate(sets, settings, model, *time_model, progress);
     for (EvaluationRow& r : rows) r.bin_delay_s = o.time_model == "kinematic" ? delay : 0.0;
     std::cout << (d == 0 ? "" : "\n") << "busboy-eval: " << o.scenes
@@ -109,6 +126,7 @@ int run(const EvalOptions& o) {
               << (o.noise ? "on" : "off") << ", time model " << time_model->name();
     if (motion) std::cout << " (" << motion->robot().parameters().name << "), bin delay " << formatFixed(delay, 1) << " s each way";
     if (o.devices == "twin") std::cout << ", actions executed on the twin's devices";
+    if (o.perception) std::cout << ", decisions from the perceived state of the twin camera's frames";
     std::cout << "\n\n" << markdownTable(rows, o.paper && delay == 0.0);
     if (const auto* k = dynamic_cast<const KinematicTimeModel*>(time_model.get())) {
       time_config = {{"sensing_s", k->parameters().sensing_s}, {"planning_s", k->parameters().planning_s},
@@ -132,6 +150,7 @@ int run(const EvalOptions& o) {
   config["time_model_parameters"] = time_config;
   config["bin_delays_s"] = o.bin_delays;
   config["devices"] = o.devices;
+  config["perception"] = o.perception ? "on" : "off";
   if (o.json_file) writeFile(*o.json_file, evaluationJson(config, all_rows).dump(2) + "\n");
   if (o.csv_file) writeFile(*o.csv_file, evaluationCsv(all_rows));
   return 0;

@@ -25,18 +25,32 @@ HeightMap::HeightMap(const RgbdFrame& frame, const TableSize& table, double cell
   }
   columns_ = static_cast<int>(std::ceil(table.x / cell));
   rows_ = static_cast<int>(std::ceil(table.y / cell));
-  height_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_),
-                 std::numeric_limits<float>::quiet_NaN());
+  constexpr float kUnseen = -std::numeric_limits<float>::infinity();
+  height_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_), kUnseen);
+  // The point of pixel (u, v) at depth z is z * ray(u, v) + t, and the ray is linear in u and v:
+  // ray = R * ((u - cx) / fx, (v - cy) / fy, 1). One multiply-add per coordinate and pixel.
+  const Eigen::Matrix3d& rotation = frame.camera_to_table.linear();
+  const Eigen::Vector3d t = frame.camera_to_table.translation();
+  const Eigen::Vector3d du = rotation.col(0) / k.fx;
+  const double inverse_cell = 1.0 / cell;
   for (int v = 0; v < k.height; ++v) {
+    const Eigen::Vector3d row_ray = rotation.col(1) * ((v - k.cy) / k.fy) + rotation.col(2) - du * k.cx;
+    const std::uint16_t* depth = frame.depth_mm.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width);
     for (int u = 0; u < k.width; ++u) {
-      const auto p = backProject(frame, u, v);
-      if (!p) continue;
-      const int c = static_cast<int>(std::floor((p->x() - x0_) / cell));
-      const int r = static_cast<int>(std::floor((p->y() - y0_) / cell));
+      if (depth[u] == 0) continue;
+      const double z = depth[u] * 0.001;
+      const double px = z * (row_ray.x() + du.x() * u) + t.x();
+      const double py = z * (row_ray.y() + du.y() * u) + t.y();
+      const int c = static_cast<int>(std::floor((px - x0_) * inverse_cell));
+      const int r = static_cast<int>(std::floor((py - y0_) * inverse_cell));
       if (c < 0 || r < 0 || c >= columns_ || r >= rows_) continue;
+      const float pz = static_cast<float>(z * (row_ray.z() + du.z() * u) + t.z());
       float& h = height_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)];
-      if (std::isnan(h) || p->z() > h) h = static_cast<float>(p->z());
+      h = std::max(h, pz);
     }
+  }
+  for (float& h : height_) {
+    if (h == kUnseen) h = std::numeric_limits<float>::quiet_NaN();
   }
 }
 

@@ -31,6 +31,8 @@ class HeightMap {
   std::optional<double> heightAt(double x, double y) const;
   // The table point at a cell's centre.
   Eigen::Vector2d cellCentre(int column, int row) const;
+  // Every cell's height, row-major (index row * columns + column), NaN where nothing was seen.
+  const std::vector<float>& heights() const { return height_; }
   // The share of cells that something was seen in.
   double coverage() const;
 

@@ -1,105 +1,287 @@
 #include "perception/item_detector.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <opencv2/imgproc.hpp>
 
 #include "common/format.h"
+#include "model/stack_geometry.h"
 
 namespace busboy {
 namespace {
 
-// Least-squares circle through points (Kasa's algebraic fit): centre and radius.
-bool fitCircle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d& centre, double& radius) {
-  if (points.size() < 8) return false;
-  Eigen::MatrixXd a(points.size(), 3);
-  Eigen::VectorXd b(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    a(static_cast<Eigen::Index>(i), 0) = points[i].x();
-    a(static_cast<Eigen::Index>(i), 1) = points[i].y();
-    a(static_cast<Eigen::Index>(i), 2) = 1.0;
-    b(static_cast<Eigen::Index>(i)) = -(points[i].squaredNorm());
-  }
-  const Eigen::Vector3d x = a.colPivHouseholderQr().solve(b);
-  centre = Eigen::Vector2d(-0.5 * x(0), -0.5 * x(1));
-  const double r2 = centre.squaredNorm() - x(2);
-  if (!(r2 > 0.0)) return false;
-  radius = std::sqrt(r2);
-  return true;
-}
-
 std::string at(const Eigen::Vector2d& p) { return formatPoint(p.x(), p.y()); }
 
-}  // namespace
+void checkFrame(const RgbdFrame& frame) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  const std::string size = std::to_string(k.width) + " x " + std::to_string(k.height);
+  if (k.width <= 0 || k.height <= 0 || !(k.fx > 0.0) || !(k.fy > 0.0)) {
+    throw FrameError("frame: the intrinsics need a positive width, height, fx and fy");
+  }
+  if (!(k.cx >= 0.0 && k.cx <= k.width && k.cy >= 0.0 && k.cy <= k.height)) {
+    throw FrameError("frame: the principal point (" + formatFixed(k.cx, 1) + ", " + formatFixed(k.cy, 1) +
+                     ") lies outside the " + size + " image");
+  }
+  const std::size_t pixels = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
+  if (frame.depth_mm.size() != pixels) {
+    throw FrameError("frame: the depth image has " + std::to_string(frame.depth_mm.size()) + " pixels, the intrinsics say " + size);
+  }
+  if (!frame.color.empty() && frame.color.size() != 3 * pixels) {
+    throw FrameError("frame: the colour image has " + std::to_string(frame.color.size()) + " bytes, an RGB " + size +
+                     " image has " + std::to_string(3 * pixels));
+  }
+  if (std::all_of(frame.depth_mm.begin(), frame.depth_mm.end(), [](std::uint16_t d) { return d == 0; })) {
+    throw FrameError("frame: no depth reading at all");
+  }
+}
 
-Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const DetectorParameters& parameters) {
-  const HeightMap map(frame, cell.table, parameters.cell);
-  cv::Mat mask(map.rows(), map.columns(), CV_8UC1, cv::Scalar(0));
-  for (int r = 0; r < map.rows(); ++r) {
-    for (int c = 0; c < map.columns(); ++c) {
-      const auto h = map.at(c, r);
-      if (h && *h > parameters.min_height) mask.at<std::uint8_t>(r, c) = 255;
+// A dish stack's outer radius: its widest rim.
+double outerRadius(const DishStack& s, const TablewareDimensions& dims) {
+  double r = 0.0;
+  for (const Kind k : s.dishes) r = std::max(r, dishDimensions(k, dims).rim_radius);
+  return r;
+}
+
+struct Assignment {
+  std::vector<std::vector<int>> evidence;  // per dish stack: cells above its surface
+  std::vector<int> free;                   // cells no dish stack explains
+};
+
+// Which cells each dish stack explains, which stand above its surface, which are free.
+Assignment assignCells(const HeightMap& map, const std::vector<DishStack>& stacks, const TablewareDimensions& dims,
+                       const DetectorParameters& p) {
+  Assignment a;
+  a.evidence.resize(stacks.size());
+  std::vector<double> reach(stacks.size());
+  // Each stack's surface against the distance from its centre, every 0.5 mm: the highest it is
+  // within 0.75 cell, since a cell's height is the highest point anywhere in it.
+  constexpr double kStep = 0.0005;
+  const double half = 0.75 * map.cell();
+  std::vector<std::vector<double>> surface(stacks.size());
+  for (std::size_t k = 0; k < stacks.size(); ++k) {
+    reach[k] = outerRadius(stacks[k], dims) + p.dish_margin;
+    const auto& dishes = stacks[k].dishes;
+    for (int step = 0; step * kStep <= reach[k] + kStep; ++step) {
+      const double r = step * kStep;
+      surface[k].push_back(std::max({dishStackSurface(dishes, r - half, dims), dishStackSurface(dishes, r, dims),
+                                     dishStackSurface(dishes, r + half, dims)}));
     }
   }
+  const std::vector<float>& h = map.heights();
+  for (int i = 0; i < static_cast<int>(h.size()); ++i) {
+    const float v = h[static_cast<std::size_t>(i)];
+    if (!(v > p.min_height)) continue;
+    const Eigen::Vector2d q = map.cellCentre(i % map.columns(), i / map.columns());
+    std::optional<std::size_t> owner;
+    double owner_d = 0.0;
+    for (std::size_t k = 0; k < stacks.size(); ++k) {
+      const double d = (q - stacks[k].centre).norm();
+      if (d <= reach[k] && (!owner || d - reach[k] < owner_d - reach[*owner])) {
+        owner = k;
+        owner_d = d;
+      }
+    }
+    if (!owner) {
+      a.free.push_back(i);
+      continue;
+    }
+    const std::vector<double>& profile = surface[*owner];
+    const double rise = v - profile[std::min(profile.size() - 1, static_cast<std::size_t>(std::lround(owner_d / kStep)))];
+    if (!(rise > p.utensil_rise)) continue;  // the dish's own surface
+    // Above it: inside its rims a utensil lying in it; outside, something beside it.
+    if (owner_d > reach[*owner] - p.dish_margin - dims.cup.wall) {
+      a.free.push_back(i);
+    } else if (rise < p.utensil_max_rise) {
+      a.evidence[*owner].push_back(i);
+    }
+  }
+  return a;
+}
+
+double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+
+DetectedItem utensilItem(const FoundUtensil& u, const UtensilDimensions& dims, double expected_cells, std::size_t cells) {
+  DetectedItem d;
+  d.item.kind = Kind::Utensil;
+  d.item.variant = u.variant;
+  d.item.x = u.centre.x();
+  d.item.y = u.centre.y();
+  d.item.theta = wrapAxisAngle(u.theta);
+  d.variant_confidence = u.variant_confidence;
+  d.visible_length = u.visible_length;
+  d.grasp_point = u.grasp_point;
+  d.confidence = expected_cells > 0.0 ? clamp01(static_cast<double>(cells) / expected_cells)
+                                      : clamp01(1.0 - std::abs(u.visible_length - 0.92 * dims.length) / (0.5 * dims.length));
+  return d;
+}
+
+// The base height of a utensil lying on `below` (the dishes under it; none: on the table), m.
+// Whether a utensil seen lying there stands a utensil's thickness too high: two utensils at
+// almost the same angle, one on the other.
+double supportOf(const std::vector<Item>& below, const TablewareDimensions& dims) {
+  Stack with{below};
+  with.items.push_back(Item{"u", Kind::Utensil, UtensilVariant::Fork});
+  return baseHeights(with, dims).back();
+}
+bool twoDeep(const FoundUtensil& u, const std::vector<Item>& below, const TablewareDimensions& dims) {
+  return u.middle_height - supportOf(below, dims) > dims.utensil.highest_point + 0.5 * dims.utensil.thickness;
+}
+
+// The unexplained blobs among `cells`, each large enough to matter, described.
+std::vector<std::string> describeLeftovers(const HeightMap& map, const std::vector<int>& cells, const DetectorParameters& p) {
+  cv::Mat mask(map.rows(), map.columns(), CV_8UC1, cv::Scalar(0));
+  for (const int i : cells) mask.at<std::uint8_t>(i / map.columns(), i % map.columns()) = 255;
   cv::Mat labels;
   cv::Mat stats;
   cv::Mat centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  std::vector<std::vector<cv::Point>> blobs(static_cast<std::size_t>(count));
-  for (int r = 0; r < labels.rows; ++r) {
-    for (int c = 0; c < labels.cols; ++c) {
-      const int l = labels.at<int>(r, c);
-      if (l > 0) blobs[static_cast<std::size_t>(l)].emplace_back(c, r);
+  std::vector<std::string> out;
+  const double cell_area = map.cell() * map.cell();
+  for (int l = 1; l < count; ++l) {
+    const double area = stats.at<int>(l, cv::CC_STAT_AREA) * cell_area;
+    if (area < p.min_area) continue;
+    double top = 0.0;
+    for (const int i : cells) {
+      if (labels.at<int>(i / map.columns(), i % map.columns()) == l) top = std::max(top, static_cast<double>(map.heights()[static_cast<std::size_t>(i)]));
     }
+    const Eigen::Vector2d centre = map.cellCentre(0, 0) + map.cell() * Eigen::Vector2d(centroids.at<double>(l, 0), centroids.at<double>(l, 1));
+    out.push_back("blob at " + at(centre) + ", " + formatFixed(top * 1000.0, 0) + " mm high, " +
+                  formatFixed(area * 1e4, 0) + " cm^2: no known kind");
   }
+  return out;
+}
+
+}  // namespace
+
+void nameByKind(Detection& detection) {
+  std::map<std::string, int> counts;
+  std::map<std::string, std::string> renamed;
+  for (DetectedItem& found : detection.items) {
+    const std::string prefix(found.item.kind == Kind::Utensil ? toString(found.item.variant) : toString(found.item.kind));
+    const std::string id = prefix + "-" + std::to_string(++counts[prefix]);
+    renamed[found.item.id] = id;
+    found.item.id = id;
+  }
+  std::vector<Stack> stacks = detection.state.stacks();
+  for (Stack& s : stacks) {
+    for (Item& it : s.items) it.id = renamed.at(it.id);
+  }
+  detection.state = TableState(detection.state.table(), std::move(stacks));
+}
+
+Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const DetectorParameters& p) {
+  checkFrame(frame);
+  const HeightMap map(frame, cell.table, p.cell);
+  if (map.coverage() < 0.2) {
+    throw FrameError("frame: the depth sees " + formatFixed(100.0 * map.coverage(), 0) +
+                     "% of the table: is camera_to_table the camera's pose in the table frame?");
+  }
+  const TablewareDimensions& dims = cell.tableware;
+  const std::vector<DishStack> dish_stacks = groupDishStacks(findDishRings(map, dims, p.dishes), dims, p.dishes);
+  Assignment cells = assignCells(map, dish_stacks, dims, p);
+
+  // Nothing higher than a utensil can be one.
+  std::vector<int> leftover;
+  std::erase_if(cells.free, [&](int i) {
+    const bool high = map.heights()[static_cast<std::size_t>(i)] > p.utensils.max_height;
+    if (high) leftover.push_back(i);
+    return high;
+  });
+  std::vector<FoundUtensil> free = findFreeUtensils(map, cells.free, p.utensils);
+  // Cells left near a dish are parts of a utensil in it that stick out past its rims.
+  for (const int i : cells.free) {
+    const Eigen::Vector2d q = map.cellCentre(i % map.columns(), i / map.columns());
+    bool taken = false;
+    for (std::size_t k = 0; k < dish_stacks.size() && !taken; ++k) {
+      if ((q - dish_stacks[k].centre).norm() <= p.utensils.reach) {
+        cells.evidence[k].push_back(i);
+        taken = true;
+      }
+    }
+    if (!taken) leftover.push_back(i);
+  }
+
   Detection out;
   std::vector<Stack> stacks;
-  const double cell_area = parameters.cell * parameters.cell;
-  for (int l = 1; l < count; ++l) {
-    const auto& blob = blobs[static_cast<std::size_t>(l)];
-    if (static_cast<double>(blob.size()) * cell_area < parameters.min_area) continue;
-    double top = 0.0;
-    for (const cv::Point& p : blob) top = std::max(top, *map.at(p.x, p.y));
-    const cv::RotatedRect box = cv::minAreaRect(blob);
-    const double length = std::max(box.size.width, box.size.height) * parameters.cell;
-    const double width = std::max(1e-9, static_cast<double>(std::min(box.size.width, box.size.height)) * parameters.cell);
-    const Eigen::Vector2d box_centre = map.cellCentre(0, 0) + parameters.cell * Eigen::Vector2d(box.center.x, box.center.y);
-    DetectedItem found;
-    found.item.id = "det-" + std::to_string(out.items.size() + 1);
-    if (top <= parameters.utensil_max_height && length / width >= parameters.utensil_min_aspect) {
-      // The long axis of the box; angles are wrapped to the axis's [0, pi).
-      const double angle = box.size.width >= box.size.height ? box.angle : box.angle + 90.0;
-      found.item.kind = Kind::Utensil;
-      found.item.variant = UtensilVariant::Fork;
-      found.item.x = box_centre.x();
-      found.item.y = box_centre.y();
-      found.item.theta = wrapAxisAngle(angle * 3.14159265358979323846 / 180.0);
-      found.confidence = std::clamp(1.0 - std::abs(length - cell.tableware.utensil.length) / cell.tableware.utensil.length, 0.0, 1.0);
-    } else {
-      std::vector<Eigen::Vector2d> lip;
-      for (const cv::Point& p : blob) {
-        if (*map.at(p.x, p.y) >= top - parameters.lip_band) lip.push_back(map.cellCentre(p.x, p.y));
+  const auto add = [&](Stack& stack, DetectedItem d) {
+    d.item.id = "det-" + std::to_string(out.items.size() + 1);
+    stack.items.push_back(d.item);
+    out.items.push_back(std::move(d));
+  };
+  const double utensil_cells = dims.utensil.width * dims.utensil.length * 0.75 / (map.cell() * map.cell());
+  for (std::size_t k = 0; k < dish_stacks.size(); ++k) {
+    const DishStack& ds = dish_stacks[k];
+    Stack stack;
+    for (std::size_t level = 0; level < ds.dishes.size(); ++level) {
+      DetectedItem d;
+      d.item.kind = ds.dishes[level];
+      d.item.x = ds.centre.x();
+      d.item.y = ds.centre.y();
+      for (const DishRing& r : ds.rings) {
+        if (r.kind == d.item.kind) d.radius = r.radius;
       }
-      Eigen::Vector2d centre;
-      double radius = 0.0;
-      const bool circle = fitCircle(lip, centre, radius);
-      const double cup_error = std::abs(radius - cell.tableware.cup.rim_radius);
-      const double bowl_error = std::abs(radius - cell.tableware.bowl.rim_radius);
-      if (!circle || std::min(cup_error, bowl_error) > parameters.radius_tolerance) {
-        out.unexplained.push_back("blob at " + at(box_centre) + ", " + formatFixed(top * 1000.0, 0) + " mm high, " +
-                                  formatFixed(length, 3) + " x " + formatFixed(width, 3) + " m: no known kind" +
-                                  (circle ? " (ring radius " + formatMetres(radius) + ")" : ""));
-        continue;
-      }
-      found.item.kind = cup_error < bowl_error ? Kind::Cup : Kind::Bowl;
-      found.item.x = centre.x();
-      found.item.y = centre.y();
-      found.confidence = std::clamp(1.0 - std::min(cup_error, bowl_error) / parameters.radius_tolerance, 0.0, 1.0);
+      d.confidence = ds.confidence;
+      add(stack, std::move(d));
     }
-    stacks.push_back(Stack{{found.item}});
-    out.items.push_back(std::move(found));
+    const std::vector<Item> dishes = stack.items;
+    std::vector<FoundUtensil> in = findUtensilsThrough(map, cells.evidence[k], ds.centre, p.utensils);
+    std::sort(in.begin(), in.end(), [](const FoundUtensil& a, const FoundUtensil& b) { return a.median_height < b.median_height; });
+    if (in.size() == 1 && twoDeep(in[0], dishes, dims)) {
+      const auto [lower, upper] = splitTwoDeep(map, in[0], supportOf(dishes, dims), dims.utensil, true, p.utensils);
+      in = {lower, upper};
+    }
+    for (const FoundUtensil& u : in) add(stack, utensilItem(u, dims.utensil, 0.4 * utensil_cells, u.cells.size()));
+    leftover.insert(leftover.end(), cells.evidence[k].begin(), cells.evidence[k].end());
+    stacks.push_back(std::move(stack));
   }
-  out.state = TableState(cell.table, std::move(stacks), cell.tableware);
+  // Free utensils crossing at one centre lie one on the other: the higher on top.
+  std::vector<bool> placed(free.size(), false);
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    if (placed[i]) continue;
+    std::vector<const FoundUtensil*> group{&free[i]};
+    placed[i] = true;
+    for (std::size_t j = i + 1; j < free.size(); ++j) {
+      if (!placed[j] && (free[j].centre - free[i].centre).norm() <= p.utensil_stack_gap) {
+        group.push_back(&free[j]);
+        placed[j] = true;
+      }
+    }
+    std::sort(group.begin(), group.end(), [](const FoundUtensil* a, const FoundUtensil* b) { return a->median_height < b->median_height; });
+    Stack stack;
+    if (group.size() == 1 && twoDeep(*group[0], {}, dims)) {
+      const auto [lower, upper] = splitTwoDeep(map, *group[0], 0.0, dims.utensil, false, p.utensils);
+      add(stack, utensilItem(lower, dims.utensil, 0.0, 0));
+      add(stack, utensilItem(upper, dims.utensil, 0.0, 0));
+    } else {
+      for (const FoundUtensil* u : group) add(stack, utensilItem(*u, dims.utensil, 0.0, 0));
+    }
+    stacks.push_back(std::move(stack));
+  }
+  std::vector<int> pieces;  // low enough for a utensil
+  std::erase_if(leftover, [&](int i) {
+    const bool low = map.heights()[static_cast<std::size_t>(i)] <= p.utensils.max_height;
+    if (low) pieces.push_back(i);
+    return low;
+  });
+  std::vector<FoundUtensil> broken = findBrokenUtensils(map, pieces, p.utensils);
+  leftover.insert(leftover.end(), pieces.begin(), pieces.end());
+  for (const FoundUtensil& u : broken) {
+    // One centred on a dish would be in it, and what that dish's evidence left is no utensil.
+    const bool on_dish = std::any_of(dish_stacks.begin(), dish_stacks.end(), [&](const DishStack& ds) {
+      return (ds.centre - u.centre).norm() < p.utensil_stack_gap;
+    });
+    if (on_dish) {
+      leftover.insert(leftover.end(), u.cells.begin(), u.cells.end());
+      continue;
+    }
+    Stack stack;
+    add(stack, utensilItem(u, dims.utensil, 0.0, 0));
+    stacks.push_back(std::move(stack));
+  }
+  out.unexplained = describeLeftovers(map, leftover, p);
+  out.state = TableState(cell.table, std::move(stacks), dims);
   return out;
 }
 

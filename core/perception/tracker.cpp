@@ -4,6 +4,8 @@
 #include <map>
 #include <set>
 
+#include "perception/greedy_match.h"
+
 namespace busboy {
 namespace {
 
@@ -28,29 +30,20 @@ int serial(const std::string& id) {
 TrackResult trackItems(const TableState& expected, const TableState& detected, const TrackerParameters& parameters) {
   const std::vector<Item> before = expected.allItems();
   const std::vector<Item> seen = detected.allItems();
-  struct Pair {
-    double d;
-    std::size_t b;
-    std::size_t s;
-  };
-  std::vector<Pair> pairs;
-  for (std::size_t b = 0; b < before.size(); ++b) {
-    for (std::size_t s = 0; s < seen.size(); ++s) {
-      if (before[b].kind != seen[s].kind || before[b].variant != seen[s].variant) continue;
-      const double d = distance(before[b].centre(), seen[s].centre());
-      if (d <= parameters.gate) pairs.push_back({d, b, s});
-    }
-  }
-  // Nearest pairs first; ties by order, so the result does not depend on the sort's stability.
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
-    return a.d < b.d || (a.d == b.d && (a.b < b.b || (a.b == b.b && a.s < b.s)));
-  });
+  // Same kind and variant, within the gate, nearest first.
+  const std::vector<std::optional<std::size_t>> of_seen =
+      greedyMatch(seen.size(), before.size(), [&](std::size_t s, std::size_t b) -> std::optional<double> {
+        if (before[b].kind != seen[s].kind || before[b].variant != seen[s].variant) return std::nullopt;
+        const double d = distance(before[b].centre(), seen[s].centre());
+        if (d > parameters.gate) return std::nullopt;
+        return d;
+      });
   std::vector<int> match(seen.size(), -1);
   std::vector<bool> taken(before.size(), false);
-  for (const Pair& p : pairs) {
-    if (taken[p.b] || match[p.s] >= 0) continue;
-    taken[p.b] = true;
-    match[p.s] = static_cast<int>(p.b);
+  for (std::size_t s = 0; s < seen.size(); ++s) {
+    if (!of_seen[s]) continue;
+    match[s] = static_cast<int>(*of_seen[s]);
+    taken[*of_seen[s]] = true;
   }
   TrackResult result;
   std::map<std::string, int> next_serial;

@@ -7,6 +7,7 @@
 
 #include "common/format.h"
 #include "model/stack_geometry.h"
+#include "planning/consolidate_policy.h"
 #include "planning/grasp_candidates.h"
 #include "planning/nominal_outcome.h"
 #include "planning/rules.h"
@@ -14,11 +15,7 @@
 namespace busboy {
 namespace {
 
-constexpr std::array<std::string_view, 3> kPolicyNames{"random", "pull", "stack"};
-
-void requireItems(const TableState& observed) {
-  if (observed.empty()) throw std::invalid_argument("a policy needs a table with items on it");
-}
+constexpr std::array<std::string_view, 4> kPolicyNames{"random", "pull", "stack", "consolidate"};
 
 double randomRimAngle(Rng& rng) { return rng.uniform(0.0, 2.0 * std::numbers::pi); }
 
@@ -38,12 +35,19 @@ Grasp graspOfResult(const TableState& before, const StackMove& move, Rng& rng,
 
 std::span<const std::string_view> policyNames() { return kPolicyNames; }
 
-std::unique_ptr<Policy> makePolicy(std::string_view name, const PlanningModel& model) {
+void requireItems(const TableState& observed) {
+  if (observed.empty()) throw std::invalid_argument("a policy needs a table with items on it");
+}
+
+std::unique_ptr<Policy> makePolicy(std::string_view name, const PlanningModel& model,
+                                   const ActionCost* cost) {
+  static const TripCountCost trip_count;
   if (name == "random") return std::make_unique<RandomPolicy>(model);
   if (name == "pull") return std::make_unique<PullPolicy>(model);
   if (name == "stack") return std::make_unique<StackPolicy>(model);
+  if (name == "consolidate") return std::make_unique<ConsolidatePolicy>(model, cost ? *cost : trip_count);
   throw std::invalid_argument("unknown policy \"" + std::string(name) +
-                              "\" (expected random, pull or stack)");
+                              "\" (expected random, pull, stack or consolidate)");
 }
 
 Decision singleGraspOfRandomStack(const TableState& observed, Rng& rng, const PlanningModel& model,

@@ -30,14 +30,22 @@ class Policy {
   virtual ~Policy() = default;
 
   virtual std::string_view name() const = 0;
-  // The next action; `observed` must not be empty (std::invalid_argument otherwise). Every
-  // action returned ends in a grasp, so each decision makes progress.
+  // The next action; `observed` must not be empty (std::invalid_argument otherwise). Each
+  // decision makes progress: the paper's policies always end in a grasp; consolidate may also
+  // stack one stack onto another (fewer stacks on the table) to grasp the result later.
   virtual Decision decide(const TableState& observed, Rng& rng) const = 0;
 };
 
-// "random", "pull", "stack"; std::invalid_argument naming the known policies otherwise.
+class ActionCost;
+
+// "random", "pull", "stack", "consolidate"; std::invalid_argument naming the known policies
+// otherwise. `cost` (which must outlive the policy) is what consolidate minimises; without one
+// it minimises trips (TripCountCost). The paper's policies ignore it.
 std::unique_ptr<Policy> makePolicy(std::string_view name,
-                                   const PlanningModel& model = defaultPlanningModel());
+                                   const PlanningModel& model = defaultPlanningModel(),
+                                   const ActionCost* cost = nullptr);
 std::span<const std::string_view> policyNames();
+// Every policy's precondition: std::invalid_argument when `observed` is empty.
+void requireItems(const TableState& observed);
 
 }  // namespace busboy

@@ -9,6 +9,7 @@
 #include "common/check.h"
 #include "common/rng.h"
 #include "model/stack_geometry.h"
+#include "scenario/banquet.h"
 
 namespace busboy {
 namespace {
@@ -152,6 +153,7 @@ std::string_view toString(Tier tier) {
     case Tier::Utensils0: return "0-utensils";
     case Tier::One: return "1";
     case Tier::Two: return "2";
+    case Tier::Banquet: return "banquet";
   }
   return "unknown";
 }
@@ -160,6 +162,7 @@ std::optional<Tier> parseTier(std::string_view name) {
   for (const Tier t : kTiers) {
     if (toString(t) == name) return t;
   }
+  if (name == toString(Tier::Banquet)) return Tier::Banquet;
   return std::nullopt;
 }
 
@@ -172,11 +175,13 @@ TierSpec tierSpec(Tier tier) {
     case Tier::Utensils0: return {0, 0, 6, 0, 1};
     case Tier::One: return {4, 4, 4, 0, 1};
     case Tier::Two: return {4, 4, 4, 4, 3};
+    case Tier::Banquet: return banquetSpec();
   }
   return {};
 }
 
 TableState generateScene(Tier tier, std::uint64_t seed, const CellParameters& cell) {
+  if (tier == Tier::Banquet) return generateBanquet(seed, cell);
   return generateScene(tierSpec(tier), seed, cell);
 }
 

@@ -11,7 +11,7 @@ namespace busboy {
 EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
                          const OutcomeSimulator& simulator, const TimeModel& time_model,
                          std::uint64_t seed, const EpisodeOptions& options,
-                         const StateObserver& observer) {
+                         StateObserver* observer) {
   TimedRunner runner(time_model);
   return runEpisode(scene, policy, simulator, runner, seed, options, observer);
 }
@@ -19,7 +19,9 @@ EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
 EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
                          const OutcomeSimulator& simulator, ActionRunner& runner,
                          std::uint64_t seed, const EpisodeOptions& options,
-                         const StateObserver& observer) {
+                         StateObserver* observer) {
+  GroundTruthObserver ground_truth;
+  StateObserver& sees = observer ? *observer : ground_truth;
   EpisodeResult result;
   result.policy = std::string(policy.name());
   result.seed = seed;
@@ -31,7 +33,7 @@ EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
 
   TableState truth = scene;
   while (!truth.empty() && result.actions < max_actions) {
-    const TableState observed = observer.observe(truth, observer_rng);
+    const TableState observed = sees.observe(truth, observer_rng);
     if (observed.empty()) break;  // nothing seen, nothing to do
     Decision decision = policy.decide(observed, policy_rng);
     if (options.check_rules) {
@@ -41,7 +43,15 @@ EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
     }
     // Executed as planned, in the state it was decided in.
     const double seconds = runner.run(decision.action, observed);
-    StepOutcome outcome = simulator.apply(truth, decision.action, outcome_rng);
+    const std::optional<Action> grounded = sees.ground(decision.action, truth);
+    StepOutcome outcome;
+    if (grounded) {
+      outcome = simulator.apply(truth, *grounded, outcome_rng);
+    } else {
+      outcome.state = truth;  // the gripper met nothing where the item was seen
+      outcome.events.push_back("nothing there: " + describe(decision.action));
+    }
+    sees.acted(decision.action, observed);
     ++result.actions;
     result.trips += outcome.trips;
     result.binned += static_cast<int>(outcome.binned.size());

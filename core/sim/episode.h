@@ -1,9 +1,10 @@
 // One episode: a scene cleared by a policy, action by action, re-perceiving after each one as the
-// paper does (UpdateStateFromImage). Ground truth is the observation until perception closes
-// the loop; the observer is the seam where it will.
+// paper does (UpdateStateFromImage). The observer decides what the policy sees: the ground truth,
+// or the perceived state of a rendered frame (twin/perceiving_observer.h).
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@
 
 namespace busboy {
 
+// What the policy gets to see of the world, and how its decisions, made in those terms, reach the
+// world. One observer serves one episode (a perceiving one keeps the items' ids from frame to
+// frame).
 class StateObserver {
  public:
   StateObserver() = default;
@@ -23,12 +27,17 @@ class StateObserver {
   StateObserver& operator=(StateObserver&&) = delete;
   virtual ~StateObserver() = default;
   // What the policy gets to see of the true state.
-  virtual TableState observe(const TableState& truth, Rng& rng) const = 0;
+  virtual TableState observe(const TableState& truth, Rng& rng) = 0;
+  // The decided action with the items it names as the true items they are (the ones the gripper
+  // meets); nullopt when it names something that is not there, which then fails without effect.
+  virtual std::optional<Action> ground(const Action& decided, const TableState& /*truth*/) { return decided; }
+  // Told after every action, so the next observation can be tracked from what was planned.
+  virtual void acted(const Action& /*decided*/, const TableState& /*observed*/) {}
 };
 
 class GroundTruthObserver final : public StateObserver {
  public:
-  TableState observe(const TableState& truth, Rng&) const override { return truth; }
+  TableState observe(const TableState& truth, Rng&) override { return truth; }
 };
 
 // Carries out a decided action in the world and says how long it took, seconds. The plain runner
@@ -89,14 +98,15 @@ struct EpisodeResult {
   std::vector<ActionRecord> records;
 };
 
+// observer: nullptr for the ground truth.
 EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
                          const OutcomeSimulator& simulator, ActionRunner& runner,
                          std::uint64_t seed, const EpisodeOptions& options = {},
-                         const StateObserver& observer = GroundTruthObserver{});
+                         StateObserver* observer = nullptr);
 // The same with the action times from a time model.
 EpisodeResult runEpisode(const TableState& scene, const Policy& policy,
                          const OutcomeSimulator& simulator, const TimeModel& time_model,
                          std::uint64_t seed, const EpisodeOptions& options = {},
-                         const StateObserver& observer = GroundTruthObserver{});
+                         StateObserver* observer = nullptr);
 
 }  // namespace busboy

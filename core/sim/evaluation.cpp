@@ -9,6 +9,8 @@
 
 #include "common/check.h"
 #include "common/rng.h"
+#include "planning/clearing_planner.h"
+#include "sim/time_model_cost.h"
 
 namespace busboy {
 
@@ -38,7 +40,10 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
                                     const EvaluationSettings& settings, const PlanningModel& model,
                                     const TimeModel& time_model,
                                     const std::function<void(const EvaluationProgress&)>& progress) {
-  return evaluate(sets, settings, model, [&] { return std::make_unique<TimedRunner>(time_model); }, progress);
+  const TimeModelCost cost(time_model, model, settings.noise);
+  EvaluationSettings with_cost = settings;
+  if (!with_cost.cost) with_cost.cost = &cost;
+  return evaluate(sets, with_cost, model, [&] { return std::make_unique<TimedRunner>(time_model); }, progress);
 }
 
 std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
@@ -46,7 +51,7 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
                                     const RunnerFactory& runners,
                                     const std::function<void(const EvaluationProgress&)>& progress) {
   std::vector<std::unique_ptr<Policy>> policies;
-  for (const std::string& name : settings.policies) policies.push_back(makePolicy(name, model));
+  for (const std::string& name : settings.policies) policies.push_back(makePolicy(name, model, settings.cost));
   const OutcomeSimulator simulator(model, settings.noise);
 
   struct Task {
@@ -62,6 +67,7 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
     }
   }
   std::vector<EpisodeResult> results(tasks.size());
+  std::vector<std::optional<Optimum>> optima(tasks.size());  // on each scene's first task
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
   std::size_t done = 0;
@@ -71,8 +77,12 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
       try {
         const Task& task = tasks[t];
         const std::unique_ptr<ActionRunner> runner = runners();
+        const std::unique_ptr<StateObserver> observer = settings.observers ? settings.observers() : nullptr;
         results[t] = runEpisode(sets[task.set].scenes[task.scene], *policies[task.policy], simulator,
-                                *runner, sets[task.set].seeds[task.scene], settings.episode);
+                                *runner, sets[task.set].seeds[task.scene], settings.episode, observer.get());
+        if (settings.optimum && settings.cost && task.policy == 0) {
+          optima[t] = findOptimum(sets[task.set].scenes[task.scene], model, *settings.cost);
+        }
       } catch (...) {
         const std::lock_guard lock(progress_mutex);
         if (!failure) failure = std::current_exception();
@@ -99,6 +109,15 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
     for (std::size_t p = 0; p < policies.size(); ++p) {
       EvaluationRow row;
       row.tier = sets[s].label;
+      double optimal_time = 0.0;
+      double optimal_trips = 0.0;
+      int optima_found = 0;
+      for (std::size_t t = 0; t < tasks.size(); ++t) {
+        if (tasks[t].set != s || !optima[t]) continue;
+        optimal_time += optima[t]->fastest.expected_seconds;
+        optimal_trips += optima[t]->fewest_trips.trips;
+        ++optima_found;
+      }
       row.policy = settings.policies[p];
       for (std::size_t t = 0; t < tasks.size(); ++t) {
         if (tasks[t].set != s || tasks[t].policy != p) continue;
@@ -118,6 +137,11 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
         row.cleared /= n;
         row.trips /= n;
         row.actions /= n;
+      }
+      if (optima_found > 0) {
+        row.optimal_time_s = optimal_time / optima_found;
+        row.optimal_trips = optimal_trips / optima_found;
+        if (*row.optimal_time_s > 0.0) row.optimum_gap = row.time_s / *row.optimal_time_s - 1.0;
       }
       if (row.policy == "random") random_row = rows.size();
       rows.push_back(row);

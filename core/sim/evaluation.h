@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/table_state.h"
+#include "planning/action_cost.h"
 #include "planning/planning_model.h"
 #include "scenario/tiers.h"
 #include "sim/episode.h"
@@ -36,6 +37,14 @@ struct EvaluationSettings {
   NoiseModel noise{};
   int threads = 1;
   EpisodeOptions episode{.check_rules = true, .record_actions = false};
+  // What the consolidate policy minimises and the optimum is computed with (must outlive the
+  // call). The time-model overload of evaluate() fills it from its time model and the noise
+  // when null; with none, consolidate minimises trips and no optimum is computed.
+  const ActionCost* cost = nullptr;
+  // Compute every scene's optimum (planning/clearing_planner.h) for the gap columns.
+  bool optimum = true;
+  // Makes each episode's observer (called from the worker threads); empty: the ground truth.
+  std::function<std::unique_ptr<StateObserver>()> observers;
 };
 
 struct EvaluationRow {
@@ -51,6 +60,12 @@ struct EvaluationRow {
   double cleared = 0.0;     // fraction of scenes cleared completely
   double trips = 0.0;       // mean trips to the bin
   double actions = 0.0;     // mean actions
+  // The scenes' optimum under the same rules and cost (exact up to the planner's exact stack
+  // limit, else the anytime planner's best): mean least expected time (s), mean fewest trips,
+  // and this policy's mean time relative to it (time_s / optimal_time_s - 1).
+  std::optional<double> optimal_time_s;
+  std::optional<double> optimal_trips;
+  std::optional<double> optimum_gap;
 };
 
 struct EvaluationProgress {

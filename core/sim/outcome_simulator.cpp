@@ -67,6 +67,13 @@ double OutcomeSimulator::graspFailureProbability(const Stack& stack, std::size_t
   return std::clamp(p, 0.0, 1.0);
 }
 
+double OutcomeSimulator::stackPlacementTolerance(Kind moved, Kind target) const {
+  const TablewareDimensions& dims = model_.cell.tableware;
+  if (!isDish(target)) return dims.utensil.width;
+  return dishDimensions(target, dims).rim_radius -
+         (isDish(moved) ? dishDimensions(moved, dims).base_radius : 0.5 * dims.utensil.width);
+}
+
 StepOutcome OutcomeSimulator::apply(const TableState& truth, const Action& action, Rng& rng) const {
   StepOutcome out{truth, {}, {}, {}, {}, 0, {}};
   if (const auto* g = std::get_if<Grasp>(&action)) {
@@ -220,12 +227,7 @@ void OutcomeSimulator::stack(const StackMove& s, StepOutcome& out, Rng& rng) con
   const Item target = out.state.stack(onto.stack).top();
   const Vec2 error{rng.normal(0.0, noise_.stack_placement_sigma),
                    rng.normal(0.0, noise_.stack_placement_sigma)};
-  double tolerance = dims.utensil.width;
-  if (isDish(target.kind)) {
-    tolerance = dishDimensions(target.kind, dims).rim_radius -
-                (isDish(lowest.kind) ? dishDimensions(lowest.kind, dims).base_radius
-                                     : 0.5 * dims.utensil.width);
-  }
+  const double tolerance = stackPlacementTolerance(lowest.kind, target.kind);
   const bool stable = stackingRadius(lowest.kind, dims) <= stackingRadius(target.kind, dims);
   if (stable && norm(error) <= tolerance) {
     Stack merged = stackedResult(out.state, moved, onto.stack);

@@ -37,12 +37,17 @@ class OutcomeSimulator {
 
   const NoiseModel& noise() const { return noise_; }
   const PlanningModel& model() const { return model_; }
+  // Probability that a grasp of `stack` from `level` up fails (it slips or drops), from the
+  // lip spread the jaws must clamp.
+  double graspFailureProbability(const Stack& stack, std::size_t level) const;
+  // How far (m) a stacked unit whose lowest item is `moved` may land from the centre of the
+  // `target` it is put on and still be funnelled into place.
+  double stackPlacementTolerance(Kind moved, Kind target) const;
 
  private:
   void grasp(const Grasp& g, StepOutcome& out, Rng& rng) const;
   void pull(const Pull& p, StepOutcome& out, Rng& rng) const;
   void stack(const StackMove& s, StepOutcome& out, Rng& rng) const;
-  double graspFailureProbability(const Stack& stack, std::size_t level) const;
 
   const PlanningModel& model_;
   NoiseModel noise_;

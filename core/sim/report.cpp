@@ -1,5 +1,7 @@
 #include "sim/report.h"
 
+#include <algorithm>
+
 #include "common/format.h"
 #include "sim/paper_table.h"
 
@@ -24,8 +26,12 @@ std::string markdownTable(const std::vector<EvaluationRow>& rows, bool with_pape
   std::string out =
       "| Tier | Policy | Scenes | Time (s) | Objects per Trip | Failures | Time Ratio | OpT Ratio | "
       "Cleared |";
-  out += with_paper ? " Paper Time (s) | Paper OpT |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
-                    : "\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  const bool with_optimum = std::any_of(rows.begin(), rows.end(), [](const EvaluationRow& r) { return r.optimal_time_s.has_value(); });
+  if (with_optimum) out += " Opt. Time (s) | Opt. Gap | Opt. Trips |";
+  if (with_paper) out += " Paper Time (s) | Paper OpT |";
+  out += "\n|---|---|---:|---:|---:|---:|---:|---:|---:|";
+  if (with_optimum) out += "---:|---:|---:|";
+  out += with_paper ? "---:|---:|\n" : "\n";
   std::string previous_tier;
   for (const EvaluationRow& row : rows) {
     const bool baseline = row.policy == "random";
@@ -35,6 +41,12 @@ std::string markdownTable(const std::vector<EvaluationRow>& rows, bool with_pape
            (baseline ? "-" : ratio(row.time_ratio, 2)) + " | " +
            (baseline ? "-" : ratio(row.opt_ratio, 2)) + " | " +
            formatFixed(100.0 * row.cleared, 0) + "% |";
+    if (with_optimum) {
+      out += row.optimal_time_s ? " " + formatFixed(*row.optimal_time_s, 1) + " | " +
+                                      formatFixed(100.0 * row.optimum_gap.value_or(0.0), 1) + "% | " +
+                                      formatFixed(row.optimal_trips.value_or(0.0), 2) + " |"
+                                : std::string(" | | |");
+    }
     if (with_paper) {
       const auto paper = paperRow(row.tier, row.policy);
       out += paper ? " " + formatFixed(paper->time_s, 1) + " | " + formatFixed(paper->opt, 1) + " |"
@@ -77,6 +89,10 @@ nlohmann::json evaluationJson(const nlohmann::json& config, const std::vector<Ev
     r["cleared"] = row.cleared;
     r["trips"] = row.trips;
     r["actions"] = row.actions;
+    const auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+    r["optimal_time_s"] = optional(row.optimal_time_s);
+    r["optimal_trips"] = optional(row.optimal_trips);
+    r["optimum_gap"] = optional(row.optimum_gap);
     out["rows"].push_back(std::move(r));
   }
   return out;

@@ -36,6 +36,10 @@ busboy_cli_test(busboy_eval.twin_devices 0 "actions executed on the twin's devic
 busboy_cli_test(busboy_eval.table 0 "\\| 1 \\| random \\| 5 \\|.*\\| stack \\|"
                 --tiers 0-cups,1,2 --scenes 5 --seed 1 --noise off --no-progress
                 --json ${out}/eval.json --csv ${out}/eval.csv)
+busboy_cli_test(busboy_eval.consolidate 0 "\\| consolidate \\|.*\\| 0.0% \\|"
+                --tiers 1 --policies random,consolidate --scenes 3 --noise off --no-progress)
+busboy_cli_test(busboy_eval.banquet 0 "\\| banquet \\| consolidate \\| 1 \\|"
+                --tiers banquet --time-model simple --policies consolidate --scenes 1 --no-progress)
 add_test(NAME busboy_eval.json_rows
          COMMAND ${CMAKE_COMMAND} -DFILE=${out}/eval.json -DROWS=9
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_eval_json.cmake)
@@ -71,7 +75,7 @@ function(busboy_detect_test name code regex)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:busboy-detect>;${ARGN}"
            -DEXPECT_CODE=${code} "-DEXPECT_OUTPUT=${regex}" -P ${expect})
 endfunction()
-busboy_detect_test(busboy_detect.frame 0 "\"format\": \"busboy-scene\".*\"kind\": \"bowl\""
+busboy_detect_test(busboy_detect.frame 0 "\"format\": \"busboy-scene\".*\"kind\": \"bowl\".*\"on\": \"bowl-"
                    ${out}/frame --annotate ${out}/annotated.png)
 busboy_detect_test(busboy_detect.json 0 ".*" ${out}/frame --json ${out}/detected.json)
 busboy_detect_test(busboy_detect.missing 1 "nowhere/camera.json: cannot open" ${out}/nowhere)
@@ -85,3 +89,21 @@ busboy_cli_test(busboy_detect.scene_runs 0 "detected \\| random" --scene ${out}/
                 --no-progress)
 set_tests_properties(busboy_detect.json PROPERTIES FIXTURES_SETUP detected_scene)
 set_tests_properties(busboy_detect.scene_runs PROPERTIES FIXTURES_REQUIRED detected_scene)
+
+# The closed loop and the perception benchmark render, so they run with no display as well.
+function(busboy_gl_test name target code regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:${target}>;${ARGN}" -DEXPECT_CODE=${code} "-DEXPECT_OUTPUT=${regex}"
+           -P ${expect})
+endfunction()
+busboy_gl_test(busboy_eval.perception busboy-eval 0 "decisions from the perceived state.*\\| stack \\| 2 \\|"
+               --tiers 2 --scenes 2 --policies random,stack --devices twin --perception on --no-progress)
+busboy_cli_test(busboy_eval.perception_needs_twin 2 "--perception on needs --devices twin" --perception on)
+busboy_cli_test(busboy_eval.bad_perception 2 "--perception: expected on or off, got 'maybe'" --perception maybe)
+busboy_gl_test(busboy_perception_bench.run busboy-perception-bench 0 "\\| 0-cups \\| 2 \\| 12 \\|.*\\| all \\| 4 \\|"
+               --tiers 0-cups,2 --scenes 2 --no-progress --json ${out}/perception.json)
+busboy_gl_test(busboy_perception_bench.help busboy-perception-bench 0 "Usage: busboy-perception-bench" --help)
+busboy_gl_test(busboy_perception_bench.bad_scenes busboy-perception-bench 2
+               "--scenes: expected a positive integer, got 'many'" --scenes many)
+busboy_gl_test(busboy_perception_bench.bad_tier busboy-perception-bench 2 "--tiers: unknown tier '9'" --tiers 9)
+busboy_gl_test(busboy_perception_bench.bad_option busboy-perception-bench 2 "unknown argument '--fast'" --fast)

@@ -90,7 +90,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArguments{{"--devices", "twin", "--time-model", "simple"}, "--devices twin needs"},
                       BadArguments{{"--arm", "ur10"}, "--arm: expected ur5 or ur5e, got 'ur10'"},
                       BadArguments{{"--calibrate", "--time-model", "simple"}, "--calibrate needs"},
-                      BadArguments{{"--calibrate", "--scene", "a.json"}, "--calibrate runs on the paper's tiers"}));
+                      BadArguments{{"--calibrate", "--scene", "a.json"}, "--calibrate runs on the paper's tiers"},
+                      BadArguments{{"--tiers", "1,banquet"}, "--tiers banquet needs --time-model simple"}));
 
 TEST(EvalOptions, HelpListsEveryOption) {
   const std::string help = evalHelpText();

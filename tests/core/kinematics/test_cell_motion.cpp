@@ -226,7 +226,8 @@ TEST(CellMotion, EveryDecisionOfEveryPolicyIsFeasible) {
           const std::string what = std::string(toString(tier)) + " " + std::string(name) + " seed " +
                                    std::to_string(seed) + ": " + describe(decision.action);
           expectWellFormed(plan, motion, what);
-          EXPECT_EQ(plan.bin_trips, 1) << what;
+          // Every decision ends in a trip, but consolidate's stacks that build a unit for later.
+          EXPECT_EQ(plan.bin_trips, finalGrasp(decision.action) ? 1 : 0) << what;
           ++expanded;
           ++kinds[decision.action.index()];
           state = applyNominal(state, decision.action);

@@ -27,7 +27,7 @@ Kind kindOf(const TableState& s, const std::string& id) { return s.item(*s.locat
 
 TEST(Policies, MakePolicyKnowsTheThreeNames) {
   for (const std::string& name : kPolicies) EXPECT_EQ(makePolicy(name)->name(), name);
-  EXPECT_EQ(policyNames().size(), 3U);
+  EXPECT_EQ(policyNames().size(), 4U);
   try {
     (void)makePolicy("greedy-bogus");
     FAIL() << "expected std::invalid_argument";

@@ -149,14 +149,15 @@ TEST(Episode, AForbiddenDecisionIsAnInternalError) {
 
 class BlindObserver final : public StateObserver {
  public:
-  TableState observe(const TableState&, Rng&) const override { return TableState{}; }
+  TableState observe(const TableState&, Rng&) override { return TableState{}; }
 };
 
 TEST(Episode, NothingObservedNothingDone) {
   const OutcomeSimulator sim(model(), NoiseModel::off());
+  BlindObserver blind;
   const TableState scene = generateScene(Tier::Cups0, 1);
   const EpisodeResult r =
-      runEpisode(scene, *makePolicy("stack"), sim, SimpleTimeModel{}, 1, {}, BlindObserver{});
+      runEpisode(scene, *makePolicy("stack"), sim, SimpleTimeModel{}, 1, {}, &blind);
   EXPECT_EQ(r.actions, 0);
   EXPECT_EQ(r.left_on_table, 6);
   EXPECT_EQ(r.failures, 6);

@@ -1,0 +1,224 @@
+// busboy-perception-bench: the detector's accuracy and speed on rendered scenes of the paper's
+// tiers, with the camera's noise, against the scenes' truth.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "camera_rig.h"
+#include "cli/numbers.h"
+#include "common/format.h"
+#include "perception/detection_score.h"
+#include "perception/item_detector.h"
+#include "sim/evaluation.h"
+
+namespace {
+
+using namespace busboy;
+
+constexpr const char* kHelp =
+    "Usage: busboy-perception-bench [options]\n"
+    "\n"
+    "Renders scenes of the paper's tiers with the twin's D455, detects the table in each frame and\n"
+    "scores the detection against the scene's truth: recall, precision, kind and fork/spoon accuracy,\n"
+    "centre and utensil-angle errors, stacks right, and the detection time per frame (one thread).\n"
+    "\n"
+    "Options:\n"
+    "  --tiers LIST     comma-separated tiers, or 'all' (default: all)\n"
+    "  --scenes N       scenes per tier (default: 60; 300 over all tiers)\n"
+    "  --seed S         the scenes' seed, as busboy-eval's (default: 1)\n"
+    "  --noise on|off   the camera's noise (default: on)\n"
+    "  --failures DIR   write the frame folder of every scene with a mistake, and its mistakes\n"
+    "  --json FILE      also write the figures as JSON\n"
+    "  --no-progress    do not show progress on standard error\n"
+    "  -h, --help       this help\n"
+    "Exit status: 0, 1 when rendering or a file fails, 2 for bad options.\n";
+
+struct Options {
+  std::vector<Tier> tiers{allTiers().begin(), allTiers().end()};
+  int scenes = 60;
+  std::uint64_t seed = 1;
+  bool noise = true;
+  std::optional<std::string> failures;
+  std::optional<std::string> json;
+  bool progress = true;
+};
+
+std::optional<Options> parse(const std::vector<std::string>& args, int& status) {
+  Options o;
+  const auto fail = [&](const std::string& why) -> std::optional<Options> {
+    std::cerr << "busboy-perception-bench: " << why << " (see --help)\n";
+    status = 2;
+    return std::nullopt;
+  };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-h" || a == "--help") {
+      std::cout << kHelp;
+      status = 0;
+      return std::nullopt;
+    }
+    if (a == "--no-progress") {
+      o.progress = false;
+      continue;
+    }
+    if (a != "--tiers" && a != "--scenes" && a != "--seed" && a != "--noise" && a != "--failures" && a != "--json") {
+      return fail("unknown argument '" + a + "'");
+    }
+    if (i + 1 >= args.size()) return fail(a + " needs a value");
+    const std::string& v = args[++i];
+    if (a == "--tiers") {
+      o.tiers.clear();
+      if (v == "all") {
+        o.tiers.assign(allTiers().begin(), allTiers().end());
+        continue;
+      }
+      std::size_t start = 0;
+      while (start <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', start), v.size());
+        const auto tier = parseTier(v.substr(start, comma - start));
+        if (!tier) return fail("--tiers: unknown tier '" + v.substr(start, comma - start) + "'");
+        o.tiers.push_back(*tier);
+        start = comma + 1;
+      }
+    } else if (a == "--scenes") {
+      if (!parseNumber(v, o.scenes) || o.scenes < 1) return fail("--scenes: expected a positive integer, got '" + v + "'");
+    } else if (a == "--seed") {
+      if (!parseNumber(v, o.seed)) return fail("--seed: expected a non-negative integer, got '" + v + "'");
+    } else if (a == "--noise") {
+      if (v != "on" && v != "off") return fail("--noise: expected on or off, got '" + v + "'");
+      o.noise = v == "on";
+    } else if (a == "--failures") {
+      o.failures = v;
+    } else {
+      o.json = v;
+    }
+  }
+  return o;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct TierFigures {
+  std::string tier;
+  int scenes = 0;
+  DetectionScore score;
+  std::vector<double> detect_ms;
+};
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+double largest(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+
+std::string percent(double x) { return formatFixed(100.0 * x, 2) + "%"; }
+
+void printRow(const TierFigures& f) {
+  const DetectionScore& s = f.score;
+  std::cout << "| " << f.tier << " | " << f.scenes << " | " << s.true_items << " | " << percent(s.recall()) << " | "
+            << percent(s.precision()) << " | " << percent(s.kindAccuracy()) << " | " << percent(s.variantAccuracy()) << " | "
+            << formatFixed(1000.0 * mean(s.centre_errors), 2) << " | " << formatFixed(1000.0 * largest(s.centre_errors), 2)
+            << " | " << formatFixed(largest(s.angle_errors) * 180.0 / std::numbers::pi, 2) << " | " << s.stacks_right << "/"
+            << s.true_stacks << " (" << percent(s.stackAccuracy()) << ") | " << percent(s.stackExactAccuracy()) << " | "
+            << formatFixed(median(f.detect_ms), 2) << " |\n";
+}
+
+nlohmann::json figuresJson(const TierFigures& f) {
+  const DetectionScore& s = f.score;
+  return {{"tier", f.tier}, {"scenes", f.scenes}, {"items", s.true_items}, {"recall", s.recall()},
+          {"precision", s.precision()}, {"kind_accuracy", s.kindAccuracy()}, {"variant_accuracy", s.variantAccuracy()},
+          {"centre_error_mean_m", mean(s.centre_errors)}, {"centre_error_max_m", largest(s.centre_errors)},
+          {"angle_error_max_rad", largest(s.angle_errors)}, {"stacks", s.true_stacks}, {"stacks_right", s.stacks_right}, {"stacks_exact", s.stacks_exact},
+          {"detect_ms_median", median(f.detect_ms)}, {"mistakes", s.mistakes}};
+}
+
+int run(const Options& o) {
+  CameraRigOptions rig_options;
+  rig_options.noise = o.noise;
+  CameraRig rig(rig_options);
+  const bool progress = o.progress && isatty(STDERR_FILENO);
+  std::vector<TierFigures> tiers;
+  TierFigures total;
+  total.tier = "all";
+  const int frames = o.scenes * static_cast<int>(o.tiers.size());
+  int done = 0;
+  for (const Tier t : o.tiers) {
+    const SceneSet set = generateTierScenes(t, o.scenes, o.seed);
+    TierFigures f;
+    f.tier = set.label;
+    f.scenes = o.scenes;
+    for (std::size_t i = 0; i < set.scenes.size(); ++i) {
+      Rng rng(mixSeed(set.seeds[i], "camera"));
+      const RgbdFrame frame = rig.shoot(set.scenes[i], rng);
+      const auto t0 = std::chrono::steady_clock::now();
+      const Detection d = detectItems(frame);
+      f.detect_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      DetectionScore s = scoreDetection(set.scenes[i], d.state);
+      for (std::string& m : s.mistakes) m = set.label + " scene " + std::to_string(i) + ": " + m;
+      if (o.failures && !s.mistakes.empty()) {
+        const std::filesystem::path dir = std::filesystem::path(*o.failures) / (set.label + "-" + std::to_string(i));
+        writeFrame(dir, frame);
+        std::ofstream(dir / "mistakes.txt") << [&] {
+          std::string text;
+          for (const std::string& m : s.mistakes) text += m + "\n";
+          return text;
+        }();
+      }
+      f.score.add(s);
+      if (progress) std::cerr << "\rbusboy-perception-bench: " << ++done << "/" << frames << " frames" << std::flush;
+    }
+    total.scenes += f.scenes;
+    total.score.add(f.score);
+    total.detect_ms.insert(total.detect_ms.end(), f.detect_ms.begin(), f.detect_ms.end());
+    tiers.push_back(std::move(f));
+  }
+  if (progress) std::cerr << "\n";
+  std::cout << "busboy-perception-bench: " << o.scenes << " scenes per tier, seed " << o.seed << ", camera noise "
+            << (o.noise ? "on" : "off") << "\n\n"
+            << "| Tier | Scenes | Items | Recall | Precision | Kind | Fork/spoon | Centre mean (mm) | Centre max (mm) "
+               "| Angle max (deg) | Stacks right | Stacks with fork/spoon right | Detect median (ms) |\n"
+            << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const TierFigures& f : tiers) printRow(f);
+  printRow(total);
+  std::cout << "\nTargets: recall and precision >= 99.5%, kind (cup, bowl, utensil) >= 99.5%, centre mean <= 2 mm and "
+               "max <= 5 mm, angle <= 3 deg, stacks right (their kinds bottom to top) >= 98%, detection <= 20 ms per "
+               "frame (median, one thread). Fork/spoon has no target.\n";
+  if (!total.score.mistakes.empty()) {
+    std::cout << "\nMistakes (" << total.score.mistakes.size() << "):\n";
+    for (const std::string& m : total.score.mistakes) std::cout << "- " << m << "\n";
+  }
+  if (o.json) {
+    nlohmann::json j = {{"seed", o.seed}, {"scenes_per_tier", o.scenes}, {"noise", o.noise}, {"total", figuresJson(total)}};
+    for (const TierFigures& f : tiers) j["tiers"].push_back(figuresJson(f));
+    std::ofstream out(*o.json);
+    out << j.dump(2) << "\n";
+    if (!out) throw std::runtime_error(*o.json + ": cannot write");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int status = 0;
+  const std::optional<Options> o = parse(std::vector<std::string>(argv + 1, argv + argc), status);
+  if (!o) return status;
+  try {
+    return run(*o);
+  } catch (const std::exception& e) {
+    std::cerr << "busboy-perception-bench: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,11 @@
+#include "planning/action_cost.h"
+
+namespace busboy {
+
+ActionEstimate TripCountCost::estimate(const Action& action, const TableState& /*before*/) const {
+  double cost = finalGrasp(action) ? 1.0 : 0.0;
+  if (!std::holds_alternative<Grasp>(action)) cost += kPartWeight;
+  return ActionEstimate{cost, 0.0, cost};
+}
+
+}  // namespace busboy

@@ -1,0 +1,46 @@
+// What an action costs the planner: the abstract interface the consolidate planner minimises.
+// Planning must not depend on the simulator, so the time models live behind this interface and
+// sim/time_model_cost.h adapts them (with the outcome model's failure probabilities).
+#pragma once
+
+#include <string_view>
+
+#include "model/table_state.h"
+#include "planning/action.h"
+
+namespace busboy {
+
+struct ActionEstimate {
+  double seconds = 0.0;              // nominal execution time, sensing and planning included, s
+  double failure_probability = 0.0;  // that some item meant for the bin does not get there
+  // seconds plus the expected time of recovering from the failures (see the implementation),
+  // the quantity the planner minimises, s.
+  double expected_seconds = 0.0;
+};
+
+class ActionCost {
+ public:
+  ActionCost() = default;
+  ActionCost(const ActionCost&) = delete;
+  ActionCost& operator=(const ActionCost&) = delete;
+  ActionCost(ActionCost&&) = delete;
+  ActionCost& operator=(ActionCost&&) = delete;
+  virtual ~ActionCost() = default;
+
+  virtual std::string_view name() const = 0;
+  // The cost of executing `action` from `before`, the state it was planned in. Throws
+  // std::runtime_error when the cell cannot execute it (the planner then leaves it out).
+  virtual ActionEstimate estimate(const Action& action, const TableState& before) const = 0;
+};
+
+// The stand-in when no time model is at hand (a policy made without one): one "second" per
+// trip to the bin plus part_weight per pull or stack before the grasp, so the planner
+// minimises trips first. Never fails.
+class TripCountCost final : public ActionCost {
+ public:
+  static constexpr double kPartWeight = 0.01;
+  std::string_view name() const override { return "trip-count"; }
+  ActionEstimate estimate(const Action& action, const TableState& before) const override;
+};
+
+}  // namespace busboy

@@ -1,0 +1,88 @@
+// The consolidate planner: the whole plan that clears a table in the least expected time (or
+// in the fewest trips), over the candidate trips of planning/trip_candidates.h, with the cost
+// of an ActionCost (the project's time model and failure probabilities, adapted in
+// sim/time_model_cost.h).
+//
+// Search. A plan is a set of candidate trips that takes every stack once, in an order where
+// each trip's blocking stacks are gone before it; its cost is the sum of the trips' expected
+// seconds. With at most exact_stack_limit stacks it is solved exactly by dynamic programming
+// over the subsets of stacks still on the table (memoised on that subset, which is the whole
+// state). Larger tables get an anytime answer: greedy trips by cost per stack, improved by
+// solving windows of nearby stacks exactly, with the lower bound "every stack pays at least
+// the cheapest share (cost / stacks taken) of a candidate that takes it", so the plan can say
+// how far from optimal it may be.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/table_state.h"
+#include "planning/action.h"
+#include "planning/action_cost.h"
+#include "planning/planning_model.h"
+#include "planning/trip_candidates.h"
+
+namespace busboy {
+
+enum class PlanObjective {
+  ExpectedTime,  // least expected seconds
+  FewestTrips,   // fewest trips to the bin, then least expected seconds
+};
+
+struct PlannerOptions {
+  // Tables with at most this many stacks are solved exactly (at most 20; a bad value is
+  // std::invalid_argument).
+  int exact_stack_limit = 14;
+  // Anytime search: windows of at most this many stacks re-solved exactly, and how many
+  // passes over the plan (a pass stops early when it improves nothing). Counts, not a clock,
+  // so the answer is the same on every machine.
+  int window_stacks = 12;
+  int improvement_passes = 4;
+  CandidateOptions candidates{};
+  PlanObjective objective = PlanObjective::ExpectedTime;
+};
+
+struct PlanStep {
+  Action action;
+  ActionEstimate estimate;
+  std::vector<std::string> binned;  // ids the step takes to the bin when it goes as planned
+                                    // (none for a bare stack)
+};
+
+struct Plan {
+  // In execution order: every step ends in one trip to the bin, but for the bare stacks that
+  // build a unit a later step takes.
+  std::vector<PlanStep> steps;
+  double expected_seconds = 0.0;
+  int trips = 0;
+  int items = 0;
+  // No plan of these candidates is faster (equal to expected_seconds when exact), seconds.
+  double lower_bound_seconds = 0.0;
+  bool exact = false;
+  std::string method;  // "exact" or "anytime"
+
+  // expected_seconds / lower_bound_seconds - 1 (0 when exact).
+  double gapToBound() const;
+  double objectsPerTrip() const { return trips > 0 ? static_cast<double>(items) / trips : 0.0; }
+};
+
+// The whole remaining plan for `state`, first step first: what the console shows and what the
+// consolidate policy executes one step of. An empty table gives an empty plan.
+Plan planClearing(const TableState& state, const PlanningModel& model, const ActionCost& cost,
+                  const PlannerOptions& options = {});
+// The same over candidates already built for `state`.
+Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate>& candidates,
+                        const PlannerOptions& options);
+
+// The optimum of a scene under the same rules and cost: the least expected time and the
+// fewest trips, each with the plan that achieves it (exact over the candidate trips up to
+// exact_stack_limit stacks; the fewest trips also consider every stack built over two
+// actions, not only those that save time).
+struct Optimum {
+  Plan fastest;
+  Plan fewest_trips;
+};
+Optimum findOptimum(const TableState& state, const PlanningModel& model, const ActionCost& cost,
+                    const PlannerOptions& options = {});
+
+}  // namespace busboy

@@ -1,0 +1,31 @@
+// ConsolidatePolicy ("consolidate"): the paper's future work, pull and stack combined. At every
+// decision it plans the whole clearing of the observed table with the consolidate planner
+// (planning/clearing_planner.h) and executes the plan's first step, so a failed stack or a
+// perception surprise is absorbed by the next plan rather than breaking this one. It uses
+// single and multi-object grasps, pull-grasps, stack-grasps, stack-grasps whose grasp takes a
+// neighbouring stack too, and stacks built over several actions (a bare stack first).
+#pragma once
+
+#include "planning/action_cost.h"
+#include "planning/clearing_planner.h"
+#include "planning/policy.h"
+
+namespace busboy {
+
+class ConsolidatePolicy final : public Policy {
+ public:
+  // `cost` must outlive the policy; it is shared across threads, so it must be thread-safe.
+  ConsolidatePolicy(const PlanningModel& model, const ActionCost& cost, PlannerOptions options = {})
+      : model_(model), cost_(cost), options_(std::move(options)) {}
+  std::string_view name() const override { return "consolidate"; }
+  Decision decide(const TableState& observed, Rng& rng) const override;
+  // The whole remaining plan from `observed`, as decide() would execute it step by step.
+  Plan plan(const TableState& observed) const { return planClearing(observed, model_, cost_, options_); }
+
+ private:
+  const PlanningModel& model_;
+  const ActionCost& cost_;
+  PlannerOptions options_;
+};
+
+}  // namespace busboy

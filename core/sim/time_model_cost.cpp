@@ -1,0 +1,88 @@
+#include "sim/time_model_cost.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+#include "planning/grasp_candidates.h"
+#include "planning/nominal_outcome.h"
+
+namespace busboy {
+namespace {
+
+// The shortest text that reads back as exactly `value`.
+std::string exactText(double value) {
+  std::array<char, 32> buffer{};
+  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value).ptr;
+  return std::string(buffer.data(), end);
+}
+
+}  // namespace
+
+TimeModelCost::TimeModelCost(const TimeModel& time, const PlanningModel& model, const NoiseModel& noise,
+                             double drop_penalty_s)
+    : time_(time), model_(model), outcomes_(model, noise), drop_penalty_s_(drop_penalty_s) {
+  if (!(drop_penalty_s >= 0.0)) throw std::invalid_argument("TimeModelCost: the drop penalty must not be negative");
+}
+
+double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit) const {
+  // What is grasped and where decides the time: the ids of the unit and its exact place (a
+  // rounded one would make the cached value depend on which nearby place came first).
+  const Stack& s = state.stack(unit.stack);
+  std::string key = exactText(s.bottom().x) + " " + exactText(s.bottom().y);
+  for (std::size_t level = unit.level; level < s.size(); ++level) key += " " + s.items[level].id;
+  {
+    const std::lock_guard lock(cache_mutex_);
+    if (const auto it = recovery_cache_.find(key); it != recovery_cache_.end()) return it->second;
+  }
+  const double seconds = time_.seconds(Action{makeSingleGrasp(state, unit, 0.0, model_)}, state);
+  const std::lock_guard lock(cache_mutex_);
+  recovery_cache_.emplace(std::move(key), seconds);
+  return seconds;
+}
+
+ActionEstimate TimeModelCost::estimate(const Action& action, const TableState& before) const {
+  ActionEstimate e;
+  e.seconds = time_.seconds(action, before);
+  e.expected_seconds = e.seconds;
+  const NoiseModel& noise = outcomes_.noise();
+  if (noise.isOff()) return e;
+  double success = 1.0;
+  const auto charge = [&](double p, const TableState& state, ItemLocation unit) {
+    p = std::clamp(p, 0.0, 1.0);
+    if (p <= 0.0) return;
+    success *= 1.0 - p;
+    e.expected_seconds += p * (recoverySeconds(state, unit) + noise.drop_share * drop_penalty_s_);
+  };
+  if (const auto* sg = std::get_if<StackGrasp>(&action)) {
+    const ItemLocation moved = requireLocation(before, sg->stack.moved);
+    const ItemLocation onto = requireLocation(before, sg->stack.onto);
+    const Stack& source = before.stack(moved.stack);
+    const Kind kind = source.items[moved.level].kind;
+    double p = outcomes_.graspFailureProbability(source, moved.level);
+    if (kind == Kind::Utensil) p += noise.utensil_slip;
+    if (noise.stack_placement_sigma > 0.0) {
+      const double tolerance = outcomes_.stackPlacementTolerance(kind, before.item(onto).kind);
+      const double sigma = noise.stack_placement_sigma;
+      p += std::exp(-tolerance * tolerance / (2.0 * sigma * sigma));
+    }
+    charge(p, before, moved);
+  }
+  if (const Grasp* grasp = finalGrasp(action)) {
+    const TableState state = whatTheGraspTakes(before, action).before_grasp;
+    const bool multi = grasp->targets.size() == 2;
+    for (const std::string& id : grasp->targets) {
+      const ItemLocation unit = requireLocation(state, id);
+      double p = outcomes_.graspFailureProbability(state.stack(unit.stack), unit.level);
+      if (!multi && state.item(unit).kind == Kind::Utensil) p += noise.utensil_slip;
+      if (multi) p += 0.5 * noise.multi_grasp_slip;
+      charge(p, state, unit);
+    }
+  }
+  e.failure_probability = 1.0 - success;
+  return e;
+}
+
+}  // namespace busboy

@@ -1,0 +1,24 @@
+#include "camera_rig.h"
+
+#include "kinematics/cell_motion.h"
+
+namespace busboy {
+
+CameraRig::CameraRig(const CameraRigOptions& o, const CellParameters& cell) {
+  std::vector<std::filesystem::path> search = o.mesh_paths;
+  search.push_back(resourceDirectory());
+  UrdfRobot robot = loadUrdfRobot(o.urdf.empty() ? cellUrdfPath(o.arm) : o.urdf, search);
+  const CellMotion motion(robot.model, cell);
+  scene_ = std::make_unique<CellScene>(std::move(robot), cell, resourceDirectory() / "meshes" / "tableware");
+  scene_->setArm(motion.home(), cell.gripper.max_opening);
+  camera_ = std::make_unique<SimulatedCamera>(CameraIntrinsics{}, overheadCameraPose(cell), CameraNoise{o.noise});
+}
+
+CameraRig::~CameraRig() = default;
+
+RgbdFrame CameraRig::shoot(const TableState& truth, Rng& rng) {
+  scene_->setTable(truth);
+  return camera_->capture(*scene_, rng, &truth);
+}
+
+}  // namespace busboy

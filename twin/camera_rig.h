@@ -1,0 +1,43 @@
+// The twin's overhead D455 as one object: the cell scene (arm parked at home above the bin, out
+// of the camera's view of the table) and the simulated camera looking at it. Shoots the frame the
+// real camera would give of a table state. One rig per thread: it owns a GL context.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "cell_scene.h"
+#include "common/rng.h"
+#include "kinematics/urdf_robot.h"
+#include "model/table_state.h"
+#include "simulated_camera.h"
+
+namespace busboy {
+
+struct CameraRigOptions {
+  std::filesystem::path urdf;                     // empty: the project's cell for `arm`
+  std::string arm = "ur5";
+  std::vector<std::filesystem::path> mesh_paths;  // searched before the project's resources
+  bool noise = true;                              // the D455's depth and colour noise
+};
+
+class CameraRig {
+ public:
+  // Throws what loading the URDF or the meshes, or making the GL context, throws.
+  explicit CameraRig(const CameraRigOptions& options = {}, const CellParameters& cell = defaultCell());
+  CameraRig(const CameraRig&) = delete;
+  CameraRig& operator=(const CameraRig&) = delete;
+  CameraRig(CameraRig&&) = delete;
+  CameraRig& operator=(CameraRig&&) = delete;
+  ~CameraRig();
+
+  // The frame of `truth` (carried in it as its truth), with noise drawn from `rng`.
+  RgbdFrame shoot(const TableState& truth, Rng& rng);
+
+ private:
+  std::unique_ptr<CellScene> scene_;
+  std::unique_ptr<SimulatedCamera> camera_;
+};
+
+}  // namespace busboy
