@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <numbers>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,7 +38,17 @@ double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit
     const std::lock_guard lock(cache_mutex_);
     if (const auto it = recovery_cache_.find(key); it != recovery_cache_.end()) return it->second;
   }
-  const double seconds = time_.seconds(Action{makeSingleGrasp(state, unit, 0.0, model_)}, state);
+  // The first rim point of four that the arm reaches; no single grasp at all charges nothing
+  // here (the planner then has no single trip for the unit either and says so).
+  double seconds = 0.0;
+  for (const double angle : {0.0, 0.5 * std::numbers::pi, std::numbers::pi, 1.5 * std::numbers::pi}) {
+    try {
+      seconds = time_.seconds(Action{makeSingleGrasp(state, unit, angle, model_)}, state);
+      break;
+    } catch (const std::runtime_error&) {
+      continue;  // out of reach at this rim point
+    }
+  }
   const std::lock_guard lock(cache_mutex_);
   recovery_cache_.emplace(std::move(key), seconds);
   return seconds;

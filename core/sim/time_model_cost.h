@@ -9,7 +9,8 @@
 //    it is the one of the two that slips out (half of multi_grasp_slip each); for the unit a
 //    stack-grasp moves, also the pick slipping or the placement missing (a normal miss of
 //    stack_placement_sigma per axis beyond the funnelling tolerance: exp(-tol^2 / 2 sigma^2)).
-//  - r_u, the recovery: the seconds of one more trip that grasps u alone where it stood.
+//  - r_u, the recovery: the seconds of one more trip that grasps u alone where it stood (at
+//    the first of four rim points the arm reaches).
 // A drop is charged the same recovery although the items are lost, so losing items never
 // looks cheaper than carrying them, plus drop_penalty_s per unit dropped (drop_share of the
 // failures): what a lost item is worth in seconds, 0 by default (time alone). A pull's end noise (4 mm) is far inside the gripper's

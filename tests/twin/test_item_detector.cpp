@@ -10,6 +10,7 @@
 #include "perception/tracker.h"
 #include "planning/nominal_outcome.h"
 #include "planning/rules.h"
+#include "twin_camera.h"
 #include "twin_test_support.h"
 
 namespace busboy {
@@ -149,6 +150,13 @@ TEST_F(ItemDetectorTest, ReportsWhatItCannotExplain) {
   EXPECT_NE(d.unexplained[0].find("no known kind"), std::string::npos) << d.unexplained[0];
   EXPECT_NE(d.unexplained[0].find("(0.13"), std::string::npos) << d.unexplained[0];
   EXPECT_NE(d.unexplained[0].find("40 mm high"), std::string::npos) << d.unexplained[0];
+}
+
+TEST_F(ItemDetectorTest, DetectsWhatTheCameraDeviceCaptures) {
+  const TableState truth = test::tableWith({{test::bowl("bowl-1", 0.1, 0.1), test::cup("cup-1", 0.1, 0.1)}});
+  TwinCamera device(scene(), camera(), 12);
+  device.setTruth(truth);
+  expectMatches(truth, detectFromCamera(device));
 }
 
 TEST_F(ItemDetectorTest, AnEmptyTableHasNothing) {

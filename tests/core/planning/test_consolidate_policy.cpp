@@ -13,7 +13,9 @@
 #include "planning_costs.h"
 #include "scenario/tiers.h"
 #include "sim/episode.h"
+#include "sim/evaluation.h"
 #include "sim/outcome_simulator.h"
+#include "sim/report.h"
 
 namespace busboy {
 namespace {
@@ -195,6 +197,29 @@ TEST(ConsolidatePolicy, ExposesTheWholeRemainingPlan) {
       EXPECT_EQ(plan.gapToBound(), 0.0);
     }
   }
+}
+
+// busboy-eval's gap to the optimum: none for consolidate with noise off, some for Random.
+TEST(ConsolidatePolicy, EvaluationReportsTheGapToTheOptimum) {
+  EvaluationSettings settings;
+  settings.policies = {"random", "consolidate"};
+  settings.noise = NoiseModel::off();
+  const std::vector<EvaluationRow> rows =
+      evaluate({generateTierScenes(Tier::One, 3, 5)}, settings, model(), test::kinematicTime());
+  ASSERT_EQ(rows.size(), 2U);
+  for (const EvaluationRow& r : rows) {
+    ASSERT_TRUE(r.optimal_time_s && r.optimal_trips && r.optimum_gap) << r.policy;
+    EXPECT_LE(*r.optimal_trips, r.trips) << r.policy;
+  }
+  EXPECT_GT(*rows[0].optimum_gap, 0.2) << "random";
+  EXPECT_NEAR(*rows[1].optimum_gap, 0.0, 1e-9) << "consolidate executes the optimum";
+  EXPECT_THAT(markdownTable(rows), HasSubstr("| Opt. Time (s) | Opt. Gap | Opt. Trips |"));
+  const nlohmann::json json = evaluationJson(nlohmann::json::object(), rows);
+  EXPECT_NEAR(json["rows"][1]["optimum_gap"].get<double>(), 0.0, 1e-9);
+  settings.optimum = false;
+  const auto without = evaluate({generateTierScenes(Tier::One, 1, 5)}, settings, model(), test::kinematicTime());
+  EXPECT_FALSE(without[0].optimal_time_s.has_value());
+  EXPECT_THAT(markdownTable(without), ::testing::Not(HasSubstr("Opt. Gap")));
 }
 
 }  // namespace
