@@ -171,8 +171,11 @@ void nameByKind(Detection& detection) {
   detection.state = TableState(detection.state.table(), std::move(stacks));
 }
 
-Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const DetectorParameters& p) {
+Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const DetectorParameters& parameters) {
   checkFrame(frame);
+  // One threshold for "an object stands here", the utensil finder's included.
+  DetectorParameters p = parameters;
+  p.utensils.min_height = p.min_height;
   const HeightMap map(frame, cell.table, p.cell);
   if (map.coverage() < 0.2) {
     throw FrameError("frame: the depth sees " + formatFixed(100.0 * map.coverage(), 0) +

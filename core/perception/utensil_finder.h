@@ -22,7 +22,7 @@
 namespace busboy {
 
 struct UtensilFinderParameters {
-  double min_height = 0.004;          // m above the table: an object (the detector's)
+  double min_height = 0.004;          // m above the table: an object (the detector sets its own)
   double max_height = 0.03;           // m above the table: higher is no free utensil
   double core_half_width = 0.004;     // m: within this of the axis every utensil is solid
   double crossing_half_length = 0.015;  // m: the middle of a utensil in a dish, left out of its shape

@@ -1,5 +1,5 @@
 // Planning time of the consolidate policy per decision: the first decision of a scene, the
-// largest plan of its episode (targets: at most 50 ms on Tier 1 with the kinematic time model,
+// largest plan of its episode, and the mean over whole episodes (targets: at most 50 ms on Tier 1 with the kinematic time model,
 // at most 1 s on the 60-item banquet with the simple one, whose table the arm cannot reach).
 // Run: build/bin/bench_consolidate
 #include <benchmark/benchmark.h>
@@ -29,6 +29,31 @@ void decisions(benchmark::State& state, const std::vector<TableState>& scenes, c
   }
 }
 
+// Every decision of whole Tier 1 episodes (noise on): the mean planning time per decision as the
+// table empties, in milliseconds, in the counter ms_per_decision (an inverted rate, which
+// Google Benchmark prints with an "s" suffix).
+void BM_ConsolidateEpisodeTier1(benchmark::State& state) {
+  const PlanningModel& model = defaultPlanningModel();
+  const KinematicTimeModel time(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
+                                KinematicTimeModel::Parameters{});
+  const TimeModelCost cost(time, model, NoiseModel{});
+  const ConsolidatePolicy policy(model, cost);
+  const OutcomeSimulator simulator(model, NoiseModel{});
+  const SceneSet scenes = generateTierScenes(Tier::One, 16, 1);
+  EpisodeOptions options;
+  options.record_actions = false;
+  options.check_rules = false;
+  double decisions = 0.0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % scenes.scenes.size();
+    const EpisodeResult r = runEpisode(scenes.scenes[k], policy, simulator, time, scenes.seeds[k], options);
+    decisions += r.actions;
+  }
+  state.counters["ms_per_decision"] = benchmark::Counter(
+      decisions / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void BM_ConsolidateDecisionTier1(benchmark::State& state) {
   const KinematicTimeModel time(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
                                 KinematicTimeModel::Parameters{});
@@ -56,6 +81,7 @@ void BM_ConsolidateDecisionBanquet(benchmark::State& state) {
 }
 
 BENCHMARK(BM_ConsolidateDecisionTier1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ConsolidateEpisodeTier1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ConsolidateDecisionTier1FarBin)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ConsolidateDecisionTier2)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ConsolidateDecisionBanquet)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);

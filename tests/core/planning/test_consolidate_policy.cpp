@@ -106,7 +106,7 @@ TEST(ConsolidatePolicy, ClearsEveryTierThroughTheEpisodeRunner) {
   }
 }
 
-const Plan planOf(const TableState& scene) { return planClearing(scene, model(), kinematicCost(false)); }
+Plan planOf(const TableState& scene) { return planClearing(scene, model(), kinematicCost(false)); }
 
 TEST(ConsolidatePolicy, TwoBowlsSideBySideGoInOneMultiObjectGrasp) {
   const TableState scene = test::loose({bowl("bowl-1", 0.0, 0.0), bowl("bowl-2", 0.18, 0.0)});
@@ -169,8 +169,9 @@ TEST(ConsolidatePolicy, BuildsAStackOverTwoActionsWhenTheBinIsFar) {
 
 // The plan the console shows: its first step is the decision, and executed step by step in the
 // nominal outcome every step is allowed and the totals add up.
-TEST(ConsolidatePolicy, ExposesTheWholeRemainingPlan) {
-  const ConsolidatePolicy policy(model(), kinematicCost(true));
+void expectTheWholePlanExposed(const ActionCost& cost, bool builds_expected) {
+  const ConsolidatePolicy policy(model(), cost);
+  int built = 0;
   for (const Tier tier : {Tier::One, Tier::Two}) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       const TableState scene = generateScene(tier, seed);
@@ -193,10 +194,19 @@ TEST(ConsolidatePolicy, ExposesTheWholeRemainingPlan) {
       EXPECT_NEAR(plan.expected_seconds, seconds, 1e-9);
       EXPECT_EQ(plan.items, items);
       EXPECT_LE(plan.trips, static_cast<int>(plan.steps.size()));
+      built += static_cast<int>(plan.steps.size()) - plan.trips;
       EXPECT_TRUE(plan.exact);
       EXPECT_EQ(plan.gapToBound(), 0.0);
     }
   }
+  if (builds_expected) {
+    EXPECT_GT(built, 0) << "with the bin far away some plans build stacks";
+  }
+}
+
+TEST(ConsolidatePolicy, ExposesTheWholeRemainingPlan) {
+  expectTheWholePlanExposed(kinematicCost(true), false);
+  expectTheWholePlanExposed(test::farBinCost(), true);
 }
 
 // busboy-eval's gap to the optimum: none for consolidate with noise off, some for Random.
