@@ -51,6 +51,8 @@ std::string evalHelpText() {
          "  --time-model M     kinematic (UR5 motion, default) or simple (fixed durations)\n"
          "  --bin-delay LIST   seconds added each way to the bin, comma-separated; a table for\n"
          "                     each value (default: 0; the paper's appendix uses 0,3,5)\n"
+         "  --drop-penalty S   seconds the consolidate policy and the optimum charge for an item\n"
+         "                     dropped off the table (someone has to pick it up; default: 60)\n"
          "  --arm ARM          ur5 (default) or ur5e: which cell URDF the kinematic model loads\n"
          "  --urdf FILE        load this URDF instead of the project's cell\n"
          "  --mesh-path DIR    where package:// and relative mesh paths resolve (repeatable)\n"
@@ -97,7 +99,7 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
       o.paper = true;
     } else if (arg == "--tiers" || arg == "--policies" || arg == "--scenes" || arg == "--seed" ||
                arg == "--noise" || arg == "--scene" || arg == "--threads" || arg == "--json" ||
-               arg == "--csv" || arg == "--time-model" || arg == "--bin-delay" || arg == "--arm" ||
+               arg == "--csv" || arg == "--time-model" || arg == "--bin-delay" || arg == "--arm" || arg == "--drop-penalty" ||
                arg == "--urdf" || arg == "--mesh-path" || arg == "--devices" || arg == "--perception") {
       const auto v = value();
       if (!v) return fail(arg + " needs a value (see --help)");
@@ -153,6 +155,10 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
             return fail("--bin-delay: expected seconds from 0 to 3600, got '" + item + "'");
           }
           o.bin_delays.push_back(delay);
+        }
+      } else if (arg == "--drop-penalty") {
+        if (!parseNumber(*v, o.drop_penalty_s) || !(o.drop_penalty_s >= 0.0) || o.drop_penalty_s > 3600.0) {
+          return fail("--drop-penalty: expected seconds from 0 to 3600, got '" + *v + "'");
         }
       } else if (arg == "--arm") {
         if (*v != "ur5" && *v != "ur5e") return fail("--arm: expected ur5 or ur5e, got '" + *v + "'");

@@ -20,6 +20,7 @@ struct EvalOptions {
   int threads = 0;                         // 0: one per hardware thread
   std::string time_model = "kinematic";   // or "simple"
   std::vector<double> bin_delays{0.0};     // seconds each way to the bin; one table per value
+  double drop_penalty_s = 60.0;            // consolidate's price of an item dropped off the table
   std::string arm = "ur5";                 // or "ur5e"
   std::optional<std::string> urdf_file;    // instead of the project's cell URDF for `arm`
   std::vector<std::string> mesh_paths;     // where package:// and relative mesh paths resolve

@@ -113,21 +113,28 @@ int run(const EvalOptions& o) {
     };
     KinematicTimeModel::Parameters overheads;
     overheads.bin_delay_s = delay;
-    const TimeModelCost cost(*time_model, model, settings.noise);  // consolidate's objective on the twin too
-    EvaluationSettings twin_settings = settings;
-    twin_settings.cost = &cost;
+    // Consolidate's objective and the optimum's, on the twin too.
+    const TimeModelCost cost(*time_model, model, settings.noise, o.drop_penalty_s);
+    EvaluationSettings with_cost = settings;
+    with_cost.cost = &cost;
     std::vector<EvaluationRow> rows =
         o.devices == "twin"
-            ? evaluate(sets, twin_settings, model, [&] { return std::make_unique<TwinRunner>(motion, overheads); }, progress)
-            : evaluate(sets, settings, model, *time_model, progress);
+            ? evaluate(sets, with_cost, model, [&] { return std::make_unique<TwinRunner>(motion, overheads); }, progress)
+            : evaluate(sets, with_cost, model, *time_model, progress);
     for (EvaluationRow& r : rows) r.bin_delay_s = o.time_model == "kinematic" ? delay : 0.0;
     std::cout << (d == 0 ? "" : "\n") << "busboy-eval: " << o.scenes
               << (o.scene_file ? " runs" : " scenes per tier") << ", seed " << o.seed << ", noise "
               << (o.noise ? "on" : "off") << ", time model " << time_model->name();
     if (motion) std::cout << " (" << motion->robot().parameters().name << "), bin delay " << formatFixed(delay, 1) << " s each way";
     if (o.devices == "twin") std::cout << ", actions executed on the twin's devices";
+    std::cout << ", drop penalty " << formatFixed(o.drop_penalty_s, 0) << " s";
     if (o.perception) std::cout << ", decisions from the perceived state of the twin camera's frames";
     std::cout << "\n\n" << markdownTable(rows, o.paper && delay == 0.0);
+    if (o.noise && with_cost.optimum) {
+      std::cout << "\nOpt. Time is the least expected time, with every failure's retry and "
+                << formatFixed(o.drop_penalty_s, 0) << " s per dropped item priced in; a measured time leaves the "
+                   "drops' cost out, so a policy that drops items can show a negative gap.\n";
+    }
     if (const auto* k = dynamic_cast<const KinematicTimeModel*>(time_model.get())) {
       time_config = {{"sensing_s", k->parameters().sensing_s}, {"planning_s", k->parameters().planning_s},
                      {"arm", motion->robot().parameters().name}};
@@ -149,6 +156,7 @@ int run(const EvalOptions& o) {
   config["time_model"] = o.time_model;
   config["time_model_parameters"] = time_config;
   config["bin_delays_s"] = o.bin_delays;
+  config["drop_penalty_s"] = o.drop_penalty_s;
   config["devices"] = o.devices;
   config["perception"] = o.perception ? "on" : "off";
   if (o.json_file) writeFile(*o.json_file, evaluationJson(config, all_rows).dump(2) + "\n");

@@ -50,6 +50,10 @@ TEST(EvalOptions, ParsesTheKinematicOptions) {
   EXPECT_TRUE(o.calibrate);
   EXPECT_EQ(parseEvalOptions({"--time-model", "simple"}).options.time_model, "simple");
   EXPECT_EQ(parseEvalOptions({"--devices", "twin"}).options.devices, "twin");
+  EXPECT_TRUE(parseEvalOptions({"--devices", "twin", "--perception", "on"}).options.perception);
+  EXPECT_FALSE(parseEvalOptions({}).options.perception);
+  EXPECT_EQ(parseEvalOptions({}).options.drop_penalty_s, 60.0);
+  EXPECT_EQ(parseEvalOptions({"--drop-penalty", "12.5"}).options.drop_penalty_s, 12.5);
 }
 
 TEST(EvalOptions, SceneFileReplacesTheTiers) {
@@ -89,6 +93,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArguments{{"--devices", "robot"}, "--devices: expected direct or twin, got 'robot'"},
                       BadArguments{{"--devices", "twin", "--time-model", "simple"}, "--devices twin needs"},
                       BadArguments{{"--arm", "ur10"}, "--arm: expected ur5 or ur5e, got 'ur10'"},
+                      BadArguments{{"--drop-penalty", "-1"}, "--drop-penalty: expected seconds from 0 to 3600, got '-1'"},
+                      BadArguments{{"--perception", "yes"}, "--perception: expected on or off, got 'yes'"},
+                      BadArguments{{"--perception", "on"}, "--perception on needs --devices twin"},
                       BadArguments{{"--calibrate", "--time-model", "simple"}, "--calibrate needs"},
                       BadArguments{{"--calibrate", "--scene", "a.json"}, "--calibrate runs on the paper's tiers"},
                       BadArguments{{"--tiers", "1,banquet"}, "--tiers banquet needs --time-model simple"}));
@@ -97,7 +104,8 @@ TEST(EvalOptions, HelpListsEveryOption) {
   const std::string help = evalHelpText();
   for (const char* option : {"--tiers", "--scene", "--policies", "--scenes", "--seed", "--noise",
                              "--threads", "--json", "--csv", "--help", "--time-model", "--bin-delay",
-                             "--arm", "--urdf", "--mesh-path", "--paper", "--calibrate"}) {
+                             "--arm", "--urdf", "--mesh-path", "--paper", "--calibrate", "--devices",
+                             "--perception", "--drop-penalty"}) {
     EXPECT_THAT(help, HasSubstr(option));
   }
 }
