@@ -346,11 +346,18 @@ std::pair<FoundUtensil, FoundUtensil> splitTwoDeep(const HeightMap& map, const F
     const double arch = (dims.highest_point - dims.thickness) * std::max(0.0, 1.0 - (s / half) * (s / half)) + dims.thickness;
     (heightOf(map, i) - support - arch > 0.5 * dims.thickness ? top : bottom).push_back(i);
   }
-  // Only where the bottom one shows enough of itself beside the top one do the axes part.
-  const bool apart = static_cast<double>(bottom.size()) >= p.min_bottom_share * static_cast<double>(u.cells.size()) &&
+  // Only where the bottom one shows enough of itself beside the top one do the axes part, and
+  // never further than the pair's own outline allows (both lie within it).
+  const bool shown = static_cast<double>(bottom.size()) >= p.min_bottom_share * static_cast<double>(u.cells.size()) &&
                      top.size() >= 8;
-  const double top_theta = apart ? principalAngle(map, top, u.centre) : u.theta;
-  const double bottom_theta = apart ? principalAngle(map, bottom, u.centre) : u.theta;
+  const auto offAxis = [&](double a) {
+    const double d = std::abs(wrapAxisAngle(a) - wrapAxisAngle(u.theta));
+    return std::min(d, kPi - d);
+  };
+  double top_theta = shown ? principalAngle(map, top, u.centre) : u.theta;
+  double bottom_theta = shown ? principalAngle(map, bottom, u.centre) : u.theta;
+  const bool apart = shown && offAxis(top_theta) <= p.max_pair_spread && offAxis(bottom_theta) <= p.max_pair_spread;
+  if (!apart) top_theta = bottom_theta = u.theta;
   FoundUtensil upper = describe(map, u.cells, u.centre, top_theta, true, p);
   FoundUtensil lower = describe(map, apart ? bottom : u.cells, u.centre, bottom_theta, true, p);
   if (!in_dish) {

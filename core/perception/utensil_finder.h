@@ -33,6 +33,7 @@ struct UtensilFinderParameters {
   double middle_half_length = 0.03;   // m about the centre: its arch's top
   double min_crossing_angle = 0.14;   // radians between two utensils lying in one dish
   double min_bottom_share = 0.2;      // of a two-deep pair's cells the bottom one shows, to get its own axis
+  double max_pair_spread = 0.1;       // radians either axis of a two-deep pair may lie off their common one
   double min_length = 0.08;           // m: a free utensil shows at least this much
   double reach = 0.09;                // m from a dish's centre a utensil in it extends, at most
   int angle_steps = 180;              // over [0, pi)
