@@ -29,6 +29,7 @@ add_library(busboy_core STATIC
   perception/rgbd_frame.cpp
   perception/tracker.cpp
   perception/utensil_finder.cpp
+  perception/utensil_pixels.cpp
   perception/utensil_shape.cpp
   planning/action.cpp
   planning/action_cost.cpp

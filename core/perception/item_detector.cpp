@@ -8,6 +8,7 @@
 
 #include "common/format.h"
 #include "model/stack_geometry.h"
+#include "perception/utensil_pixels.h"
 
 namespace busboy {
 namespace {
@@ -127,6 +128,32 @@ double supportOf(const std::vector<Item>& below, const TablewareDimensions& dims
 }
 bool twoDeep(const FoundUtensil& u, const std::vector<Item>& below, const TablewareDimensions& dims) {
   return u.middle_height - supportOf(below, dims) > dims.utensil.highest_point + 0.5 * dims.utensil.thickness;
+}
+
+// Fork or spoon again, from the camera's pixels, which see between a fork's tines; of that and
+// the height map's answer, the surer one stands.
+void refineVariants(const RgbdFrame& frame, std::vector<Stack>& stacks, std::vector<DetectedItem>& items,
+                    const TablewareDimensions& dims) {
+  for (Stack& stack : stacks) {
+    const std::vector<double> base = baseHeights(stack, dims);
+    std::vector<Kind> dishes;
+    for (const Item& it : stack.items) {
+      if (isDish(it.kind)) dishes.push_back(it.kind);
+    }
+    const Eigen::Vector2d centre(stack.bottom().x, stack.bottom().y);
+    const auto surface = [&](const Eigen::Vector2d& q) { return dishes.empty() ? 0.0 : dishStackSurface(dishes, (q - centre).norm(), dims); };
+    for (std::size_t level = 0; level < stack.items.size(); ++level) {
+      Item& it = stack.items[level];
+      if (it.kind != Kind::Utensil) continue;
+      const VariantFit fit = classifyFromPixels(frame, UtensilPose{{it.x, it.y}, it.theta, base[level]}, dims.utensil, surface);
+      auto found = std::find_if(items.begin(), items.end(), [&](const DetectedItem& d) { return d.item.id == it.id; });
+      // The surer of the two answers.
+      if (found == items.end() || fit.confidence <= found->variant_confidence) continue;
+      it.variant = fit.variant;
+      found->item.variant = fit.variant;
+      found->variant_confidence = fit.confidence;
+    }
+  }
 }
 
 // The unexplained blobs among `cells`, each large enough to matter, described.
@@ -283,6 +310,7 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
     add(stack, utensilItem(u, dims.utensil, 0.0, 0));
     stacks.push_back(std::move(stack));
   }
+  refineVariants(frame, stacks, out.items, dims);
   out.unexplained = describeLeftovers(map, leftover, p);
   out.state = TableState(cell.table, std::move(stacks), dims);
   return out;

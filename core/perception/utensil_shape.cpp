@@ -11,7 +11,7 @@ double lerp(double s, double s0, double s1, double w0, double w1) { return w0 + 
 
 }  // namespace
 
-double utensilWidthAt(UtensilVariant variant, double s) {
+double utensilWidthAt(UtensilVariant variant, double s, WidthKind kind) {
   if (s < -0.085 || s > 0.085) return 0.0;
   if (variant == UtensilVariant::Spoon) {
     const double e = (s - 0.06) / 0.025;
@@ -23,7 +23,9 @@ double utensilWidthAt(UtensilVariant variant, double s) {
   if (s <= 0.01) return lerp(s, -0.085, 0.01, 0.010, 0.012);
   if (s <= 0.03) return lerp(s, 0.01, 0.03, 0.012, 0.018);
   if (s <= 0.045) return 0.018;
-  return 0.0165;  // four tines 4.5 mm apart: gaps narrower than a height-map cell
+  // Four tines 4.5 mm apart, 3 mm wide at the neck and 2.5 mm at the tips: the gaps are
+  // narrower than a height-map cell, which sees their outline.
+  return kind == WidthKind::Outline ? 0.0165 : lerp(s, 0.045, 0.085, 0.012, 0.010);
 }
 
 void WidthProfile::add(double s, double area) {
@@ -32,7 +34,7 @@ void WidthProfile::add(double s, double area) {
   area_[static_cast<std::size_t>(b)] += area;
 }
 
-VariantFit classifyVariant(const WidthProfile& profile) {
+VariantFit classifyVariant(const WidthProfile& profile, WidthKind kind) {
   double errors[2][2];  // [variant][head towards +s]
   for (int v = 0; v < 2; ++v) {
     for (int dir = 0; dir < 2; ++dir) {
@@ -43,7 +45,7 @@ VariantFit classifyVariant(const WidthProfile& profile) {
       for (int b = 0; b < WidthProfile::kBins; ++b) {
         const double s = WidthProfile::binCentre(b);
         if (std::abs(s) > kShapeHalfLength || !profile.inView(b)) continue;
-        const double d = profile.width(b) - utensilWidthAt(variant, dir == 1 ? s : -s);
+        const double d = profile.width(b) - utensilWidthAt(variant, dir == 1 ? s : -s, kind);
         sum_d += d;
         sum_d2 += d * d;
         ++n;

@@ -10,8 +10,12 @@
 
 namespace busboy {
 
+// What a width measures: the outline (gaps between tines filled, as a 2 mm height map sees it)
+// or the material (the tines alone, as the camera's 1.3 mm pixels see them).
+enum class WidthKind { Outline, Material };
+
 // Width (m) of a utensil at s (m along its axis from its centre, the head towards +s).
-double utensilWidthAt(UtensilVariant variant, double s);
+double utensilWidthAt(UtensilVariant variant, double s, WidthKind kind = WidthKind::Outline);
 
 // Half the length a whole utensil shows in the height map (m): all of it, its tips included.
 inline constexpr double kVisibleHalfLength = 0.0845;
@@ -55,6 +59,6 @@ struct VariantFit {
 
 // The shape (either way round) whose widths, less a common offset (the height map widens every
 // edge by part of a cell), are closest to the profile's over the bins in view.
-VariantFit classifyVariant(const WidthProfile& profile);
+VariantFit classifyVariant(const WidthProfile& profile, WidthKind kind = WidthKind::Outline);
 
 }  // namespace busboy

@@ -99,7 +99,7 @@ TEST_F(ItemDetectorTest, FindsUtensilsLyingInDishes) {
        {test::cup("cup-1", 0.18, 0.1), test::spoon("spoon-2", 0.18, 0.1, 2.6)},
        {test::bowl("bowl-2", 0.0, -0.15), test::cup("cup-2", 0.0, -0.15), test::fork("fork-2", 0.0, -0.15, 1.0)}});
   const Detection d = detectItems(shoot(truth, 5));
-  // Kinds and order bottom to top; fork or spoon is not always clear when half of it is hidden.
+  // Kinds and order bottom to top.
   const auto kinds = [&](double x, double y) {
     std::string s = stackAt(d, x, y);
     for (const char* v : {"fork", "spoon"}) {
@@ -110,6 +110,10 @@ TEST_F(ItemDetectorTest, FindsUtensilsLyingInDishes) {
   EXPECT_EQ(kinds(-0.15, 0.1), "bowl+utensil+utensil");
   EXPECT_EQ(kinds(0.18, 0.1), "cup+utensil");
   EXPECT_EQ(kinds(0.0, -0.15), "bowl+cup+utensil");
+  // The camera's pixels see between the fork's tines even in a bowl.
+  EXPECT_EQ(stackAt(d, -0.15, 0.1), "bowl+fork+spoon");
+  EXPECT_EQ(stackAt(d, 0.18, 0.1), "cup+spoon");
+  EXPECT_EQ(stackAt(d, 0.0, -0.15), "bowl+cup+fork");
   for (const DetectedItem& it : d.items) {
     if (it.item.kind != Kind::Utensil) continue;
     double best = std::numbers::pi;

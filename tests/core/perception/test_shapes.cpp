@@ -61,6 +61,10 @@ TEST(UtensilShape, ASpoonHasAWaistWhereAForkIsFullWidth) {
   EXPECT_NEAR(utensilWidthAt(UtensilVariant::Fork, 0.038), 0.018, 1e-12);
   EXPECT_LT(utensilWidthAt(UtensilVariant::Spoon, 0.038), 0.01);
   EXPECT_EQ(utensilWidthAt(UtensilVariant::Fork, 0.09), 0.0);
+  // The camera's pixels see the tines' material, the height map their outline.
+  EXPECT_NEAR(utensilWidthAt(UtensilVariant::Fork, 0.065, WidthKind::Material), 0.011, 1e-12);
+  EXPECT_NEAR(utensilWidthAt(UtensilVariant::Fork, 0.065, WidthKind::Outline), 0.0165, 1e-12);
+  EXPECT_EQ(utensilWidthAt(UtensilVariant::Spoon, 0.06, WidthKind::Material), utensilWidthAt(UtensilVariant::Spoon, 0.06));
 }
 
 DishRing ring(Kind kind, double x, double lip) {
