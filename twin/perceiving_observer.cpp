@@ -4,52 +4,6 @@
 #include "planning/nominal_outcome.h"
 
 namespace busboy {
-namespace {
-
-// The action with every item id it names passed through `rename`; nullopt if one has no name.
-template <typename Rename>
-std::optional<Action> renamed(const Action& action, Rename&& rename) {
-  bool ok = true;
-  const auto one = [&](std::string& id) {
-    const std::optional<std::string> to = rename(id);
-    if (to) {
-      id = *to;
-    } else {
-      ok = false;
-    }
-  };
-  const auto grasp = [&](Grasp& g) {
-    for (std::string& id : g.targets) one(id);
-  };
-  const auto pull = [&](Pull& p) {
-    one(p.moved);
-    one(p.toward);
-  };
-  const auto stack = [&](StackMove& s) {
-    one(s.moved);
-    one(s.onto);
-  };
-  Action out = action;
-  std::visit(
-      [&](auto& a) {
-        using T = std::decay_t<decltype(a)>;
-        if constexpr (std::is_same_v<T, Grasp>) grasp(a);
-        if constexpr (std::is_same_v<T, Pull>) pull(a);
-        if constexpr (std::is_same_v<T, StackMove>) stack(a);
-        if constexpr (std::is_same_v<T, PullGrasp>) {
-          pull(a.pull);
-          grasp(a.grasp);
-        }
-        if constexpr (std::is_same_v<T, StackGrasp>) {
-          stack(a.stack);
-          grasp(a.grasp);
-        }
-      },
-      out);
-  return ok ? std::optional<Action>(std::move(out)) : std::nullopt;
-}
-
-}  // namespace
 
 PerceivingObserver::PerceivingObserver(CameraRig& rig, const CellParameters& cell, const DetectorParameters& detector,
                                        const TrackerParameters& tracker)
@@ -69,7 +23,7 @@ TableState PerceivingObserver::observe(const TableState& truth, Rng& rng) {
 }
 
 std::optional<Action> PerceivingObserver::ground(const Action& decided, const TableState& /*truth*/) {
-  std::optional<Action> out = renamed(decided, [&](const std::string& id) -> std::optional<std::string> {
+  std::optional<Action> out = withItemIds(decided, [&](const std::string& id) -> std::optional<std::string> {
     const auto it = to_truth_.find(id);
     if (it == to_truth_.end()) return std::nullopt;
     return it->second;
@@ -80,6 +34,14 @@ std::optional<Action> PerceivingObserver::ground(const Action& decided, const Ta
 
 void PerceivingObserver::acted(const Action& decided, const TableState& observed) {
   expected_ = applyNominal(observed, decided);
+}
+
+std::function<std::unique_ptr<StateObserver>()> perceivingObservers(const CameraRigOptions& rig) {
+  return [rig]() -> std::unique_ptr<StateObserver> {
+    thread_local std::unique_ptr<CameraRig> camera;
+    if (!camera) camera = std::make_unique<CameraRig>(rig);
+    return std::make_unique<PerceivingObserver>(*camera);
+  };
 }
 
 }  // namespace busboy

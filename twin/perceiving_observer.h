@@ -10,7 +10,9 @@
 // it (a phantom) grasps nothing.
 #pragma once
 
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -50,5 +52,10 @@ class PerceivingObserver final : public StateObserver {
   std::map<std::string, std::string> to_truth_;  // perceived id -> true id, from the last frame
   PerceptionCounts counts_;
 };
+
+// Makes a perceiving observer per episode for batch evaluation (EvaluationSettings::observers),
+// each looking through the camera of its thread, which is made on the thread's first episode
+// (each holds a GL context) and kept for the thread's life.
+std::function<std::unique_ptr<StateObserver>()> perceivingObservers(const CameraRigOptions& rig = {});
 
 }  // namespace busboy

@@ -2,34 +2,11 @@
 
 #include <set>
 
+#include "cli/lists.h"
 #include "cli/numbers.h"
 #include "planning/policy.h"
 
 namespace busboy {
-namespace {
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> parts;
-  std::string current;
-  for (const char c : text) {
-    if (c == ',') {
-      parts.push_back(current);
-      current.clear();
-    } else {
-      current += c;
-    }
-  }
-  parts.push_back(current);
-  return parts;
-}
-
-std::string tierList() {
-  std::string names;
-  for (const Tier t : allTiers()) names += (names.empty() ? "" : ", ") + std::string(toString(t));
-  return names;
-}
-
-}  // namespace
 
 std::string evalHelpText() {
   return "Usage: busboy-eval [options]\n"
@@ -105,16 +82,10 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
       if (!v) return fail(arg + " needs a value (see --help)");
       if (arg == "--tiers") {
         tiers_given = true;
-        o.tiers.clear();
-        if (*v == "all") {
-          o.tiers.assign(allTiers().begin(), allTiers().end());
-        } else {
-          for (const std::string& name : splitList(*v)) {
-            const auto tier = parseTier(name);
-            if (!tier) return fail("--tiers: unknown tier '" + name + "' (expected all or " + tierList() + ")");
-            o.tiers.push_back(*tier);
-          }
-        }
+        std::string error;
+        const auto tiers = parseTierList("--tiers", *v, error);
+        if (!tiers) return fail(error);
+        o.tiers = *tiers;
       } else if (arg == "--policies") {
         o.policies.clear();
         std::set<std::string> seen;

@@ -89,16 +89,11 @@ int run(const EvalOptions& o) {
   if (o.calibrate) return calibrate(o, sets, model, motion, settings);
 
   if (o.perception) {
-    // One camera per worker thread (each holds a GL context), made on the thread's first episode.
     CameraRigOptions rig;
     rig.arm = o.arm;
     if (o.urdf_file) rig.urdf = *o.urdf_file;
     rig.mesh_paths.assign(o.mesh_paths.begin(), o.mesh_paths.end());
-    settings.observers = [rig]() -> std::unique_ptr<StateObserver> {
-      thread_local std::unique_ptr<CameraRig> camera;
-      if (!camera) camera = std::make_unique<CameraRig>(rig);
-      return std::make_unique<PerceivingObserver>(*camera);
-    };
+    settings.observers = perceivingObservers(rig);
   }
   const bool show_progress = o.progress && isatty(STDERR_FILENO);
   std::vector<EvaluationRow> all_rows;

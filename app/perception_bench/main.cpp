@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "camera_rig.h"
+#include "cli/lists.h"
 #include "cli/numbers.h"
 #include "common/format.h"
 #include "perception/detection_score.h"
@@ -74,19 +75,10 @@ std::optional<Options> parse(const std::vector<std::string>& args, int& status) 
     if (i + 1 >= args.size()) return fail(a + " needs a value");
     const std::string& v = args[++i];
     if (a == "--tiers") {
-      o.tiers.clear();
-      if (v == "all") {
-        o.tiers.assign(allTiers().begin(), allTiers().end());
-        continue;
-      }
-      std::size_t start = 0;
-      while (start <= v.size()) {
-        const std::size_t comma = std::min(v.find(',', start), v.size());
-        const auto tier = parseTier(v.substr(start, comma - start));
-        if (!tier) return fail("--tiers: unknown tier '" + v.substr(start, comma - start) + "'");
-        o.tiers.push_back(*tier);
-        start = comma + 1;
-      }
+      std::string error;
+      const auto tiers = parseTierList("--tiers", v, error);
+      if (!tiers) return fail(error);
+      o.tiers = *tiers;
     } else if (a == "--scenes") {
       if (!parseNumber(v, o.scenes) || o.scenes < 1) return fail("--scenes: expected a positive integer, got '" + v + "'");
     } else if (a == "--seed") {

@@ -22,6 +22,10 @@ std::string_view toString(UtensilVariant variant) {
   return "unknown";
 }
 
+std::string_view typeName(const Item& item) {
+  return item.kind == Kind::Utensil ? toString(item.variant) : toString(item.kind);
+}
+
 std::optional<Kind> parseKind(std::string_view name) {
   if (name == "cup") return Kind::Cup;
   if (name == "bowl") return Kind::Bowl;

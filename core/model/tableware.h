@@ -33,6 +33,9 @@ struct Item {
   friend bool operator==(const Item&, const Item&) = default;
 };
 
+// What an item is, as ids and the console name it: "cup", "bowl", "fork" or "spoon".
+std::string_view typeName(const Item& item);
+
 // The radius the paper's stability rule compares (r_a <= r_b): rim radius for dishes, the
 // utensil's width for utensils (the paper's r_u).
 double stackingRadius(Kind kind, const TablewareDimensions& dims);

@@ -26,7 +26,7 @@ std::vector<Placed> placedItems(const TableState& s) {
 }
 
 std::string name(const Item& it) {
-  return std::string(it.kind == Kind::Utensil ? toString(it.variant) : toString(it.kind));
+  return std::string(typeName(it));
 }
 
 std::string composition(const Stack& s) {

@@ -186,7 +186,7 @@ void nameByKind(Detection& detection) {
   std::map<std::string, int> counts;
   std::map<std::string, std::string> renamed;
   for (DetectedItem& found : detection.items) {
-    const std::string prefix(found.item.kind == Kind::Utensil ? toString(found.item.variant) : toString(found.item.kind));
+    const std::string prefix(typeName(found.item));
     const std::string id = prefix + "-" + std::to_string(++counts[prefix]);
     renamed[found.item.id] = id;
     found.item.id = id;

@@ -9,10 +9,7 @@
 namespace busboy {
 namespace {
 
-std::string prefix(const Item& item) {
-  if (item.kind == Kind::Utensil) return std::string(toString(item.variant));
-  return std::string(toString(item.kind));
-}
+std::string prefix(const Item& item) { return std::string(typeName(item)); }
 
 // The number after the last '-' of an id like "cup-12", or 0.
 int serial(const std::string& id) {

@@ -61,4 +61,41 @@ const Grasp* finalGrasp(const Action& action) {
   return nullptr;
 }
 
+std::optional<Action> withItemIds(const Action& action,
+                                  const std::function<std::optional<std::string>(const std::string&)>& rename) {
+  bool ok = true;
+  const auto one = [&](std::string& id) {
+    if (const std::optional<std::string> to = rename(id)) {
+      id = *to;
+    } else {
+      ok = false;
+    }
+  };
+  const auto grasp = [&](Grasp& g) {
+    for (std::string& id : g.targets) one(id);
+  };
+  const auto pull = [&](Pull& p) {
+    one(p.moved);
+    one(p.toward);
+  };
+  const auto stack = [&](StackMove& s) {
+    one(s.moved);
+    one(s.onto);
+  };
+  Action out = action;
+  if (auto* g = std::get_if<Grasp>(&out)) grasp(*g);
+  if (auto* p = std::get_if<Pull>(&out)) pull(*p);
+  if (auto* s = std::get_if<StackMove>(&out)) stack(*s);
+  if (auto* pg = std::get_if<PullGrasp>(&out)) {
+    pull(pg->pull);
+    grasp(pg->grasp);
+  }
+  if (auto* sg = std::get_if<StackGrasp>(&out)) {
+    stack(sg->stack);
+    grasp(sg->grasp);
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
 }  // namespace busboy

@@ -6,6 +6,8 @@
 // above it, so a grasp of a stack's bottom item lifts the whole stack.
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -82,5 +84,9 @@ std::string_view actionName(const Action& action);
 std::string describe(const Action& action);
 // The grasp that carries items to the bin at the end of the action, if any.
 const Grasp* finalGrasp(const Action& action);
+// The action with every item id it names passed through `rename` (the perceived items of a
+// decision as the true ones they are, for one); nullopt when `rename` has no name for one.
+std::optional<Action> withItemIds(const Action& action,
+                                  const std::function<std::optional<std::string>(const std::string&)>& rename);
 
 }  // namespace busboy

@@ -34,7 +34,7 @@ double axisError(double a, double b) {
 std::string names(const Stack& s) {
   std::string out;
   for (const Item& it : s.items) {
-    out += (out.empty() ? "" : "+") + std::string(it.kind == Kind::Utensil ? toString(it.variant) : toString(it.kind));
+    out += (out.empty() ? "" : "+") + std::string(typeName(it));
   }
   return out;
 }

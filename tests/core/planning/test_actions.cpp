@@ -190,5 +190,26 @@ TEST_F(ActionsTest, IsAllowedRejectsUnknownIds) {
   EXPECT_FALSE(isAllowed(Action{none}, scene, model()));
 }
 
+TEST(ActionIds, EveryIdOfACompoundActionIsRenamedOrNoneIs) {
+  StackGrasp sg;
+  sg.stack.moved = "a";
+  sg.stack.onto = "b";
+  sg.grasp.targets = {"b", "c"};
+  const auto rename = [](const std::string& id) -> std::optional<std::string> {
+    if (id == "x") return std::nullopt;
+    return "true-" + id;
+  };
+  const std::optional<Action> out = withItemIds(Action{sg}, rename);
+  ASSERT_TRUE(out.has_value());
+  const auto& renamed = std::get<StackGrasp>(*out);
+  EXPECT_EQ(renamed.stack.moved, "true-a");
+  EXPECT_EQ(renamed.stack.onto, "true-b");
+  EXPECT_EQ(renamed.grasp.targets, (std::vector<std::string>{"true-b", "true-c"}));
+  Pull pull;
+  pull.moved = "a";
+  pull.toward = "x";
+  EXPECT_FALSE(withItemIds(Action{pull}, rename).has_value());
+}
+
 }  // namespace
 }  // namespace busboy
