@@ -1,22 +1,34 @@
 # The executables. Option parsing lives in small libraries so that tests can reach it.
+find_package(CLI11 CONFIG REQUIRED)
+
+# What every tool's options share: CLI11 reads the line, the project words what is wrong. CLI11 is
+# only included by cli/command_line.cpp, so it stays a private dependency.
+add_library(busboy_cli STATIC cli/command_line.cpp cli/value_readers.cpp)
+target_include_directories(busboy_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(busboy_cli PUBLIC busboy::core PRIVATE CLI11::CLI11 busboy_warnings)
+
 add_library(busboy_eval_cli STATIC eval/eval_options.cpp)
-target_include_directories(busboy_eval_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(busboy_eval_cli PUBLIC busboy::core PRIVATE busboy_warnings)
+target_link_libraries(busboy_eval_cli PUBLIC busboy_cli busboy::core PRIVATE busboy_warnings)
 
 add_executable(busboy-eval eval/main.cpp)
 target_link_libraries(busboy-eval PRIVATE busboy_eval_cli busboy::twin busboy::core busboy_warnings)
 target_compile_definitions(busboy-eval PRIVATE BUSBOY_VERSION="${PROJECT_VERSION}")
 
 add_library(busboy_render_cli STATIC render/render_options.cpp)
-target_include_directories(busboy_render_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(busboy_render_cli PUBLIC busboy::core PRIVATE busboy_warnings)
+target_link_libraries(busboy_render_cli PUBLIC busboy_cli busboy::core PRIVATE busboy_warnings)
 
 add_executable(busboy-render render/main.cpp)
 target_link_libraries(busboy-render PRIVATE busboy_render_cli busboy::twin busboy::core busboy_warnings)
 
+add_library(busboy_detect_cli STATIC detect/detect_options.cpp)
+target_link_libraries(busboy_detect_cli PUBLIC busboy_cli PRIVATE busboy_warnings)
+
 add_executable(busboy-detect detect/main.cpp)
-target_link_libraries(busboy-detect PRIVATE busboy::core opencv_core opencv_imgcodecs opencv_imgproc busboy_warnings)
+target_link_libraries(busboy-detect PRIVATE busboy_detect_cli busboy::core opencv_core opencv_imgcodecs
+                      opencv_imgproc busboy_warnings)
+
+add_library(busboy_bench_cli STATIC perception_bench/bench_options.cpp)
+target_link_libraries(busboy_bench_cli PUBLIC busboy_cli busboy::core PRIVATE busboy_warnings)
 
 add_executable(busboy-perception-bench perception_bench/main.cpp)
-target_link_libraries(busboy-perception-bench PRIVATE busboy::twin busboy::core busboy_warnings)
-target_include_directories(busboy-perception-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(busboy-perception-bench PRIVATE busboy_bench_cli busboy::twin busboy::core busboy_warnings)

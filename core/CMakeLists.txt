@@ -1,66 +1,85 @@
-# busboy::core — the Qt-free, OSG-free planning core.
-add_library(busboy_core STATIC
-  common/check.cpp
-  common/format.cpp
-  common/log.cpp
-  common/rng.cpp
-  devices/devices.cpp
-  execution/action_executor.cpp
-  kinematics/cell_motion.cpp
-  kinematics/inverse_kinematics.cpp
-  kinematics/moves.cpp
-  kinematics/robot_model.cpp
-  kinematics/trapezoid.cpp
-  kinematics/ur_parameters.cpp
-  kinematics/urdf_robot.cpp
-  model/cell_parameters.cpp
-  model/footprint.cpp
-  model/scene_file.cpp
-  model/scene_validation.cpp
-  model/stack_geometry.cpp
-  model/table_state.cpp
-  model/tableware.cpp
-  model/vec.cpp
-  perception/circle_fit.cpp
-  perception/detection_score.cpp
-  perception/dish_finder.cpp
-  perception/height_map.cpp
-  perception/item_detector.cpp
-  perception/rgbd_frame.cpp
-  perception/tracker.cpp
-  perception/utensil_finder.cpp
-  perception/utensil_pixels.cpp
-  perception/utensil_shape.cpp
-  planning/action.cpp
-  planning/action_cost.cpp
-  planning/clearing_planner.cpp
-  planning/consolidate_policy.cpp
-  planning/grasp_candidates.cpp
-  planning/nominal_outcome.cpp
-  planning/planning_model.cpp
-  planning/policies.cpp
-  planning/rules.cpp
-  planning/rules_check.cpp
-  planning/trip_candidates.cpp
-  scenario/banquet.cpp
-  scenario/tiers.cpp
-  sim/calibration.cpp
-  sim/episode.cpp
-  sim/device_runner.cpp
-  sim/evaluation.cpp
-  sim/kinematic_time_model.cpp
-  sim/outcome_simulator.cpp
-  sim/paper_table.cpp
-  sim/report.cpp
-  sim/time_model.cpp
-  sim/time_model_cost.cpp
-)
-add_library(busboy::core ALIAS busboy_core)
-target_include_directories(busboy_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(busboy_core
-  PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE busboy_warnings Threads::Threads urdfdom::urdfdom_model opencv_core opencv_imgcodecs
-          opencv_imgproc)
+# busboy::core — the Qt-free, OSG-free core, one static library per layer.
+#
+# Each layer sees only its own headers and those of the layers it links: its include path is a
+# folder of the build tree holding one link, named after the layer, to its sources. A header of a
+# layer it does not link is not on its path at all, so an include against the direction of
+# dependencies fails to compile instead of slipping in.
+#
+#   common <- model <- scenario, kinematics, planning, perception, devices
+#   kinematics, planning, devices <- execution <- run (+ perception) <- sim (+ scenario)
+set(busboy_layer_root ${CMAKE_CURRENT_BINARY_DIR}/layers)
+
+# busboy_layer(NAME SOURCES ... [PUBLIC deps...] [PRIVATE deps...])
+function(busboy_layer name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;PUBLIC;PRIVATE")
+  set(target busboy_${name})
+  add_library(${target} STATIC ${arg_SOURCES})
+  add_library(busboy::${name} ALIAS ${target})
+  set(include_root ${busboy_layer_root}/${name})
+  file(MAKE_DIRECTORY ${include_root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${include_root}/${name} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${include_root})
+  target_link_libraries(${target} PUBLIC ${arg_PUBLIC} PRIVATE busboy_warnings ${arg_PRIVATE})
+endfunction()
+
+busboy_layer(common
+  SOURCES common/check.cpp common/format.cpp common/log.cpp common/rng.cpp
+  PRIVATE Threads::Threads)
+
+busboy_layer(model
+  SOURCES model/camera_frame.cpp model/cell_parameters.cpp model/footprint.cpp model/scene_file.cpp
+          model/scene_validation.cpp model/stack_geometry.cpp model/table_state.cpp model/tableware.cpp
+          model/vec.cpp
+  PUBLIC busboy::common nlohmann_json::nlohmann_json Eigen3::Eigen)
+
+busboy_layer(scenario
+  SOURCES scenario/banquet.cpp scenario/tiers.cpp
+  PUBLIC busboy::model)
+
+busboy_layer(kinematics
+  SOURCES kinematics/inverse_kinematics.cpp kinematics/moves.cpp kinematics/robot_model.cpp
+          kinematics/trapezoid.cpp kinematics/ur_parameters.cpp kinematics/urdf_robot.cpp
+  PUBLIC busboy::model
+  PRIVATE urdfdom::urdfdom_model Threads::Threads)
 # Where the URDF and meshes are found when BUSBOY_RESOURCES is not set.
 set_source_files_properties(kinematics/urdf_robot.cpp PROPERTIES
   COMPILE_DEFINITIONS "BUSBOY_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")
+
+busboy_layer(planning
+  SOURCES planning/action.cpp planning/action_cost.cpp planning/clearing_planner.cpp
+          planning/consolidate_policy.cpp planning/grasp_candidates.cpp planning/nominal_outcome.cpp
+          planning/planning_model.cpp planning/policies.cpp planning/rules.cpp planning/rules_check.cpp
+          planning/trip_candidates.cpp
+  PUBLIC busboy::model)
+
+busboy_layer(perception
+  SOURCES perception/circle_fit.cpp perception/detection_score.cpp perception/dish_finder.cpp
+          perception/height_map.cpp perception/item_detector.cpp perception/rgbd_frame.cpp
+          perception/tracker.cpp perception/utensil_finder.cpp perception/utensil_pixels.cpp
+          perception/utensil_shape.cpp
+  PUBLIC busboy::model
+  PRIVATE opencv_core opencv_imgcodecs opencv_imgproc)
+
+busboy_layer(devices
+  SOURCES devices/devices.cpp
+  PUBLIC busboy::model)
+
+busboy_layer(execution
+  SOURCES execution/action_executor.cpp execution/cell_motion.cpp execution/execution_control.cpp
+  PUBLIC busboy::devices busboy::kinematics busboy::planning)
+
+busboy_layer(run
+  SOURCES run/clearing_run.cpp run/run_metrics.cpp run/run_state.cpp run/table_perceiver.cpp
+  PUBLIC busboy::execution busboy::perception)
+
+busboy_layer(sim
+  SOURCES sim/calibration.cpp sim/episode.cpp sim/evaluation.cpp sim/kinematic_time_model.cpp
+          sim/outcome_simulator.cpp sim/paper_table.cpp sim/report.cpp sim/simulated_cell.cpp
+          sim/simulated_devices.cpp sim/time_model.cpp sim/time_model_cost.cpp
+  PUBLIC busboy::run busboy::scenario
+  PRIVATE Threads::Threads)
+
+# Everything above the core links the whole of it.
+add_library(busboy_core INTERFACE)
+add_library(busboy::core ALIAS busboy_core)
+target_link_libraries(busboy_core INTERFACE busboy::sim)

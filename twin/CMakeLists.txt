@@ -11,12 +11,10 @@ add_library(busboy_twin STATIC
   headless_gl.cpp
   mesh_library.cpp
   offscreen_renderer.cpp
-  perceiving_observer.cpp
   scene_overlays.cpp
   simulated_camera.cpp
-  simulated_devices.cpp
   twin_camera.cpp
-  twin_runner.cpp
+  twin_cells.cpp
 )
 add_library(busboy::twin ALIAS busboy_twin)
 target_include_directories(busboy_twin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

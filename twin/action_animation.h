@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cell_scene.h"
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 #include "sim/outcome_simulator.h"
 
 namespace busboy {

@@ -1,6 +1,6 @@
 #include "camera_rig.h"
 
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 
 namespace busboy {
 
@@ -18,7 +18,11 @@ CameraRig::~CameraRig() = default;
 
 RgbdFrame CameraRig::shoot(const TableState& truth, Rng& rng) {
   scene_->setTable(truth);
-  return camera_->capture(*scene_, rng, &truth);
+  return camera_->capture(*scene_, rng);
+}
+
+std::shared_ptr<TwinCamera> CameraRig::camera(std::uint64_t seed) {
+  return std::make_shared<TwinCamera>(*scene_, *camera_, seed);
 }
 
 }  // namespace busboy

@@ -12,6 +12,7 @@
 #include "kinematics/urdf_robot.h"
 #include "model/table_state.h"
 #include "simulated_camera.h"
+#include "twin_camera.h"
 
 namespace busboy {
 
@@ -32,8 +33,11 @@ class CameraRig {
   CameraRig& operator=(CameraRig&&) = delete;
   ~CameraRig();
 
-  // The frame of `truth` (carried in it as its truth), with noise drawn from `rng`.
+  // The frame of `truth`, with noise drawn from `rng`.
   RgbdFrame shoot(const TableState& truth, Rng& rng);
+  // The rig as a Camera device, its noise seeded with `seed`; it shows what setTruth last set.
+  // The rig must outlive it.
+  std::shared_ptr<TwinCamera> camera(std::uint64_t seed);
 
  private:
   std::unique_ptr<CellScene> scene_;

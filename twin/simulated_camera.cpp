@@ -31,7 +31,7 @@ RenderedImage SimulatedCamera::renderRaw(const CellScene& scene) {
                           pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_), kCellMask);
 }
 
-RgbdFrame SimulatedCamera::capture(const CellScene& scene, Rng& rng, const TableState* truth) {
+RgbdFrame SimulatedCamera::capture(const CellScene& scene, Rng& rng) {
   RenderedImage image = renderRaw(scene);
   RgbdFrame frame;
   frame.intrinsics = intrinsics_;
@@ -64,7 +64,7 @@ RgbdFrame SimulatedCamera::capture(const CellScene& scene, Rng& rng, const Table
       c = static_cast<std::uint8_t>(std::clamp(c + next_normal() * noise_.colour_sigma + 0.5, 0.0, 255.0));
     }
   }
-  if (truth) frame.truth = *truth;
+  frame.captured_at = std::chrono::steady_clock::now();
   return frame;
 }
 

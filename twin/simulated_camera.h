@@ -30,8 +30,8 @@ class SimulatedCamera {
   SimulatedCamera& operator=(SimulatedCamera&&) = delete;
   ~SimulatedCamera() = default;
 
-  // Renders and reads back a frame; `truth` (if given) is stored with it.
-  RgbdFrame capture(const CellScene& scene, Rng& rng, const TableState* truth = nullptr);
+  // Renders and reads back a frame, stamped with the time of capture.
+  RgbdFrame capture(const CellScene& scene, Rng& rng);
   // The render and read-back alone (no conversion), for timing.
   RenderedImage renderRaw(const CellScene& scene);
 

@@ -1,8 +1,7 @@
 // Comma-separated lists on the command line, shared by the tools: the items as written, and the
-// tiers they name.
+// names of the tiers they may hold (read by cli::tiers() in cli/value_readers.h).
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,22 +30,6 @@ inline std::string tierList() {
   std::string names;
   for (const Tier t : allTiers()) names += (names.empty() ? "" : ", ") + std::string(toString(t));
   return names;
-}
-
-// "all" or tiers by name; nullopt with `error` set (naming the option) for an unknown one.
-inline std::optional<std::vector<Tier>> parseTierList(const std::string& option, const std::string& text,
-                                                      std::string& error) {
-  if (text == "all") return std::vector<Tier>(allTiers().begin(), allTiers().end());
-  std::vector<Tier> tiers;
-  for (const std::string& name : splitList(text)) {
-    const auto tier = parseTier(name);
-    if (!tier) {
-      error = option + ": unknown tier '" + name + "' (expected all or " + tierList() + ")";
-      return std::nullopt;
-    }
-    tiers.push_back(*tier);
-  }
-  return tiers;
 }
 
 }  // namespace busboy

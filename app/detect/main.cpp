@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "detect/detect_options.h"
 #include "model/scene_file.h"
 #include "model/stack_geometry.h"
 #include "perception/item_detector.h"
@@ -18,25 +18,6 @@
 namespace {
 
 using namespace busboy;
-
-constexpr const char* kHelp =
-    "Usage: busboy-detect FRAME_DIR [--json FILE] [--annotate FILE]\n"
-    "\n"
-    "Detects cups, bowls, utensils and stacks of them in a frame folder (color.png, depth.png,\n"
-    "camera.json) and prints the table state in the scene file format: x, y the centre of each\n"
-    "item's footprint and theta a utensil's axis, in the table frame. What it cannot explain\n"
-    "goes to standard error.\n"
-    "  --json FILE      write the scene file to FILE instead of standard output\n"
-    "  --annotate FILE  write the colour image with the detections drawn (PNG): rims, utensil\n"
-    "                   boxes and axes, grasp points, ids with confidence, what is unexplained\n"
-    "  -h, --help       this help\n"
-    "Exit status: 0, 1 when the frame cannot be read, 2 for bad options.\n";
-
-struct Options {
-  std::string frame;
-  std::optional<std::string> json;
-  std::optional<std::string> annotate;
-};
 
 cv::Point pixel(const RgbdFrame& frame, double x, double y, double z) {
   const auto p = projectToPixel(frame.intrinsics, frame.camera_to_table, Eigen::Vector3d(x, y, z));
@@ -97,32 +78,16 @@ void annotate(const RgbdFrame& frame, const Detection& d, const std::string& fil
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  Options o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "-h" || args[i] == "--help") {
-      std::cout << kHelp;
-      return 0;
-    }
-    if (args[i] == "--json" || args[i] == "--annotate") {
-      if (i + 1 >= args.size()) {
-        std::cerr << "busboy-detect: " << args[i] << " needs a value (see --help)\n";
-        return 2;
-      }
-      const bool json = args[i] == "--json";
-      const std::string value = args[++i];
-      (json ? o.json : o.annotate) = value;
-    } else if (args[i].rfind("-", 0) == 0 || !o.frame.empty()) {
-      std::cerr << "busboy-detect: unknown argument '" << args[i] << "' (see --help)\n";
-      return 2;
-    } else {
-      o.frame = args[i];
-    }
-  }
-  if (o.frame.empty()) {
-    std::cerr << "busboy-detect: a frame folder is required (see --help)\n";
+  const DetectParse parsed = parseDetectOptions(std::vector<std::string>(argv + 1, argv + argc));
+  if (!parsed.error.empty()) {
+    std::cerr << "busboy-detect: " << parsed.error << "\n";
     return 2;
   }
+  if (parsed.options.help) {
+    std::cout << detectHelpText();
+    return 0;
+  }
+  const DetectOptions& o = parsed.options;
   try {
     const RgbdFrame frame = readFrame(o.frame);
     Detection d = detectItems(frame);

@@ -1,9 +1,7 @@
 #include "eval/eval_options.h"
 
-#include <set>
-
+#include "cli/command_line.h"
 #include "cli/lists.h"
-#include "cli/numbers.h"
 #include "planning/policy.h"
 
 namespace busboy {
@@ -53,104 +51,35 @@ std::string evalHelpText() {
 EvalParse parseEvalOptions(const std::vector<std::string>& args) {
   EvalParse result;
   EvalOptions& o = result.options;
-  bool tiers_given = false;
+  cli::CommandLine line(o.help);
+  line.flag("--version", o.version);
+  line.flag("--no-progress", o.progress, false);
+  line.flag("--calibrate", o.calibrate);
+  line.flag("--paper", o.paper);
+  line.option("--tiers", o.tiers, cli::tiers());
+  line.option("--scene", o.scene_file);
+  line.option("--policies", o.policies, cli::distinctNames("policy", policyNames()));
+  line.option("--scenes", o.scenes, cli::count(1));
+  line.option("--seed", o.seed, cli::seed());
+  line.option("--noise", o.noise, cli::onOff());
+  line.option("--threads", o.threads, cli::count(1));
+  line.option("--time-model", o.time_model, cli::oneOf({"kinematic", "simple"}));
+  line.option("--bin-delay", o.bin_delays, cli::listOf(cli::seconds(3600)));
+  line.option("--drop-penalty", o.drop_penalty_s, cli::seconds(3600));
+  line.option("--arm", o.arm, cli::oneOf({"ur5", "ur5e"}));
+  line.option("--urdf", o.urdf_file);
+  line.repeatable("--mesh-path", o.mesh_paths);
+  line.option("--devices", o.devices, cli::oneOf({"direct", "twin"}));
+  line.option("--perception", o.perception, cli::onOff());
+  line.option("--json", o.json_file);
+  line.option("--csv", o.csv_file);
   const auto fail = [&](std::string message) {
     result.error = std::move(message);
     return result;
   };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    const auto value = [&]() -> std::optional<std::string> {
-      if (i + 1 >= args.size()) return std::nullopt;
-      return args[++i];
-    };
-    if (arg == "-h" || arg == "--help") {
-      o.help = true;
-    } else if (arg == "--version") {
-      o.version = true;
-    } else if (arg == "--no-progress") {
-      o.progress = false;
-    } else if (arg == "--calibrate") {
-      o.calibrate = true;
-    } else if (arg == "--paper") {
-      o.paper = true;
-    } else if (arg == "--tiers" || arg == "--policies" || arg == "--scenes" || arg == "--seed" ||
-               arg == "--noise" || arg == "--scene" || arg == "--threads" || arg == "--json" ||
-               arg == "--csv" || arg == "--time-model" || arg == "--bin-delay" || arg == "--arm" || arg == "--drop-penalty" ||
-               arg == "--urdf" || arg == "--mesh-path" || arg == "--devices" || arg == "--perception") {
-      const auto v = value();
-      if (!v) return fail(arg + " needs a value (see --help)");
-      if (arg == "--tiers") {
-        tiers_given = true;
-        std::string error;
-        const auto tiers = parseTierList("--tiers", *v, error);
-        if (!tiers) return fail(error);
-        o.tiers = *tiers;
-      } else if (arg == "--policies") {
-        o.policies.clear();
-        std::set<std::string> seen;
-        for (const std::string& name : splitList(*v)) {
-          bool known = false;
-          for (const auto p : policyNames()) known = known || p == name;
-          if (!known) return fail("--policies: unknown policy '" + name + "' (expected random, pull, stack or consolidate)");
-          if (!seen.insert(name).second) return fail("--policies: '" + name + "' is listed twice");
-          o.policies.push_back(name);
-        }
-      } else if (arg == "--scenes") {
-        if (!parseNumber(*v, o.scenes) || o.scenes < 1) {
-          return fail("--scenes: expected a whole number of at least 1, got '" + *v + "'");
-        }
-      } else if (arg == "--seed") {
-        if (!parseNumber(*v, o.seed)) return fail("--seed: expected a non-negative whole number, got '" + *v + "'");
-      } else if (arg == "--noise") {
-        if (*v != "on" && *v != "off") return fail("--noise: expected on or off, got '" + *v + "'");
-        o.noise = *v == "on";
-      } else if (arg == "--scene") {
-        o.scene_file = *v;
-      } else if (arg == "--threads") {
-        if (!parseNumber(*v, o.threads) || o.threads < 1) {
-          return fail("--threads: expected a whole number of at least 1, got '" + *v + "'");
-        }
-      } else if (arg == "--json") {
-        o.json_file = *v;
-      } else if (arg == "--time-model") {
-        if (*v != "kinematic" && *v != "simple") {
-          return fail("--time-model: expected kinematic or simple, got '" + *v + "'");
-        }
-        o.time_model = *v;
-      } else if (arg == "--bin-delay") {
-        o.bin_delays.clear();
-        for (const std::string& item : splitList(*v)) {
-          double delay = 0.0;
-          if (!parseNumber(item, delay) || !(delay >= 0.0) || delay > 3600.0) {
-            return fail("--bin-delay: expected seconds from 0 to 3600, got '" + item + "'");
-          }
-          o.bin_delays.push_back(delay);
-        }
-      } else if (arg == "--drop-penalty") {
-        if (!parseNumber(*v, o.drop_penalty_s) || !(o.drop_penalty_s >= 0.0) || o.drop_penalty_s > 3600.0) {
-          return fail("--drop-penalty: expected seconds from 0 to 3600, got '" + *v + "'");
-        }
-      } else if (arg == "--arm") {
-        if (*v != "ur5" && *v != "ur5e") return fail("--arm: expected ur5 or ur5e, got '" + *v + "'");
-        o.arm = *v;
-      } else if (arg == "--devices") {
-        if (*v != "direct" && *v != "twin") return fail("--devices: expected direct or twin, got '" + *v + "'");
-        o.devices = *v;
-      } else if (arg == "--perception") {
-        if (*v != "on" && *v != "off") return fail("--perception: expected on or off, got '" + *v + "'");
-        o.perception = *v == "on";
-      } else if (arg == "--urdf") {
-        o.urdf_file = *v;
-      } else if (arg == "--mesh-path") {
-        o.mesh_paths.push_back(*v);
-      } else {
-        o.csv_file = *v;
-      }
-    } else {
-      return fail("unknown argument '" + arg + "' (see --help)");
-    }
-  }
+  if (std::string error = line.parse(args); !error.empty()) return fail(std::move(error));
+  if (o.help) return result;
+  const bool tiers_given = line.given("--tiers");
   if (o.scene_file && tiers_given) return fail("--scene and --tiers exclude each other");
   if (o.devices == "twin" && o.time_model != "kinematic") return fail("--devices twin needs --time-model kinematic");
   if (o.perception && o.devices != "twin") return fail("--perception on needs --devices twin (the camera is the twin's)");

@@ -18,8 +18,8 @@
 #include "sim/kinematic_time_model.h"
 #include "sim/report.h"
 #include "sim/time_model_cost.h"
-#include "perceiving_observer.h"
-#include "twin_runner.h"
+#include "sim/simulated_cell.h"
+#include "twin_cells.h"
 
 namespace {
 
@@ -88,13 +88,10 @@ int run(const EvalOptions& o) {
       o.time_model == "kinematic" ? loadCellMotion(o, model) : nullptr;
   if (o.calibrate) return calibrate(o, sets, model, motion, settings);
 
-  if (o.perception) {
-    CameraRigOptions rig;
-    rig.arm = o.arm;
-    if (o.urdf_file) rig.urdf = *o.urdf_file;
-    rig.mesh_paths.assign(o.mesh_paths.begin(), o.mesh_paths.end());
-    settings.observers = perceivingObservers(rig);
-  }
+  CameraRigOptions rig;
+  rig.arm = o.arm;
+  if (o.urdf_file) rig.urdf = *o.urdf_file;
+  rig.mesh_paths.assign(o.mesh_paths.begin(), o.mesh_paths.end());
   const bool show_progress = o.progress && isatty(STDERR_FILENO);
   std::vector<EvaluationRow> all_rows;
   nlohmann::json time_config = nlohmann::json::object();
@@ -112,10 +109,19 @@ int run(const EvalOptions& o) {
     const TimeModelCost cost(*time_model, model, settings.noise, o.drop_penalty_s);
     EvaluationSettings with_cost = settings;
     with_cost.cost = &cost;
-    std::vector<EvaluationRow> rows =
-        o.devices == "twin"
-            ? evaluate(sets, with_cost, model, [&] { return std::make_unique<TwinRunner>(motion, overheads); }, progress)
-            : evaluate(sets, with_cost, model, *time_model, progress);
+    // Every episode is a clearing run on the simulated cell: its actions executed by the twin's
+    // arm and gripper (seeing the truth, or perceiving through the twin camera), or timed.
+    const CellFactory twin_cells =
+        o.perception ? perceivingTwinCells(motion, overheads, rig)
+                     : CellFactory([&](const TableState& scene, std::uint64_t seed, const OutcomeSimulator& simulator) {
+                         SimulatedCellOptions cell;
+                         cell.motion = motion;
+                         cell.overheads = overheads;
+                         cell.record_world = false;
+                         return std::make_unique<SimulatedCell>(scene, simulator, seed, std::move(cell));
+                       });
+    std::vector<EvaluationRow> rows = o.devices == "twin" ? evaluate(sets, with_cost, model, twin_cells, progress)
+                                                          : evaluate(sets, with_cost, model, *time_model, progress);
     for (EvaluationRow& r : rows) r.bin_delay_s = o.time_model == "kinematic" ? delay : 0.0;
     std::cout << (d == 0 ? "" : "\n") << "busboy-eval: " << o.scenes
               << (o.scene_file ? " runs" : " scenes per tier") << ", seed " << o.seed << ", noise "

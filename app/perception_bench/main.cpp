@@ -12,88 +12,15 @@
 #include <nlohmann/json.hpp>
 
 #include "camera_rig.h"
-#include "cli/lists.h"
-#include "cli/numbers.h"
 #include "common/format.h"
 #include "perception/detection_score.h"
 #include "perception/item_detector.h"
+#include "perception_bench/bench_options.h"
 #include "sim/evaluation.h"
 
 namespace {
 
 using namespace busboy;
-
-constexpr const char* kHelp =
-    "Usage: busboy-perception-bench [options]\n"
-    "\n"
-    "Renders scenes of the paper's tiers with the twin's D455, detects the table in each frame and\n"
-    "scores the detection against the scene's truth: recall, precision, kind and fork/spoon accuracy,\n"
-    "centre and utensil-angle errors, stacks right, and the detection time per frame (one thread).\n"
-    "\n"
-    "Options:\n"
-    "  --tiers LIST     comma-separated tiers, or 'all' (default: all)\n"
-    "  --scenes N       scenes per tier (default: 60; 300 over all tiers)\n"
-    "  --seed S         the scenes' seed, as busboy-eval's (default: 1)\n"
-    "  --noise on|off   the camera's noise (default: on)\n"
-    "  --failures DIR   write the frame folder of every scene with a mistake, and its mistakes\n"
-    "  --json FILE      also write the figures as JSON\n"
-    "  --no-progress    do not show progress on standard error\n"
-    "  -h, --help       this help\n"
-    "Exit status: 0, 1 when rendering or a file fails, 2 for bad options.\n";
-
-struct Options {
-  std::vector<Tier> tiers{allTiers().begin(), allTiers().end()};
-  int scenes = 60;
-  std::uint64_t seed = 1;
-  bool noise = true;
-  std::optional<std::string> failures;
-  std::optional<std::string> json;
-  bool progress = true;
-};
-
-std::optional<Options> parse(const std::vector<std::string>& args, int& status) {
-  Options o;
-  const auto fail = [&](const std::string& why) -> std::optional<Options> {
-    std::cerr << "busboy-perception-bench: " << why << " (see --help)\n";
-    status = 2;
-    return std::nullopt;
-  };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-h" || a == "--help") {
-      std::cout << kHelp;
-      status = 0;
-      return std::nullopt;
-    }
-    if (a == "--no-progress") {
-      o.progress = false;
-      continue;
-    }
-    if (a != "--tiers" && a != "--scenes" && a != "--seed" && a != "--noise" && a != "--failures" && a != "--json") {
-      return fail("unknown argument '" + a + "'");
-    }
-    if (i + 1 >= args.size()) return fail(a + " needs a value");
-    const std::string& v = args[++i];
-    if (a == "--tiers") {
-      std::string error;
-      const auto tiers = parseTierList("--tiers", v, error);
-      if (!tiers) return fail(error);
-      o.tiers = *tiers;
-    } else if (a == "--scenes") {
-      if (!parseNumber(v, o.scenes) || o.scenes < 1) return fail("--scenes: expected a positive integer, got '" + v + "'");
-    } else if (a == "--seed") {
-      if (!parseNumber(v, o.seed)) return fail("--seed: expected a non-negative integer, got '" + v + "'");
-    } else if (a == "--noise") {
-      if (v != "on" && v != "off") return fail("--noise: expected on or off, got '" + v + "'");
-      o.noise = v == "on";
-    } else if (a == "--failures") {
-      o.failures = v;
-    } else {
-      o.json = v;
-    }
-  }
-  return o;
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -136,7 +63,7 @@ nlohmann::json figuresJson(const TierFigures& f) {
           {"detect_ms_median", median(f.detect_ms)}, {"mistakes", s.mistakes}};
 }
 
-int run(const Options& o) {
+int run(const BenchOptions& o) {
   CameraRigOptions rig_options;
   rig_options.noise = o.noise;
   CameraRig rig(rig_options);
@@ -204,11 +131,17 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int status = 0;
-  const std::optional<Options> o = parse(std::vector<std::string>(argv + 1, argv + argc), status);
-  if (!o) return status;
+  const BenchParse parsed = parseBenchOptions(std::vector<std::string>(argv + 1, argv + argc));
+  if (!parsed.error.empty()) {
+    std::cerr << "busboy-perception-bench: " << parsed.error << "\n";
+    return 2;
+  }
+  if (parsed.options.help) {
+    std::cout << benchHelpText();
+    return 0;
+  }
   try {
-    return run(*o);
+    return run(parsed.options);
   } catch (const std::exception& e) {
     std::cerr << "busboy-perception-bench: " << e.what() << "\n";
     return 1;

@@ -6,7 +6,7 @@
 
 #include "cell_scene.h"
 #include "common/format.h"
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 #include "kinematics/urdf_robot.h"
 #include "model/scene_file.h"
 #include "offscreen_renderer.h"
@@ -69,7 +69,7 @@ int run(const RenderOptions& o) {
     SimulatedCamera camera(CameraIntrinsics{}, overheadCameraPose(cell), CameraNoise{o.noise});
     Rng rng(o.seed);
     const double raw = median(timeFrames(o.bench_frames, [&] { (void)camera.renderRaw(scene); }));
-    const double frame = median(timeFrames(o.bench_frames, [&] { (void)camera.capture(scene, rng, &state); }));
+    const double frame = median(timeFrames(o.bench_frames, [&] { (void)camera.capture(scene, rng); }));
     OffscreenRenderer overview(o.width, o.height);
     const osg::Matrixd projection = osg::Matrixd::perspective(40.0, double(o.width) / o.height, 0.05, 10.0);
     const double over = median(timeFrames(o.bench_frames, [&] { (void)overview.render(scene.root(), overviewView(), projection); }));
@@ -84,7 +84,7 @@ int run(const RenderOptions& o) {
   if (o.view == "camera") {
     SimulatedCamera camera(CameraIntrinsics{}, overheadCameraPose(cell), CameraNoise{o.noise});
     Rng rng(mixSeed(o.seed, "camera"));
-    writeFrame(*o.out, camera.capture(scene, rng, &state));
+    writeFrame(*o.out, camera.capture(scene, rng), &state);
     std::cout << "busboy-render: wrote " << *o.out << "/color.png, depth.png, camera.json, scene.json\n";
   } else {
     OffscreenRenderer renderer(o.width, o.height);

@@ -1,5 +1,9 @@
 #include "render/render_options.h"
 
+#include <limits>
+
+#include "cli/command_line.h"
+#include "cli/lists.h"
 #include "cli/numbers.h"
 
 namespace busboy {
@@ -28,78 +32,62 @@ std::string renderHelpText() {
          "  -h, --help         this help\n";
 }
 
+namespace {
+
+// Six joint angles in radians, comma-separated; the message shows the whole list.
+cli::Reading<JointVector> readJoints(const std::string& text) {
+  const std::vector<std::string> parts = splitList(text);
+  JointVector q{};
+  bool valid = parts.size() == kArmJoints;
+  for (std::size_t i = 0; valid && i < kArmJoints; ++i) valid = parseNumber(parts[i], q[i]);
+  if (!valid) return cli::Reading<JointVector>::refused(cli::expected("six angles in radians", text));
+  return cli::Reading<JointVector>::accepted(q);
+}
+
+struct ImageSize {
+  int width = 0;
+  int height = 0;
+};
+
+// WxH, each side from 16 to 8192 pixels.
+cli::Reading<ImageSize> readSize(const std::string& text) {
+  const auto x = text.find('x');
+  ImageSize size;
+  const bool valid = x != std::string::npos && parseNumber(text.substr(0, x), size.width) &&
+                     parseNumber(text.substr(x + 1), size.height) && size.width >= 16 && size.height >= 16 &&
+                     size.width <= 8192 && size.height <= 8192;
+  if (!valid) return cli::Reading<ImageSize>::refused(cli::expected("WxH between 16 and 8192", text));
+  return cli::Reading<ImageSize>::accepted(size);
+}
+
+}  // namespace
+
 RenderParse parseRenderOptions(const std::vector<std::string>& args) {
   RenderParse result;
   RenderOptions& o = result.options;
-  const auto fail = [&](std::string message) {
-    result.error = std::move(message);
-    return result;
-  };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "-h" || arg == "--help") {
-      o.help = true;
-      continue;
-    }
-    if (i + 1 >= args.size()) return fail(arg.rfind("--", 0) == 0 ? arg + " needs a value (see --help)" : "unknown argument '" + arg + "' (see --help)");
-    const std::string v = args[++i];
-    if (arg == "--scene") {
-      o.scene_file = v;
-    } else if (arg == "--tier") {
-      const auto tier = parseTier(v);
-      if (!tier) return fail("--tier: unknown tier '" + v + "' (expected 0-cups, 0-bowls, 0-utensils, 1 or 2)");
-      o.tier = *tier;
-    } else if (arg == "--seed") {
-      if (!parseNumber(v, o.seed)) return fail("--seed: expected a non-negative whole number, got '" + v + "'");
-    } else if (arg == "--view") {
-      if (v != "camera" && v != "overview") return fail("--view: expected camera or overview, got '" + v + "'");
-      o.view = v;
-    } else if (arg == "--out") {
-      o.out = v;
-    } else if (arg == "--joints") {
-      JointVector q{};
-      std::size_t n = 0;
-      std::size_t start = 0;
-      while (start <= v.size()) {
-        const std::size_t comma = v.find(',', start);
-        const std::string part = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        if (n >= kArmJoints || !parseNumber(part, q[n])) return fail("--joints: expected six angles in radians, got '" + v + "'");
-        ++n;
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
-      if (n != kArmJoints) return fail("--joints: expected six angles in radians, got '" + v + "'");
-      o.joints = q;
-    } else if (arg == "--gripper") {
-      if (!parseNumber(v, o.gripper_width) || o.gripper_width < 0.0 || o.gripper_width > 0.085) {
-        return fail("--gripper: expected an opening from 0 to 0.085 m, got '" + v + "'");
-      }
-    } else if (arg == "--noise") {
-      if (v != "on" && v != "off") return fail("--noise: expected on or off, got '" + v + "'");
-      o.noise = v == "on";
-    } else if (arg == "--arm") {
-      if (v != "ur5" && v != "ur5e") return fail("--arm: expected ur5 or ur5e, got '" + v + "'");
-      o.arm = v;
-    } else if (arg == "--urdf") {
-      o.urdf_file = v;
-    } else if (arg == "--mesh-path") {
-      o.mesh_paths.push_back(v);
-    } else if (arg == "--size") {
-      const auto x = v.find('x');
-      if (x == std::string::npos || !parseNumber(v.substr(0, x), o.width) || !parseNumber(v.substr(x + 1), o.height) ||
-          o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192) {
-        return fail("--size: expected WxH between 16 and 8192, got '" + v + "'");
-      }
-    } else if (arg == "--show-plan") {
-      if (v != "random" && v != "pull" && v != "stack") return fail("--show-plan: expected random, pull or stack, got '" + v + "'");
-      o.show_plan = v;
-    } else if (arg == "--bench") {
-      if (!parseNumber(v, o.bench_frames) || o.bench_frames < 1) return fail("--bench: expected a number of frames, got '" + v + "'");
-    } else {
-      return fail("unknown argument '" + arg + "' (see --help)");
-    }
+  std::optional<ImageSize> size;
+  cli::CommandLine line(o.help);
+  line.option("--scene", o.scene_file);
+  line.option("--tier", o.tier, cli::tier());
+  line.option("--seed", o.seed, cli::seed());
+  line.option("--view", o.view, cli::oneOf({"camera", "overview"}));
+  line.option("--out", o.out);
+  line.option("--joints", o.joints, readJoints);
+  line.option("--gripper", o.gripper_width, cli::number(0.0, 0.085, "an opening from 0 to 0.085 m"));
+  line.option("--noise", o.noise, cli::onOff());
+  line.option("--arm", o.arm, cli::oneOf({"ur5", "ur5e"}));
+  line.option("--urdf", o.urdf_file);
+  line.repeatable("--mesh-path", o.mesh_paths);
+  line.option("--size", size, readSize);
+  line.option("--show-plan", o.show_plan, cli::oneOf({"random", "pull", "stack"}));
+  line.option("--bench", o.bench_frames, cli::wholeNumber(1, std::numeric_limits<int>::max(), "a number of frames"));
+  result.error = line.parse(args);
+  if (!result.error.empty() || o.help) return result;
+  if (size) {
+    o.width = size->width;
+    o.height = size->height;
   }
-  if (!o.help && !o.out && o.bench_frames == 0) return fail("--out is required (see --help)");
+  if (!o.out && o.bench_frames == 0) result.error = cli::required("--out");
   return result;
 }
 

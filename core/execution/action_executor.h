@@ -1,62 +1,78 @@
 // Executes one planned action on the devices: expands it into the cell's motion (the same
 // sequence the time model times), checks every target against the joint limits and the cell's
-// workspace before sending it, and stops at the first device fault.
+// workspace before anything moves, sends the steps one by one under the operator's control
+// (pause, abort), checks after every grasp that the fingers hold something, and stops arm and
+// gripper at the first device fault. Reports how it ended like MoveIt's execution status.
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "devices/devices.h"
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
+#include "execution/execution_control.h"
 #include "model/table_state.h"
 #include "planning/action.h"
 
 namespace busboy {
 
-// Where the tool centre point may go, table frame: the table and the bin with a margin, from
-// just above the table top to below the camera.
-struct Workspace {
-  double x_min = -0.50;
-  double x_max = 0.80;
-  double y_min = -0.45;
-  double y_max = 0.40;
-  double z_min = 0.0;
-  double z_max = 0.70;
-  bool contains(const Eigen::Vector3d& p) const {
-    return p.x() >= x_min && p.x() <= x_max && p.y() >= y_min && p.y() <= y_max && p.z() >= z_min && p.z() <= z_max;
-  }
+enum class ExecutionStatus {
+  Succeeded,  // every step done
+  Cancelled,  // aborted by the operator
+  TimedOut,   // a device did not answer in time
+  Aborted,    // a device stopped it: protective or emergency stop, lost connection, fault
+  Failed,     // refused before moving (unreachable, outside the workspace) or an empty grasp
+};
+std::string_view toString(ExecutionStatus status);
+
+struct ExecutionResult {
+  ExecutionStatus status = ExecutionStatus::Succeeded;
+  int steps = 0;       // steps in the action's motion
+  int steps_done = 0;  // steps the devices completed
+  int bin_trips = 0;   // trips to the bin completed
+  // The step it stopped at (index into the motion, and its label), when it did not succeed.
+  std::optional<int> stopped_at;
+  std::string step;
+  std::optional<DeviceFault> fault;  // the device whose fault stopped it
+  bool empty_grasp = false;          // the fingers closed on nothing
+  std::string message;               // what happened, for the log, when it did not succeed
+
+  bool succeeded() const { return status == ExecutionStatus::Succeeded; }
 };
 
-struct ExecutionReport {
-  bool completed = false;
-  int steps = 0;           // steps in the action's motion
-  int steps_sent = 0;      // commands the devices accepted
-  int bin_trips = 0;
-  std::string failure;     // what stopped it, when not completed
-  DeviceStatus status = DeviceStatus::Ok;
+struct StepProgress {
+  int index = 0;  // of the step just completed
+  int count = 0;
+  const MotionStep* step = nullptr;
 };
+using StepCallback = std::function<void(const StepProgress&)>;
+// Told true when the executor starts waiting out a pause, false when it goes on.
+using HoldCallback = std::function<void(bool held)>;
 
 class ActionExecutor {
  public:
-  // checkpoint_spacing: how densely straight moves are checked for reachability (m); use the same
-  // as whatever the action's time or feasibility was judged with.
-  ActionExecutor(const CellMotion& motion, Arm& arm, Gripper& gripper, Workspace workspace = {},
-                 double gripper_force = 60.0, double checkpoint_spacing = 0.005);
+  // The motion and the devices must outlive the executor.
+  ActionExecutor(const CellMotion& motion, Arm& arm, Gripper& gripper);
   ActionExecutor(const ActionExecutor&) = delete;
   ActionExecutor& operator=(const ActionExecutor&) = delete;
   ActionExecutor(ActionExecutor&&) = delete;
   ActionExecutor& operator=(ActionExecutor&&) = delete;
   ~ActionExecutor() = default;
 
-  // `planned_in` is the state the action was planned in (it sets the grasp widths).
-  ExecutionReport execute(const Action& action, const TableState& planned_in);
+  // `planned_in` is the state the action was planned in (it sets the grasp widths). Without a
+  // control the action cannot be paused or aborted.
+  ExecutionResult execute(const Action& action, const TableState& planned_in, ExecutionControl* control = nullptr,
+                          const StepCallback& on_step = {}, const HoldCallback& on_hold = {});
 
  private:
+  DeviceResult send(const MotionStep& step, std::stop_token stop);
+  // After an empty grasp: open the fingers and go back up to where the descent began.
+  void retreat(const MotionPlan& plan, int close_index);
+
   const CellMotion& motion_;
   Arm& arm_;
   Gripper& gripper_;
-  Workspace workspace_;
-  double force_;
-  double spacing_;
 };
 
 }  // namespace busboy

@@ -58,9 +58,8 @@ LinearMove::LinearMove(Eigen::Isometry3d start, Eigen::Isometry3d end, Trapezoid
                        double duration)
     : start_(std::move(start)), end_(std::move(end)), translation_(translation), duration_(duration) {}
 
-std::optional<LinearMove> LinearMove::plan(const RobotModel& model, const JointVector& from,
-                                           const Eigen::Isometry3d& to, const MotionLimits& limits,
-                                           std::string* reason, double checkpoint_spacing) {
+Result<LinearMove> LinearMove::plan(const RobotModel& model, const JointVector& from, const Eigen::Isometry3d& to,
+                                    const MotionLimits& limits, double checkpoint_spacing) {
   const Eigen::Isometry3d start = toolPose(model, from);
   const double length = (to.translation() - start.translation()).norm();
   const double angle = Eigen::AngleAxisd(start.linear().transpose() * to.linear()).angle();
@@ -80,15 +79,13 @@ std::optional<LinearMove> LinearMove::plan(const RobotModel& model, const JointV
                              : nearestSolution(model, ik, move.samples_.back());
     // A jump of more than a quarter turn between neighbouring checkpoints is a singularity.
     if (!next || leadingDistance(*next, move.samples_.back()) > 0.5 * std::numbers::pi) {
-      if (reason) {
-        *reason = !next ? ik.reason : "the line passes through a singularity";
-        if (reason->empty()) *reason = "no joint solution along the line";
-      }
-      return std::nullopt;
+      std::string why = !next ? ik.reason : "the line passes through a singularity";
+      if (why.empty()) why = "no joint solution along the line";
+      return Result<LinearMove>::refused(std::move(why));
     }
     move.samples_.push_back(*next);
   }
-  return move;
+  return Result<LinearMove>::success(std::move(move));
 }
 
 double LinearMove::fractionAt(double t) const {

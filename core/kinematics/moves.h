@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/result.h"
 #include "kinematics/robot_model.h"
 #include "kinematics/trapezoid.h"
 
@@ -42,13 +43,11 @@ class JointMove {
 
 class LinearMove {
  public:
-  // Plans the line from the tool pose at `from` to `to`; nullopt with `reason` set when some
+  // Plans the line from the tool pose at `from` to `to`; refused with the reason when some
   // point along it has no inverse kinematics solution near the previous one.
   // checkpoint_spacing (m) sets how densely the line is checked (at least both ends).
-  static std::optional<LinearMove> plan(const RobotModel& model, const JointVector& from,
-                                        const Eigen::Isometry3d& to, const MotionLimits& limits,
-                                        std::string* reason = nullptr,
-                                        double checkpoint_spacing = 0.005);
+  static Result<LinearMove> plan(const RobotModel& model, const JointVector& from, const Eigen::Isometry3d& to,
+                                 const MotionLimits& limits, double checkpoint_spacing = 0.005);
 
   double duration() const { return duration_; }
   double length() const { return (end_.translation() - start_.translation()).norm(); }

@@ -2,13 +2,11 @@
 // (T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)), joint limits and speed limits. Metres, radians.
 #pragma once
 
-#include <array>
 #include <string>
 
-namespace busboy {
+#include "model/joints.h"
 
-inline constexpr std::size_t kArmJoints = 6;
-using JointVector = std::array<double, kArmJoints>;
+namespace busboy {
 
 struct UrParameters {
   std::string name;   // "ur5", "ur5e"

@@ -316,10 +316,4 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
   return out;
 }
 
-Detection detectFromCamera(Camera& camera, const CellParameters& cell, const DetectorParameters& p) {
-  RgbdFrame frame;
-  if (const DeviceResult r = camera.capture(frame); !r) throw FrameError("camera: " + r.message);
-  return detectItems(frame, cell, p);
-}
-
 }  // namespace busboy

@@ -18,7 +18,6 @@
 
 #include <Eigen/Core>
 
-#include "devices/devices.h"
 #include "model/cell_parameters.h"
 #include "model/table_state.h"
 #include "perception/dish_finder.h"
@@ -62,10 +61,5 @@ void nameByKind(Detection& detection);
 // match the intrinsics, no depth at all, or depth that sees nothing of the table.
 Detection detectItems(const RgbdFrame& frame, const CellParameters& cell = defaultCell(),
                       const DetectorParameters& parameters = {});
-
-// A frame captured from `camera` (the twin's or the real D455's), detected. Throws FrameError
-// with the camera's report when it cannot capture, and as detectItems for a bad frame.
-Detection detectFromCamera(Camera& camera, const CellParameters& cell = defaultCell(),
-                           const DetectorParameters& parameters = {});
 
 }  // namespace busboy

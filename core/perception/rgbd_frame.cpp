@@ -12,21 +12,7 @@
 
 namespace busboy {
 
-Eigen::Isometry3d overheadCameraPose(const CellParameters& cell) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Eigen::Vector3d(0.0, 0.0, cell.camera_height);
-  pose.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-  return pose;
-}
-
-std::optional<Eigen::Vector2d> projectToPixel(const CameraIntrinsics& k, const Eigen::Isometry3d& camera_to_table,
-                                              const Eigen::Vector3d& point_in_table) {
-  const Eigen::Vector3d p = camera_to_table.inverse() * point_in_table;
-  if (p.z() <= 0.0) return std::nullopt;
-  return Eigen::Vector2d(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy);
-}
-
-void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame) {
+void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const TableState* truth) {
   const CameraIntrinsics& k = frame.intrinsics;
   const std::size_t pixels = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
   if (frame.color.size() != 3 * pixels || frame.depth_mm.size() != pixels) {
@@ -54,7 +40,7 @@ void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame) {
   std::ofstream out(dir / "camera.json");
   out << cam.dump(2) << "\n";
   if (!out) throw FrameError((dir / "camera.json").string() + ": cannot write");
-  if (frame.truth) saveScene(dir / "scene.json", *frame.truth);
+  if (truth) saveScene(dir / "scene.json", *truth);
 }
 
 void writeColourPng(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb) {
@@ -118,8 +104,12 @@ RgbdFrame readFrame(const std::filesystem::path& dir) {
     const auto* row = depth.ptr<std::uint16_t>(r);
     std::copy(row, row + depth.cols, frame.depth_mm.begin() + static_cast<std::ptrdiff_t>(r) * depth.cols);
   }
-  if (std::filesystem::exists(dir / "scene.json")) frame.truth = loadScene(dir / "scene.json").state;
   return frame;
+}
+
+std::optional<TableState> readFrameTruth(const std::filesystem::path& dir) {
+  if (!std::filesystem::exists(dir / "scene.json")) return std::nullopt;
+  return loadScene(dir / "scene.json").state;
 }
 
 }  // namespace busboy

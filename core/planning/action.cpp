@@ -54,6 +54,25 @@ std::string_view actionName(const Action& action) {
 
 std::string describe(const Action& action) { return std::visit(Describer{}, action); }
 
+std::string choiceKey(const Action& action) {
+  std::string key(actionName(action));
+  const auto add = [&](const std::string& a, const std::string& b) { key += " " + a + ">" + b; };
+  if (const auto* g = std::get_if<Grasp>(&action)) {
+    std::vector<std::string> targets = g->targets;
+    std::sort(targets.begin(), targets.end());
+    for (const std::string& t : targets) key += " " + t;
+  } else if (const auto* p = std::get_if<Pull>(&action)) {
+    add(p->moved, p->toward);
+  } else if (const auto* s = std::get_if<StackMove>(&action)) {
+    add(s->moved, s->onto);
+  } else if (const auto* pg = std::get_if<PullGrasp>(&action)) {
+    add(pg->pull.moved, pg->pull.toward);
+  } else if (const auto* sg = std::get_if<StackGrasp>(&action)) {
+    add(sg->stack.moved, sg->stack.onto);
+  }
+  return key;
+}
+
 const Grasp* finalGrasp(const Action& action) {
   if (const auto* g = std::get_if<Grasp>(&action)) return g;
   if (const auto* pg = std::get_if<PullGrasp>(&action)) return &pg->grasp;

@@ -82,6 +82,9 @@ std::string_view actionName(const Action& action);
 // One line for logs and the console, e.g.
 // "stack-grasp: stack fork-1 onto bowl-2 at (0.100, -0.050, 0.065) theta 1.571; grasp [bowl-2] ..."
 std::string describe(const Action& action);
+// What the operator chooses between: the primitive and the items it names ("stack-grasp
+// fork-1>bowl-2"). Two actions with one key are the same choice, whatever their rim angle.
+std::string choiceKey(const Action& action);
 // The grasp that carries items to the bin at the end of the action, if any.
 const Grasp* finalGrasp(const Action& action);
 // The action with every item id it names passed through `rename` (the perceived items of a

@@ -2,10 +2,10 @@
 
 namespace busboy {
 
-ActionEstimate TripCountCost::estimate(const Action& action, const TableState& /*before*/) const {
+Result<ActionEstimate> TripCountCost::estimate(const Action& action, const TableState& /*before*/) const {
   double cost = finalGrasp(action) ? 1.0 : 0.0;
   if (!std::holds_alternative<Grasp>(action)) cost += kPartWeight;
-  return ActionEstimate{cost, 0.0, cost};
+  return Result<ActionEstimate>::success(ActionEstimate{cost, 0.0, cost});
 }
 
 }  // namespace busboy

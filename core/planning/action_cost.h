@@ -5,6 +5,7 @@
 
 #include <string_view>
 
+#include "common/result.h"
 #include "model/table_state.h"
 #include "planning/action.h"
 
@@ -28,9 +29,9 @@ class ActionCost {
   virtual ~ActionCost() = default;
 
   virtual std::string_view name() const = 0;
-  // The cost of executing `action` from `before`, the state it was planned in. Throws
-  // std::runtime_error when the cell cannot execute it (the planner then leaves it out).
-  virtual ActionEstimate estimate(const Action& action, const TableState& before) const = 0;
+  // The cost of executing `action` from `before`, the state it was planned in; refused with the
+  // reason when the cell cannot execute it (the planner then leaves it out).
+  virtual Result<ActionEstimate> estimate(const Action& action, const TableState& before) const = 0;
 };
 
 // The stand-in when no time model is at hand (a policy made without one): one "second" per
@@ -40,7 +41,7 @@ class TripCountCost final : public ActionCost {
  public:
   static constexpr double kPartWeight = 0.01;
   std::string_view name() const override { return "trip-count"; }
-  ActionEstimate estimate(const Action& action, const TableState& before) const override;
+  Result<ActionEstimate> estimate(const Action& action, const TableState& before) const override;
 };
 
 }  // namespace busboy

@@ -18,11 +18,19 @@ class ConsolidatePolicy final : public Policy {
   ConsolidatePolicy(const PlanningModel& model, const ActionCost& cost, PlannerOptions options = {})
       : model_(model), cost_(cost), options_(std::move(options)) {}
   std::string_view name() const override { return "consolidate"; }
-  Decision decide(const TableState& observed, Rng& rng) const override;
+  // With choices excluded: the cheapest of the first trips left, each followed by the best plan
+  // of what it leaves (over the kExcludedAlternatives cheapest first trips).
+  std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const override;
   // The whole remaining plan from `observed`, as decide() would execute it step by step.
-  Plan plan(const TableState& observed) const { return planClearing(observed, model_, cost_, options_); }
+  std::optional<Plan> plan(const TableState& observed) const override {
+    return planClearing(observed, model_, cost_, options_);
+  }
+
+  static constexpr std::size_t kExcludedAlternatives = 12;
 
  private:
+  std::optional<Decision> decideFromPlan(Plan whole) const;
+
   const PlanningModel& model_;
   const ActionCost& cost_;
   PlannerOptions options_;

@@ -2,6 +2,8 @@
 // allowability rules (Section IV-B), each a named parameter. Immutable; share by reference.
 #pragma once
 
+#include "common/result.h"
+
 #include <optional>
 #include <string>
 #include <utility>
@@ -34,25 +36,5 @@ struct PlanningModel {
 
 PlanningModel makePlanningModel(const CellParameters& cell = defaultCell());
 const PlanningModel& defaultPlanningModel();
-
-// The answer of an allowability rule: the planned primitive, or why it is not allowed.
-template <typename T>
-struct Planned {
-  std::optional<T> value;
-  std::string reason;  // empty when allowed
-
-  static Planned allowed(T v) { return Planned{std::move(v), {}}; }
-  static Planned refused(std::string why) { return Planned{std::nullopt, std::move(why)}; }
-  explicit operator bool() const { return value.has_value(); }
-};
-
-struct Verdict {
-  bool allowed = true;
-  std::string reason;  // why not, when not allowed
-
-  static Verdict yes() { return {}; }
-  static Verdict no(std::string why) { return Verdict{false, std::move(why)}; }
-  explicit operator bool() const { return allowed; }
-};
 
 }  // namespace busboy

@@ -1,10 +1,12 @@
 #include "planning/policies.h"
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
+#include "common/check.h"
 #include "common/format.h"
 #include "model/stack_geometry.h"
 #include "planning/consolidate_policy.h"
@@ -31,9 +33,36 @@ Grasp graspOfResult(const TableState& before, const StackMove& move, Rng& rng,
   return makeSingleGrasp(after, wholeUnit(after, at.stack, model), randomRimAngle(rng), model);
 }
 
+// The stacks whose choice (`choice(k)`) is not excluded, in order: all of them when nothing is.
+template <typename Choice>
+std::vector<std::size_t> openStacks(const TableState& observed, const Exclusions& excluded, Choice&& choice) {
+  std::vector<std::size_t> open;
+  open.reserve(observed.stacks().size());
+  for (std::size_t k = 0; k < observed.stacks().size(); ++k) {
+    if (excluded.empty() || !excluded.excludes(choice(k))) open.push_back(k);
+  }
+  return open;
+}
+
 }  // namespace
 
 std::span<const std::string_view> policyNames() { return kPolicyNames; }
+
+void Exclusions::add(const Action& action) {
+  actions_.push_back(action);
+  keys_.push_back(choiceKey(action));
+}
+
+bool Exclusions::excludes(const Action& action) const {
+  if (keys_.empty()) return false;
+  return std::find(keys_.begin(), keys_.end(), choiceKey(action)) != keys_.end();
+}
+
+Decision Policy::decide(const TableState& observed, Rng& rng) const {
+  std::optional<Decision> decision = propose(observed, rng, Exclusions{});
+  BUSBOY_CHECK(decision.has_value(), "policy '" + std::string(name()) + "' has no action for a table with items");
+  return std::move(*decision);
+}
 
 void requireItems(const TableState& observed) {
   if (observed.empty()) throw std::invalid_argument("a policy needs a table with items on it");
@@ -50,9 +79,13 @@ std::unique_ptr<Policy> makePolicy(std::string_view name, const PlanningModel& m
                               "\" (expected random, pull, stack or consolidate)");
 }
 
-Decision singleGraspOfRandomStack(const TableState& observed, Rng& rng, const PlanningModel& model,
-                                  std::string_view policy) {
-  const std::size_t stack = rng.below(observed.stacks().size());
+std::optional<Decision> singleGraspOfRandomStack(const TableState& observed, Rng& rng, const PlanningModel& model,
+                                                 std::string_view policy, const Exclusions& excluded) {
+  const std::vector<std::size_t> open = openStacks(observed, excluded, [&](std::size_t k) {
+    return Action{makeSingleGrasp(observed, wholeUnit(observed, k, model), 0.0, model)};
+  });
+  if (open.empty()) return std::nullopt;
+  const std::size_t stack = open[rng.below(open.size())];
   const ItemLocation unit = wholeUnit(observed, stack, model);
   const std::size_t count = observed.stack(stack).size() - unit.level;
   Grasp grasp = makeSingleGrasp(observed, unit, randomRimAngle(rng), model);
@@ -62,11 +95,15 @@ Decision singleGraspOfRandomStack(const TableState& observed, Rng& rng, const Pl
   return Decision{std::move(grasp), std::move(reason)};
 }
 
-Decision RandomPolicy::decide(const TableState& observed, Rng& rng) const {
+std::optional<Decision> RandomPolicy::propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const {
   requireItems(observed);
   // Uniform over the items that can be picked up alone: the top of every stack.
-  const std::size_t n = observed.stacks().size();
-  const std::size_t chosen = rng.below(n);
+  const auto topOf = [&](std::size_t k) { return ItemLocation{k, observed.stack(k).size() - 1}; };
+  const std::vector<std::size_t> open = openStacks(observed, excluded, [&](std::size_t k) {
+    return Action{makeSingleGrasp(observed, topOf(k), 0.0, model_)};
+  });
+  if (open.empty()) return std::nullopt;
+  const std::size_t chosen = open[rng.below(open.size())];
   const ItemLocation top{chosen, observed.stack(chosen).size() - 1};
   Grasp grasp = makeSingleGrasp(observed, top, randomRimAngle(rng), model_);
   std::string reason = "random: picked \"" + grasp.targets[0] + "\" at random";
@@ -74,7 +111,7 @@ Decision RandomPolicy::decide(const TableState& observed, Rng& rng) const {
   return Decision{std::move(grasp), std::move(reason)};
 }
 
-Decision PullPolicy::decide(const TableState& observed, Rng& rng) const {
+std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const {
   requireItems(observed);
   const std::size_t n = observed.stacks().size();
   // 1. A multi-object grasp possible right away.
@@ -85,6 +122,7 @@ Decision PullPolicy::decide(const TableState& observed, Rng& rng) const {
       const ItemLocation a{i, 0};
       const ItemLocation b{j, 0};
       if (!checkMultiGrasp(observed, a, b, model_)) continue;
+      if (!excluded.empty() && excluded.excludes(Action{makeMultiGrasp(observed, a, b, model_)})) continue;
       const double lateral = multiGraspGeometry(observed, a, b, model_).lateral_distance;
       if (lateral < best_lateral) {
         best_lateral = lateral;
@@ -104,8 +142,9 @@ Decision PullPolicy::decide(const TableState& observed, Rng& rng) const {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
-      Planned<Pull> planned = planPull(observed, i, j, model_);
+      Result<Pull> planned = planPull(observed, i, j, model_);
       if (!planned) continue;
+      if (!excluded.empty() && excluded.excludes(Action{PullGrasp{*planned.value, Grasp{}}})) continue;
       const double travel = norm(planned.value->displacement);
       if (travel < best_travel) {
         best_travel = travel;
@@ -123,10 +162,10 @@ Decision PullPolicy::decide(const TableState& observed, Rng& rng) const {
     return Decision{PullGrasp{std::move(*best_pull), std::move(grasp)}, std::move(reason)};
   }
   // 3. Nothing can be combined.
-  return singleGraspOfRandomStack(observed, rng, model_, name());
+  return singleGraspOfRandomStack(observed, rng, model_, name(), excluded);
 }
 
-Decision StackPolicy::decide(const TableState& observed, Rng& rng) const {
+std::optional<Decision> StackPolicy::propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const {
   requireItems(observed);
   const std::size_t n = observed.stacks().size();
   const auto closest_stack = [&](auto&& eligible_source, auto&& eligible_target,
@@ -137,8 +176,9 @@ Decision StackPolicy::decide(const TableState& observed, Rng& rng) const {
       if (!eligible_source(observed.stack(i))) continue;
       for (std::size_t j = 0; j < n; ++j) {
         if (i == j || !eligible_target(observed.stack(j))) continue;
-        Planned<StackMove> planned = planStack(observed, {i, 0}, j, rim_angle, model_);
+        Result<StackMove> planned = planStack(observed, {i, 0}, j, rim_angle, model_);
         if (!planned) continue;
+        if (!excluded.empty() && excluded.excludes(Action{StackGrasp{*planned.value, Grasp{}}})) continue;
         const double d = distance(observed.stack(i).bottom().centre(), observed.stack(j).top().centre());
         if (d < best) {
           best = d;
@@ -167,7 +207,7 @@ Decision StackPolicy::decide(const TableState& observed, Rng& rng) const {
     return Decision{StackGrasp{std::move(*move), std::move(grasp)}, std::move(reason)};
   }
   // 3. Nothing can be stacked.
-  return singleGraspOfRandomStack(observed, rng, model_, name());
+  return singleGraspOfRandomStack(observed, rng, model_, name(), excluded);
 }
 
 }  // namespace busboy

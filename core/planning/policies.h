@@ -20,7 +20,7 @@ class RandomPolicy final : public Policy {
  public:
   explicit RandomPolicy(const PlanningModel& model) : model_(model) {}
   std::string_view name() const override { return "random"; }
-  Decision decide(const TableState& observed, Rng& rng) const override;
+  std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const override;
 
  private:
   const PlanningModel& model_;
@@ -30,7 +30,7 @@ class PullPolicy final : public Policy {
  public:
   explicit PullPolicy(const PlanningModel& model) : model_(model) {}
   std::string_view name() const override { return "pull"; }
-  Decision decide(const TableState& observed, Rng& rng) const override;
+  std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const override;
 
  private:
   const PlanningModel& model_;
@@ -40,15 +40,15 @@ class StackPolicy final : public Policy {
  public:
   explicit StackPolicy(const PlanningModel& model) : model_(model) {}
   std::string_view name() const override { return "stack"; }
-  Decision decide(const TableState& observed, Rng& rng) const override;
+  std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const override;
 
  private:
   const PlanningModel& model_;
 };
 
 // The fallback of every policy: a single-object grasp of a random stack, taking as much of it
-// as the jaws can clamp.
-Decision singleGraspOfRandomStack(const TableState& observed, Rng& rng, const PlanningModel& model,
-                                  std::string_view policy);
+// as the jaws can clamp; of the stacks whose grasp is not excluded (nullopt when none is).
+std::optional<Decision> singleGraspOfRandomStack(const TableState& observed, Rng& rng, const PlanningModel& model,
+                                                 std::string_view policy, const Exclusions& excluded = {});
 
 }  // namespace busboy

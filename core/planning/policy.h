@@ -1,6 +1,7 @@
 // Policies decide the next action from the observed table state. A policy is a pure function of
-// that state and its own seeded generator: the console can ask "what next?" any number of times
-// without side effects, and the same state and seed give the same decision.
+// that state, its own seeded generator and the choices the operator skipped: the console can ask
+// "what next?" any number of times without side effects, and the same state and seed give the
+// same decision.
 #pragma once
 
 #include <memory>
@@ -11,6 +12,7 @@
 #include "common/rng.h"
 #include "model/table_state.h"
 #include "planning/action.h"
+#include "planning/clearing_planner.h"
 #include "planning/planning_model.h"
 
 namespace busboy {
@@ -18,6 +20,23 @@ namespace busboy {
 struct Decision {
   Action action;
   std::string reason;  // one line the console shows next to the action
+  // The whole remaining plan the action is the first step of, for a policy that plans one.
+  std::shared_ptr<const Plan> plan;
+};
+
+// The choices the operator skipped for the present decision (Approve mode's Skip): a policy
+// proposes none of them again. Compared by choiceKey, so another rim point of a skipped grasp
+// is the same choice.
+class Exclusions {
+ public:
+  void add(const Action& action);
+  bool excludes(const Action& action) const;
+  bool empty() const { return actions_.empty(); }
+  const std::vector<Action>& actions() const { return actions_; }
+
+ private:
+  std::vector<Action> actions_;
+  std::vector<std::string> keys_;
 };
 
 class Policy {
@@ -30,10 +49,16 @@ class Policy {
   virtual ~Policy() = default;
 
   virtual std::string_view name() const = 0;
-  // The next action; `observed` must not be empty (std::invalid_argument otherwise). Each
-  // decision makes progress: the paper's policies always end in a grasp; consolidate may also
-  // stack one stack onto another (fewer stacks on the table) to grasp the result later.
-  virtual Decision decide(const TableState& observed, Rng& rng) const = 0;
+  // The next action, none of `excluded`; nullopt when every choice it would make is excluded.
+  // `observed` must not be empty (std::invalid_argument otherwise). Each decision makes
+  // progress: the paper's policies always end in a grasp; consolidate may also stack one stack
+  // onto another (fewer stacks on the table) to grasp the result later.
+  virtual std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const = 0;
+  // The whole remaining plan from `observed`, for a policy that has one (consolidate).
+  virtual std::optional<Plan> plan(const TableState& /*observed*/) const { return std::nullopt; }
+
+  // The next action with nothing excluded (there always is one).
+  Decision decide(const TableState& observed, Rng& rng) const;
 };
 
 class ActionCost;

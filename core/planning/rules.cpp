@@ -60,42 +60,42 @@ double travelUntilGap(const Stack& a, const Stack& b, Vec2 path, double stop_gap
 
 }  // namespace
 
-Verdict checkGraspUnit(const TableState& state, ItemLocation unit, const PlanningModel& model) {
+Result<void> checkGraspUnit(const TableState& state, ItemLocation unit, const PlanningModel& model) {
   const Stack& s = state.stack(unit.stack);
   const double spread = lipSpread(s, unit.level, model.cell.tableware);
   if (spread > model.rules.jaw_height + 1e-12) {
-    return Verdict::no("\"" + state.item(unit).id + "\" and what is above it have a lip spread of " +
+    return Result<void>::refused("\"" + state.item(unit).id + "\" and what is above it have a lip spread of " +
                        formatMetres(spread) + ", beyond the jaw height " + formatMetres(model.rules.jaw_height));
   }
-  return Verdict::yes();
+  return Result<void>::success();
 }
 
-Verdict checkMultiGrasp(const TableState& state, ItemLocation a, ItemLocation b,
+Result<void> checkMultiGrasp(const TableState& state, ItemLocation a, ItemLocation b,
                         const PlanningModel& model) {
   const std::string ida = state.item(a).id;
   const std::string idb = state.item(b).id;
-  if (a.stack == b.stack) return Verdict::no("\"" + ida + "\" and \"" + idb + "\" are in one stack");
-  if (Verdict v = checkGraspUnit(state, a, model); !v) return v;
-  if (Verdict v = checkGraspUnit(state, b, model); !v) return v;
+  if (a.stack == b.stack) return Result<void>::refused("\"" + ida + "\" and \"" + idb + "\" are in one stack");
+  if (Result<void> v = checkGraspUnit(state, a, model); !v) return v;
+  if (Result<void> v = checkGraspUnit(state, b, model); !v) return v;
   const double dz = std::abs(unitGraspHeight(state, a, model) - unitGraspHeight(state, b, model));
   if (dz > model.rules.multi_grasp_height_threshold + 1e-12) {
-    return Verdict::no("grasp heights of \"" + ida + "\" and \"" + idb + "\" differ by " + formatMetres(dz) +
+    return Result<void>::refused("grasp heights of \"" + ida + "\" and \"" + idb + "\" differ by " + formatMetres(dz) +
                        ", more than " + formatMetres(model.rules.multi_grasp_height_threshold));
   }
   const double lateral = multiGraspGeometry(state, a, b, model).lateral_distance;
   if (!(lateral < model.rules.grasp_opening)) {
-    return Verdict::no("grasp points of \"" + ida + "\" and \"" + idb + "\" are " + formatMetres(lateral) +
+    return Result<void>::refused("grasp points of \"" + ida + "\" and \"" + idb + "\" are " + formatMetres(lateral) +
                        " apart, not below the opening " + formatMetres(model.rules.grasp_opening));
   }
-  return Verdict::yes();
+  return Result<void>::success();
 }
 
-Planned<Pull> planPull(const TableState& state, std::size_t moved_stack, std::size_t toward_stack,
+Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::size_t toward_stack,
                        const PlanningModel& model) {
-  using Result = Planned<Pull>;
+  using Planned = Result<Pull>;
   const TablewareDimensions& dims = model.cell.tableware;
   const RuleParameters& rules = model.rules;
-  if (moved_stack == toward_stack) return Result::refused("a stack cannot be pulled to itself");
+  if (moved_stack == toward_stack) return Planned::refused("a stack cannot be pulled to itself");
   const Stack& a = state.stack(moved_stack);
   const Stack& b = state.stack(toward_stack);
   const ItemLocation ua{moved_stack, 0};
@@ -103,17 +103,17 @@ Planned<Pull> planPull(const TableState& state, std::size_t moved_stack, std::si
   const std::string ida = a.bottom().id;
   const std::string idb = b.bottom().id;
   for (const ItemLocation u : {ua, ub}) {
-    if (Verdict v = checkGraspUnit(state, u, model); !v) return Result::refused(v.reason);
+    if (Result<void> v = checkGraspUnit(state, u, model); !v) return Planned::refused(v.reason);
   }
   const double dz = std::abs(unitGraspHeight(state, ua, model) - unitGraspHeight(state, ub, model));
   if (dz > rules.multi_grasp_height_threshold + 1e-12) {
-    return Result::refused("no multi-object grasp can follow: grasp heights of \"" + ida +
+    return Planned::refused("no multi-object grasp can follow: grasp heights of \"" + ida +
                            "\" and \"" + idb + "\" differ by " + formatMetres(dz));
   }
   const bool dishes = isDish(a.bottom().kind) && isDish(b.bottom().kind);
   const bool utensils = !isDish(a.bottom().kind) && !isDish(b.bottom().kind);
   if (!dishes && !utensils) {
-    return Result::refused("a dish and a utensil cannot be grasped together");
+    return Planned::refused("a dish and a utensil cannot be grasped together");
   }
   const Vec2 ca = a.bottom().centre();
   const Vec2 cb = b.bottom().centre();
@@ -132,7 +132,7 @@ Planned<Pull> planPull(const TableState& state, std::size_t moved_stack, std::si
   const double lambda = travelUntilGap(a, b, path, rules.pull_end_gap - 1e-9, dims);
   const Vec2 displacement = lambda * path;
   if (norm(displacement) < 1e-4) {
-    return Result::refused("\"" + ida + "\" is already against \"" + idb + "\"");
+    return Planned::refused("\"" + ida + "\" is already against \"" + idb + "\"");
   }
   std::vector<Footprint> corridor;
   std::vector<Footprint> end_prints;
@@ -146,20 +146,20 @@ Planned<Pull> planPull(const TableState& state, std::size_t moved_stack, std::si
   }
   for (const Footprint& f : end_prints) {
     if (tableMargin(f, state.table()) < 0.0) {
-      return Result::refused("\"" + ida + "\" would end off the table");
+      return Planned::refused("\"" + ida + "\" would end off the table");
     }
   }
   std::string blocker;
   const double free = clearance(state, corridor, {moved_stack, toward_stack}, dims, &blocker);
   if (!(free > rules.corridor_clearance)) {
-    return Result::refused("\"" + blocker + "\" lies in the corridor from \"" + ida + "\" to \"" +
+    return Planned::refused("\"" + blocker + "\" lies in the corridor from \"" + ida + "\" to \"" +
                            idb + "\" (" + formatMetres(std::max(free, 0.0)) + " from it)");
   }
   TableState after = state;
   after.moveStack(moved_stack, displacement);
   const double lateral = multiGraspGeometry(after, ua, ub, model).lateral_distance;
   if (!(lateral < rules.grasp_opening)) {
-    return Result::refused("after the pull \"" + ida + "\" and \"" + idb + "\" would still be " +
+    return Planned::refused("after the pull \"" + ida + "\" and \"" + idb + "\" would still be " +
                            formatMetres(lateral) + " apart");
   }
   Pull pull;
@@ -184,21 +184,21 @@ Planned<Pull> planPull(const TableState& state, std::size_t moved_stack, std::si
     pull.end = {ca.x + displacement.x, ca.y + displacement.y, z};
     pull.theta_start = pull.theta_end = wrapAxisAngle(a.bottom().theta + 0.5 * std::numbers::pi);
   }
-  return Result::allowed(std::move(pull));
+  return Planned::success(std::move(pull));
 }
 
-Planned<StackMove> planStack(const TableState& state, ItemLocation moved, std::size_t onto_stack,
+Result<StackMove> planStack(const TableState& state, ItemLocation moved, std::size_t onto_stack,
                              double rim_angle, const PlanningModel& model) {
-  using Result = Planned<StackMove>;
+  using Planned = Result<StackMove>;
   const TablewareDimensions& dims = model.cell.tableware;
-  if (moved.stack == onto_stack) return Result::refused("an item cannot be stacked onto its own stack");
-  if (Verdict v = checkGraspUnit(state, moved, model); !v) return Result::refused(v.reason);
+  if (moved.stack == onto_stack) return Planned::refused("an item cannot be stacked onto its own stack");
+  if (Result<void> v = checkGraspUnit(state, moved, model); !v) return Planned::refused(v.reason);
   const Item& lowest = state.item(moved);
   const Item& target = state.stack(onto_stack).top();
   const double ra = stackingRadius(lowest.kind, dims);
   const double rb = stackingRadius(target.kind, dims);
   if (ra > rb) {
-    return Result::refused("a " + std::string(toString(lowest.kind)) + " (radius " + formatMetres(ra) +
+    return Planned::refused("a " + std::string(toString(lowest.kind)) + " (radius " + formatMetres(ra) +
                            ") cannot go onto a " + std::string(toString(target.kind)) +
                            " (radius " + formatMetres(rb) + ")");
   }
@@ -206,7 +206,7 @@ Planned<StackMove> planStack(const TableState& state, ItemLocation moved, std::s
   const std::size_t moved_level = state.stack(onto_stack).size();
   const double spread = lipSpread(merged, 0, dims);
   if (spread > model.rules.jaw_height + 1e-12) {
-    return Result::refused("stacking \"" + lowest.id + "\" onto \"" + target.id +
+    return Planned::refused("stacking \"" + lowest.id + "\" onto \"" + target.id +
                            "\" gives a lip spread of " + formatMetres(spread) + ", beyond the jaw height " +
                            formatMetres(model.rules.jaw_height));
   }
@@ -216,7 +216,7 @@ Planned<StackMove> planStack(const TableState& state, ItemLocation moved, std::s
   }
   for (const Footprint& f : prints) {
     if (tableMargin(f, state.table()) < 0.0) {
-      return Result::refused("\"" + lowest.id + "\" would stick out over the table's edge");
+      return Planned::refused("\"" + lowest.id + "\" would stick out over the table's edge");
     }
   }
   // The moved part leaves its old place; what stays below it still counts as an obstacle.
@@ -226,7 +226,7 @@ Planned<StackMove> planStack(const TableState& state, ItemLocation moved, std::s
   std::string blocker;
   const double free = clearance(without, prints, {onto_after->stack}, dims, &blocker);
   if (free < -1e-9) {
-    return Result::refused("\"" + lowest.id + "\" on \"" + target.id + "\" would overlap \"" +
+    return Planned::refused("\"" + lowest.id + "\" on \"" + target.id + "\" would overlap \"" +
                            blocker + "\"");
   }
   StackMove move;
@@ -242,7 +242,7 @@ Planned<StackMove> planStack(const TableState& state, ItemLocation moved, std::s
     move.place = {c.x, c.y, place_z};
     move.theta_place = wrapAxisAngle(target.theta + 0.5 * std::numbers::pi);
   }
-  return Result::allowed(std::move(move));
+  return Planned::success(std::move(move));
 }
 
 }  // namespace busboy

@@ -22,20 +22,20 @@
 
 namespace busboy {
 
-Verdict checkGraspUnit(const TableState& state, ItemLocation unit, const PlanningModel& model);
-Verdict checkMultiGrasp(const TableState& state, ItemLocation a, ItemLocation b,
+Result<void> checkGraspUnit(const TableState& state, ItemLocation unit, const PlanningModel& model);
+Result<void> checkMultiGrasp(const TableState& state, ItemLocation a, ItemLocation b,
                         const PlanningModel& model);
 // Drag the whole stack `moved_stack` until it rests pull_end_gap from `toward_stack`.
-Planned<Pull> planPull(const TableState& state, std::size_t moved_stack, std::size_t toward_stack,
+Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::size_t toward_stack,
                        const PlanningModel& model);
 // Lift `moved` (and what is above it), grasped at rim_angle, onto the top of `onto_stack`.
-Planned<StackMove> planStack(const TableState& state, ItemLocation moved, std::size_t onto_stack,
+Result<StackMove> planStack(const TableState& state, ItemLocation moved, std::size_t onto_stack,
                              double rim_angle, const PlanningModel& model);
 
 // Whether a whole action, compound ones included, obeys the rules in `state`: the same
 // primitive the planner would produce (poses within 1e-6 m and rad), and for pull-grasp and
 // stack-grasp a grasp that is allowed in the planned state after the first part and takes the
 // items the first part brought together.
-Verdict isAllowed(const Action& action, const TableState& state, const PlanningModel& model);
+Result<void> isAllowed(const Action& action, const TableState& state, const PlanningModel& model);
 
 }  // namespace busboy

@@ -32,94 +32,94 @@ double rimAngleOf(const TableState& state, ItemLocation unit, const Vec3& point)
   return std::atan2(point.y - c.y, point.x - c.x);
 }
 
-Verdict graspAllowed(const Grasp& grasp, const TableState& state, const PlanningModel& model) {
+Result<void> graspAllowed(const Grasp& grasp, const TableState& state, const PlanningModel& model) {
   if (grasp.targets.empty() || grasp.targets.size() > 2) {
-    return Verdict::no("a grasp takes one or two targets, not " +
+    return Result<void>::refused("a grasp takes one or two targets, not " +
                        std::to_string(grasp.targets.size()));
   }
   std::vector<ItemLocation> units;
   for (const std::string& id : grasp.targets) {
     const auto loc = state.locate(id);
-    if (!loc) return Verdict::no("grasp: no item \"" + id + "\" on the table");
+    if (!loc) return Result<void>::refused("grasp: no item \"" + id + "\" on the table");
     units.push_back(*loc);
   }
   if (units.size() == 1) {
-    if (Verdict v = checkGraspUnit(state, units[0], model); !v) return v;
+    if (Result<void> v = checkGraspUnit(state, units[0], model); !v) return v;
     const GraspPose expected =
         singleGraspPose(state, units[0], rimAngleOf(state, units[0], grasp.pose.point), model);
     if (!nearlyEqual(expected, grasp.pose)) {
-      return Verdict::no("grasp of \"" + grasp.targets[0] + "\" is not at a grasp candidate");
+      return Result<void>::refused("grasp of \"" + grasp.targets[0] + "\" is not at a grasp candidate");
     }
-    return Verdict::yes();
+    return Result<void>::success();
   }
-  if (Verdict v = checkMultiGrasp(state, units[0], units[1], model); !v) return v;
+  if (Result<void> v = checkMultiGrasp(state, units[0], units[1], model); !v) return v;
   if (!nearlyEqual(multiGraspPose(state, units[0], units[1], model), grasp.pose)) {
-    return Verdict::no("multi-grasp of \"" + grasp.targets[0] + "\" and \"" + grasp.targets[1] +
+    return Result<void>::refused("multi-grasp of \"" + grasp.targets[0] + "\" and \"" + grasp.targets[1] +
                        "\" is not centred between their grasp points");
   }
-  return Verdict::yes();
+  return Result<void>::success();
 }
 
-Verdict pullAllowed(const Pull& pull, const TableState& state, const PlanningModel& model) {
+Result<void> pullAllowed(const Pull& pull, const TableState& state, const PlanningModel& model) {
   const auto a = state.locate(pull.moved);
   const auto b = state.locate(pull.toward);
-  if (!a || !b) return Verdict::no("pull: \"" + (a ? pull.toward : pull.moved) + "\" is not on the table");
-  if (a->level != 0 || b->level != 0) return Verdict::no("pull: both items must stand on the table");
-  const Planned<Pull> planned = planPull(state, a->stack, b->stack, model);
-  if (!planned) return Verdict::no(planned.reason);
+  if (!a || !b) return Result<void>::refused("pull: \"" + (a ? pull.toward : pull.moved) + "\" is not on the table");
+  if (a->level != 0 || b->level != 0) return Result<void>::refused("pull: both items must stand on the table");
+  const Result<Pull> planned = planPull(state, a->stack, b->stack, model);
+  if (!planned) return Result<void>::refused(planned.reason);
   const Pull& p = *planned.value;
   if (!nearlyEqual(Vec3{p.displacement.x, p.displacement.y, 0.0},
                    Vec3{pull.displacement.x, pull.displacement.y, 0.0}) ||
       !nearlyEqual(p.start, pull.start) || !nearlyEqual(p.end, pull.end)) {
-    return Verdict::no("pull of \"" + pull.moved + "\" does not end where the rule allows");
+    return Result<void>::refused("pull of \"" + pull.moved + "\" does not end where the rule allows");
   }
-  return Verdict::yes();
+  return Result<void>::success();
 }
 
-Verdict stackAllowed(const StackMove& move, const TableState& state, const PlanningModel& model) {
+Result<void> stackAllowed(const StackMove& move, const TableState& state, const PlanningModel& model) {
   const auto a = state.locate(move.moved);
   const auto b = state.locate(move.onto);
-  if (!a || !b) return Verdict::no("stack: \"" + (a ? move.onto : move.moved) + "\" is not on the table");
+  if (!a || !b) return Result<void>::refused("stack: \"" + (a ? move.onto : move.moved) + "\" is not on the table");
   if (b->level + 1 != state.stack(b->stack).size()) {
-    return Verdict::no("stack: \"" + move.onto + "\" is not the top of its stack");
+    return Result<void>::refused("stack: \"" + move.onto + "\" is not the top of its stack");
   }
-  const Planned<StackMove> planned =
+  const Result<StackMove> planned =
       planStack(state, *a, b->stack, rimAngleOf(state, *a, move.pick.point), model);
-  if (!planned) return Verdict::no(planned.reason);
+  if (!planned) return Result<void>::refused(planned.reason);
   if (!nearlyEqual(planned.value->pick, move.pick) || !nearlyEqual(planned.value->place, move.place)) {
-    return Verdict::no("stack of \"" + move.moved + "\" is not picked or placed where planned");
+    return Result<void>::refused("stack of \"" + move.moved + "\" is not picked or placed where planned");
   }
-  return Verdict::yes();
+  return Result<void>::success();
 }
 
 }  // namespace
 
-Verdict isAllowed(const Action& action, const TableState& state, const PlanningModel& model) {
+Result<void> isAllowed(const Action& action, const TableState& state, const PlanningModel& model) {
   if (const auto* g = std::get_if<Grasp>(&action)) return graspAllowed(*g, state, model);
   if (const auto* p = std::get_if<Pull>(&action)) return pullAllowed(*p, state, model);
   if (const auto* s = std::get_if<StackMove>(&action)) return stackAllowed(*s, state, model);
   if (const auto* pg = std::get_if<PullGrasp>(&action)) {
-    if (Verdict v = pullAllowed(pg->pull, state, model); !v) return v;
+    if (Result<void> v = pullAllowed(pg->pull, state, model); !v) return v;
     const TableState after = applyNominal(state, Action{pg->pull});
-    if (Verdict v = graspAllowed(pg->grasp, after, model); !v) return v;
+    if (Result<void> v = graspAllowed(pg->grasp, after, model); !v) return v;
     const auto& t = pg->grasp.targets;
     const bool same = t.size() == 2 && ((t[0] == pg->pull.moved && t[1] == pg->pull.toward) ||
                                         (t[1] == pg->pull.moved && t[0] == pg->pull.toward));
-    if (!same) return Verdict::no("pull-grasp: the grasp must take the two stacks pulled together");
-    return Verdict::yes();
+    if (!same) return Result<void>::refused("pull-grasp: the grasp must take the two stacks pulled together");
+    return Result<void>::success();
   }
   const auto& sg = std::get<StackGrasp>(action);
-  if (Verdict v = stackAllowed(sg.stack, state, model); !v) return v;
+  if (Result<void> v = stackAllowed(sg.stack, state, model); !v) return v;
   const TableState after = applyNominal(state, Action{sg.stack});
-  if (Verdict v = graspAllowed(sg.grasp, after, model); !v) return v;
+  if (Result<void> v = graspAllowed(sg.grasp, after, model); !v) return v;
   const auto moved = after.locate(sg.stack.moved);
   bool takes_it = false;
   for (const std::string& id : sg.grasp.targets) {
     const auto loc = after.locate(id);
     takes_it = takes_it || (loc && moved && loc->stack == moved->stack && loc->level <= moved->level);
   }
-  if (!takes_it) return Verdict::no("stack-grasp: the grasp must take the stack just built");
-  return Verdict::yes();
+  if (!takes_it) return Result<void>::refused("stack-grasp: the grasp must take the stack just built");
+  return Result<void>::success();
 }
 
 }  // namespace busboy

@@ -61,12 +61,9 @@ class CandidateBuilder {
     return {k, lowestGraspableLevel(state_.stack(k), model_.cell.tableware, model_.cell.gripper)};
   }
 
-  std::optional<ActionEstimate> estimate(const Action& action, const TableState& before) const {
-    try {
-      return cost_.estimate(action, before);
-    } catch (const std::runtime_error&) {
-      return std::nullopt;  // the cell cannot execute it: not a candidate
-    }
+  // Refused when the cell cannot execute it: then it is not a candidate.
+  Result<ActionEstimate> estimate(const Action& action, const TableState& before) const {
+    return cost_.estimate(action, before);
   }
 
   // A trip of one action from the observed state.
@@ -169,7 +166,7 @@ class CandidateBuilder {
 
   void addPullGrasp(std::size_t i, std::size_t j) {
     const auto plan = [&](const TableState& s) { return planPull(s, 0, 1, model_); };
-    Planned<Pull> pull = planPull(state_, i, j, model_);
+    Result<Pull> pull = planPull(state_, i, j, model_);
     StackSet blocked = 0;
     if (!pull) {
       pull = plan(only({i, j}));
@@ -189,7 +186,7 @@ class CandidateBuilder {
   // the planning time.
   void addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j) {
     const auto plan = [&](const TableState& s) { return planStack(s, {0, 0}, 1, best_angle_[i], model_); };
-    Planned<StackMove> move = planStack(state_, unit(i), j, best_angle_[i], model_);
+    Result<StackMove> move = planStack(state_, unit(i), j, best_angle_[i], model_);
     StackSet blocked = 0;
     if (!move) {
       move = plan(only({i, j}));
@@ -230,7 +227,7 @@ class CandidateBuilder {
       if (k == i || !whole_[k]) continue;
       ++partners;
       const ItemLocation third = locate(k);
-      if (Planned<StackMove> onto = planStack(after, third, unit_after.stack, best_angle_[k], model_)) {
+      if (Result<StackMove> onto = planStack(after, third, unit_after.stack, best_angle_[k], model_)) {
         const TableState after_onto = applyNominal(after, Action{*onto.value});
         const ItemLocation result{requireLocation(after_onto, onto.value->moved).stack, 0};
         add(evaluateBuilt(build, *built, after,
@@ -246,7 +243,7 @@ class CandidateBuilder {
         }
       }
       for (const auto& [from, to] : {std::pair{unit_after, third}, std::pair{third, unit_after}}) {
-        Planned<Pull> pull = planPull(after, from.stack, to.stack, model_);
+        Result<Pull> pull = planPull(after, from.stack, to.stack, model_);
         if (!pull) continue;
         const TableState after_pull = applyNominal(after, Action{*pull.value});
         Grasp grasp = makeMultiGrasp(after_pull, requireLocation(after_pull, pull.value->moved),

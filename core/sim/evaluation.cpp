@@ -10,6 +10,7 @@
 #include "common/check.h"
 #include "common/rng.h"
 #include "planning/clearing_planner.h"
+#include "sim/simulated_cell.h"
 #include "sim/time_model_cost.h"
 
 namespace busboy {
@@ -43,12 +44,19 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
   const TimeModelCost cost(time_model, model, settings.noise);
   EvaluationSettings with_cost = settings;
   if (!with_cost.cost) with_cost.cost = &cost;
-  return evaluate(sets, with_cost, model, [&] { return std::make_unique<TimedRunner>(time_model); }, progress);
+  const bool record = settings.episode.record_actions;
+  const CellFactory cells = [&](const TableState& scene, std::uint64_t seed, const OutcomeSimulator& simulator) {
+    SimulatedCellOptions options;
+    options.time_model = &time_model;
+    options.record_world = record;
+    return std::make_unique<SimulatedCell>(scene, simulator, seed, std::move(options));
+  };
+  return evaluate(sets, with_cost, model, cells, progress);
 }
 
 std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
                                     const EvaluationSettings& settings, const PlanningModel& model,
-                                    const RunnerFactory& runners,
+                                    const CellFactory& cells,
                                     const std::function<void(const EvaluationProgress&)>& progress) {
   std::vector<std::unique_ptr<Policy>> policies;
   for (const std::string& name : settings.policies) policies.push_back(makePolicy(name, model, settings.cost));
@@ -66,7 +74,7 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
       for (std::size_t p = 0; p < policies.size(); ++p) tasks.push_back({s, i, p});
     }
   }
-  std::vector<EpisodeResult> results(tasks.size());
+  std::vector<RunMetrics> results(tasks.size());
   std::vector<std::optional<Optimum>> optima(tasks.size());  // on each scene's first task
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
@@ -76,10 +84,9 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
     for (std::size_t t = next++; t < tasks.size(); t = next++) {
       try {
         const Task& task = tasks[t];
-        const std::unique_ptr<ActionRunner> runner = runners();
-        const std::unique_ptr<StateObserver> observer = settings.observers ? settings.observers() : nullptr;
-        results[t] = runEpisode(sets[task.set].scenes[task.scene], *policies[task.policy], simulator,
-                                *runner, sets[task.set].seeds[task.scene], settings.episode, observer.get());
+        const std::uint64_t seed = sets[task.set].seeds[task.scene];
+        const std::unique_ptr<Cell> cell = cells(sets[task.set].scenes[task.scene], seed, simulator);
+        results[t] = runEpisode(*cell, *policies[task.policy], model, seed, settings.episode);
         if (settings.optimum && settings.cost && task.policy == 0) {
           optima[t] = findOptimum(sets[task.set].scenes[task.scene], model, *settings.cost);
         }
@@ -121,7 +128,7 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
       row.policy = settings.policies[p];
       for (std::size_t t = 0; t < tasks.size(); ++t) {
         if (tasks[t].set != s || tasks[t].policy != p) continue;
-        const EpisodeResult& r = results[t];
+        const RunMetrics& r = results[t];
         ++row.scenes;
         row.time_s += r.time_s;
         row.opt += r.opt;

@@ -43,8 +43,6 @@ struct EvaluationSettings {
   const ActionCost* cost = nullptr;
   // Compute every scene's optimum (planning/clearing_planner.h) for the gap columns.
   bool optimum = true;
-  // Makes each episode's observer (called from the worker threads); empty: the ground truth.
-  std::function<std::unique_ptr<StateObserver>()> observers;
 };
 
 struct EvaluationRow {
@@ -73,14 +71,18 @@ struct EvaluationProgress {
   std::size_t total = 0;
 };
 
-// Makes the runner of one episode (each episode gets its own: device runners hold device state).
-using RunnerFactory = std::function<std::unique_ptr<ActionRunner>()>;
+// Makes the cell of one episode, on `scene` with the episode's seed (called from the worker
+// threads; each episode gets its own cell, which holds the world and the devices).
+using CellFactory =
+    std::function<std::unique_ptr<Cell>(const TableState& scene, std::uint64_t seed, const OutcomeSimulator& simulator)>;
 
+// Every episode a clearing run (run/clearing_run.h) in Auto mode on a cell of `cells`.
 std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
                                     const EvaluationSettings& settings, const PlanningModel& model,
-                                    const RunnerFactory& runners,
+                                    const CellFactory& cells,
                                     const std::function<void(const EvaluationProgress&)>& progress = {});
 
+// The same on the simulated cell that sees the truth and times actions with `time_model`.
 // Rows in scene-set order, policies in the order given. `progress` is called from worker
 // threads, serialised, after each episode.
 std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,

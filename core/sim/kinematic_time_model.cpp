@@ -13,12 +13,10 @@ KinematicTimeModel::KinematicTimeModel(std::shared_ptr<const CellMotion> motion,
   }
 }
 
-double KinematicTimeModel::seconds(const Action& action, const TableState& before) const {
-  const MotionPlan plan = motion_->expand(action, before, p_.checkpoint_spacing);
-  if (!plan.feasible) {
-    throw std::runtime_error("the arm cannot execute " + describe(action) + ": " + plan.problem);
-  }
-  return p_.actionSeconds(plan.duration, plan.bin_trips);
+Result<double> KinematicTimeModel::seconds(const Action& action, const TableState& before) const {
+  const Result<MotionPlan> plan = motion_->expand(action, before);
+  if (!plan) return Result<double>::refused("the arm cannot execute " + describe(action) + ": " + plan.reason);
+  return Result<double>::success(p_.actionSeconds(plan->duration, plan->bin_trips));
 }
 
 }  // namespace busboy

@@ -1,12 +1,12 @@
 // Time from the robot's real motion: every action expanded into its UR5 moves and gripper
-// strokes (kinematics/cell_motion.h), plus named overheads per action for sensing (capturing
+// strokes (execution/cell_motion.h), plus named overheads per action for sensing (capturing
 // and perceiving the table) and planning, plus the paper's bin-distance experiment: a delay
 // added in each direction of every trip to the bin.
 #pragma once
 
 #include <memory>
 
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 #include "sim/time_model.h"
 
 namespace busboy {
@@ -18,8 +18,7 @@ class KinematicTimeModel final : public TimeModel {
     // Table I (Random policy, all tiers); planning_s is the decision time of the policies.
     double sensing_s = 3.87;
     double planning_s = 0.5;
-    double bin_delay_s = 0.0;          // added to and from the bin on every trip, seconds
-    double checkpoint_spacing = 0.05;  // m between IK checks along straight moves
+    double bin_delay_s = 0.0;  // added to and from the bin on every trip, seconds
 
     // An action's time from its motion: the overheads, the motion, the bin delays.
     double actionSeconds(double motion_s, int bin_trips) const {
@@ -30,8 +29,8 @@ class KinematicTimeModel final : public TimeModel {
   KinematicTimeModel(std::shared_ptr<const CellMotion> motion, const Parameters& parameters);
 
   std::string_view name() const override { return "kinematic"; }
-  // Throws std::runtime_error naming the step when the arm cannot execute the action.
-  double seconds(const Action& action, const TableState& before) const override;
+  // Refused, naming the step, when the arm cannot execute the action.
+  Result<double> seconds(const Action& action, const TableState& before) const override;
   const Parameters& parameters() const { return p_; }
   const CellMotion& motion() const { return *motion_; }
 

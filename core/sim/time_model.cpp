@@ -6,7 +6,7 @@ double SimpleTimeModel::graspSeconds(const Grasp& grasp) const {
   return p_.grasp_s + (grasp.targets.size() > 1 ? p_.multi_grasp_extra_s : 0.0) + p_.bin_round_trip_s;
 }
 
-double SimpleTimeModel::seconds(const Action& action, const TableState& /*before*/) const {
+Result<double> SimpleTimeModel::seconds(const Action& action, const TableState& /*before*/) const {
   double t = p_.sense_and_plan_s;
   if (const auto* g = std::get_if<Grasp>(&action)) {
     t += graspSeconds(*g);
@@ -21,7 +21,7 @@ double SimpleTimeModel::seconds(const Action& action, const TableState& /*before
     t += p_.stack_s + distance(planar(move.pick.point), planar(move.place)) / p_.table_travel_speed +
          graspSeconds(sg->grasp);
   }
-  return t;
+  return Result<double>::success(t);
 }
 
 }  // namespace busboy

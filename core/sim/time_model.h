@@ -4,6 +4,7 @@
 
 #include <string_view>
 
+#include "common/result.h"
 #include "model/table_state.h"
 #include "planning/action.h"
 
@@ -19,8 +20,9 @@ class TimeModel {
   virtual ~TimeModel() = default;
 
   virtual std::string_view name() const = 0;
-  // Seconds to execute `action` from `before`, including sensing and planning for the decision.
-  virtual double seconds(const Action& action, const TableState& before) const = 0;
+  // Seconds to execute `action` from `before`, including sensing and planning for the decision;
+  // refused with the reason when the cell cannot execute it.
+  virtual Result<double> seconds(const Action& action, const TableState& before) const = 0;
 };
 
 // Fixed durations per motion, plus travel on the table at a constant speed. The defaults are
@@ -43,7 +45,7 @@ class SimpleTimeModel final : public TimeModel {
   explicit SimpleTimeModel(const Parameters& parameters) : p_(parameters) {}
 
   std::string_view name() const override { return "simple"; }
-  double seconds(const Action& action, const TableState& before) const override;
+  Result<double> seconds(const Action& action, const TableState& before) const override;
   const Parameters& parameters() const { return p_; }
 
  private:

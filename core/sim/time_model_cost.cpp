@@ -42,24 +42,24 @@ double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit
   // here (the planner then has no single trip for the unit either and says so).
   double seconds = 0.0;
   for (const double angle : {0.0, 0.5 * std::numbers::pi, std::numbers::pi, 1.5 * std::numbers::pi}) {
-    try {
-      seconds = time_.seconds(Action{makeSingleGrasp(state, unit, angle, model_)}, state);
-      break;
-    } catch (const std::runtime_error&) {
-      continue;  // out of reach at this rim point
-    }
+    const Result<double> t = time_.seconds(Action{makeSingleGrasp(state, unit, angle, model_)}, state);
+    if (!t) continue;  // out of reach at this rim point
+    seconds = *t;
+    break;
   }
   const std::lock_guard lock(cache_mutex_);
   recovery_cache_.emplace(std::move(key), seconds);
   return seconds;
 }
 
-ActionEstimate TimeModelCost::estimate(const Action& action, const TableState& before) const {
+Result<ActionEstimate> TimeModelCost::estimate(const Action& action, const TableState& before) const {
+  const Result<double> nominal = time_.seconds(action, before);
+  if (!nominal) return Result<ActionEstimate>::refused(nominal.reason);
   ActionEstimate e;
-  e.seconds = time_.seconds(action, before);
+  e.seconds = *nominal;
   e.expected_seconds = e.seconds;
   const NoiseModel& noise = outcomes_.noise();
-  if (noise.isOff()) return e;
+  if (noise.isOff()) return Result<ActionEstimate>::success(e);
   double success = 1.0;
   const auto charge = [&](double p, const TableState& state, ItemLocation unit) {
     p = std::clamp(p, 0.0, 1.0);
@@ -93,7 +93,7 @@ ActionEstimate TimeModelCost::estimate(const Action& action, const TableState& b
     }
   }
   e.failure_probability = 1.0 - success;
-  return e;
+  return Result<ActionEstimate>::success(e);
 }
 
 }  // namespace busboy

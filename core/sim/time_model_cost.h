@@ -37,7 +37,7 @@ class TimeModelCost final : public ActionCost {
 
   std::string_view name() const override { return time_.name(); }
   // Throws std::runtime_error when the time model cannot time the action (out of reach).
-  ActionEstimate estimate(const Action& action, const TableState& before) const override;
+  Result<ActionEstimate> estimate(const Action& action, const TableState& before) const override;
 
  private:
   // Seconds of a single grasp of the unit from `level` up of stack `stack` of `state`.

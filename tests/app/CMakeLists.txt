@@ -1,6 +1,11 @@
 busboy_add_gtest(app_eval_tests test_eval_options.cpp)
 target_link_libraries(app_eval_tests PRIVATE busboy_eval_cli)
 
+# The command-line glue the tools share, and the other tools' command lines.
+busboy_add_gtest(app_cli_tests test_command_line.cpp test_value_readers.cpp test_detect_options.cpp
+                 test_bench_options.cpp test_render_options.cpp)
+target_link_libraries(app_cli_tests PRIVATE busboy_cli busboy_detect_cli busboy_bench_cli busboy_render_cli)
+
 # The busboy-eval executable end to end: exit codes, messages, files written.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_cli.cmake)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -104,6 +109,6 @@ busboy_gl_test(busboy_perception_bench.run busboy-perception-bench 0 "\\| 0-cups
                --tiers 0-cups,2 --scenes 2 --no-progress --json ${out}/perception.json)
 busboy_gl_test(busboy_perception_bench.help busboy-perception-bench 0 "Usage: busboy-perception-bench" --help)
 busboy_gl_test(busboy_perception_bench.bad_scenes busboy-perception-bench 2
-               "--scenes: expected a positive integer, got 'many'" --scenes many)
+               "--scenes: expected a whole number of at least 1, got 'many'" --scenes many)
 busboy_gl_test(busboy_perception_bench.bad_tier busboy-perception-bench 2 "--tiers: unknown tier '9'" --tiers 9)
 busboy_gl_test(busboy_perception_bench.bad_option busboy-perception-bench 2 "unknown argument '--fast'" --fast)

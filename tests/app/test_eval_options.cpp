@@ -100,6 +100,29 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArguments{{"--calibrate", "--scene", "a.json"}, "--calibrate runs on the paper's tiers"},
                       BadArguments{{"--tiers", "1,banquet"}, "--tiers banquet needs --time-model simple"}));
 
+TEST(EvalOptions, RefusesAnOptionGivenTwiceButRepeatsMeshPaths) {
+  EXPECT_EQ(parseEvalOptions({"--scenes", "3", "--scenes", "5"}).error, "--scenes: given more than once ('3', then '5')");
+  EXPECT_EQ(parseEvalOptions({"--paper", "--paper"}).error, "--paper: given more than once");
+  EXPECT_EQ(parseEvalOptions({"--mesh-path", "a", "--mesh-path", "b"}).error, "");
+}
+
+TEST(EvalOptions, HelpWinsOverBadOptions) {
+  const EvalParse parsed = parseEvalOptions({"--scenes", "0", "--fast", "--help"});
+  EXPECT_EQ(parsed.error, "");
+  EXPECT_TRUE(parsed.options.help);
+}
+
+TEST(EvalOptions, WordsEachProblemInFull) {
+  EXPECT_EQ(parseEvalOptions({"--fast"}).error, "unknown argument '--fast' (see --help)");
+  EXPECT_EQ(parseEvalOptions({"table.json"}).error, "unknown argument 'table.json' (see --help)");
+  EXPECT_EQ(parseEvalOptions({"--scenes"}).error, "--scenes needs a value (see --help)");
+  EXPECT_EQ(parseEvalOptions({"--bin-delay", "0,soon"}).error, "--bin-delay: expected seconds from 0 to 3600, got 'soon'");
+  EXPECT_EQ(parseEvalOptions({"--policies", "greedy"}).error,
+            "--policies: unknown policy 'greedy' (expected random, pull, stack or consolidate)");
+  EXPECT_EQ(parseEvalOptions({"--seed", "-1"}).error, "--seed: expected a non-negative whole number, got '-1'");
+  EXPECT_EQ(parseEvalOptions({"--no-progress=yes"}).error, "--no-progress: takes no value, got 'yes'");
+}
+
 TEST(EvalOptions, HelpListsEveryOption) {
   const std::string help = evalHelpText();
   for (const char* option : {"--tiers", "--scene", "--policies", "--scenes", "--seed", "--noise",

@@ -47,7 +47,7 @@ void BM_ConsolidateEpisodeTier1(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % scenes.scenes.size();
-    const EpisodeResult r = runEpisode(scenes.scenes[k], policy, simulator, time, scenes.seeds[k], options);
+    const RunMetrics r = runEpisode(scenes.scenes[k], policy, simulator, time, scenes.seeds[k], options);
     decisions += r.actions;
   }
   state.counters["ms_per_decision"] = benchmark::Counter(

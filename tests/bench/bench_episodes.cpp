@@ -32,7 +32,7 @@ void episodes(benchmark::State& state, Tier tier, const char* policy_name, bool 
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % scenes.scenes.size();
-    EpisodeResult r = runEpisode(scenes.scenes[k], *policy, simulator, time_model, scenes.seeds[k], options);
+    RunMetrics r = runEpisode(scenes.scenes[k], *policy, simulator, time_model, scenes.seeds[k], options);
     benchmark::DoNotOptimize(r.trips);
   }
   state.counters["episodes_per_s"] =

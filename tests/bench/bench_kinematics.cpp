@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/rng.h"
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 #include "kinematics/inverse_kinematics.h"
 #include "planning/policy.h"
 #include "scenario/tiers.h"
@@ -51,7 +51,9 @@ void BM_ForwardKinematics(benchmark::State& state) {
 // The Stack policy's first decision on Tier-1 scenes (a stack-grasp: 14 moves), expanded and
 // timed, with the checkpoint spacing the time model uses (state.range(0) in mm).
 void BM_ExpandStackGrasp(benchmark::State& state) {
-  const auto motion = std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell());
+  const double spacing = static_cast<double>(state.range(0)) / 1000.0;
+  const auto motion = std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell(), MotionLimits{},
+                                                         GripperTiming{}, MotionClearances{}, spacing);
   const auto policy = makePolicy("stack");
   std::vector<std::pair<TableState, Action>> cases;
   for (std::uint64_t seed = 1; seed <= 32; ++seed) {
@@ -60,12 +62,11 @@ void BM_ExpandStackGrasp(benchmark::State& state) {
     Action action = policy->decide(scene, rng).action;
     cases.emplace_back(std::move(scene), std::move(action));
   }
-  const double spacing = static_cast<double>(state.range(0)) / 1000.0;
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& [scene, action] = cases[i++ % cases.size()];
-    MotionPlan plan = motion->expand(action, scene, spacing);
-    benchmark::DoNotOptimize(plan.duration);
+    Result<MotionPlan> plan = motion->expand(action, scene);
+    benchmark::DoNotOptimize(plan.value);
   }
 }
 

@@ -49,21 +49,20 @@ void expectSameFrame(const RgbdFrame& a, const RgbdFrame& b) {
       << b.camera_to_table.matrix();
   EXPECT_TRUE(a.color == b.color) << "colour differs";
   EXPECT_TRUE(a.depth_mm == b.depth_mm) << "depth differs";
-  ASSERT_EQ(a.truth.has_value(), b.truth.has_value());
-  if (a.truth) {
-    EXPECT_TRUE(*a.truth == *b.truth) << "scene.json differs";
-  }
 }
 
 TEST(FrameFiles, ASyntheticFrameRoundTrips) {
   const test::TempDir dir;
-  RgbdFrame f = syntheticFrame();
-  f.truth = generateScene(Tier::Two, 3);
-  writeFrame(dir.path() / "frame", f);
+  const RgbdFrame f = syntheticFrame();
+  const TableState truth = generateScene(Tier::Two, 3);
+  writeFrame(dir.path() / "frame", f, &truth);
   for (const char* name : {"color.png", "depth.png", "camera.json", "scene.json"}) {
     EXPECT_TRUE(fs::is_regular_file(dir.path() / "frame" / name)) << name;
   }
   expectSameFrame(f, readFrame(dir.path() / "frame"));
+  const std::optional<TableState> back = readFrameTruth(dir.path() / "frame");
+  ASSERT_TRUE(back.has_value());
+  EXPECT_TRUE(*back == truth) << "scene.json differs";
 }
 
 TEST(FrameFiles, AFrameWithoutTruthReadsBackWithout) {
@@ -72,7 +71,7 @@ TEST(FrameFiles, AFrameWithoutTruthReadsBackWithout) {
   writeFrame(dir.path(), f);
   EXPECT_FALSE(fs::exists(dir.path() / "scene.json"));
   const RgbdFrame back = readFrame(dir.path());
-  EXPECT_FALSE(back.truth.has_value());
+  EXPECT_FALSE(readFrameTruth(dir.path()).has_value());
   expectSameFrame(f, back);
 }
 
@@ -107,10 +106,9 @@ TEST_F(CapturedFrame, ACapturedFrameRoundTripsWithItsTruth) {
   camera().setNoise(CameraNoise{});
   const TableState state = generateScene(Tier::Two, 3);
   const RgbdFrame f = shoot(state, 9);
-  ASSERT_TRUE(f.truth.has_value());
-  EXPECT_TRUE(*f.truth == state);
-  writeFrame(dir.path(), f);
+  writeFrame(dir.path(), f, &state);
   expectSameFrame(f, readFrame(dir.path()));
+  EXPECT_TRUE(*readFrameTruth(dir.path()) == state);
   EXPECT_EQ(readFrame(dir.path()).intrinsics, CameraIntrinsics{});
 }
 

@@ -227,7 +227,6 @@ TEST_F(BareTable, NothingInViewGivesNoDepthReading) {
   ASSERT_EQ(f.depth_mm.size(), 160u * 90u);
   EXPECT_TRUE(
       std::all_of(f.depth_mm.begin(), f.depth_mm.end(), [](std::uint16_t d) { return d == 0; }));
-  EXPECT_FALSE(f.truth.has_value());
   // The overhead camera, looking down from the same spot, reads the table.
   const RgbdFrame down = shoot(TableState(defaultCell().table));
   EXPECT_NEAR(depthAt(down, 643, 361), kCameraHeightMm, 2.0);

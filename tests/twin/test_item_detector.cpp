@@ -160,7 +160,9 @@ TEST_F(ItemDetectorTest, DetectsWhatTheCameraDeviceCaptures) {
   const TableState truth = test::tableWith({{test::bowl("bowl-1", 0.1, 0.1), test::cup("cup-1", 0.1, 0.1)}});
   TwinCamera device(scene(), camera(), 12);
   device.setTruth(truth);
-  expectMatches(truth, detectFromCamera(device));
+  RgbdFrame frame;
+  ASSERT_TRUE(device.capture(frame, std::chrono::milliseconds(2000)));
+  expectMatches(truth, detectItems(frame));
 }
 
 TEST_F(ItemDetectorTest, AnEmptyTableHasNothing) {
@@ -202,9 +204,9 @@ TEST_F(ItemDetectorTest, KeepsIdsAcrossAPullAndAStack) {
 
   // Pull the left bowl to the right one, in perceived and in true terms alike.
   const auto stack_of = [](const TableState& s, const std::string& id) { return s.locate(id)->stack; };
-  const Planned<Pull> pull = planPull(seen, stack_of(seen, left), stack_of(seen, right), model);
+  const Result<Pull> pull = planPull(seen, stack_of(seen, left), stack_of(seen, right), model);
   ASSERT_TRUE(pull) << pull.reason;
-  const Planned<Pull> true_pull = planPull(truth, stack_of(truth, "bowl-1"), stack_of(truth, "bowl-2"), model);
+  const Result<Pull> true_pull = planPull(truth, stack_of(truth, "bowl-1"), stack_of(truth, "bowl-2"), model);
   ASSERT_TRUE(true_pull);
   truth = applyNominal(truth, *true_pull.value);
   const TrackResult after_pull = trackItems(applyNominal(seen, *pull.value), detectItems(shoot(truth, 10)).state);
@@ -216,9 +218,9 @@ TEST_F(ItemDetectorTest, KeepsIdsAcrossAPullAndAStack) {
   seen = after_pull.state;
 
   // Stack the cup into the pulled bowl: it keeps its id and stands in it.
-  const Planned<StackMove> stack = planStack(seen, *seen.locate(cup), stack_of(seen, left), 0.0, model);
+  const Result<StackMove> stack = planStack(seen, *seen.locate(cup), stack_of(seen, left), 0.0, model);
   ASSERT_TRUE(stack) << stack.reason;
-  const Planned<StackMove> true_stack = planStack(truth, *truth.locate("cup-1"), stack_of(truth, "bowl-1"), 0.0, model);
+  const Result<StackMove> true_stack = planStack(truth, *truth.locate("cup-1"), stack_of(truth, "bowl-1"), 0.0, model);
   ASSERT_TRUE(true_stack);
   truth = applyNominal(truth, *true_stack.value);
   const TrackResult after_stack = trackItems(applyNominal(seen, *stack.value), detectItems(shoot(truth, 11)).state);

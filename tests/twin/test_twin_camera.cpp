@@ -1,4 +1,4 @@
-// The twin's Camera device: frames of the truth the world set, with that truth attached.
+// The twin's Camera device: frames of the truth the world set, stamped; injected faults.
 #include "twin_camera.h"
 
 #include "twin_test_support.h"
@@ -17,9 +17,10 @@ TEST_F(TwinCameraTest, CapturesTheTruthItWasGiven) {
   const TableState state = test::tableWith({{test::cup("cup-1", 0.0, 0.0)}});
   device.setTruth(state);
   RgbdFrame frame;
-  ASSERT_TRUE(device.capture(frame));
-  ASSERT_TRUE(frame.truth.has_value());
-  EXPECT_EQ(*frame.truth, state);
+  const auto before = std::chrono::steady_clock::now();
+  ASSERT_TRUE(device.capture(frame, std::chrono::milliseconds(2000)));
+  EXPECT_GE(frame.captured_at, before);
+  EXPECT_LE(frame.captured_at, std::chrono::steady_clock::now());
   // The cup's floor is seen at the image centre, the bare table beside it.
   const Eigen::Vector2d centre = test::predictedPixel(frame, Eigen::Vector3d(0.0, 0.0, 0.0));
   EXPECT_NEAR(test::depthAt(frame, test::nearest(centre.x()), test::nearest(centre.y())), 825.0, 3.0);
@@ -27,8 +28,22 @@ TEST_F(TwinCameraTest, CapturesTheTruthItWasGiven) {
   EXPECT_NEAR(test::depthAt(frame, test::nearest(beside.x()), test::nearest(beside.y())), 830.0, 3.0);
   // An emptied table shows no cup.
   device.setTruth(test::tableWith({}));
-  ASSERT_TRUE(device.capture(frame));
+  ASSERT_TRUE(device.capture(frame, std::chrono::milliseconds(2000)));
   EXPECT_NEAR(test::depthAt(frame, test::nearest(centre.x()), test::nearest(centre.y())), 830.0, 3.0);
+}
+
+TEST_F(TwinCameraTest, AnInjectedFaultFailsEveryCaptureUntilReset) {
+  TwinCamera device(scene(), camera(), 7);
+  device.injectFault(DeviceStatus::Timeout);
+  RgbdFrame frame;
+  const DeviceResult r = device.capture(frame, std::chrono::milliseconds(250));
+  EXPECT_EQ(r.status, DeviceStatus::Timeout);
+  EXPECT_EQ(r.message, "no frame within 250 ms");
+  EXPECT_EQ(device.status(), DeviceStatus::Timeout);
+  device.injectFault(DeviceStatus::ConnectionLost);
+  EXPECT_EQ(device.capture(frame, std::chrono::milliseconds(250)).status, DeviceStatus::ConnectionLost);
+  ASSERT_TRUE(device.resetFault());
+  EXPECT_TRUE(device.capture(frame, std::chrono::milliseconds(250)));
 }
 
 }  // namespace

@@ -18,7 +18,7 @@
 
 #include "cell_scene.h"
 #include "common/rng.h"
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 #include "kinematics/urdf_robot.h"
 #include "model/cell_parameters.h"
 #include "model/table_state.h"
@@ -189,7 +189,7 @@ class TwinTest : public ::testing::Test {
   static RgbdFrame shoot(const TableState& state, std::uint64_t seed = 1) {
     scene_->setTable(state);
     Rng rng(seed);
-    return camera_->capture(*scene_, rng, &state);
+    return camera_->capture(*scene_, rng);
   }
 
  private:

@@ -1,2 +1,2 @@
-busboy_add_gtest(execution_tests test_action_executor.cpp test_twin_devices.cpp test_action_animation.cpp)
+busboy_add_gtest(execution_tests test_action_executor.cpp test_action_animation.cpp test_cell_motion.cpp)
 target_link_libraries(execution_tests PRIVATE busboy::twin)

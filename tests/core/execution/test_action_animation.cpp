@@ -52,7 +52,7 @@ struct Played {
 Played play(const Action& action, const TableState& before) {
   const OutcomeSimulator sim(defaultPlanningModel(), NoiseModel::off());
   Rng rng(1);
-  return Played{action, before, motion().expand(action, before), sim.apply(before, action, rng)};
+  return Played{action, before, *motion().expand(action, before), sim.apply(before, action, rng)};
 }
 
 TEST(ActionAnimation, StartsAtHomeAndEndsWithTheOutcome) {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/moves.h"
 #include "kinematics/trapezoid.h"
@@ -160,9 +160,8 @@ TEST(LinearMove, VerticalDescentOfTenCentimetres) {
   const Eigen::Vector3d bottom(0.1, 0.0, 0.1);
   const JointVector from = topDownStart(model, top);
   const Eigen::Isometry3d target = topDownToolPose(bottom, 0.0);
-  std::string reason;
-  const auto move = LinearMove::plan(model, from, target, MotionLimits{}, &reason);
-  ASSERT_TRUE(move.has_value()) << reason;
+  const auto move = LinearMove::plan(model, from, target, MotionLimits{});
+  ASSERT_TRUE(move.ok()) << move.reason;
   // v^2 / a = 0.0521 <= 0.1: a trapezoid, d / v + v / a.
   EXPECT_NEAR(move->duration(), 0.1 / 0.25 + 0.25 / 1.2, 1e-12);
   EXPECT_NEAR(move->duration(), Trapezoid(0.1, 1.2, 0.25).duration(), 1e-12);
@@ -199,9 +198,8 @@ TEST(LinearMove, SidewaysLineStaysOnTheSegment) {
   const Eigen::Vector3d a(-0.25, 0.2, 0.1);
   const Eigen::Vector3d b(0.25, -0.1, 0.05);
   const JointVector from = topDownStart(model, a);
-  std::string reason;
-  const auto move = LinearMove::plan(model, from, topDownToolPose(b, 0.0), MotionLimits{}, &reason);
-  ASSERT_TRUE(move.has_value()) << reason;
+  const auto move = LinearMove::plan(model, from, topDownToolPose(b, 0.0), MotionLimits{});
+  ASSERT_TRUE(move.ok()) << move.reason;
   const double length = (b - a).norm();
   EXPECT_NEAR(move->duration(), Trapezoid(length, 1.2, 0.25).duration(), 1e-12);
   const Eigen::Vector3d u = (b - a) / length;
@@ -223,9 +221,8 @@ TEST(LinearMove, PureRotationIsPacedLikeAJointMove) {
   const Eigen::Vector3d p(0.0, 0.1, 0.1);
   const JointVector from = topDownStart(model, p);
   const double turn = kPi / 3;
-  std::string reason;
-  const auto move = LinearMove::plan(model, from, topDownToolPose(p, turn), MotionLimits{}, &reason);
-  ASSERT_TRUE(move.has_value()) << reason;
+  const auto move = LinearMove::plan(model, from, topDownToolPose(p, turn), MotionLimits{});
+  ASSERT_TRUE(move.ok()) << move.reason;
   EXPECT_NEAR(move->duration(), Trapezoid(turn, 1.4, 1.05).duration(), 1e-9);
   EXPECT_LT(move->length(), 1e-12);
   const Eigen::Isometry3d half = move->poseAt(move->duration() / 2);
@@ -243,40 +240,37 @@ TEST(LinearMove, QuarterTurnInPlaceIsNotASingularity) {
   const Eigen::Vector3d p(0.0, 0.1, 0.1);
   const JointVector from = topDownStart(model, p);
   for (const double turn : {kPi / 2, 2.0, 3.0}) {
-    std::string reason;
-    const auto move = LinearMove::plan(model, from, topDownToolPose(p, turn), MotionLimits{}, &reason);
-    EXPECT_TRUE(move.has_value()) << "turn " << turn << ": " << reason;
+    const auto move = LinearMove::plan(model, from, topDownToolPose(p, turn), MotionLimits{});
+    EXPECT_TRUE(move.ok()) << "turn " << turn << ": " << move.reason;
     if (move) {
       EXPECT_NEAR(move->duration(), Trapezoid(turn, 1.4, 1.05).duration(), 1e-9);
       for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(move->to()[i], from[i], 1e-6) << i;
     }
     const Eigen::Vector3d q = p + Eigen::Vector3d(0.01, 0.0, 0.0);
-    EXPECT_TRUE(LinearMove::plan(model, from, topDownToolPose(q, turn), MotionLimits{}).has_value()) << turn;
+    EXPECT_TRUE(LinearMove::plan(model, from, topDownToolPose(q, turn), MotionLimits{}).ok()) << turn;
   }
 }
 
 TEST(LinearMove, UnreachableLineSaysWhy) {
   const RobotModel model = defaultCellRobot();
   const JointVector from = topDownStart(model, Eigen::Vector3d(0.1, 0.0, 0.2));
-  std::string reason;
   const auto move = LinearMove::plan(model, from, topDownToolPose(Eigen::Vector3d(2.0, 0.0, 0.2), 0.0),
-                                     MotionLimits{}, &reason);
-  EXPECT_FALSE(move.has_value());
-  EXPECT_FALSE(reason.empty());
-  EXPECT_THAT(reason, HasSubstr("unreachable"));
+                                     MotionLimits{});
+  EXPECT_FALSE(move.ok());
+  EXPECT_FALSE(move.reason.empty());
+  EXPECT_THAT(move.reason, HasSubstr("unreachable"));
   // Without a reason to fill it still refuses.
   EXPECT_FALSE(LinearMove::plan(model, from, topDownToolPose(Eigen::Vector3d(2.0, 0.0, 0.2), 0.0), MotionLimits{})
-                   .has_value());
+                   .ok());
 }
 
 TEST(LinearMove, LineThroughTheBaseAxisIsRefused) {
   const RobotModel model = defaultCellRobot();
   const JointVector from = topDownStart(model, Eigen::Vector3d(-0.2, -0.42, 0.2));
-  std::string reason;
   const auto move = LinearMove::plan(model, from, topDownToolPose(Eigen::Vector3d(0.2, -0.42, 0.2), 0.0),
-                                     MotionLimits{}, &reason);
-  EXPECT_FALSE(move.has_value());
-  EXPECT_FALSE(reason.empty());
+                                     MotionLimits{});
+  EXPECT_FALSE(move.ok());
+  EXPECT_FALSE(move.reason.empty());
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/urdf_robot.h"
 #include "kinematics_test_support.h"

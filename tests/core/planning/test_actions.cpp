@@ -31,12 +31,12 @@ class ActionsTest : public ::testing::Test {
   Grasp single() const { return makeSingleGrasp(scene, at(scene, "cup-a"), 0.0, model()); }
   Grasp multi() const { return makeMultiGrasp(scene, at(scene, "cup-c"), at(scene, "cup-d"), model()); }
   Pull pull() const {
-    Planned<Pull> p = planPull(scene, at(scene, "cup-a").stack, at(scene, "cup-b").stack, model());
+    Result<Pull> p = planPull(scene, at(scene, "cup-a").stack, at(scene, "cup-b").stack, model());
     EXPECT_TRUE(p) << p.reason;
     return *p.value;
   }
   StackMove stack() const {
-    Planned<StackMove> p = planStack(scene, at(scene, "fork-1"), at(scene, "bowl-1").stack, 0.0, model());
+    Result<StackMove> p = planStack(scene, at(scene, "fork-1"), at(scene, "bowl-1").stack, 0.0, model());
     EXPECT_TRUE(p) << p.reason;
     return *p.value;
   }
@@ -114,8 +114,8 @@ TEST_F(ActionsTest, FinalGraspIsTheClosingGrasp) {
 TEST_F(ActionsTest, IsAllowedAcceptsThePlannedActions) {
   for (const Action& a : {Action{single()}, Action{multi()}, Action{pull()}, Action{stack()},
                           Action{pullGrasp()}, Action{stackGrasp()}}) {
-    const Verdict v = isAllowed(a, scene, model());
-    EXPECT_TRUE(v.allowed) << describe(a) << ": " << v.reason;
+    const Result<void> v = isAllowed(a, scene, model());
+    EXPECT_TRUE(v.ok()) << describe(a) << ": " << v.reason;
   }
 }
 
@@ -137,8 +137,8 @@ TEST_F(ActionsTest, IsAllowedRejectsAGraspPoseOffTheRim) {
 TEST_F(ActionsTest, IsAllowedRejectsAChangedPullDisplacement) {
   Pull p = pull();
   p.displacement.x -= 0.01;
-  const Verdict v = isAllowed(Action{p}, scene, model());
-  EXPECT_FALSE(v.allowed);
+  const Result<void> v = isAllowed(Action{p}, scene, model());
+  EXPECT_FALSE(v.ok());
   EXPECT_THAT(v.reason, HasSubstr("cup-a"));
   PullGrasp pg = pullGrasp();
   pg.pull.displacement.y += 0.01;
@@ -150,8 +150,8 @@ TEST_F(ActionsTest, IsAllowedRejectsAStackGraspOfAnotherStack) {
   const TableState after = applyNominal(scene, Action{sg.stack});
   sg.grasp = makeSingleGrasp(after, at(after, "cup-b"), 0.0, model());
   ASSERT_TRUE(isAllowed(Action{sg.grasp}, after, model())) << "the grasp alone is fine";
-  const Verdict v = isAllowed(Action{sg}, scene, model());
-  EXPECT_FALSE(v.allowed);
+  const Result<void> v = isAllowed(Action{sg}, scene, model());
+  EXPECT_FALSE(v.ok());
   EXPECT_FALSE(v.reason.empty());
 }
 
@@ -160,8 +160,8 @@ TEST_F(ActionsTest, IsAllowedRejectsAPullGraspOfOtherItems) {
   const TableState after = applyNominal(scene, Action{pg.pull});
   pg.grasp = makeMultiGrasp(after, at(after, "cup-c"), at(after, "cup-d"), model());
   ASSERT_TRUE(isAllowed(Action{pg.grasp}, after, model())) << "the grasp alone is fine";
-  const Verdict v = isAllowed(Action{pg}, scene, model());
-  EXPECT_FALSE(v.allowed);
+  const Result<void> v = isAllowed(Action{pg}, scene, model());
+  EXPECT_FALSE(v.ok());
   EXPECT_FALSE(v.reason.empty());
   // A single grasp of only one of the pulled cups is not the pull-grasp either.
   pg.grasp = makeSingleGrasp(after, at(after, "cup-a"), 0.0, model());
@@ -171,16 +171,16 @@ TEST_F(ActionsTest, IsAllowedRejectsAPullGraspOfOtherItems) {
 TEST_F(ActionsTest, IsAllowedRejectsUnknownIds) {
   Grasp g = single();
   g.targets = {"ghost-7"};
-  const Verdict v = isAllowed(Action{g}, scene, model());
-  EXPECT_FALSE(v.allowed);
+  const Result<void> v = isAllowed(Action{g}, scene, model());
+  EXPECT_FALSE(v.ok());
   EXPECT_THAT(v.reason, HasSubstr("ghost-7"));
   Grasp m = multi();
   m.targets[1] = "ghost-8";
   EXPECT_FALSE(isAllowed(Action{m}, scene, model()));
   Pull p = pull();
   p.toward = "ghost-9";
-  const Verdict w = isAllowed(Action{p}, scene, model());
-  EXPECT_FALSE(w.allowed);
+  const Result<void> w = isAllowed(Action{p}, scene, model());
+  EXPECT_FALSE(w.ok());
   EXPECT_THAT(w.reason, HasSubstr("ghost-9"));
   StackMove s = stack();
   s.moved = "ghost-10";

@@ -43,13 +43,13 @@ std::vector<Action> everyTrip(const TableState& s, int angles, bool bare_stacks 
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
       if (i < j && checkMultiGrasp(s, {i, 0}, {j, 0}, model())) out.push_back(makeMultiGrasp(s, {i, 0}, {j, 0}, model()));
-      if (const Planned<Pull> pull = planPull(s, i, j, model())) {
+      if (const Result<Pull> pull = planPull(s, i, j, model())) {
         const TableState after = applyNominal(s, Action{*pull.value});
         out.push_back(PullGrasp{*pull.value, makeMultiGrasp(after, requireLocation(after, pull.value->moved),
                                                             requireLocation(after, pull.value->toward), model())});
       }
       for (int p = 0; p < angles; ++p) {
-        const Planned<StackMove> move = planStack(s, {i, 0}, j, angle(p), model());
+        const Result<StackMove> move = planStack(s, {i, 0}, j, angle(p), model());
         if (!move) continue;
         if (bare_stacks) out.push_back(*move.value);
         const TableState after = applyNominal(s, Action{*move.value});
@@ -90,8 +90,8 @@ double bruteForce(const TableState& s, const ActionCost& cost, int angles, doubl
   if (const auto it = memo.find(k); it != memo.end()) return it->second;
   double best = std::numeric_limits<double>::infinity();
   for (const Action& a : everyTrip(s, angles, bare_stacks)) {
-    EXPECT_TRUE(isAllowed(a, s, model()).allowed) << describe(a);
-    const double c = (finalGrasp(a) ? trip_weight : 0.0) + cost.estimate(a, s).expected_seconds;
+    EXPECT_TRUE(isAllowed(a, s, model()).ok()) << describe(a);
+    const double c = (finalGrasp(a) ? trip_weight : 0.0) + cost.estimate(a, s)->expected_seconds;
     best = std::min(best, c + bruteForce(applyNominal(s, a), cost, angles, trip_weight, memo, bare_stacks));
   }
   return memo[k] = best;
@@ -204,8 +204,8 @@ TEST(ClearingOptimum, PlansABanquetWithABoundOnItsGap) {
   EXPECT_EQ(plan.items, 60);
   TableState state = scene;
   for (const PlanStep& step : plan.steps) {
-    const Verdict v = isAllowed(step.action, state, model());
-    ASSERT_TRUE(v.allowed) << describe(step.action) << ": " << v.reason;
+    const Result<void> v = isAllowed(step.action, state, model());
+    ASSERT_TRUE(v.ok()) << describe(step.action) << ": " << v.reason;
     state = applyNominal(state, step.action);
   }
   EXPECT_TRUE(state.empty());
@@ -252,21 +252,21 @@ TEST(TimeModelCost, ChargesTheRecoveryOfLikelyFailures) {
                                          {test::bowl("bowl-2", -0.2, 0.1)}});
   const Action nested{makeSingleGrasp(scene, {0, 0}, 0.0, model())};
   const Action lone{makeSingleGrasp(scene, {1, 0}, 0.0, model())};
-  const ActionEstimate off = test::kinematicCost(false).estimate(nested, scene);
-  EXPECT_DOUBLE_EQ(off.seconds, test::kinematicTime().seconds(nested, scene));
+  const ActionEstimate off = *test::kinematicCost(false).estimate(nested, scene);
+  EXPECT_DOUBLE_EQ(off.seconds, *test::kinematicTime().seconds(nested, scene));
   EXPECT_DOUBLE_EQ(off.expected_seconds, off.seconds);
   EXPECT_EQ(off.failure_probability, 0.0);
-  const ActionEstimate on = test::kinematicCost(true).estimate(nested, scene);
+  const ActionEstimate on = *test::kinematicCost(true).estimate(nested, scene);
   const NoiseModel noise;
   const double spread = lipSpread(scene.stack(0), 0, model().cell.tableware) / model().rules.jaw_height;
   const double p = noise.grasp_failure_base + noise.grasp_failure_spread * std::pow(spread, noise.grasp_failure_exponent);
   EXPECT_NEAR(on.failure_probability, p, 1e-12);
   EXPECT_NEAR(on.expected_seconds, on.seconds * (1.0 + p), 1e-9) << "the recovery is the same grasp again";
-  EXPECT_LT(test::kinematicCost(true).estimate(lone, scene).failure_probability, p);
+  EXPECT_LT(test::kinematicCost(true).estimate(lone, scene)->failure_probability, p);
   EXPECT_EQ(test::kinematicCost(true).name(), "kinematic");
   // A penalty per dropped unit: the drop share of the failures pays it on top.
   const TimeModelCost penalised(test::kinematicTime(), model(), noise, 30.0);
-  EXPECT_NEAR(penalised.estimate(nested, scene).expected_seconds,
+  EXPECT_NEAR(penalised.estimate(nested, scene)->expected_seconds,
               on.expected_seconds + p * noise.drop_share * 30.0, 1e-9);
   try {
     const TimeModelCost negative(test::kinematicTime(), model(), noise, -1.0);

@@ -41,7 +41,7 @@ TEST(ConsolidatePolicy, IsRegisteredAndRefusesAnEmptyTable) {
   // Without a cost it still plans (fewest trips) and decides.
   const TableState scene = generateScene(Tier::One, 3);
   const Decision d = makePolicy("consolidate")->decide(scene, rng);
-  EXPECT_TRUE(isAllowed(d.action, scene, model()).allowed) << describe(d.action);
+  EXPECT_TRUE(isAllowed(d.action, scene, model()).ok()) << describe(d.action);
 }
 
 // Noise on (missed stacks, short pulls, slips leave odd states): never a forbidden action.
@@ -56,8 +56,8 @@ TEST(ConsolidatePolicy, NeverProposesAForbiddenAction) {
       Rng outcome_rng(mixSeed(seed, "outcome"));
       for (int step = 0; step < 40 && !state.empty(); ++step) {
         const Decision d = policy.decide(state, rng);
-        const Verdict v = isAllowed(d.action, state, model());
-        ASSERT_TRUE(v.allowed) << toString(tier) << " seed " << seed << ": " << describe(d.action) << ": "
+        const Result<void> v = isAllowed(d.action, state, model());
+        ASSERT_TRUE(v.ok()) << toString(tier) << " seed " << seed << ": " << describe(d.action) << ": "
                                << v.reason;
         EXPECT_THAT(d.reason, HasSubstr("consolidate: "));
         const std::size_t stacks_before = state.stacks().size();
@@ -84,7 +84,7 @@ void clearEveryTier(bool noise, bool far_bin) {
   for (const Tier tier : allTiers()) {
     for (std::uint64_t seed = 11; seed <= 14; ++seed) {
       const TableState scene = generateScene(tier, seed);
-      const EpisodeResult r = runEpisode(scene, policy, sim, time, seed);
+      const RunMetrics r = runEpisode(scene, policy, sim, time, seed);
       const std::string what = std::string(toString(tier)) + " seed " + std::to_string(seed) +
                                (noise ? " noise on" : " noise off") + (far_bin ? ", bin 5 s away" : "");
       EXPECT_EQ(r.left_on_table, 0) << what;
@@ -92,7 +92,7 @@ void clearEveryTier(bool noise, bool far_bin) {
       if (noise) continue;
       EXPECT_TRUE(r.cleared) << what;
       // As planned, or better: replanning after a built stack may build on it again.
-      EXPECT_LE(r.time_s, policy.plan(scene).expected_seconds + 1e-6) << what;
+      EXPECT_LE(r.time_s, policy.plan(scene)->expected_seconds + 1e-6) << what;
       if (!far_bin) {
         EXPECT_EQ(r.trips, r.actions) << what << ": near the bin no stack is worth its own action";
       }
@@ -175,15 +175,15 @@ void expectTheWholePlanExposed(const ActionCost& cost, bool builds_expected) {
   for (const Tier tier : {Tier::One, Tier::Two}) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       const TableState scene = generateScene(tier, seed);
-      const Plan plan = policy.plan(scene);
+      const Plan plan = *policy.plan(scene);
       Rng rng(seed);
       EXPECT_EQ(policy.decide(scene, rng).action, plan.steps.at(0).action);
       TableState state = scene;
       double seconds = 0.0;
       int items = 0;
       for (const PlanStep& step : plan.steps) {
-        const Verdict v = isAllowed(step.action, state, model());
-        ASSERT_TRUE(v.allowed) << describe(step.action) << ": " << v.reason;
+        const Result<void> v = isAllowed(step.action, state, model());
+        ASSERT_TRUE(v.ok()) << describe(step.action) << ": " << v.reason;
         EXPECT_EQ(whatTheGraspTakes(state, step.action).lifted, step.binned);
         EXPECT_GE(step.estimate.expected_seconds, step.estimate.seconds);
         seconds += step.estimate.expected_seconds;

@@ -59,8 +59,8 @@ TEST(Policies, ClearEveryTierWithAllowedDecisionsWhenNoiseIsOff) {
         while (!state.empty() && decisions <= scene.itemCount()) {
           const Decision d = policy->decide(state, rng);
           ++decisions;
-          const Verdict v = isAllowed(d.action, state, model());
-          ASSERT_TRUE(v.allowed) << name << " tier " << toString(tier) << " seed " << seed << ": "
+          const Result<void> v = isAllowed(d.action, state, model());
+          ASSERT_TRUE(v.ok()) << name << " tier " << toString(tier) << " seed " << seed << ": "
                                  << describe(d.action) << ": " << v.reason;
           ASSERT_NE(finalGrasp(d.action), nullptr) << describe(d.action);
           EXPECT_FALSE(d.reason.empty());
@@ -102,8 +102,8 @@ TEST(Policies, NeverProposeAForbiddenActionUnderNoise) {
         for (std::size_t step = 0; !state.empty() && step < 3 * scene.itemCount(); ++step) {
           const Decision d = policy->decide(state, rng);
           ++decisions;
-          const Verdict v = isAllowed(d.action, state, model());
-          ASSERT_TRUE(v.allowed) << name << " tier " << toString(tier) << " seed " << seed
+          const Result<void> v = isAllowed(d.action, state, model());
+          ASSERT_TRUE(v.ok()) << name << " tier " << toString(tier) << " seed " << seed
                                  << " step " << step << ": " << describe(d.action) << ": " << v.reason;
           ASSERT_NE(finalGrasp(d.action), nullptr);
           state = sim.apply(state, d.action, outcome_rng).state;

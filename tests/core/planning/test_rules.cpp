@@ -32,15 +32,15 @@ TableState twoCups(double gap) {
 TEST(MultiGraspRule, AllowsTwoCupsJustInsideTheOpening) {
   const TableState s = twoCups(0.084);
   EXPECT_NEAR(multiGraspGeometry(s, {0, 0}, {1, 0}, model()).lateral_distance, 0.084, 1e-12);
-  const Verdict v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
-  EXPECT_TRUE(v.allowed) << v.reason;
+  const Result<void> v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
+  EXPECT_TRUE(v.ok()) << v.reason;
   EXPECT_TRUE(v.reason.empty());
 }
 
 TEST(MultiGraspRule, RefusesTwoCupsJustOutsideTheOpening) {
   const TableState s = twoCups(0.086);
-  const Verdict v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
-  EXPECT_FALSE(v.allowed);
+  const Result<void> v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
+  EXPECT_FALSE(v.ok());
   EXPECT_THAT(v.reason, HasSubstr("cup-a"));
   EXPECT_THAT(v.reason, HasSubstr("cup-b"));
 }
@@ -58,8 +58,8 @@ TEST(MultiGraspRule, RefusesALateralDistanceOfExactlyTheOpening) {
   }
   ASSERT_EQ(lateral, opening);
   const TableState s = loose({cup("cup-a", 0.0, 0.0), cup("cup-b", x, 0.0)});
-  const Verdict v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
-  EXPECT_FALSE(v.allowed) << "the rule is strictly below the opening";
+  const Result<void> v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
+  EXPECT_FALSE(v.ok()) << "the rule is strictly below the opening";
   EXPECT_FALSE(v.reason.empty());
 }
 
@@ -69,8 +69,8 @@ TEST(MultiGraspRule, RefusesCupAndBowlSideBySideByHeight) {
   EXPECT_NEAR(unitGraspHeight(s, {1, 0}, model()), 0.045, 1e-12);
   // Laterally they would fit: 0.135 - 0.045 - 0.085 = 0.005.
   EXPECT_LT(multiGraspGeometry(s, {0, 0}, {1, 0}, model()).lateral_distance, 0.085);
-  const Verdict v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
-  EXPECT_FALSE(v.allowed);
+  const Result<void> v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
+  EXPECT_FALSE(v.ok());
   EXPECT_THAT(v.reason, HasSubstr("cup-1"));
   EXPECT_THAT(v.reason, HasSubstr("bowl-1"));
   EXPECT_THAT(v.reason, HasSubstr("height"));
@@ -79,14 +79,14 @@ TEST(MultiGraspRule, RefusesCupAndBowlSideBySideByHeight) {
 TEST(MultiGraspRule, AllowsTwoUtensilsCloseTogether) {
   const TableState s = loose({fork("fork-1", 0.0, 0.0, 0.0), fork("fork-2", 0.0, 0.03, 0.0)});
   EXPECT_NEAR(multiGraspGeometry(s, {0, 0}, {1, 0}, model()).lateral_distance, 0.03, 1e-12);
-  const Verdict v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
-  EXPECT_TRUE(v.allowed) << v.reason;
+  const Result<void> v = checkMultiGrasp(s, {0, 0}, {1, 0}, model());
+  EXPECT_TRUE(v.ok()) << v.reason;
 }
 
 TEST(MultiGraspRule, RefusesTwoUnitsOfOneStack) {
   const TableState s = test::stacks({{bowl("bowl-1", 0.0, 0.0), cup("cup-1", 0.0, 0.0)}});
-  const Verdict v = checkMultiGrasp(s, {0, 0}, {0, 1}, model());
-  EXPECT_FALSE(v.allowed);
+  const Result<void> v = checkMultiGrasp(s, {0, 0}, {0, 1}, model());
+  EXPECT_FALSE(v.ok());
   EXPECT_THAT(v.reason, HasSubstr("bowl-1"));
   EXPECT_THAT(v.reason, HasSubstr("cup-1"));
 }
@@ -101,7 +101,7 @@ TableState pullScene(std::vector<Item> extra = {}) {
 
 TEST(PullRule, AllowsAFreeCorridorAndEndsPullEndGapFromTheTarget) {
   const TableState s = pullScene();
-  const Planned<Pull> p = planPull(s, 0, 1, model());
+  const Result<Pull> p = planPull(s, 0, 1, model());
   ASSERT_TRUE(p) << p.reason;
   EXPECT_TRUE(p.reason.empty());
   EXPECT_EQ(p.value->moved, "cup-a");
@@ -116,45 +116,45 @@ TEST(PullRule, AllowsAFreeCorridorAndEndsPullEndGapFromTheTarget) {
   EXPECT_NEAR(distance(a.centre(), b.centre()) - 2.0 * 0.045, model().rules.pull_end_gap, 1e-9);
   EXPECT_EQ(b.centre(), (Vec2{0.15, 0.0}));  // the target does not move
 
-  const Verdict v = isAllowed(Action{*p.value}, s, model());
-  EXPECT_TRUE(v.allowed) << v.reason;
+  const Result<void> v = isAllowed(Action{*p.value}, s, model());
+  EXPECT_TRUE(v.ok()) << v.reason;
   // And a multi-object grasp can follow.
   EXPECT_TRUE(checkMultiGrasp(after, *after.locate("cup-a"), *after.locate("cup-b"), model()));
 }
 
 TEST(PullRule, RefusesACupInBetweenAndNamesIt) {
   const TableState s = pullScene({cup("cup-mid", 0.0, 0.0)});
-  const Planned<Pull> p = planPull(s, 0, 1, model());
+  const Result<Pull> p = planPull(s, 0, 1, model());
   EXPECT_FALSE(p);
   EXPECT_THAT(p.reason, HasSubstr("cup-mid"));
 }
 
 // A cup beside the corridor swept by cup-a (y in [-0.045, 0.045]) at `gap` from it.
-Planned<Pull> pullWithSideCup(double gap) {
+Result<Pull> pullWithSideCup(double gap) {
   const TableState s = pullScene({cup("cup-side", -0.05, 0.09 + gap)});
   return planPull(s, 0, 1, model());
 }
 
 TEST(PullRule, AllowsAnItemJustOutsideTheCorridorClearance) {
-  const Planned<Pull> p = pullWithSideCup(0.006);
+  const Result<Pull> p = pullWithSideCup(0.006);
   EXPECT_TRUE(p) << p.reason;
 }
 
 TEST(PullRule, RefusesAnItemJustInsideTheCorridorClearance) {
-  const Planned<Pull> p = pullWithSideCup(0.004);
+  const Result<Pull> p = pullWithSideCup(0.004);
   EXPECT_FALSE(p);
   EXPECT_THAT(p.reason, HasSubstr("cup-side"));
 }
 
 TEST(PullRule, RefusesAnItemTouchingTheCorridor) {
-  const Planned<Pull> p = pullWithSideCup(0.0);
+  const Result<Pull> p = pullWithSideCup(0.0);
   EXPECT_FALSE(p);
   EXPECT_THAT(p.reason, HasSubstr("cup-side"));
 }
 
 TEST(PullRule, RefusesACupTowardABowlByHeight) {
   const TableState s = loose({cup("cup-a", -0.15, 0.0), bowl("bowl-b", 0.15, 0.0)});
-  const Planned<Pull> p = planPull(s, 0, 1, model());
+  const Result<Pull> p = planPull(s, 0, 1, model());
   EXPECT_FALSE(p);
   EXPECT_THAT(p.reason, HasSubstr("height"));
   EXPECT_FALSE(planPull(s, 1, 0, model()));
@@ -164,7 +164,7 @@ TEST(PullRule, RefusesADishTowardAUtensil) {
   const TableState s = loose({cup("cup-a", -0.15, 0.0), bowl("bowl-a", -0.1, 0.2),
                               fork("fork-b", 0.2, 0.0, 0.0)});
   for (std::size_t dish : {std::size_t{0}, std::size_t{1}}) {
-    const Planned<Pull> p = planPull(s, dish, 2, model());
+    const Result<Pull> p = planPull(s, dish, 2, model());
     EXPECT_FALSE(p);
     EXPECT_FALSE(p.reason.empty());
     EXPECT_FALSE(planPull(s, 2, dish, model()));
@@ -172,7 +172,7 @@ TEST(PullRule, RefusesADishTowardAUtensil) {
   // With the height rule relaxed the kind rule still refuses.
   PlanningModel loose_heights = makePlanningModel();
   loose_heights.rules.multi_grasp_height_threshold = 1.0;
-  const Planned<Pull> p = planPull(s, 1, 2, loose_heights);
+  const Result<Pull> p = planPull(s, 1, 2, loose_heights);
   EXPECT_FALSE(p);
   EXPECT_THAT(p.reason, HasSubstr("utensil"));
 }
@@ -183,7 +183,7 @@ TEST(PullRule, RefusesAStackPulledToItself) {
 
 // -------------------------------------------------------------- stack
 
-Planned<StackMove> stackOnto(const Item& moved, const Item& onto) {
+Result<StackMove> stackOnto(const Item& moved, const Item& onto) {
   const TableState s = loose({moved, onto});
   return planStack(s, {0, 0}, 1, 0.3, model());
 }
@@ -191,11 +191,11 @@ Planned<StackMove> stackOnto(const Item& moved, const Item& onto) {
 TEST(StackRule, CupOntoBowlAllowedBowlOntoCupRefused) {
   const Item c = cup("cup-1", -0.15, 0.0);
   const Item b = bowl("bowl-1", 0.15, 0.0);
-  const Planned<StackMove> ok = stackOnto(c, b);
+  const Result<StackMove> ok = stackOnto(c, b);
   ASSERT_TRUE(ok) << ok.reason;
   EXPECT_EQ(ok.value->moved, "cup-1");
   EXPECT_EQ(ok.value->onto, "bowl-1");
-  const Planned<StackMove> no = stackOnto(bowl("bowl-1", -0.15, 0.0), cup("cup-1", 0.15, 0.0));
+  const Result<StackMove> no = stackOnto(bowl("bowl-1", -0.15, 0.0), cup("cup-1", 0.15, 0.0));
   EXPECT_FALSE(no);
   EXPECT_THAT(no.reason, HasSubstr("bowl"));
   EXPECT_THAT(no.reason, HasSubstr("cup"));
@@ -210,13 +210,13 @@ TEST(StackRule, UtensilOntoAnythingAllowed) {
   const Item u = fork("fork-1", -0.2, 0.15, 0.0);
   for (const Item& target : {cup("cup-1", 0.15, -0.1), bowl("bowl-1", 0.15, -0.1),
                              fork("fork-2", 0.15, -0.1, 1.0)}) {
-    const Planned<StackMove> p = stackOnto(u, target);
+    const Result<StackMove> p = stackOnto(u, target);
     EXPECT_TRUE(p) << target.id << ": " << p.reason;
   }
 }
 
 TEST(StackRule, CupOntoUtensilRefused) {
-  const Planned<StackMove> p = stackOnto(cup("cup-1", -0.15, 0.0), fork("fork-1", 0.15, 0.0, 0.0));
+  const Result<StackMove> p = stackOnto(cup("cup-1", -0.15, 0.0), fork("fork-1", 0.15, 0.0, 0.0));
   EXPECT_FALSE(p);
   EXPECT_FALSE(p.reason.empty());
 }
@@ -225,13 +225,13 @@ TEST(StackRule, RefusesAResultBeyondTheJawHeight) {
   // Three cups: lips 0.09, 0.11, 0.13; a fourth would reach 0.15, a spread of 0.06.
   const TableState three = test::stacks({{cup("c1", 0.15, 0.0), cup("c2", 0.15, 0.0), cup("c3", 0.15, 0.0)},
                                          {cup("c4", -0.15, 0.0)}});
-  const Planned<StackMove> p = planStack(three, {1, 0}, 0, 0.0, model());
+  const Result<StackMove> p = planStack(three, {1, 0}, 0, 0.0, model());
   EXPECT_FALSE(p);
   EXPECT_THAT(p.reason, HasSubstr("0.060"));
   // Bowl in bowl (lips 0.06, 0.08), then a cup on the upper bowl's floor: lip 0.115, spread 0.055.
   const TableState bowls = test::stacks({{bowl("b1", 0.15, 0.0), bowl("b2", 0.15, 0.0)},
                                          {cup("c1", -0.15, 0.0)}});
-  const Planned<StackMove> q = planStack(bowls, {1, 0}, 0, 0.0, model());
+  const Result<StackMove> q = planStack(bowls, {1, 0}, 0, 0.0, model());
   EXPECT_FALSE(q);
   EXPECT_THAT(q.reason, HasSubstr("0.055"));
   // Two cups are still fine: 0.04.
@@ -241,7 +241,7 @@ TEST(StackRule, RefusesAResultBeyondTheJawHeight) {
 
 TEST(StackRule, NominalStackPutsTheMovedItemConcentricOnTheTarget) {
   const TableState s = loose({cup("cup-1", -0.15, 0.05), bowl("bowl-1", 0.12, -0.07)});
-  const Planned<StackMove> p = planStack(s, {0, 0}, 1, 1.2, model());
+  const Result<StackMove> p = planStack(s, {0, 0}, 1, 1.2, model());
   ASSERT_TRUE(p) << p.reason;
   EXPECT_TRUE(isAllowed(Action{*p.value}, s, model()));
   TableState after = s;

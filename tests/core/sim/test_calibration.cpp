@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 #include "sim/kinematic_time_model.h"
 #include "sim/paper_table.h"
 

@@ -23,7 +23,7 @@ TEST(Episode, AClearedSceneAddsUp) {
     const auto policy = makePolicy(name);
     for (const Tier tier : {Tier::One, Tier::Two}) {
       const TableState scene = generateScene(tier, 42);
-      const EpisodeResult r = runEpisode(scene, *policy, sim, time, 7);
+      const RunMetrics r = runEpisode(scene, *policy, sim, time, 7);
       EXPECT_EQ(r.policy, name);
       EXPECT_EQ(r.seed, 7U);
       EXPECT_EQ(r.items, static_cast<int>(scene.itemCount()));
@@ -39,11 +39,13 @@ TEST(Episode, AClearedSceneAddsUp) {
       int trips = 0;
       TableState before = scene;
       for (const ActionRecord& rec : r.records) {
-        EXPECT_GT(rec.seconds, 0.0);
-        EXPECT_DOUBLE_EQ(rec.seconds, time.seconds(rec.decision.action, before));
-        seconds += rec.seconds;
-        trips += rec.outcome.trips;
-        before = rec.outcome.state;
+        EXPECT_GT(rec.measured_s, 0.0);
+        EXPECT_DOUBLE_EQ(rec.measured_s, *time.seconds(rec.decision.action, before));
+        EXPECT_EQ(rec.observed, before);
+        seconds += rec.measured_s;
+        trips += rec.effects.trips;
+        ASSERT_TRUE(rec.effects.world_after.has_value());
+        before = *rec.effects.world_after;
       }
       EXPECT_TRUE(before.empty());
       EXPECT_NEAR(r.time_s, seconds, 1e-9);
@@ -64,7 +66,7 @@ TEST(Episode, APolicyThatNeverClearsStopsAtTheBudget) {
   ASSERT_EQ(scene.itemCount(), 6U);
   for (const std::string name : {"random", "pull", "stack"}) {
     const auto policy = makePolicy(name);
-    const EpisodeResult r = runEpisode(scene, *policy, sim, time, 9);
+    const RunMetrics r = runEpisode(scene, *policy, sim, time, 9);
     EXPECT_EQ(r.actions, 18) << name << ": max(10, 3 x 6)";
     EXPECT_FALSE(r.cleared);
     EXPECT_EQ(r.binned, 0);
@@ -77,7 +79,7 @@ TEST(Episode, APolicyThatNeverClearsStopsAtTheBudget) {
   EpisodeOptions options;
   options.min_actions = 25;
   options.record_actions = false;
-  const EpisodeResult r = runEpisode(scene, *makePolicy("random"), sim, time, 9, options);
+  const RunMetrics r = runEpisode(scene, *makePolicy("random"), sim, time, 9, options);
   EXPECT_EQ(r.actions, 25);
   EXPECT_TRUE(r.records.empty());
   EXPECT_EQ(r.failures, 6);
@@ -89,7 +91,7 @@ TEST(Episode, DroppedItemsAreFailures) {
   drop.drop_share = 1.0;
   const OutcomeSimulator sim(model(), drop);
   const TableState scene = generateScene(Tier::Bowls0, 5);
-  const EpisodeResult r = runEpisode(scene, *makePolicy("random"), sim, SimpleTimeModel{}, 1);
+  const RunMetrics r = runEpisode(scene, *makePolicy("random"), sim, SimpleTimeModel{}, 1);
   EXPECT_EQ(r.dropped, 6);
   EXPECT_EQ(r.left_on_table, 0);
   EXPECT_EQ(r.failures, 6);
@@ -105,8 +107,8 @@ TEST(Episode, TheSameSeedGivesTheSameEpisode) {
     const auto policy = makePolicy(name);
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       const TableState scene = generateScene(Tier::Two, seed);
-      const EpisodeResult a = runEpisode(scene, *policy, sim, time, seed);
-      const EpisodeResult b = runEpisode(scene, *policy, sim, time, seed);
+      const RunMetrics a = runEpisode(scene, *policy, sim, time, seed);
+      const RunMetrics b = runEpisode(scene, *policy, sim, time, seed);
       EXPECT_EQ(a.actions, b.actions);
       EXPECT_EQ(a.trips, b.trips);
       EXPECT_EQ(a.binned, b.binned);
@@ -117,8 +119,8 @@ TEST(Episode, TheSameSeedGivesTheSameEpisode) {
       ASSERT_EQ(a.records.size(), b.records.size());
       for (std::size_t i = 0; i < a.records.size(); ++i) {
         EXPECT_EQ(a.records[i].decision.action, b.records[i].decision.action);
-        EXPECT_EQ(a.records[i].outcome.state, b.records[i].outcome.state);
-        EXPECT_EQ(a.records[i].outcome.events, b.records[i].outcome.events);
+        EXPECT_EQ(a.records[i].effects.world_after, b.records[i].effects.world_after);
+        EXPECT_EQ(a.records[i].effects.events, b.records[i].effects.events);
       }
       EXPECT_EQ(a.failures, a.dropped + a.left_on_table);
       EXPECT_EQ(a.cleared, a.binned == a.items);
@@ -130,10 +132,10 @@ TEST(Episode, TheSameSeedGivesTheSameEpisode) {
 class CheatingPolicy final : public Policy {
  public:
   std::string_view name() const override { return "cheat"; }
-  Decision decide(const TableState& observed, Rng&) const override {
+  std::optional<Decision> propose(const TableState& observed, Rng&, const Exclusions&) const override {
     Grasp g = makeSingleGrasp(observed, {0, 0}, 0.0, model());
     g.pose.point.x += 0.02;
-    return Decision{g, "cheat"};
+    return Decision{g, "cheat", nullptr};
   }
 };
 
@@ -145,23 +147,6 @@ TEST(Episode, AForbiddenDecisionIsAnInternalError) {
   EpisodeOptions unchecked;
   unchecked.check_rules = false;
   EXPECT_NO_THROW((void)runEpisode(scene, cheat, sim, SimpleTimeModel{}, 1, unchecked));
-}
-
-class BlindObserver final : public StateObserver {
- public:
-  TableState observe(const TableState&, Rng&) override { return TableState{}; }
-};
-
-TEST(Episode, NothingObservedNothingDone) {
-  const OutcomeSimulator sim(model(), NoiseModel::off());
-  BlindObserver blind;
-  const TableState scene = generateScene(Tier::Cups0, 1);
-  const EpisodeResult r =
-      runEpisode(scene, *makePolicy("stack"), sim, SimpleTimeModel{}, 1, {}, &blind);
-  EXPECT_EQ(r.actions, 0);
-  EXPECT_EQ(r.left_on_table, 6);
-  EXPECT_EQ(r.failures, 6);
-  EXPECT_DOUBLE_EQ(r.opt, 0.0);
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // How the cell's arm executes each planned primitive: the motion sequence of URScript moves and
 // gripper strokes a primitive expands into, with its duration. This is the kinematic ground
-// truth for time: the time model, the executor and the twin's animation all use it.
+// truth for time: the time model, the executor and the twin's animation all use it. It is also
+// the one source of the execution parameters (limits, gripper speed and force, the IK checkpoint
+// spacing along straight moves, the workspace), so that what the planner judged feasible is what
+// the executor checks and the devices do.
 //
 // Every action starts and ends at the home pose above the bin, where the arm is out of the
 // camera's view and a trip to the bin ends anyway. Heights are of the tool centre point in the
@@ -11,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "common/result.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/moves.h"
 #include "kinematics/robot_model.h"
@@ -25,7 +29,29 @@ struct GripperTiming {
   double stroke = 0.085;   // 2F-85 full opening, m
   double speed = 0.15;     // finger speed, m/s (the 2F-85 moves at 0.02-0.15 m/s)
   double settle_s = 0.10;  // the fingers' force settling after contact, s
+  double force = 60.0;     // grasping force, N (the 2F-85 gives 20-235 N)
 };
+
+// Where the tool centre point may go, table frame: the table and the bin with a margin, from
+// the table top to below the camera. Derived from the cell (workspaceOf).
+struct Workspace {
+  double x_min = 0.0;
+  double x_max = 0.0;
+  double y_min = 0.0;
+  double y_max = 0.0;
+  double z_min = 0.0;
+  double z_max = 0.0;
+  bool contains(const Eigen::Vector3d& p) const {
+    return p.x() >= x_min && p.x() <= x_max && p.y() >= y_min && p.y() <= y_max && p.z() >= z_min && p.z() <= z_max;
+  }
+};
+// The table and the bin's opening grown by `margin` (m) sideways; z from the table top to
+// `margin` below the camera.
+Workspace workspaceOf(const CellParameters& cell, double margin = 0.10);
+
+// Metres between inverse-kinematics checks along straight moves: dense enough that no
+// unreachable stretch hides between two checks on this cell, sparse enough for the planner.
+inline constexpr double kCheckpointSpacing = 0.05;
 
 struct MotionClearances {
   // Above a grasp, pull or place point before descending and after lifting; from there a movej
@@ -40,6 +66,8 @@ struct GripperStroke {
   double duration = 0.0;
   // Set while the arm travels to the next point (the fingers finish first): costs no time.
   bool during_travel = false;
+  // The close of a grasp: the fingers must end on an object (else the grasp came up empty).
+  bool grasps = false;
 };
 
 struct MotionStep {
@@ -53,23 +81,22 @@ struct MotionPlan {
   std::vector<MotionStep> steps;
   double duration = 0.0;  // sum of the steps, seconds
   int bin_trips = 0;
-  bool feasible = true;
-  std::string problem;    // what could not be reached, when not feasible
 };
 
 class CellMotion {
  public:
   CellMotion(RobotModel robot, const CellParameters& cell, MotionLimits limits = {},
-             GripperTiming gripper = {}, MotionClearances clearances = {});
+             GripperTiming gripper = {}, MotionClearances clearances = {},
+             double checkpoint_spacing = kCheckpointSpacing);
   CellMotion(const CellMotion&) = default;
   CellMotion& operator=(const CellMotion&) = delete;
   CellMotion(CellMotion&&) = default;
   CellMotion& operator=(CellMotion&&) = delete;
   ~CellMotion() = default;
 
-  // The motion of `action` from `before` (the state it was planned in), starting at home.
-  // checkpoint_spacing: distance between inverse-kinematics checks along straight moves (m).
-  MotionPlan expand(const Action& action, const TableState& before, double checkpoint_spacing = 0.005) const;
+  // The motion of `action` from `before` (the state it was planned in), starting at home;
+  // refused, naming the step and the point, when the arm cannot reach some part of it.
+  Result<MotionPlan> expand(const Action& action, const TableState& before) const;
 
   const RobotModel& robot() const { return robot_; }
   const JointVector& home() const { return home_; }
@@ -79,6 +106,8 @@ class CellMotion {
   const MotionLimits& limits() const { return limits_; }
   const GripperTiming& gripper() const { return gripper_; }
   const MotionClearances& clearances() const { return clearances_; }
+  double checkpointSpacing() const { return spacing_; }
+  const Workspace& workspace() const { return workspace_; }
   double gripperSeconds(double from_width, double to_width) const;
 
  private:
@@ -87,6 +116,8 @@ class CellMotion {
   MotionLimits limits_;
   GripperTiming gripper_;
   MotionClearances clearances_;
+  double spacing_;
+  Workspace workspace_;
   Eigen::Isometry3d bin_drop_;
   JointVector home_{};
   IkBranch branch_{};

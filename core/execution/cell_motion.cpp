@@ -1,8 +1,9 @@
-#include "kinematics/cell_motion.h"
+#include "execution/cell_motion.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "common/format.h"
 #include "kinematics/inverse_kinematics.h"
@@ -21,11 +22,10 @@ Eigen::Isometry3d toolAt(const Vec3& p, double theta, double z) {
 // cannot be reached it records why and ignores the rest.
 class Sequencer {
  public:
-  Sequencer(const CellMotion& motion, double spacing)
-      : motion_(motion), spacing_(spacing), q_(motion.home()), width_(motion.gripper().stroke) {}
+  explicit Sequencer(const CellMotion& motion) : motion_(motion), q_(motion.home()), width_(motion.gripper().stroke) {}
 
   void moveJ(const std::string& label, const Eigen::Isometry3d& target) {
-    if (!plan_.feasible) return;
+    if (problem_) return;
     const IkResult ik = inverseKinematics(motion_.robot(), target);
     const auto next = solutionInBranch(motion_.robot(), ik, motion_.branch(), q_);
     if (!next) {
@@ -38,43 +38,42 @@ class Sequencer {
   }
 
   void moveJTo(const std::string& label, const JointVector& target) {
-    if (!plan_.feasible) return;
+    if (problem_) return;
     JointMove move(motion_.robot(), q_, target, motion_.limits());
     add(label, move.duration(), move, target);
   }
 
   void moveL(const std::string& label, const Eigen::Isometry3d& target) {
-    if (!plan_.feasible) return;
-    std::string reason;
-    auto move = LinearMove::plan(motion_.robot(), q_, target, motion_.limits(), &reason, spacing_);
-    if (!move) return fail(label + ": " + reason);
+    if (problem_) return;
+    Result<LinearMove> move = LinearMove::plan(motion_.robot(), q_, target, motion_.limits(), motion_.checkpointSpacing());
+    if (!move) return fail(label + ": " + move.reason);
     const JointVector end = move->to();
     const double duration = move->duration();
     add(label, duration, std::move(*move), end);
   }
 
-  void gripper(const std::string& label, double to_width) {
-    if (!plan_.feasible) return;
-    const GripperStroke stroke{width_, to_width, motion_.gripperSeconds(width_, to_width)};
+  void gripper(const std::string& label, double to_width, bool grasps = false) {
+    if (problem_) return;
+    const GripperStroke stroke{width_, to_width, motion_.gripperSeconds(width_, to_width), false, grasps};
     width_ = to_width;
     add(label, stroke.duration, stroke, q_);
   }
 
   // Fingers set while the arm travels to the next point: a step of no time of its own.
   void presetGripper(double width) {
-    if (!plan_.feasible || std::abs(width - width_) < 1e-12) return;
+    if (problem_ || std::abs(width - width_) < 1e-12) return;
     const GripperStroke stroke{width_, width, 0.0, true};
     width_ = width;
     add("set fingers", 0.0, stroke, q_);
   }
   void binTrip() { ++plan_.bin_trips; }
-  MotionPlan take() { return std::move(plan_); }
+  Result<MotionPlan> take() {
+    if (problem_) return Result<MotionPlan>::refused(std::move(*problem_));
+    return Result<MotionPlan>::success(std::move(plan_));
+  }
 
  private:
-  void fail(std::string why) {
-    plan_.feasible = false;
-    plan_.problem = std::move(why);
-  }
+  void fail(std::string why) { problem_ = std::move(why); }
 
   template <typename M>
   void add(const std::string& label, double duration, M motion, const JointVector& end) {
@@ -84,10 +83,10 @@ class Sequencer {
   }
 
   const CellMotion& motion_;
-  double spacing_;
   JointVector q_;
   double width_;
   MotionPlan plan_;
+  std::optional<std::string> problem_;  // the first step that cannot be reached
 };
 
 // The finger opening once the jaws have closed on what they grasp.
@@ -121,7 +120,7 @@ void graspSteps(Sequencer& seq, const Grasp& g, const TableState& state, const C
   seq.presetGripper(motion.gripper().stroke);
   seq.moveJ("approach", toolAt(g.pose.point, g.pose.theta, g.pose.point.z + c.approach_height));
   seq.moveL("descend", toolAt(g.pose.point, g.pose.theta, g.pose.point.z));
-  seq.gripper("close", closedWidth(state, g, model));
+  seq.gripper("close", closedWidth(state, g, model), true);
   seq.moveL("lift", toolAt(g.pose.point, g.pose.theta, g.pose.point.z + c.approach_height));
   seq.moveJTo("to bin", motion.home());
   seq.gripper("release", motion.gripper().stroke);
@@ -149,7 +148,7 @@ void stackSteps(Sequencer& seq, const StackMove& s, const TableState& state, con
   seq.moveJ("approach", toolAt(s.pick.point, s.pick.theta, s.pick.point.z + c.approach_height));
   seq.moveL("descend", toolAt(s.pick.point, s.pick.theta, s.pick.point.z));
   const Grasp pick{{s.moved}, s.pick};
-  seq.gripper("close", closedWidth(state, pick, model));
+  seq.gripper("close", closedWidth(state, pick, model), true);
   seq.moveL("lift", toolAt(s.pick.point, s.pick.theta, transfer_z));
   seq.moveJ("carry", toolAt(s.place, s.theta_place, transfer_z));
   seq.moveL("place", toolAt(s.place, s.theta_place, s.place.z));
@@ -159,13 +158,28 @@ void stackSteps(Sequencer& seq, const StackMove& s, const TableState& state, con
 
 }  // namespace
 
+Workspace workspaceOf(const CellParameters& cell, double margin) {
+  const double bin_x = cell.bin.opening_x / 2.0;
+  const double bin_y = cell.bin.opening_y / 2.0;
+  Workspace w;
+  w.x_min = std::min(-cell.table.x / 2.0, cell.bin.centre.x - bin_x) - margin;
+  w.x_max = std::max(cell.table.x / 2.0, cell.bin.centre.x + bin_x) + margin;
+  w.y_min = std::min(-cell.table.y / 2.0, cell.bin.centre.y - bin_y) - margin;
+  w.y_max = std::max(cell.table.y / 2.0, cell.bin.centre.y + bin_y) + margin;
+  w.z_min = 0.0;
+  w.z_max = cell.camera_height - margin;
+  return w;
+}
+
 CellMotion::CellMotion(RobotModel robot, const CellParameters& cell, MotionLimits limits,
-                       GripperTiming gripper, MotionClearances clearances)
+                       GripperTiming gripper, MotionClearances clearances, double checkpoint_spacing)
     : robot_(std::move(robot)),
       planning_(makePlanningModel(cell)),
       limits_(limits),
       gripper_(gripper),
       clearances_(clearances),
+      spacing_(checkpoint_spacing),
+      workspace_(workspaceOf(cell)),
       bin_drop_(topDownToolPose(Eigen::Vector3d(cell.bin.centre.x, cell.bin.centre.y, clearances.bin_drop_height), 0.0)) {
   // Home: the bin pose with the elbow up, the usual way to work over a table, and of the two
   // shoulder sides the one whose shoulder offset points away from the table, so the upper arm
@@ -195,8 +209,8 @@ double CellMotion::gripperSeconds(double from_width, double to_width) const {
   return std::abs(to_width - from_width) / gripper_.speed + gripper_.settle_s;
 }
 
-MotionPlan CellMotion::expand(const Action& action, const TableState& before, double spacing) const {
-  Sequencer seq(*this, spacing);
+Result<MotionPlan> CellMotion::expand(const Action& action, const TableState& before) const {
+  Sequencer seq(*this);
   if (const auto* g = std::get_if<Grasp>(&action)) {
     graspSteps(seq, *g, before, *this, planning_);
   } else if (const auto* p = std::get_if<Pull>(&action)) {

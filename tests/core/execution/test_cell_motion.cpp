@@ -13,8 +13,8 @@
 #include <variant>
 #include <vector>
 
-#include "kinematics/cell_motion.h"
-#include "kinematics_test_support.h"
+#include "execution/cell_motion.h"
+#include "../kinematics/kinematics_test_support.h"
 #include "planning/grasp_candidates.h"
 #include "planning/nominal_outcome.h"
 #include "planning/policy.h"
@@ -38,6 +38,12 @@ std::vector<std::string> labels(const MotionPlan& plan) {
   return out;
 }
 
+// The plan of an action the arm can execute (the test fails with the reason otherwise).
+MotionPlan feasible(Result<MotionPlan> plan) {
+  if (!plan) throw std::runtime_error("infeasible: " + plan.reason);
+  return std::move(*plan.value);
+}
+
 double sumOfSteps(const MotionPlan& plan) {
   double sum = 0.0;
   for (const MotionStep& s : plan.steps) sum += s.duration;
@@ -52,8 +58,6 @@ const CellMotion& cellMotion() {
 // The checks every feasible plan must pass: durations add up, it ends at home, each arm step
 // stays in the home branch.
 void expectWellFormed(const MotionPlan& plan, const CellMotion& motion, const std::string& what) {
-  EXPECT_TRUE(plan.feasible) << what << ": " << plan.problem;
-  EXPECT_TRUE(plan.problem.empty()) << what;
   ASSERT_FALSE(plan.steps.empty()) << what;
   EXPECT_GT(plan.duration, 0.0) << what;
   EXPECT_NEAR(plan.duration, sumOfSteps(plan), 1e-9) << what;
@@ -71,7 +75,7 @@ TEST(CellMotion, SingleGraspSteps) {
   const CellMotion& motion = cellMotion();
   const TableState state = oneItem(cupAt(0.1, 0.05));
   const Grasp grasp = makeSingleGrasp(state, ItemLocation{0, 0}, 0.5, defaultPlanningModel());
-  const MotionPlan plan = motion.expand(Action{grasp}, state);
+  const MotionPlan plan = feasible(motion.expand(Action{grasp}, state));
   EXPECT_THAT(labels(plan), ElementsAre("approach", "descend", "close", "lift", "to bin", "release"));
   expectWellFormed(plan, motion, "single grasp");
   EXPECT_EQ(plan.bin_trips, 1);
@@ -119,7 +123,7 @@ TEST(CellMotion, UtensilGraspIsFeasible) {
   const TableState state = oneItem(Item{"fork-1", Kind::Utensil, UtensilVariant::Fork, -0.3, 0.25, 0.4});
   const Grasp grasp = makeSingleGrasp(state, ItemLocation{0, 0}, 0.0, defaultPlanningModel());
   EXPECT_NEAR(grasp.pose.point.z, 0.015, 1e-12);
-  const MotionPlan plan = cellMotion().expand(Action{grasp}, state);
+  const MotionPlan plan = feasible(cellMotion().expand(Action{grasp}, state));
   expectWellFormed(plan, cellMotion(), "utensil grasp");
   EXPECT_EQ(plan.bin_trips, 1);
 }
@@ -127,11 +131,10 @@ TEST(CellMotion, UtensilGraspIsFeasible) {
 TEST(CellMotion, UnreachableGraspIsInfeasibleWithTheStepNamed) {
   const TableState state = oneItem(cupAt(0.1, 0.05));
   const Grasp far{{"cup-1"}, GraspPose{{2.0, 0.0, 0.075}, 0.0}};
-  const MotionPlan plan = cellMotion().expand(Action{far}, state);
-  EXPECT_FALSE(plan.feasible);
-  EXPECT_THAT(plan.problem, StartsWith("approach"));
-  EXPECT_THAT(plan.problem, HasSubstr("unreachable"));
-  EXPECT_TRUE(plan.steps.empty());
+  const Result<MotionPlan> plan = cellMotion().expand(Action{far}, state);
+  EXPECT_FALSE(plan.ok());
+  EXPECT_THAT(plan.reason, StartsWith("approach"));
+  EXPECT_THAT(plan.reason, HasSubstr("unreachable"));
 }
 
 TEST(CellMotion, StackGraspFromTheStackPolicy) {
@@ -144,7 +147,7 @@ TEST(CellMotion, StackGraspFromTheStackPolicy) {
     const Decision decision = policy->decide(scene, rng);
     if (!std::holds_alternative<StackGrasp>(decision.action)) continue;
     found = true;
-    const MotionPlan plan = motion.expand(decision.action, scene);
+    const MotionPlan plan = feasible(motion.expand(decision.action, scene));
     expectWellFormed(plan, motion, describe(decision.action));
     EXPECT_EQ(plan.bin_trips, 1);
     EXPECT_THAT(labels(plan), ElementsAre("approach", "descend", "close", "lift", "carry", "place", "release",
@@ -174,7 +177,7 @@ TEST(CellMotion, PullAloneReturnsHomeWithoutABinTrip) {
   const auto found = findDecision<PullGrasp>("pull", Tier::One);
   ASSERT_TRUE(found.has_value()) << "no pull-grasp decision";
   const auto& [pull_grasp, scene] = *found;
-  const MotionPlan plan = cellMotion().expand(Action{pull_grasp.pull}, scene);
+  const MotionPlan plan = feasible(cellMotion().expand(Action{pull_grasp.pull}, scene));
   // The fingers close for the internal pull while the arm travels: a step of no time.
   EXPECT_THAT(labels(plan), ElementsAre("set fingers", "approach", "descend", "drag", "lift", "set fingers", "home"));
   EXPECT_EQ(plan.steps[0].duration, 0.0);
@@ -185,7 +188,7 @@ TEST(CellMotion, PullAloneReturnsHomeWithoutABinTrip) {
   EXPECT_LT((toolPose(cellMotion().robot(), plan.steps[3].end).translation() - Eigen::Vector3d(end.x, end.y, end.z)).norm(),
             1e-9);
   // Pulled and then grasped: the pull's steps, then a grasp's.
-  const MotionPlan both = cellMotion().expand(Action{pull_grasp}, scene);
+  const MotionPlan both = feasible(cellMotion().expand(Action{pull_grasp}, scene));
   expectWellFormed(both, cellMotion(), describe(Action{pull_grasp}));
   EXPECT_THAT(labels(both), ElementsAre("set fingers", "approach", "descend", "drag", "lift", "set fingers",
                                         "approach", "descend", "close", "lift", "to bin", "release"));
@@ -195,15 +198,15 @@ TEST(CellMotion, PullAloneReturnsHomeWithoutABinTrip) {
   KinematicTimeModel::Parameters p;
   p.bin_delay_s = 5.0;
   const KinematicTimeModel model(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()), p);
-  const MotionPlan coarse = cellMotion().expand(Action{pull_grasp.pull}, scene, p.checkpoint_spacing);
-  EXPECT_NEAR(model.seconds(Action{pull_grasp.pull}, scene), p.sensing_s + p.planning_s + coarse.duration, 1e-9);
+  const MotionPlan coarse = feasible(cellMotion().expand(Action{pull_grasp.pull}, scene));
+  EXPECT_NEAR(*model.seconds(Action{pull_grasp.pull}, scene), p.sensing_s + p.planning_s + coarse.duration, 1e-9);
 }
 
 TEST(CellMotion, StackAloneReturnsHomeWithoutABinTrip) {
   const auto found = findDecision<StackGrasp>("stack", Tier::One);
   ASSERT_TRUE(found.has_value()) << "no stack-grasp decision";
   const auto& [stack_grasp, scene] = *found;
-  const MotionPlan plan = cellMotion().expand(Action{stack_grasp.stack}, scene);
+  const MotionPlan plan = feasible(cellMotion().expand(Action{stack_grasp.stack}, scene));
   EXPECT_THAT(labels(plan), ElementsAre("approach", "descend", "close", "lift", "carry", "place", "release",
                                         "retreat", "home"));
   expectWellFormed(plan, cellMotion(), describe(Action{stack_grasp.stack}));
@@ -222,7 +225,7 @@ TEST(CellMotion, EveryDecisionOfEveryPolicyIsFeasible) {
         Rng rng(mixSeed(seed, name));
         for (int step = 0; step < 40 && !state.empty(); ++step) {
           const Decision decision = policy->decide(state, rng);
-          const MotionPlan plan = motion.expand(decision.action, state);
+          const MotionPlan plan = feasible(motion.expand(decision.action, state));
           const std::string what = std::string(toString(tier)) + " " + std::string(name) + " seed " +
                                    std::to_string(seed) + ": " + describe(decision.action);
           expectWellFormed(plan, motion, what);
@@ -257,13 +260,12 @@ TEST(KinematicTimeModel, SecondsAreOverheadsPlusMotionPlusBinDelays) {
   const KinematicTimeModel no_delay(motion, p);
   p.bin_delay_s = 5.0;
   const KinematicTimeModel delayed(motion, p);
-  const MotionPlan plan = motion->expand(action, state, p.checkpoint_spacing);
-  ASSERT_TRUE(plan.feasible) << plan.problem;
+  const MotionPlan plan = feasible(motion->expand(action, state));
   ASSERT_EQ(plan.bin_trips, 1);
   EXPECT_EQ(no_delay.name(), "kinematic");
-  EXPECT_NEAR(no_delay.seconds(action, state), p.sensing_s + p.planning_s + plan.duration, 1e-9);
-  EXPECT_NEAR(delayed.seconds(action, state), p.sensing_s + p.planning_s + plan.duration + 2 * 5.0 * 1, 1e-9);
-  EXPECT_NEAR(delayed.seconds(action, state) - no_delay.seconds(action, state), 10.0, 1e-9);
+  EXPECT_NEAR(*no_delay.seconds(action, state), p.sensing_s + p.planning_s + plan.duration, 1e-9);
+  EXPECT_NEAR(*delayed.seconds(action, state), p.sensing_s + p.planning_s + plan.duration + 2 * 5.0 * 1, 1e-9);
+  EXPECT_NEAR(*delayed.seconds(action, state) - *no_delay.seconds(action, state), 10.0, 1e-9);
 }
 
 TEST(KinematicTimeModel, TierTwoDecisionCountsItsBinTrips) {
@@ -277,9 +279,8 @@ TEST(KinematicTimeModel, TierTwoDecisionCountsItsBinTrips) {
   p.planning_s = 2.0;
   p.bin_delay_s = 5.0;
   const KinematicTimeModel model(motion, p);
-  const MotionPlan plan = motion->expand(decision.action, scene, p.checkpoint_spacing);
-  ASSERT_TRUE(plan.feasible) << plan.problem;
-  EXPECT_NEAR(model.seconds(decision.action, scene), 1.0 + 2.0 + plan.duration + 10.0 * plan.bin_trips, 1e-9);
+  const MotionPlan plan = feasible(motion->expand(decision.action, scene));
+  EXPECT_NEAR(*model.seconds(decision.action, scene), 1.0 + 2.0 + plan.duration + 10.0 * plan.bin_trips, 1e-9);
 }
 
 TEST(KinematicTimeModel, RejectsBadParametersAndUnexecutableActions) {
@@ -291,12 +292,9 @@ TEST(KinematicTimeModel, RejectsBadParametersAndUnexecutableActions) {
   const KinematicTimeModel model(motion, KinematicTimeModel::Parameters{});
   const TableState state = oneItem(cupAt(0.1, 0.05));
   const Grasp far{{"cup-1"}, GraspPose{{2.0, 0.0, 0.075}, 0.0}};
-  try {
-    (void)model.seconds(Action{far}, state);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("approach"));
-  }
+  const Result<double> seconds = model.seconds(Action{far}, state);
+  EXPECT_FALSE(seconds.ok());
+  EXPECT_THAT(seconds.reason, HasSubstr("approach"));
 }
 
 }  // namespace

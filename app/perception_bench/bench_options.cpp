@@ -1,0 +1,41 @@
+#include "perception_bench/bench_options.h"
+
+#include "cli/command_line.h"
+
+namespace busboy {
+
+std::string benchHelpText() {
+  return "Usage: busboy-perception-bench [options]\n"
+         "\n"
+         "Renders scenes of the paper's tiers with the twin's D455, detects the table in each frame and\n"
+         "scores the detection against the scene's truth: recall, precision, kind and fork/spoon accuracy,\n"
+         "centre and utensil-angle errors, stacks right, and the detection time per frame (one thread).\n"
+         "\n"
+         "Options:\n"
+         "  --tiers LIST     comma-separated tiers, or 'all' (default: all)\n"
+         "  --scenes N       scenes per tier (default: 60; 300 over all tiers)\n"
+         "  --seed S         the scenes' seed, as busboy-eval's (default: 1)\n"
+         "  --noise on|off   the camera's noise (default: on)\n"
+         "  --failures DIR   write the frame folder of every scene with a mistake, and its mistakes\n"
+         "  --json FILE      also write the figures as JSON\n"
+         "  --no-progress    do not show progress on standard error\n"
+         "  -h, --help       this help\n"
+         "Exit status: 0, 1 when rendering or a file fails, 2 for bad options.\n";
+}
+
+BenchParse parseBenchOptions(const std::vector<std::string>& args) {
+  BenchParse result;
+  BenchOptions& o = result.options;
+  cli::CommandLine line(o.help);
+  line.option("--tiers", o.tiers, cli::tiers());
+  line.option("--scenes", o.scenes, cli::count(1));
+  line.option("--seed", o.seed, cli::seed());
+  line.option("--noise", o.noise, cli::onOff());
+  line.option("--failures", o.failures);
+  line.option("--json", o.json);
+  line.flag("--no-progress", o.progress, false);
+  result.error = line.parse(args);
+  return result;
+}
+
+}  // namespace busboy

@@ -1,0 +1,33 @@
+// Command-line options of busboy-perception-bench, parsed without side effects so they can be
+// tested.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/tiers.h"
+
+namespace busboy {
+
+struct BenchOptions {
+  std::vector<Tier> tiers{allTiers().begin(), allTiers().end()};
+  int scenes = 60;                      // per tier
+  std::uint64_t seed = 1;               // the scenes', as busboy-eval's
+  bool noise = true;                    // the camera's
+  std::optional<std::string> failures;  // folder for the frames of scenes with a mistake
+  std::optional<std::string> json;
+  bool progress = true;
+  bool help = false;
+};
+
+struct BenchParse {
+  BenchOptions options;
+  std::string error;  // empty when the arguments are valid
+};
+
+BenchParse parseBenchOptions(const std::vector<std::string>& args);
+std::string benchHelpText();
+
+}  // namespace busboy

@@ -1,0 +1,63 @@
+// busboy-render's command line: every option read, and the message for each bad line.
+#include <gtest/gtest.h>
+
+#include "render/render_options.h"
+
+namespace busboy {
+namespace {
+
+struct BadLine {
+  std::vector<std::string> args;
+  std::string message;
+};
+
+TEST(RenderOptions, ReadsEveryOption) {
+  const RenderParse parsed = parseRenderOptions(
+      {"--tier", "1", "--seed", "3", "--view", "overview", "--out", "o.png", "--joints", "0,-1.5,1.5,0,1.57,0",
+       "--gripper", "0.05", "--noise", "off", "--arm", "ur5e", "--urdf", "c.urdf", "--mesh-path", "m", "--size",
+       "640x360", "--show-plan", "stack", "--bench", "5"});
+  ASSERT_EQ(parsed.error, "");
+  const RenderOptions& o = parsed.options;
+  EXPECT_EQ(o.tier, Tier::One);
+  EXPECT_EQ(o.seed, 3u);
+  EXPECT_EQ(o.view, "overview");
+  EXPECT_EQ(o.out, "o.png");
+  ASSERT_TRUE(o.joints);
+  EXPECT_EQ((*o.joints)[1], -1.5);
+  EXPECT_EQ(o.gripper_width, 0.05);
+  EXPECT_FALSE(o.noise);
+  EXPECT_EQ(o.arm, "ur5e");
+  EXPECT_EQ(o.urdf_file, "c.urdf");
+  EXPECT_EQ(o.mesh_paths, (std::vector<std::string>{"m"}));
+  EXPECT_EQ(o.width, 640);
+  EXPECT_EQ(o.height, 360);
+  EXPECT_EQ(o.show_plan, "stack");
+  EXPECT_EQ(o.bench_frames, 5);
+  EXPECT_EQ(parseRenderOptions({"--bench", "3"}).error, "");  // benchmarking writes nothing
+  EXPECT_TRUE(parseRenderOptions({"-h"}).options.help);
+}
+
+class RenderOptionsRejects : public ::testing::TestWithParam<BadLine> {};
+
+TEST_P(RenderOptionsRejects, WithTheMessage) { EXPECT_EQ(parseRenderOptions(GetParam().args).error, GetParam().message); }
+
+INSTANTIATE_TEST_SUITE_P(
+    BadInput, RenderOptionsRejects,
+    ::testing::Values(
+        BadLine{{"--tier", "1"}, "--out is required (see --help)"},
+        BadLine{{"--view", "side", "--out", "x"}, "--view: expected camera or overview, got 'side'"},
+        BadLine{{"--joints", "1,2,3", "--out", "x"}, "--joints: expected six angles in radians, got '1,2,3'"},
+        BadLine{{"--joints", "1,2,3,4,5,6,7", "--out", "x"}, "--joints: expected six angles in radians, got '1,2,3,4,5,6,7'"},
+        BadLine{{"--tier", "3", "--out", "x"}, "--tier: unknown tier '3' (expected 0-cups, 0-bowls, 0-utensils, 1 or 2)"},
+        BadLine{{"--gripper", "0.1", "--out", "x"}, "--gripper: expected an opening from 0 to 0.085 m, got '0.1'"},
+        BadLine{{"--size", "640", "--out", "x"}, "--size: expected WxH between 16 and 8192, got '640'"},
+        BadLine{{"--size", "8x8", "--out", "x"}, "--size: expected WxH between 16 and 8192, got '8x8'"},
+        BadLine{{"--show-plan", "consolidate", "--out", "x"}, "--show-plan: expected random, pull or stack, got 'consolidate'"},
+        BadLine{{"--bench", "0"}, "--bench: expected a number of frames, got '0'"},
+        BadLine{{"--seed", "x", "--out", "o"}, "--seed: expected a non-negative whole number, got 'x'"},
+        BadLine{{"--out"}, "--out needs a value (see --help)"},
+        BadLine{{"--out", "a", "--out", "b"}, "--out: given more than once ('a', then 'b')"},
+        BadLine{{"--fast", "x", "--out", "o"}, "unknown argument '--fast' (see --help)"}));
+
+}  // namespace
+}  // namespace busboy

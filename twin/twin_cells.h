@@ -1,0 +1,19 @@
+// The simulated cells busboy-eval runs on the twin: the simulated arm and gripper execute every
+// action, and every decision is made from what the twin's D455 sees (perception and tracking,
+// run/table_perceiver.h), never from the simulator's truth.
+#pragma once
+
+#include <memory>
+
+#include "camera_rig.h"
+#include "sim/evaluation.h"
+#include "sim/simulated_cell.h"
+
+namespace busboy {
+
+// One cell per episode; each worker thread makes its camera rig (a GL context) on its first
+// episode and keeps it. The camera's noise of an episode is seeded from mixSeed(seed, "observer").
+CellFactory perceivingTwinCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads,
+                                const CameraRigOptions& rig = {});
+
+}  // namespace busboy
