@@ -69,7 +69,7 @@ busboy_layer(execution
   PUBLIC busboy::devices busboy::kinematics busboy::planning)
 
 busboy_layer(run
-  SOURCES run/clearing_run.cpp run/run_metrics.cpp run/run_state.cpp run/table_perceiver.cpp
+  SOURCES run/clearing_run.cpp run/clearing_run_controls.cpp run/run_metrics.cpp run/run_state.cpp run/table_perceiver.cpp
   PUBLIC busboy::execution busboy::perception)
 
 busboy_layer(sim

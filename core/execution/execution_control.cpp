@@ -39,6 +39,7 @@ bool ExecutionControl::aborted() const {
 
 void ExecutionControl::reset() {
   const std::lock_guard lock(mutex_);
+  if (!paused_ && !aborted_ && !current_.stop_requested()) return;  // nothing to clear
   paused_ = false;
   aborted_ = false;
   current_ = std::stop_source();

@@ -12,7 +12,7 @@ ItemLocation requireLocation(const TableState& state, const std::string& id) {
 
 Stack stackedResult(const TableState& state, ItemLocation moved, std::size_t onto_stack) {
   Stack merged = state.stack(onto_stack);
-  const Item& target = merged.top();
+  const Item target = merged.top();  // a copy: the push_backs below may reallocate merged.items
   const Stack& source = state.stack(moved.stack);
   const Item& lowest = source.items[moved.level];
   const Vec2 delta = target.centre() - lowest.centre();

@@ -13,11 +13,6 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool pausable(RunState s) {
-  return s == RunState::Perceiving || s == RunState::Deciding || s == RunState::AwaitingOperator ||
-         s == RunState::Executing;
-}
-
 }  // namespace
 
 ClearingRun::ClearingRun(Cell& cell, const Policy& policy, RunSettings settings)
@@ -30,133 +25,6 @@ void ClearingRun::addObserver(RunObserver& observer) {
   BUSBOY_CHECK(!ran_, "observers are added before the run starts");
   observers_.push_back(&observer);
 }
-
-// ---- controls (any thread) ----
-
-Result<void> ClearingRun::refuse(const char* control, const std::string& why) const {
-  return Result<void>::refused(std::string(control) + ": " + why);
-}
-
-Result<void> ClearingRun::next() {
-  std::lock_guard lock(mutex_);
-  const RunState s = machine_.state();
-  if (s != RunState::AwaitingOperator) return refuse("next", "the run is " + std::string(toString(s)));
-  if (mode_ != RunMode::Step) return refuse("next", "the run is in " + std::string(toString(mode_)) + " mode");
-  go_ = Go::Stepped;
-  changed_.notify_all();
-  return Result<void>::success();
-}
-
-Result<void> ClearingRun::approve() {
-  std::lock_guard lock(mutex_);
-  const RunState s = machine_.state();
-  if (s != RunState::AwaitingOperator) return refuse("approve", "the run is " + std::string(toString(s)));
-  if (mode_ != RunMode::Approve) return refuse("approve", "the run is in " + std::string(toString(mode_)) + " mode");
-  go_ = Go::Approved;
-  changed_.notify_all();
-  return Result<void>::success();
-}
-
-Result<void> ClearingRun::skip() {
-  std::lock_guard lock(mutex_);
-  const RunState s = machine_.state();
-  if (s != RunState::AwaitingOperator) return refuse("skip", "the run is " + std::string(toString(s)));
-  if (mode_ != RunMode::Approve) return refuse("skip", "the run is in " + std::string(toString(mode_)) + " mode");
-  go_ = Go::Skip;
-  changed_.notify_all();
-  return Result<void>::success();
-}
-
-Result<void> ClearingRun::pause() {
-  std::lock_guard lock(mutex_);
-  const RunState s = machine_.state();
-  if (!pausable(s)) return refuse("pause", "the run is " + std::string(toString(s)));
-  if (pause_requested_) return refuse("pause", "a pause is already on its way");
-  pause_requested_ = true;
-  resume_requested_ = false;
-  if (s == RunState::Executing) control_.pause();  // the arm decelerates and holds now
-  changed_.notify_all();
-  return Result<void>::success();
-}
-
-Result<void> ClearingRun::resume() {
-  std::lock_guard lock(mutex_);
-  const RunState s = machine_.state();
-  if (s != RunState::Paused && !pause_requested_) return refuse("resume", "the run is " + std::string(toString(s)));
-  pause_requested_ = false;
-  resume_requested_ = true;
-  control_.resume();
-  changed_.notify_all();
-  return Result<void>::success();
-}
-
-Result<void> ClearingRun::abort() {
-  std::lock_guard lock(mutex_);
-  const RunState s = machine_.state();
-  if (isFinal(s)) return refuse("abort", "the run is " + std::string(toString(s)));
-  abort_requested_ = true;
-  control_.abort();  // the command in progress is cancelled within one control period
-  changed_.notify_all();
-  return Result<void>::success();
-}
-
-Result<void> ClearingRun::acknowledge() {
-  std::lock_guard lock(mutex_);
-  const RunState s = machine_.state();
-  if (s != RunState::Faulted) return refuse("acknowledge", "the run is " + std::string(toString(s)) + ", not faulted");
-  ack_requested_ = true;
-  changed_.notify_all();
-  return Result<void>::success();
-}
-
-Result<void> ClearingRun::setMode(RunMode mode) {
-  std::lock_guard lock(mutex_);
-  if (isFinal(machine_.state())) return refuse("mode", "the run is " + std::string(toString(machine_.state())));
-  mode_ = mode;
-  changed_.notify_all();
-  return Result<void>::success();
-}
-
-Result<void> ClearingRun::setSpeedFraction(double fraction) {
-  Arm* arm = cell_.arm();
-  if (!arm) return refuse("speed", "this cell has no arm to slow down");
-  if (const DeviceResult r = arm->setSpeedFraction(fraction); !r) return refuse("speed", r.message);
-  return Result<void>::success();
-}
-
-RunState ClearingRun::state() const {
-  std::lock_guard lock(mutex_);
-  return machine_.state();
-}
-
-RunMode ClearingRun::mode() const {
-  std::lock_guard lock(mutex_);
-  return mode_;
-}
-
-RunSnapshot ClearingRun::snapshotLocked() const {
-  RunSnapshot s = snapshot_;
-  s.state = machine_.state();
-  s.mode = mode_;
-  return s;
-}
-
-RunSnapshot ClearingRun::snapshot() const {
-  std::lock_guard lock(mutex_);
-  return snapshotLocked();
-}
-
-bool ClearingRun::waitUntil(const std::function<bool(const RunSnapshot&)>& done, std::chrono::milliseconds timeout) const {
-  std::unique_lock lock(mutex_);
-  return changed_.wait_for(lock, timeout, [&] { return done(snapshotLocked()); });
-}
-
-bool ClearingRun::abortRequested() const {
-  std::lock_guard lock(mutex_);
-  return abort_requested_;
-}
-
-// ---- the engine's thread ----
 
 void ClearingRun::transition(RunState to, std::string why) {
   RunTransition t;
@@ -326,8 +194,9 @@ RunMetrics ClearingRun::run() {
       if (!faulted(seen.fault->describe() + where)) return finish(RunState::Aborted, "ended on a fault");
       continue;
     }
-    const TableState observed = seen.sighting->table;
     for (RunObserver* o : observers_) o->perceived(*seen.sighting);
+    // Batch runs keep no snapshot: the state moves out of the sighting instead of being copied.
+    const TableState observed = settings_.publish ? seen.sighting->table : std::move(seen.sighting->table);
     if (settings_.publish) {
       std::lock_guard lock(mutex_);
       snapshot_.sighting = std::make_shared<const Sighting>(std::move(*seen.sighting));

@@ -69,6 +69,7 @@ class RunObserver {
 struct RunSnapshot {
   RunState state = RunState::Idle;
   RunMode mode = RunMode::Auto;
+  bool pause_pending = false;       // a pause was asked for and is not yet taken
   std::optional<Decision> offered;  // the decision on offer or executing
   std::optional<double> predicted_s;
   std::shared_ptr<const Sighting> sighting;  // the latest look at the table

@@ -37,6 +37,53 @@ std::optional<RunMode> parseRunMode(std::string_view text) {
 
 bool isFinal(RunState state) { return state == RunState::Done || state == RunState::Aborted; }
 
+std::string_view toString(RunControl control) {
+  switch (control) {
+    case RunControl::Next: return "next";
+    case RunControl::Approve: return "approve";
+    case RunControl::Skip: return "skip";
+    case RunControl::Pause: return "pause";
+    case RunControl::Resume: return "resume";
+    case RunControl::Abort: return "abort";
+    case RunControl::Acknowledge: return "acknowledge";
+  }
+  return "unknown";
+}
+
+Result<void> controlAllowed(RunControl control, RunState state, RunMode mode, bool pause_pending) {
+  using S = RunState;
+  const auto no = [&](const std::string& why) {
+    return Result<void>::refused(std::string(toString(control)) + ": " + why);
+  };
+  const std::string is = "the run is " + std::string(toString(state));
+  switch (control) {
+    case RunControl::Next:
+    case RunControl::Approve:
+    case RunControl::Skip: {
+      if (state != S::AwaitingOperator) return no(is);
+      const RunMode needs = control == RunControl::Next ? RunMode::Step : RunMode::Approve;
+      if (mode != needs) return no("the run is in " + std::string(toString(mode)) + " mode");
+      return Result<void>::success();
+    }
+    case RunControl::Pause:
+      if (state != S::Perceiving && state != S::Deciding && state != S::AwaitingOperator && state != S::Executing) {
+        return no(is);
+      }
+      if (pause_pending) return no("a pause is already on its way");
+      return Result<void>::success();
+    case RunControl::Resume:
+      if (state != S::Paused && !pause_pending) return no(is);
+      return Result<void>::success();
+    case RunControl::Abort:
+      if (isFinal(state)) return no(is);
+      return Result<void>::success();
+    case RunControl::Acknowledge:
+      if (state != S::Faulted) return no(is + ", not faulted");
+      return Result<void>::success();
+  }
+  return no("unknown control");
+}
+
 bool isLegalTransition(RunState from, RunState to) {
   using S = RunState;
   if (isFinal(from) || from == to) return false;

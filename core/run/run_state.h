@@ -13,6 +13,8 @@
 #include <string>
 #include <string_view>
 
+#include "common/result.h"
+
 namespace busboy {
 
 enum class RunState { Idle, Perceiving, Deciding, AwaitingOperator, Executing, Paused, Faulted, Done, Aborted };
@@ -31,6 +33,17 @@ std::optional<RunMode> parseRunMode(std::string_view text);
 
 bool isLegalTransition(RunState from, RunState to);
 bool isFinal(RunState state);
+
+// What the operator can do to a run.
+enum class RunControl { Next, Approve, Skip, Pause, Resume, Abort, Acknowledge };
+inline constexpr RunControl kAllRunControls[] = {RunControl::Next,  RunControl::Approve, RunControl::Skip,
+                                                 RunControl::Pause, RunControl::Resume,  RunControl::Abort,
+                                                 RunControl::Acknowledge};
+std::string_view toString(RunControl control);  // "next", "approve", ...
+// Whether `control` fits a run in `state` and `mode` (`pause_pending`: a pause was asked for and
+// not yet taken); refused with the control and the reason, e.g. "next: the run is paused". The
+// one rule for the run's controls and for which buttons a console enables.
+Result<void> controlAllowed(RunControl control, RunState state, RunMode mode, bool pause_pending);
 
 struct RunTransition {
   RunState from = RunState::Idle;

@@ -64,7 +64,6 @@ Perception SimulatedCell::perceive() {
 }
 
 std::optional<Action> SimulatedCell::ground(const Action& decided) const {
-  if (!perceiver_) return decided;
   return withItemIds(decided, [&](const std::string& id) -> std::optional<std::string> {
     const auto it = to_truth_.find(id);
     if (it == to_truth_.end()) return std::nullopt;
@@ -72,7 +71,7 @@ std::optional<Action> SimulatedCell::ground(const Action& decided) const {
   });
 }
 
-ActionEffects SimulatedCell::applyToWorld(const std::optional<Action>& grounded, const Action& decided) {
+ActionEffects SimulatedCell::applyToWorld(const Action* grounded, const Action& decided) {
   ActionEffects effects;
   const std::lock_guard lock(truth_mutex_);
   if (grounded) {
@@ -92,10 +91,12 @@ ActionEffects SimulatedCell::applyToWorld(const std::optional<Action>& grounded,
 CellActionResult SimulatedCell::execute(const Action& decided, const TableState& observed, ExecutionControl& control,
                                         const StepCallback& on_step, const HoldCallback& on_hold) {
   CellActionResult result;
-  const std::optional<Action> grounded = ground(decided);
+  std::optional<Action> renamed;
+  if (perceiver_) renamed = ground(decided);
+  const Action* grounded = perceiver_ ? (renamed ? &*renamed : nullptr) : &decided;
   if (!grounded) ++phantoms_;
   if (executor_) {
-    gripper_->setSomethingToGrasp(grounded.has_value());
+    gripper_->setSomethingToGrasp(grounded != nullptr);
     const double start = clock_->now();
     result.execution = executor_->execute(decided, observed, &control, on_step, on_hold);
     result.seconds = options_.overheads.actionSeconds(clock_->now() - start, result.execution.bin_trips);

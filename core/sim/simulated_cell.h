@@ -72,9 +72,11 @@ class SimulatedCell final : public Cell {
   int phantoms() const { return phantoms_; }  // decisions that named an item not there
 
  private:
-  // The decided action in the true items' names; nullopt for a phantom.
+  // The decided action in the true items' names; nullopt for a phantom. Only for a perceiving
+  // cell (one that sees the truth names the true items already).
   std::optional<Action> ground(const Action& decided) const;
-  ActionEffects applyToWorld(const std::optional<Action>& grounded, const Action& decided);
+  // `grounded`: the true action, or null for a phantom.
+  ActionEffects applyToWorld(const Action* grounded, const Action& decided);
 
   const OutcomeSimulator& simulator_;
   SimulatedCellOptions options_;

@@ -52,7 +52,7 @@ TEST_P(ArmFaults, LeaveTheRunFaultedUntilAcknowledged) {
   if (c.status == DeviceStatus::EmergencyStop) {
     // Acknowledged while the button is still pressed: the fault stays, and says why.
     ASSERT_TRUE(run.acknowledge().ok());
-    ASSERT_TRUE(run.waitUntil([&](const RunSnapshot& s) { return s.fault && s.fault->find("still pressed") != std::string::npos; },
+    ASSERT_TRUE(run.waitUntil([&](const RunSnapshot& now) { return now.fault && now.fault->find("still pressed") != std::string::npos; },
                               test::kWait));
     EXPECT_EQ(run.state(), RunState::Faulted);
     cell->simulatedArm()->releaseEmergencyStop();
@@ -80,7 +80,7 @@ TEST(RunFaults, TheFaultNamesTheStepItStruckIn) {
   ClearingRun run(*cell, *policy, test::settingsFor(RunMode::Auto, 1));
   std::jthread engine([&] { (void)run.run(); });
   ASSERT_TRUE(reaches(run, RunState::Faulted));
-  const ExecutionResult& e = run.snapshot().metrics.records.at(0).execution;
+  const ExecutionResult e = run.snapshot().metrics.records.at(0).execution;
   ASSERT_TRUE(e.stopped_at.has_value());
   EXPECT_FALSE(e.step.empty());
   EXPECT_THAT(*run.snapshot().fault, HasSubstr("step '" + e.step + "'"));

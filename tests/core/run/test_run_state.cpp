@@ -104,6 +104,34 @@ TEST(RunState, DoneAndAbortedAreFinal) {
   EXPECT_FALSE(isFinal(S::Paused));
 }
 
+// Which control fits which state and mode: counted over every combination, and the reasons.
+TEST(RunState, ControlsFitTheirStatesAndModes) {
+  std::map<RunControl, int> allowed;
+  for (const S s : kAllRunStates) {
+    for (const RunMode m : {RunMode::Step, RunMode::Approve, RunMode::Auto}) {
+      for (const RunControl c : kAllRunControls) allowed[c] += controlAllowed(c, s, m, false).ok() ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(allowed[RunControl::Next], 1);         // awaiting, in step mode
+  EXPECT_EQ(allowed[RunControl::Approve], 1);      // awaiting, in approve mode
+  EXPECT_EQ(allowed[RunControl::Skip], 1);
+  EXPECT_EQ(allowed[RunControl::Pause], 4 * 3);    // perceiving, deciding, awaiting, executing
+  EXPECT_EQ(allowed[RunControl::Resume], 3);       // paused
+  EXPECT_EQ(allowed[RunControl::Abort], 7 * 3);    // all but done and aborted
+  EXPECT_EQ(allowed[RunControl::Acknowledge], 3);  // faulted
+  EXPECT_TRUE(controlAllowed(RunControl::Next, S::AwaitingOperator, RunMode::Step, false).ok());
+  EXPECT_EQ(controlAllowed(RunControl::Next, S::AwaitingOperator, RunMode::Approve, false).reason,
+            "next: the run is in approve mode");
+  EXPECT_EQ(controlAllowed(RunControl::Skip, S::Executing, RunMode::Approve, false).reason,
+            "skip: the run is executing");
+  EXPECT_EQ(controlAllowed(RunControl::Pause, S::Executing, RunMode::Auto, true).reason,
+            "pause: a pause is already on its way");
+  EXPECT_TRUE(controlAllowed(RunControl::Resume, S::Executing, RunMode::Auto, true).ok());
+  EXPECT_EQ(controlAllowed(RunControl::Acknowledge, S::Paused, RunMode::Auto, false).reason,
+            "acknowledge: the run is paused, not faulted");
+  EXPECT_EQ(controlAllowed(RunControl::Abort, S::Done, RunMode::Auto, false).reason, "abort: the run is done");
+}
+
 TEST(RunState, ModesReadAndWrite) {
   for (const RunMode m : {RunMode::Step, RunMode::Approve, RunMode::Auto}) EXPECT_EQ(parseRunMode(toString(m)), m);
   EXPECT_FALSE(parseRunMode("fast").has_value());
