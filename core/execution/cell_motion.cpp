@@ -62,7 +62,7 @@ class Sequencer {
   // Fingers set while the arm travels to the next point: a step of no time of its own.
   void presetGripper(double width) {
     if (problem_ || std::abs(width - width_) < 1e-12) return;
-    const GripperStroke stroke{width_, width, 0.0, true};
+    const GripperStroke stroke{width_, width, 0.0, true, false};
     width_ = width;
     add("set fingers", 0.0, stroke, q_);
   }

@@ -92,7 +92,7 @@ std::optional<Decision> singleGraspOfRandomStack(const TableState& observed, Rng
   std::string reason = std::string(policy) + ": nothing to combine; single grasp of \"" +
                        grasp.targets[0] + "\"";
   if (count > 1) reason += " with the " + std::to_string(count - 1) + " item(s) on it";
-  return Decision{std::move(grasp), std::move(reason)};
+  return Decision{std::move(grasp), std::move(reason), nullptr};
 }
 
 std::optional<Decision> RandomPolicy::propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const {
@@ -108,7 +108,7 @@ std::optional<Decision> RandomPolicy::propose(const TableState& observed, Rng& r
   Grasp grasp = makeSingleGrasp(observed, top, randomRimAngle(rng), model_);
   std::string reason = "random: picked \"" + grasp.targets[0] + "\" at random";
   if (top.level > 0) reason += " (top of a stack of " + std::to_string(top.level + 1) + ")";
-  return Decision{std::move(grasp), std::move(reason)};
+  return Decision{std::move(grasp), std::move(reason), nullptr};
 }
 
 std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const {
@@ -134,7 +134,7 @@ std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng
     Grasp grasp = makeMultiGrasp(observed, best_pair->first, best_pair->second, model_);
     std::string reason = "pull: \"" + grasp.targets[0] + "\" and \"" + grasp.targets[1] +
                          "\" can be grasped together now (" + formatMetres(best_lateral) + " apart)";
-    return Decision{std::move(grasp), std::move(reason)};
+    return Decision{std::move(grasp), std::move(reason), nullptr};
   }
   // 2. A pull that brings two stacks together for a multi-object grasp; the shortest drag.
   double best_travel = std::numeric_limits<double>::infinity();
@@ -159,7 +159,7 @@ std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng
     Grasp grasp = makeMultiGrasp(after, a, b, model_);
     std::string reason = "pull: drag \"" + best_pull->moved + "\" " + formatMetres(best_travel) +
                          " to \"" + best_pull->toward + "\", then grasp both";
-    return Decision{PullGrasp{std::move(*best_pull), std::move(grasp)}, std::move(reason)};
+    return Decision{PullGrasp{std::move(*best_pull), std::move(grasp)}, std::move(reason), nullptr};
   }
   // 3. Nothing can be combined.
   return singleGraspOfRandomStack(observed, rng, model_, name(), excluded);
@@ -196,7 +196,7 @@ std::optional<Decision> StackPolicy::propose(const TableState& observed, Rng& rn
     Grasp grasp = graspOfResult(observed, *move, rng, model_);
     std::string reason = "stack: utensils onto bowls first; \"" + move->moved + "\" into \"" +
                          move->onto + "\", then grasp the bowl";
-    return Decision{StackGrasp{std::move(*move), std::move(grasp)}, std::move(reason)};
+    return Decision{StackGrasp{std::move(*move), std::move(grasp)}, std::move(reason), nullptr};
   }
   // 2. One existing stack onto another, then grasp the result.
   const auto any = [](const Stack&) { return true; };
@@ -204,7 +204,7 @@ std::optional<Decision> StackPolicy::propose(const TableState& observed, Rng& rn
     Grasp grasp = graspOfResult(observed, *move, rng, model_);
     std::string reason = "stack: \"" + move->moved + "\" onto \"" + move->onto +
                          "\", then grasp the stack";
-    return Decision{StackGrasp{std::move(*move), std::move(grasp)}, std::move(reason)};
+    return Decision{StackGrasp{std::move(*move), std::move(grasp)}, std::move(reason), nullptr};
   }
   // 3. Nothing can be stacked.
   return singleGraspOfRandomStack(observed, rng, model_, name(), excluded);

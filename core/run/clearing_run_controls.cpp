@@ -99,6 +99,10 @@ RunSnapshot ClearingRun::snapshotLocked() const {
   s.state = machine_.state();
   s.mode = mode_;
   s.pause_pending = pause_requested_;
+  // Live elapsed time: started_ is written before the first transition, which this lock orders.
+  if (s.state != RunState::Idle && !isFinal(s.state)) {
+    s.metrics.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  }
   return s;
 }
 
