@@ -10,13 +10,13 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 
 #include "execution/cell_motion.h"
 #include "kinematics/urdf_robot.h"
 #include "model/scene_file.h"
 #include "run/clearing_run.h"
 #include "scenario/tiers.h"
+#include "../support/temp_dir.h"
 #include "sim/simulated_cell.h"
 
 namespace busboy {
@@ -25,24 +25,7 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() : path_(fs::temp_directory_path() / ("busboy-runlog-" + std::to_string(std::random_device{}()))) {
-    fs::create_directories(path_);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  TempDir(TempDir&&) = delete;
-  TempDir& operator=(TempDir&&) = delete;
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 RunStart startOf(const TableState& scene) {
   RunStart s;

@@ -3,6 +3,8 @@
 // tableware, read pixels and trace a pixel's ray down to a height.
 #pragma once
 
+#include "../support/temp_dir.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -196,31 +198,6 @@ class TwinTest : public ::testing::Test {
   inline static std::unique_ptr<JointVector> home_;
   inline static std::unique_ptr<CellScene> scene_;
   inline static std::unique_ptr<SimulatedCamera> camera_;
-};
-
-// A fresh folder under the system's temporary one, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("busboy_twin_" + std::string(info ? info->name() : "test") + "_" +
-             std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  TempDir(TempDir&&) = delete;
-  TempDir& operator=(TempDir&&) = delete;
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
 };
 
 }  // namespace busboy::test
