@@ -95,7 +95,8 @@ DeviceResult SimulatedArm::follow(const Move& move, std::stop_token stop) {
       if (fault_.at) fault_in = std::max(0.0, *fault_.at - clock_->now());
     }
     // Unpaced, the rest of the move is one step; paced, one control period.
-    double dt = clock_->paced() ? kSimulatedControlPeriod : (duration - s) / fraction;
+    const double rest = (duration - s) / fraction;
+    double dt = clock_->paced() ? std::min(kSimulatedControlPeriod, rest) : rest;
     const bool strikes = fault_in && *fault_in <= dt;
     if (strikes) dt = *fault_in;
     clock_->advance(dt);

@@ -165,6 +165,15 @@ TEST(SimulatedArm, APacedMoveStopsWithinAControlPeriodWhenAsked) {
   EXPECT_EQ(arm.state().joints, turnedBase(1.0));
 }
 
+TEST(SimulatedArm, APacedMoveTakesTheSameSimulatedTimeAsAnInstantOne) {
+  auto clock = std::make_shared<SimulatedClock>(0.01);
+  SimulatedArm arm(defaultCellRobot(), cellMotion()->home(), clock);
+  ASSERT_TRUE(arm.moveJoints(turnedBase(0.3), 1.4, 1.05, {}));
+  EXPECT_NEAR(clock->now(), JointMove(defaultCellRobot(), cellMotion()->home(), turnedBase(0.3), MotionLimits{}).duration(),
+              1e-9);
+  EXPECT_EQ(arm.state().joints, turnedBase(0.3));
+}
+
 TEST(SimulatedArm, StopEndsTheRunningMoveOnly) {
   auto clock = std::make_shared<SimulatedClock>(0.05);
   SimulatedArm arm(defaultCellRobot(), cellMotion()->home(), clock);
