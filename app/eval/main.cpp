@@ -18,7 +18,6 @@
 #include "sim/kinematic_time_model.h"
 #include "sim/report.h"
 #include "sim/time_model_cost.h"
-#include "sim/simulated_cell.h"
 #include "twin_cells.h"
 
 namespace {
@@ -112,14 +111,7 @@ int run(const EvalOptions& o) {
     // Every episode is a clearing run on the simulated cell: its actions executed by the twin's
     // arm and gripper (seeing the truth, or perceiving through the twin camera), or timed.
     const CellFactory twin_cells =
-        o.perception ? perceivingTwinCells(motion, overheads, rig)
-                     : CellFactory([&](const TableState& scene, std::uint64_t seed, const OutcomeSimulator& simulator) {
-                         SimulatedCellOptions cell;
-                         cell.motion = motion;
-                         cell.overheads = overheads;
-                         cell.record_world = false;
-                         return std::make_unique<SimulatedCell>(scene, simulator, seed, std::move(cell));
-                       });
+        o.perception ? perceivingTwinCells(motion, overheads, rig) : deviceCells(motion, overheads);
     std::vector<EvaluationRow> rows = o.devices == "twin" ? evaluate(sets, with_cost, model, twin_cells, progress)
                                                           : evaluate(sets, with_cost, model, *time_model, progress);
     for (EvaluationRow& r : rows) r.bin_delay_s = o.time_model == "kinematic" ? delay : 0.0;

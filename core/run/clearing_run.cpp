@@ -261,29 +261,31 @@ RunMetrics ClearingRun::run() {
     };
     CellActionResult done = cell_.execute(offer->decision.action, observed, control_, on_step, on_hold);
     metrics_.add(done.effects, done.seconds);
-    if (settings_.record_actions) {
-      metrics_.records.push_back(ActionRecord{index, offer->decision, how, observed, offer->predicted_s, done.seconds,
-                                              done.execution, done.effects});
+    // The record, built once: kept (states included) when recorded, else shown to observers only.
+    std::optional<ActionRecord> record;
+    if (settings_.record_actions || !observers_.empty()) {
+      record = ActionRecord{index,
+                            offer->decision,
+                            how,
+                            settings_.record_actions ? observed : TableState(observed.table()),
+                            offer->predicted_s,
+                            done.seconds,
+                            done.execution,
+                            done.effects};
+      if (settings_.record_actions) {
+        // Observers still read it below; without any, it moves into the records.
+        if (observers_.empty()) {
+          metrics_.records.push_back(std::move(*record));
+        } else {
+          metrics_.records.push_back(*record);
+        }
+      }
     }
     if (settings_.publish) {
       std::lock_guard lock(mutex_);
       snapshot_.metrics = metrics_;
     }
-    if (!observers_.empty()) {
-      ActionRecord last;
-      if (settings_.record_actions) {
-        last = metrics_.records.back();
-      } else {
-        last.index = index;
-        last.decision = offer->decision;
-        last.how = how;
-        last.predicted_s = offer->predicted_s;
-        last.measured_s = done.seconds;
-        last.execution = done.execution;
-        last.effects = done.effects;
-      }
-      for (RunObserver* o : observers_) o->actionEnded(last, metrics_);
-    }
+    for (RunObserver* o : observers_) o->actionEnded(*record, metrics_);
     exclusions_ = Exclusions{};
     const ExecutionStatus status = done.execution.status;
     if (status == ExecutionStatus::Cancelled) return finish(RunState::Aborted, "aborted during action " + std::to_string(index + 1));

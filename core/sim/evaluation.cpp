@@ -54,6 +54,17 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
   return evaluate(sets, with_cost, model, cells, progress);
 }
 
+CellFactory deviceCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads) {
+  return [motion = std::move(motion), overheads](const TableState& scene, std::uint64_t seed,
+                                                 const OutcomeSimulator& simulator) -> std::unique_ptr<Cell> {
+    SimulatedCellOptions options;
+    options.motion = motion;
+    options.overheads = overheads;
+    options.record_world = false;
+    return std::make_unique<SimulatedCell>(scene, simulator, seed, std::move(options));
+  };
+}
+
 std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
                                     const EvaluationSettings& settings, const PlanningModel& model,
                                     const CellFactory& cells,

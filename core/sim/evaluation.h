@@ -15,6 +15,7 @@
 #include "planning/planning_model.h"
 #include "scenario/tiers.h"
 #include "sim/episode.h"
+#include "sim/kinematic_time_model.h"
 #include "sim/noise_model.h"
 #include "sim/time_model.h"
 
@@ -75,6 +76,10 @@ struct EvaluationProgress {
 // threads; each episode gets its own cell, which holds the world and the devices).
 using CellFactory =
     std::function<std::unique_ptr<Cell>(const TableState& scene, std::uint64_t seed, const OutcomeSimulator& simulator)>;
+
+// Cells whose actions the simulated arm and gripper execute, seeing the truth; each action takes
+// what the devices' clock says plus `overheads` (sensing, planning, bin delays).
+CellFactory deviceCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads);
 
 // Every episode a clearing run (run/clearing_run.h) in Auto mode on a cell of `cells`.
 std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
