@@ -29,13 +29,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
 find_package(Threads REQUIRED)
-# The run log (runlog/) stores runs in SQLite through QtSql.
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Sql)
+# The run log (runlog/) stores runs in SQLite through QtSql; the console (widgets/, app/busboy)
+# is Qt Widgets, its tests QtTest.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Sql Widgets Concurrent Test)
 
 add_subdirectory(core)
 add_subdirectory(twin)
 add_subdirectory(runlog)
 add_subdirectory(console)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(BUSBOY_BUILD_TESTS)

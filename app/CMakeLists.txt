@@ -24,7 +24,7 @@ add_library(busboy_detect_cli STATIC detect/detect_options.cpp)
 target_link_libraries(busboy_detect_cli PUBLIC busboy_cli PRIVATE busboy_warnings)
 
 add_executable(busboy-detect detect/main.cpp)
-target_link_libraries(busboy-detect PRIVATE busboy_detect_cli busboy::core opencv_core opencv_imgcodecs
+target_link_libraries(busboy-detect PRIVATE busboy_detect_cli busboy::console busboy::core opencv_core opencv_imgcodecs
                       opencv_imgproc busboy_warnings)
 
 add_library(busboy_bench_cli STATIC perception_bench/bench_options.cpp)
@@ -32,3 +32,17 @@ target_link_libraries(busboy_bench_cli PUBLIC busboy_cli busboy::core PRIVATE bu
 
 add_executable(busboy-perception-bench perception_bench/main.cpp)
 target_link_libraries(busboy-perception-bench PRIVATE busboy_bench_cli busboy::twin busboy::core busboy_warnings)
+
+# busboy, the operator console: the window (widgets/) on the simulated station.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE BUSBOY_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT BUSBOY_GIT_REVISION)
+  set(BUSBOY_GIT_REVISION "unknown")
+endif()
+add_library(busboy_console_app STATIC busboy/console_options.cpp busboy/simulated_station.cpp)
+target_include_directories(busboy_console_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/busboy)
+target_link_libraries(busboy_console_app PUBLIC busboy::console busboy::twin busboy::core Qt5::Core PRIVATE busboy_warnings)
+
+add_executable(busboy busboy/main.cpp)
+target_link_libraries(busboy PRIVATE busboy_console_app busboy::widgets busboy_warnings)
+target_compile_definitions(busboy PRIVATE BUSBOY_VERSION="${PROJECT_VERSION}" BUSBOY_GIT_REVISION="${BUSBOY_GIT_REVISION}")

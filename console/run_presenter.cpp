@@ -83,10 +83,21 @@ RunPresentation present(const std::optional<RunSnapshot>& run) {
     }
   }
   const RunMetrics& m = s.metrics;
-  p.metrics_line = "elapsed " + formatDuration(m.elapsed_s) + ", " + std::to_string(m.actions) + " actions, " +
-                   std::to_string(m.trips) + " trips, " + std::to_string(m.binned) + " binned, OpT " +
-                   formatFixed(m.opt, 2) + ", " + std::to_string(m.dropped) + " dropped, " +
-                   std::to_string(m.left_on_table) + " left";
+  RunFigures& f = p.figures;
+  f.elapsed_s = m.elapsed_s;
+  f.time_s = m.time_s;
+  f.actions = m.actions;
+  f.trips = m.trips;
+  f.binned = m.binned;
+  f.opt = m.trips > 0 ? static_cast<double>(m.binned) / m.trips : 0.0;
+  f.dropped = m.dropped;
+  const bool live = !isFinal(s.state) && s.sighting;
+  f.left = live ? static_cast<int>(s.sighting->table.itemCount()) : m.left_on_table;
+  f.failures = isFinal(s.state) ? m.failures : m.dropped;
+  p.metrics_line = "elapsed " + formatDuration(f.elapsed_s) + ", " + std::to_string(f.actions) + " actions, " +
+                   std::to_string(f.trips) + " trips, " + std::to_string(f.binned) + " binned, OpT " +
+                   formatFixed(f.opt, 2) + ", " + std::to_string(f.dropped) + " dropped, " + std::to_string(f.left) +
+                   " left";
   for (const ActionRecord& r : m.records) {
     p.timeline.push_back(TimelineRow{r.index + 1, std::string(actionName(r.decision.action)),
                                      std::string(toString(r.how)), r.predicted_s, r.measured_s, outcomeOf(r)});

@@ -40,6 +40,19 @@ struct TimelineRow {
   std::string outcome;  // "succeeded", "empty grasp", "cancelled", ...
 };
 
+// The Run panel's figures, live while the run goes on.
+struct RunFigures {
+  double elapsed_s = 0.0;  // wall clock since the start, pauses included
+  double time_s = 0.0;     // the actions' measured time (what busboy-eval reports)
+  int actions = 0;
+  int trips = 0;
+  int binned = 0;
+  double opt = 0.0;        // objects per trip so far
+  int dropped = 0;
+  int failures = 0;        // dropped, and at the end what was left
+  int left = 0;            // on the table: as last perceived while running, as counted at the end
+};
+
 struct RunPresentation {
   ButtonStates buttons;
   std::string state_line;             // e.g. "Executing action 3: descend"
@@ -50,6 +63,7 @@ struct RunPresentation {
   std::vector<PlanRow> plan;          // the remaining plan, where the policy has one
   std::string plan_summary;           // "6 steps, 3 trips, 54.4 s expected (optimal)"
   std::string metrics_line;           // "elapsed 1:02, 4 actions, 2 trips, 5 binned, OpT 2.50, ..."
+  RunFigures figures;
   std::vector<TimelineRow> timeline;
 };
 

@@ -59,6 +59,8 @@ class CellScene {
   // Overlays of a planned action: a ghost gripper at every grasp and pick, an arrow along a
   // pull, a marker where a stack is placed. Not seen by the simulated camera.
   void showPlan(const Action& action);
+  // The same overlays added to those already shown (a whole plan, step by step).
+  void addPlan(const Action& action);
   void clearPlan();
   unsigned overlayCount() const { return overlays_->getNumChildren(); }
   // The pose of a link in the table frame as the scene graph holds it (for checks).

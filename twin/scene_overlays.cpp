@@ -86,6 +86,10 @@ osg::ref_ptr<osg::Node> CellScene::makeGhostGripper() {
 
 void CellScene::showPlan(const Action& action) {
   clearPlan();
+  addPlan(action);
+}
+
+void CellScene::addPlan(const Action& action) {
   const Eigen::Isometry3d tool_to_flange = robot_.model.flangeToTool().inverse();
   const auto ghost_at = [&](const GraspPose& g) {
     const Eigen::Isometry3d tool = topDownToolPose(Eigen::Vector3d(g.point.x, g.point.y, g.point.z), g.theta);
@@ -94,12 +98,8 @@ void CellScene::showPlan(const Action& action) {
     overlays_->addChild(placed);
   };
   if (const Grasp* g = finalGrasp(action)) ghost_at(g->pose);
-  const Pull* pull = nullptr;
-  const StackMove* stack = nullptr;
-  if (const auto* p = std::get_if<Pull>(&action)) pull = p;
-  if (const auto* pg = std::get_if<PullGrasp>(&action)) pull = &pg->pull;
-  if (const auto* s = std::get_if<StackMove>(&action)) stack = s;
-  if (const auto* sg = std::get_if<StackGrasp>(&action)) stack = &sg->stack;
+  const Pull* pull = pullOf(action);
+  const StackMove* stack = stackMoveOf(action);
   if (pull) overlays_->addChild(arrow(pull->start, pull->end));
   if (stack) {
     ghost_at(stack->pick);

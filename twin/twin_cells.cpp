@@ -2,20 +2,28 @@
 
 namespace busboy {
 
+std::unique_ptr<SimulatedCell> perceivingTwinCell(CameraRig& rig, std::shared_ptr<const CellMotion> motion,
+                                                  const KinematicTimeModel::Parameters& overheads,
+                                                  const TableState& scene, std::uint64_t seed,
+                                                  const OutcomeSimulator& simulator, const TwinCellOptions& twin) {
+  std::shared_ptr<TwinCamera> camera = rig.camera(mixSeed(seed, "observer"));
+  SimulatedCellOptions options;
+  options.motion = std::move(motion);
+  options.overheads = overheads;
+  options.real_time_factor = twin.real_time_factor;
+  options.camera = camera;
+  options.show = [camera](const TableState& truth) { camera->setTruth(truth); };
+  options.record_world = twin.record_world;
+  return std::make_unique<SimulatedCell>(scene, simulator, seed, std::move(options));
+}
+
 CellFactory perceivingTwinCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads,
                                 const CameraRigOptions& rig) {
   return [motion = std::move(motion), overheads, rig](const TableState& scene, std::uint64_t seed,
                                                        const OutcomeSimulator& simulator) -> std::unique_ptr<Cell> {
     thread_local std::unique_ptr<CameraRig> thread_rig;
     if (!thread_rig) thread_rig = std::make_unique<CameraRig>(rig);
-    std::shared_ptr<TwinCamera> camera = thread_rig->camera(mixSeed(seed, "observer"));
-    SimulatedCellOptions options;
-    options.motion = motion;
-    options.overheads = overheads;
-    options.camera = camera;
-    options.show = [camera](const TableState& truth) { camera->setTruth(truth); };
-    options.record_world = false;
-    return std::make_unique<SimulatedCell>(scene, simulator, seed, std::move(options));
+    return perceivingTwinCell(*thread_rig, motion, overheads, scene, seed, simulator);
   };
 }
 

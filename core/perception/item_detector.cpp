@@ -157,14 +157,14 @@ void refineVariants(const RgbdFrame& frame, std::vector<Stack>& stacks, std::vec
 }
 
 // The unexplained blobs among `cells`, each large enough to matter, described.
-std::vector<std::string> describeLeftovers(const HeightMap& map, const std::vector<int>& cells, const DetectorParameters& p) {
+std::vector<UnexplainedBlob> describeLeftovers(const HeightMap& map, const std::vector<int>& cells, const DetectorParameters& p) {
   cv::Mat mask(map.rows(), map.columns(), CV_8UC1, cv::Scalar(0));
   for (const int i : cells) mask.at<std::uint8_t>(i / map.columns(), i % map.columns()) = 255;
   cv::Mat labels;
   cv::Mat stats;
   cv::Mat centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  std::vector<std::string> out;
+  std::vector<UnexplainedBlob> out;
   const double cell_area = map.cell() * map.cell();
   for (int l = 1; l < count; ++l) {
     const double area = stats.at<int>(l, cv::CC_STAT_AREA) * cell_area;
@@ -174,8 +174,9 @@ std::vector<std::string> describeLeftovers(const HeightMap& map, const std::vect
       if (labels.at<int>(i / map.columns(), i % map.columns()) == l) top = std::max(top, static_cast<double>(map.heights()[static_cast<std::size_t>(i)]));
     }
     const Eigen::Vector2d centre = map.cellCentre(0, 0) + map.cell() * Eigen::Vector2d(centroids.at<double>(l, 0), centroids.at<double>(l, 1));
-    out.push_back("blob at " + at(centre) + ", " + formatFixed(top * 1000.0, 0) + " mm high, " +
-                  formatFixed(area * 1e4, 0) + " cm^2: no known kind");
+    out.push_back({centre, top, area,
+                   "blob at " + at(centre) + ", " + formatFixed(top * 1000.0, 0) + " mm high, " +
+                       formatFixed(area * 1e4, 0) + " cm^2: no known kind"});
   }
   return out;
 }

@@ -47,10 +47,18 @@ struct DetectedItem {
   std::optional<Eigen::Vector3d> grasp_point;  // utensils: the highest point on the axis, table frame
 };
 
+// A blob of no known kind: where it is, so a console can mark it, and why it is unexplained.
+struct UnexplainedBlob {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // table frame, m
+  double top = 0.0;                                  // highest point above the table, m
+  double area = 0.0;                                 // m^2
+  std::string description;                           // "blob at (x, y), 12 mm high, 9 cm^2: no known kind"
+};
+
 struct Detection {
   TableState state;                      // the stacks, bottom to top, with the items' provisional ids
   std::vector<DetectedItem> items;       // every item, stack by stack, bottom to top
-  std::vector<std::string> unexplained;  // blobs of no known kind, with where and why
+  std::vector<UnexplainedBlob> unexplained;  // blobs of no known kind
 };
 
 // Renames the detection's items as scene files name them: "cup-1", "bowl-2", "fork-1", ...

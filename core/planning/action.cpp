@@ -80,6 +80,18 @@ const Grasp* finalGrasp(const Action& action) {
   return nullptr;
 }
 
+const Pull* pullOf(const Action& action) {
+  if (const auto* p = std::get_if<Pull>(&action)) return p;
+  if (const auto* pg = std::get_if<PullGrasp>(&action)) return &pg->pull;
+  return nullptr;
+}
+
+const StackMove* stackMoveOf(const Action& action) {
+  if (const auto* s = std::get_if<StackMove>(&action)) return s;
+  if (const auto* sg = std::get_if<StackGrasp>(&action)) return &sg->stack;
+  return nullptr;
+}
+
 std::optional<Action> withItemIds(const Action& action,
                                   const std::function<std::optional<std::string>(const std::string&)>& rename) {
   bool ok = true;

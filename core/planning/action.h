@@ -87,6 +87,9 @@ std::string describe(const Action& action);
 std::string choiceKey(const Action& action);
 // The grasp that carries items to the bin at the end of the action, if any.
 const Grasp* finalGrasp(const Action& action);
+// The action's pull (a bare pull or a pull-grasp's) and its stack move, if any.
+const Pull* pullOf(const Action& action);
+const StackMove* stackMoveOf(const Action& action);
 // The action with every item id it names passed through `rename` (the perceived items of a
 // decision as the true ones they are, for one); nullopt when `rename` has no name for one.
 std::optional<Action> withItemIds(const Action& action,

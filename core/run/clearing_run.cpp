@@ -229,6 +229,7 @@ RunMetrics ClearingRun::run() {
         std::lock_guard lock(mutex_);
         snapshot_.metrics = metrics_;
       }
+      for (RunObserver* o : observers_) o->skipped(metrics_.skipped.back());
       exclusions_.add(offer->decision.action);
       log(LogLevel::Info, "skipped: " + describe(offer->decision.action));
       transition(RunState::Deciding, "skipped by the operator");

@@ -62,6 +62,7 @@ class RunObserver {
   virtual void perceived(const Sighting& /*s*/) {}
   virtual void decided(const Decision& /*d*/, std::optional<double> /*predicted_s*/) {}
   virtual void stepped(int /*action*/, const StepProgress& /*p*/) {}
+  virtual void skipped(const SkippedAction& /*skipped*/) {}
   virtual void actionEnded(const ActionRecord& /*record*/, const RunMetrics& /*so_far*/) {}
 };
 

@@ -8,3 +8,6 @@ add_executable(bench_consolidate bench_consolidate.cpp)
 target_link_libraries(bench_consolidate PRIVATE busboy::core benchmark::benchmark busboy_warnings)
 add_executable(bench_preview bench_preview.cpp)
 target_link_libraries(bench_preview PRIVATE busboy::console benchmark::benchmark busboy_warnings)
+# The console's GUI thread under an Auto run (offscreen): a 10 ms timer's lateness.
+add_executable(bench_gui_latency bench_gui_latency.cpp)
+target_link_libraries(bench_gui_latency PRIVATE busboy_console_app busboy::widgets benchmark::benchmark busboy_warnings)

@@ -65,7 +65,7 @@ TEST_F(ItemDetectorTest, FindsEveryKindWhereItIsEvenAtTheCorners) {
                                             {test::spoon("spoon-1", -0.05, 0.2, 2.2)}});
   const Detection d = detectItems(shoot(truth, 3));
   expectMatches(truth, d);
-  EXPECT_TRUE(d.unexplained.empty()) << d.unexplained.front();
+  EXPECT_TRUE(d.unexplained.empty()) << d.unexplained.front().description;
   for (const DetectedItem& it : d.items) {
     EXPECT_GT(it.confidence, 0.5) << it.item.id;
     if (it.item.kind == Kind::Utensil) {
@@ -151,9 +151,15 @@ TEST_F(ItemDetectorTest, ReportsWhatItCannotExplain) {
   ASSERT_EQ(d.items.size(), 1u);
   EXPECT_EQ(d.items[0].item.kind, Kind::Cup);
   ASSERT_EQ(d.unexplained.size(), 1u);
-  EXPECT_NE(d.unexplained[0].find("no known kind"), std::string::npos) << d.unexplained[0];
-  EXPECT_NE(d.unexplained[0].find("(0.13"), std::string::npos) << d.unexplained[0];
-  EXPECT_NE(d.unexplained[0].find("40 mm high"), std::string::npos) << d.unexplained[0];
+  const UnexplainedBlob& blob = d.unexplained[0];
+  EXPECT_NE(blob.description.find("no known kind"), std::string::npos) << blob.description;
+  EXPECT_NE(blob.description.find("(0.13"), std::string::npos) << blob.description;
+  EXPECT_NE(blob.description.find("40 mm high"), std::string::npos) << blob.description;
+  // Where it is, for the console to mark it.
+  EXPECT_NEAR(blob.centre.x(), 0.13, 0.01);
+  EXPECT_NEAR(blob.centre.y(), 0.08, 0.01);
+  EXPECT_NEAR(blob.top, 0.040, 0.004);
+  EXPECT_GT(blob.area, 4e-4);
 }
 
 TEST_F(ItemDetectorTest, DetectsWhatTheCameraDeviceCaptures) {

@@ -1,0 +1,128 @@
+#include "console_options.h"
+
+#include <QCommandLineParser>
+
+#include "planning/policy.h"
+
+namespace busboy {
+namespace {
+
+std::optional<double> number(const QString& text, double low, double high, bool low_open) {
+  bool ok = false;
+  const double v = text.toDouble(&ok);
+  if (!ok || v > high || v < low || (low_open && v == low)) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+ConsoleParse parseConsoleOptions(const QStringList& arguments) {
+  ConsoleParse out;
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      "busboy: the operator console of a UR5 cell that clears cups, bowls and utensils off a table.\n"
+      "It shows the camera with what was detected, the cell in 3D, the policy's plan, and drives\n"
+      "the run step by step, with approval, or alone; every run is logged. It runs on the simulated\n"
+      "cell (the twin plays arm, gripper and camera).\n\n"
+      "Example, with no display at all:\n"
+      "  busboy --offscreen --policy consolidate --tier 2 --seed 3 --mode auto --run --quit-when-done --screenshot shot.png");
+  p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+  const QCommandLineOption help({"h", "help"}, "Print this help and exit.");
+  const QCommandLineOption version("version", "Print the version and exit.");
+  const QCommandLineOption offscreen("offscreen", "Run the whole console with no display and no X server (Qt's offscreen platform).");
+  const QCommandLineOption policy("policy", "The policy: random, pull, stack or consolidate (default consolidate).", "P");
+  const QCommandLineOption tier("tier", "Generate the table of this tier: 0-cups, 0-bowls, 0-utensils, 1 or 2 (default 2).", "T");
+  const QCommandLineOption seed("seed", "Seed of the table and the run, as busboy-eval's --seed (default 1).", "S");
+  const QCommandLineOption scene("scene", "Put the table of this scene file in front of the cell instead.", "FILE");
+  const QCommandLineOption mode("mode", "step (Next before each action, default), approve (Approve or Skip each) or auto.", "M");
+  const QCommandLineOption speed("speed", "The arm's speed as a fraction of the planned one, in (0, 1] (default 1).", "F");
+  const QCommandLineOption pace("pace", "Wall seconds per simulated second of arm motion: 1 is real time (default), 0 as fast as possible.", "F");
+  const QCommandLineOption bin_delay("bin-delay", "Extra seconds each way to the bin on every trip (default 0).", "S");
+  const QCommandLineOption drop_penalty("drop-penalty", "Consolidate's price of a dropped item in seconds (default 60).", "S");
+  const QCommandLineOption noise("noise", "Outcome and camera noise of the simulated cell: on (default) or off.", "on|off");
+  const QCommandLineOption run("run", "Start the run at once.");
+  const QCommandLineOption quit("quit-when-done", "Quit when the run ends, printing its metrics (exit 0 when it ends done, 1 otherwise).");
+  const QCommandLineOption db("db", "The run log (SQLite); default: runs.sqlite in the user's data folder.", "FILE");
+  const QCommandLineOption no_db("no-db", "Log no runs.");
+  const QCommandLineOption screenshot("screenshot", "Write a PNG of the main window when the run ends; in Step or Approve mode once the first action is on offer; with no --run once the table is shown.", "FILE");
+  const QCommandLineOption reset_layout("reset-layout", "Forget the saved window layout and start with the default one.");
+  const QCommandLineOption dark("dark", "Start with the dark theme.");
+  for (const QCommandLineOption& o : {help, version, offscreen, policy, tier, seed, scene, mode, speed, pace, bin_delay, drop_penalty,
+                                      noise, run, quit, db, no_db, screenshot, reset_layout, dark}) {
+    p.addOption(o);
+  }
+  out.help_text = p.helpText();
+  if (!p.parse(arguments)) {
+    out.error = p.errorText();
+    return out;
+  }
+  if (!p.positionalArguments().isEmpty()) {
+    out.error = "unexpected argument '" + p.positionalArguments().front() + "' (see --help)";
+    return out;
+  }
+  out.help = p.isSet(help);
+  out.version = p.isSet(version);
+  ConsoleOptions& o = out.options;
+  const auto fail = [&](QString why) {
+    out.error = std::move(why);
+    return out;
+  };
+  o.offscreen = p.isSet(offscreen);
+  if (p.isSet(policy)) {
+    o.policy = p.value(policy).toStdString();
+    bool known = false;
+    for (const std::string_view n : policyNames()) known = known || n == o.policy;
+    if (!known) return fail("--policy: unknown policy '" + p.value(policy) + "' (random, pull, stack, consolidate)");
+  }
+  if (p.isSet(tier)) {
+    const std::optional<Tier> t = parseTier(p.value(tier).toStdString());
+    if (!t || *t == Tier::Banquet) return fail("--tier: unknown tier '" + p.value(tier) + "' (0-cups, 0-bowls, 0-utensils, 1, 2)");
+    o.tier = *t;
+  }
+  if (p.isSet(seed)) {
+    bool ok = false;
+    o.seed = p.value(seed).toULongLong(&ok);
+    if (!ok) return fail("--seed: '" + p.value(seed) + "' is not a whole number of 0 or more");
+  }
+  if (p.isSet(scene)) {
+    if (p.isSet(tier)) return fail("--scene and --tier choose the table both; give one");
+    o.scene_file = p.value(scene);
+  }
+  if (p.isSet(mode)) {
+    const std::optional<RunMode> m = parseRunMode(p.value(mode).toStdString());
+    if (!m) return fail("--mode: '" + p.value(mode) + "' is not step, approve or auto");
+    o.mode = *m;
+  }
+  const auto read = [&](const QCommandLineOption& option, double& into, double low, double high, bool low_open, const char* range) {
+    if (!p.isSet(option)) return true;
+    const std::optional<double> v = number(p.value(option), low, high, low_open);
+    if (!v) {
+      out.error = "--" + option.names().front() + ": '" + p.value(option) + "' is not a number " + range;
+      return false;
+    }
+    into = *v;
+    return true;
+  };
+  if (!read(speed, o.speed, 0.0, 1.0, true, "in (0, 1]") || !read(pace, o.pace, 0.0, 100.0, false, "in [0, 100]") ||
+      !read(bin_delay, o.bin_delay_s, 0.0, 3600.0, false, "of seconds in [0, 3600]") ||
+      !read(drop_penalty, o.drop_penalty_s, 0.0, 3600.0, false, "of seconds in [0, 3600]")) {
+    return out;
+  }
+  if (p.isSet(noise)) {
+    if (p.value(noise) != "on" && p.value(noise) != "off") return fail("--noise: '" + p.value(noise) + "' is not on or off");
+    o.noise = p.value(noise) == "on";
+  }
+  o.run = p.isSet(run);
+  o.quit_when_done = p.isSet(quit);
+  if (o.quit_when_done && !o.run) return fail("--quit-when-done needs --run (there would be no run to wait for)");
+  if (o.quit_when_done && o.mode != RunMode::Auto) return fail("--quit-when-done needs --mode auto (nobody would press Next)");
+  if (p.isSet(db) && p.isSet(no_db)) return fail("--db and --no-db contradict each other");
+  if (p.isSet(db)) o.db = p.value(db);
+  o.no_db = p.isSet(no_db);
+  if (p.isSet(screenshot)) o.screenshot = p.value(screenshot);
+  o.reset_layout = p.isSet(reset_layout);
+  o.dark = p.isSet(dark);
+  return out;
+}
+
+}  // namespace busboy

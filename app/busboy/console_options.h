@@ -1,0 +1,48 @@
+// busboy's command line (QCommandLineParser): what the console starts with, every bad value
+// refused with a message naming the option and what it takes.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <QString>
+#include <QStringList>
+
+#include "run/run_state.h"
+#include "scenario/tiers.h"
+
+namespace busboy {
+
+struct ConsoleOptions {
+  bool offscreen = false;
+  std::string policy = "consolidate";
+  Tier tier = Tier::Two;
+  std::uint64_t seed = 1;
+  std::optional<QString> scene_file;
+  RunMode mode = RunMode::Step;
+  double speed = 1.0;   // the arm's speed fraction, (0, 1]
+  double pace = 1.0;    // wall seconds per simulated second of motion; 0 as fast as possible
+  double bin_delay_s = 0.0;
+  double drop_penalty_s = 60.0;
+  bool noise = true;
+  bool run = false;
+  bool quit_when_done = false;
+  std::optional<QString> db;  // nullopt: the default place
+  bool no_db = false;
+  std::optional<QString> screenshot;
+  bool reset_layout = false;
+  bool dark = false;
+};
+
+struct ConsoleParse {
+  ConsoleOptions options;
+  std::optional<QString> error;  // what is wrong, for "busboy: <error>"
+  bool help = false;
+  bool version = false;
+  QString help_text;
+};
+
+// `arguments` as QCoreApplication::arguments() gives them (the program first).
+ConsoleParse parseConsoleOptions(const QStringList& arguments);
+
+}  // namespace busboy

@@ -1,0 +1,174 @@
+// busboy: the operator console. Parses its command line before Qt starts (so --offscreen can
+// choose Qt's platform), wires the simulated station behind the engine, and opens the window.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include <QApplication>
+#include <QTimer>
+
+#include "common/format.h"
+#include "console_options.h"
+#include "main_window.h"
+#include "run_log.h"
+#include "simulated_station.h"
+
+namespace {
+
+using namespace busboy;
+
+// Qt's offscreen platform says on every dock move that it has no window manager to tell; that is
+// not news to anyone running with no display.
+QtMessageHandler qt_messages = nullptr;  // Qt's own handler, set when ours is installed
+
+void quietOffscreenNotes(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+  if (message.contains("does not support propagateSizeHints")) return;
+  if (qt_messages) {
+    qt_messages(type, context, message);
+  } else {
+    std::cerr << message.toStdString() << "\n";
+  }
+}
+
+bool haveDisplay() {
+  return !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") ||
+         !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+}
+
+// Calls `then` once the twin has drawn two more frames (the state just reached), or after 5 s.
+void afterTwinCatchesUp(MainWindow& window, std::function<void()> then) {
+  const std::uint64_t from = window.twinView()->framesDrawn();
+  auto* timer = new QTimer(&window);
+  auto* waited = new int(0);
+  QObject::connect(timer, &QTimer::timeout, &window, [&window, timer, waited, from, then] {
+    window.refresh();
+    if (window.twinView()->framesDrawn() < from + 2 && ++*waited < 100) return;
+    timer->stop();
+    timer->deleteLater();
+    delete waited;
+    then();
+  });
+  timer->start(50);
+}
+
+bool writeScreenshot(MainWindow& window, const QString& file) {
+  if (window.grab().save(file, "PNG")) {
+    std::cout << "busboy: screenshot written to " << file.toStdString() << "\n";
+    return true;
+  }
+  std::cerr << "busboy: cannot write the screenshot to " << file.toStdString() << "\n";
+  return false;
+}
+
+std::string metricsLine(const RunMetrics& m) {
+  return "time " + formatFixed(m.time_s, 1) + " s, " + std::to_string(m.actions) + " actions, " + std::to_string(m.trips) +
+         " trips, " + std::to_string(m.binned) + " of " + std::to_string(m.items) + " binned, OpT " + formatFixed(m.opt, 2) +
+         ", " + std::to_string(m.failures) + " failures, " + (m.cleared ? "cleared" : "not cleared") + ", elapsed " +
+         formatFixed(m.elapsed_s, 1) + " s";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // The line is read under a plain QCoreApplication (the help text needs one), before the GUI
+  // application exists, so that --offscreen can still choose Qt's platform.
+  ConsoleParse parsed;
+  {
+    QCoreApplication reader(argc, argv);
+    parsed = parseConsoleOptions(QCoreApplication::arguments());
+  }
+  if (parsed.error) {
+    std::cerr << "busboy: " << parsed.error->toStdString() << "\n";
+    return 2;
+  }
+  if (parsed.help) {
+    std::cout << parsed.help_text.toStdString();
+    return 0;
+  }
+  if (parsed.version) {
+    std::cout << "busboy " << BUSBOY_VERSION << " (git " << BUSBOY_GIT_REVISION << ")\n";
+    return 0;
+  }
+  const ConsoleOptions& o = parsed.options;
+  if (o.offscreen) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  } else if (!haveDisplay()) {
+    std::cerr << "busboy: no display (DISPLAY is not set); to run with none, add --offscreen, e.g. busboy --offscreen "
+                 "--mode auto --run --quit-when-done --screenshot shot.png\n";
+    return 2;
+  }
+  qt_messages = qInstallMessageHandler(quietOffscreenNotes);
+  QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
+  QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("busboy");
+  QApplication::setApplicationName("busboy");
+  QApplication::setApplicationVersion(BUSBOY_VERSION);
+
+  std::filesystem::path db;
+  if (!o.no_db) db = o.db ? std::filesystem::path(o.db->toStdString()) : RunLog::defaultPath();
+  SimulatedStationOptions station;
+  station.pace = o.pace;
+  station.noise = o.noise;
+  RunEngine engine(EngineOptions{[station] { return std::make_unique<SimulatedStation>(station); }, db});
+  MainWindow window(engine, WindowOptions{{}, o.reset_layout, {}});
+  if (o.dark) window.setDarkTheme(true);
+  window.show();
+  if (o.scene_file) {
+    if (!window.openScene(*o.scene_file)) {
+      std::cerr << "busboy: cannot open the scene " << o.scene_file->toStdString() << " (the log says why)\n";
+      if (o.run) return 1;
+    }
+  } else {
+    window.generateTable(o.tier, o.seed);
+  }
+  window.planPanel()->setChoice(PolicyChoice{o.policy, o.bin_delay_s, o.drop_penalty_s, o.seed, o.mode, o.speed});
+
+  int exit_code = 0;
+  bool shot_taken = false;  // the Step or Approve mode's screenshot
+  QObject::connect(&engine, &RunEngine::runEnded, &window, [&] {
+    const std::optional<RunMetrics> m = engine.lastResult();
+    const std::optional<RunSnapshot> s = engine.snapshot();
+    const bool done = s && s->state == RunState::Done && m && !m->fault;
+    if (m) {
+      std::cout << "busboy: run " << (s ? std::string(toString(s->state)) : "ended") << ": " << m->policy << " on "
+                << window.table().label << ": " << metricsLine(*m) << "\n";
+      if (m->fault) std::cout << "busboy: fault: " << *m->fault << "\n";
+      if (engine.lastRunId() > 0) std::cout << "busboy: logged as run " << engine.lastRunId() << " in " << db.string() << "\n";
+    }
+    if (!o.quit_when_done && (!o.screenshot || shot_taken)) return;
+    exit_code = done ? 0 : 1;
+    afterTwinCatchesUp(window, [&] {
+      if (o.screenshot && !writeScreenshot(window, *o.screenshot)) exit_code = 1;
+      if (o.quit_when_done) QApplication::exit(exit_code);
+    });
+  });
+  QObject::connect(&engine, &RunEngine::startFailed, &window, [&] {
+    std::cerr << "busboy: cannot start the run: " << engine.lastError().value_or("") << "\n";
+    if (o.quit_when_done) QApplication::exit(1);
+  });
+  // In Step and Approve modes the run waits for the operator: the screenshot shows the first
+  // action on offer.
+  if (o.run && o.screenshot && o.mode != RunMode::Auto && !o.quit_when_done) {
+    QObject::connect(&engine, &RunEngine::runChanged, &window, [&] {
+      const std::optional<RunSnapshot> s = engine.snapshot();
+      if (shot_taken || !s || s->state != RunState::AwaitingOperator) return;
+      shot_taken = true;
+      afterTwinCatchesUp(window, [&] { writeScreenshot(window, *o.screenshot); });
+    });
+  }
+  if (o.run) {
+    QTimer::singleShot(0, &window, [&] {
+      if (const Result<void> r = window.startRun(); !r) {
+        std::cerr << "busboy: " << r.reason << "\n";
+        if (o.quit_when_done) QApplication::exit(1);
+      }
+    });
+  } else if (o.screenshot) {
+    QObject::connect(&engine, &RunEngine::looked, &window, [&] {
+      afterTwinCatchesUp(window, [&] { writeScreenshot(window, *o.screenshot); });
+    });
+  }
+  const int code = QApplication::exec();
+  return code != 0 ? code : exit_code;
+}

@@ -1,0 +1,121 @@
+#include "simulated_station.h"
+
+#include <stdexcept>
+
+#include "common/rng.h"
+#include "perception/item_detector.h"
+#include "planning/policy.h"
+#include "scenario/tiers.h"
+#include "sim/evaluation.h"
+#include "sim/outcome_simulator.h"
+#include "sim/simulated_cell.h"
+#include "sim/time_model_cost.h"
+#include "twin_cells.h"
+
+namespace busboy {
+namespace {
+
+class SimulatedSession final : public RunSession {
+ public:
+  SimulatedSession(const RunRequest& request, const PlanningModel& model, std::shared_ptr<const CellMotion> motion,
+                   std::shared_ptr<const TimeModel> time, CameraRig& rig, const NoiseModel& noise, double pace)
+      : time_(std::move(time)),
+        cost_(*time_, model, noise, request.drop_penalty_s),
+        simulator_(model, noise),
+        policy_(makePolicy(request.policy, model, &cost_)),
+        seed_(SimulatedStation::episodeSeed(request)),
+        parameters_({{"bin_delay_s", request.bin_delay_s}, {"drop_penalty_s", request.drop_penalty_s},
+                     {"table", request.table_label}, {"episode_seed", seed_}, {"pace", pace}}) {
+    KinematicTimeModel::Parameters overheads;
+    overheads.bin_delay_s = request.bin_delay_s;
+    cell_ = perceivingTwinCell(rig, std::move(motion), overheads, request.scene, seed_, simulator_,
+                               TwinCellOptions{pace, true});
+    settings_.mode = request.mode;
+    settings_.seed = seed_;
+    settings_.rules = &model;
+    settings_.predictor = &cost_;
+    settings_.record_actions = true;
+    settings_.publish = true;
+    settings_.faults = FaultHandling::WaitForOperator;
+  }
+
+  Cell& cell() override { return *cell_; }
+  const Policy& policy() const override { return *policy_; }
+  RunSettings settings() const override { return settings_; }
+  nlohmann::json parameters() const override { return parameters_; }
+  std::optional<TableState> truth() const override { return cell_->truth(); }
+
+ private:
+  std::shared_ptr<const TimeModel> time_;
+  TimeModelCost cost_;
+  OutcomeSimulator simulator_;
+  std::unique_ptr<Policy> policy_;
+  std::uint64_t seed_;
+  nlohmann::json parameters_;
+  std::unique_ptr<SimulatedCell> cell_;
+  RunSettings settings_;
+};
+
+}  // namespace
+
+SimulatedStation::SimulatedStation(SimulatedStationOptions options)
+    : options_(std::move(options)), model_(defaultPlanningModel()), noise_(options_.noise ? NoiseModel{} : NoiseModel::off()) {
+  if (options_.pace < 0.0) throw std::invalid_argument("the simulated cell's pace must not be negative");
+  std::vector<std::filesystem::path> search = options_.mesh_paths;
+  search.push_back(resourceDirectory());
+  UrdfRobot robot = loadUrdfRobot(options_.urdf.empty() ? cellUrdfPath(options_.arm) : options_.urdf, search);
+  motion_ = std::make_shared<CellMotion>(std::move(robot.model), model_.cell);
+  CameraRigOptions rig;
+  rig.arm = options_.arm;
+  rig.urdf = options_.urdf;
+  rig.mesh_paths = options_.mesh_paths;
+  rig.noise = options_.noise;
+  rig_ = std::make_unique<CameraRig>(rig, model_.cell);
+}
+
+SimulatedStation::~SimulatedStation() = default;
+
+std::string SimulatedStation::name() const {
+  return "simulated cell (twin: " + motion_->robot().parameters().name + ", Robotiq 2F-85, D455" +
+         (options_.noise ? "" : ", noise off") + ")";
+}
+
+std::uint64_t SimulatedStation::episodeSeed(const RunRequest& request) {
+  if (request.tier) {
+    const std::optional<Tier> tier = parseTier(*request.tier);
+    if (!tier) throw std::invalid_argument("unknown tier '" + *request.tier + "'");
+    return generateTierScenes(*tier, 1, request.seed).seeds.front();
+  }
+  return repeatedScene(request.table_label, request.scene, 1, request.seed).seeds.front();
+}
+
+std::unique_ptr<RunSession> SimulatedStation::open(const RunRequest& request) {
+  if (request.scene.empty()) throw std::invalid_argument("the table is empty: there is nothing to clear");
+  return std::make_unique<SimulatedSession>(request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, options_.pace);
+}
+
+std::optional<Sighting> SimulatedStation::look(const TableState& scene) {
+  Rng rng(mixSeed(++looks_, "console look"));
+  auto frame = std::make_shared<RgbdFrame>(rig_->shoot(scene, rng));
+  frame->captured_at = std::chrono::steady_clock::now();
+  auto detection = std::make_shared<Detection>(detectItems(*frame, model_.cell));
+  nameByKind(*detection);
+  Sighting s;
+  s.table = detection->state;
+  s.frame = std::move(frame);
+  s.detection = std::move(detection);
+  return s;
+}
+
+std::shared_ptr<const TimeModel> SimulatedStation::timeModel(double bin_delay_s) const {
+  std::lock_guard lock(models_mutex_);
+  std::shared_ptr<const TimeModel>& m = models_[bin_delay_s];
+  if (!m) {
+    KinematicTimeModel::Parameters p;
+    p.bin_delay_s = bin_delay_s;
+    m = std::make_shared<KinematicTimeModel>(motion_, p);
+  }
+  return m;
+}
+
+}  // namespace busboy

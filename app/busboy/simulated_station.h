@@ -1,0 +1,61 @@
+// The simulated cell as the console's station: the twin's arm and gripper execute every action
+// (paced to real time, or faster), and every decision is made from what the twin's D455 sees,
+// exactly as busboy-eval --devices twin --perception on runs an episode, so a run here and an
+// evaluation there of the same table, policy and seed agree.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "camera_rig.h"
+#include "execution/cell_motion.h"
+#include "sim/kinematic_time_model.h"
+#include "sim/noise_model.h"
+#include "station.h"
+
+namespace busboy {
+
+struct SimulatedStationOptions {
+  std::string arm = "ur5";
+  std::filesystem::path urdf;                     // empty: the project's cell for `arm`
+  std::vector<std::filesystem::path> mesh_paths;  // searched before the project's resources
+  // Wall-clock seconds per simulated second of arm motion: 1 real time, 0 as fast as possible.
+  double pace = 1.0;
+  bool noise = true;  // the outcome noise (slips, drops) and the camera's
+};
+
+class SimulatedStation final : public Station {
+ public:
+  // Loads the URDF and meshes and makes the camera rig's GL context on the calling thread;
+  // throws what those throw.
+  explicit SimulatedStation(SimulatedStationOptions options);
+  ~SimulatedStation() override;
+
+  std::string name() const override;
+  bool simulated() const override { return true; }
+  const PlanningModel& model() const override { return model_; }
+  std::unique_ptr<RunSession> open(const RunRequest& request) override;
+  std::optional<Sighting> look(const TableState& scene) override;
+  std::shared_ptr<const TimeModel> timeModel(double bin_delay_s) const override;
+  const SimulatedStationOptions& options() const { return options_; }
+
+  // The seed busboy-eval gives the episode of this request's table (scene 0 of its tier, or
+  // run 0 of a scene file).
+  static std::uint64_t episodeSeed(const RunRequest& request);
+
+ private:
+  SimulatedStationOptions options_;
+  const PlanningModel& model_;
+  std::shared_ptr<const CellMotion> motion_;
+  std::unique_ptr<CameraRig> rig_;
+  NoiseModel noise_;
+  mutable std::mutex models_mutex_;
+  mutable std::map<double, std::shared_ptr<const TimeModel>> models_;
+  std::uint64_t looks_ = 0;
+};
+
+}  // namespace busboy

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Starts the console on the simulated cell: in a window where there is a display; where there
+# is none, the offscreen demo (Tier 2, seed 3, consolidate, Auto) that clears the table, logs the
+# run, prints its metrics and writes a screenshot of the window to busboy-console.png.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+busboy="$root/build/bin/busboy"
+if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
+  exec "$busboy" --policy consolidate --tier 2 --seed 3 --mode step "$@"
+fi
+echo "console: no display here; running the offscreen demo (the arm at 4x real time)"
+exec "$busboy" --offscreen --policy consolidate --tier 2 --seed 3 --mode auto --pace 0.25 --run --quit-when-done \
+  --screenshot busboy-console.png "$@"
