@@ -5,7 +5,8 @@
 // of another version is refused rather than misread.
 //
 // Threading: a RunLog is used from the thread that made it (a QtSql connection belongs to one
-// thread); a console writes from its GUI thread, on the engine's queued signals.
+// thread); the console's engine makes it on its worker thread and writes each action as it ends,
+// so a slow disk never stalls the window.
 #pragma once
 
 #include <cstdint>
