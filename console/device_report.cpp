@@ -47,4 +47,14 @@ DeviceReport reportDevices(Arm* arm, Gripper* gripper, Camera* camera) {
   return r;
 }
 
+DeviceReport reportBeforeFirstRun() {
+  DeviceReport r;
+  r.arm = {"Arm: connects when a run starts", DeviceHealth::Absent};
+  r.gripper = {"Gripper: connects when a run starts", DeviceHealth::Absent};
+  r.camera = {"Camera: connects when a run starts", DeviceHealth::Absent};
+  r.robot_mode = {"Robot: -", DeviceHealth::Absent};
+  r.safety_mode = {"Safety: -", DeviceHealth::Absent};
+  return r;
+}
+
 }  // namespace busboy

@@ -31,5 +31,7 @@ struct DeviceReport {
 // Reads each device once (the reads are thread-safe, devices/devices.h); null devices are shown
 // as absent ("Arm: none (timed)").
 DeviceReport reportDevices(Arm* arm, Gripper* gripper, Camera* camera);
+// Before the first run's cell exists: every device waits for it.
+DeviceReport reportBeforeFirstRun();
 
 }  // namespace busboy

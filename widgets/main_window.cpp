@@ -54,16 +54,10 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   preview_ = new PreviewPanel(this);
   run_ = new RunPanel(this);
   log_ = new LogPanel(this);
-  // No central widget: the docks share the window. The fault banner is a band of its own across
-  // the top, shown only while there is a fault.
+  // The fault banner is the central widget, a red band between the docks shown only while there
+  // is a fault; the docks share the rest of the window.
   banner_ = new FaultBanner(this);
-  banner_bar_ = new QToolBar(tr("Fault"), this);
-  banner_bar_->setObjectName("faultBar");
-  banner_bar_->setMovable(false);
-  banner_bar_->setFloatable(false);
-  banner_bar_->toggleViewAction()->setVisible(false);
-  banner_bar_->addWidget(banner_);
-  banner_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  setCentralWidget(banner_);
   indicators_ = new DeviceIndicators(statusBar());
 
   addDock(plan_, tr("Plan"), "planDock", Qt::LeftDockWidgetArea);
@@ -74,9 +68,6 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   addDock(log_, tr("Log"), "logDock", Qt::BottomDockWidgetArea);
   placeDocksByDefault();
   buildMenus();
-  addToolBarBreak();
-  addToolBar(Qt::TopToolBarArea, banner_bar_);
-  banner_bar_->setVisible(false);
   // Most of the screen, as a console is used; the offscreen platform's screen is small.
   const QRect screen = QGuiApplication::primaryScreen() ? QGuiApplication::primaryScreen()->availableGeometry() : QRect();
   resize(std::max(1600, screen.width() * 9 / 10), std::max(1000, screen.height() * 9 / 10));

@@ -101,7 +101,6 @@ class MainWindow : public QMainWindow {
   RunPanel* run_;
   LogPanel* log_;
   FaultBanner* banner_;
-  QToolBar* banner_bar_;
   DeviceIndicators* indicators_;
   std::vector<QDockWidget*> docks_;
   QTimer device_timer_;

@@ -23,7 +23,6 @@ void MainWindow::refresh() {
   plan_->apply(p);
   run_->apply(p);
   banner_->apply(p.banner, p.buttons.acknowledge);
-  banner_bar_->setVisible(p.banner.has_value());
   for (const char* name : {"startAction", "goAction", "skipAction", "pauseAction", "abortAction", "acknowledgeAction"}) {
     QAction* a = action(name);
     const std::string n = name;

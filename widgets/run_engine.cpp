@@ -289,7 +289,7 @@ std::shared_ptr<const Sighting> RunEngine::lastLook() const {
 
 DeviceReport RunEngine::devices() const {
   std::lock_guard lock(mutex_);
-  if (!session_) return reportDevices(nullptr, nullptr, nullptr);
+  if (!session_) return reportBeforeFirstRun();
   Cell& cell = session_->cell();
   return reportDevices(cell.arm(), cell.gripper(), cell.camera());
 }

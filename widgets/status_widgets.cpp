@@ -35,7 +35,7 @@ DeviceIndicators::DeviceIndicators(QStatusBar* bar) : QObject(bar) {
   camera_ = make(tr("The camera: its connection and state"));
   robot_ = make(tr("The robot's mode (power, brakes, program)"));
   safety_ = make(tr("The robot's safety mode: a protective or emergency stop shows here"));
-  apply(reportDevices(nullptr, nullptr, nullptr));
+  apply(reportBeforeFirstRun());
 }
 
 void DeviceIndicators::apply(const DeviceReport& r) {
@@ -61,6 +61,9 @@ FaultBanner::FaultBanner(QWidget* parent) : QFrame(parent), text_(new QLabel(thi
   layout->addWidget(text_, 1);
   layout->addWidget(acknowledge_);
   connect(acknowledge_, &QPushButton::clicked, this, &FaultBanner::acknowledged);
+  // Room for three lines of the message: the docks around it must not squeeze it shut.
+  setMinimumHeight(3 * fontMetrics().height() + 16);
+  setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
   setVisible(false);
 }
 

@@ -29,8 +29,8 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
-// One Auto run per iteration; `pace` 0 runs the arm as fast as the machine goes (the engine
-// thread never rests), 0.25 four times real time.
+// One Auto run per iteration (Tier 2, seeds 3, 4, ...); `pace` 0 runs the arm as fast as the
+// machine goes (the engine thread never rests), 0.25 four times real time, 1 real time.
 void BM_GuiTimerLatencyDuringAutoRun(benchmark::State& state) {
   const double pace = static_cast<double>(state.range(0)) / 100.0;
   QTemporaryDir dir;
@@ -78,7 +78,10 @@ void BM_GuiTimerLatencyDuringAutoRun(benchmark::State& state) {
   state.counters["ticks"] = static_cast<double>(late_ms.size());
   state.counters["twin_fps"] = fps.empty() ? 0.0 : percentile(fps, 0.5);
 }
-BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)->Arg(0)->Arg(25)->Iterations(2)->Unit(benchmark::kSecond)->UseRealTime();
+// The argument is the pace in percent: 100 is the arm in real time, as an operator sees it.
+BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)->Arg(0)->Iterations(20)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)->Arg(25)->Iterations(2)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)->Arg(100)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 }  // namespace busboy

@@ -67,6 +67,7 @@ TEST(DeviceReport, ShowsEachDeviceAndRaisesAProtectiveStop) {
   const DeviceReport none = reportDevices(nullptr, nullptr, nullptr);
   EXPECT_EQ(none.arm.health, DeviceHealth::Absent);
   EXPECT_FALSE(none.arm_state.has_value());
+  EXPECT_EQ(reportBeforeFirstRun().camera.text, "Camera: connects when a run starts");
   auto clock = std::make_shared<SimulatedClock>();
   SimulatedArm arm(defaultCellRobot(), JointVector{0.0, -1.5, 1.5, -1.57, -1.57, 0.0}, clock);
   SimulatedGripper gripper(defaultCell().gripper.max_opening, 0.1, clock);

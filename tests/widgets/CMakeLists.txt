@@ -11,3 +11,7 @@ foreach(test stepThreeActions approveWithOneSkip pauseMidActionThenResume abortI
   add_test(NAME ConsoleWindow.${test} COMMAND console_window_tests ${test})
   set_tests_properties(ConsoleWindow.${test} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=;XDG_RUNTIME_DIR=/tmp")
 endforeach()
+
+# busboy's command line, without a window.
+busboy_add_gtest(console_options_tests test_console_options.cpp)
+target_link_libraries(console_options_tests PRIVATE busboy_console_app)

@@ -1,0 +1,67 @@
+// busboy's command line: sensible defaults, every bad value refused with a message that names
+// the option and what it takes.
+#include "console_options.h"
+
+#include <QCoreApplication>
+#include <gtest/gtest.h>
+
+namespace busboy {
+namespace {
+
+ConsoleParse parse(QStringList args) {
+  static int argc = 1;
+  static char name[] = "busboy";
+  static char* argv[] = {name, nullptr};
+  static QCoreApplication app(argc, argv);  // the help text needs one
+  args.prepend("busboy");
+  return parseConsoleOptions(args);
+}
+
+TEST(ConsoleOptions, DefaultsAreAStepRunOfConsolidateOnTier2) {
+  const ConsoleParse p = parse({});
+  ASSERT_FALSE(p.error.has_value());
+  EXPECT_EQ(p.options.policy, "consolidate");
+  EXPECT_EQ(p.options.tier, Tier::Two);
+  EXPECT_EQ(p.options.mode, RunMode::Step);
+  EXPECT_DOUBLE_EQ(p.options.pace, 1.0);
+  EXPECT_FALSE(p.options.run);
+  EXPECT_TRUE(p.help_text.contains("--offscreen"));
+}
+
+TEST(ConsoleOptions, TheDoneWhenLineReadsAsWritten) {
+  const ConsoleParse p = parse({"--offscreen", "--policy", "consolidate", "--tier", "2", "--seed", "3", "--mode", "auto", "--run",
+                                "--quit-when-done", "--screenshot", "shot.png", "--db", "x.sqlite", "--speed", "0.5"});
+  ASSERT_FALSE(p.error.has_value()) << p.error->toStdString();
+  EXPECT_TRUE(p.options.offscreen);
+  EXPECT_EQ(p.options.seed, 3u);
+  EXPECT_EQ(p.options.mode, RunMode::Auto);
+  EXPECT_TRUE(p.options.quit_when_done);
+  EXPECT_EQ(p.options.screenshot, QString("shot.png"));
+  EXPECT_EQ(p.options.db, QString("x.sqlite"));
+  EXPECT_DOUBLE_EQ(p.options.speed, 0.5);
+}
+
+TEST(ConsoleOptions, BadValuesAreNamed) {
+  const auto error = [](QStringList args) {
+    const ConsoleParse p = parse(std::move(args));
+    return p.error ? p.error->toStdString() : std::string("(accepted)");
+  };
+  EXPECT_EQ(error({"--policy", "greedy"}), "--policy: unknown policy 'greedy' (random, pull, stack, consolidate)");
+  EXPECT_EQ(error({"--tier", "3"}), "--tier: unknown tier '3' (0-cups, 0-bowls, 0-utensils, 1, 2)");
+  EXPECT_EQ(error({"--tier", "banquet"}), "--tier: unknown tier 'banquet' (0-cups, 0-bowls, 0-utensils, 1, 2)");
+  EXPECT_EQ(error({"--seed", "-1"}), "--seed: '-1' is not a whole number of 0 or more");
+  EXPECT_EQ(error({"--mode", "fast"}), "--mode: 'fast' is not step, approve or auto");
+  EXPECT_EQ(error({"--speed", "0"}), "--speed: '0' is not a number in (0, 1]");
+  EXPECT_EQ(error({"--speed", "1.5"}), "--speed: '1.5' is not a number in (0, 1]");
+  EXPECT_EQ(error({"--pace", "x"}), "--pace: 'x' is not a number in [0, 100]");
+  EXPECT_EQ(error({"--noise", "maybe"}), "--noise: 'maybe' is not on or off");
+  EXPECT_EQ(error({"--scene", "a.json", "--tier", "1"}), "--scene and --tier choose the table both; give one");
+  EXPECT_EQ(error({"--quit-when-done", "--mode", "auto"}), "--quit-when-done needs --run (there would be no run to wait for)");
+  EXPECT_EQ(error({"--run", "--quit-when-done"}), "--quit-when-done needs --mode auto (nobody would press Next)");
+  EXPECT_EQ(error({"--db", "a", "--no-db"}), "--db and --no-db contradict each other");
+  EXPECT_EQ(error({"extra"}), "unexpected argument 'extra' (see --help)");
+  EXPECT_NE(error({"--frobnicate"}).find("frobnicate"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace busboy
