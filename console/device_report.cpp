@@ -16,15 +16,21 @@ DeviceLine line(const char* device, DeviceStatus status, const std::string& deta
   return DeviceLine{std::move(text), healthOf(status)};
 }
 
+// Every device absent, each line saying why.
+DeviceReport absent(const char* arm, const char* gripper, const char* camera) {
+  DeviceReport r;
+  r.arm = {arm, DeviceHealth::Absent};
+  r.gripper = {gripper, DeviceHealth::Absent};
+  r.camera = {camera, DeviceHealth::Absent};
+  r.robot_mode = {"Robot: -", DeviceHealth::Absent};
+  r.safety_mode = {"Safety: -", DeviceHealth::Absent};
+  return r;
+}
+
 }  // namespace
 
 DeviceReport reportDevices(Arm* arm, Gripper* gripper, Camera* camera) {
-  DeviceReport r;
-  r.arm = {"Arm: none (actions timed)", DeviceHealth::Absent};
-  r.gripper = {"Gripper: none", DeviceHealth::Absent};
-  r.camera = {"Camera: none (the truth is seen)", DeviceHealth::Absent};
-  r.robot_mode = {"Robot: -", DeviceHealth::Absent};
-  r.safety_mode = {"Safety: -", DeviceHealth::Absent};
+  DeviceReport r = absent("Arm: none (actions timed)", "Gripper: none", "Camera: none (the truth is seen)");
   if (arm) {
     const ArmState s = arm->state();
     r.arm = line("Arm", s.status, s.moving ? "moving" : "still");
@@ -48,13 +54,7 @@ DeviceReport reportDevices(Arm* arm, Gripper* gripper, Camera* camera) {
 }
 
 DeviceReport reportBeforeFirstRun() {
-  DeviceReport r;
-  r.arm = {"Arm: connects when a run starts", DeviceHealth::Absent};
-  r.gripper = {"Gripper: connects when a run starts", DeviceHealth::Absent};
-  r.camera = {"Camera: connects when a run starts", DeviceHealth::Absent};
-  r.robot_mode = {"Robot: -", DeviceHealth::Absent};
-  r.safety_mode = {"Safety: -", DeviceHealth::Absent};
-  return r;
+  return absent("Arm: connects when a run starts", "Gripper: connects when a run starts", "Camera: connects when a run starts");
 }
 
 }  // namespace busboy
