@@ -8,6 +8,6 @@ busboy="$root/build/bin/busboy"
 if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
   exec "$busboy" --policy consolidate --tier 2 --seed 3 --mode step "$@"
 fi
-echo "console: no display here; running the offscreen demo (the arm at 4x real time)"
-exec "$busboy" --offscreen --policy consolidate --tier 2 --seed 3 --mode auto --pace 0.25 --run --quit-when-done \
+echo "console: no display here; running the offscreen demo (about a minute: the arm moves in real time)"
+exec "$busboy" --offscreen --policy consolidate --tier 2 --seed 3 --mode auto --run --quit-when-done \
   --screenshot busboy-console.png "$@"
