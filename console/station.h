@@ -19,6 +19,7 @@
 #include "planning/planning_model.h"
 #include "run/cell.h"
 #include "run/clearing_run.h"
+#include "scenario/tiers.h"
 #include "sim/time_model.h"
 
 namespace busboy {
@@ -34,7 +35,7 @@ struct RunRequest {
   TableState scene{TableSize{}};       // the table to clear
   // Where the scene came from: the tier it was generated for (its episode seed is then the one
   // busboy-eval gives scene 0 of that tier), else a scene file or an edited table.
-  std::optional<std::string> tier;
+  std::optional<Tier> tier;
   std::string table_label;             // "Tier 2, seed 3", "kitchen.json", ...
 };
 

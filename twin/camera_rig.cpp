@@ -5,9 +5,7 @@
 namespace busboy {
 
 CameraRig::CameraRig(const CameraRigOptions& o, const CellParameters& cell) {
-  std::vector<std::filesystem::path> search = o.mesh_paths;
-  search.push_back(resourceDirectory());
-  UrdfRobot robot = loadUrdfRobot(o.urdf.empty() ? cellUrdfPath(o.arm) : o.urdf, search);
+  UrdfRobot robot = loadCellRobot(o.arm, o.urdf, o.mesh_paths);
   const CellMotion motion(robot.model, cell);
   scene_ = std::make_unique<CellScene>(std::move(robot), cell, resourceDirectory() / "meshes" / "tableware");
   scene_->setArm(motion.home(), cell.gripper.max_opening);

@@ -98,8 +98,8 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
     if (engine_.runGoing()) report(engine_.setSpeedFraction(f));
   });
   connect(plan_, &PlanPanel::choiceChanged, this, [this] {
-    preview_key_ = 0;  // the time model or the penalty changed: work it out again
-    updatePreview(previewed_);
+    // The time model or the penalty changed: the same sighting is worked out again.
+    updatePreview(std::exchange(previewed_, nullptr));
   });
   connect(banner_, &FaultBanner::acknowledged, this, [this] { report(control(RunControl::Acknowledge)); });
   connect(&device_timer_, &QTimer::timeout, this, [this] { pollDevices(); });

@@ -106,7 +106,6 @@ class MainWindow : public QMainWindow {
   QTimer device_timer_;
   QTimer refresh_timer_;
   std::shared_ptr<const Sighting> previewed_;  // the sighting "Before choosing" last worked on
-  std::uint64_t preview_key_ = 0;
   bool dark_ = false;
   bool shown_before_ = false;
   bool restored_ = false;  // a saved layout was restored: its dock sizes stand

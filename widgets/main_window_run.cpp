@@ -4,6 +4,7 @@
 #include <QMessageBox>
 #include <QStatusBar>
 
+#include "common/log.h"
 #include "main_window.h"
 #include "model/scene_file.h"
 #include "sim/evaluation.h"
@@ -23,16 +24,11 @@ void MainWindow::refresh() {
   plan_->apply(p);
   run_->apply(p);
   banner_->apply(p.banner, p.buttons.acknowledge);
-  for (const char* name : {"startAction", "goAction", "skipAction", "pauseAction", "abortAction", "acknowledgeAction"}) {
-    QAction* a = action(name);
-    const std::string n = name;
-    a->setEnabled(n == "startAction"         ? p.buttons.start
-                  : n == "goAction"          ? (p.buttons.next || p.buttons.approve)
-                  : n == "skipAction"        ? p.buttons.skip
-                  : n == "pauseAction"       ? p.buttons.pause_resume
-                  : n == "abortAction"       ? p.buttons.abort
-                                             : p.buttons.acknowledge);
-  }
+  const ButtonStates& b = p.buttons;
+  const std::pair<const char*, bool> enabled[] = {{"startAction", b.start},        {"goAction", b.next || b.approve},
+                                                  {"skipAction", b.skip},          {"pauseAction", b.pause_resume},
+                                                  {"abortAction", b.abort},        {"acknowledgeAction", b.acknowledge}};
+  for (const auto& [name, on] : enabled) action(name)->setEnabled(on);
   action("pauseAction")->setText(p.buttons.pause_resume_label == "Resume" ? tr("&Resume") : tr("&Pause"));
   action("generateAction")->setEnabled(!running);
   action("openAction")->setEnabled(!running);
@@ -51,14 +47,10 @@ void MainWindow::refresh() {
 }
 
 void MainWindow::updatePreview(const std::shared_ptr<const Sighting>& sighting) {
-  if (!sighting) return;
+  if (!sighting || sighting == previewed_) return;  // one computation per sighting and choice
   const PolicyChoice c = plan_->choice();
-  // One computation per sighting and choice: the sighting's address and the table's size key it.
-  const std::uint64_t key = reinterpret_cast<std::uintptr_t>(sighting.get()) ^ (static_cast<std::uint64_t>(sighting->table.itemCount()) << 48);
-  if (key == preview_key_) return;
   std::shared_ptr<const TimeModel> model = engine_.timeModel(c.bin_delay_s);
   if (!model || !engine_.model()) return;
-  preview_key_ = key;
   previewed_ = sighting;
   preview_->compute(PreviewInput{sighting->table, std::move(model), engine_.model(), c.seed, c.drop_penalty_s, c.policy});
 }
@@ -82,7 +74,6 @@ void MainWindow::setTable(TableChoice table) {
   table_ = std::move(table);
   plan_->setSeed(table_.seed);
   previewed_.reset();
-  preview_key_ = 0;
   engine_.look(table_.scene);
   setWindowTitle(tr("busboy: %1").arg(QString::fromStdString(table_.label)));
   refresh();
@@ -101,7 +92,7 @@ void MainWindow::generateTable(Tier tier, std::uint64_t seed) {
 bool MainWindow::openScene(const QString& path) {
   try {
     const SceneDocument doc = loadScene(path.toStdString(), defaultCell());
-    for (const std::string& w : doc.warnings) log_->add({LogEntry{"", LogLevel::Warning, path.toStdString() + ": " + w}});
+    for (const std::string& w : doc.warnings) log(LogLevel::Warning, path.toStdString() + ": " + w);
     TableChoice t;
     t.scene = doc.state;
     t.seed = plan_->choice().seed;
@@ -109,7 +100,7 @@ bool MainWindow::openScene(const QString& path) {
     setTable(std::move(t));
     return true;
   } catch (const std::exception& e) {
-    log_->add({LogEntry{"", LogLevel::Error, e.what()}});
+    log(LogLevel::Error, e.what());
     statusBar()->showMessage(QString::fromStdString(e.what()), 10000);
     if (QGuiApplication::platformName() != "offscreen") QMessageBox::warning(this, tr("Cannot open the scene"), QString::fromStdString(e.what()));
     return false;
@@ -122,7 +113,7 @@ bool MainWindow::saveScene(const QString& path) {
     statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
     return true;
   } catch (const std::exception& e) {
-    log_->add({LogEntry{"", LogLevel::Error, e.what()}});
+    log(LogLevel::Error, e.what());
     if (QGuiApplication::platformName() != "offscreen") QMessageBox::warning(this, tr("Cannot save the scene"), QString::fromStdString(e.what()));
     return false;
   }
@@ -139,7 +130,7 @@ Result<void> MainWindow::startRun() {
   r.mode = c.mode;
   r.speed_fraction = c.speed_fraction;
   r.scene = table_.scene;
-  if (table_.tier) r.tier = std::string(toString(*table_.tier));
+  r.tier = table_.tier;
   r.table_label = table_.label;
   const Result<void> started = engine_.start(r);
   refresh();

@@ -71,9 +71,7 @@ void TwinRenderer::loop() {
     const auto started = std::chrono::steady_clock::now();
     try {
       if (!scene) {
-        std::vector<std::filesystem::path> search = scene_.mesh_paths;
-        search.push_back(resourceDirectory());
-        UrdfRobot robot = loadUrdfRobot(scene_.urdf.empty() ? cellUrdfPath("ur5") : scene_.urdf, search);
+        UrdfRobot robot = loadCellRobot("ur5", scene_.urdf, scene_.mesh_paths);
         home = CellMotion(robot.model, cell).home();
         scene = std::make_unique<CellScene>(std::move(robot), cell, resourceDirectory() / "meshes" / "tableware");
       }

@@ -204,11 +204,14 @@ void TwinView::tick() {
     // Frames are drawn when something moved: a still cell shows no rate.
     rate_->setText(fps_ >= 0.5 ? tr("%1 fps").arg(fps_, 0, 'f', 0) : tr("still"));
   }
-  if (!dirty_ || in_flight_ || !isVisible()) return;
+  if (in_flight_ || !isVisible()) return;
   const double ratio = devicePixelRatioF();
   const double scale = std::min(1.0, kMaxRenderSide / (ratio * std::max(canvas_->width(), canvas_->height())));
-  next_.width = std::max(16, static_cast<int>(std::lround(canvas_->width() * ratio * scale)));
-  next_.height = std::max(16, static_cast<int>(std::lround(canvas_->height() * ratio * scale)));
+  const int width = std::max(16, static_cast<int>(std::lround(canvas_->width() * ratio * scale)));
+  const int height = std::max(16, static_cast<int>(std::lround(canvas_->height() * ratio * scale)));
+  if (!dirty_ && width == next_.width && height == next_.height) return;
+  next_.width = width;
+  next_.height = height;
   next_.view = canvas_->view();
   renderer_.request(next_);
   dirty_ = false;
@@ -218,11 +221,6 @@ void TwinView::tick() {
 void TwinView::collect() {
   in_flight_ = false;
   if (std::optional<TwinImage> image = renderer_.take()) canvas_->setImage(std::move(*image));
-  // A resize changes what must be drawn.
-  if (!canvas_->image().isNull() && (canvas_->image().width() != std::lround(canvas_->width() * devicePixelRatioF()) &&
-                                     canvas_->width() * devicePixelRatioF() <= kMaxRenderSide)) {
-    dirty_ = true;
-  }
 }
 
 }  // namespace busboy

@@ -39,13 +39,11 @@ bool haveDisplay() {
 void afterTwinCatchesUp(MainWindow& window, std::function<void()> then) {
   const std::uint64_t from = window.twinView()->framesDrawn();
   auto* timer = new QTimer(&window);
-  auto* waited = new int(0);
-  QObject::connect(timer, &QTimer::timeout, &window, [&window, timer, waited, from, then] {
+  QObject::connect(timer, &QTimer::timeout, &window, [&window, timer, from, then, ticks = 0]() mutable {
     window.refresh();
-    if (window.twinView()->framesDrawn() < from + 2 && ++*waited < 100) return;
+    if (window.twinView()->framesDrawn() < from + 2 && ++ticks < 100) return;
     timer->stop();
     timer->deleteLater();
-    delete waited;
     then();
   });
   timer->start(50);

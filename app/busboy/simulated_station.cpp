@@ -61,9 +61,7 @@ class SimulatedSession final : public RunSession {
 SimulatedStation::SimulatedStation(SimulatedStationOptions options)
     : options_(std::move(options)), model_(defaultPlanningModel()), noise_(options_.noise ? NoiseModel{} : NoiseModel::off()) {
   if (options_.pace < 0.0) throw std::invalid_argument("the simulated cell's pace must not be negative");
-  std::vector<std::filesystem::path> search = options_.mesh_paths;
-  search.push_back(resourceDirectory());
-  UrdfRobot robot = loadUrdfRobot(options_.urdf.empty() ? cellUrdfPath(options_.arm) : options_.urdf, search);
+  UrdfRobot robot = loadCellRobot(options_.arm, options_.urdf, options_.mesh_paths);
   motion_ = std::make_shared<CellMotion>(std::move(robot.model), model_.cell);
   CameraRigOptions rig;
   rig.arm = options_.arm;
@@ -81,12 +79,7 @@ std::string SimulatedStation::name() const {
 }
 
 std::uint64_t SimulatedStation::episodeSeed(const RunRequest& request) {
-  if (request.tier) {
-    const std::optional<Tier> tier = parseTier(*request.tier);
-    if (!tier) throw std::invalid_argument("unknown tier '" + *request.tier + "'");
-    return generateTierScenes(*tier, 1, request.seed).seeds.front();
-  }
-  return repeatedScene(request.table_label, request.scene, 1, request.seed).seeds.front();
+  return request.tier ? tierSceneSeed(*request.tier, request.seed, 0) : repeatedSceneSeed(request.seed, 0);
 }
 
 std::unique_ptr<RunSession> SimulatedStation::open(const RunRequest& request) {

@@ -33,10 +33,8 @@ void writeFile(const std::string& path, const std::string& text) {
 }
 
 std::shared_ptr<const CellMotion> loadCellMotion(const EvalOptions& o, const PlanningModel& model) {
-  std::vector<std::filesystem::path> search(o.mesh_paths.begin(), o.mesh_paths.end());
-  search.push_back(resourceDirectory());
-  const std::filesystem::path urdf = o.urdf_file ? std::filesystem::path(*o.urdf_file) : cellUrdfPath(o.arm);
-  UrdfRobot robot = loadUrdfRobot(urdf, search);
+  UrdfRobot robot = loadCellRobot(o.arm, o.urdf_file ? std::filesystem::path(*o.urdf_file) : std::filesystem::path(),
+                                  {o.mesh_paths.begin(), o.mesh_paths.end()});
   return std::make_shared<CellMotion>(std::move(robot.model), model.cell);
 }
 

@@ -44,9 +44,8 @@ std::vector<double> timeFrames(int n, F&& render) {
 
 int run(const RenderOptions& o) {
   const CellParameters& cell = defaultCell();
-  std::vector<std::filesystem::path> search(o.mesh_paths.begin(), o.mesh_paths.end());
-  search.push_back(resourceDirectory());
-  UrdfRobot robot = loadUrdfRobot(o.urdf_file ? std::filesystem::path(*o.urdf_file) : cellUrdfPath(o.arm), search);
+  UrdfRobot robot = loadCellRobot(o.arm, o.urdf_file ? std::filesystem::path(*o.urdf_file) : std::filesystem::path(),
+                                  {o.mesh_paths.begin(), o.mesh_paths.end()});
   const CellMotion motion(robot.model, cell);
   TableState state = generateScene(o.tier, o.seed, cell);
   if (o.scene_file) {

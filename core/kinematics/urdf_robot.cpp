@@ -274,4 +274,11 @@ std::filesystem::path cellUrdfPath(const std::string& arm) {
   return resourceDirectory() / "urdf" / (arm + "_cell.urdf");
 }
 
+UrdfRobot loadCellRobot(const std::string& arm, const std::filesystem::path& urdf,
+                        const std::vector<std::filesystem::path>& mesh_paths) {
+  std::vector<std::filesystem::path> search = mesh_paths;
+  search.push_back(resourceDirectory());
+  return loadUrdfRobot(urdf.empty() ? cellUrdfPath(arm) : urdf, search);
+}
+
 }  // namespace busboy

@@ -70,5 +70,9 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf,
 std::filesystem::path resourceDirectory();
 // resources/urdf/<arm>_cell.urdf for "ur5" or "ur5e".
 std::filesystem::path cellUrdfPath(const std::string& arm = "ur5");
+// The cell's robot as every tool loads it: `urdf` when given, else the project's cell for `arm`;
+// meshes are searched in `mesh_paths`, then in the project's resources.
+UrdfRobot loadCellRobot(const std::string& arm = "ur5", const std::filesystem::path& urdf = {},
+                        const std::vector<std::filesystem::path>& mesh_paths = {});
 
 }  // namespace busboy

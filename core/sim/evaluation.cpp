@@ -15,12 +15,17 @@
 
 namespace busboy {
 
+std::uint64_t tierSceneSeed(Tier tier, std::uint64_t seed, int index) {
+  return mixSeed(mixSeed(seed, toString(tier)), static_cast<std::uint64_t>(index));
+}
+
+std::uint64_t repeatedSceneSeed(std::uint64_t seed, int index) { return mixSeed(seed, static_cast<std::uint64_t>(index)); }
+
 SceneSet generateTierScenes(Tier tier, int count, std::uint64_t seed, const CellParameters& cell) {
   SceneSet set;
   set.label = std::string(toString(tier));
-  const std::uint64_t tier_seed = mixSeed(seed, toString(tier));
   for (int i = 0; i < count; ++i) {
-    const std::uint64_t scene_seed = mixSeed(tier_seed, static_cast<std::uint64_t>(i));
+    const std::uint64_t scene_seed = tierSceneSeed(tier, seed, i);
     set.scenes.push_back(generateScene(tier, scene_seed, cell));
     set.seeds.push_back(scene_seed);
   }
@@ -32,7 +37,7 @@ SceneSet repeatedScene(std::string label, const TableState& scene, int count, st
   set.label = std::move(label);
   for (int i = 0; i < count; ++i) {
     set.scenes.push_back(scene);
-    set.seeds.push_back(mixSeed(seed, static_cast<std::uint64_t>(i)));
+    set.seeds.push_back(repeatedSceneSeed(seed, i));
   }
   return set;
 }

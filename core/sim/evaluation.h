@@ -27,7 +27,11 @@ struct SceneSet {
   std::vector<std::uint64_t> seeds;  // one per scene: the episode seed of every policy on it
 };
 
-// `count` scenes of a tier; scene i uses seed mixSeed(mixSeed(seed, tier name), i).
+// The episode seed of scene `index` of a tier's set, and of run `index` of a repeated scene.
+std::uint64_t tierSceneSeed(Tier tier, std::uint64_t seed, int index);
+std::uint64_t repeatedSceneSeed(std::uint64_t seed, int index);
+
+// `count` scenes of a tier; scene i is generated from, and runs with, tierSceneSeed(tier, seed, i).
 SceneSet generateTierScenes(Tier tier, int count, std::uint64_t seed,
                             const CellParameters& cell = defaultCell());
 // One scene run `count` times, each with its own episode seed.

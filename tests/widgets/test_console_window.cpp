@@ -143,7 +143,7 @@ class ConsoleWindowTest : public QObject {
 
     // busboy-eval --tiers 1 --scenes 1 --seed 3 --policies consolidate --devices twin --perception on
     const PlanningModel& model = defaultPlanningModel();
-    auto motion = std::make_shared<const CellMotion>(loadUrdfRobot(cellUrdfPath("ur5"), {resourceDirectory()}).model, model.cell);
+    auto motion = std::make_shared<const CellMotion>(loadCellRobot().model, model.cell);
     const KinematicTimeModel time(motion, KinematicTimeModel::Parameters{});
     EvaluationSettings settings;
     settings.policies = {"consolidate"};
