@@ -31,7 +31,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
 find_package(Threads REQUIRED)
 # The run log (runlog/) stores runs in SQLite through QtSql; the console (widgets/, app/busboy)
 # is Qt Widgets, its tests QtTest.
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Sql Widgets Concurrent Test)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Sql Widgets Concurrent Test Charts)
 
 add_subdirectory(core)
 add_subdirectory(twin)

@@ -46,7 +46,7 @@ set_source_files_properties(kinematics/urdf_robot.cpp PROPERTIES
   COMPILE_DEFINITIONS "BUSBOY_SOURCE_RESOURCES=\"${PROJECT_SOURCE_DIR}/resources\"")
 
 busboy_layer(planning
-  SOURCES planning/action.cpp planning/action_cost.cpp planning/clearing_planner.cpp
+  SOURCES planning/action.cpp planning/action_cost.cpp planning/action_json.cpp planning/clearing_planner.cpp
           planning/consolidate_policy.cpp planning/grasp_candidates.cpp planning/nominal_outcome.cpp
           planning/planning_model.cpp planning/policies.cpp planning/rules.cpp planning/rules_check.cpp
           planning/trip_candidates.cpp
@@ -54,7 +54,7 @@ busboy_layer(planning
 
 busboy_layer(perception
   SOURCES perception/circle_fit.cpp perception/detection_score.cpp perception/dish_finder.cpp
-          perception/height_map.cpp perception/item_detector.cpp perception/rgbd_frame.cpp
+          perception/detection_file.cpp perception/height_map.cpp perception/item_detector.cpp perception/rgbd_frame.cpp
           perception/tracker.cpp perception/utensil_finder.cpp perception/utensil_pixels.cpp
           perception/utensil_shape.cpp
   PUBLIC busboy::model

@@ -1,9 +1,6 @@
 #include "run_log.h"
 
-#include <atomic>
-
 #include <QDateTime>
-#include <QDir>
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
@@ -12,102 +9,144 @@
 
 #include "model/scene_file.h"
 #include "planning/action.h"
+#include "planning/action_json.h"
+#include "session_lock.h"
 
 namespace busboy {
 namespace {
 
 QString text(const std::string& s) { return QString::fromStdString(s); }
 std::string text(const QVariant& v) { return v.toString().toStdString(); }
+QVariant orNull(const std::optional<int>& v) { return v ? QVariant(*v) : QVariant(); }
+QVariant orNull(const std::optional<double>& v) { return v ? QVariant(*v) : QVariant(); }
+std::optional<int> optionalInt(const QVariant& v) { return v.isNull() ? std::nullopt : std::optional<int>(v.toInt()); }
+nlohmann::json jsonOf(const QVariant& v) {
+  return v.isNull() ? nlohmann::json(nullptr) : nlohmann::json::parse(text(v), nullptr, false);
+}
 
 QString nowUtc() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs); }
 
-QSqlDatabase database(const std::string& connection) { return QSqlDatabase::database(text(connection), false); }
+const char* const kRunColumns =
+    "id, started_at, ended_at, status, policy, parameters, mode, seed, scene, cell, time_s, actions, trips, binned,"
+    " dropped, left_on_table, failures, opt, cleared, fault, simulated, source, tier, scene_index, table_label, batch,"
+    " elapsed_s";
 
-constexpr const char* kSchema[] = {
-    "CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)",
-    "CREATE TABLE IF NOT EXISTS runs ("
-    " id INTEGER PRIMARY KEY AUTOINCREMENT,"
-    " started_at TEXT NOT NULL, ended_at TEXT,"
-    " status TEXT NOT NULL CHECK (status IN ('running', 'done', 'aborted', 'faulted', 'interrupted')),"
-    " policy TEXT NOT NULL, parameters TEXT NOT NULL, mode TEXT NOT NULL, seed TEXT NOT NULL,"
-    " scene TEXT NOT NULL, cell TEXT NOT NULL,"
-    " time_s REAL, actions INTEGER, trips INTEGER, binned INTEGER, dropped INTEGER,"
-    " left_on_table INTEGER, failures INTEGER, opt REAL, cleared INTEGER, fault TEXT)",
-    "CREATE TABLE IF NOT EXISTS actions ("
-    " run_id INTEGER NOT NULL REFERENCES runs(id), row INTEGER NOT NULL, action_index INTEGER NOT NULL,"
-    " action TEXT NOT NULL, kind TEXT NOT NULL, reason TEXT NOT NULL, predicted_s REAL,"
-    " measured_s REAL NOT NULL, outcome TEXT NOT NULL,"
-    " decided_by TEXT NOT NULL CHECK (decided_by IN ('auto', 'stepped', 'approved', 'skipped')),"
-    " PRIMARY KEY (run_id, row))",
-};
+LoggedRun runOf(const QSqlQuery& q) {
+  LoggedRun r;
+  r.id = q.value(0).toLongLong();
+  r.started_at = text(q.value(1));
+  r.ended_at = text(q.value(2));
+  r.status = text(q.value(3));
+  r.policy = text(q.value(4));
+  r.parameters = jsonOf(q.value(5));
+  r.mode = text(q.value(6));
+  r.seed = std::stoull(text(q.value(7)));
+  r.scene = text(q.value(8));
+  r.cell = text(q.value(9));
+  r.time_s = q.value(10).toDouble();
+  r.actions = q.value(11).toInt();
+  r.trips = q.value(12).toInt();
+  r.binned = q.value(13).toInt();
+  r.dropped = q.value(14).toInt();
+  r.left_on_table = q.value(15).toInt();
+  r.failures = q.value(16).toInt();
+  r.opt = q.value(17).toDouble();
+  r.cleared = q.value(18).toInt() != 0;
+  r.fault = text(q.value(19));
+  r.simulated = q.value(20).toInt() != 0;
+  r.source = text(q.value(21));
+  r.tier = optionalInt(q.value(22));
+  r.scene_index = optionalInt(q.value(23));
+  r.table_label = text(q.value(24));
+  r.batch = jsonOf(q.value(25));
+  r.elapsed_s = q.value(26).toDouble();
+  return r;
+}
+
+nlohmann::json jointsJson(const JointVector& q) { return nlohmann::json(std::vector<double>(q.begin(), q.end())); }
+
+std::optional<JointVector> jointsOf(const QVariant& v) {
+  const nlohmann::json j = jsonOf(v);
+  if (!j.is_array() || j.size() != kArmJoints) return std::nullopt;
+  JointVector q{};
+  for (std::size_t i = 0; i < kArmJoints; ++i) {
+    if (!j[i].is_number()) return std::nullopt;
+    q[i] = j[i].get<double>();
+  }
+  return q;
+}
 
 }  // namespace
+
+std::string_view toString(RunSource source) { return source == RunSource::Live ? "live" : "batch"; }
+
+std::string_view toString(RunEventKind kind) {
+  switch (kind) {
+    case RunEventKind::Fault: return "fault";
+    case RunEventKind::Pause: return "pause";
+    case RunEventKind::Resume: return "resume";
+    case RunEventKind::Acknowledge: return "acknowledge";
+    case RunEventKind::Skip: return "skip";
+    case RunEventKind::Abort: return "abort";
+  }
+  return "?";
+}
+
+std::filesystem::path frameRoot(const std::filesystem::path& database) {
+  std::filesystem::path root = database;
+  root.replace_extension(".frames");
+  return root;
+}
 
 std::filesystem::path RunLog::defaultPath() {
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
   return std::filesystem::path(dir.toStdString()) / "runs.sqlite";
 }
 
-RunLog::RunLog(const std::filesystem::path& path) : path_(path) {
-  static std::atomic<int> opened{0};
-  connection_ = "busboy-run-log-" + std::to_string(++opened);
-  std::error_code ec;
-  if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path(), ec);
-  QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", text(connection_));
-  db.setDatabaseName(text(path_.string()));
-  if (!db.open()) {
-    const std::string why = db.lastError().text().toStdString();
-    db = QSqlDatabase();
-    QSqlDatabase::removeDatabase(text(connection_));
-    throw RunLogError(path_.string() + ": cannot open the run log: " + why);
+RunLog::RunLog(const std::filesystem::path& path)
+    : db_(std::make_unique<RunDatabase>(path)), session_(std::make_unique<SessionLock>(path)) {
+  // Runs whose writer is gone: interrupted, with every action that had ended kept.
+  QSqlQuery running = db_->query();
+  running.prepare("SELECT id, session FROM runs WHERE status = 'running'");
+  db_->exec(running, "cannot read the running runs");
+  std::vector<std::pair<qlonglong, std::string>> gone;
+  while (running.next()) {
+    const std::string session = text(running.value(1));
+    if (SessionLock::isGone(path, session)) gone.emplace_back(running.value(0).toLongLong(), session);
   }
-  try {
-    // WAL: every action's commit is durable without blocking readers (the history view).
-    exec("PRAGMA journal_mode=WAL");
-    exec("PRAGMA foreign_keys=ON");
-    for (const char* sql : kSchema) exec(sql);
-    QSqlQuery version(database(connection_));
-    version.exec("SELECT value FROM meta WHERE key = 'schema_version'");
-    if (!version.next()) {
-      QSqlQuery set(database(connection_));
-      set.prepare("INSERT INTO meta (key, value) VALUES ('schema_version', ?)");
-      set.addBindValue(kRunLogSchemaVersion);
-      if (!set.exec()) throw RunLogError(path_.string() + ": " + set.lastError().text().toStdString());
-    } else if (version.value(0).toInt() != kRunLogSchemaVersion) {
-      throw RunLogError(path_.string() + ": the run log has schema version " + text(version.value(0)) +
-                        ", this busboy reads version " + std::to_string(kRunLogSchemaVersion));
-    }
-    QSqlQuery interrupted(database(connection_));
-    interrupted.prepare("UPDATE runs SET status = 'interrupted', ended_at = ? WHERE status = 'running'");
-    interrupted.addBindValue(nowUtc());
-    if (!interrupted.exec()) throw RunLogError(path_.string() + ": " + interrupted.lastError().text().toStdString());
-    interrupted_ = interrupted.numRowsAffected();
-  } catch (...) {
-    db.close();
-    db = QSqlDatabase();  // no handle may outlive the connection
-    QSqlDatabase::removeDatabase(text(connection_));
-    throw;
+  for (const auto& [id, session] : gone) {
+    QSqlQuery mark = db_->query();
+    mark.prepare("UPDATE runs SET status = 'interrupted', ended_at = ? WHERE id = ? AND status = 'running'");
+    mark.addBindValue(nowUtc());
+    mark.addBindValue(id);
+    db_->exec(mark, "cannot mark run " + std::to_string(id) + " interrupted");
+    interrupted_ += mark.numRowsAffected();
+    SessionLock::forget(path, session);
   }
 }
 
-RunLog::~RunLog() {
-  {
-    QSqlDatabase db = database(connection_);
-    db.close();
-  }
-  QSqlDatabase::removeDatabase(text(connection_));
+RunLog::~RunLog() = default;
+
+RunLog::Transaction::Transaction(RunLog& log) : log_(log) {
+  QSqlDatabase db = QSqlDatabase::database(text(log_.db_->connection()), false);
+  if (!db.transaction()) throw RunLogError(log_.path().string() + ": cannot begin: " + db.lastError().text().toStdString());
 }
 
-void RunLog::exec(const char* sql) const {
-  QSqlQuery q(database(connection_));
-  if (!q.exec(sql)) throw RunLogError(path_.string() + ": " + q.lastError().text().toStdString() + " (" + sql + ")");
+RunLog::Transaction::~Transaction() {
+  if (!done_) QSqlDatabase::database(text(log_.db_->connection()), false).rollback();
+}
+
+void RunLog::Transaction::commit() {
+  QSqlDatabase db = QSqlDatabase::database(text(log_.db_->connection()), false);
+  if (!db.commit()) throw RunLogError(log_.path().string() + ": cannot commit: " + db.lastError().text().toStdString());
+  done_ = true;
 }
 
 std::int64_t RunLog::beginRun(const RunStart& start) {
-  QSqlQuery q(database(connection_));
+  QSqlQuery q = db_->query();
   q.prepare(
-      "INSERT INTO runs (started_at, status, policy, parameters, mode, seed, scene, cell)"
-      " VALUES (?, 'running', ?, ?, ?, ?, ?, ?)");
+      "INSERT INTO runs (started_at, status, policy, parameters, mode, seed, scene, cell, simulated, source, tier,"
+      " scene_index, table_label, batch, session) VALUES (?, 'running', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   q.addBindValue(nowUtc());
   q.addBindValue(text(start.policy));
   q.addBindValue(text(start.parameters.dump()));
@@ -115,60 +154,147 @@ std::int64_t RunLog::beginRun(const RunStart& start) {
   q.addBindValue(text(std::to_string(start.seed)));
   q.addBindValue(text(serializeScene(start.scene)));
   q.addBindValue(text(start.cell));
-  if (!q.exec()) throw RunLogError(path_.string() + ": cannot log the run: " + q.lastError().text().toStdString());
+  q.addBindValue(start.simulated ? 1 : 0);
+  q.addBindValue(text(std::string(toString(start.source))));
+  q.addBindValue(orNull(start.tier));
+  q.addBindValue(orNull(start.scene_index));
+  q.addBindValue(text(start.table_label));
+  q.addBindValue(start.batch.is_null() ? QVariant() : QVariant(text(start.batch.dump())));
+  q.addBindValue(text(session_->id()));
+  db_->exec(q, "cannot log the run");
   return q.lastInsertId().toLongLong();
 }
 
 int RunLog::nextRow(std::int64_t run) const {
-  QSqlQuery q(database(connection_));
+  QSqlQuery q = db_->query();
   q.prepare("SELECT COALESCE(MAX(row), -1) + 1 FROM actions WHERE run_id = ?");
   q.addBindValue(static_cast<qlonglong>(run));
-  if (!q.exec() || !q.next()) throw RunLogError(path_.string() + ": " + q.lastError().text().toStdString());
+  db_->exec(q, "cannot number the action");
+  if (!q.next()) throw RunLogError(path().string() + ": cannot number the action");
   return q.value(0).toInt();
 }
 
 namespace {
 
-void bindAction(QSqlQuery& q, std::int64_t run, int row, int index, const Decision& d, std::optional<double> predicted,
-                double measured, const std::string& outcome, DecidedBy how) {
+struct ActionRow {
+  int index = 0;
+  const Decision* decision = nullptr;
+  std::optional<double> predicted;
+  double measured = 0.0;
+  std::string outcome;
+  DecidedBy how = DecidedBy::Auto;
+  std::optional<int> frame;
+  std::optional<JointVector> arm_q;
+  std::optional<double> started_s;
+  std::vector<std::string> effects;
+};
+
+void bindAction(QSqlQuery& q, std::int64_t run, int row, const ActionRow& a) {
   q.prepare(
       "INSERT INTO actions (run_id, row, action_index, action, kind, reason, predicted_s, measured_s, outcome,"
-      " decided_by) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      " decided_by, action_json, frame, arm_q, started_s, effects) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   q.addBindValue(static_cast<qlonglong>(run));
   q.addBindValue(row);
-  q.addBindValue(index);
-  q.addBindValue(QString::fromStdString(describe(d.action)));
-  q.addBindValue(QString::fromStdString(std::string(actionName(d.action))));
-  q.addBindValue(QString::fromStdString(d.reason));
-  q.addBindValue(predicted ? QVariant(*predicted) : QVariant());
-  q.addBindValue(measured);
-  q.addBindValue(QString::fromStdString(outcome));
-  q.addBindValue(QString::fromStdString(std::string(toString(how))));
+  q.addBindValue(a.index);
+  q.addBindValue(text(describe(a.decision->action)));
+  q.addBindValue(text(std::string(actionName(a.decision->action))));
+  q.addBindValue(text(a.decision->reason));
+  q.addBindValue(orNull(a.predicted));
+  q.addBindValue(a.measured);
+  q.addBindValue(text(a.outcome));
+  q.addBindValue(text(std::string(toString(a.how))));
+  q.addBindValue(text(actionToJson(a.decision->action).dump()));
+  q.addBindValue(orNull(a.frame));
+  q.addBindValue(a.arm_q ? QVariant(text(jointsJson(*a.arm_q).dump())) : QVariant());
+  q.addBindValue(orNull(a.started_s));
+  q.addBindValue(text(nlohmann::json(a.effects).dump()));
+}
+
+std::vector<std::string> effectsOf(const ActionEffects& e) {
+  std::vector<std::string> out;
+  for (const std::string& id : e.binned) out.push_back(id + " binned");
+  for (const std::string& id : e.dropped) out.push_back(id + " dropped");
+  out.insert(out.end(), e.events.begin(), e.events.end());
+  return out;
 }
 
 }  // namespace
 
-void RunLog::recordAction(std::int64_t run, const ActionRecord& record) {
-  QSqlQuery q(database(connection_));
-  std::string outcome(toString(record.execution.status));
-  if (record.execution.empty_grasp) outcome = "empty grasp";
-  bindAction(q, run, nextRow(run), record.index, record.decision, record.predicted_s, record.measured_s, outcome,
-             record.how);
-  if (!q.exec()) throw RunLogError(path_.string() + ": cannot log the action: " + q.lastError().text().toStdString());
+void RunLog::recordAction(std::int64_t run, const ActionRecord& record, const std::optional<int>& frame,
+                          const std::optional<JointVector>& arm_q, const std::optional<double>& started_s) {
+  ActionRow a;
+  a.index = record.index;
+  a.decision = &record.decision;
+  a.predicted = record.predicted_s;
+  a.measured = record.measured_s;
+  a.outcome = record.execution.empty_grasp ? "empty grasp" : std::string(toString(record.execution.status));
+  a.how = record.how;
+  a.frame = frame;
+  a.arm_q = arm_q;
+  a.started_s = started_s;
+  a.effects = effectsOf(record.effects);
+  QSqlQuery q = db_->query();
+  bindAction(q, run, nextRow(run), a);
+  db_->exec(q, "cannot log the action");
 }
 
-void RunLog::recordSkip(std::int64_t run, const SkippedAction& skipped) {
-  QSqlQuery q(database(connection_));
-  bindAction(q, run, nextRow(run), skipped.index, skipped.decision, std::nullopt, 0.0, "skipped", DecidedBy::Skipped);
-  if (!q.exec()) throw RunLogError(path_.string() + ": cannot log the skip: " + q.lastError().text().toStdString());
+void RunLog::recordSkip(std::int64_t run, const SkippedAction& skipped, const std::optional<int>& frame) {
+  ActionRow a;
+  a.index = skipped.index;
+  a.decision = &skipped.decision;
+  a.outcome = "skipped";
+  a.how = DecidedBy::Skipped;
+  a.frame = frame;
+  QSqlQuery q = db_->query();
+  bindAction(q, run, nextRow(run), a);
+  db_->exec(q, "cannot log the skip");
+}
+
+void RunLog::recordEvent(std::int64_t run, RunEventKind kind, double run_s, const std::string& what) {
+  QSqlQuery q = db_->query();
+  q.prepare(
+      "INSERT INTO events (run_id, seq, at, run_s, kind, text) VALUES (?, (SELECT COALESCE(MAX(seq), -1) + 1 FROM"
+      " events WHERE run_id = ?), ?, ?, ?, ?)");
+  q.addBindValue(static_cast<qlonglong>(run));
+  q.addBindValue(static_cast<qlonglong>(run));
+  q.addBindValue(nowUtc());
+  q.addBindValue(run_s);
+  q.addBindValue(text(std::string(toString(kind))));
+  q.addBindValue(text(what));
+  db_->exec(q, "cannot log the event");
+}
+
+void RunLog::recordFrame(std::int64_t run, const LoggedFrame& f) {
+  QSqlQuery q = db_->query();
+  q.prepare(
+      "INSERT INTO frames (run_id, seq, captured_at, folder, camera, detections, perceived, bytes)"
+      " VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  q.addBindValue(static_cast<qlonglong>(run));
+  q.addBindValue(f.seq);
+  q.addBindValue(f.captured_at.empty() ? nowUtc() : text(f.captured_at));
+  q.addBindValue(text(f.folder));
+  q.addBindValue(text(f.camera.dump()));
+  q.addBindValue(text(f.detections));
+  q.addBindValue(text(f.perceived));
+  q.addBindValue(static_cast<qlonglong>(f.bytes));
+  db_->exec(q, "cannot log the frame");
+}
+
+void RunLog::setFrameBytes(std::int64_t run, int seq, std::int64_t bytes) {
+  QSqlQuery q = db_->query();
+  q.prepare("UPDATE frames SET bytes = ? WHERE run_id = ? AND seq = ?");
+  q.addBindValue(static_cast<qlonglong>(bytes));
+  q.addBindValue(static_cast<qlonglong>(run));
+  q.addBindValue(seq);
+  db_->exec(q, "cannot note the frame's size");
 }
 
 void RunLog::endRun(std::int64_t run, RunState final_state, const RunMetrics& m) {
   const char* status = m.fault ? "faulted" : final_state == RunState::Done ? "done" : "aborted";
-  QSqlQuery q(database(connection_));
+  QSqlQuery q = db_->query();
   q.prepare(
       "UPDATE runs SET ended_at = ?, status = ?, time_s = ?, actions = ?, trips = ?, binned = ?, dropped = ?,"
-      " left_on_table = ?, failures = ?, opt = ?, cleared = ?, fault = ? WHERE id = ?");
+      " left_on_table = ?, failures = ?, opt = ?, cleared = ?, fault = ?, elapsed_s = ? WHERE id = ?");
   q.addBindValue(nowUtc());
   q.addBindValue(QString(status));
   q.addBindValue(m.time_s);
@@ -181,52 +307,37 @@ void RunLog::endRun(std::int64_t run, RunState final_state, const RunMetrics& m)
   q.addBindValue(m.opt);
   q.addBindValue(m.cleared ? 1 : 0);
   q.addBindValue(m.fault ? QVariant(text(*m.fault)) : QVariant());
+  q.addBindValue(m.elapsed_s);
   q.addBindValue(static_cast<qlonglong>(run));
-  if (!q.exec()) throw RunLogError(path_.string() + ": cannot end the run: " + q.lastError().text().toStdString());
-  if (q.numRowsAffected() != 1) throw RunLogError(path_.string() + ": no run " + std::to_string(run) + " to end");
+  db_->exec(q, "cannot end the run");
+  if (q.numRowsAffected() != 1) throw RunLogError(path().string() + ": no run " + std::to_string(run) + " to end");
 }
 
 std::vector<LoggedRun> RunLog::runs() const {
-  QSqlQuery q(database(connection_));
-  if (!q.exec("SELECT id, started_at, ended_at, status, policy, parameters, mode, seed, scene, cell, time_s, actions,"
-              " trips, binned, dropped, left_on_table, failures, opt, cleared, fault FROM runs ORDER BY id DESC")) {
-    throw RunLogError(path_.string() + ": " + q.lastError().text().toStdString());
-  }
+  QSqlQuery q = db_->query();
+  q.prepare(QString("SELECT %1 FROM runs ORDER BY id DESC").arg(kRunColumns));
+  db_->exec(q, "cannot read the runs");
   std::vector<LoggedRun> out;
-  while (q.next()) {
-    LoggedRun r;
-    r.id = q.value(0).toLongLong();
-    r.started_at = text(q.value(1));
-    r.ended_at = text(q.value(2));
-    r.status = text(q.value(3));
-    r.policy = text(q.value(4));
-    r.parameters = nlohmann::json::parse(text(q.value(5)), nullptr, false);
-    r.mode = text(q.value(6));
-    r.seed = std::stoull(text(q.value(7)));
-    r.scene = text(q.value(8));
-    r.cell = text(q.value(9));
-    r.time_s = q.value(10).toDouble();
-    r.actions = q.value(11).toInt();
-    r.trips = q.value(12).toInt();
-    r.binned = q.value(13).toInt();
-    r.dropped = q.value(14).toInt();
-    r.left_on_table = q.value(15).toInt();
-    r.failures = q.value(16).toInt();
-    r.opt = q.value(17).toDouble();
-    r.cleared = q.value(18).toInt() != 0;
-    r.fault = text(q.value(19));
-    out.push_back(std::move(r));
-  }
+  while (q.next()) out.push_back(runOf(q));
   return out;
 }
 
+std::optional<LoggedRun> RunLog::run(std::int64_t id) const {
+  QSqlQuery q = db_->query();
+  q.prepare(QString("SELECT %1 FROM runs WHERE id = ?").arg(kRunColumns));
+  q.addBindValue(static_cast<qlonglong>(id));
+  db_->exec(q, "cannot read run " + std::to_string(id));
+  if (!q.next()) return std::nullopt;
+  return runOf(q);
+}
+
 std::vector<LoggedAction> RunLog::actions(std::int64_t run) const {
-  QSqlQuery q(database(connection_));
+  QSqlQuery q = db_->query();
   q.prepare(
-      "SELECT row, action_index, action, kind, reason, predicted_s, measured_s, outcome, decided_by FROM actions"
-      " WHERE run_id = ? ORDER BY row");
+      "SELECT row, action_index, action, kind, reason, predicted_s, measured_s, outcome, decided_by, action_json,"
+      " frame, arm_q, started_s, effects FROM actions WHERE run_id = ? ORDER BY row");
   q.addBindValue(static_cast<qlonglong>(run));
-  if (!q.exec()) throw RunLogError(path_.string() + ": " + q.lastError().text().toStdString());
+  db_->exec(q, "cannot read the actions");
   std::vector<LoggedAction> out;
   while (q.next()) {
     LoggedAction a;
@@ -239,7 +350,50 @@ std::vector<LoggedAction> RunLog::actions(std::int64_t run) const {
     a.measured_s = q.value(6).toDouble();
     a.outcome = text(q.value(7));
     a.decided_by = text(q.value(8));
+    a.action_json = jsonOf(q.value(9));
+    a.frame = optionalInt(q.value(10));
+    a.arm_q = jointsOf(q.value(11));
+    if (!q.value(12).isNull()) a.started_s = q.value(12).toDouble();
+    const nlohmann::json effects = jsonOf(q.value(13));
+    if (effects.is_array()) {
+      for (const nlohmann::json& e : effects) {
+        if (e.is_string()) a.effects.push_back(e.get<std::string>());
+      }
+    }
     out.push_back(std::move(a));
+  }
+  return out;
+}
+
+std::vector<LoggedEvent> RunLog::events(std::int64_t run) const {
+  QSqlQuery q = db_->query();
+  q.prepare("SELECT seq, at, run_s, kind, text FROM events WHERE run_id = ? ORDER BY seq");
+  q.addBindValue(static_cast<qlonglong>(run));
+  db_->exec(q, "cannot read the events");
+  std::vector<LoggedEvent> out;
+  while (q.next()) {
+    out.push_back(LoggedEvent{q.value(0).toInt(), text(q.value(1)), q.value(2).toDouble(), text(q.value(3)),
+                              text(q.value(4))});
+  }
+  return out;
+}
+
+std::vector<LoggedFrame> RunLog::frames(std::int64_t run) const {
+  QSqlQuery q = db_->query();
+  q.prepare("SELECT seq, captured_at, folder, camera, detections, perceived, bytes FROM frames WHERE run_id = ? ORDER BY seq");
+  q.addBindValue(static_cast<qlonglong>(run));
+  db_->exec(q, "cannot read the frames");
+  std::vector<LoggedFrame> out;
+  while (q.next()) {
+    LoggedFrame f;
+    f.seq = q.value(0).toInt();
+    f.captured_at = text(q.value(1));
+    f.folder = text(q.value(2));
+    f.camera = jsonOf(q.value(3));
+    f.detections = text(q.value(4));
+    f.perceived = text(q.value(5));
+    f.bytes = q.value(6).toLongLong();
+    out.push_back(std::move(f));
   }
   return out;
 }

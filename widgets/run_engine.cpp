@@ -7,15 +7,18 @@
 #include "common/log.h"
 #include "model/scene_file.h"
 #include "planning/action.h"
+#include "frame_store.h"
 #include "run_log.h"
+#include "run_recorder.h"
 
 namespace busboy {
 
-// Runs on the engine thread, inside ClearingRun::run(): writes the run log as actions end and
-// tells the GUI that the snapshot changed. It must not block (design of run/clearing_run.h).
+// Runs on the engine thread, inside ClearingRun::run(): tells the GUI that the snapshot changed
+// and puts what happens in the log panel (the run log's RunRecorder writes the database). It
+// must not block (design of run/clearing_run.h).
 class RunEngine::Observer final : public RunObserver {
  public:
-  Observer(RunEngine& engine, RunLog* log, std::int64_t run_id) : engine_(engine), log_(log), run_id_(run_id) {}
+  explicit Observer(RunEngine& engine) : engine_(engine) {}
 
   void transitioned(const RunTransition& t) override {
     engine_.addMessage(LogLevel::Info, "run: " + std::string(toString(t.from)) + " -> " + std::string(toString(t.to)) +
@@ -34,31 +37,14 @@ class RunEngine::Observer final : public RunObserver {
     engine_.notifyRunChanged();
   }
   void stepped(int, const StepProgress&) override { engine_.notifyRunChanged(); }
-  void skipped(const SkippedAction& s) override {
-    write([&] { log_->recordSkip(run_id_, s); });
-    engine_.notifyRunChanged();
-  }
+  void skipped(const SkippedAction&) override { engine_.notifyRunChanged(); }
   void actionEnded(const ActionRecord& record, const RunMetrics&) override {
-    write([&] { log_->recordAction(run_id_, record); });
     for (const std::string& e : record.effects.events) engine_.addMessage(LogLevel::Warning, "action " + std::to_string(record.index + 1) + ": " + e);
     engine_.notifyRunChanged();
   }
 
  private:
-  // A log that cannot be written must not stop the robot: the run goes on, the operator is told.
-  template <typename F>
-  void write(F&& f) {
-    if (!log_) return;
-    try {
-      f();
-    } catch (const std::exception& e) {
-      engine_.addMessage(LogLevel::Error, std::string("run log: ") + e.what());
-    }
-  }
-
   RunEngine& engine_;
-  RunLog* log_;
-  std::int64_t run_id_;
 };
 
 RunEngine::RunEngine(EngineOptions options, QObject* parent) : QObject(parent), options_(std::move(options)) {
@@ -110,6 +96,7 @@ void RunEngine::loop() {
   // The station and the log belong to this thread (GL context, QtSql connection).
   std::lock_guard lock(mutex_);
   session_.reset();
+  frames_.reset();
   log_.reset();
   station_.reset();
 }
@@ -124,6 +111,11 @@ void RunEngine::ensureStation() {
   std::unique_ptr<Station> station = options_.make_station();
   if (!options_.database.empty()) {
     log_ = std::make_unique<RunLog>(options_.database);
+    if (options_.record_frames) frames_ = std::make_unique<FrameStore>(options_.database);
+    if (log_->versionOnOpen() > 0 && log_->versionOnOpen() < kRunLogSchemaVersion) {
+      addMessage(LogLevel::Info, "run log: upgraded from schema version " + std::to_string(log_->versionOnOpen()) +
+                                     " to " + std::to_string(kRunLogSchemaVersion));
+    }
     if (log_->interruptedOnOpen() > 0) {
       addMessage(LogLevel::Warning, "run log: " + std::to_string(log_->interruptedOnOpen()) +
                                         " run(s) of an earlier session were interrupted; marked so");
@@ -184,16 +176,32 @@ void RunEngine::runTask(const RunRequest& request) {
   std::int64_t id = 0;
   if (log_) {
     try {
-      id = log_->beginRun(RunStart{request.policy, session->parameters(), request.mode, request.seed, request.scene,
-                                   std::string(session->cell().name())});
+      RunStart start;
+      start.policy = request.policy;
+      start.parameters = session->parameters();
+      start.mode = request.mode;
+      start.seed = request.seed;
+      start.scene = request.scene;
+      start.cell = std::string(session->cell().name());
+      start.simulated = station_->simulated();
+      start.source = RunSource::Live;
+      if (request.tier) start.tier = static_cast<int>(*request.tier);
+      start.table_label = request.table_label;
+      id = log_->beginRun(start);
     } catch (const std::exception& e) {
       addMessage(LogLevel::Error, std::string("run log: ") + e.what());
     }
   }
   last_run_id_ = id;
   auto run = std::make_shared<ClearingRun>(session->cell(), session->policy(), session->settings());
-  Observer observer(*this, id > 0 ? log_.get() : nullptr, id);
+  Observer observer(*this);
   run->addObserver(observer);
+  std::optional<RunRecorder> recorder;
+  if (id > 0) {
+    recorder.emplace(*log_, id, frames_.get(), session->cell().arm(),
+                     [this](const std::string& error) { addMessage(LogLevel::Error, error); });
+    run->addObserver(*recorder);
+  }
   if (session->cell().arm()) {
     if (const Result<void> r = run->setSpeedFraction(request.speed_fraction); !r) addMessage(LogLevel::Warning, r.reason);
   }
@@ -219,6 +227,7 @@ void RunEngine::runTask(const RunRequest& request) {
     addMessage(LogLevel::Error, *metrics.fault);
   }
   const RunState final_state = isFinal(run->state()) ? run->state() : RunState::Aborted;
+  if (recorder) recorder->finish();
   if (id > 0) {
     try {
       log_->endRun(id, final_state, metrics);

@@ -25,11 +25,13 @@
 
 namespace busboy {
 
+class FrameStore;
 class RunLog;
 
 struct EngineOptions {
   std::function<std::unique_ptr<Station>()> make_station;  // called once, on the engine thread
   std::filesystem::path database;                          // the run log; empty: no log
+  bool record_frames = true;  // keep each decision's frame beside the log (FrameStore)
 };
 
 class RunEngine : public QObject {
@@ -96,6 +98,7 @@ class RunEngine : public QObject {
   EngineOptions options_;
   std::unique_ptr<Station> station_;  // engine thread only, once made
   std::unique_ptr<RunLog> log_;       // engine thread only
+  std::unique_ptr<FrameStore> frames_;  // made and ended with the log
 
   mutable std::mutex mutex_;
   mutable std::condition_variable tasks_changed_;

@@ -12,6 +12,20 @@
 
 namespace busboy {
 
+nlohmann::json cameraJson(const RgbdFrame& frame) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  nlohmann::json cam{{"format", "busboy-camera"}, {"version", 1}, {"width", k.width}, {"height", k.height},
+                     {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"depth_unit", "mm"}};
+  nlohmann::json m = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c) row.push_back(frame.camera_to_table.matrix()(r, c));
+    m.push_back(row);
+  }
+  cam["camera_to_table"] = m;
+  return cam;
+}
+
 void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const TableState* truth) {
   const CameraIntrinsics& k = frame.intrinsics;
   const std::size_t pixels = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
@@ -28,15 +42,7 @@ void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const 
   if (!cv::imwrite((dir / "color.png").string(), bgr)) throw FrameError((dir / "color.png").string() + ": cannot write");
   cv::Mat depth(k.height, k.width, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data()));
   if (!cv::imwrite((dir / "depth.png").string(), depth)) throw FrameError((dir / "depth.png").string() + ": cannot write");
-  nlohmann::json cam{{"format", "busboy-camera"}, {"version", 1}, {"width", k.width}, {"height", k.height},
-                     {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"depth_unit", "mm"}};
-  nlohmann::json m = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < 4; ++c) row.push_back(frame.camera_to_table.matrix()(r, c));
-    m.push_back(row);
-  }
-  cam["camera_to_table"] = m;
+  const nlohmann::json cam = cameraJson(frame);
   std::ofstream out(dir / "camera.json");
   out << cam.dump(2) << "\n";
   if (!out) throw FrameError((dir / "camera.json").string() + ": cannot write");

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
 #include "model/camera_frame.h"
 #include "model/table_state.h"
@@ -28,6 +29,9 @@ class FrameError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The frame's camera.json: its intrinsics and pose, without the images.
+nlohmann::json cameraJson(const RgbdFrame& frame);
 
 // Writes the folder (created if needed); throws FrameError naming the file on failure.
 // `truth`, where given, is written as scene.json (the twin's frames carry it; a camera's do not).

@@ -164,7 +164,7 @@ TEST(RunLog, AnotherSchemaVersionIsRefusedWithBothVersionsNamed) {
   } catch (const RunLogError& e) {
     EXPECT_THAT(e.what(), HasSubstr(file.string()));
     EXPECT_THAT(e.what(), HasSubstr("schema version 99"));
-    EXPECT_THAT(e.what(), HasSubstr("reads version 1"));
+    EXPECT_THAT(e.what(), HasSubstr("reads versions 1 to 2"));
   }
 }
 

@@ -1,1 +1,1 @@
-busboy_add_gtest(core_perception_tests test_tracker.cpp test_frame_checks.cpp test_shapes.cpp)
+busboy_add_gtest(core_perception_tests test_tracker.cpp test_frame_checks.cpp test_shapes.cpp test_detection_file.cpp)
