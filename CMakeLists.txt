@@ -36,6 +36,8 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Core Sql Widgets Concurrent Test Chart
 add_subdirectory(core)
 add_subdirectory(twin)
 add_subdirectory(runlog)
+add_subdirectory(history)
+add_subdirectory(report)
 add_subdirectory(console)
 add_subdirectory(widgets)
 add_subdirectory(app)

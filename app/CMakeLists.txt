@@ -10,9 +10,23 @@ target_link_libraries(busboy_cli PUBLIC busboy::core PRIVATE CLI11::CLI11 busboy
 add_library(busboy_eval_cli STATIC eval/eval_options.cpp)
 target_link_libraries(busboy_eval_cli PUBLIC busboy_cli busboy::core PRIVATE busboy_warnings)
 
+# What busboy-eval writes and reads besides its options: the tables and episodes, the scenes of
+# a shard, merges of shards, and the run database (QtSql, through the run log).
+add_library(busboy_eval_app STATIC eval/episode_report.cpp eval/eval_report.cpp eval/eval_scenes.cpp
+            eval/shard_merge.cpp eval/batch_log.cpp)
+target_link_libraries(busboy_eval_app PUBLIC busboy_eval_cli busboy::core PRIVATE busboy::runlog Qt5::Core Qt5::Sql
+                      busboy_warnings)
+
+# The build's revision, which busboy prints and busboy-eval records with every evaluation.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE BUSBOY_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT BUSBOY_GIT_REVISION)
+  set(BUSBOY_GIT_REVISION "unknown")
+endif()
+
 add_executable(busboy-eval eval/main.cpp)
-target_link_libraries(busboy-eval PRIVATE busboy_eval_cli busboy::twin busboy::core busboy_warnings)
-target_compile_definitions(busboy-eval PRIVATE BUSBOY_VERSION="${PROJECT_VERSION}")
+target_link_libraries(busboy-eval PRIVATE busboy_eval_app busboy_eval_cli busboy::twin busboy::core busboy_warnings)
+target_compile_definitions(busboy-eval PRIVATE BUSBOY_VERSION="${PROJECT_VERSION}" BUSBOY_GIT_REVISION="${BUSBOY_GIT_REVISION}")
 
 add_library(busboy_render_cli STATIC render/render_options.cpp)
 target_link_libraries(busboy_render_cli PUBLIC busboy_cli busboy::core PRIVATE busboy_warnings)
@@ -34,11 +48,6 @@ add_executable(busboy-perception-bench perception_bench/main.cpp)
 target_link_libraries(busboy-perception-bench PRIVATE busboy_bench_cli busboy::twin busboy::core busboy_warnings)
 
 # busboy, the operator console: the window (widgets/) on the simulated station.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE BUSBOY_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT BUSBOY_GIT_REVISION)
-  set(BUSBOY_GIT_REVISION "unknown")
-endif()
 add_library(busboy_console_app STATIC busboy/console_options.cpp busboy/simulated_station.cpp)
 target_include_directories(busboy_console_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/busboy)
 target_link_libraries(busboy_console_app PUBLIC busboy::console busboy::twin busboy::core Qt5::Core PRIVATE busboy_warnings)

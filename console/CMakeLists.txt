@@ -8,7 +8,9 @@ add_library(busboy_console STATIC
   orbit_view.cpp
   policy_preview.cpp
   run_presenter.cpp
+  run_replay.cpp
 )
 add_library(busboy::console ALIAS busboy_console)
 target_include_directories(busboy_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(busboy_console PUBLIC busboy::core PRIVATE busboy_warnings)
+# The replay reads the run log (runlog/: QtSql behind a Qt-free header).
+target_link_libraries(busboy_console PUBLIC busboy::core busboy::runlog PRIVATE busboy_warnings)

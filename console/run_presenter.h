@@ -57,6 +57,7 @@ struct RunPresentation {
   ButtonStates buttons;
   std::string state_line;             // e.g. "Executing action 3: descend"
   std::optional<std::string> banner;  // while Faulted: what happened and what to do
+  std::string offered_title = "Next action";  // what the action shown is: on offer, or replayed
   std::string offered;                // the action on offer, in words; empty when none
   std::string reason;
   std::string predicted;              // "predicted 12.3 s", or empty

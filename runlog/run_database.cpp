@@ -115,42 +115,48 @@ void RunDatabase::exec(QSqlQuery& q, const std::string& what) const {
   if (!q.exec()) throw RunLogError(path_.string() + ": " + what + ": " + q.lastError().text().toStdString());
 }
 
-void RunDatabase::migrate() {
+int RunDatabase::storedVersion() const {
   QSqlQuery tables = query();
   if (!tables.exec("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'") || !tables.next()) {
     throw RunLogError(path_.string() + ": not a run log: " + tables.lastError().text().toStdString());
   }
-  int version = 0;
-  if (tables.value(0).toInt() > 0) {
-    QSqlQuery v = query();
-    if (!v.exec("SELECT value FROM meta WHERE key = 'schema_version'") || !v.next()) {
-      throw RunLogError(path_.string() + ": a meta table without a schema version: not a run log");
-    }
-    bool ok = false;
-    version = v.value(0).toString().toInt(&ok);
-    if (!ok || version < kOldestRunLogSchemaVersion) {
-      throw RunLogError(path_.string() + ": the run log's schema version '" + v.value(0).toString().toStdString() +
-                        "' is not one busboy ever wrote");
-    }
+  if (tables.value(0).toInt() == 0) return 0;
+  QSqlQuery v = query();
+  if (!v.exec("SELECT value FROM meta WHERE key = 'schema_version'") || !v.next()) {
+    throw RunLogError(path_.string() + ": a meta table without a schema version: not a run log");
   }
-  version_on_open_ = version;
+  bool ok = false;
+  const int version = v.value(0).toString().toInt(&ok);
+  if (!ok || version < kOldestRunLogSchemaVersion) {
+    throw RunLogError(path_.string() + ": the run log's schema version '" + v.value(0).toString().toStdString() +
+                      "' is not one busboy ever wrote");
+  }
   if (version > kRunLogSchemaVersion) {
     throw RunLogError(path_.string() + ": the run log has schema version " + std::to_string(version) +
                       ", newer than this busboy, which reads versions " + std::to_string(kOldestRunLogSchemaVersion) +
                       " to " + std::to_string(kRunLogSchemaVersion));
   }
-  for (int step = version; step < kRunLogSchemaVersion; ++step) {
-    QSqlDatabase db = QSqlDatabase::database(text(connection_), false);
-    if (!db.transaction()) throw RunLogError(path_.string() + ": cannot upgrade: " + db.lastError().text().toStdString());
-    try {
+  return version;
+}
+
+void RunDatabase::migrate() {
+  version_on_open_ = storedVersion();
+  if (version_on_open_ == kRunLogSchemaVersion) return;
+  // Two processes may open an old file at once: the write lock is taken first and the version
+  // read again under it, so the second finds the file upgraded and does nothing.
+  exec("BEGIN IMMEDIATE");
+  try {
+    const int version = storedVersion();
+    for (int step = version; step < kRunLogSchemaVersion; ++step) {
       for (const std::string& sql : *kMigrations[step]) exec(sql);
       exec(step == 0 ? "INSERT INTO meta (key, value) VALUES ('schema_version', '1')"
                      : "UPDATE meta SET value = '" + std::to_string(step + 1) + "' WHERE key = 'schema_version'");
-      if (!db.commit()) throw RunLogError(path_.string() + ": cannot upgrade: " + db.lastError().text().toStdString());
-    } catch (...) {
-      db.rollback();
-      throw;
     }
+    exec("COMMIT");
+  } catch (...) {
+    QSqlQuery rollback = query();
+    rollback.exec("ROLLBACK");
+    throw;
   }
 }
 

@@ -51,6 +51,8 @@ class RunDatabase {
 
  private:
   void migrate();
+  // The file's schema version (0: a new file); throws for one this build cannot read.
+  int storedVersion() const;
 
   std::filesystem::path path_;
   std::string connection_;

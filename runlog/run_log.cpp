@@ -313,31 +313,31 @@ void RunLog::endRun(std::int64_t run, RunState final_state, const RunMetrics& m)
   if (q.numRowsAffected() != 1) throw RunLogError(path().string() + ": no run " + std::to_string(run) + " to end");
 }
 
-std::vector<LoggedRun> RunLog::runs() const {
-  QSqlQuery q = db_->query();
+std::vector<LoggedRun> readRuns(const RunDatabase& db) {
+  QSqlQuery q = db.query();
   q.prepare(QString("SELECT %1 FROM runs ORDER BY id DESC").arg(kRunColumns));
-  db_->exec(q, "cannot read the runs");
+  db.exec(q, "cannot read the runs");
   std::vector<LoggedRun> out;
   while (q.next()) out.push_back(runOf(q));
   return out;
 }
 
-std::optional<LoggedRun> RunLog::run(std::int64_t id) const {
-  QSqlQuery q = db_->query();
+std::optional<LoggedRun> readRun(const RunDatabase& db, std::int64_t id) {
+  QSqlQuery q = db.query();
   q.prepare(QString("SELECT %1 FROM runs WHERE id = ?").arg(kRunColumns));
   q.addBindValue(static_cast<qlonglong>(id));
-  db_->exec(q, "cannot read run " + std::to_string(id));
+  db.exec(q, "cannot read run " + std::to_string(id));
   if (!q.next()) return std::nullopt;
   return runOf(q);
 }
 
-std::vector<LoggedAction> RunLog::actions(std::int64_t run) const {
-  QSqlQuery q = db_->query();
+std::vector<LoggedAction> readActions(const RunDatabase& db, std::int64_t run) {
+  QSqlQuery q = db.query();
   q.prepare(
       "SELECT row, action_index, action, kind, reason, predicted_s, measured_s, outcome, decided_by, action_json,"
       " frame, arm_q, started_s, effects FROM actions WHERE run_id = ? ORDER BY row");
   q.addBindValue(static_cast<qlonglong>(run));
-  db_->exec(q, "cannot read the actions");
+  db.exec(q, "cannot read the actions");
   std::vector<LoggedAction> out;
   while (q.next()) {
     LoggedAction a;
@@ -365,11 +365,11 @@ std::vector<LoggedAction> RunLog::actions(std::int64_t run) const {
   return out;
 }
 
-std::vector<LoggedEvent> RunLog::events(std::int64_t run) const {
-  QSqlQuery q = db_->query();
+std::vector<LoggedEvent> readEvents(const RunDatabase& db, std::int64_t run) {
+  QSqlQuery q = db.query();
   q.prepare("SELECT seq, at, run_s, kind, text FROM events WHERE run_id = ? ORDER BY seq");
   q.addBindValue(static_cast<qlonglong>(run));
-  db_->exec(q, "cannot read the events");
+  db.exec(q, "cannot read the events");
   std::vector<LoggedEvent> out;
   while (q.next()) {
     out.push_back(LoggedEvent{q.value(0).toInt(), text(q.value(1)), q.value(2).toDouble(), text(q.value(3)),
@@ -378,11 +378,11 @@ std::vector<LoggedEvent> RunLog::events(std::int64_t run) const {
   return out;
 }
 
-std::vector<LoggedFrame> RunLog::frames(std::int64_t run) const {
-  QSqlQuery q = db_->query();
+std::vector<LoggedFrame> readFrames(const RunDatabase& db, std::int64_t run) {
+  QSqlQuery q = db.query();
   q.prepare("SELECT seq, captured_at, folder, camera, detections, perceived, bytes FROM frames WHERE run_id = ? ORDER BY seq");
   q.addBindValue(static_cast<qlonglong>(run));
-  db_->exec(q, "cannot read the frames");
+  db.exec(q, "cannot read the frames");
   std::vector<LoggedFrame> out;
   while (q.next()) {
     LoggedFrame f;
@@ -397,5 +397,11 @@ std::vector<LoggedFrame> RunLog::frames(std::int64_t run) const {
   }
   return out;
 }
+
+std::vector<LoggedRun> RunLog::runs() const { return readRuns(*db_); }
+std::optional<LoggedRun> RunLog::run(std::int64_t id) const { return readRun(*db_, id); }
+std::vector<LoggedAction> RunLog::actions(std::int64_t run) const { return readActions(*db_, run); }
+std::vector<LoggedEvent> RunLog::events(std::int64_t run) const { return readEvents(*db_, run); }
+std::vector<LoggedFrame> RunLog::frames(std::int64_t run) const { return readFrames(*db_, run); }
 
 }  // namespace busboy

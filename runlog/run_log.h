@@ -191,6 +191,13 @@ class RunLog {
   int interrupted_ = 0;
 };
 
+// Reads of a run database that change nothing (the History dock, the replay); throw RunLogError.
+std::vector<LoggedRun> readRuns(const RunDatabase& db);  // newest first
+std::optional<LoggedRun> readRun(const RunDatabase& db, std::int64_t id);
+std::vector<LoggedAction> readActions(const RunDatabase& db, std::int64_t run);
+std::vector<LoggedEvent> readEvents(const RunDatabase& db, std::int64_t run);
+std::vector<LoggedFrame> readFrames(const RunDatabase& db, std::int64_t run);
+
 // The folder a database's frames are kept in: runs.sqlite -> runs.frames/ beside it.
 std::filesystem::path frameRoot(const std::filesystem::path& database);
 

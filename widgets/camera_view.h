@@ -71,6 +71,7 @@ class CameraView : public QWidget {
   bool showingDepth() const { return depth_->isChecked(); }
   void setShowDepth(bool depth);
   CameraCanvas* canvas() const { return canvas_; }
+  const std::shared_ptr<const Sighting>& sighting() const { return sighting_; }
   QString ageText() const { return age_->text(); }
 
  private:

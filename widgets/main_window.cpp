@@ -12,10 +12,12 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "common/log.h"
+
 namespace busboy {
 namespace {
 
-constexpr int kLayoutVersion = 1;  // bump when the docks change, so an old saved layout is not restored
+constexpr int kLayoutVersion = 2;  // bump when the docks change, so an old saved layout is not restored
 
 QPalette darkPalette() {
   QPalette p;
@@ -54,6 +56,10 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   preview_ = new PreviewPanel(this);
   run_ = new RunPanel(this);
   log_ = new LogPanel(this);
+  history_ = new HistoryPanel(this);
+  replay_ = new ReplayController(this);
+  reporter_ = new HistoryReporter(this);
+  replay_bar_ = new ReplayBar(*replay_, this);
   // The fault banner is the central widget, a red band between the docks shown only while there
   // is a fault; the docks share the rest of the window.
   banner_ = new FaultBanner(this);
@@ -66,6 +72,8 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   addDock(twin_, tr("Twin"), "twinDock", Qt::TopDockWidgetArea);
   addDock(run_, tr("Run"), "runDock", Qt::BottomDockWidgetArea);
   addDock(log_, tr("Log"), "logDock", Qt::BottomDockWidgetArea);
+  addDock(history_, tr("History"), "historyDock", Qt::BottomDockWidgetArea);
+  addDock(replay_bar_, tr("Replay"), "replayDock", Qt::BottomDockWidgetArea);
   placeDocksByDefault();
   buildMenus();
   // Most of the screen, as a console is used; the offscreen platform's screen is small.
@@ -83,6 +91,12 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   connect(&engine_, &RunEngine::runChanged, this, [this] { refresh(); }, Qt::QueuedConnection);
   connect(&engine_, &RunEngine::runStarted, this, [this] { refresh(); }, Qt::QueuedConnection);
   connect(&engine_, &RunEngine::runEnded, this, [this] { refresh(); }, Qt::QueuedConnection);
+  // The History dock reads the database the engine writes, again as each run starts and ends.
+  history_->setDatabase(engine_.databasePath());
+  connect(&engine_, &RunEngine::runStarted, history_, &HistoryPanel::reload, Qt::QueuedConnection);
+  connect(&engine_, &RunEngine::runEnded, history_, &HistoryPanel::reload, Qt::QueuedConnection);
+  connect(history_, &HistoryPanel::replayRequested, this, [this](qint64 run) { openReplay(run); });
+  connect(history_, &HistoryPanel::reportRequested, this, [this] { action("reportAction")->trigger(); });
   connect(&engine_, &RunEngine::looked, this, [this] { refresh(); }, Qt::QueuedConnection);
   connect(&engine_, &RunEngine::startFailed, this, [this] {
     statusBar()->showMessage(tr("Cannot start: %1").arg(QString::fromStdString(engine_.lastError().value_or(""))), 10000);
@@ -101,6 +115,10 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
     // The time model or the penalty changed: the same sighting is worked out again.
     updatePreview(std::exchange(previewed_, nullptr));
   });
+  connect(replay_, &ReplayController::changed, this, [this] {
+    if (replay_->active()) refresh();
+  });
+  connect(replay_bar_, &ReplayBar::closeRequested, this, [this] { closeReplay(); });
   connect(banner_, &FaultBanner::acknowledged, this, [this] { report(control(RunControl::Acknowledge)); });
   connect(&device_timer_, &QTimer::timeout, this, [this] { pollDevices(); });
   device_timer_.start(33);  // the twin's arm follows at 30 Hz
@@ -139,6 +157,14 @@ void MainWindow::placeDocksByDefault() {
   splitDockWidget(camera, twin, Qt::Horizontal);
   addDockWidget(Qt::BottomDockWidgetArea, run);
   splitDockWidget(run, log, Qt::Horizontal);
+  // The History shares the Run's place: it is looked at between runs. (Beside the Log it made
+  // the window wider than a 1366-pixel screen.)
+  tabifyDockWidget(run, findChild<QDockWidget*>("historyDock"));
+  run->raise();
+  // The replay's controls share the Log's place; opening a replay brings them to the front.
+  QDockWidget* replay = findChild<QDockWidget*>("replayDock");
+  tabifyDockWidget(log, replay);
+  log->raise();
 }
 
 void MainWindow::sizeDocksByDefault() {
@@ -165,6 +191,8 @@ void MainWindow::buildMenus() {
   };
   QAction* open = make(tr("&Open scene..."), "openAction", tr("Put the table of a scene file in front of the cell"), QKeySequence::Open);
   QAction* save = make(tr("&Save scene..."), "saveAction", tr("Save the table in front of the cell as a scene file"), QKeySequence::Save);
+  QAction* write_report = make(tr("&Report on the history..."), "reportAction",
+                         tr("The History dock's selected run, or its filtered runs, as an HTML and a PDF report"));
   QAction* quit = make(tr("&Quit"), "quitAction", tr("Quit the console (a run going on is aborted)"), QKeySequence::Quit);
   QAction* generate = make(tr("&Generate..."), "generateAction", tr("Generate a table of one of the paper's tiers from a seed"), QKeySequence("Ctrl+G"));
   QAction* reset_table = make(tr("&Reset simulated table"), "resetTableAction", tr("Put the table back as it was before the last run"), QKeySequence("Ctrl+R"));
@@ -183,6 +211,8 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(open);
   file->addAction(save);
+  file->addSeparator();
+  file->addAction(write_report);
   file->addSeparator();
   file->addAction(quit);
   QMenu* table = menuBar()->addMenu(tr("&Table"));
@@ -212,6 +242,14 @@ void MainWindow::buildMenus() {
   connect(save, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), "table.json", tr("Scene files (*.json)"));
     if (!path.isEmpty()) saveScene(path);
+  });
+  connect(write_report, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Write a report"), "busboy-report.html", tr("HTML (*.html)"));
+    if (!path.isEmpty()) writeReport(path);
+  });
+  connect(reporter_, &HistoryReporter::written, this, [this](bool ok, const QString& message) {
+    log(ok ? LogLevel::Info : LogLevel::Error, message.toStdString());
+    statusBar()->showMessage(message, 10000);
   });
   connect(quit, &QAction::triggered, this, &QWidget::close);
   connect(generate, &QAction::triggered, this, [this] {

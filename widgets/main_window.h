@@ -15,9 +15,13 @@
 #include <QToolBar>
 
 #include "camera_view.h"
+#include "history_panel.h"
 #include "log_panel.h"
 #include "plan_panel.h"
 #include "preview_panel.h"
+#include "history_report.h"
+#include "replay_bar.h"
+#include "replay_controller.h"
 #include "run_engine.h"
 #include "run_panel.h"
 #include "scenario/tiers.h"
@@ -65,12 +69,24 @@ class MainWindow : public QMainWindow {
   CameraView* cameraView() const { return camera_; }
   TwinView* twinView() const { return twin_; }
   PreviewPanel* previewPanel() const { return preview_; }
+  HistoryPanel* historyPanel() const { return history_; }
   FaultBanner* banner() const { return banner_; }
   DeviceIndicators* indicators() const { return indicators_; }
   const TableChoice& table() const { return table_; }
   QAction* action(const QString& object_name) const;
-  // Re-reads the engine and shows it (also on the engine's signals and a timer).
+  // Re-reads the engine and shows it (also on the engine's signals and a timer); while a replay
+  // is open, shows the replayed decision instead.
   void refresh();
+  // Replays run `run` of the engine's run database in the docks; false (with the reason in the
+  // status bar and the log) when a run is going on or the run cannot be read.
+  bool openReplay(std::int64_t run);
+  void closeReplay();
+  ReplayController* replay() const { return replay_; }
+  // A report of the History dock's selection (one run: that run's; else the filtered runs') as
+  // `html` and a PDF beside it, written off the GUI thread; reporter()->written() tells.
+  bool writeReport(const QString& html);
+  HistoryReporter* reporter() const { return reporter_; }
+  ReplayBar* replayBar() const { return replay_bar_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -86,6 +102,7 @@ class MainWindow : public QMainWindow {
   void pollDevices();
   void takeMessages();
   void updatePreview(const std::shared_ptr<const Sighting>& sighting);
+  void refreshReplay();
   void showShortcuts();
   void report(const Result<void>& result);
 
@@ -100,8 +117,12 @@ class MainWindow : public QMainWindow {
   PreviewPanel* preview_;
   RunPanel* run_;
   LogPanel* log_;
+  HistoryPanel* history_;  // the runs of the engine's run database
   FaultBanner* banner_;
   DeviceIndicators* indicators_;
+  ReplayController* replay_;
+  HistoryReporter* reporter_;
+  ReplayBar* replay_bar_;
   std::vector<QDockWidget*> docks_;
   QTimer device_timer_;
   QTimer refresh_timer_;

@@ -13,6 +13,10 @@
 namespace busboy {
 
 void MainWindow::refresh() {
+  if (replay_->active()) {
+    refreshReplay();
+    return;
+  }
   const std::optional<RunSnapshot> snapshot = engine_.snapshot();
   // Before the first run, and between runs once a new table is loaded, the last look shows.
   const std::shared_ptr<const Sighting> look = engine_.lastLook();
@@ -58,6 +62,7 @@ void MainWindow::updatePreview(const std::shared_ptr<const Sighting>& sighting) 
 void MainWindow::pollDevices() {
   const DeviceReport r = engine_.devices();
   indicators_->apply(r);
+  if (replay_->active()) return;  // the twin's arm is the replayed one
   twin_->setArm(r.arm_state ? std::optional<JointVector>(r.arm_state->joints) : std::nullopt,
                 r.gripper_state ? r.gripper_state->width : defaultCell().gripper.max_opening);
 }

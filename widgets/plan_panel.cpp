@@ -92,6 +92,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   reason_ = wrappingLabel(this);
   predicted_ = wrappingLabel(this);
   auto* next_box = new QGroupBox(tr("Next action"), this);
+  offered_box_ = next_box;
   auto* next_layout = new QVBoxLayout(next_box);
   next_layout->addWidget(offered_);
   next_layout->addWidget(reason_);
@@ -137,6 +138,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
 
 void PlanPanel::apply(const RunPresentation& shown) {
   const ButtonStates& b = shown.buttons;
+  offered_box_->setTitle(QString::fromStdString(shown.offered_title));
   start_->setEnabled(b.start);
   next_->setEnabled(b.next);
   approve_->setEnabled(b.approve);

@@ -6,6 +6,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
@@ -63,6 +64,7 @@ class PlanPanel : public QWidget {
   QSlider* speed_;
   QLabel* speed_label_;
   QLabel* state_;
+  QGroupBox* offered_box_;
   QLabel* offered_;
   QLabel* reason_;
   QLabel* predicted_;

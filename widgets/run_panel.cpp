@@ -6,16 +6,11 @@
 #include <QVBoxLayout>
 
 #include "common/format.h"
+#include "outcome_colours.h"
 #include "read_only_table.h"
 
 namespace busboy {
 namespace {
-
-QColor outcomeColour(const std::string& outcome) {
-  if (outcome == "succeeded") return QColor(70, 170, 90);
-  if (outcome == "empty grasp" || outcome == "failed") return QColor(220, 150, 40);
-  return QColor(210, 60, 60);
-}
 
 QString seconds(double s) { return QString::fromStdString(formatFixed(s, 1) + " s"); }
 

@@ -52,7 +52,7 @@ QString DeviceIndicators::text() const {
 
 FaultBanner::FaultBanner(QWidget* parent) : QFrame(parent), text_(new QLabel(this)), acknowledge_(new QPushButton(tr("Acknowledge"), this)) {
   setObjectName("faultBanner");
-  setStyleSheet("#faultBanner { background: #b71c1c; } #faultBanner QLabel { color: white; font-weight: bold; }");
+  setNotice(false);
   text_->setWordWrap(true);
   acknowledge_->setToolTip(tr("You have seen the fault: the devices' faults are reset and the run pauses; Resume goes on"));
   acknowledge_->setObjectName("acknowledgeButton");
@@ -67,7 +67,22 @@ FaultBanner::FaultBanner(QWidget* parent) : QFrame(parent), text_(new QLabel(thi
   setVisible(false);
 }
 
+void FaultBanner::setNotice(bool notice) {
+  if (notice == notice_) return;
+  notice_ = notice;
+  setStyleSheet(notice ? "#faultBanner { background: #1565c0; } #faultBanner QLabel { color: white; font-weight: bold; }"
+                       : "#faultBanner { background: #b71c1c; } #faultBanner QLabel { color: white; font-weight: bold; }");
+  acknowledge_->setVisible(!notice);
+}
+
+void FaultBanner::notice(const std::string& text) {
+  setNotice(true);
+  setVisible(true);
+  text_->setText(QString::fromStdString(text));
+}
+
 void FaultBanner::apply(const std::optional<std::string>& banner, bool can_acknowledge) {
+  setNotice(false);
   setVisible(banner.has_value());
   text_->setText(banner ? QString::fromStdString(*banner) : QString());
   acknowledge_->setEnabled(can_acknowledge);

@@ -38,6 +38,9 @@ class FaultBanner : public QFrame {
  public:
   explicit FaultBanner(QWidget* parent = nullptr);
   void apply(const std::optional<std::string>& banner, bool can_acknowledge);
+  // A notice, not a fault (a replay is on show): blue, with no Acknowledge.
+  void notice(const std::string& text);
+  bool isNotice() const { return notice_; }
   QString text() const { return text_->text(); }
   QPushButton* acknowledgeButton() const { return acknowledge_; }
 
@@ -45,8 +48,11 @@ class FaultBanner : public QFrame {
   void acknowledged();
 
  private:
+  void setNotice(bool notice);
+
   QLabel* text_;
   QPushButton* acknowledge_;
+  bool notice_ = true;  // so the first setNotice(false) styles it
 };
 
 }  // namespace busboy

@@ -41,14 +41,16 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   const QCommandLineOption drop_penalty("drop-penalty", "Consolidate's price of a dropped item in seconds (default 60).", "S");
   const QCommandLineOption noise("noise", "Outcome and camera noise of the simulated cell: on (default) or off.", "on|off");
   const QCommandLineOption run("run", "Start the run at once.");
-  const QCommandLineOption quit("quit-when-done", "Quit when the run ends, printing its metrics (exit 0 when it ends done, 1 otherwise).");
+  const QCommandLineOption quit("quit-when-done", "Quit when the run ends, printing its metrics (exit 0 when it ends done, 1 otherwise); with --replay, once the screenshot is written.");
   const QCommandLineOption db("db", "The run log (SQLite); default: runs.sqlite in the user's data folder.", "FILE");
   const QCommandLineOption no_db("no-db", "Log no runs.");
   const QCommandLineOption screenshot("screenshot", "Write a PNG of the main window when the run ends; in Step or Approve mode once the first action is on offer; with no --run once the table is shown.", "FILE");
+  const QCommandLineOption replay("replay", "Open the replay of logged run RUN of the run log (see the History dock for the ids); nothing is sent to the cell. With --screenshot, the PNG shows the replayed action.", "RUN");
+  const QCommandLineOption replay_step("replay-step", "With --replay: the action to show first, from 1 (default 1).", "N");
   const QCommandLineOption reset_layout("reset-layout", "Forget the saved window layout and start with the default one.");
   const QCommandLineOption dark("dark", "Start with the dark theme.");
   for (const QCommandLineOption& o : {help, version, offscreen, policy, tier, seed, scene, mode, speed, pace, bin_delay, drop_penalty,
-                                      noise, run, quit, db, no_db, screenshot, reset_layout, dark}) {
+                                      noise, run, quit, db, no_db, screenshot, replay, replay_step, reset_layout, dark}) {
     p.addOption(o);
   }
   out.help_text = p.helpText();
@@ -114,12 +116,30 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   }
   o.run = p.isSet(run);
   o.quit_when_done = p.isSet(quit);
-  if (o.quit_when_done && !o.run) return fail("--quit-when-done needs --run (there would be no run to wait for)");
-  if (o.quit_when_done && o.mode != RunMode::Auto) return fail("--quit-when-done needs --mode auto (nobody would press Next)");
+  if (o.quit_when_done && !o.run && !p.isSet(replay)) {
+    return fail("--quit-when-done needs --run (there would be no run to wait for) or --replay with --screenshot");
+  }
+  if (o.quit_when_done && p.isSet(replay) && !p.isSet(screenshot)) return fail("--quit-when-done with --replay needs --screenshot");
+  if (o.quit_when_done && o.run && o.mode != RunMode::Auto) return fail("--quit-when-done needs --mode auto (nobody would press Next)");
   if (p.isSet(db) && p.isSet(no_db)) return fail("--db and --no-db contradict each other");
   if (p.isSet(db)) o.db = p.value(db);
   o.no_db = p.isSet(no_db);
   if (p.isSet(screenshot)) o.screenshot = p.value(screenshot);
+  if (p.isSet(replay)) {
+    bool ok = false;
+    const qlonglong id = p.value(replay).toLongLong(&ok);
+    if (!ok || id < 1) return fail("--replay: '" + p.value(replay) + "' is not a run id (a whole number from 1)");
+    if (o.run) return fail("--replay and --run contradict each other: a replay sends nothing to the cell");
+    if (o.no_db) return fail("--replay needs the run log; it contradicts --no-db");
+    o.replay = id;
+  }
+  if (p.isSet(replay_step)) {
+    bool ok = false;
+    const int step = p.value(replay_step).toInt(&ok);
+    if (!p.isSet(replay)) return fail("--replay-step needs --replay");
+    if (!ok || step < 1) return fail("--replay-step: '" + p.value(replay_step) + "' is not an action number (from 1)");
+    o.replay_step = step;
+  }
   o.reset_layout = p.isSet(reset_layout);
   o.dark = p.isSet(dark);
   return out;

@@ -30,6 +30,8 @@ struct ConsoleOptions {
   std::optional<QString> db;  // nullopt: the default place
   bool no_db = false;
   std::optional<QString> screenshot;
+  std::optional<std::int64_t> replay;  // the run to replay
+  int replay_step = 1;                 // 1-based
   bool reset_layout = false;
   bool dark = false;
 };

@@ -155,7 +155,29 @@ int main(int argc, char** argv) {
       afterTwinCatchesUp(window, [&] { writeScreenshot(window, *o.screenshot); });
     });
   }
-  if (o.run) {
+  if (o.replay) {
+    QTimer::singleShot(0, &window, [&] {
+      if (!window.openReplay(*o.replay)) {
+        std::cerr << "busboy: cannot replay run " << *o.replay << " (the log says why)\n";
+        if (o.quit_when_done) QApplication::exit(1);
+        return;
+      }
+      window.replay()->show(o.replay_step - 1);
+      if (!o.screenshot) return;
+      // The shot once the replayed frame is read and the twin has drawn it.
+      const auto shoot = std::make_shared<QMetaObject::Connection>();
+      const auto take = [&window, &o, shoot] {
+        if (window.replay()->frameLoading()) return;
+        QObject::disconnect(*shoot);
+        afterTwinCatchesUp(window, [&window, &o] {
+          const bool written = writeScreenshot(window, *o.screenshot);
+          if (o.quit_when_done) QApplication::exit(written ? 0 : 1);
+        });
+      };
+      *shoot = QObject::connect(window.replay(), &ReplayController::changed, &window, take);
+      take();
+    });
+  } else if (o.run) {
     QTimer::singleShot(0, &window, [&] {
       if (const Result<void> r = window.startRun(); !r) {
         std::cerr << "busboy: " << r.reason << "\n";

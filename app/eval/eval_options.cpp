@@ -2,12 +2,61 @@
 
 #include "cli/command_line.h"
 #include "cli/lists.h"
+#include "cli/numbers.h"
 #include "planning/policy.h"
 
 namespace busboy {
+namespace {
+
+// "K/N" with whole numbers 1 <= K <= N.
+cli::Reader<Shard> shardKOfN() {
+  return [](const std::string& given) {
+    const std::size_t slash = given.find('/');
+    Shard shard;
+    if (slash == std::string::npos || !parseNumber(given.substr(0, slash), shard.index) ||
+        !parseNumber(given.substr(slash + 1), shard.count) || shard.index < 1 || shard.index > shard.count) {
+      return cli::Reading<Shard>::refused(cli::expected("K/N with whole numbers 1 <= K <= N", given));
+    }
+    return cli::Reading<Shard>::accepted(shard);
+  };
+}
+
+struct MergeSplit {
+  std::vector<std::string> rest;    // the line without the inputs, --merge itself kept
+  std::vector<std::string> inputs;  // the files given after --merge
+};
+
+// "--merge A.json B.json ...": the arguments after --merge, up to the next one that starts with
+// a dash, are its inputs. CommandLine takes one value per option, so they come off the line
+// before it reads the rest; --merge stays on it as a flag, worded like any other when repeated.
+MergeSplit takeMergeInputs(const std::vector<std::string>& args) {
+  MergeSplit split;
+  bool taking = false;
+  bool options_ended = false;  // after "--" nothing is an option, --merge included
+  for (const std::string& arg : args) {
+    const bool option_like = !options_ended && !arg.empty() && arg.front() == '-';
+    if (taking && !option_like) {
+      split.inputs.push_back(arg);
+      continue;
+    }
+    taking = !options_ended && arg == "--merge";
+    if (arg == "--") options_ended = true;
+    split.rest.push_back(arg);
+  }
+  return split;
+}
+
+// What a run is configured with; a merge takes the configuration from its inputs.
+constexpr const char* kRunOptions[] = {
+    "--tiers", "--scene", "--policies", "--scenes", "--seed", "--noise", "--threads", "--time-model",
+    "--bin-delay", "--drop-penalty", "--arm", "--urdf", "--mesh-path", "--devices", "--perception",
+    "--calibrate", "--shard"};
+
+}  // namespace
 
 std::string evalHelpText() {
   return "Usage: busboy-eval [options]\n"
+         "       busboy-eval --merge FILE... [--json FILE] [--csv FILE] [--db FILE] [--partial]\n"
          "\n"
          "Runs table-clearing policies over generated scenes on the simulated cell and prints the\n"
          "paper's Table I (time, objects per trip, failures, ratios against Random) as Markdown.\n"
@@ -39,7 +88,19 @@ std::string evalHelpText() {
          "  --paper            show the paper's Table I time and OpT beside each row\n"
          "  --calibrate        fit the per-action sensing overhead to the paper's Random times\n"
          "                     and print the fit (runs Random on the paper's tiers)\n"
-         "  --json FILE        also write the rows and the configuration as JSON\n"
+         "  --shard K/N        run only shard K of N (1 <= K <= N): the scenes (or runs of --scene)\n"
+         "                     whose index i has i mod N = K - 1, each with the seed it has in the\n"
+         "                     whole run, so the N shards' episodes are the unsharded run's\n"
+         "  --db FILE          also write every episode into the run database FILE (created if\n"
+         "                     missing) as a batch run, with this evaluation's configuration\n"
+         "  --merge FILE...    run nothing: read one evaluation's shards, their --json files or\n"
+         "                     their --db databases (the files after --merge, up to the next\n"
+         "                     option), print their one table and write it with --json, --csv and\n"
+         "                     --db (a database's runs are copied with their actions; JSON keeps\n"
+         "                     no actions); every shard 1..N must be there once, and the files must\n"
+         "                     agree on everything but the shard\n"
+         "  --partial          with --merge, merge the shards that are there when some are missing\n"
+         "  --json FILE        also write the rows, every episode and the configuration as JSON\n"
          "  --csv FILE         also write the rows as CSV\n"
          "  --no-progress      do not show progress on standard error\n"
          "  --version          print the version and exit\n"
@@ -51,7 +112,12 @@ std::string evalHelpText() {
 EvalParse parseEvalOptions(const std::vector<std::string>& args) {
   EvalParse result;
   EvalOptions& o = result.options;
+  MergeSplit split = takeMergeInputs(args);
+  o.merge_inputs = std::move(split.inputs);
+  bool merge = false;
   cli::CommandLine line(o.help);
+  line.flag("--merge", merge);
+  line.flag("--partial", o.partial);
   line.flag("--version", o.version);
   line.flag("--no-progress", o.progress, false);
   line.flag("--calibrate", o.calibrate);
@@ -71,14 +137,24 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
   line.repeatable("--mesh-path", o.mesh_paths);
   line.option("--devices", o.devices, cli::oneOf({"direct", "twin"}));
   line.option("--perception", o.perception, cli::onOff());
+  line.option("--shard", o.shard, shardKOfN());
+  line.option("--db", o.db_file);
   line.option("--json", o.json_file);
   line.option("--csv", o.csv_file);
   const auto fail = [&](std::string message) {
     result.error = std::move(message);
     return result;
   };
-  if (std::string error = line.parse(args); !error.empty()) return fail(std::move(error));
+  if (std::string error = line.parse(split.rest); !error.empty()) return fail(std::move(error));
   if (o.help) return result;
+  if (merge) {
+    if (o.merge_inputs.empty()) return fail("--merge needs the files to merge (see --help)");
+    for (const char* option : kRunOptions) {
+      if (line.given(option)) return fail(std::string(option) + " does not go with --merge (the files hold their configuration)");
+    }
+    return result;
+  }
+  if (o.partial) return fail("--partial needs --merge");
   const bool tiers_given = line.given("--tiers");
   if (o.scene_file && tiers_given) return fail("--scene and --tiers exclude each other");
   if (o.devices == "twin" && o.time_model != "kinematic") return fail("--devices twin needs --time-model kinematic");
@@ -90,6 +166,8 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
   }
   if (o.calibrate && o.time_model != "kinematic") return fail("--calibrate needs --time-model kinematic");
   if (o.calibrate && o.scene_file) return fail("--calibrate runs on the paper's tiers, not on --scene");
+  if (o.calibrate && o.shard) return fail("--calibrate runs every scene, not a --shard");
+  if (o.calibrate && o.db_file) return fail("--calibrate writes no episodes, so no --db");
   if (!o.scene_file && !tiers_given) o.tiers.assign(allTiers().begin(), allTiers().end());
   return result;
 }

@@ -10,6 +10,17 @@
 
 namespace busboy {
 
+// One of N disjoint slices of an evaluation's scenes: shard K (1-based) of N holds the scenes
+// (or runs of a scene file) whose index i has i mod N == K - 1, with the seeds they have in the
+// whole run, so the shards' episodes together are the unsharded run's, row for row.
+struct Shard {
+  int index = 1;  // K, 1 <= K <= count
+  int count = 1;  // N
+
+  bool holds(int scene) const { return scene % count == index - 1; }
+  bool operator==(const Shard&) const = default;
+};
+
 struct EvalOptions {
   std::vector<Tier> tiers;                 // empty when a scene file is given
   std::optional<std::string> scene_file;
@@ -28,6 +39,11 @@ struct EvalOptions {
   bool perception = false;                 // policies see the detected state of rendered frames
   bool calibrate = false;                  // fit the per-action overhead to the paper's Random times
   bool paper = false;                      // show the paper's Table I figures beside the rows
+  std::optional<Shard> shard;              // run only this slice of the scenes
+  std::optional<std::string> db_file;      // also write every episode into this run database
+  // --merge: no run; the shards' JSON outputs read and combined into the one table.
+  std::vector<std::string> merge_inputs;
+  bool partial = false;                    // merge what is there even if shards are missing
   std::optional<std::string> json_file;
   std::optional<std::string> csv_file;
   bool progress = true;

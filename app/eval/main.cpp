@@ -1,5 +1,6 @@
 // busboy-eval: the batch evaluator. Runs policies over the paper's tiers (or one scene file) on
-// the simulated cell and prints Table I, once per bin delay.
+// the simulated cell and prints Table I, once per bin delay; runs a shard of the scenes, or
+// merges shards' outputs into the one table; writes the episodes into the run database.
 #include <unistd.h>
 
 #include <filesystem>
@@ -10,9 +11,12 @@
 
 #include "common/format.h"
 #include "common/log.h"
+#include "eval/batch_log.h"
 #include "eval/eval_options.h"
+#include "eval/eval_report.h"
+#include "eval/eval_scenes.h"
+#include "eval/shard_merge.h"
 #include "kinematics/urdf_robot.h"
-#include "model/scene_file.h"
 #include "sim/calibration.h"
 #include "sim/evaluation.h"
 #include "sim/kinematic_time_model.h"
@@ -66,21 +70,50 @@ int calibrate(const EvalOptions& o, const std::vector<SceneSet>& sets, const Pla
   return 0;
 }
 
+nlohmann::json evaluationConfig(const EvalOptions& o, const EvaluationSettings& settings) {
+  nlohmann::json config;
+  nlohmann::json tiers = nlohmann::json::array();
+  for (const Tier t : o.tiers) tiers.push_back(toString(t));
+  config["tiers"] = tiers;
+  config["scene_file"] = o.scene_file ? nlohmann::json(*o.scene_file) : nlohmann::json(nullptr);
+  config["policies"] = o.policies;
+  config["scenes"] = o.scenes;
+  config["seed"] = o.seed;
+  config["noise"] = o.noise ? "on" : "off";
+  config["noise_model"] = noiseJson(settings.noise);
+  config["threads"] = settings.threads;
+  config["time_model"] = o.time_model;
+  config["time_model_parameters"] = nlohmann::json::object();
+  config["bin_delays_s"] = o.bin_delays;
+  config["drop_penalty_s"] = o.drop_penalty_s;
+  config["devices"] = o.devices;
+  config["perception"] = o.perception ? "on" : "off";
+  config["shard"] = o.shard ? nlohmann::json{{"index", o.shard->index}, {"count", o.shard->count}} : nlohmann::json(nullptr);
+  // Shards of one evaluation are merged only when the same build ran them.
+  config["busboy"] = {{"version", BUSBOY_VERSION}, {"git_revision", BUSBOY_GIT_REVISION}};
+  return config;
+}
+
+// The episodes of one bin delay's evaluation, their scenes named as in the whole run.
+void addReports(Evaluation& evaluation, const EvalScenes& scenes, const EvaluationSettings& settings, double delay,
+                std::vector<EpisodeReport>& reports) {
+  for (EpisodeResult& r : evaluation.episodes) {
+    reports.push_back(EpisodeReport{delay, scenes.sets[r.set].label, scenes.indices[r.set][r.scene],
+                                    settings.policies[r.policy], r.seed, std::move(r.metrics), r.optimal_time_s,
+                                    r.optimal_trips});
+  }
+}
+
 int run(const EvalOptions& o) {
   const PlanningModel& model = defaultPlanningModel();
-  std::vector<SceneSet> sets;
-  if (o.scene_file) {
-    SceneDocument doc = loadScene(*o.scene_file, model.cell);
-    for (const std::string& w : doc.warnings) log(LogLevel::Warning, *o.scene_file + ": " + w);
-    sets.push_back(repeatedScene(std::filesystem::path(*o.scene_file).stem().string(), doc.state,
-                                 o.scenes, o.seed));
-  } else {
-    for (const Tier t : o.tiers) sets.push_back(generateTierScenes(t, o.scenes, o.seed, model.cell));
-  }
+  const EvalScenes scenes = evalScenes(o, model.cell);
+  const std::vector<SceneSet>& sets = scenes.sets;
   EvaluationSettings settings;
   settings.policies = o.policies;
   settings.noise = o.noise ? NoiseModel{} : NoiseModel::off();
   settings.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // The database keeps every action; evaluate() drops their table states, which would not fit.
+  settings.episode.record_actions = o.db_file.has_value();
   const std::shared_ptr<const CellMotion> motion =
       o.time_model == "kinematic" ? loadCellMotion(o, model) : nullptr;
   if (o.calibrate) return calibrate(o, sets, model, motion, settings);
@@ -90,8 +123,9 @@ int run(const EvalOptions& o) {
   if (o.urdf_file) rig.urdf = *o.urdf_file;
   rig.mesh_paths.assign(o.mesh_paths.begin(), o.mesh_paths.end());
   const bool show_progress = o.progress && isatty(STDERR_FILENO);
+  nlohmann::json config = evaluationConfig(o, settings);
   std::vector<EvaluationRow> all_rows;
-  nlohmann::json time_config = nlohmann::json::object();
+  std::vector<EpisodeReport> episodes;
   for (std::size_t d = 0; d < o.bin_delays.size(); ++d) {
     const double delay = o.bin_delays[d];
     const auto time_model = makeTimeModel(o, motion, delay, KinematicTimeModel::Parameters{}.sensing_s);
@@ -110,48 +144,54 @@ int run(const EvalOptions& o) {
     // arm and gripper (seeing the truth, or perceiving through the twin camera), or timed.
     const CellFactory twin_cells =
         o.perception ? perceivingTwinCells(motion, overheads, rig) : deviceCells(motion, overheads);
-    std::vector<EvaluationRow> rows = o.devices == "twin" ? evaluate(sets, with_cost, model, twin_cells, progress)
-                                                          : evaluate(sets, with_cost, model, *time_model, progress);
-    for (EvaluationRow& r : rows) r.bin_delay_s = o.time_model == "kinematic" ? delay : 0.0;
-    std::cout << (d == 0 ? "" : "\n") << "busboy-eval: " << o.scenes
-              << (o.scene_file ? " runs" : " scenes per tier") << ", seed " << o.seed << ", noise "
-              << (o.noise ? "on" : "off") << ", time model " << time_model->name();
-    if (motion) std::cout << " (" << motion->robot().parameters().name << "), bin delay " << formatFixed(delay, 1) << " s each way";
-    if (o.devices == "twin") std::cout << ", actions executed on the twin's devices";
-    std::cout << ", drop penalty " << formatFixed(o.drop_penalty_s, 0) << " s";
-    if (o.perception) std::cout << ", decisions from the perceived state of the twin camera's frames";
-    std::cout << "\n\n" << markdownTable(rows, o.paper && delay == 0.0);
-    if (o.noise && with_cost.optimum) {
-      std::cout << "\nOpt. Time is the least expected time, with every failure's retry and "
-                << formatFixed(o.drop_penalty_s, 0) << " s per dropped item priced in; a measured time leaves the "
-                   "drops' cost out, so a policy that drops items can show a negative gap.\n";
-    }
+    Evaluation evaluation = o.devices == "twin" ? evaluateEpisodes(sets, with_cost, model, twin_cells, progress)
+                                                : evaluateEpisodes(sets, with_cost, model, *time_model, progress);
+    const double table_delay = o.time_model == "kinematic" ? delay : 0.0;  // the simple model has none
+    for (EvaluationRow& r : evaluation.rows) r.bin_delay_s = table_delay;
     if (const auto* k = dynamic_cast<const KinematicTimeModel*>(time_model.get())) {
-      time_config = {{"sensing_s", k->parameters().sensing_s}, {"planning_s", k->parameters().planning_s},
-                     {"arm", motion->robot().parameters().name}};
+      config["time_model_parameters"] = {{"sensing_s", k->parameters().sensing_s},
+                                         {"planning_s", k->parameters().planning_s},
+                                         {"arm", motion->robot().parameters().name}};
     }
-    all_rows.insert(all_rows.end(), rows.begin(), rows.end());
+    std::cout << (d == 0 ? "" : "\n") << tableReport(config, table_delay, evaluation.rows, o.paper);
+    all_rows.insert(all_rows.end(), evaluation.rows.begin(), evaluation.rows.end());
+    addReports(evaluation, scenes, settings, table_delay, episodes);
     if (o.time_model == "simple") break;  // the simple model has no bin delay
   }
-  nlohmann::json config;
-  nlohmann::json tiers = nlohmann::json::array();
-  for (const Tier t : o.tiers) tiers.push_back(toString(t));
-  config["tiers"] = tiers;
-  config["scene_file"] = o.scene_file ? nlohmann::json(*o.scene_file) : nlohmann::json(nullptr);
-  config["policies"] = o.policies;
-  config["scenes"] = o.scenes;
-  config["seed"] = o.seed;
-  config["noise"] = o.noise ? "on" : "off";
-  config["noise_model"] = noiseJson(settings.noise);
-  config["threads"] = settings.threads;
-  config["time_model"] = o.time_model;
-  config["time_model_parameters"] = time_config;
-  config["bin_delays_s"] = o.bin_delays;
-  config["drop_penalty_s"] = o.drop_penalty_s;
-  config["devices"] = o.devices;
-  config["perception"] = o.perception ? "on" : "off";
-  if (o.json_file) writeFile(*o.json_file, evaluationJson(config, all_rows).dump(2) + "\n");
+  if (o.json_file) writeFile(*o.json_file, evaluationDocument(config, all_rows, episodes).dump(2) + "\n");
   if (o.csv_file) writeFile(*o.csv_file, evaluationCsv(all_rows));
+  if (o.db_file) logEpisodes(*o.db_file, config, episodes, scenesOf(scenes));
+  return 0;
+}
+
+// --merge: the shards' files made one evaluation, printed and written like the unsharded run.
+int merge(const EvalOptions& o) {
+  std::vector<ShardInput> inputs;
+  for (const std::string& file : o.merge_inputs) {
+    std::error_code ec;
+    if (o.db_file && std::filesystem::equivalent(*o.db_file, file, ec)) {
+      throw std::runtime_error("--db " + *o.db_file + " is one of the files to merge; give another database");
+    }
+    if (!isRunDatabase(file)) {
+      inputs.push_back(readShardJson(file));
+    } else if (std::optional<ShardInput> input = readShardDatabase(file)) {
+      inputs.push_back(std::move(*input));
+    } else {
+      log(LogLevel::Warning, file + " holds no batch runs: taken for a shard that held no scenes");
+    }
+  }
+  if (inputs.empty()) throw std::runtime_error("none of the files to merge holds a batch run");
+  const MergedEvaluation merged = mergeShards(std::move(inputs), o.partial);
+  if (!merged.missing_shards.empty()) {
+    std::string missing;
+    for (const int k : merged.missing_shards) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+    std::cout << "busboy-eval: --partial: without shard" << (merged.missing_shards.size() > 1 ? "s " : " ") << missing
+              << " of " << merged.shard_count << "; the table has the other shards' scenes only\n\n";
+  }
+  std::cout << tablesReport(merged.config, merged.rows, o.paper);
+  if (o.json_file) writeFile(*o.json_file, evaluationDocument(merged.config, merged.rows, merged.episodes).dump(2) + "\n");
+  if (o.csv_file) writeFile(*o.csv_file, evaluationCsv(merged.rows));
+  if (o.db_file) logMerged(*o.db_file, merged, scenesOfConfig(merged.config, defaultPlanningModel().cell));
   return 0;
 }
 
@@ -169,14 +209,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (parsed.options.version) {
-    std::cout << "busboy-eval " << BUSBOY_VERSION << "\n";
+    std::cout << "busboy-eval " << BUSBOY_VERSION << " (git " << BUSBOY_GIT_REVISION << ")\n";
     return 0;
   }
   setLogSink([](LogLevel level, std::string_view message) {
     if (level >= LogLevel::Warning) std::cerr << "busboy-eval: " << toString(level) << ": " << message << "\n";
   });
   try {
-    return run(parsed.options);
+    return parsed.options.merge_inputs.empty() ? run(parsed.options) : merge(parsed.options);
   } catch (const std::exception& e) {
     std::cerr << "busboy-eval: " << e.what() << "\n";
     return 1;

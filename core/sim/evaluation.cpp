@@ -42,21 +42,34 @@ SceneSet repeatedScene(std::string label, const TableState& scene, int count, st
   return set;
 }
 
+Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationSettings& settings,
+                            const PlanningModel& model, const TimeModel& time_model,
+                            const std::function<void(const EvaluationProgress&)>& progress) {
+  const TimeModelCost cost(time_model, model, settings.noise);
+  EvaluationSettings with_cost = settings;
+  if (!with_cost.cost) with_cost.cost = &cost;
+  const bool record_world = settings.episode.record_actions && settings.keep_record_states;
+  const CellFactory cells = [&](const TableState& scene, std::uint64_t seed, const OutcomeSimulator& simulator) {
+    SimulatedCellOptions options;
+    options.time_model = &time_model;
+    options.record_world = record_world;
+    return std::make_unique<SimulatedCell>(scene, simulator, seed, std::move(options));
+  };
+  return evaluateEpisodes(sets, with_cost, model, cells, progress);
+}
+
 std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
                                     const EvaluationSettings& settings, const PlanningModel& model,
                                     const TimeModel& time_model,
                                     const std::function<void(const EvaluationProgress&)>& progress) {
-  const TimeModelCost cost(time_model, model, settings.noise);
-  EvaluationSettings with_cost = settings;
-  if (!with_cost.cost) with_cost.cost = &cost;
-  const bool record = settings.episode.record_actions;
-  const CellFactory cells = [&](const TableState& scene, std::uint64_t seed, const OutcomeSimulator& simulator) {
-    SimulatedCellOptions options;
-    options.time_model = &time_model;
-    options.record_world = record;
-    return std::make_unique<SimulatedCell>(scene, simulator, seed, std::move(options));
-  };
-  return evaluate(sets, with_cost, model, cells, progress);
+  return evaluateEpisodes(sets, settings, model, time_model, progress).rows;
+}
+
+std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
+                                    const EvaluationSettings& settings, const PlanningModel& model,
+                                    const CellFactory& cells,
+                                    const std::function<void(const EvaluationProgress&)>& progress) {
+  return evaluateEpisodes(sets, settings, model, cells, progress).rows;
 }
 
 CellFactory deviceCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads) {
@@ -70,10 +83,9 @@ CellFactory deviceCells(std::shared_ptr<const CellMotion> motion, const Kinemati
   };
 }
 
-std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
-                                    const EvaluationSettings& settings, const PlanningModel& model,
-                                    const CellFactory& cells,
-                                    const std::function<void(const EvaluationProgress&)>& progress) {
+Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationSettings& settings,
+                            const PlanningModel& model, const CellFactory& cells,
+                            const std::function<void(const EvaluationProgress&)>& progress) {
   std::vector<std::unique_ptr<Policy>> policies;
   for (const std::string& name : settings.policies) policies.push_back(makePolicy(name, model, settings.cost));
   const OutcomeSimulator simulator(model, settings.noise);
@@ -103,6 +115,13 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
         const std::uint64_t seed = sets[task.set].seeds[task.scene];
         const std::unique_ptr<Cell> cell = cells(sets[task.set].scenes[task.scene], seed, simulator);
         results[t] = runEpisode(*cell, *policies[task.policy], model, seed, settings.episode);
+        if (!settings.keep_record_states) {
+          for (ActionRecord& r : results[t].records) {
+            r.observed = TableState(r.observed.table());
+            r.effects.world_after.reset();
+            r.decision.plan.reset();
+          }
+        }
         if (settings.optimum && settings.cost && task.policy == 0) {
           optima[t] = findOptimum(sets[task.set].scenes[task.scene], model, *settings.cost);
         }
@@ -125,26 +144,49 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
   }
   if (failure) std::rethrow_exception(failure);
 
+  Evaluation evaluation;
+  evaluation.episodes.reserve(tasks.size());
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    // Tasks run policy after policy on each scene, and the optimum sits on the scene's first.
+    const std::optional<Optimum>& optimum = optima[t - tasks[t].policy];
+    EpisodeResult episode{tasks[t].set, tasks[t].scene, tasks[t].policy, sets[tasks[t].set].seeds[tasks[t].scene],
+                          std::move(results[t]), std::nullopt, std::nullopt};
+    if (optimum) {
+      episode.optimal_time_s = optimum->fastest.expected_seconds;
+      episode.optimal_trips = optimum->fewest_trips.trips;
+    }
+    evaluation.episodes.push_back(std::move(episode));
+  }
+  std::vector<std::string> labels;
+  for (const SceneSet& set : sets) labels.push_back(set.label);
+  evaluation.rows = summariseEpisodes(labels, settings.policies, evaluation.episodes);
+  return evaluation;
+}
+
+std::vector<EvaluationRow> summariseEpisodes(const std::vector<std::string>& set_labels,
+                                             const std::vector<std::string>& policies,
+                                             const std::vector<EpisodeResult>& episodes) {
   std::vector<EvaluationRow> rows;
-  for (std::size_t s = 0; s < sets.size(); ++s) {
+  for (std::size_t s = 0; s < set_labels.size(); ++s) {
     std::optional<std::size_t> random_row;
     const std::size_t first_row = rows.size();
+    double optimal_time = 0.0;
+    double optimal_trips = 0.0;
+    int optima_found = 0;
+    for (const EpisodeResult& e : episodes) {
+      // One figure per scene: the first policy's episode carries it for the scene.
+      if (e.set != s || e.policy != 0 || !e.optimal_time_s) continue;
+      optimal_time += *e.optimal_time_s;
+      optimal_trips += e.optimal_trips.value_or(0.0);
+      ++optima_found;
+    }
     for (std::size_t p = 0; p < policies.size(); ++p) {
       EvaluationRow row;
-      row.tier = sets[s].label;
-      double optimal_time = 0.0;
-      double optimal_trips = 0.0;
-      int optima_found = 0;
-      for (std::size_t t = 0; t < tasks.size(); ++t) {
-        if (tasks[t].set != s || !optima[t]) continue;
-        optimal_time += optima[t]->fastest.expected_seconds;
-        optimal_trips += optima[t]->fewest_trips.trips;
-        ++optima_found;
-      }
-      row.policy = settings.policies[p];
-      for (std::size_t t = 0; t < tasks.size(); ++t) {
-        if (tasks[t].set != s || tasks[t].policy != p) continue;
-        const RunMetrics& r = results[t];
+      row.tier = set_labels[s];
+      row.policy = policies[p];
+      for (const EpisodeResult& e : episodes) {
+        if (e.set != s || e.policy != p) continue;
+        const RunMetrics& r = e.metrics;
         ++row.scenes;
         row.time_s += r.time_s;
         row.opt += r.opt;

@@ -48,6 +48,9 @@ struct EvaluationSettings {
   const ActionCost* cost = nullptr;
   // Compute every scene's optimum (planning/clearing_planner.h) for the gap columns.
   bool optimum = true;
+  // With episode.record_actions, evaluateEpisodes() keeps each episode's action records; their
+  // table states and plans only with this (thousands of episodes' states do not fit in memory).
+  bool keep_record_states = false;
 };
 
 struct EvaluationRow {
@@ -70,6 +73,30 @@ struct EvaluationRow {
   std::optional<double> optimal_trips;
   std::optional<double> optimum_gap;
 };
+
+// One episode of an evaluation: a policy on one scene of a set.
+struct EpisodeResult {
+  std::size_t set = 0;     // the scene set's index
+  std::size_t scene = 0;   // the scene's index within its set
+  std::size_t policy = 0;  // the index into EvaluationSettings::policies
+  std::uint64_t seed = 0;  // the scene's episode seed
+  RunMetrics metrics;
+  // The scene's optimum (the same on every policy's episode of the scene), when computed.
+  std::optional<double> optimal_time_s;  // least expected time, s
+  std::optional<double> optimal_trips;   // fewest trips
+};
+
+struct Evaluation {
+  std::vector<EvaluationRow> rows;
+  std::vector<EpisodeResult> episodes;  // in (set, scene, policy) order
+};
+
+// The rows of episodes given in (set, scene, policy) order; set s is labelled set_labels[s].
+// Means are summed in that order, so the rows of the same episodes are the same to the bit,
+// however they were run (threads, or shards of the scenes merged afterwards).
+std::vector<EvaluationRow> summariseEpisodes(const std::vector<std::string>& set_labels,
+                                             const std::vector<std::string>& policies,
+                                             const std::vector<EpisodeResult>& episodes);
 
 struct EvaluationProgress {
   std::size_t done = 0;
@@ -98,5 +125,13 @@ std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
                                     const EvaluationSettings& settings, const PlanningModel& model,
                                     const TimeModel& time_model,
                                     const std::function<void(const EvaluationProgress&)>& progress = {});
+
+// evaluate(), keeping every episode besides the rows.
+Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationSettings& settings,
+                            const PlanningModel& model, const CellFactory& cells,
+                            const std::function<void(const EvaluationProgress&)>& progress = {});
+Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationSettings& settings,
+                            const PlanningModel& model, const TimeModel& time_model,
+                            const std::function<void(const EvaluationProgress&)>& progress = {});
 
 }  // namespace busboy

@@ -1,5 +1,12 @@
-busboy_add_gtest(app_eval_tests test_eval_options.cpp)
-target_link_libraries(app_eval_tests PRIVATE busboy_eval_cli)
+busboy_add_gtest(app_eval_tests test_eval_options.cpp test_eval_merge.cpp)
+target_link_libraries(app_eval_tests PRIVATE busboy_eval_cli busboy_eval_app)
+
+# busboy-eval run end to end: its database against its JSON, its shards, merges of their files.
+busboy_add_gtest(app_eval_run_tests test_eval_runs.cpp)
+target_link_libraries(app_eval_run_tests PRIVATE busboy::runlog)
+target_compile_definitions(app_eval_run_tests PRIVATE BUSBOY_EVAL="$<TARGET_FILE:busboy-eval>"
+                           BUSBOY_VERSION="${PROJECT_VERSION}")
+add_dependencies(app_eval_run_tests busboy-eval)
 
 # The command-line glue the tools share, and the other tools' command lines.
 busboy_add_gtest(app_cli_tests test_command_line.cpp test_value_readers.cpp test_detect_options.cpp
@@ -26,6 +33,11 @@ busboy_cli_test(busboy_eval.unwritable_json 1 "cannot open for writing"
                 --tiers 1 --scenes 1 --json ${out}/no/such/dir/out.json --no-progress)
 busboy_cli_test(busboy_eval.bad_bin_delay 2 "--bin-delay: expected seconds from 0 to 3600, got 'soon'"
                 --bin-delay 0,soon)
+busboy_cli_test(busboy_eval.bad_shard 2 "--shard: expected K/N with whole numbers 1 <= K <= N, got '3/2'"
+                --shard 3/2)
+busboy_cli_test(busboy_eval.merge_missing_file 1 "nowhere.json: cannot open" --merge ${data}/nowhere.json)
+busboy_cli_test(busboy_eval.merge_not_an_evaluation 1 "unknown_kind.json: expected what busboy-eval --json writes"
+                --merge ${data}/unknown_kind.json)
 busboy_cli_test(busboy_eval.missing_urdf 1 "nowhere.urdf: cannot open the URDF"
                 --tiers 1 --scenes 1 --urdf ${data}/nowhere.urdf --no-progress)
 busboy_cli_test(busboy_eval.calibrate 0 "fitted sensing_s = [0-9.]+ s; largest error"

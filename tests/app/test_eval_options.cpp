@@ -63,6 +63,42 @@ TEST(EvalOptions, SceneFileReplacesTheTiers) {
   EXPECT_EQ(parsed.options.scene_file, "table.json");
 }
 
+TEST(EvalOptions, ParsesTheShardAndTheDatabase) {
+  const EvalParse parsed = parseEvalOptions({"--shard", "2/3", "--db", "runs.sqlite"});
+  ASSERT_TRUE(parsed.error.empty()) << parsed.error;
+  EXPECT_EQ(parsed.options.shard, (Shard{2, 3}));
+  EXPECT_EQ(parsed.options.db_file, "runs.sqlite");
+  EXPECT_EQ(parseEvalOptions({"--shard", "1/1"}).options.shard, (Shard{1, 1}));
+  EXPECT_FALSE(parseEvalOptions({}).options.shard.has_value());
+  EXPECT_FALSE(parseEvalOptions({}).options.db_file.has_value());
+}
+
+TEST(EvalOptions, AShardHoldsEveryNthScene) {
+  const Shard second_of_three{2, 3};
+  std::vector<int> held;
+  for (int i = 0; i < 8; ++i) {
+    if (second_of_three.holds(i)) held.push_back(i);
+  }
+  EXPECT_EQ(held, (std::vector<int>{1, 4, 7}));
+  for (int i = 0; i < 8; ++i) EXPECT_TRUE(Shard{}.holds(i));
+}
+
+TEST(EvalOptions, MergeTakesTheFilesAfterIt) {
+  const EvalParse parsed =
+      parseEvalOptions({"--merge", "a.json", "b.sqlite", "c.json", "--json", "all.json", "--db", "all.sqlite", "--partial"});
+  ASSERT_TRUE(parsed.error.empty()) << parsed.error;
+  const EvalOptions& o = parsed.options;
+  EXPECT_EQ(o.merge_inputs, (std::vector<std::string>{"a.json", "b.sqlite", "c.json"}));
+  EXPECT_EQ(o.json_file, "all.json");
+  EXPECT_EQ(o.db_file, "all.sqlite");
+  EXPECT_TRUE(o.partial);
+  // Options may come first; a file after another option is no input of the merge.
+  EXPECT_EQ(parseEvalOptions({"--paper", "--merge", "a.json"}).options.merge_inputs, (std::vector<std::string>{"a.json"}));
+  EXPECT_EQ(parseEvalOptions({"--merge", "a.json", "--paper", "b.json"}).error, "unknown argument 'b.json' (see --help)");
+  // After "--" even --merge is a plain argument.
+  EXPECT_EQ(parseEvalOptions({"--", "--merge", "a.json"}).error, "unknown argument '--merge' (see --help)");
+}
+
 struct BadArguments {
   std::vector<std::string> args;
   std::string message;
@@ -98,7 +134,27 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArguments{{"--perception", "on"}, "--perception on needs --devices twin"},
                       BadArguments{{"--calibrate", "--time-model", "simple"}, "--calibrate needs"},
                       BadArguments{{"--calibrate", "--scene", "a.json"}, "--calibrate runs on the paper's tiers"},
-                      BadArguments{{"--tiers", "1,banquet"}, "--tiers banquet needs --time-model simple"}));
+                      BadArguments{{"--tiers", "1,banquet"}, "--tiers banquet needs --time-model simple"},
+                      BadArguments{{"--shard", "1"}, "--shard: expected K/N with whole numbers 1 <= K <= N, got '1'"},
+                      BadArguments{{"--shard", "1/0"}, "got '1/0'"},
+                      BadArguments{{"--shard", "-1/3"}, "got '-1/3'"},
+                      BadArguments{{"--shard", "1/3/5"}, "got '1/3/5'"},
+                      BadArguments{{"--shard"}, "--shard needs a value"},
+                      BadArguments{{"--calibrate", "--shard", "1/2"}, "--calibrate runs every scene, not a --shard"},
+                      BadArguments{{"--calibrate", "--db", "a.sqlite"}, "--calibrate writes no episodes, so no --db"},
+                      BadArguments{{"--merge", "a.json", "--scenes", "3"}, "--scenes does not go with --merge"},
+                      BadArguments{{"--merge", "a.json", "--shard", "1/2"}, "--shard does not go with --merge"},
+                      BadArguments{{"--merge", "a.json", "--merge", "b.json"}, "--merge: given more than once"},
+                      BadArguments{{"--partial"}, "--partial needs --merge"}));
+
+TEST(EvalOptions, WordsABadShardInFull) {
+  EXPECT_EQ(parseEvalOptions({"--shard", "0/3"}).error, "--shard: expected K/N with whole numbers 1 <= K <= N, got '0/3'");
+  EXPECT_EQ(parseEvalOptions({"--shard", "3/2"}).error, "--shard: expected K/N with whole numbers 1 <= K <= N, got '3/2'");
+  EXPECT_EQ(parseEvalOptions({"--shard", "a/b"}).error, "--shard: expected K/N with whole numbers 1 <= K <= N, got 'a/b'");
+  EXPECT_EQ(parseEvalOptions({"--merge"}).error, "--merge needs the files to merge (see --help)");
+  EXPECT_EQ(parseEvalOptions({"--merge", "a.json", "--tiers", "1"}).error,
+            "--tiers does not go with --merge (the files hold their configuration)");
+}
 
 TEST(EvalOptions, RefusesAnOptionGivenTwiceButRepeatsMeshPaths) {
   EXPECT_EQ(parseEvalOptions({"--scenes", "3", "--scenes", "5"}).error, "--scenes: given more than once ('3', then '5')");
@@ -128,7 +184,7 @@ TEST(EvalOptions, HelpListsEveryOption) {
   for (const char* option : {"--tiers", "--scene", "--policies", "--scenes", "--seed", "--noise",
                              "--threads", "--json", "--csv", "--help", "--time-model", "--bin-delay",
                              "--arm", "--urdf", "--mesh-path", "--paper", "--calibrate", "--devices",
-                             "--perception", "--drop-penalty"}) {
+                             "--perception", "--drop-penalty", "--shard", "--db", "--merge", "--partial"}) {
     EXPECT_THAT(help, HasSubstr(option));
   }
 }

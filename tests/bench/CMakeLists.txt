@@ -11,3 +11,6 @@ target_link_libraries(bench_preview PRIVATE busboy::console benchmark::benchmark
 # The console's GUI thread under an Auto run (offscreen): a 10 ms timer's lateness.
 add_executable(bench_gui_latency bench_gui_latency.cpp)
 target_link_libraries(bench_gui_latency PRIVATE busboy_console_app busboy::widgets benchmark::benchmark busboy_warnings)
+# The History dock on 10,000 runs (offscreen): open with its charts, and a filter's redraw.
+add_executable(bench_history bench_history.cpp)
+target_link_libraries(bench_history PRIVATE busboy::widgets busboy::history benchmark::benchmark busboy_warnings)

@@ -39,6 +39,10 @@ TEST(ConsoleOptions, TheDoneWhenLineReadsAsWritten) {
   EXPECT_EQ(p.options.screenshot, QString("shot.png"));
   EXPECT_EQ(p.options.db, QString("x.sqlite"));
   EXPECT_DOUBLE_EQ(p.options.speed, 0.5);
+  const ConsoleParse r = parse({"--replay", "12", "--replay-step", "3", "--screenshot", "r.png", "--quit-when-done"});
+  ASSERT_FALSE(r.error) << r.error->toStdString();
+  EXPECT_EQ(r.options.replay, 12);
+  EXPECT_EQ(r.options.replay_step, 3);
 }
 
 TEST(ConsoleOptions, BadValuesAreNamed) {
@@ -56,9 +60,16 @@ TEST(ConsoleOptions, BadValuesAreNamed) {
   EXPECT_EQ(error({"--pace", "x"}), "--pace: 'x' is not a number in [0, 100]");
   EXPECT_EQ(error({"--noise", "maybe"}), "--noise: 'maybe' is not on or off");
   EXPECT_EQ(error({"--scene", "a.json", "--tier", "1"}), "--scene and --tier choose the table both; give one");
-  EXPECT_EQ(error({"--quit-when-done", "--mode", "auto"}), "--quit-when-done needs --run (there would be no run to wait for)");
+  EXPECT_EQ(error({"--quit-when-done", "--mode", "auto"}),
+            "--quit-when-done needs --run (there would be no run to wait for) or --replay with --screenshot");
   EXPECT_EQ(error({"--run", "--quit-when-done"}), "--quit-when-done needs --mode auto (nobody would press Next)");
   EXPECT_EQ(error({"--db", "a", "--no-db"}), "--db and --no-db contradict each other");
+  EXPECT_EQ(error({"--replay", "0"}), "--replay: '0' is not a run id (a whole number from 1)");
+  EXPECT_EQ(error({"--replay", "3", "--run"}), "--replay and --run contradict each other: a replay sends nothing to the cell");
+  EXPECT_EQ(error({"--replay", "3", "--no-db"}), "--replay needs the run log; it contradicts --no-db");
+  EXPECT_EQ(error({"--replay-step", "2"}), "--replay-step needs --replay");
+  EXPECT_EQ(error({"--replay", "3", "--replay-step", "0"}), "--replay-step: '0' is not an action number (from 1)");
+  EXPECT_EQ(error({"--replay", "3", "--quit-when-done"}), "--quit-when-done with --replay needs --screenshot");
   EXPECT_EQ(error({"extra"}), "unexpected argument 'extra' (see --help)");
   EXPECT_NE(error({"--frobnicate"}).find("frobnicate"), std::string::npos);
 }
