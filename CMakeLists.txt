@@ -35,6 +35,7 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Core Sql Widgets Concurrent Test Chart
 
 add_subdirectory(core)
 add_subdirectory(twin)
+add_subdirectory(robot_io)
 add_subdirectory(runlog)
 add_subdirectory(history)
 add_subdirectory(report)

@@ -14,3 +14,6 @@ target_link_libraries(bench_gui_latency PRIVATE busboy_console_app busboy::widge
 # The History dock on 10,000 runs (offscreen): open with its charts, and a filter's redraw.
 add_executable(bench_history bench_history.cpp)
 target_link_libraries(bench_history PRIVATE busboy::widgets busboy::history benchmark::benchmark busboy_warnings)
+# RTDE: one typical output data package parsed against its recipe (target: at most 1 us).
+add_executable(bench_rtde bench_rtde.cpp)
+target_link_libraries(bench_rtde PRIVATE busboy::robot_io benchmark::benchmark busboy_warnings)

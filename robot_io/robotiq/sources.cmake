@@ -1,0 +1,3 @@
+# The robotiq sources (paths relative to robot_io/).
+list(APPEND busboy_robot_io_sources robotiq/robotiq_status.cpp robotiq/robotiq_socket.cpp
+     robotiq/robotiq_modbus.cpp robotiq/robotiq_calibration.cpp)
