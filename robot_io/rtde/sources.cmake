@@ -6,4 +6,5 @@ list(APPEND busboy_robot_io_sources
   rtde/rtde_control.cpp
   rtde/rtde_setup.cpp
   rtde/rtde_text_message.cpp
-  rtde/rtde_stream_reader.cpp)
+  rtde/rtde_stream_reader.cpp
+  rtde/rtde_client.cpp)

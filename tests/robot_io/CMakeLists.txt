@@ -1,5 +1,6 @@
 # The real devices' protocols against literal bytes. Each part lists its tests in its own file.
-set(busboy_robot_io_tests test_byte_io.cpp test_tcp.cpp test_move_script.cpp test_primary_packages.cpp)
+set(busboy_robot_io_tests test_byte_io.cpp test_tcp.cpp test_move_script.cpp test_primary_packages.cpp
+    test_rtde_client.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/rtde_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gripper_dashboard_tests.cmake)
 if(busboy_robot_io_tests)
