@@ -11,11 +11,10 @@ add_library(busboy_eval_cli STATIC eval/eval_options.cpp)
 target_link_libraries(busboy_eval_cli PUBLIC busboy_cli busboy::core PRIVATE busboy_warnings)
 
 # What busboy-eval writes and reads besides its options: the tables and episodes, the scenes of
-# a shard, merges of shards, and the run database (QtSql, through the run log).
+# a shard, merges of shards, and the run database (through the run log; no Qt here).
 add_library(busboy_eval_app STATIC eval/episode_report.cpp eval/eval_report.cpp eval/eval_scenes.cpp
             eval/shard_merge.cpp eval/batch_log.cpp)
-target_link_libraries(busboy_eval_app PUBLIC busboy_eval_cli busboy::core PRIVATE busboy::runlog Qt5::Core Qt5::Sql
-                      busboy_warnings)
+target_link_libraries(busboy_eval_app PUBLIC busboy_eval_cli busboy::core PRIVATE busboy::runlog busboy_warnings)
 
 # The build's revision, which busboy prints and busboy-eval records with every evaluation.
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

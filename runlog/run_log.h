@@ -191,6 +191,28 @@ class RunLog {
   int interrupted_ = 0;
 };
 
+// Another run database attached to a log's connection, to copy its runs in (busboy-eval merging
+// shard databases). SQLite attaches nothing inside a transaction: attach first, then begin the
+// log's Transaction. Frame images on disk are not copied (batch runs have none).
+class AttachedRunDatabase {
+ public:
+  // Throws RunLogError naming `file` when it cannot be attached.
+  AttachedRunDatabase(RunLog& log, const std::filesystem::path& file);
+  AttachedRunDatabase(const AttachedRunDatabase&) = delete;
+  AttachedRunDatabase& operator=(const AttachedRunDatabase&) = delete;
+  AttachedRunDatabase(AttachedRunDatabase&&) = delete;
+  AttachedRunDatabase& operator=(AttachedRunDatabase&&) = delete;
+  ~AttachedRunDatabase();  // detaches
+
+  // Copies run `run` of the attached file, with its actions, events and frame rows, into the
+  // log as a new run (the columns both files have); the new run's id.
+  std::int64_t copyRun(std::int64_t run);
+
+ private:
+  RunLog& log_;
+  std::string schema_;
+};
+
 // Reads of a run database that change nothing (the History dock, the replay); throw RunLogError.
 std::vector<LoggedRun> readRuns(const RunDatabase& db);  // newest first
 std::optional<LoggedRun> readRun(const RunDatabase& db, std::int64_t id);

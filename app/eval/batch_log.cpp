@@ -2,11 +2,8 @@
 
 #include <fstream>
 #include <map>
+#include <memory>
 #include <stdexcept>
-
-#include <QSqlQuery>
-#include <QStringList>
-#include <QVariant>
 
 #include "run_log.h"
 #include "scenario/tiers.h"
@@ -56,46 +53,6 @@ void logEpisode(RunLog& log, const Json& config, const EpisodeReport& e, const T
     started_s += record.measured_s;
   }
   log.endRun(id, RunState::Done, e.metrics);
-}
-
-// The columns `table` has in both the database and the attached `schema`, but `skip`.
-QStringList sharedColumns(const RunDatabase& db, const QString& schema, const QString& table,
-                          const QString& skip) {
-  const auto columns = [&](const QString& of) {
-    QSqlQuery q = db.query();
-    q.prepare(QString("PRAGMA %1.table_info(%2)").arg(of, table));
-    db.exec(q, "cannot read the columns of " + table.toStdString());
-    QStringList names;
-    while (q.next()) names << q.value(1).toString();
-    return names;
-  };
-  const QStringList theirs = columns(schema);
-  QStringList shared;
-  for (const QString& c : columns("main")) {
-    if (c != skip && theirs.contains(c)) shared << c;
-  }
-  return shared;
-}
-
-// Copies run `run` of the attached `schema`, and everything logged of it, as a new run.
-void copyRun(const RunDatabase& db, const QString& schema, std::int64_t run) {
-  const QString runs = sharedColumns(db, schema, "runs", "id").join(", ");
-  QSqlQuery q = db.query();
-  q.prepare(
-      QString("INSERT INTO main.runs (%1) SELECT %1 FROM %2.runs WHERE id = ?").arg(runs, schema));
-  q.addBindValue(static_cast<qlonglong>(run));
-  db.exec(q, "cannot copy run " + std::to_string(run));
-  const qlonglong copy = q.lastInsertId().toLongLong();
-  for (const QString table : {"actions", "events", "frames"}) {
-    const QString columns = sharedColumns(db, schema, table, "run_id").join(", ");
-    QSqlQuery rows = db.query();
-    rows.prepare(
-        QString("INSERT INTO main.%1 (run_id, %2) SELECT ?, %2 FROM %3.%1 WHERE run_id = ?")
-            .arg(table, columns, schema));
-    rows.addBindValue(copy);
-    rows.addBindValue(static_cast<qlonglong>(run));
-    db.exec(rows, "cannot copy the " + table.toStdString() + " of run " + std::to_string(run));
-  }
 }
 
 EpisodeReport episodeOf(const LoggedRun& r, const TableLayout& layout, const std::string& file) {
@@ -155,32 +112,22 @@ void logEpisodes(const std::filesystem::path& path, const Json& config,
 void logMerged(const std::filesystem::path& path, const MergedEvaluation& merged,
                const SceneOfEpisode& scene_of) {
   RunLog log(path);
-  const RunDatabase& db = log.database();
   // SQLite attaches no database inside a transaction: every shard database first.
-  std::map<std::size_t, QString> schemas;
+  std::map<std::size_t, std::unique_ptr<AttachedRunDatabase>> shards;
   for (const EpisodeOrigin& origin : merged.origins) {
-    if (!origin.run || schemas.count(origin.input) > 0) continue;
-    const QString schema = QString("shard%1").arg(schemas.size());
-    QSqlQuery attach = db.query();
-    attach.prepare(QString("ATTACH DATABASE ? AS %1").arg(schema));
-    attach.addBindValue(QString::fromStdString(merged.files[origin.input]));
-    db.exec(attach, "cannot open " + merged.files[origin.input] + " to copy its runs");
-    schemas[origin.input] = schema;
+    if (!origin.run || shards.count(origin.input) > 0) continue;
+    shards[origin.input] = std::make_unique<AttachedRunDatabase>(log, merged.files[origin.input]);
   }
-  {
-    RunLog::Transaction transaction(log);
-    for (const std::size_t i : logOrder(merged.layout, merged.episodes)) {
-      const EpisodeOrigin& origin = merged.origins[i];
-      if (origin.run) {
-        copyRun(db, schemas.at(origin.input), *origin.run);
-      } else {
-        logEpisode(log, merged.configs[origin.input], merged.episodes[i],
-                   scene_of(merged.episodes[i]));
-      }
+  RunLog::Transaction transaction(log);
+  for (const std::size_t i : logOrder(merged.layout, merged.episodes)) {
+    const EpisodeOrigin& origin = merged.origins[i];
+    if (origin.run) {
+      shards.at(origin.input)->copyRun(*origin.run);
+    } else {
+      logEpisode(log, merged.configs[origin.input], merged.episodes[i], scene_of(merged.episodes[i]));
     }
-    transaction.commit();
   }
-  for (const auto& [input, schema] : schemas) db.exec("DETACH DATABASE " + schema.toStdString());
+  transaction.commit();
 }
 
 bool isRunDatabase(const std::string& file) {
@@ -191,11 +138,12 @@ bool isRunDatabase(const std::string& file) {
 }
 
 std::optional<ShardInput> readShardDatabase(const std::string& file) {
-  const RunLog log(file);
+  // A reader's connection: a shard's file is read, no run in it is marked or changed.
+  const RunDatabase db(file);
   ShardInput input;
   input.file = file;
   std::optional<TableLayout> layout;
-  const std::vector<LoggedRun> runs = log.runs();  // newest first
+  const std::vector<LoggedRun> runs = readRuns(db);  // newest first
   for (auto r = runs.rbegin(); r != runs.rend(); ++r) {
     if (r->source != "batch") continue;
     if (!layout) {
