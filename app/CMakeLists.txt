@@ -46,10 +46,18 @@ target_link_libraries(busboy_bench_cli PUBLIC busboy_cli busboy::core PRIVATE bu
 add_executable(busboy-perception-bench perception_bench/main.cpp)
 target_link_libraries(busboy-perception-bench PRIVATE busboy_bench_cli busboy::twin busboy::core busboy_warnings)
 
+# busboy-ursim, the UR controller emulator.
+add_library(busboy_ursim_cli STATIC ursim/ursim_options.cpp)
+target_link_libraries(busboy_ursim_cli PUBLIC busboy_cli busboy::robot_io PRIVATE busboy_warnings)
+
+add_executable(busboy-ursim ursim/main.cpp)
+target_link_libraries(busboy-ursim PRIVATE busboy_ursim_cli busboy::robot_io busboy_warnings)
+
 # busboy, the operator console: the window (widgets/) on the simulated station.
-add_library(busboy_console_app STATIC busboy/console_options.cpp busboy/simulated_station.cpp)
+add_library(busboy_console_app STATIC busboy/console_options.cpp busboy/simulated_station.cpp busboy/robot_station.cpp)
 target_include_directories(busboy_console_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/busboy)
-target_link_libraries(busboy_console_app PUBLIC busboy::console busboy::twin busboy::core Qt5::Core PRIVATE busboy_warnings)
+target_link_libraries(busboy_console_app PUBLIC busboy::console busboy::twin busboy::robot_io busboy::core Qt5::Core
+                      PRIVATE busboy_warnings)
 
 add_executable(busboy busboy/main.cpp)
 target_link_libraries(busboy PRIVATE busboy_console_app busboy::widgets busboy_warnings)

@@ -14,6 +14,8 @@ std::unique_ptr<SimulatedCell> perceivingTwinCell(CameraRig& rig, std::shared_pt
   options.camera = camera;
   options.show = [camera](const TableState& truth) { camera->setTruth(truth); };
   options.record_world = twin.record_world;
+  options.devices_arm = twin.arm;
+  options.devices_gripper = twin.gripper;
   return std::make_unique<SimulatedCell>(scene, simulator, seed, std::move(options));
 }
 

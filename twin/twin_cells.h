@@ -14,6 +14,11 @@ namespace busboy {
 struct TwinCellOptions {
   double real_time_factor = 0.0;  // 0: as fast as possible; 1: the arm moves in real time
   bool record_world = false;      // keep the true state after every action
+  // A controller's arm and gripper (or its emulator's) to carry out the actions instead of the
+  // simulated ones; the twin's table follows what they did. Both or neither; they must outlive
+  // the cell.
+  Arm* arm = nullptr;
+  Gripper* gripper = nullptr;
 };
 
 // One simulated cell on `scene` whose decisions come from what `rig`'s camera sees, its noise

@@ -49,8 +49,14 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   const QCommandLineOption replay_step("replay-step", "With --replay: the action to show first, from 1 (default 1).", "N");
   const QCommandLineOption reset_layout("reset-layout", "Forget the saved window layout and start with the default one.");
   const QCommandLineOption dark("dark", "Start with the dark theme.");
+  const QCommandLineOption robot("robot", "Drive the UR controller at this IPv4 address (a real UR5 with its Robotiq 2F-85, or busboy-ursim at 127.0.0.1) instead of the simulated arm; the table is still the twin's. The speed then starts at 0.3 unless --speed says otherwise.", "HOST");
+  const QCommandLineOption rtde_port("rtde-port", "With --robot: the controller's RTDE port (default 30004).", "N");
+  const QCommandLineOption secondary_port("secondary-port", "With --robot: its secondary interface's port (default 30002).", "N");
+  const QCommandLineOption dashboard_port("dashboard-port", "With --robot: its dashboard server's port (default 29999).", "N");
+  const QCommandLineOption gripper_port("gripper-port", "With --robot: the gripper URCap's socket port (default 63352).", "N");
   for (const QCommandLineOption& o : {help, version, offscreen, policy, tier, seed, scene, mode, speed, pace, bin_delay, drop_penalty,
-                                      noise, run, quit, db, no_db, screenshot, replay, replay_step, reset_layout, dark}) {
+                                      noise, run, quit, db, no_db, screenshot, replay, replay_step, reset_layout, dark, robot,
+                                      rtde_port, secondary_port, dashboard_port, gripper_port}) {
     p.addOption(o);
   }
   out.help_text = p.helpText();
@@ -139,6 +145,37 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
     if (!p.isSet(replay)) return fail("--replay-step needs --replay");
     if (!ok || step < 1) return fail("--replay-step: '" + p.value(replay_step) + "' is not an action number (from 1)");
     o.replay_step = step;
+  }
+  if (p.isSet(robot)) {
+    const QStringList parts = p.value(robot).split('.');
+    bool valid = parts.size() == 4;
+    for (const QString& part : parts) {
+      bool ok = false;
+      const int v = part.toInt(&ok);
+      valid = valid && ok && v >= 0 && v <= 255;
+    }
+    if (!valid) return fail("--robot: '" + p.value(robot) + "' is not a dotted IPv4 address such as 192.168.1.10");
+    o.robot = p.value(robot).toStdString();
+    if (!p.isSet(speed)) o.speed = 0.3;  // a real arm starts slow, until the operator raises it
+  }
+  const auto port = [&](const QCommandLineOption& option, std::uint16_t& into) {
+    if (!p.isSet(option)) return true;
+    bool ok = false;
+    const int v = p.value(option).toInt(&ok);
+    if (!ok || v < 1 || v > 65535) {
+      out.error = "--" + option.names().front() + ": '" + p.value(option) + "' is not a port from 1 to 65535";
+      return false;
+    }
+    if (!o.robot) {
+      out.error = "--" + option.names().front() + " needs --robot";
+      return false;
+    }
+    into = static_cast<std::uint16_t>(v);
+    return true;
+  };
+  if (!port(rtde_port, o.rtde_port) || !port(secondary_port, o.secondary_port) ||
+      !port(dashboard_port, o.dashboard_port) || !port(gripper_port, o.gripper_port)) {
+    return out;
   }
   o.reset_layout = p.isSet(reset_layout);
   o.dark = p.isSet(dark);

@@ -2,6 +2,7 @@
 // refused with a message naming the option and what it takes.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -32,6 +33,13 @@ struct ConsoleOptions {
   std::optional<QString> screenshot;
   std::optional<std::int64_t> replay;  // the run to replay
   int replay_step = 1;                 // 1-based
+  // The cell's robot: a UR controller (or busboy-ursim) at this IPv4 address; nullopt: the
+  // simulated cell. Its ports, when not the controller's standard ones.
+  std::optional<std::string> robot;
+  std::uint16_t rtde_port = 30004;
+  std::uint16_t secondary_port = 30002;
+  std::uint16_t dashboard_port = 29999;
+  std::uint16_t gripper_port = 63352;
   bool reset_layout = false;
   bool dark = false;
 };

@@ -11,6 +11,7 @@
 #include "console_options.h"
 #include "main_window.h"
 #include "run_log.h"
+#include "robot_station.h"
 #include "simulated_station.h"
 
 namespace {
@@ -108,7 +109,18 @@ int main(int argc, char** argv) {
   SimulatedStationOptions station;
   station.pace = o.pace;
   station.noise = o.noise;
-  RunEngine engine(EngineOptions{[station] { return std::make_unique<SimulatedStation>(station); }, db});
+  std::function<std::unique_ptr<Station>()> make_station = [station] { return std::make_unique<SimulatedStation>(station); };
+  if (o.robot) {
+    RobotStationOptions robot;
+    robot.connection.host = *o.robot;
+    robot.connection.ports.rtde = o.rtde_port;
+    robot.connection.ports.secondary = o.secondary_port;
+    robot.connection.ports.dashboard = o.dashboard_port;
+    robot.connection.ports.gripper = o.gripper_port;
+    robot.noise = o.noise;
+    make_station = [robot] { return std::make_unique<RobotStation>(robot); };
+  }
+  RunEngine engine(EngineOptions{make_station, db});
   MainWindow window(engine, WindowOptions{{}, o.reset_layout, {}});
   if (o.dark) window.setDarkTheme(true);
   window.show();

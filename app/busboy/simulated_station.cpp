@@ -18,7 +18,8 @@ namespace {
 class SimulatedSession final : public RunSession {
  public:
   SimulatedSession(const RunRequest& request, const PlanningModel& model, std::shared_ptr<const CellMotion> motion,
-                   std::shared_ptr<const TimeModel> time, CameraRig& rig, const NoiseModel& noise, double pace)
+                   std::shared_ptr<const TimeModel> time, CameraRig& rig, const NoiseModel& noise, double pace,
+                   Arm* arm, Gripper* gripper)
       : time_(std::move(time)),
         cost_(*time_, model, noise, request.drop_penalty_s),
         simulator_(model, noise),
@@ -29,7 +30,7 @@ class SimulatedSession final : public RunSession {
     KinematicTimeModel::Parameters overheads;
     overheads.bin_delay_s = request.bin_delay_s;
     cell_ = perceivingTwinCell(rig, std::move(motion), overheads, request.scene, seed_, simulator_,
-                               TwinCellOptions{pace, true});
+                               TwinCellOptions{pace, true, arm, gripper});
     settings_.mode = request.mode;
     settings_.seed = seed_;
     settings_.rules = &model;
@@ -58,6 +59,15 @@ class SimulatedSession final : public RunSession {
 
 }  // namespace
 
+std::unique_ptr<RunSession> openTwinSession(const RunRequest& request, const PlanningModel& model,
+                                            std::shared_ptr<const CellMotion> motion, std::shared_ptr<const TimeModel> time,
+                                            CameraRig& rig, const NoiseModel& noise, double pace, Arm* arm,
+                                            Gripper* gripper) {
+  if (request.scene.empty()) throw std::invalid_argument("the table is empty: there is nothing to clear");
+  return std::make_unique<SimulatedSession>(request, model, std::move(motion), std::move(time), rig, noise, pace, arm,
+                                            gripper);
+}
+
 SimulatedStation::SimulatedStation(SimulatedStationOptions options)
     : options_(std::move(options)), model_(defaultPlanningModel()), noise_(options_.noise ? NoiseModel{} : NoiseModel::off()) {
   if (options_.pace < 0.0) throw std::invalid_argument("the simulated cell's pace must not be negative");
@@ -69,6 +79,7 @@ SimulatedStation::SimulatedStation(SimulatedStationOptions options)
   rig.mesh_paths = options_.mesh_paths;
   rig.noise = options_.noise;
   rig_ = std::make_unique<CameraRig>(rig, model_.cell);
+  models_ = std::make_unique<KinematicTimeModels>(motion_);
 }
 
 SimulatedStation::~SimulatedStation() = default;
@@ -83,15 +94,20 @@ std::uint64_t SimulatedStation::episodeSeed(const RunRequest& request) {
 }
 
 std::unique_ptr<RunSession> SimulatedStation::open(const RunRequest& request) {
-  if (request.scene.empty()) throw std::invalid_argument("the table is empty: there is nothing to clear");
-  return std::make_unique<SimulatedSession>(request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, options_.pace);
+  return openTwinSession(request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, options_.pace);
 }
 
 std::optional<Sighting> SimulatedStation::look(const TableState& scene) {
-  Rng rng(mixSeed(++looks_, "console look"));
-  auto frame = std::make_shared<RgbdFrame>(rig_->shoot(scene, rng));
+  return lookThroughRig(*rig_, model_.cell, scene, ++looks_);
+}
+
+std::shared_ptr<const TimeModel> SimulatedStation::timeModel(double bin_delay_s) const { return models_->get(bin_delay_s); }
+
+Sighting lookThroughRig(CameraRig& rig, const CellParameters& cell, const TableState& scene, std::uint64_t index) {
+  Rng rng(mixSeed(index, "console look"));
+  auto frame = std::make_shared<RgbdFrame>(rig.shoot(scene, rng));
   frame->captured_at = std::chrono::steady_clock::now();
-  auto detection = std::make_shared<Detection>(detectItems(*frame, model_.cell));
+  auto detection = std::make_shared<Detection>(detectItems(*frame, cell));
   nameByKind(*detection);
   Sighting s;
   s.table = detection->state;
@@ -100,8 +116,8 @@ std::optional<Sighting> SimulatedStation::look(const TableState& scene) {
   return s;
 }
 
-std::shared_ptr<const TimeModel> SimulatedStation::timeModel(double bin_delay_s) const {
-  std::lock_guard lock(models_mutex_);
+std::shared_ptr<const TimeModel> KinematicTimeModels::get(double bin_delay_s) const {
+  std::lock_guard lock(mutex_);
   std::shared_ptr<const TimeModel>& m = models_[bin_delay_s];
   if (!m) {
     KinematicTimeModel::Parameters p;

@@ -28,6 +28,29 @@ struct SimulatedStationOptions {
   bool noise = true;  // the outcome noise (slips, drops) and the camera's
 };
 
+// The kinematic time models of a cell's motion, one per bin delay, made once each. Thread-safe.
+class KinematicTimeModels {
+ public:
+  explicit KinematicTimeModels(std::shared_ptr<const CellMotion> motion) : motion_(std::move(motion)) {}
+  std::shared_ptr<const TimeModel> get(double bin_delay_s) const;
+
+ private:
+  std::shared_ptr<const CellMotion> motion_;
+  mutable std::mutex mutex_;
+  mutable std::map<double, std::shared_ptr<const TimeModel>> models_;
+};
+
+// The twin camera's look at `scene` (the `index`th look: its noise seed), detected in the cell.
+Sighting lookThroughRig(CameraRig& rig, const CellParameters& cell, const TableState& scene, std::uint64_t index);
+
+// One run's session on the twin's table (its camera, the outcome simulator, the policy), with the
+// actions carried out by `arm` and `gripper` when given (a controller's), else by the twin's own
+// simulated devices paced by `pace`. Throws std::invalid_argument for an empty table.
+std::unique_ptr<RunSession> openTwinSession(const RunRequest& request, const PlanningModel& model,
+                                            std::shared_ptr<const CellMotion> motion, std::shared_ptr<const TimeModel> time,
+                                            CameraRig& rig, const NoiseModel& noise, double pace, Arm* arm = nullptr,
+                                            Gripper* gripper = nullptr);
+
 class SimulatedStation final : public Station {
  public:
   // Loads the URDF and meshes and makes the camera rig's GL context on the calling thread;
@@ -53,8 +76,7 @@ class SimulatedStation final : public Station {
   std::shared_ptr<const CellMotion> motion_;
   std::unique_ptr<CameraRig> rig_;
   NoiseModel noise_;
-  mutable std::mutex models_mutex_;
-  mutable std::map<double, std::shared_ptr<const TimeModel>> models_;
+  std::unique_ptr<KinematicTimeModels> models_;
   std::uint64_t looks_ = 0;
 };
 

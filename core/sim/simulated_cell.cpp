@@ -1,5 +1,6 @@
 #include "sim/simulated_cell.h"
 
+#include <chrono>
 #include <stdexcept>
 
 #include "perception/detection_score.h"
@@ -12,7 +13,15 @@ SimulatedCell::SimulatedCell(const TableState& scene, const OutcomeSimulator& si
   if (!options_.motion && !options_.time_model) {
     throw std::invalid_argument("a simulated cell needs a motion model (devices) or a time model");
   }
-  if (options_.motion) {
+  if ((options_.devices_arm == nullptr) != (options_.devices_gripper == nullptr)) {
+    throw std::invalid_argument("a simulated cell takes other devices as an arm and a gripper together");
+  }
+  if (options_.devices_arm && !options_.motion) {
+    throw std::invalid_argument("a simulated cell with other devices needs the motion model they execute");
+  }
+  if (options_.devices_arm) {
+    executor_ = std::make_unique<ActionExecutor>(*options_.motion, *options_.devices_arm, *options_.devices_gripper);
+  } else if (options_.motion) {
     const CellMotion& m = *options_.motion;
     clock_ = std::make_shared<SimulatedClock>(options_.real_time_factor);
     arm_ = std::make_unique<SimulatedArm>(m.robot(), m.home(), clock_, m.limits(), m.checkpointSpacing());
@@ -27,6 +36,7 @@ SimulatedCell::SimulatedCell(const TableState& scene, const OutcomeSimulator& si
 }
 
 std::string_view SimulatedCell::name() const {
+  if (options_.devices_arm) return "the controller's devices, with a simulated table";
   if (perceiver_) return "simulated cell, perceived through the twin camera";
   return executor_ ? "simulated cell" : "simulated cell, timed by the time model";
 }
@@ -96,10 +106,13 @@ CellActionResult SimulatedCell::execute(const Action& decided, const TableState&
   const Action* grounded = perceiver_ ? (renamed ? &*renamed : nullptr) : &decided;
   if (!grounded) ++phantoms_;
   if (executor_) {
-    gripper_->setSomethingToGrasp(grounded != nullptr);
-    const double start = clock_->now();
+    if (gripper_) gripper_->setSomethingToGrasp(grounded != nullptr);
+    const auto wall = std::chrono::steady_clock::now();
+    const double start = clock_ ? clock_->now() : 0.0;
     result.execution = executor_->execute(decided, observed, &control, on_step, on_hold);
-    result.seconds = options_.overheads.actionSeconds(clock_->now() - start, result.execution.bin_trips);
+    const double took = clock_ ? clock_->now() - start
+                               : std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+    result.seconds = options_.overheads.actionSeconds(took, result.execution.bin_trips);
   } else {
     const Result<double> seconds = options_.time_model->seconds(decided, observed);
     if (seconds) {

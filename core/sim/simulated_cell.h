@@ -34,6 +34,11 @@ struct SimulatedCellOptions {
   std::shared_ptr<const CellMotion> motion;
   KinematicTimeModel::Parameters overheads{};
   double real_time_factor = 0.0;  // 0: as fast as possible; 1: paced to real time
+  // With a motion model and these two: a real controller's arm and gripper (or its emulator's)
+  // execute every action instead of the simulated ones, timed by the wall clock, and the world
+  // follows what they carried out. They must outlive the cell.
+  Arm* devices_arm = nullptr;
+  Gripper* devices_gripper = nullptr;
   // Without one: the time model times every action (which must outlive the cell).
   const TimeModel* time_model = nullptr;
   // With a camera, the table is perceived through it; `show` is called with the true state
@@ -54,8 +59,8 @@ class SimulatedCell final : public Cell {
                 SimulatedCellOptions options);
 
   std::string_view name() const override;
-  Arm* arm() override { return arm_.get(); }
-  Gripper* gripper() override { return gripper_.get(); }
+  Arm* arm() override { return options_.devices_arm ? options_.devices_arm : arm_.get(); }
+  Gripper* gripper() override { return options_.devices_gripper ? options_.devices_gripper : gripper_.get(); }
   Camera* camera() override { return options_.camera.get(); }
   Perception perceive() override;
   CellActionResult execute(const Action& decided, const TableState& observed, ExecutionControl& control,
@@ -66,6 +71,7 @@ class SimulatedCell final : public Cell {
   TableState truth() const;
   // Puts another table in front of the cell (between runs: the simulated "reset table").
   void setTruth(const TableState& truth);
+  // Null when other devices execute the actions.
   SimulatedArm* simulatedArm() { return arm_.get(); }
   SimulatedGripper* simulatedGripper() { return gripper_.get(); }
   const TablePerceiver* perceiver() const { return perceiver_.get(); }

@@ -29,9 +29,9 @@ std::string list(const double* v, int n) {
   return out + "]";
 }
 
-std::string program(std::int32_t id, const std::string& motion) {
+std::string program(std::int32_t id, const std::string& motion, const std::string& prelude = {}) {
   const std::string n = std::to_string(id);
-  return "def busboy_move_" + n + "():\n" +
+  return "def busboy_move_" + n + "():\n" + prelude +
          "  write_output_integer_register(" + std::to_string(kMoveStartedRegister) + ", " + n + ")\n" +
          "  " + motion + "\n" +
          "  write_output_integer_register(" + std::to_string(kMoveReachedRegister) + ", " + n + ")\n" +
@@ -55,16 +55,36 @@ std::string movejProgram(std::int32_t id, const JointVector& q, const MoveProfil
                          ", v=" + scriptNumber(profile.speed) + ")");
 }
 
+namespace {
+
+// "p[x, y, z, rx, ry, rz]" of a pose, each value checked finite.
+std::string poseText(const Eigen::Isometry3d& pose, const char* what) {
+  const Eigen::AngleAxisd rotation(pose.rotation());
+  const Eigen::Vector3d rv = rotation.axis() * rotation.angle();
+  const double values[6] = {pose.translation().x(), pose.translation().y(), pose.translation().z(),
+                            rv.x(), rv.y(), rv.z()};
+  for (int i = 0; i < 6; ++i) checkFinite(values[i], std::string(what) + " value " + std::to_string(i + 1));
+  return "p" + list(values, 6);
+}
+
+std::string movel(const Eigen::Isometry3d& tool_pose, const MoveProfile& profile) {
+  const std::string pose = poseText(tool_pose, "movel pose");
+  checkProfile(profile, "movel");
+  return "movel(" + pose + ", a=" + scriptNumber(profile.acceleration) + ", v=" + scriptNumber(profile.speed) + ")";
+}
+
+}  // namespace
+
 std::string movelProgram(std::int32_t id, const Eigen::Isometry3d& tool_pose, const MoveProfile& profile) {
   checkId(id);
-  const Eigen::AngleAxisd rotation(tool_pose.rotation());
-  const Eigen::Vector3d rv = rotation.axis() * rotation.angle();
-  const double pose[6] = {tool_pose.translation().x(), tool_pose.translation().y(), tool_pose.translation().z(),
-                          rv.x(), rv.y(), rv.z()};
-  for (int i = 0; i < 6; ++i) checkFinite(pose[i], "movel pose value " + std::to_string(i + 1));
-  checkProfile(profile, "movel");
-  return program(id, "movel(p" + list(pose, 6) + ", a=" + scriptNumber(profile.acceleration) +
-                         ", v=" + scriptNumber(profile.speed) + ")");
+  return program(id, movel(tool_pose, profile));
+}
+
+std::string movelProgram(std::int32_t id, const Eigen::Isometry3d& tool_pose, const MoveProfile& profile,
+                         const Eigen::Isometry3d& flange_to_tcp) {
+  checkId(id);
+  const std::string tcp = "  set_tcp(" + poseText(flange_to_tcp, "TCP") + ")\n";
+  return program(id, movel(tool_pose, profile), tcp);
 }
 
 std::string stopProgram(double deceleration) {

@@ -1,0 +1,67 @@
+#include "robot_station.h"
+
+#include <stdexcept>
+
+#include "common/log.h"
+#include "kinematics/urdf_robot.h"
+#include "robotiq/robotiq_gripper.h"
+#include "robotiq/robotiq_socket_link.h"
+#include "simulated_station.h"
+#include "ur/ur_arm.h"
+#include "ur/ur_calibration.h"
+
+namespace busboy {
+
+RobotStation::RobotStation(RobotStationOptions options)
+    : options_(std::move(options)), model_(defaultPlanningModel()), noise_(options_.noise ? NoiseModel{} : NoiseModel::off()) {
+  const UrConnectionOptions& c = options_.connection;
+  connection_ = std::make_unique<UrConnection>(c);
+  log(LogLevel::Info, "connecting to the UR controller at " + c.host);
+  if (const NetResult r = connection_->connect(); !r.ok()) {
+    throw std::runtime_error("cannot connect to the UR controller at " + c.host + ": " + r.message);
+  }
+  real_ = connection_->realRobot();
+  UrdfRobot robot = loadCellRobot(options_.arm, {}, {});
+  calibrated_ = std::make_unique<RobotModel>(calibratedModel(robot.model, *connection_->kinematics()));
+  const CalibrationReport report = compareCalibration(robot.model, *calibrated_, *connection_->kinematics());
+  calibration_ = report.summary;
+  log(LogLevel::Info, calibration_);
+  if (const DeviceResult up = connection_->bringUp(std::chrono::seconds(30)); !up) {
+    throw std::runtime_error("the robot at " + c.host + " does not come up: " + up.message);
+  }
+  arm_ = std::make_unique<UrArm>(*connection_, *calibrated_);
+  auto link = RobotiqSocketLink::connect(c.host, c.ports.gripper);
+  if (!link.result) {
+    throw std::runtime_error("cannot reach the gripper on " + c.host + ":" + std::to_string(c.ports.gripper) + ": " +
+                             link.result.message);
+  }
+  gripper_ = std::make_unique<RobotiqGripper>(std::move(link.link));
+  if (const DeviceResult a = gripper_->activate(); !a) throw std::runtime_error("the gripper does not activate: " + a.message);
+  motion_ = std::make_shared<CellMotion>(*calibrated_, model_.cell);
+  CameraRigOptions rig;
+  rig.arm = options_.arm;
+  rig.noise = options_.noise;
+  rig_ = std::make_unique<CameraRig>(rig, model_.cell);
+  models_ = std::make_unique<KinematicTimeModels>(motion_);
+  log(LogLevel::Info, "connected: " + name());
+}
+
+RobotStation::~RobotStation() = default;
+
+std::string RobotStation::name() const {
+  return std::string(real_ ? "UR controller" : "emulated UR controller") + " at " + options_.connection.host + " (" +
+         connection_->controllerVersion() + "), Robotiq 2F-85 over its socket; table on the twin's D455";
+}
+
+std::unique_ptr<RunSession> RobotStation::open(const RunRequest& request) {
+  return openTwinSession(request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, 0.0, arm_.get(),
+                         gripper_.get());
+}
+
+std::optional<Sighting> RobotStation::look(const TableState& scene) {
+  return lookThroughRig(*rig_, model_.cell, scene, ++looks_);
+}
+
+std::shared_ptr<const TimeModel> RobotStation::timeModel(double bin_delay_s) const { return models_->get(bin_delay_s); }
+
+}  // namespace busboy

@@ -1,0 +1,62 @@
+// The console's station on a UR controller (a real UR5 with its Robotiq 2F-85, or busboy-ursim):
+// the arm driver over RTDE, the secondary interface and the dashboard, the gripper over the
+// URCap's socket, and the twin's camera and outcome simulator for the table (until the real
+// camera and cell arrive), which follows the actions the devices actually carried out. The
+// kinematics the planner and executor use are the robot's own calibration, read on connect.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "camera_rig.h"
+#include "execution/cell_motion.h"
+#include "kinematics/robot_model.h"
+#include "sim/noise_model.h"
+#include "station.h"
+#include "ur/ur_connection.h"
+
+namespace busboy {
+
+class UrArm;
+class RobotiqGripper;
+
+struct RobotStationOptions {
+  UrConnectionOptions connection;
+  std::string arm = "ur5";  // the nominal model the calibration corrects
+  bool noise = true;        // the twin table's outcome and camera noise
+};
+
+class RobotStation final : public Station {
+ public:
+  // Connects, reads the calibration, powers the robot on and releases its brakes when needed,
+  // activates the gripper. Throws std::runtime_error saying what failed (which port, which
+  // device), so the console can say it and stay up.
+  explicit RobotStation(RobotStationOptions options);
+  ~RobotStation() override;
+
+  std::string name() const override;
+  bool simulated() const override { return !real_; }
+  const PlanningModel& model() const override { return model_; }
+  std::unique_ptr<RunSession> open(const RunRequest& request) override;
+  std::optional<Sighting> look(const TableState& scene) override;
+  std::shared_ptr<const TimeModel> timeModel(double bin_delay_s) const override;
+
+ private:
+  RobotStationOptions options_;
+  const PlanningModel& model_;
+  std::unique_ptr<UrConnection> connection_;
+  std::unique_ptr<RobotModel> calibrated_;
+  std::unique_ptr<UrArm> arm_;
+  std::unique_ptr<RobotiqGripper> gripper_;
+  std::shared_ptr<const CellMotion> motion_;
+  std::unique_ptr<CameraRig> rig_;
+  NoiseModel noise_;
+  bool real_ = true;
+  std::string calibration_;
+  std::unique_ptr<class KinematicTimeModels> models_;
+  std::uint64_t looks_ = 0;
+};
+
+}  // namespace busboy
