@@ -4,7 +4,7 @@
 # (primary/), TCP with timeouts (net/), the URScript programs of each move (urscript/), the UR arm
 # driver (ur/) and busboy's controller emulator (emulator/). Each part lists its sources in its
 # own sources.cmake.
-set(busboy_robot_io_sources byte_io.cpp net/tcp.cpp urscript/move_script.cpp)
+set(busboy_robot_io_sources byte_io.cpp net/tcp.cpp urscript/move_script.cpp net/client_loop.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/rtde/sources.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/dashboard/sources.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/robotiq/sources.cmake)

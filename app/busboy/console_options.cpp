@@ -54,9 +54,10 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   const QCommandLineOption secondary_port("secondary-port", "With --robot: its secondary interface's port (default 30002).", "N");
   const QCommandLineOption dashboard_port("dashboard-port", "With --robot: its dashboard server's port (default 29999).", "N");
   const QCommandLineOption gripper_port("gripper-port", "With --robot: the gripper URCap's socket port (default 63352).", "N");
+  const QCommandLineOption gripper_serial("gripper-serial", "With --robot: drive the gripper over Modbus RTU on this serial device (a USB-RS485 adapter, e.g. /dev/ttyUSB0) instead of the URCap's socket.", "DEVICE");
   for (const QCommandLineOption& o : {help, version, offscreen, policy, tier, seed, scene, mode, speed, pace, bin_delay, drop_penalty,
                                       noise, run, quit, db, no_db, screenshot, replay, replay_step, reset_layout, dark, robot,
-                                      rtde_port, secondary_port, dashboard_port, gripper_port}) {
+                                      rtde_port, secondary_port, dashboard_port, gripper_port, gripper_serial}) {
     p.addOption(o);
   }
   out.help_text = p.helpText();
@@ -176,6 +177,11 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   if (!port(rtde_port, o.rtde_port) || !port(secondary_port, o.secondary_port) ||
       !port(dashboard_port, o.dashboard_port) || !port(gripper_port, o.gripper_port)) {
     return out;
+  }
+  if (p.isSet(gripper_serial)) {
+    if (!o.robot) return fail("--gripper-serial needs --robot");
+    if (p.isSet(gripper_port)) return fail("--gripper-serial and --gripper-port choose the gripper's link both; give one");
+    o.gripper_serial = p.value(gripper_serial).toStdString();
   }
   o.reset_layout = p.isSet(reset_layout);
   o.dark = p.isSet(dark);

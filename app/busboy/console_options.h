@@ -40,6 +40,7 @@ struct ConsoleOptions {
   std::uint16_t secondary_port = 30002;
   std::uint16_t dashboard_port = 29999;
   std::uint16_t gripper_port = 63352;
+  std::optional<std::string> gripper_serial;  // the gripper over Modbus RTU on this device
   bool reset_layout = false;
   bool dark = false;
 };

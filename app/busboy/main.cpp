@@ -118,6 +118,7 @@ int main(int argc, char** argv) {
     robot.connection.ports.dashboard = o.dashboard_port;
     robot.connection.ports.gripper = o.gripper_port;
     robot.noise = o.noise;
+    if (o.gripper_serial) robot.gripper_serial = *o.gripper_serial;
     make_station = [robot] { return std::make_unique<RobotStation>(robot); };
   }
   RunEngine engine(EngineOptions{make_station, db});

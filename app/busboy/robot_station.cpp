@@ -5,6 +5,7 @@
 #include "common/log.h"
 #include "kinematics/urdf_robot.h"
 #include "robotiq/robotiq_gripper.h"
+#include "robotiq/robotiq_modbus_link.h"
 #include "robotiq/robotiq_socket_link.h"
 #include "simulated_station.h"
 #include "ur/ur_arm.h"
@@ -30,12 +31,23 @@ RobotStation::RobotStation(RobotStationOptions options)
     throw std::runtime_error("the robot at " + c.host + " does not come up: " + up.message);
   }
   arm_ = std::make_unique<UrArm>(*connection_, *calibrated_);
-  auto link = RobotiqSocketLink::connect(c.host, c.ports.gripper);
-  if (!link.result) {
-    throw std::runtime_error("cannot reach the gripper on " + c.host + ":" + std::to_string(c.ports.gripper) + ": " +
-                             link.result.message);
+  std::unique_ptr<RobotiqLink> link;
+  if (options_.gripper_serial.empty()) {
+    auto socket = RobotiqSocketLink::connect(c.host, c.ports.gripper);
+    if (!socket.result) {
+      throw std::runtime_error("cannot reach the gripper on " + c.host + ":" + std::to_string(c.ports.gripper) + ": " +
+                               socket.result.message);
+    }
+    link = std::move(socket.link);
+  } else {
+    auto serial = RobotiqModbusLink::open(options_.gripper_serial);
+    if (!serial.result) {
+      throw std::runtime_error("cannot open the gripper's serial line " + options_.gripper_serial + ": " +
+                               serial.result.message);
+    }
+    link = std::move(serial.link);
   }
-  gripper_ = std::make_unique<RobotiqGripper>(std::move(link.link));
+  gripper_ = std::make_unique<RobotiqGripper>(std::move(link));
   if (const DeviceResult a = gripper_->activate(); !a) throw std::runtime_error("the gripper does not activate: " + a.message);
   motion_ = std::make_shared<CellMotion>(*calibrated_, model_.cell);
   CameraRigOptions rig;
@@ -50,7 +62,8 @@ RobotStation::~RobotStation() = default;
 
 std::string RobotStation::name() const {
   return std::string(real_ ? "UR controller" : "emulated UR controller") + " at " + options_.connection.host + " (" +
-         connection_->controllerVersion() + "), Robotiq 2F-85 over its socket; table on the twin's D455";
+         connection_->controllerVersion() + "), Robotiq 2F-85 (" + gripper_->link().describe() +
+         "); table on the twin's D455";
 }
 
 std::unique_ptr<RunSession> RobotStation::open(const RunRequest& request) {

@@ -25,6 +25,9 @@ class RobotiqGripper;
 struct RobotStationOptions {
   UrConnectionOptions connection;
   std::string arm = "ur5";  // the nominal model the calibration corrects
+  // The gripper over Modbus RTU on this serial device (a USB-RS485 adapter, "/dev/ttyUSB0");
+  // empty: over the URCap's socket on the controller.
+  std::string gripper_serial;
   bool noise = true;        // the twin table's outcome and camera noise
 };
 

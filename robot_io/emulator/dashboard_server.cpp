@@ -1,10 +1,8 @@
 #include "emulator/dashboard_server.h"
 
 #include <algorithm>
-#include <memory>
+#include <thread>
 #include <vector>
-
-#include "net/tcp.h"
 
 namespace busboy {
 namespace {
@@ -18,38 +16,17 @@ constexpr std::size_t kMaxLine = 4096;
 }  // namespace
 
 DashboardServer::DashboardServer(Options options, DashboardCallbacks callbacks)
-    : options_(std::move(options)), callbacks_(std::move(callbacks)) {
-  auto listener = std::make_shared<TcpListener>(options_.port, options_.address);
-  port_ = listener->port();
-  thread_ = std::thread([this, listener] { loop(*listener); });
-}
-
-DashboardServer::~DashboardServer() {
-  stopping_ = true;
-  thread_.join();
-}
-
-void DashboardServer::loop(TcpListener& listener) {
-  while (!stopping_) {
-    std::optional<TcpConnection> client = listener.accept(50ms);
-    if (!client) continue;
-    drop_ = false;
-    ++clients_;
-    try {
-      serve(*client);
-    } catch (const std::exception&) {
-      // A callback's failure ends this client's session, never the emulator.
-    }
-  }
-}
+    : options_(std::move(options)),
+      callbacks_(std::move(callbacks)),
+      loop_(options_.port, options_.address, [this](TcpConnection& client) { serve(client); }, kDashboardSessions) {}
 
 bool DashboardServer::waitLatency() {
   const auto until = Clock::now() + std::chrono::milliseconds(latency_ms_.load());
   while (Clock::now() < until) {
-    if (stopping_ || drop_) return false;
+    if (loop_.sessionOver()) return false;
     std::this_thread::sleep_for(std::min<Clock::duration>(10ms, until - Clock::now()));
   }
-  return !stopping_ && !drop_;
+  return !loop_.sessionOver();
 }
 
 std::string DashboardServer::answer(std::string_view line, bool& close_after) {
@@ -77,7 +54,7 @@ std::string DashboardServer::answer(std::string_view line, bool& close_after) {
 void DashboardServer::serve(TcpConnection& client) {
   if (!client.sendText(options_.welcome + '\n', 1000ms).ok()) return;
   std::string buffer;
-  while (!stopping_ && !drop_) {
+  while (!loop_.sessionOver()) {
     std::vector<std::uint8_t> got;
     const NetResult r = client.receiveSome(got, 1024, 20ms);
     if (r.status == NetStatus::Closed || r.status == NetStatus::Error) return;

@@ -6,12 +6,12 @@
 // `extra` callback -- the emulator's own fault-injection commands ("busboy protective_stop") --
 // and is else answered as a controller answers an unknown command.
 //
-// Clients are served one after another: the next is accepted when the previous one closed (a
-// real controller takes several at once; busboy's clients never need more than one).
+// Up to kDashboardSessions clients at once, each on a thread of its own, as a real controller
+// takes several (the console's and an operator's terminal injecting a fault).
 // Loopback unless told otherwise; port 0 takes a free one.
 //
-// Threading: a thread of its own accepts and answers; the callbacks run on it and must not
-// block. addedLatency() and dropClient() are safe from any thread. A callback that throws ends
+// Threading: a thread of its own accepts, one per client answers; the callbacks run on those,
+// possibly at once, and must be thread-safe and not block. addedLatency() and dropClient() are safe from any thread. A callback that throws ends
 // that client's session, never the emulator.
 #pragma once
 
@@ -22,14 +22,11 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <thread>
 
 #include "dashboard/dashboard_protocol.h"
+#include "net/client_loop.h"
 
 namespace busboy {
-
-class TcpConnection;
-class TcpListener;
 
 struct DashboardCallbacks {
   // What the query commands report now; empty: a powered-off robot (DashboardView{}).
@@ -41,6 +38,9 @@ struct DashboardCallbacks {
   // answer it as unknown; empty: every such line is unknown.
   std::function<std::optional<std::string>(std::string_view line)> extra;
 };
+
+// Clients served at once: the console and, say, an operator's terminal injecting a fault.
+inline constexpr int kDashboardSessions = 4;
 
 class DashboardServer {
  public:
@@ -56,18 +56,17 @@ class DashboardServer {
   DashboardServer& operator=(const DashboardServer&) = delete;
   DashboardServer(DashboardServer&&) = delete;
   DashboardServer& operator=(DashboardServer&&) = delete;
-  ~DashboardServer();  // closes the client and joins the thread
+  ~DashboardServer() = default;  // the loop closes the client and joins its thread
 
-  std::uint16_t port() const { return port_; }
+  std::uint16_t port() const { return loop_.port(); }
   // Each reply waits this long before it is sent, as over a slow network (0: none).
   void addedLatency(std::chrono::milliseconds latency) { latency_ms_ = latency.count(); }
   // Closes the client's connection at once, as a pulled cable does.
-  void dropClient() { drop_ = true; }
-  std::uint64_t clientsServed() const { return clients_.load(); }
+  void dropClient() { loop_.dropClient(); }
+  std::uint64_t clientsServed() const { return loop_.clientsServed(); }
   std::uint64_t requestsAnswered() const { return answered_.load(); }
 
  private:
-  void loop(TcpListener& listener);
   void serve(TcpConnection& client);
   // The reply to one line, and whether the connection closes after it (quit).
   std::string answer(std::string_view line, bool& close_after);
@@ -76,13 +75,9 @@ class DashboardServer {
 
   Options options_;
   DashboardCallbacks callbacks_;
-  std::uint16_t port_ = 0;
-  std::atomic<bool> stopping_{false};
-  std::atomic<bool> drop_{false};
   std::atomic<std::int64_t> latency_ms_{0};
-  std::atomic<std::uint64_t> clients_{0};
   std::atomic<std::uint64_t> answered_{0};
-  std::thread thread_;
+  ClientLoop loop_;  // last: its thread uses the members above
 };
 
 }  // namespace busboy

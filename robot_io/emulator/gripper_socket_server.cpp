@@ -1,10 +1,9 @@
 #include "emulator/gripper_socket_server.h"
 
 #include <algorithm>
-#include <memory>
+#include <thread>
 #include <vector>
 
-#include "net/tcp.h"
 #include "robotiq/robotiq_socket.h"
 
 namespace busboy {
@@ -18,41 +17,23 @@ constexpr std::size_t kMaxLine = 1024;
 }  // namespace
 
 GripperSocketServer::GripperSocketServer(EmulatedGripper& gripper, Options options)
-    : gripper_(gripper) {
-  auto listener = std::make_shared<TcpListener>(options.port, options.address);
-  port_ = listener->port();
-  thread_ = std::thread([this, listener] { loop(*listener); });
-}
-
-GripperSocketServer::~GripperSocketServer() {
-  stopping_ = true;
-  thread_.join();
-}
-
-void GripperSocketServer::loop(TcpListener& listener) {
-  while (!stopping_) {
-    std::optional<TcpConnection> client = listener.accept(50ms);
-    if (!client) continue;
-    ++clients_;
-    serve(*client);
-  }
-}
+    : gripper_(gripper), loop_(options.port, options.address, [this](TcpConnection& client) { serve(client); }) {}
 
 void GripperSocketServer::serve(TcpConnection& client) {
   std::vector<std::uint8_t> buffer;
-  while (!stopping_) {
+  while (!loop_.sessionOver()) {  // never dropped: only the destructor ends a session
     const NetResult got = client.receiveSome(buffer, 4096, 20ms);
     if (got.status == NetStatus::Closed || got.status == NetStatus::Error) return;
     // Several requests may share one send: answer each line in order.
     auto end = std::find(buffer.begin(), buffer.end(), '\n');
-    while (end != buffer.end() && !stopping_) {
+    while (end != buffer.end() && !loop_.sessionOver()) {
       const std::string line(buffer.begin(), end + 1);
       buffer.erase(buffer.begin(), end + 1);
       const std::string reply = answer(line);
       if (!reply.empty()) {
         // The sleep is cut into short steps so the destructor is never kept waiting long.
         const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(latency_ms_.load());
-        while (!stopping_ && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(2ms);
+        while (!loop_.sessionOver() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(2ms);
         ++answered_;  // before the send: a client that got the reply sees it counted
         if (!client.sendText(reply, 1000ms).ok()) return;
       }

@@ -6,21 +6,19 @@
 // Loopback unless told otherwise; port 0 takes a free one.
 //
 // Threading: a thread of its own accepts and answers, joined by the destructor within about
-// 50 ms (accept and receive wait with timeouts). addedLatency() is safe from any thread.
+// 50 ms (accept and receive wait with timeouts). addedLatency() is safe from any thread. A
+// failure while serving ends that client's session, never the emulator.
 #pragma once
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <string>
-#include <thread>
 
 #include "emulator/emulated_gripper.h"
+#include "net/client_loop.h"
 
 namespace busboy {
-
-class TcpConnection;
-class TcpListener;
 
 class GripperSocketServer {
  public:
@@ -37,29 +35,25 @@ class GripperSocketServer {
   GripperSocketServer& operator=(const GripperSocketServer&) = delete;
   GripperSocketServer(GripperSocketServer&&) = delete;
   GripperSocketServer& operator=(GripperSocketServer&&) = delete;
-  ~GripperSocketServer();
+  ~GripperSocketServer() = default;
 
-  std::uint16_t port() const { return port_; }
+  std::uint16_t port() const { return loop_.port(); }
   // A slow network: every reply waits this long first (0 for none).
   void addedLatency(std::chrono::milliseconds latency) { latency_ms_ = latency.count(); }
   std::uint64_t linesAnswered() const { return answered_.load(); }
   std::uint64_t badLines() const { return bad_.load(); }      // unanswered: not a request
-  std::uint64_t clientsServed() const { return clients_.load(); }
+  std::uint64_t clientsServed() const { return loop_.clientsServed(); }
 
  private:
-  void loop(TcpListener& listener);
   void serve(TcpConnection& client);
   // The reply to one line; empty for a line that cannot be parsed.
   std::string answer(const std::string& line);
 
   EmulatedGripper& gripper_;
-  std::uint16_t port_ = 0;
-  std::atomic<bool> stopping_{false};
   std::atomic<std::int64_t> latency_ms_{0};
   std::atomic<std::uint64_t> answered_{0};
   std::atomic<std::uint64_t> bad_{0};
-  std::atomic<std::uint64_t> clients_{0};
-  std::thread thread_;
+  ClientLoop loop_;  // last: its thread uses the members above
 };
 
 }  // namespace busboy

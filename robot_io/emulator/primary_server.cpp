@@ -2,10 +2,7 @@
 
 #include <algorithm>
 #include <deque>
-#include <memory>
 #include <utility>
-
-#include "net/tcp.h"
 
 namespace busboy {
 namespace {
@@ -75,30 +72,10 @@ std::vector<std::string> UrScriptSplitter::feed(std::string_view text) {
 }
 
 PrimaryServer::PrimaryServer(Options options, Snapshot snapshot, Program program)
-    : options_(std::move(options)), snapshot_(std::move(snapshot)), program_(std::move(program)) {
-  auto listener = std::make_shared<TcpListener>(options_.port, options_.address);
-  port_ = listener->port();
-  thread_ = std::thread([this, listener] { loop(*listener); });
-}
-
-PrimaryServer::~PrimaryServer() {
-  stopping_ = true;
-  thread_.join();
-}
-
-void PrimaryServer::loop(TcpListener& listener) {
-  while (!stopping_) {
-    std::optional<TcpConnection> client = listener.accept(50ms);
-    if (!client) continue;
-    drop_ = false;
-    ++clients_;
-    try {
-      serve(*client);
-    } catch (const std::exception&) {
-      // A callback's failure or a client's garbage ends this session, never the emulator.
-    }
-  }
-}
+    : options_(std::move(options)),
+      snapshot_(std::move(snapshot)),
+      program_(std::move(program)),
+      loop_(options_.port, options_.address, [this](TcpConnection& client) { serve(client); }) {}
 
 void PrimaryServer::serve(TcpConnection& client) {
   struct Outgoing {
@@ -112,7 +89,7 @@ void PrimaryServer::serve(TcpConnection& client) {
   UrScriptSplitter splitter;
   queue(serializeVersion(options_.version));
   Clock::time_point next_state = Clock::now();
-  while (!stopping_ && !drop_) {
+  while (!loop_.sessionOver()) {
     while (!out.empty() && out.front().due <= Clock::now()) {
       if (!client.sendAll(out.front().package, 1000ms).ok()) return;
       out.pop_front();

@@ -26,15 +26,12 @@
 #include <functional>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <vector>
 
+#include "net/client_loop.h"
 #include "primary/primary_packages.h"
 
 namespace busboy {
-
-class TcpConnection;
-class TcpListener;
 
 // The controller's state as the primary interface reports it each period.
 struct PrimarySnapshot {
@@ -76,32 +73,27 @@ class PrimaryServer {
   PrimaryServer& operator=(const PrimaryServer&) = delete;
   PrimaryServer(PrimaryServer&&) = delete;
   PrimaryServer& operator=(PrimaryServer&&) = delete;
-  ~PrimaryServer();  // closes the client and joins the thread
+  ~PrimaryServer() = default;  // the loop closes the client and joins its thread
 
-  std::uint16_t port() const { return port_; }
+  std::uint16_t port() const { return loop_.port(); }
   // Every package leaves this much later than it was made, as over a slow network (0: none).
   void addedLatency(std::chrono::milliseconds latency) { latency_ms_ = latency.count(); }
   // Closes the client's connection at once, as a pulled cable does.
-  void dropClient() { drop_ = true; }
+  void dropClient() { loop_.dropClient(); }
   std::uint64_t statesSent() const { return states_.load(); }
   std::uint64_t programsReceived() const { return programs_.load(); }
-  std::uint64_t clientsServed() const { return clients_.load(); }
+  std::uint64_t clientsServed() const { return loop_.clientsServed(); }
 
  private:
-  void loop(TcpListener& listener);
   void serve(TcpConnection& client);
 
   Options options_;
   Snapshot snapshot_;
   Program program_;
-  std::uint16_t port_ = 0;
-  std::atomic<bool> stopping_{false};
-  std::atomic<bool> drop_{false};
   std::atomic<std::int64_t> latency_ms_{0};
   std::atomic<std::uint64_t> states_{0};
   std::atomic<std::uint64_t> programs_{0};
-  std::atomic<std::uint64_t> clients_{0};
-  std::thread thread_;
+  ClientLoop loop_;  // last: its thread uses the members above
 };
 
 }  // namespace busboy

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <map>
 
-#include "net/tcp.h"
 #include "rtde/rtde_setup.h"
 #include "rtde/rtde_stream_reader.h"
 #include "rtde/rtde_text_message.h"
@@ -27,29 +26,10 @@ std::vector<RtdeSetupSlot> slotsFor(const std::vector<std::string>& names, bool 
 }  // namespace
 
 RtdeServer::RtdeServer(Options options, Outputs outputs, Inputs inputs)
-    : options_(std::move(options)), outputs_(std::move(outputs)), inputs_(std::move(inputs)) {
-  auto listener = std::make_shared<TcpListener>(options_.port, options_.address);
-  port_ = listener->port();
-  thread_ = std::thread([this, listener] { loop(*listener); });
-}
-
-RtdeServer::~RtdeServer() {
-  stopping_ = true;
-  thread_.join();
-}
-
-void RtdeServer::loop(TcpListener& listener) {
-  while (!stopping_) {
-    std::optional<TcpConnection> client = listener.accept(50ms);
-    if (!client) continue;
-    drop_ = false;
-    try {
-      serve(*client);
-    } catch (const std::exception&) {
-      // A callback's failure ends this client's session, never the emulator.
-    }
-  }
-}
+    : options_(std::move(options)),
+      outputs_(std::move(outputs)),
+      inputs_(std::move(inputs)),
+      loop_(options_.port, options_.address, [this](TcpConnection& client) { serve(client); }) {}
 
 void RtdeServer::serve(TcpConnection& client) {
   RtdeStreamReader reader;
@@ -60,7 +40,7 @@ void RtdeServer::serve(TcpConnection& client) {
   bool streaming = false;
   Clock::time_point next_send = Clock::now();
   const auto reply = [&](const Bytes& b) { return client.sendAll(b, 1000ms).ok(); };
-  while (!stopping_ && !drop_) {
+  while (!loop_.sessionOver()) {
     // Wait for the client at most until the next data package is due.
     const auto wait = streaming ? std::max(0ms, std::chrono::duration_cast<std::chrono::milliseconds>(next_send - Clock::now()))
                                 : 20ms;

@@ -12,14 +12,12 @@
 #include <cstdint>
 #include <functional>
 #include <string>
-#include <thread>
 
+#include "net/client_loop.h"
 #include "rtde/rtde_control.h"
 #include "rtde/rtde_data_package.h"
 
 namespace busboy {
-
-class TcpConnection;
 
 class RtdeServer {
  public:
@@ -41,27 +39,23 @@ class RtdeServer {
   RtdeServer& operator=(const RtdeServer&) = delete;
   RtdeServer(RtdeServer&&) = delete;
   RtdeServer& operator=(RtdeServer&&) = delete;
-  ~RtdeServer();
+  ~RtdeServer() = default;
 
-  std::uint16_t port() const { return port_; }
+  std::uint16_t port() const { return loop_.port(); }
   // Closes the client's connection at once, as a pulled cable does.
-  void dropClient() { drop_ = true; }
+  void dropClient() { loop_.dropClient(); }
   std::uint64_t packagesSent() const { return sent_.load(); }
   std::uint64_t wrongValues() const { return wrong_.load(); }
 
  private:
-  void loop(class TcpListener& listener);
   void serve(TcpConnection& client);
 
   Options options_;
   Outputs outputs_;
   Inputs inputs_;
-  std::uint16_t port_ = 0;
-  std::atomic<bool> stopping_{false};
-  std::atomic<bool> drop_{false};
   std::atomic<std::uint64_t> sent_{0};
   std::atomic<std::uint64_t> wrong_{0};
-  std::thread thread_;
+  ClientLoop loop_;  // last: its thread uses the members above
 };
 
 }  // namespace busboy

@@ -80,6 +80,8 @@ constexpr Known kOutputs[] = {
     {"payload_cog", T::Vector3d},
     {"payload_inertia", T::Vector6d},
     {"script_control_line", T::UInt32},
+    // In UR's own RTDE client's example recipe (record_configuration.xml), newer controllers.
+    {"joint_position_deviation_ratio", T::Double},
 };
 
 // Named input fields (table 2.6).

@@ -8,7 +8,7 @@
 #include "common/format.h"
 #include "common/log.h"
 #include "dashboard/dashboard_modes.h"
-#include "rtde/rtde_client.h"
+#include "rtde/rtde_data_package.h"
 #include "urscript/move_script.h"
 
 namespace busboy {
@@ -90,10 +90,10 @@ struct Sample {
   Clock::time_point at{};
 };
 
-std::optional<Sample> sampleOf(const RtdeClient& rtde) {
-  const auto latest = rtde.latest();
+std::optional<Sample> sampleOf(const UrConnection& connection) {
+  const auto latest = connection.latest();
   if (!latest) return std::nullopt;
-  const RtdeDataPackage& p = latest->package;
+  const RtdeDataPackage& p = *latest->package;
   Sample s;
   s.q = jointsOf(p);
   s.ur_robot = robotModeFromNumber(p.getInt32("robot_mode")).value_or(UrRobotMode::Disconnected);
@@ -131,7 +131,7 @@ ArmState UrArm::state() const {
   ArmState s;
   s.stamp = DeviceClock::now();
   s.speed_fraction = fraction_.load();
-  const std::optional<Sample> sample = connection_.connected() ? sampleOf(connection_.rtde()) : std::nullopt;
+  const std::optional<Sample> sample = sampleOf(connection_);
   if (!sample || connection_.lost()) {
     s.status = sample ? DeviceStatus::ConnectionLost : DeviceStatus::NotConnected;
     if (sample) s.joints = sample->q;
@@ -200,7 +200,7 @@ DeviceResult UrArm::halt(std::string why) {
 DeviceResult UrArm::run(const std::string& program, std::int32_t id, const JointVector* joints,
                         const Eigen::Isometry3d* pose, double expected_s, std::stop_token stop) {
   const unsigned stops_at_start = stops_.load();
-  const std::optional<Sample> before = sampleOf(connection_.rtde());
+  const std::optional<Sample> before = sampleOf(connection_);
   if (!before) return DeviceResult::failed(DeviceStatus::NotConnected, "no RTDE data from the controller yet");
   (void)connection_.takeMessages();
   moving_ = true;
@@ -226,7 +226,7 @@ DeviceResult UrArm::run(const std::string& program, std::int32_t id, const Joint
       return DeviceResult::failed(DeviceStatus::ConnectionLost, "the link to the controller was lost during the move: " +
                                                                     connection_.lostReason());
     }
-    const std::optional<Sample> s = sampleOf(connection_.rtde());
+    const std::optional<Sample> s = sampleOf(connection_);
     if (!s || s->at <= sent) continue;  // nothing newer than the program yet
     if (const DeviceStatus safety = statusOf(s->safety); safety != DeviceStatus::Ok) {
       return DeviceResult::failed(safety, std::string(dashboardName(s->ur_safety)) + " during the move");
@@ -292,12 +292,7 @@ DeviceResult UrArm::setSpeedFraction(double fraction) {
   }
   fraction_ = fraction;
   if (!connection_.connected()) return DeviceResult::failed(DeviceStatus::NotConnected, "not connected");
-  RtdeClient& rtde = connection_.rtde();
-  if (!rtde.inputRecipe()) return DeviceResult::failed(DeviceStatus::NotReady, "no RTDE input recipe");
-  RtdeDataPackage in(rtde.inputRecipe());
-  in.set("speed_slider_mask", std::uint32_t{1});
-  in.set("speed_slider_fraction", fraction);
-  if (NetResult r = rtde.send(in); !r.ok()) {
+  if (NetResult r = connection_.setSpeedSlider(fraction); !r.ok()) {
     return DeviceResult::failed(DeviceStatus::ConnectionLost, "setting the speed slider: " + r.message);
   }
   return DeviceResult::ok();
@@ -321,7 +316,15 @@ DeviceResult UrArm::resetFault() {
   if (state().robot_mode != RobotMode::Running) {
     if (DeviceResult r = connection_.bringUp(std::chrono::seconds(20)); !r) return r;
   }
-  return ready();
+  // The controller has taken the unlock; its state at the controller's rate shows it a few
+  // periods later.
+  const auto until = Clock::now() + std::chrono::seconds(2);
+  DeviceResult r = ready();
+  while (!r && Clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    r = ready();
+  }
+  return r;
 }
 
 }  // namespace busboy

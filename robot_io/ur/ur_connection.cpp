@@ -6,6 +6,7 @@
 #include "dashboard/dashboard_client.h"
 #include "primary/primary_client.h"
 #include "rtde/rtde_client.h"
+#include "rtde/rtde_data_package.h"
 #include "urscript/move_script.h"
 
 namespace busboy {
@@ -37,10 +38,11 @@ UrConnection::UrConnection(UrConnectionOptions options) : options_(std::move(opt
 UrConnection::~UrConnection() { disconnect(); }
 
 NetResult UrConnection::connect() {
-  disconnect();
+  const std::unique_lock links(links_);
+  disconnectLocked();
   NetResult r = connectAll();
   if (!r.ok()) {
-    disconnect();
+    disconnectLocked();
     return r;
   }
   const std::lock_guard lock(mutex_);
@@ -81,6 +83,11 @@ NetResult UrConnection::connectAll() {
 }
 
 void UrConnection::disconnect() {
+  const std::unique_lock links(links_);
+  disconnectLocked();
+}
+
+void UrConnection::disconnectLocked() {
   {
     const std::lock_guard lock(mutex_);
     connected_ = false;
@@ -98,11 +105,31 @@ bool UrConnection::connected() const {
 }
 
 bool UrConnection::lost() const {
+  const std::shared_lock links(links_);
   if (!connected()) return false;
   return rtde_->lost() || secondary_->lost();
 }
 
+std::optional<UrConnection::Sample> UrConnection::latest() const {
+  const std::shared_lock links(links_, std::try_to_lock);
+  if (!links.owns_lock() || !connected()) return std::nullopt;
+  auto got = rtde_->latest();
+  if (!got) return std::nullopt;
+  return Sample{std::make_shared<const RtdeDataPackage>(std::move(got->package)), got->at};
+}
+
+NetResult UrConnection::setSpeedSlider(double fraction) {
+  const std::shared_lock links(links_);
+  if (!connected()) return failed(NetStatus::Closed, "not connected to the controller");
+  if (!rtde_->inputRecipe()) return failed(NetStatus::Error, "no RTDE input recipe");
+  RtdeDataPackage in(rtde_->inputRecipe());
+  in.set("speed_slider_mask", std::uint32_t{1});
+  in.set("speed_slider_fraction", fraction);
+  return rtde_->send(in);
+}
+
 std::string UrConnection::lostReason() const {
+  const std::shared_lock links(links_);
   if (!connected()) return "not connected";
   if (rtde_->lost()) return "RTDE: " + rtde_->lostReason();
   if (secondary_->lost()) return "secondary interface: " + secondary_->lostReason();
@@ -110,11 +137,13 @@ std::string UrConnection::lostReason() const {
 }
 
 NetResult UrConnection::sendScript(const std::string& program) {
+  const std::shared_lock links(links_);
   if (!connected()) return failed(NetStatus::Closed, "not connected to the controller");
   return secondary_->sendScript(program, options_.timeout);
 }
 
 std::vector<KeyMessage> UrConnection::takeMessages() {
+  const std::shared_lock links(links_);
   if (!connected()) return {};
   std::vector<KeyMessage> messages = secondary_->takeKeyMessages();
   for (const KeyMessage& m : messages) {
@@ -126,6 +155,7 @@ std::vector<KeyMessage> UrConnection::takeMessages() {
 }
 
 std::optional<KinematicsInfo> UrConnection::kinematics() const {
+  const std::shared_lock links(links_);
   if (!secondary_) return std::nullopt;
   const auto k = secondary_->kinematics();
   if (!k) return std::nullopt;
@@ -133,6 +163,7 @@ std::optional<KinematicsInfo> UrConnection::kinematics() const {
 }
 
 std::optional<RobotModeData> UrConnection::modeData() const {
+  const std::shared_lock links(links_);
   if (!secondary_) return std::nullopt;
   const auto m = secondary_->robotMode();
   if (!m) return std::nullopt;
@@ -145,6 +176,7 @@ bool UrConnection::realRobot() const {
 }
 
 std::string UrConnection::controllerVersion() const {
+  const std::shared_lock links(links_);
   if (!rtde_) return {};
   const RtdeGetUrControlVersionReply& v = rtde_->controllerVersion();
   return std::to_string(v.major) + "." + std::to_string(v.minor) + "." + std::to_string(v.bugfix) + "." +
@@ -152,6 +184,7 @@ std::string UrConnection::controllerVersion() const {
 }
 
 DeviceResult UrConnection::bringUp(std::chrono::milliseconds timeout) {
+  const std::shared_lock links(links_);
   if (!connected()) return DeviceResult::failed(DeviceStatus::NotConnected, "not connected to the controller");
   const auto until = Clock::now() + timeout;
   bool powered = false, released = false;
@@ -189,6 +222,7 @@ DeviceResult UrConnection::bringUp(std::chrono::milliseconds timeout) {
 }
 
 DeviceResult UrConnection::unlockProtectiveStop() {
+  const std::shared_lock links(links_);
   if (!connected()) return DeviceResult::failed(DeviceStatus::NotConnected, "not connected to the controller");
   (void)dashboard_->closeSafetyPopup();
   const DashboardAction a = dashboard_->unlockProtectiveStop();

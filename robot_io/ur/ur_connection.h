@@ -5,13 +5,15 @@
 // link stays lost until reconnect() is asked for (the operator's Acknowledge).
 //
 // Threading: connect(), reconnect() and disconnect() from one thread at a time; the rest from
-// any thread.
+// any thread, also while a reconnect replaces the links (a lock shared by the readers and held
+// alone by the reconnect; latest() never waits for it, so the GUI's state reads never block).
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <shared_mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +26,7 @@
 namespace busboy {
 
 class RtdeClient;
+class RtdeDataPackage;
 class PrimaryClient;
 class DashboardClient;
 
@@ -70,8 +73,15 @@ class UrConnection {
   bool lost() const;
   std::string lostReason() const;
 
-  RtdeClient& rtde() { return *rtde_; }
-  const RtdeClient& rtde() const { return *rtde_; }
+  // RTDE's newest data package and when it came; nullopt before the first, when not connected,
+  // or while a reconnect is under way.
+  struct Sample {
+    std::shared_ptr<const RtdeDataPackage> package;
+    std::chrono::steady_clock::time_point at;
+  };
+  std::optional<Sample> latest() const;
+  // The speed slider over RTDE's inputs, (0, 1].
+  NetResult setSpeedSlider(double fraction);
   NetResult sendScript(const std::string& program);
   // The controller's messages since the last call (runtime exceptions, program started and
   // stopped), also written to the log.
@@ -93,8 +103,10 @@ class UrConnection {
 
  private:
   NetResult connectAll();
+  void disconnectLocked();
 
   UrConnectionOptions options_;
+  mutable std::shared_mutex links_;  // guards the three pointers below
   std::unique_ptr<RtdeClient> rtde_;
   std::unique_ptr<PrimaryClient> secondary_;
   std::unique_ptr<DashboardClient> dashboard_;

@@ -17,3 +17,6 @@ target_link_libraries(bench_history PRIVATE busboy::widgets busboy::history benc
 # RTDE: one typical output data package parsed against its recipe (target: at most 1 us).
 add_executable(bench_rtde bench_rtde.cpp)
 target_link_libraries(bench_rtde PRIVATE busboy::robot_io benchmark::benchmark busboy_warnings)
+# The UR driver against the emulator in real time: command-to-motion latency, the 500 Hz stream.
+add_executable(bench_ursim bench_ursim.cpp)
+target_link_libraries(bench_ursim PRIVATE busboy::robot_io benchmark::benchmark busboy_warnings)

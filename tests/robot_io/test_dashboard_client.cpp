@@ -15,12 +15,15 @@
 #include <gtest/gtest.h>
 
 #include "emulator/dashboard_server.h"
+#include "fake_peer.h"
 #include "net/tcp.h"
 
 namespace busboy {
 namespace {
 
 using ::testing::HasSubstr;
+using test::FakePeer;
+using test::holdOpen;
 using namespace std::chrono_literals;
 
 // The emulator's side: a view the test sets, the outcome the next action gets, what was asked.
@@ -55,36 +58,6 @@ struct Cell {
   std::vector<DashboardRequest> acted;
   DashboardServer server;
 };
-
-// A peer on a free loopback port that accepts one client and runs `script` on it (a server no
-// emulator would be); the script must return soon once `stop` is set.
-class FakePeer {
- public:
-  using Script = std::function<void(TcpConnection&, const std::atomic<bool>& stop)>;
-  explicit FakePeer(Script script)
-      : thread_([this, s = std::move(script)] {
-          if (std::optional<TcpConnection> c = listener_.accept(5s)) s(*c, stop_);
-        }) {}
-  FakePeer(const FakePeer&) = delete;
-  FakePeer& operator=(const FakePeer&) = delete;
-  FakePeer(FakePeer&&) = delete;
-  FakePeer& operator=(FakePeer&&) = delete;
-  ~FakePeer() {
-    stop_ = true;
-    thread_.join();
-  }
-  std::uint16_t port() const { return listener_.port(); }
-
- private:
-  TcpListener listener_{0};
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
-
-// Keeps the connection open until told to stop (at most 5 s).
-void holdOpen(const std::atomic<bool>& stop) {
-  for (int i = 0; i < 500 && !stop; ++i) std::this_thread::sleep_for(10ms);
-}
 
 TEST(DashboardClient, ConnectsAndAnswersEveryQuery) {
   Cell cell;
@@ -330,6 +303,20 @@ TEST(DashboardClient, CallsFromSeveralThreadsEachGetTheirOwnReply) {
   }
   for (std::thread& th : threads) th.join();
   EXPECT_EQ(wrong.load(), 0);
+}
+
+TEST(DashboardServer, ServesSeveralClientsAtOnce) {
+  // The console stays connected while an operator's terminal injects a fault.
+  Cell cell;
+  DashboardClient console, terminal;
+  ASSERT_TRUE(console.connect("127.0.0.1", cell.server.port(), 2s).ok());
+  ASSERT_TRUE(terminal.connect("127.0.0.1", cell.server.port(), 2s).ok());
+  const DashboardResult<std::string> injected = terminal.send("busboy protective_stop");
+  ASSERT_TRUE(injected.ok()) << injected.net.message;
+  const DashboardResult<UrSafetyMode> seen = console.safetyMode();
+  ASSERT_TRUE(seen.ok()) << seen.net.message;
+  EXPECT_EQ(*seen.value, UrSafetyMode::ProtectiveStop);
+  EXPECT_EQ(cell.server.clientsServed(), 2u);
 }
 
 }  // namespace

@@ -18,24 +18,19 @@
 #include <gtest/gtest.h>
 
 #include "emulator/primary_server.h"
+#include "fake_peer.h"
 #include "net/tcp.h"
+#include "waits.h"
 
 namespace busboy {
 namespace {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using test::eventually;
+using test::FakePeer;
+using test::holdOpen;
 using namespace std::chrono_literals;
-
-// Waits (at most 5 s) until `done` holds.
-template <typename F>
-bool eventually(F&& done) {
-  for (int i = 0; i < 500; ++i) {
-    if (done()) return true;
-    std::this_thread::sleep_for(10ms);
-  }
-  return done();
-}
 
 RobotModeData someMode() {
   RobotModeData m;
@@ -104,35 +99,6 @@ struct Controller {
   std::vector<std::string> programs;
   PrimaryServer server;
 };
-
-// A peer on a free loopback port that accepts one client and runs `script` on it (a controller
-// the emulator would never be); the script must return soon once `stop` is set.
-class FakePeer {
- public:
-  using Script = std::function<void(TcpConnection&, const std::atomic<bool>& stop)>;
-  explicit FakePeer(Script script)
-      : thread_([this, s = std::move(script)] {
-          if (std::optional<TcpConnection> c = listener_.accept(5s)) s(*c, stop_);
-        }) {}
-  FakePeer(const FakePeer&) = delete;
-  FakePeer& operator=(const FakePeer&) = delete;
-  FakePeer(FakePeer&&) = delete;
-  FakePeer& operator=(FakePeer&&) = delete;
-  ~FakePeer() {
-    stop_ = true;
-    thread_.join();
-  }
-  std::uint16_t port() const { return listener_.port(); }
-
- private:
-  TcpListener listener_{0};
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
-
-void holdOpen(const std::atomic<bool>& stop) {
-  for (int i = 0; i < 500 && !stop; ++i) std::this_thread::sleep_for(10ms);
-}
 
 TEST(PrimaryClient, ReceivesTheVersionAndTheStateValues) {
   PrimaryServer::Options o{0};

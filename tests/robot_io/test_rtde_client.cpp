@@ -13,22 +13,14 @@
 #include "emulator/rtde_server.h"
 #include "rtde/rtde_setup.h"
 #include "rtde/rtde_stream_reader.h"
+#include "waits.h"
 
 namespace busboy {
 namespace {
 
 using ::testing::HasSubstr;
+using test::eventually;
 using namespace std::chrono_literals;
-
-// Waits (at most 5 s) until `done` holds.
-template <typename F>
-bool eventually(F&& done) {
-  for (int i = 0; i < 500; ++i) {
-    if (done()) return true;
-    std::this_thread::sleep_for(10ms);
-  }
-  return done();
-}
 
 struct Controller {
   explicit Controller(RtdeGetUrControlVersionReply version = {5, 12, 2, 0})

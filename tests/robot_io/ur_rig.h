@@ -6,13 +6,14 @@
 
 #include <chrono>
 #include <memory>
-#include <thread>
+#include <utility>
 
 #include "emulator/ursim.h"
 #include "execution/cell_motion.h"
 #include "ur/ur_arm.h"
 #include "ur/ur_calibration.h"
 #include "ur/ur_connection.h"
+#include "waits.h"
 
 namespace busboy::test {
 
@@ -30,14 +31,10 @@ inline UrConnectionOptions connectionTo(const Ursim& sim) {
   return o;
 }
 
-// Waits (at most 10 s) until `done` holds.
+// Waits (at most 10 s) until `done` holds: the arm's moves take longer than eventually's 5 s.
 template <typename F>
 bool within10s(F&& done) {
-  for (int i = 0; i < 1000; ++i) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return done();
+  return eventually(std::forward<F>(done), std::chrono::seconds(10));
 }
 
 struct UrRig {

@@ -47,3 +47,16 @@ foreach(test tableShowsTheRuns aFilterNarrowsTheTable chartsHaveTheirSeriesAndHo
   add_test(NAME HistoryDock.${test} COMMAND history_dock_tests ${test})
   set_tests_properties(HistoryDock.${test} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=;XDG_RUNTIME_DIR=/tmp")
 endforeach()
+
+# The console on a UR controller (busboy's emulator on loopback), offscreen (QtTest): a whole
+# clearing over the real protocols, a protective stop and a dropped connection.
+add_executable(console_robot_tests test_console_robot.cpp)
+set_target_properties(console_robot_tests PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_include_directories(console_robot_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(console_robot_tests PRIVATE busboy_console_app busboy::widgets busboy::runlog busboy::robot_io Qt5::Test
+                      busboy_warnings)
+foreach(test tier1ClearsThroughTheEmulatorAsInTheSimulatedCell aProtectiveStopPausesTheRunUntilAcknowledgeSendsTheUnlock
+        aDroppedConnectionFaultsTheRunAndLosesNoLoggedAction)
+  add_test(NAME ConsoleRobot.${test} COMMAND console_robot_tests ${test})
+  set_tests_properties(ConsoleRobot.${test} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=;XDG_RUNTIME_DIR=/tmp")
+endforeach()

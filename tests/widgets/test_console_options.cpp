@@ -74,5 +74,38 @@ TEST(ConsoleOptions, BadValuesAreNamed) {
   EXPECT_NE(error({"--frobnicate"}).find("frobnicate"), std::string::npos);
 }
 
+TEST(ConsoleOptions, ARobotStartsSlowOnTheControllersPorts) {
+  const ConsoleParse p = parse({"--robot", "192.168.1.10"});
+  ASSERT_FALSE(p.error.has_value()) << p.error->toStdString();
+  EXPECT_EQ(p.options.robot, std::string("192.168.1.10"));
+  EXPECT_DOUBLE_EQ(p.options.speed, 0.3);  // until the operator raises it
+  EXPECT_EQ(p.options.rtde_port, 30004);
+  EXPECT_EQ(p.options.secondary_port, 30002);
+  EXPECT_EQ(p.options.dashboard_port, 29999);
+  EXPECT_EQ(p.options.gripper_port, 63352);
+  EXPECT_FALSE(p.options.gripper_serial.has_value());
+  const ConsoleParse raised = parse({"--robot", "127.0.0.1", "--speed", "1", "--rtde-port", "40004", "--gripper-serial",
+                                     "/dev/ttyUSB0"});
+  ASSERT_FALSE(raised.error.has_value()) << raised.error->toStdString();
+  EXPECT_DOUBLE_EQ(raised.options.speed, 1.0);
+  EXPECT_EQ(raised.options.rtde_port, 40004);
+  EXPECT_EQ(raised.options.gripper_serial, std::string("/dev/ttyUSB0"));
+  EXPECT_DOUBLE_EQ(parse({}).options.speed, 1.0);  // the simulated cell
+}
+
+TEST(ConsoleOptions, BadRobotLinesSayWhatIsWrong) {
+  const auto error = [](QStringList args) {
+    const ConsoleParse p = parse(std::move(args));
+    return p.error ? p.error->toStdString() : std::string("(no error)");
+  };
+  EXPECT_EQ(error({"--robot", "ur5.local"}), "--robot: 'ur5.local' is not a dotted IPv4 address such as 192.168.1.10");
+  EXPECT_EQ(error({"--robot", "10.0.0.300"}), "--robot: '10.0.0.300' is not a dotted IPv4 address such as 192.168.1.10");
+  EXPECT_EQ(error({"--rtde-port", "40004"}), "--rtde-port needs --robot");
+  EXPECT_EQ(error({"--robot", "127.0.0.1", "--dashboard-port", "0"}), "--dashboard-port: '0' is not a port from 1 to 65535");
+  EXPECT_EQ(error({"--gripper-serial", "/dev/ttyUSB0"}), "--gripper-serial needs --robot");
+  EXPECT_EQ(error({"--robot", "127.0.0.1", "--gripper-serial", "/dev/ttyUSB0", "--gripper-port", "1"}),
+            "--gripper-serial and --gripper-port choose the gripper's link both; give one");
+}
+
 }  // namespace
 }  // namespace busboy
