@@ -46,6 +46,13 @@ target_link_libraries(busboy_bench_cli PUBLIC busboy_cli busboy::core PRIVATE bu
 add_executable(busboy-perception-bench perception_bench/main.cpp)
 target_link_libraries(busboy-perception-bench PRIVATE busboy_bench_cli busboy::twin busboy::core busboy_warnings)
 
+# busboy-frames: recordings imported from other software, and listed.
+add_library(busboy_frames_cli STATIC frames/frames_options.cpp)
+target_link_libraries(busboy_frames_cli PUBLIC busboy_cli PRIVATE busboy_warnings)
+
+add_executable(busboy-frames frames/main.cpp)
+target_link_libraries(busboy-frames PRIVATE busboy_frames_cli busboy::core busboy_warnings)
+
 # busboy-ursim, the UR controller emulator.
 add_library(busboy_ursim_cli STATIC ursim/ursim_options.cpp)
 target_link_libraries(busboy_ursim_cli PUBLIC busboy_cli busboy::robot_io PRIVATE busboy_warnings)

@@ -64,6 +64,12 @@ busboy_layer(devices
   SOURCES devices/devices.cpp
   PUBLIC busboy::model)
 
+# Recordings of a camera's frames and the cameras that write and play them.
+busboy_layer(recording
+  SOURCES recording/recording.cpp recording/recorded_camera.cpp recording/frame_import.cpp
+  PUBLIC busboy::devices busboy::perception
+  PRIVATE opencv_core opencv_imgcodecs opencv_imgproc)
+
 busboy_layer(execution
   SOURCES execution/action_executor.cpp execution/cell_motion.cpp execution/execution_control.cpp
   PUBLIC busboy::devices busboy::kinematics busboy::planning)
@@ -82,4 +88,4 @@ busboy_layer(sim
 # Everything above the core links the whole of it.
 add_library(busboy_core INTERFACE)
 add_library(busboy::core ALIAS busboy_core)
-target_link_libraries(busboy_core INTERFACE busboy::sim)
+target_link_libraries(busboy_core INTERFACE busboy::sim busboy::recording)

@@ -1,18 +1,22 @@
 #include "twin_cells.h"
 
+#include "recording/recorded_camera.h"
+
 namespace busboy {
 
 std::unique_ptr<SimulatedCell> perceivingTwinCell(CameraRig& rig, std::shared_ptr<const CellMotion> motion,
                                                   const KinematicTimeModel::Parameters& overheads,
                                                   const TableState& scene, std::uint64_t seed,
                                                   const OutcomeSimulator& simulator, const TwinCellOptions& twin) {
-  std::shared_ptr<TwinCamera> camera = rig.camera(mixSeed(seed, "observer"));
+  std::shared_ptr<TwinCamera> twin_camera = twin.camera ? nullptr : rig.camera(mixSeed(seed, "observer"));
+  std::shared_ptr<Camera> camera = twin.camera ? twin.camera : std::shared_ptr<Camera>(twin_camera);
+  if (!twin.record_to.empty()) camera = std::make_shared<RecordingCamera>(camera, twin.record_to);
   SimulatedCellOptions options;
   options.motion = std::move(motion);
   options.overheads = overheads;
   options.real_time_factor = twin.real_time_factor;
   options.camera = camera;
-  options.show = [camera](const TableState& truth) { camera->setTruth(truth); };
+  if (twin_camera) options.show = [twin_camera](const TableState& truth) { twin_camera->setTruth(truth); };
   options.record_world = twin.record_world;
   options.devices_arm = twin.arm;
   options.devices_gripper = twin.gripper;

@@ -3,6 +3,9 @@
 // run/table_perceiver.h), never from the simulator's truth.
 #pragma once
 
+#include <filesystem>
+#include <memory>
+
 #include <memory>
 
 #include "camera_rig.h"
@@ -19,6 +22,11 @@ struct TwinCellOptions {
   // the cell.
   Arm* arm = nullptr;
   Gripper* gripper = nullptr;
+  // A camera to see the table through instead of the rig's (a recording played back); the
+  // twin's world then only takes the actions' outcomes.
+  std::shared_ptr<Camera> camera;
+  // Also write every frame the cell perceives into a new recording in this folder.
+  std::filesystem::path record_to;
 };
 
 // One simulated cell on `scene` whose decisions come from what `rig`'s camera sees, its noise

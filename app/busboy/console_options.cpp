@@ -49,6 +49,8 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   const QCommandLineOption replay_step("replay-step", "With --replay: the action to show first, from 1 (default 1).", "N");
   const QCommandLineOption reset_layout("reset-layout", "Forget the saved window layout and start with the default one.");
   const QCommandLineOption dark("dark", "Start with the dark theme.");
+  const QCommandLineOption record("record", "Record every run's frames into a new folder in DIR (run-<UTC time>, the frame-folder format with an index), to play back with --camera recording:FOLDER or read with busboy-detect.", "DIR");
+  const QCommandLineOption camera("camera", "Where the table is seen: twin (the twin's D455, default) or recording:FOLDER (a recording played back from its first frame; give the table it was made on, e.g. the same --tier and --seed).", "twin|recording:FOLDER");
   const QCommandLineOption robot("robot", "Drive the UR controller at this IPv4 address (a real UR5 with its Robotiq 2F-85, or busboy-ursim at 127.0.0.1) instead of the simulated arm; the table is still the twin's. The speed then starts at 0.3 unless --speed says otherwise.", "HOST");
   const QCommandLineOption rtde_port("rtde-port", "With --robot: the controller's RTDE port (default 30004).", "N");
   const QCommandLineOption secondary_port("secondary-port", "With --robot: its secondary interface's port (default 30002).", "N");
@@ -56,7 +58,7 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   const QCommandLineOption gripper_port("gripper-port", "With --robot: the gripper URCap's socket port (default 63352).", "N");
   const QCommandLineOption gripper_serial("gripper-serial", "With --robot: drive the gripper over Modbus RTU on this serial device (a USB-RS485 adapter, e.g. /dev/ttyUSB0) instead of the URCap's socket.", "DEVICE");
   for (const QCommandLineOption& o : {help, version, offscreen, policy, tier, seed, scene, mode, speed, pace, bin_delay, drop_penalty,
-                                      noise, run, quit, db, no_db, screenshot, replay, replay_step, reset_layout, dark, robot,
+                                      noise, run, quit, db, no_db, screenshot, replay, replay_step, reset_layout, dark, record, camera, robot,
                                       rtde_port, secondary_port, dashboard_port, gripper_port, gripper_serial}) {
     p.addOption(o);
   }
@@ -177,6 +179,16 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   if (!port(rtde_port, o.rtde_port) || !port(secondary_port, o.secondary_port) ||
       !port(dashboard_port, o.dashboard_port) || !port(gripper_port, o.gripper_port)) {
     return out;
+  }
+  if (p.isSet(record)) o.record_dir = p.value(record);
+  if (p.isSet(camera)) {
+    const QString c = p.value(camera);
+    if (c.startsWith("recording:") && c.size() > 10) {
+      o.playback = c.mid(10);
+    } else if (c != "twin") {
+      return fail("--camera: '" + c + "' is not twin or recording:FOLDER");
+    }
+    if (o.playback && o.robot) return fail("--camera recording: plays a recording on the simulated cell; it contradicts --robot");
   }
   if (p.isSet(gripper_serial)) {
     if (!o.robot) return fail("--gripper-serial needs --robot");

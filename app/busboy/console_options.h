@@ -41,6 +41,8 @@ struct ConsoleOptions {
   std::uint16_t dashboard_port = 29999;
   std::uint16_t gripper_port = 63352;
   std::optional<std::string> gripper_serial;  // the gripper over Modbus RTU on this device
+  std::optional<QString> record_dir;  // every run's frames recorded into a folder here
+  std::optional<QString> playback;    // --camera recording:DIR
   bool reset_layout = false;
   bool dark = false;
 };

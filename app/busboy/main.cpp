@@ -109,6 +109,8 @@ int main(int argc, char** argv) {
   SimulatedStationOptions station;
   station.pace = o.pace;
   station.noise = o.noise;
+  if (o.record_dir) station.record_dir = o.record_dir->toStdString();
+  if (o.playback) station.playback = o.playback->toStdString();
   std::function<std::unique_ptr<Station>()> make_station = [station] { return std::make_unique<SimulatedStation>(station); };
   if (o.robot) {
     RobotStationOptions robot;
@@ -119,6 +121,7 @@ int main(int argc, char** argv) {
     robot.connection.ports.gripper = o.gripper_port;
     robot.noise = o.noise;
     if (o.gripper_serial) robot.gripper_serial = *o.gripper_serial;
+    robot.record_dir = station.record_dir;
     make_station = [robot] { return std::make_unique<RobotStation>(robot); };
   }
   RunEngine engine(EngineOptions{make_station, db});

@@ -33,7 +33,10 @@ RobotStation::RobotStation(RobotStationOptions options)
   arm_ = std::make_unique<UrArm>(*connection_, *calibrated_);
   std::unique_ptr<RobotiqLink> link;
   if (options_.gripper_serial.empty()) {
-    auto socket = RobotiqSocketLink::connect(c.host, c.ports.gripper);
+    // A second per request: the URCap answers in milliseconds, a loaded machine can be slower.
+    RobotiqSocketLinkOptions link_options;
+    link_options.timeout = std::chrono::milliseconds(1000);
+    auto socket = RobotiqSocketLink::connect(c.host, c.ports.gripper, link_options);
     if (!socket.result) {
       throw std::runtime_error("cannot reach the gripper on " + c.host + ":" + std::to_string(c.ports.gripper) + ": " +
                                socket.result.message);
@@ -67,8 +70,10 @@ std::string RobotStation::name() const {
 }
 
 std::unique_ptr<RunSession> RobotStation::open(const RunRequest& request) {
-  return openTwinSession(request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, 0.0, arm_.get(),
-                         gripper_.get());
+  return openTwinSession(request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, 0.0,
+                         SessionDevices{arm_.get(), gripper_.get(), nullptr,
+                                        options_.record_dir.empty() ? std::filesystem::path()
+                                                                    : newRecordingFolder(options_.record_dir)});
 }
 
 std::optional<Sighting> RobotStation::look(const TableState& scene) {

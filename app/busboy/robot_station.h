@@ -5,6 +5,7 @@
 // kinematics the planner and executor use are the robot's own calibration, read on connect.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -29,6 +30,7 @@ struct RobotStationOptions {
   // empty: over the URCap's socket on the controller.
   std::string gripper_serial;
   bool noise = true;        // the twin table's outcome and camera noise
+  std::filesystem::path record_dir;  // each run's frames recorded here (newRecordingFolder)
 };
 
 class RobotStation final : public Station {

@@ -1,10 +1,13 @@
 #include "simulated_station.h"
 
+#include <ctime>
 #include <stdexcept>
 
+#include "common/log.h"
 #include "common/rng.h"
 #include "perception/item_detector.h"
 #include "planning/policy.h"
+#include "recording/recorded_camera.h"
 #include "scenario/tiers.h"
 #include "sim/evaluation.h"
 #include "sim/outcome_simulator.h"
@@ -19,7 +22,7 @@ class SimulatedSession final : public RunSession {
  public:
   SimulatedSession(const RunRequest& request, const PlanningModel& model, std::shared_ptr<const CellMotion> motion,
                    std::shared_ptr<const TimeModel> time, CameraRig& rig, const NoiseModel& noise, double pace,
-                   Arm* arm, Gripper* gripper)
+                   const SessionDevices& devices)
       : time_(std::move(time)),
         cost_(*time_, model, noise, request.drop_penalty_s),
         simulator_(model, noise),
@@ -30,7 +33,7 @@ class SimulatedSession final : public RunSession {
     KinematicTimeModel::Parameters overheads;
     overheads.bin_delay_s = request.bin_delay_s;
     cell_ = perceivingTwinCell(rig, std::move(motion), overheads, request.scene, seed_, simulator_,
-                               TwinCellOptions{pace, true, arm, gripper});
+                               TwinCellOptions{pace, true, devices.arm, devices.gripper, devices.camera, devices.record_to});
     settings_.mode = request.mode;
     settings_.seed = seed_;
     settings_.rules = &model;
@@ -61,11 +64,22 @@ class SimulatedSession final : public RunSession {
 
 std::unique_ptr<RunSession> openTwinSession(const RunRequest& request, const PlanningModel& model,
                                             std::shared_ptr<const CellMotion> motion, std::shared_ptr<const TimeModel> time,
-                                            CameraRig& rig, const NoiseModel& noise, double pace, Arm* arm,
-                                            Gripper* gripper) {
+                                            CameraRig& rig, const NoiseModel& noise, double pace,
+                                            const SessionDevices& devices) {
   if (request.scene.empty()) throw std::invalid_argument("the table is empty: there is nothing to clear");
-  return std::make_unique<SimulatedSession>(request, model, std::move(motion), std::move(time), rig, noise, pace, arm,
-                                            gripper);
+  return std::make_unique<SimulatedSession>(request, model, std::move(motion), std::move(time), rig, noise, pace,
+                                            devices);
+}
+
+std::filesystem::path newRecordingFolder(const std::filesystem::path& dir) {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "run-%Y%m%d-%H%M%S", &utc);
+  std::filesystem::path folder = dir / stamp;
+  for (int n = 2; std::filesystem::exists(folder); ++n) folder = dir / (std::string(stamp) + "-" + std::to_string(n));
+  return folder;
 }
 
 SimulatedStation::SimulatedStation(SimulatedStationOptions options)
@@ -80,12 +94,14 @@ SimulatedStation::SimulatedStation(SimulatedStationOptions options)
   rig.noise = options_.noise;
   rig_ = std::make_unique<CameraRig>(rig, model_.cell);
   models_ = std::make_unique<KinematicTimeModels>(motion_);
+  if (!options_.playback.empty()) (void)RecordedCamera(options_.playback);  // refused now, not mid-run
 }
 
 SimulatedStation::~SimulatedStation() = default;
 
 std::string SimulatedStation::name() const {
-  return "simulated cell (twin: " + motion_->robot().parameters().name + ", Robotiq 2F-85, D455" +
+  return "simulated cell (twin: " + motion_->robot().parameters().name + ", Robotiq 2F-85, " +
+         (options_.playback.empty() ? std::string("D455") : "the recording " + options_.playback.string()) +
          (options_.noise ? "" : ", noise off") + ")";
 }
 
@@ -94,19 +110,27 @@ std::uint64_t SimulatedStation::episodeSeed(const RunRequest& request) {
 }
 
 std::unique_ptr<RunSession> SimulatedStation::open(const RunRequest& request) {
-  return openTwinSession(request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, options_.pace);
+  SessionDevices devices;
+  // A recording plays from its first frame for every run.
+  if (!options_.playback.empty()) devices.camera = std::make_shared<RecordedCamera>(options_.playback);
+  if (!options_.record_dir.empty()) {
+    devices.record_to = newRecordingFolder(options_.record_dir);
+    log(LogLevel::Info, "recording this run's frames into " + devices.record_to.string());
+  }
+  return openTwinSession(request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, options_.pace, devices);
 }
 
 std::optional<Sighting> SimulatedStation::look(const TableState& scene) {
-  return lookThroughRig(*rig_, model_.cell, scene, ++looks_);
+  if (options_.playback.empty()) return lookThroughRig(*rig_, model_.cell, scene, ++looks_);
+  // What the recording shows first: the table a run from it starts on.
+  auto frame = std::make_shared<RgbdFrame>();
+  if (!RecordedCamera(options_.playback).capture(*frame, std::chrono::milliseconds(1000))) return std::nullopt;
+  return sightingOf(std::move(frame), model_.cell);
 }
 
 std::shared_ptr<const TimeModel> SimulatedStation::timeModel(double bin_delay_s) const { return models_->get(bin_delay_s); }
 
-Sighting lookThroughRig(CameraRig& rig, const CellParameters& cell, const TableState& scene, std::uint64_t index) {
-  Rng rng(mixSeed(index, "console look"));
-  auto frame = std::make_shared<RgbdFrame>(rig.shoot(scene, rng));
-  frame->captured_at = std::chrono::steady_clock::now();
+Sighting sightingOf(std::shared_ptr<RgbdFrame> frame, const CellParameters& cell) {
   auto detection = std::make_shared<Detection>(detectItems(*frame, cell));
   nameByKind(*detection);
   Sighting s;
@@ -114,6 +138,13 @@ Sighting lookThroughRig(CameraRig& rig, const CellParameters& cell, const TableS
   s.frame = std::move(frame);
   s.detection = std::move(detection);
   return s;
+}
+
+Sighting lookThroughRig(CameraRig& rig, const CellParameters& cell, const TableState& scene, std::uint64_t index) {
+  Rng rng(mixSeed(index, "console look"));
+  auto frame = std::make_shared<RgbdFrame>(rig.shoot(scene, rng));
+  frame->captured_at = std::chrono::steady_clock::now();
+  return sightingOf(std::move(frame), cell);
 }
 
 std::shared_ptr<const TimeModel> KinematicTimeModels::get(double bin_delay_s) const {

@@ -26,7 +26,14 @@ struct SimulatedStationOptions {
   // Wall-clock seconds per simulated second of arm motion: 1 real time, 0 as fast as possible.
   double pace = 1.0;
   bool noise = true;  // the outcome noise (slips, drops) and the camera's
+  // Each run's frames recorded into a new folder here (run-<UTC time>); empty: not recorded.
+  std::filesystem::path record_dir;
+  // The table seen through this recording, played back, instead of the twin's camera.
+  std::filesystem::path playback;
 };
+
+// The folder a run started now is recorded into: `dir`/run-YYYYMMDD-HHMMSS (a suffix when taken).
+std::filesystem::path newRecordingFolder(const std::filesystem::path& dir);
 
 // The kinematic time models of a cell's motion, one per bin delay, made once each. Thread-safe.
 class KinematicTimeModels {
@@ -40,16 +47,28 @@ class KinematicTimeModels {
   mutable std::map<double, std::shared_ptr<const TimeModel>> models_;
 };
 
+// A frame detected in the cell, items named by kind.
+Sighting sightingOf(std::shared_ptr<RgbdFrame> frame, const CellParameters& cell);
 // The twin camera's look at `scene` (the `index`th look: its noise seed), detected in the cell.
 Sighting lookThroughRig(CameraRig& rig, const CellParameters& cell, const TableState& scene, std::uint64_t index);
 
+// What a twin session's cell uses besides the twin: a controller's arm and gripper (both or
+// neither), a camera instead of the twin's (a recording played back), and where to record what
+// the cell perceives (empty: nowhere).
+struct SessionDevices {
+  Arm* arm = nullptr;
+  Gripper* gripper = nullptr;
+  std::shared_ptr<Camera> camera;
+  std::filesystem::path record_to;
+};
+
 // One run's session on the twin's table (its camera, the outcome simulator, the policy), with the
-// actions carried out by `arm` and `gripper` when given (a controller's), else by the twin's own
+// actions carried out by the devices' arm and gripper when given, else by the twin's own
 // simulated devices paced by `pace`. Throws std::invalid_argument for an empty table.
 std::unique_ptr<RunSession> openTwinSession(const RunRequest& request, const PlanningModel& model,
                                             std::shared_ptr<const CellMotion> motion, std::shared_ptr<const TimeModel> time,
-                                            CameraRig& rig, const NoiseModel& noise, double pace, Arm* arm = nullptr,
-                                            Gripper* gripper = nullptr);
+                                            CameraRig& rig, const NoiseModel& noise, double pace,
+                                            const SessionDevices& devices = {});
 
 class SimulatedStation final : public Station {
  public:

@@ -13,9 +13,9 @@ busboy_add_gtest(app_cli_tests test_command_line.cpp test_value_readers.cpp test
                  test_bench_options.cpp test_render_options.cpp)
 target_link_libraries(app_cli_tests PRIVATE busboy_cli busboy_detect_cli busboy_bench_cli busboy_render_cli)
 
-# busboy-ursim's command line.
-busboy_add_gtest(app_ursim_tests test_ursim_options.cpp)
-target_link_libraries(app_ursim_tests PRIVATE busboy_ursim_cli)
+# busboy-ursim's and busboy-frames' command lines.
+busboy_add_gtest(app_tools_tests test_ursim_options.cpp test_frames_options.cpp)
+target_link_libraries(app_tools_tests PRIVATE busboy_ursim_cli busboy_frames_cli)
 
 # The busboy-eval executable end to end: exit codes, messages, files written.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_cli.cmake)

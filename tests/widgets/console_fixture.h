@@ -15,9 +15,9 @@
 namespace busboy::test {
 
 struct Console {
-  explicit Console(const QTemporaryDir& dir, double pace = 0.0, bool reset_layout = false) {
-    SimulatedStationOptions station;
-    station.pace = pace;
+  explicit Console(const QTemporaryDir& dir, double pace = 0.0, bool reset_layout = false)
+      : Console(dir, stationPaced(pace), reset_layout) {}
+  Console(const QTemporaryDir& dir, SimulatedStationOptions station, bool reset_layout = false) {
     db = dir.filePath("runs.sqlite").toStdString();
     engine = std::make_unique<RunEngine>(EngineOptions{[station] { return std::make_unique<SimulatedStation>(station); }, db});
     window = std::make_unique<MainWindow>(*engine, WindowOptions{dir.filePath("busboy.ini"), reset_layout, {}});
@@ -33,6 +33,11 @@ struct Console {
     engine.reset();
   }
 
+  static SimulatedStationOptions stationPaced(double pace) {
+    SimulatedStationOptions station;
+    station.pace = pace;
+    return station;
+  }
   RunState state() const {
     const std::optional<RunSnapshot> s = engine->snapshot();
     return s ? s->state : RunState::Idle;

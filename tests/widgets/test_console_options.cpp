@@ -107,5 +107,21 @@ TEST(ConsoleOptions, BadRobotLinesSayWhatIsWrong) {
             "--gripper-serial and --gripper-port choose the gripper's link both; give one");
 }
 
+TEST(ConsoleOptions, RecordAndPlayBack) {
+  const ConsoleParse p = parse({"--record", "recs", "--camera", "recording:recs/run-1"});
+  ASSERT_FALSE(p.error.has_value()) << p.error->toStdString();
+  EXPECT_EQ(p.options.record_dir, QString("recs"));
+  EXPECT_EQ(p.options.playback, QString("recs/run-1"));
+  EXPECT_FALSE(parse({"--camera", "twin"}).options.playback.has_value());
+  const auto error = [](QStringList args) {
+    const ConsoleParse r = parse(std::move(args));
+    return r.error ? r.error->toStdString() : std::string("(no error)");
+  };
+  EXPECT_EQ(error({"--camera", "d455"}), "--camera: 'd455' is not twin or recording:FOLDER");
+  EXPECT_EQ(error({"--camera", "recording:"}), "--camera: 'recording:' is not twin or recording:FOLDER");
+  EXPECT_EQ(error({"--robot", "127.0.0.1", "--camera", "recording:r"}),
+            "--camera recording: plays a recording on the simulated cell; it contradicts --robot");
+}
+
 }  // namespace
 }  // namespace busboy

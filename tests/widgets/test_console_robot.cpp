@@ -74,7 +74,9 @@ class ConsoleRobotTest : public QObject {
       RobotConsole c(dir);
       QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
       c.start("pull");
-      QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 3 * kWaitMs);
+      // A fault (none is injected) would wait for an operator: say which, rather than wait.
+      QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1 || c.state() == RunState::Faulted, 3 * kWaitMs);
+      QVERIFY2(ended.count() == 1, qPrintable("the run faulted: " + c.window->banner()->text()));
       through = *c.engine->lastResult();
       QVERIFY(c.window->indicators()->text().contains("running", Qt::CaseInsensitive));
       QVERIFY(c.sim.controller().movesStarted() > 4 * through.actions);  // every action was moves on the controller

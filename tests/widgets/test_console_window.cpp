@@ -6,6 +6,7 @@
 #include <QSignalSpy>
 
 #include "console_fixture.h"
+#include "recording/recording.h"
 #include "kinematics/urdf_robot.h"
 #include "run_log.h"
 #include "sim/evaluation.h"
@@ -260,6 +261,43 @@ class ConsoleWindowTest : public QObject {
     startRun(c, RunMode::Auto);
     QTRY_VERIFY_WITH_TIMEOUT(twin->canvas()->image() != before, kWaitMs);
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == RunState::Done, kWaitMs);
+  }
+
+  void aRecordedRunPlaysBackToTheSameClearing() {
+    QTemporaryDir dir;
+    const std::filesystem::path recordings = dir.filePath("recordings").toStdString();
+    RunMetrics recorded;
+    {
+      SimulatedStationOptions station;
+      station.pace = 0.0;
+      station.record_dir = recordings;
+      Console c(dir, station);
+      QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+      startRun(c, RunMode::Auto);
+      QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
+      recorded = *c.engine->lastResult();
+      QVERIFY(recorded.cleared);
+    }
+    std::vector<std::filesystem::path> runs;
+    for (const auto& entry : std::filesystem::directory_iterator(recordings)) runs.push_back(entry.path());
+    QCOMPARE(runs.size(), std::size_t{1});
+    const RecordingIndex index = readRecording(runs.front());
+    QVERIFY2(index.frames.size() > static_cast<std::size_t>(recorded.actions), "a frame for every decision");
+
+    // The same table, policy and seed, seen through the recording instead of the twin's camera.
+    QTemporaryDir again;
+    SimulatedStationOptions station;
+    station.pace = 0.0;
+    station.playback = runs.front();
+    Console c(again, station);
+    QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+    startRun(c, RunMode::Auto);
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
+    const RunMetrics played = *c.engine->lastResult();
+    QVERIFY(played.cleared);
+    QCOMPARE(played.actions, recorded.actions);
+    QCOMPARE(played.trips, recorded.trips);
+    QCOMPARE(played.opt, recorded.opt);
   }
 
   void executableWritesItsScreenshotAndMetrics() {
