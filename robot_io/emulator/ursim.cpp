@@ -71,12 +71,11 @@ constexpr const char* kHelp =
 Ursim::Ursim(UrsimOptions options) : options_(std::move(options)) {
   controller_ = std::make_unique<EmulatedController>(options_.controller);
   gripper_ = std::make_unique<EmulatedGripper>(EmulatedGripper::Options{options_.controller.time_scale});
-  const double rate = options_.controller.arm == "ur5e" ? 500.0 : 500.0 / 4.0;
-  RtdeGetUrControlVersionReply version = options_.controller.arm == "ur5e" ? RtdeGetUrControlVersionReply{5, 12, 2, 0}
-                                                                           : RtdeGetUrControlVersionReply{3, 15, 8, 0};
-  // A CB3 runs RTDE at 125 Hz; the emulated CB3 UR5 streams at the e-Series' 500 Hz when its
-  // control period is 2 ms, as most test rigs want the fast rate.
-  const double max_frequency = options_.controller.control_period <= 0.002 + 1e-9 ? 500.0 : rate;
+  const bool e_series = options_.controller.arm == "ur5e";
+  const RtdeGetUrControlVersionReply version = e_series ? RtdeGetUrControlVersionReply{5, 12, 2, 0}
+                                                        : RtdeGetUrControlVersionReply{3, 15, 8, 0};
+  // The rate a real controller of that generation streams at: a CB3's 125 Hz, an e-Series' 500 Hz.
+  const double max_frequency = e_series ? 500.0 : 125.0;
   rtde_ = std::make_unique<RtdeServer>(
       RtdeServer::Options{options_.ports.rtde, options_.address, version, max_frequency},
       [this](const std::string& name) { return output(controller_->snapshot(), name); },

@@ -52,7 +52,6 @@ class UrArm final : public Arm {
   double lastStartLatency() const { return last_latency_.load(); }
 
  private:
-  enum class Check { Joints, Pose };
   DeviceResult run(const std::string& program, std::int32_t id, const JointVector* joints,
                    const Eigen::Isometry3d* pose, double expected_s, std::stop_token stop);
   DeviceResult ready() const;
