@@ -3,7 +3,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 # What every tool's options share: CLI11 reads the line, the project words what is wrong. CLI11 is
 # only included by cli/command_line.cpp, so it stays a private dependency.
-add_library(busboy_cli STATIC cli/command_line.cpp cli/value_readers.cpp)
+add_library(busboy_cli STATIC cli/cell_option.cpp cli/command_line.cpp cli/value_readers.cpp)
 target_include_directories(busboy_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(busboy_cli PUBLIC busboy::core PRIVATE CLI11::CLI11 busboy_warnings)
 
@@ -41,7 +41,7 @@ target_link_libraries(busboy-detect PRIVATE busboy_detect_cli busboy::console bu
                       opencv_imgproc busboy_warnings)
 
 add_library(busboy_bench_cli STATIC perception_bench/bench_options.cpp)
-target_link_libraries(busboy_bench_cli PUBLIC busboy_cli busboy::core PRIVATE busboy_warnings)
+target_link_libraries(busboy_bench_cli PUBLIC busboy_cli busboy::core PRIVATE busboy::twin busboy_warnings)
 
 add_executable(busboy-perception-bench perception_bench/main.cpp)
 target_link_libraries(busboy-perception-bench PRIVATE busboy_bench_cli busboy::twin busboy::core busboy_warnings)
@@ -63,7 +63,7 @@ target_link_libraries(busboy-ursim PRIVATE busboy_ursim_cli busboy::robot_io bus
 # busboy, the operator console: the window (widgets/) on the simulated station.
 add_library(busboy_console_app STATIC busboy/console_options.cpp busboy/simulated_station.cpp busboy/robot_station.cpp)
 target_include_directories(busboy_console_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/busboy)
-target_link_libraries(busboy_console_app PUBLIC busboy::console busboy::twin busboy::robot_io busboy::core Qt5::Core
+target_link_libraries(busboy_console_app PUBLIC busboy_cli busboy::console busboy::twin busboy::robot_io busboy::core Qt5::Core
                       PRIVATE busboy_warnings)
 
 add_executable(busboy busboy/main.cpp)

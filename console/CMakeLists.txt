@@ -3,6 +3,7 @@
 # (widgets/) are thin over it.
 add_library(busboy_console STATIC
   camera_overlay.cpp
+  cell_calibration.cpp
   device_report.cpp
   log_book.cpp
   orbit_view.cpp

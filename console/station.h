@@ -14,7 +14,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Core>
+
+#include "calibration/charuco_board.h"
+#include "common/result.h"
 #include "devices/devices.h"
+#include "model/camera_frame.h"
+#include "model/cell_file.h"
 #include "model/joints.h"
 #include "planning/planning_model.h"
 #include "run/cell.h"
@@ -77,6 +83,24 @@ class Station {
   virtual std::optional<Sighting> look(const TableState& scene) = 0;
   // The time model that the run's policy is priced with, for "Before choosing". Thread-safe.
   virtual std::shared_ptr<const TimeModel> timeModel(double bin_delay_s) const = 0;
+
+  // The calibration dock's needs (console/cell_calibration.h), each on the engine thread. A
+  // station that cannot do one refuses it with the reason.
+  // The cell this station stands for: its cell file (--cell), else the design's cell. The dock
+  // compares a calibration with it and saves the calibration into a copy of it.
+  virtual CellFile cellFile() const { return defaultCellFile(); }
+  // The board the cell is calibrated with, board_to_table where its printed face lies.
+  virtual CharucoBoardSpec calibrationBoard() const { return CharucoBoardSpec{}; }
+  // One frame of the table with calibrationBoard() lying on it (step 1): the simulated cell lays
+  // it on the twin's table for the frame; a real camera sees the board the operator laid.
+  virtual Result<RgbdFrame> boardFrame() { return Result<RgbdFrame>::refused("this station cannot take a frame of the board"); }
+  // The tool centre point's position in the robot's base frame (m) while it rests on
+  // `point_in_table` (step 2): the simulated arm moves there; a real arm is where the operator
+  // jogged it, and `point_in_table` only says where that should be.
+  virtual Result<Eigen::Vector3d> touchPoint(const Eigen::Vector3d& point_in_table) {
+    (void)point_in_table;
+    return Result<Eigen::Vector3d>::refused("this station cannot read its tool centre point");
+  }
 };
 
 }  // namespace busboy

@@ -27,7 +27,7 @@ busboy_layer(common
   PRIVATE Threads::Threads)
 
 busboy_layer(model
-  SOURCES model/camera_frame.cpp model/cell_parameters.cpp model/footprint.cpp model/scene_file.cpp
+  SOURCES model/camera_frame.cpp model/cell_file.cpp model/cell_file_checks.cpp model/cell_parameters.cpp model/footprint.cpp model/scene_file.cpp
           model/scene_validation.cpp model/stack_geometry.cpp model/table_state.cpp model/tableware.cpp
           model/vec.cpp
   PUBLIC busboy::common nlohmann_json::nlohmann_json Eigen3::Eigen)
@@ -37,7 +37,7 @@ busboy_layer(scenario
   PUBLIC busboy::model)
 
 busboy_layer(kinematics
-  SOURCES kinematics/inverse_kinematics.cpp kinematics/moves.cpp kinematics/robot_model.cpp
+  SOURCES kinematics/cell_robot.cpp kinematics/dh_from_chain.cpp kinematics/inverse_kinematics.cpp kinematics/moves.cpp kinematics/robot_model.cpp
           kinematics/trapezoid.cpp kinematics/ur_parameters.cpp kinematics/urdf_robot.cpp
   PUBLIC busboy::model
   PRIVATE urdfdom::urdfdom_model Threads::Threads)
@@ -54,7 +54,7 @@ busboy_layer(planning
 
 busboy_layer(perception
   SOURCES perception/circle_fit.cpp perception/detection_score.cpp perception/dish_finder.cpp
-          perception/detection_file.cpp perception/height_map.cpp perception/item_detector.cpp perception/rgbd_frame.cpp
+          perception/detection_file.cpp perception/height_map.cpp perception/item_detector.cpp perception/metal_pixels.cpp perception/rgbd_frame.cpp
           perception/tracker.cpp perception/utensil_finder.cpp perception/utensil_pixels.cpp
           perception/utensil_shape.cpp
   PUBLIC busboy::model
@@ -85,7 +85,13 @@ busboy_layer(sim
   PUBLIC busboy::run busboy::scenario
   PRIVATE Threads::Threads)
 
+# The cell's calibration: the camera from a ChArUco board on the table, the robot from touched points.
+busboy_layer(calibration
+  SOURCES calibration/camera_calibration.cpp calibration/charuco_board.cpp calibration/robot_table_fit.cpp
+  PUBLIC busboy::model busboy::kinematics
+  PRIVATE opencv_core opencv_imgproc opencv_aruco opencv_calib3d)
+
 # Everything above the core links the whole of it.
 add_library(busboy_core INTERFACE)
 add_library(busboy::core ALIAS busboy_core)
-target_link_libraries(busboy_core INTERFACE busboy::sim busboy::recording)
+target_link_libraries(busboy_core INTERFACE busboy::sim busboy::recording busboy::calibration)

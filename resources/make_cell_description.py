@@ -168,10 +168,28 @@ def arch(x, half_length=0.085, rise=0.012):
     return rise * (1 - (x / half_length) ** 2)
 
 
+def flat(x):
+    """A utensil that lies flat: its underside on the table all along (3 mm high)."""
+    return 0.0
+
+
+def neck_rise(x, half_length=0.085, neck=0.035, rise=0.012):
+    """A utensil whose handle lies on the table and rises at the neck, its head resting on its tip."""
+    if x <= neck:
+        t = (x + half_length) / (neck + half_length)
+        return rise * t ** 3
+    return rise * (half_length - x) / (half_length - neck)
+
+
+# The underside profiles of real cutlery (highest point 0.015, 0.003 and about 0.015 at the neck).
+PROFILES = {"": arch, "_flat": flat, "_neck": neck_rise}
+profile = arch
+
+
 def extrude(polygon, thickness=0.003):
-    """A convex outline [(x, y), ...] (counter-clockwise) as a slab following the arch."""
+    """A convex outline [(x, y), ...] (counter-clockwise) as a slab following the current profile."""
     n = len(polygon)
-    verts = [[x, y, arch(x)] for x, y in polygon] + [[x, y, arch(x) + thickness] for x, y in polygon]
+    verts = [[x, y, profile(x)] for x, y in polygon] + [[x, y, profile(x) + thickness] for x, y in polygon]
     faces = [(0, k + 1, k) for k in range(1, n - 1)] + [(n, n + k, n + k + 1) for k in range(1, n - 1)]
     for k in range(n):
         k2 = (k + 1) % n
@@ -193,13 +211,20 @@ def strip(x0, x1, w0, w1, pieces=6, y=0.0):
 def tableware_meshes():
     write_obj("meshes/tableware/cup.obj", dish(0.045, 0.032, 0.09), "cup: rim radius 0.045, foot 0.032, height 0.09")
     write_obj("meshes/tableware/bowl.obj", dish(0.085, 0.050, 0.06), "bowl: rim radius 0.085, foot 0.050, height 0.06")
-    fork = strip(-0.085, 0.01, 0.010, 0.012, 8) + strip(0.01, 0.03, 0.012, 0.018, 2) + strip(0.03, 0.045, 0.018, 0.018, 1)
-    for y in (-0.00675, -0.00225, 0.00225, 0.00675):
-        fork += strip(0.045, 0.085, 0.003, 0.0025, 3, y)
-    write_obj("meshes/tableware/fork.obj", merge(*fork), "fork along x, 0.17 x 0.018, highest point 0.015 at the middle")
-    bowl = [(0.06 + 0.025 * math.cos(2 * PI * k / 20), 0.009 * math.sin(2 * PI * k / 20)) for k in range(20)]
-    spoon = strip(-0.085, 0.02, 0.009, 0.010, 8) + strip(0.02, 0.035, 0.010, 0.014, 2) + [extrude(bowl)]
-    write_obj("meshes/tableware/spoon.obj", merge(*spoon), "spoon along x, 0.17 x 0.018, highest point 0.015 at the middle")
+    # Each utensil in three underside profiles: fork.obj arches to 0.015 at its middle, fork_flat.obj
+    # lies flat (0.003 high), fork_neck.obj rises at the neck; the twin stretches them along x to
+    # lengths of 0.15 to 0.21 m.
+    global profile
+    for suffix, shape in PROFILES.items():
+        profile = shape
+        fork = strip(-0.085, 0.01, 0.010, 0.012, 8) + strip(0.01, 0.03, 0.012, 0.018, 2) + strip(0.03, 0.045, 0.018, 0.018, 1)
+        for y in (-0.00675, -0.00225, 0.00225, 0.00675):
+            fork += strip(0.045, 0.085, 0.003, 0.0025, 3, y)
+        write_obj(f"meshes/tableware/fork{suffix}.obj", merge(*fork), f"fork along x, 0.17 x 0.018, profile {shape.__name__}")
+        bowl = [(0.06 + 0.025 * math.cos(2 * PI * k / 20), 0.009 * math.sin(2 * PI * k / 20)) for k in range(20)]
+        spoon = strip(-0.085, 0.02, 0.009, 0.010, 8) + strip(0.02, 0.035, 0.010, 0.014, 2) + [extrude(bowl)]
+        write_obj(f"meshes/tableware/spoon{suffix}.obj", merge(*spoon), f"spoon along x, 0.17 x 0.018, profile {shape.__name__}")
+    profile = arch
 
 
 # --- URDF ---------------------------------------------------------------------------------

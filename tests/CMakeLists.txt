@@ -9,6 +9,7 @@ function(busboy_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(core/calibration)
 add_subdirectory(core/execution)
 add_subdirectory(core/kinematics)
 add_subdirectory(core/model)

@@ -9,7 +9,10 @@ CameraRig::CameraRig(const CameraRigOptions& o, const CellParameters& cell) {
   const CellMotion motion(robot.model, cell);
   scene_ = std::make_unique<CellScene>(std::move(robot), cell, resourceDirectory() / "meshes" / "tableware");
   scene_->setArm(motion.home(), cell.gripper.max_opening);
-  camera_ = std::make_unique<SimulatedCamera>(CameraIntrinsics{}, overheadCameraPose(cell), CameraNoise{o.noise});
+  scene_->setUtensilShapeSeed(o.utensil_shape_seed);
+  camera_ = std::make_unique<SimulatedCamera>(o.intrinsics.value_or(CameraIntrinsics{}),
+                                              o.camera_to_table.value_or(overheadCameraPose(cell)), CameraNoise{o.noise});
+  camera_->setArtifacts(o.artifacts);
 }
 
 CameraRig::~CameraRig() = default;
@@ -18,6 +21,8 @@ RgbdFrame CameraRig::shoot(const TableState& truth, Rng& rng) {
   scene_->setTable(truth);
   return camera_->capture(*scene_, rng);
 }
+
+void CameraRig::setUtensilShapeSeed(std::uint64_t seed) { scene_->setUtensilShapeSeed(seed); }
 
 std::shared_ptr<TwinCamera> CameraRig::camera(std::uint64_t seed) {
   return std::make_shared<TwinCamera>(*scene_, *camera_, seed);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "cell_scene.h"
@@ -21,6 +22,12 @@ struct CameraRigOptions {
   std::string arm = "ur5";
   std::vector<std::filesystem::path> mesh_paths;  // searched before the project's resources
   bool noise = true;                              // the D455's depth and colour noise
+  D455Artifacts artifacts{};                      // active stereo's artefacts (off by default)
+  std::uint64_t utensil_shape_seed = 0;           // 0: plain utensils; else shapes per item (utensil_shapes.h)
+  // Where the camera is and how it sees (a cell file's); unset: the D455's factory intrinsics
+  // and the design's overhead pose at the cell's camera height.
+  std::optional<CameraIntrinsics> intrinsics;
+  std::optional<Eigen::Isometry3d> camera_to_table;  // the colour camera's optical frame in the table frame
 };
 
 class CameraRig {
@@ -38,6 +45,8 @@ class CameraRig {
   // The rig as a Camera device, its noise seeded with `seed`; it shows what setTruth last set.
   // The rig must outlive it.
   std::shared_ptr<TwinCamera> camera(std::uint64_t seed);
+  // The utensils' shapes from now on (twin/utensil_shapes.h).
+  void setUtensilShapeSeed(std::uint64_t seed);
 
  private:
   std::unique_ptr<CellScene> scene_;

@@ -5,6 +5,7 @@
 
 #include "headless_gl.h"
 #include "model/stack_geometry.h"
+#include "utensil_shapes.h"
 
 #include <algorithm>
 
@@ -77,10 +78,22 @@ CellScene::CellScene(UrdfRobot robot, const CellParameters& cell, const std::fil
     osg::ref_ptr<osg::Group> coloured = new osg::Group;
     coloured->addChild(meshes_.load(tableware_dir / (name + ".obj")));
     setColour(*coloured, colour);
+    coloured->setNodeMask(kCellMask);
     tableware_meshes_[name] = coloured;
+  }
+  // The utensils' other shapes, in their plain mesh's colour; utensils are the cell's metal.
+  for (const std::string& name : utensilMeshNames()) {
+    if (!tableware_meshes_.contains(name)) {
+      osg::ref_ptr<osg::Group> coloured = new osg::Group;
+      coloured->addChild(meshes_.load(tableware_dir / (name + ".obj")));
+      setColour(*coloured, kTablewareColours.at(name.substr(0, name.find('_'))));
+      tableware_meshes_[name] = coloured;
+    }
+    tableware_meshes_[name]->setNodeMask(kCellMask | kMetalMask);
   }
   root_->addChild(tableware_);
   for (unsigned i = 0; i < root_->getNumChildren(); ++i) root_->getChild(i)->setNodeMask(kCellMask);
+  tableware_->setNodeMask(kCellMask | kMetalMask);
   overlays_->setNodeMask(kOverlayMask);
   root_->addChild(overlays_);
   ghost_gripper_ = makeGhostGripper();
@@ -120,9 +133,14 @@ void CellScene::setItems(const std::vector<PlacedItem>& items) {
   items_ = items;
   tableware_->removeChildren(0, tableware_->getNumChildren());
   for (const PlacedItem& item : items_) {
-    const auto mesh = tableware_meshes_.find(item.mesh);
-    if (mesh == tableware_meshes_.end()) throw TwinError("no tableware mesh '" + item.mesh + "' for '" + item.id + "'");
-    osg::ref_ptr<osg::MatrixTransform> placed = new osg::MatrixTransform(toOsg(item.pose));
+    const bool utensil = item.mesh == "fork" || item.mesh == "spoon";
+    const UtensilShape shape = utensil ? utensilShape(item.mesh, item.id, utensil_shape_seed_) : UtensilShape{item.mesh};
+    const auto mesh = tableware_meshes_.find(shape.mesh);
+    if (mesh == tableware_meshes_.end()) throw TwinError("no tableware mesh '" + shape.mesh + "' for '" + item.id + "'");
+    // A utensil's length is its mesh stretched along its axis (x).
+    const double stretch = utensil ? shape.length / kUtensilMeshLength : 1.0;
+    osg::ref_ptr<osg::MatrixTransform> placed = new osg::MatrixTransform(osg::Matrixd::scale(stretch, 1.0, 1.0) * toOsg(item.pose));
+    if (stretch != 1.0) placed->getOrCreateStateSet()->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
     placed->setName(item.id);
     placed->addChild(mesh->second);
     if (std::find(highlighted_.begin(), highlighted_.end(), item.id) != highlighted_.end()) {
@@ -134,6 +152,19 @@ void CellScene::setItems(const std::vector<PlacedItem>& items) {
     }
     tableware_->addChild(placed);
   }
+}
+
+void CellScene::setUtensilShapeSeed(std::uint64_t seed) {
+  utensil_shape_seed_ = seed;
+  setItems(std::vector<PlacedItem>(items_));
+}
+
+void CellScene::setTableDecal(osg::ref_ptr<osg::Node> node) {
+  if (table_decal_) root_->removeChild(table_decal_);
+  table_decal_ = std::move(node);
+  if (!table_decal_) return;
+  table_decal_->setNodeMask(kCellMask);
+  root_->addChild(table_decal_);
 }
 
 void CellScene::highlight(const std::vector<std::string>& ids) {

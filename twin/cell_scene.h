@@ -22,6 +22,8 @@ namespace busboy {
 // Node masks: the simulated camera renders the cell only, the console's views the overlays too.
 inline constexpr unsigned kCellMask = 0x1;
 inline constexpr unsigned kOverlayMask = 0x2;
+// The cell's shiny metal (the utensils), rendered alone for the simulated D455's dropouts.
+inline constexpr unsigned kMetalMask = 0x4;
 
 // A tableware item as drawn: its mesh ("cup", "bowl", "fork", "spoon") and the pose of the
 // mesh's frame (the item's underside centre, x along a utensil's axis) in the table frame.
@@ -54,6 +56,12 @@ class CellScene {
   void setTable(const TableState& state);
   // Replaces the tableware with items at arbitrary poses (carried by the gripper, in the bin).
   void setItems(const std::vector<PlacedItem>& items);
+  // Draws every fork and spoon in a shape of real cutlery chosen per item from `seed`
+  // (twin/utensil_shapes.h); 0, the default, draws the plain 0.17 m shapes.
+  void setUtensilShapeSeed(std::uint64_t seed);
+  // Lays `node` (a calibration board, twin/charuco_texture.h) on the table, seen by the simulated
+  // camera, in place of the one laid before; nullptr takes it away.
+  void setTableDecal(osg::ref_ptr<osg::Node> node);
   // Draws these items in the highlight colour (an empty list clears it).
   void highlight(const std::vector<std::string>& ids);
   // Overlays of a planned action: a ghost gripper at every grasp and pick, an arrow along a
@@ -74,11 +82,13 @@ class CellScene {
   osg::ref_ptr<osg::Group> tableware_;
   osg::ref_ptr<osg::Group> overlays_;
   osg::ref_ptr<osg::Node> ghost_gripper_;
+  osg::ref_ptr<osg::Node> table_decal_;
   std::vector<std::string> highlighted_;
   std::vector<PlacedItem> items_;
   std::map<std::string, osg::ref_ptr<osg::MatrixTransform>> links_;
   std::map<std::string, osg::ref_ptr<osg::Node>> tableware_meshes_;
   JointVector arm_{};
+  std::uint64_t utensil_shape_seed_ = 0;
 
   osg::ref_ptr<osg::Node> makeGhostGripper();
 };

@@ -17,6 +17,10 @@ osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
   Assimp::Importer importer;
   // Smooth only across gentle bends: a box's edges keep their faces' own normals.
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
+  // A Collada file's geometry stays in its own coordinates, as RViz and Gazebo show it: assimp
+  // would turn a Z_UP file to Y_UP (a quarter turn about x), which the URDF's visual origins do
+  // not expect. Its <unit meter="..."/> still scales it to metres. STL and OBJ load as they are.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(
       file.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
                          aiProcess_PreTransformVertices);

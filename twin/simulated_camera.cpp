@@ -31,7 +31,51 @@ RenderedImage SimulatedCamera::renderRaw(const CellScene& scene) {
                           pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_), kCellMask);
 }
 
+RgbdFrame SimulatedCamera::captureThroughStereo(const CellScene& scene, Rng& rng) {
+  const CameraIntrinsics& k = intrinsics_;
+  const osg::Matrixd projection = pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_);
+  // The left imager: the colour camera's pose moved back by the colour camera's offset.
+  Eigen::Isometry3d left = camera_to_table_;
+  if (artifacts_.align_to_colour) left = camera_to_table_ * Eigen::Translation3d(-artifacts_.colour_offset_x, 0.0, 0.0);
+  RenderedImage colour = renderer_.render(scene.root(), opticalViewMatrix(camera_to_table_), projection, kCellMask);
+  const RenderedImage depth = renderer_.render(scene.root(), opticalViewMatrix(left), projection, kCellMask);
+  const RenderedImage metal = renderer_.render(scene.root(), opticalViewMatrix(left), projection, kMetalMask);
+  StereoViews views;
+  views.intrinsics = k;
+  views.depth_z.resize(depth.depth.size());
+  views.metal.resize(depth.depth.size());
+  for (std::size_t i = 0; i < depth.depth.size(); ++i) {
+    if (depth.depth[i] >= 1.0f) continue;
+    const double z = linearDepth(depth.depth[i], near_, far_);
+    views.depth_z[i] = static_cast<float>(z);
+    // Metal where the metal alone is drawn at the depth the whole scene shows.
+    views.metal[i] = metal.depth[i] < 1.0f && std::abs(linearDepth(metal.depth[i], near_, far_) - z) < 0.002;
+  }
+  views.colour = &colour.color;
+  const double disparity_sigma = noise_.enabled ? noise_.depth_noise_factor * artifacts_.baseline : 0.0;
+  RgbdFrame frame;
+  frame.intrinsics = k;
+  frame.camera_to_table = camera_to_table_;
+  frame.depth_mm = applyD455Artifacts(artifacts_, std::move(views), disparity_sigma, rng.next());
+  frame.color = std::move(colour.color);
+  addColourNoise(frame, rng);
+  frame.captured_at = std::chrono::steady_clock::now();
+  return frame;
+}
+
+void SimulatedCamera::addColourNoise(RgbdFrame& frame, Rng& rng) const {
+  if (!noise_.enabled || noise_.colour_sigma <= 0.0) return;
+  const std::size_t mask = normals_.size() - 1;
+  std::size_t at = rng.below(normals_.size());
+  const std::size_t stride = 2 * rng.below(normals_.size() / 2) + 1;
+  for (std::uint8_t& c : frame.color) {
+    at = (at + stride) & mask;
+    c = static_cast<std::uint8_t>(std::clamp(c + normals_[at] * noise_.colour_sigma + 0.5, 0.0, 255.0));
+  }
+}
+
 RgbdFrame SimulatedCamera::capture(const CellScene& scene, Rng& rng) {
+  if (artifacts_.enabled) return captureThroughStereo(scene, rng);
   RenderedImage image = renderRaw(scene);
   RgbdFrame frame;
   frame.intrinsics = intrinsics_;

@@ -24,11 +24,11 @@ std::unique_ptr<SimulatedCell> perceivingTwinCell(CameraRig& rig, std::shared_pt
 }
 
 CellFactory perceivingTwinCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads,
-                                const CameraRigOptions& rig) {
-  return [motion = std::move(motion), overheads, rig](const TableState& scene, std::uint64_t seed,
+                                const CameraRigOptions& rig, const CellParameters& cell) {
+  return [motion = std::move(motion), overheads, rig, cell](const TableState& scene, std::uint64_t seed,
                                                        const OutcomeSimulator& simulator) -> std::unique_ptr<Cell> {
     thread_local std::unique_ptr<CameraRig> thread_rig;
-    if (!thread_rig) thread_rig = std::make_unique<CameraRig>(rig);
+    if (!thread_rig) thread_rig = std::make_unique<CameraRig>(rig, cell);
     return perceivingTwinCell(*thread_rig, motion, overheads, scene, seed, simulator);
   };
 }

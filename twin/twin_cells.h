@@ -38,6 +38,6 @@ std::unique_ptr<SimulatedCell> perceivingTwinCell(CameraRig& rig, std::shared_pt
 // One cell per episode; each worker thread makes its camera rig (a GL context) on its first
 // episode and keeps it. The camera's noise of an episode is seeded from mixSeed(seed, "observer").
 CellFactory perceivingTwinCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads,
-                                const CameraRigOptions& rig = {});
+                                const CameraRigOptions& rig = {}, const CellParameters& cell = defaultCell());
 
 }  // namespace busboy

@@ -4,6 +4,7 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent)
 
 add_library(busboy_widgets STATIC
+  calibration_dock.cpp
   camera_view.cpp
   frame_image.cpp
   history_chart_views.cpp

@@ -17,7 +17,7 @@
 namespace busboy {
 namespace {
 
-constexpr int kLayoutVersion = 2;  // bump when the docks change, so an old saved layout is not restored
+constexpr int kLayoutVersion = 3;  // bump when the docks change, so an old saved layout is not restored
 
 QPalette darkPalette() {
   QPalette p;
@@ -57,6 +57,7 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   run_ = new RunPanel(this);
   log_ = new LogPanel(this);
   history_ = new HistoryPanel(this);
+  calibration_ = new CalibrationDock(engine_, this);
   replay_ = new ReplayController(this);
   reporter_ = new HistoryReporter(this);
   replay_bar_ = new ReplayBar(*replay_, this);
@@ -74,6 +75,7 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   addDock(log_, tr("Log"), "logDock", Qt::BottomDockWidgetArea);
   addDock(history_, tr("History"), "historyDock", Qt::BottomDockWidgetArea);
   addDock(replay_bar_, tr("Replay"), "replayDock", Qt::BottomDockWidgetArea);
+  addDock(calibration_, tr("Calibration"), "calibrationDock", Qt::LeftDockWidgetArea);
   placeDocksByDefault();
   buildMenus();
   // Most of the screen, as a console is used; the offscreen platform's screen is small.
@@ -165,6 +167,9 @@ void MainWindow::placeDocksByDefault() {
   QDockWidget* replay = findChild<QDockWidget*>("replayDock");
   tabifyDockWidget(log, replay);
   log->raise();
+  // The calibration is done now and then, between runs: it shares the Before choosing's place.
+  tabifyDockWidget(preview, findChild<QDockWidget*>("calibrationDock"));
+  preview->raise();
 }
 
 void MainWindow::sizeDocksByDefault() {

@@ -14,6 +14,7 @@
 #include <QTimer>
 #include <QToolBar>
 
+#include "calibration_dock.h"
 #include "camera_view.h"
 #include "history_panel.h"
 #include "log_panel.h"
@@ -70,6 +71,7 @@ class MainWindow : public QMainWindow {
   TwinView* twinView() const { return twin_; }
   PreviewPanel* previewPanel() const { return preview_; }
   HistoryPanel* historyPanel() const { return history_; }
+  CalibrationDock* calibrationDock() const { return calibration_; }
   FaultBanner* banner() const { return banner_; }
   DeviceIndicators* indicators() const { return indicators_; }
   const TableChoice& table() const { return table_; }
@@ -118,6 +120,7 @@ class MainWindow : public QMainWindow {
   RunPanel* run_;
   LogPanel* log_;
   HistoryPanel* history_;  // the runs of the engine's run database
+  CalibrationDock* calibration_;  // the camera's and the base's calibration
   FaultBanner* banner_;
   DeviceIndicators* indicators_;
   ReplayController* replay_;

@@ -144,6 +144,20 @@ void RunEngine::look(const TableState& scene) {
   post([this, scene] { lookTask(scene); });
 }
 
+Result<void> RunEngine::useStation(std::function<void(Station&)> task) {
+  if (runGoing()) return Result<void>::refused("a run is going on: the station is busy until it ends");
+  post([this, task = std::move(task)] {
+    try {
+      ensureStation();
+      task(*station_);
+    } catch (const std::exception& e) {
+      addMessage(LogLevel::Error, std::string("station: ") + e.what());
+    }
+    emit stationUsed();
+  });
+  return Result<void>::success();
+}
+
 void RunEngine::lookTask(const TableState& scene) {
   try {
     ensureStation();

@@ -54,6 +54,10 @@ class RunEngine : public QObject {
   Result<void> setSpeedFraction(double fraction);
   // Looks at `scene` before a run (the camera's frame of it, detected); looked() follows.
   void look(const TableState& scene);
+  // Runs `task` with the station on the engine thread (the calibration dock's frames and touches),
+  // refused while a run is going on or about to start; stationUsed() follows. What it throws is
+  // logged.
+  Result<void> useStation(std::function<void(Station&)> task);
 
   bool runGoing() const;  // or about to start
   // The run on show: the one going on, else the last one; nullopt before the first.
@@ -83,6 +87,7 @@ class RunEngine : public QObject {
   void runEnded();      // lastResult() holds its metrics
   void startFailed();   // lastError() says why
   void looked();
+  void stationUsed();
   void messagesAdded();
 
  private:

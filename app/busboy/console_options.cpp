@@ -34,6 +34,7 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   const QCommandLineOption tier("tier", "Generate the table of this tier: 0-cups, 0-bowls, 0-utensils, 1 or 2 (default 2).", "T");
   const QCommandLineOption seed("seed", "Seed of the table and the run, as busboy-eval's --seed (default 1).", "S");
   const QCommandLineOption scene("scene", "Put the table of this scene file in front of the cell instead.", "FILE");
+  const QCommandLineOption cell("cell", "The cell file (docs/cell-file.md; default: the design's cell): the table, bin, gripper and tableware sizes, the arm, where its base stands and its tool offset, the camera's height. A file that is refused is named with its field and value (exit 2).", "FILE");
   const QCommandLineOption mode("mode", "step (Next before each action, default), approve (Approve or Skip each) or auto.", "M");
   const QCommandLineOption speed("speed", "The arm's speed as a fraction of the planned one, in (0, 1] (default 1).", "F");
   const QCommandLineOption pace("pace", "Wall seconds per simulated second of arm motion: 1 is real time (default), 0 as fast as possible.", "F");
@@ -50,14 +51,14 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   const QCommandLineOption reset_layout("reset-layout", "Forget the saved window layout and start with the default one.");
   const QCommandLineOption dark("dark", "Start with the dark theme.");
   const QCommandLineOption record("record", "Record every run's frames into a new folder in DIR (run-<UTC time>, the frame-folder format with an index), to play back with --camera recording:FOLDER or read with busboy-detect.", "DIR");
-  const QCommandLineOption camera("camera", "Where the table is seen: twin (the twin's D455, default) or recording:FOLDER (a recording played back from its first frame; give the table it was made on, e.g. the same --tier and --seed).", "twin|recording:FOLDER");
+  const QCommandLineOption camera("camera", "Where the table is seen: twin (the twin's D455, default), recording:FOLDER (a recording played back from its first frame; give the table it was made on, e.g. the same --tier and --seed) or, with --robot, realsense[:SERIAL] (the live D455 through librealsense2, posed by --cell's calibration; only in a build that found librealsense2).", "twin|recording:FOLDER|realsense[:SERIAL]");
   const QCommandLineOption robot("robot", "Drive the UR controller at this IPv4 address (a real UR5 with its Robotiq 2F-85, or busboy-ursim at 127.0.0.1) instead of the simulated arm; the table is still the twin's. The speed then starts at 0.3 unless --speed says otherwise.", "HOST");
   const QCommandLineOption rtde_port("rtde-port", "With --robot: the controller's RTDE port (default 30004).", "N");
   const QCommandLineOption secondary_port("secondary-port", "With --robot: its secondary interface's port (default 30002).", "N");
   const QCommandLineOption dashboard_port("dashboard-port", "With --robot: its dashboard server's port (default 29999).", "N");
   const QCommandLineOption gripper_port("gripper-port", "With --robot: the gripper URCap's socket port (default 63352).", "N");
   const QCommandLineOption gripper_serial("gripper-serial", "With --robot: drive the gripper over Modbus RTU on this serial device (a USB-RS485 adapter, e.g. /dev/ttyUSB0) instead of the URCap's socket.", "DEVICE");
-  for (const QCommandLineOption& o : {help, version, offscreen, policy, tier, seed, scene, mode, speed, pace, bin_delay, drop_penalty,
+  for (const QCommandLineOption& o : {help, version, offscreen, policy, tier, seed, scene, cell, mode, speed, pace, bin_delay, drop_penalty,
                                       noise, run, quit, db, no_db, screenshot, replay, replay_step, reset_layout, dark, record, camera, robot,
                                       rtde_port, secondary_port, dashboard_port, gripper_port, gripper_serial}) {
     p.addOption(o);
@@ -99,6 +100,7 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
     if (p.isSet(tier)) return fail("--scene and --tier choose the table both; give one");
     o.scene_file = p.value(scene);
   }
+  if (p.isSet(cell)) o.cell_file = p.value(cell);
   if (p.isSet(mode)) {
     const std::optional<RunMode> m = parseRunMode(p.value(mode).toStdString());
     if (!m) return fail("--mode: '" + p.value(mode) + "' is not step, approve or auto");
@@ -185,8 +187,11 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
     const QString c = p.value(camera);
     if (c.startsWith("recording:") && c.size() > 10) {
       o.playback = c.mid(10);
+    } else if (c == "realsense" || c.startsWith("realsense:")) {
+      if (!o.robot) return fail("--camera realsense: the live camera looks at a real cell; it needs --robot");
+      o.realsense = c.startsWith("realsense:") ? c.mid(10).toStdString() : std::string();
     } else if (c != "twin") {
-      return fail("--camera: '" + c + "' is not twin or recording:FOLDER");
+      return fail("--camera: '" + c + "' is not twin, recording:FOLDER or realsense[:SERIAL]");
     }
     if (o.playback && o.robot) return fail("--camera recording: plays a recording on the simulated cell; it contradicts --robot");
   }

@@ -89,6 +89,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   const ConsoleOptions& o = parsed.options;
+  // The cell file is read before anything starts, so that a bad one is refused at once.
+  cli::ToolCell cell;
+  try {
+    cell = cli::loadToolCell(o.cell_file ? std::optional(o.cell_file->toStdString()) : std::nullopt);
+  } catch (const CellFileError& e) {
+    std::cerr << "busboy: " << e.what() << "\n";
+    return 2;
+  }
   if (o.offscreen) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
   } else if (!haveDisplay()) {
@@ -109,6 +117,8 @@ int main(int argc, char** argv) {
   SimulatedStationOptions station;
   station.pace = o.pace;
   station.noise = o.noise;
+  station.arm = cell.file.arm;
+  station.cell = cell;
   if (o.record_dir) station.record_dir = o.record_dir->toStdString();
   if (o.playback) station.playback = o.playback->toStdString();
   std::function<std::unique_ptr<Station>()> make_station = [station] { return std::make_unique<SimulatedStation>(station); };
@@ -120,6 +130,9 @@ int main(int argc, char** argv) {
     robot.connection.ports.dashboard = o.dashboard_port;
     robot.connection.ports.gripper = o.gripper_port;
     robot.noise = o.noise;
+    robot.arm = cell.file.arm;
+    robot.cell = cell;
+    robot.realsense = o.realsense;
     if (o.gripper_serial) robot.gripper_serial = *o.gripper_serial;
     robot.record_dir = station.record_dir;
     make_station = [robot] { return std::make_unique<RobotStation>(robot); };

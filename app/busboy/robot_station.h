@@ -12,6 +12,8 @@
 #include <string>
 
 #include "camera_rig.h"
+#include "devices/devices.h"
+#include "cli/cell_option.h"
 #include "execution/cell_motion.h"
 #include "kinematics/robot_model.h"
 #include "sim/noise_model.h"
@@ -31,6 +33,12 @@ struct RobotStationOptions {
   std::string gripper_serial;
   bool noise = true;        // the twin table's outcome and camera noise
   std::filesystem::path record_dir;  // each run's frames recorded here (newRecordingFolder)
+  // The cell (--cell): its sizes, and with a file the arm's base and tool offset before the
+  // controller's calibration corrects the joints; `arm` names the arm.
+  cli::ToolCell cell;
+  // The live D455 through librealsense2 (--camera realsense[:SERIAL]), posed by the cell file;
+  // nullopt: the table is seen through the twin's D455. "" takes the first camera found.
+  std::optional<std::string> realsense;
 };
 
 class RobotStation final : public Station {
@@ -47,6 +55,12 @@ class RobotStation final : public Station {
   std::unique_ptr<RunSession> open(const RunRequest& request) override;
   std::optional<Sighting> look(const TableState& scene) override;
   std::shared_ptr<const TimeModel> timeModel(double bin_delay_s) const override;
+  // The calibration dock's. The table is on the twin's D455 here, which cannot see a real board:
+  // boardFrame() is refused until a real camera is wired. touchPoint() reads the arm's measured
+  // joints (where the operator jogged the TCP) through the controller's own kinematics.
+  CellFile cellFile() const override { return options_.cell.file; }
+  Result<RgbdFrame> boardFrame() override;
+  Result<Eigen::Vector3d> touchPoint(const Eigen::Vector3d& point_in_table) override;
 
  private:
   RobotStationOptions options_;
@@ -56,6 +70,7 @@ class RobotStation final : public Station {
   std::unique_ptr<UrArm> arm_;
   std::unique_ptr<RobotiqGripper> gripper_;
   std::shared_ptr<const CellMotion> motion_;
+  std::shared_ptr<Camera> camera_;  // the live D455, when one is used
   std::unique_ptr<CameraRig> rig_;
   NoiseModel noise_;
   bool real_ = true;

@@ -1,10 +1,15 @@
 #include "simulated_station.h"
 
 #include <ctime>
+#include <deque>
+#include <mutex>
 #include <stdexcept>
 
+#include "charuco_texture.h"
+#include "common/format.h"
 #include "common/log.h"
 #include "common/rng.h"
+#include "kinematics/inverse_kinematics.h"
 #include "perception/item_detector.h"
 #include "planning/policy.h"
 #include "recording/recorded_camera.h"
@@ -82,20 +87,45 @@ std::filesystem::path newRecordingFolder(const std::filesystem::path& dir) {
   return folder;
 }
 
+const PlanningModel& stationModel(const cli::ToolCell& cell) {
+  if (!cell.path) return defaultPlanningModel();
+  static std::mutex mutex;
+  static std::deque<std::pair<std::string, PlanningModel>> models;  // references stay valid
+  const std::string key = cellFileToJson(cell.file).dump();
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& [k, model] : models) {
+    if (k == key) return model;
+  }
+  return models.emplace_back(key, makePlanningModel(cell.file.cell)).second;
+}
+
 SimulatedStation::SimulatedStation(SimulatedStationOptions options)
-    : options_(std::move(options)), model_(defaultPlanningModel()), noise_(options_.noise ? NoiseModel{} : NoiseModel::off()) {
+    : options_(std::move(options)),
+      model_(stationModel(options_.cell)),
+      noise_(options_.noise ? NoiseModel{} : NoiseModel::off()) {
   if (options_.pace < 0.0) throw std::invalid_argument("the simulated cell's pace must not be negative");
   UrdfRobot robot = loadCellRobot(options_.arm, options_.urdf, options_.mesh_paths);
+  cli::placeRobot(robot, options_.cell);
   motion_ = std::make_shared<CellMotion>(std::move(robot.model), model_.cell);
   CameraRigOptions rig;
   rig.arm = options_.arm;
   rig.urdf = options_.urdf;
   rig.mesh_paths = options_.mesh_paths;
   rig.noise = options_.noise;
+  // The twin's camera where the cell file puts it (the design's overhead D455 without one).
+  rig.intrinsics = options_.cell.file.intrinsics;
+  rig.camera_to_table = options_.cell.file.camera_to_table;
   rig_ = std::make_unique<CameraRig>(rig, model_.cell);
   models_ = std::make_unique<KinematicTimeModels>(motion_);
   if (!options_.playback.empty()) (void)RecordedCamera(options_.playback);  // refused now, not mid-run
 }
+
+// A cell scene and a simulated camera made as the camera rig makes its own, for the frames of the
+// calibration board (the rig has no way to lay the board on its table).
+struct SimulatedStation::BoardBench {
+  std::unique_ptr<CellScene> scene;
+  std::unique_ptr<SimulatedCamera> camera;
+};
 
 SimulatedStation::~SimulatedStation() = default;
 
@@ -129,6 +159,53 @@ std::optional<Sighting> SimulatedStation::look(const TableState& scene) {
 }
 
 std::shared_ptr<const TimeModel> SimulatedStation::timeModel(double bin_delay_s) const { return models_->get(bin_delay_s); }
+
+CharucoBoardSpec SimulatedStation::calibrationBoard() const {
+  CharucoBoardSpec board;
+  board.board_to_table.translation().z() += kBoardLift;  // where the twin draws its face
+  return board;
+}
+
+Result<RgbdFrame> SimulatedStation::boardFrame() {
+  if (!options_.playback.empty()) {
+    return Result<RgbdFrame>::refused("the station plays the recording " + options_.playback.string() +
+                                      ": no board can be laid on its table");
+  }
+  if (!bench_) {
+    UrdfRobot robot = loadCellRobot(options_.arm, options_.urdf, options_.mesh_paths);
+    bench_ = std::make_unique<BoardBench>();
+    bench_->scene = std::make_unique<CellScene>(std::move(robot), model_.cell, resourceDirectory() / "meshes" / "tableware");
+    bench_->scene->setArm(motion_->home(), model_.cell.gripper.max_opening);  // parked, out of the camera's view
+    bench_->camera = std::make_unique<SimulatedCamera>(options_.cell.file.intrinsics, options_.cell.file.camera_to_table,
+                                                       CameraNoise{options_.noise});
+  }
+  // The board as drawn lies on the spec's pose; makeCharucoBoardNode lifts it by kBoardLift.
+  bench_->scene->setTableDecal(makeCharucoBoardNode(CharucoBoardSpec{}));
+  Rng rng(mixSeed(++looks_, "console board frame"));
+  RgbdFrame frame = bench_->camera->capture(*bench_->scene, rng);
+  bench_->scene->setTableDecal(nullptr);
+  frame.captured_at = std::chrono::steady_clock::now();
+  log(LogLevel::Info, "calibration: took a frame of the board on the twin's table");
+  return Result<RgbdFrame>::success(std::move(frame));
+}
+
+Result<Eigen::Vector3d> SimulatedStation::touchPoint(const Eigen::Vector3d& point_in_table) {
+  const RobotModel& robot = motion_->robot();
+  const std::string where = "(" + formatFixed(point_in_table.x(), 3) + ", " + formatFixed(point_in_table.y(), 3) + ", " +
+                            formatFixed(point_in_table.z(), 3) + ") m";
+  const IkResult ik = inverseKinematics(robot, topDownToolPose(point_in_table, 0.0));
+  const JointVector from = touched_at_.value_or(motion_->home());
+  const std::optional<JointVector> q = ik.reachable() ? nearestSolution(robot, ik, from) : std::nullopt;
+  if (!q) {
+    return Result<Eigen::Vector3d>::refused("the arm cannot reach " + where + " tool down" +
+                                            (ik.reason.empty() ? std::string() : ": " + ik.reason));
+  }
+  touched_at_ = *q;
+  // The TCP as the controller reports it: forward kinematics of the joints, in the base frame.
+  const Eigen::Vector3d tcp = robot.baseInTable().inverse() * toolPose(robot, *q).translation();
+  log(LogLevel::Info, "calibration: the arm touched " + where);
+  return Result<Eigen::Vector3d>::success(tcp);
+}
 
 Sighting sightingOf(std::shared_ptr<RgbdFrame> frame, const CellParameters& cell) {
   auto detection = std::make_shared<Detection>(detectItems(*frame, cell));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "camera_rig.h"
+#include "cli/cell_option.h"
 #include "execution/cell_motion.h"
 #include "sim/kinematic_time_model.h"
 #include "sim/noise_model.h"
@@ -30,7 +31,14 @@ struct SimulatedStationOptions {
   std::filesystem::path record_dir;
   // The table seen through this recording, played back, instead of the twin's camera.
   std::filesystem::path playback;
+  // The cell (--cell): its sizes, and with a file the arm's base and tool offset; `arm` names the arm.
+  cli::ToolCell cell;
 };
+
+// The planning model of `cell`, kept for the life of the process (sessions may hold a reference
+// past the station that opened them, as they may to defaultPlanningModel(), which it is without a
+// cell file). Thread-safe.
+const PlanningModel& stationModel(const cli::ToolCell& cell);
 
 // The folder a run started now is recorded into: `dir`/run-YYYYMMDD-HHMMSS (a suffix when taken).
 std::filesystem::path newRecordingFolder(const std::filesystem::path& dir);
@@ -83,6 +91,15 @@ class SimulatedStation final : public Station {
   std::unique_ptr<RunSession> open(const RunRequest& request) override;
   std::optional<Sighting> look(const TableState& scene) override;
   std::shared_ptr<const TimeModel> timeModel(double bin_delay_s) const override;
+  // The calibration dock's: the board lies centred on the twin's table, its face kBoardLift up.
+  CellFile cellFile() const override { return options_.cell.file; }
+  CharucoBoardSpec calibrationBoard() const override;
+  // Lays the board on the twin's table, takes one frame through the twin's D455 (its pose, its
+  // intrinsics, its noise) and takes the board away. Refused when playing a recording.
+  Result<RgbdFrame> boardFrame() override;
+  // Moves the simulated arm top-down onto the point (closed-form IK with the cell's true base)
+  // and reads its TCP back from the joints by forward kinematics, in the base frame.
+  Result<Eigen::Vector3d> touchPoint(const Eigen::Vector3d& point_in_table) override;
   const SimulatedStationOptions& options() const { return options_; }
 
   // The seed busboy-eval gives the episode of this request's table (scene 0 of its tier, or
@@ -97,6 +114,10 @@ class SimulatedStation final : public Station {
   NoiseModel noise_;
   std::unique_ptr<KinematicTimeModels> models_;
   std::uint64_t looks_ = 0;
+  // The twin's D455 for the board's frames, made at the first: the rig keeps its scene to itself.
+  struct BoardBench;
+  std::unique_ptr<BoardBench> bench_;
+  std::optional<JointVector> touched_at_;  // the arm's joints at the last point touched (IK's nearest solution)
 };
 
 }  // namespace busboy

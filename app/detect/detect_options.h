@@ -11,6 +11,7 @@ struct DetectOptions {
   std::string frame;                    // the frame folder to detect in
   std::optional<std::string> json;      // write the scene file here instead of standard output
   std::optional<std::string> annotate;  // write the annotated colour image here
+  std::optional<std::string> cell_file; // --cell: the cell file; default the design's cell
   bool help = false;
 };
 

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "camera_overlay.h"
+#include "cli/cell_option.h"
 #include "detect/detect_options.h"
 #include "model/scene_file.h"
 #include "perception/item_detector.h"
@@ -37,12 +38,12 @@ cv::Scalar colourOf(OverlayRole role) {  // BGR
 
 // The console's camera overlay (console/camera_overlay.h), drawn with OpenCV, and every
 // unexplained blob's description at the top.
-void annotate(const RgbdFrame& frame, const Detection& d, const std::string& file) {
+void annotate(const RgbdFrame& frame, const Detection& d, const CellParameters& cell, const std::string& file) {
   const CameraIntrinsics& k = frame.intrinsics;
   cv::Mat rgb(k.height, k.width, CV_8UC3, const_cast<std::uint8_t*>(frame.color.data()));
   cv::Mat image;
   cv::cvtColor(rgb, image, cv::COLOR_RGB2BGR);
-  const CameraOverlay overlay = cameraOverlay(frame, d, nullptr, nullptr, defaultCell().tableware);
+  const CameraOverlay overlay = cameraOverlay(frame, d, nullptr, nullptr, cell.tableware);
   for (const OverlayShape& s : overlay.shapes) {
     const cv::Scalar colour = colourOf(s.role);
     std::vector<cv::Point> points;
@@ -81,8 +82,10 @@ int main(int argc, char** argv) {
   }
   const DetectOptions& o = parsed.options;
   try {
+    const cli::ToolCell tool = cli::loadToolCell(o.cell_file);
+    const CellParameters& cell = tool.file.cell;
     const RgbdFrame frame = readFrame(o.frame);
-    Detection d = detectItems(frame);
+    Detection d = detectItems(frame, cell);
     nameByKind(d);
     const TableState& state = d.state;
     for (const UnexplainedBlob& u : d.unexplained) std::cerr << "busboy-detect: unexplained: " << u.description << "\n";
@@ -91,7 +94,7 @@ int main(int argc, char** argv) {
     } else {
       std::cout << serializeScene(state);
     }
-    if (o.annotate) annotate(frame, d, *o.annotate);
+    if (o.annotate) annotate(frame, d, cell, *o.annotate);
   } catch (const std::exception& e) {
     std::cerr << "busboy-detect: " << e.what() << "\n";
     return 1;

@@ -1,5 +1,6 @@
 #include "eval/eval_options.h"
 
+#include "cli/cell_option.h"
 #include "cli/command_line.h"
 #include "cli/lists.h"
 #include "cli/numbers.h"
@@ -50,7 +51,7 @@ MergeSplit takeMergeInputs(const std::vector<std::string>& args) {
 constexpr const char* kRunOptions[] = {
     "--tiers", "--scene", "--policies", "--scenes", "--seed", "--noise", "--threads", "--time-model",
     "--bin-delay", "--drop-penalty", "--arm", "--urdf", "--mesh-path", "--devices", "--perception",
-    "--calibrate", "--shard"};
+    "--calibrate", "--shard", "--cell"};
 
 }  // namespace
 
@@ -77,7 +78,10 @@ std::string evalHelpText() {
          "                     each value (default: 0; the paper's appendix uses 0,3,5)\n"
          "  --drop-penalty S   seconds the consolidate policy and the optimum charge for an item\n"
          "                     dropped off the table (someone has to pick it up; default: 60)\n"
-         "  --arm ARM          ur5 (default) or ur5e: which cell URDF the kinematic model loads\n"
+         "  --arm ARM          ur5 (default) or ur5e: which cell URDF the kinematic model loads;\n"
+         "                     with --cell, the file's robot.arm\n" + cli::cellHelp() +
+         "                     (busboy-eval: its sizes, arm, base and tool offset; the twin camera\n"
+         "                     of --perception on stays the design's overhead D455)\n"
          "  --urdf FILE        load this URDF instead of the project's cell\n"
          "  --mesh-path DIR    where package:// and relative mesh paths resolve (repeatable)\n"
          "  --devices D        direct (the time model, default) or twin: every action executed on\n"
@@ -124,6 +128,7 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
   line.flag("--paper", o.paper);
   line.option("--tiers", o.tiers, cli::tiers());
   line.option("--scene", o.scene_file);
+  line.option("--cell", o.cell_file);
   line.option("--policies", o.policies, cli::distinctNames("policy", policyNames()));
   line.option("--scenes", o.scenes, cli::count(1));
   line.option("--seed", o.seed, cli::seed());
@@ -155,6 +160,9 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
     return result;
   }
   if (o.partial) return fail("--partial needs --merge");
+  if (std::string error = cli::armBesideCell(line.given("--arm"), line.given("--cell")); !error.empty()) {
+    return fail(std::move(error));
+  }
   const bool tiers_given = line.given("--tiers");
   if (o.scene_file && tiers_given) return fail("--scene and --tiers exclude each other");
   if (o.devices == "twin" && o.time_model != "kinematic") return fail("--devices twin needs --time-model kinematic");

@@ -24,6 +24,7 @@ struct Shard {
 struct EvalOptions {
   std::vector<Tier> tiers;                 // empty when a scene file is given
   std::optional<std::string> scene_file;
+  std::optional<std::string> cell_file;    // --cell: the cell file; default the design's cell
   std::vector<std::string> policies{"random", "pull", "stack"};
   int scenes = 100;
   std::uint64_t seed = 1;

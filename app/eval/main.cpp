@@ -9,6 +9,7 @@
 #include <memory>
 #include <thread>
 
+#include "cli/cell_option.h"
 #include "common/format.h"
 #include "common/log.h"
 #include "eval/batch_log.h"
@@ -36,9 +37,12 @@ void writeFile(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error(path + ": write error");
 }
 
-std::shared_ptr<const CellMotion> loadCellMotion(const EvalOptions& o, const PlanningModel& model) {
-  UrdfRobot robot = loadCellRobot(o.arm, o.urdf_file ? std::filesystem::path(*o.urdf_file) : std::filesystem::path(),
+std::shared_ptr<const CellMotion> loadCellMotion(const EvalOptions& o, const cli::ToolCell& cell,
+                                                 const PlanningModel& model) {
+  UrdfRobot robot = loadCellRobot(cell.file.arm,
+                                  o.urdf_file ? std::filesystem::path(*o.urdf_file) : std::filesystem::path(),
                                   {o.mesh_paths.begin(), o.mesh_paths.end()});
+  cli::placeRobot(robot, cell);
   return std::make_shared<CellMotion>(std::move(robot.model), model.cell);
 }
 
@@ -76,6 +80,7 @@ nlohmann::json evaluationConfig(const EvalOptions& o, const EvaluationSettings& 
   for (const Tier t : o.tiers) tiers.push_back(toString(t));
   config["tiers"] = tiers;
   config["scene_file"] = o.scene_file ? nlohmann::json(*o.scene_file) : nlohmann::json(nullptr);
+  config["cell_file"] = o.cell_file ? nlohmann::json(*o.cell_file) : nlohmann::json(nullptr);
   config["policies"] = o.policies;
   config["scenes"] = o.scenes;
   config["seed"] = o.seed;
@@ -105,7 +110,8 @@ void addReports(Evaluation& evaluation, const EvalScenes& scenes, const Evaluati
 }
 
 int run(const EvalOptions& o) {
-  const PlanningModel& model = defaultPlanningModel();
+  const cli::ToolCell cell = cli::loadToolCell(o.cell_file, o.arm);
+  const PlanningModel model = makePlanningModel(cell.file.cell);
   const EvalScenes scenes = evalScenes(o, model.cell);
   const std::vector<SceneSet>& sets = scenes.sets;
   EvaluationSettings settings;
@@ -115,11 +121,13 @@ int run(const EvalOptions& o) {
   // The database keeps every action; evaluate() drops their table states, which would not fit.
   settings.episode.record_actions = o.db_file.has_value();
   const std::shared_ptr<const CellMotion> motion =
-      o.time_model == "kinematic" ? loadCellMotion(o, model) : nullptr;
+      o.time_model == "kinematic" ? loadCellMotion(o, cell, model) : nullptr;
   if (o.calibrate) return calibrate(o, sets, model, motion, settings);
 
   CameraRigOptions rig;
-  rig.arm = o.arm;
+  rig.arm = cell.file.arm;
+  rig.intrinsics = cell.file.intrinsics;
+  rig.camera_to_table = cell.file.camera_to_table;
   if (o.urdf_file) rig.urdf = *o.urdf_file;
   rig.mesh_paths.assign(o.mesh_paths.begin(), o.mesh_paths.end());
   const bool show_progress = o.progress && isatty(STDERR_FILENO);
@@ -143,7 +151,7 @@ int run(const EvalOptions& o) {
     // Every episode is a clearing run on the simulated cell: its actions executed by the twin's
     // arm and gripper (seeing the truth, or perceiving through the twin camera), or timed.
     const CellFactory twin_cells =
-        o.perception ? perceivingTwinCells(motion, overheads, rig) : deviceCells(motion, overheads);
+        o.perception ? perceivingTwinCells(motion, overheads, rig, model.cell) : deviceCells(motion, overheads);
     Evaluation evaluation = o.devices == "twin" ? evaluateEpisodes(sets, with_cost, model, twin_cells, progress)
                                                 : evaluateEpisodes(sets, with_cost, model, *time_model, progress);
     const double table_delay = o.time_model == "kinematic" ? delay : 0.0;  // the simple model has none
@@ -191,7 +199,13 @@ int merge(const EvalOptions& o) {
   std::cout << tablesReport(merged.config, merged.rows, o.paper);
   if (o.json_file) writeFile(*o.json_file, evaluationDocument(merged.config, merged.rows, merged.episodes).dump(2) + "\n");
   if (o.csv_file) writeFile(*o.csv_file, evaluationCsv(merged.rows));
-  if (o.db_file) logMerged(*o.db_file, merged, scenesOfConfig(merged.config, defaultPlanningModel().cell));
+  if (o.db_file) {
+    // The scenes are regenerated in the cell the shards ran in.
+    const nlohmann::json& cell_file = merged.config.value("cell_file", nlohmann::json());
+    const cli::ToolCell cell =
+        cli::loadToolCell(cell_file.is_string() ? std::optional(cell_file.get<std::string>()) : std::nullopt);
+    logMerged(*o.db_file, merged, scenesOfConfig(merged.config, cell.file.cell));
+  }
   return 0;
 }
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "camera_rig.h"
+#include "cli/cell_option.h"
 #include "common/format.h"
 #include "perception/detection_score.h"
 #include "perception/item_detector.h"
@@ -60,13 +61,27 @@ nlohmann::json figuresJson(const TierFigures& f) {
           {"precision", s.precision()}, {"kind_accuracy", s.kindAccuracy()}, {"variant_accuracy", s.variantAccuracy()},
           {"centre_error_mean_m", mean(s.centre_errors)}, {"centre_error_max_m", largest(s.centre_errors)},
           {"angle_error_max_rad", largest(s.angle_errors)}, {"stacks", s.true_stacks}, {"stacks_right", s.stacks_right}, {"stacks_exact", s.stacks_exact},
-          {"detect_ms_median", median(f.detect_ms)}, {"mistakes", s.mistakes}};
+          {"detect_ms_median", median(f.detect_ms)}, {"mistakes", s.mistakes},
+          {"by_kind", [&] {
+             nlohmann::json kinds;
+             for (const Kind kind : {Kind::Cup, Kind::Bowl, Kind::Utensil}) {
+               kinds[std::string(toString(kind))] = {{"items", s.true_of_kind[static_cast<std::size_t>(kind)]},
+                                                     {"recall", s.recall(kind)}, {"precision", s.precision(kind)}};
+             }
+             return kinds;
+           }()}};
 }
 
 int run(const BenchOptions& o) {
+  const cli::ToolCell cell = cli::loadToolCell(o.cell_file);
   CameraRigOptions rig_options;
+  rig_options.arm = cell.file.arm;
+  rig_options.intrinsics = cell.file.intrinsics;
+  rig_options.camera_to_table = cell.file.camera_to_table;
   rig_options.noise = o.noise;
-  CameraRig rig(rig_options);
+  rig_options.artifacts.enabled = o.artifacts;
+  for (const std::string& name : o.without) switchOff(rig_options.artifacts, name);
+  CameraRig rig(rig_options, cell.file.cell);
   const bool progress = o.progress && isatty(STDERR_FILENO);
   std::vector<TierFigures> tiers;
   TierFigures total;
@@ -80,9 +95,10 @@ int run(const BenchOptions& o) {
     f.scenes = o.scenes;
     for (std::size_t i = 0; i < set.scenes.size(); ++i) {
       Rng rng(mixSeed(set.seeds[i], "camera"));
+      if (o.varied_utensils) rig.setUtensilShapeSeed(mixSeed(set.seeds[i], "utensils"));
       const RgbdFrame frame = rig.shoot(set.scenes[i], rng);
       const auto t0 = std::chrono::steady_clock::now();
-      const Detection d = detectItems(frame);
+      const Detection d = detectItems(frame, cell.file.cell);
       f.detect_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       DetectionScore s = scoreDetection(set.scenes[i], d.state);
       for (std::string& m : s.mistakes) m = set.label + " scene " + std::to_string(i) + ": " + m;
@@ -105,21 +121,33 @@ int run(const BenchOptions& o) {
   }
   if (progress) std::cerr << "\n";
   std::cout << "busboy-perception-bench: " << o.scenes << " scenes per tier, seed " << o.seed << ", camera noise "
-            << (o.noise ? "on" : "off") << "\n\n"
+            << (o.noise ? "on" : "off") << ", D455 artefacts " << (o.artifacts ? "on" : "off") << [&] {
+                 std::string off;
+                 for (const std::string& name : o.without) off += (off.empty() ? " (without " : ", ") + name;
+                 return off.empty() ? off : off + ")";
+               }()
+            << ", utensils " << (o.varied_utensils ? "varied" : "plain") << "\n\n"
             << "| Tier | Scenes | Items | Recall | Precision | Kind | Fork/spoon | Centre mean (mm) | Centre max (mm) "
                "| Angle max (deg) | Stacks right | Stacks with fork/spoon right | Detect median (ms) |\n"
             << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const TierFigures& f : tiers) printRow(f);
   printRow(total);
-  std::cout << "\nTargets: recall and precision >= 99.5%, kind (cup, bowl, utensil) >= 99.5%, centre mean <= 2 mm and "
-               "max <= 5 mm, angle <= 3 deg, stacks right (their kinds bottom to top) >= 98%, detection <= 20 ms per "
-               "frame (median, one thread). Fork/spoon has no target.\n";
+  std::cout << "\nBy kind, all tiers:\n\n| Kind | Items | Recall | Precision |\n|---|---:|---:|---:|\n";
+  for (const Kind kind : {Kind::Cup, Kind::Bowl, Kind::Utensil}) {
+    const auto k = static_cast<std::size_t>(kind);
+    std::cout << "| " << toString(kind) << " | " << total.score.true_of_kind[k] << " | " << percent(total.score.recall(kind))
+              << " | " << percent(total.score.precision(kind)) << " |\n";
+  }
+  std::cout << "\nTargets (with the D455's artefacts and varied utensils): recall and precision >= 99% for each kind, "
+               "kind (cup, bowl, utensil) >= 99%, fork/spoon >= 97%, centre mean <= 3 mm, stacks right (their kinds "
+               "bottom to top) >= 95%; detection <= 20 ms per frame (median, one thread).\n";
   if (!total.score.mistakes.empty()) {
     std::cout << "\nMistakes (" << total.score.mistakes.size() << "):\n";
     for (const std::string& m : total.score.mistakes) std::cout << "- " << m << "\n";
   }
   if (o.json) {
-    nlohmann::json j = {{"seed", o.seed}, {"scenes_per_tier", o.scenes}, {"noise", o.noise}, {"total", figuresJson(total)}};
+    nlohmann::json j = {{"seed", o.seed}, {"scenes_per_tier", o.scenes}, {"noise", o.noise}, {"artifacts", o.artifacts},
+                        {"without", o.without}, {"varied_utensils", o.varied_utensils}, {"total", figuresJson(total)}};
     for (const TierFigures& f : tiers) j["tiers"].push_back(figuresJson(f));
     std::ofstream out(*o.json);
     out << j.dump(2) << "\n";

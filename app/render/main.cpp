@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cell_scene.h"
+#include "cli/cell_option.h"
 #include "common/format.h"
 #include "execution/cell_motion.h"
 #include "kinematics/urdf_robot.h"
@@ -43,9 +44,12 @@ std::vector<double> timeFrames(int n, F&& render) {
 }
 
 int run(const RenderOptions& o) {
-  const CellParameters& cell = defaultCell();
-  UrdfRobot robot = loadCellRobot(o.arm, o.urdf_file ? std::filesystem::path(*o.urdf_file) : std::filesystem::path(),
+  const cli::ToolCell tool = cli::loadToolCell(o.cell_file, o.arm);
+  const CellParameters& cell = tool.file.cell;
+  UrdfRobot robot = loadCellRobot(tool.file.arm,
+                                  o.urdf_file ? std::filesystem::path(*o.urdf_file) : std::filesystem::path(),
                                   {o.mesh_paths.begin(), o.mesh_paths.end()});
+  cli::placeRobot(robot, tool);
   const CellMotion motion(robot.model, cell);
   TableState state = generateScene(o.tier, o.seed, cell);
   if (o.scene_file) {
@@ -65,7 +69,7 @@ int run(const RenderOptions& o) {
   }
 
   if (o.bench_frames > 0) {
-    SimulatedCamera camera(CameraIntrinsics{}, overheadCameraPose(cell), CameraNoise{o.noise});
+    SimulatedCamera camera(tool.file.intrinsics, tool.file.camera_to_table, CameraNoise{o.noise});
     Rng rng(o.seed);
     const double raw = median(timeFrames(o.bench_frames, [&] { (void)camera.renderRaw(scene); }));
     const double frame = median(timeFrames(o.bench_frames, [&] { (void)camera.capture(scene, rng); }));
@@ -81,7 +85,7 @@ int run(const RenderOptions& o) {
     return 0;
   }
   if (o.view == "camera") {
-    SimulatedCamera camera(CameraIntrinsics{}, overheadCameraPose(cell), CameraNoise{o.noise});
+    SimulatedCamera camera(tool.file.intrinsics, tool.file.camera_to_table, CameraNoise{o.noise});
     Rng rng(mixSeed(o.seed, "camera"));
     writeFrame(*o.out, camera.capture(scene, rng), &state);
     std::cout << "busboy-render: wrote " << *o.out << "/color.png, depth.png, camera.json, scene.json\n";

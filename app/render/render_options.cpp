@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "cli/cell_option.h"
 #include "cli/command_line.h"
 #include "cli/lists.h"
 #include "cli/numbers.h"
@@ -9,7 +10,7 @@
 namespace busboy {
 
 std::string renderHelpText() {
-  return "Usage: busboy-render (--scene FILE | --tier T --seed S) --view camera|overview --out PATH\n"
+  return std::string("Usage: busboy-render (--scene FILE | --tier T --seed S) --view camera|overview --out PATH\n"
          "\n"
          "Renders the simulated cell with no display (EGL, surfaceless Mesa).\n"
          "  --view camera      the D455's view: writes the frame folder PATH (color.png, depth.png,\n"
@@ -23,7 +24,9 @@ std::string renderHelpText() {
          "  --joints LIST      six joint angles in radians, comma-separated (default: home above the bin)\n"
          "  --gripper W        finger opening in metres (default 0.085)\n"
          "  --noise on|off     camera noise (default on)\n"
-         "  --arm ARM          ur5 (default) or ur5e\n"
+         "  --arm ARM          ur5 (default) or ur5e; with --cell, the file's robot.arm\n") +
+         cli::cellHelp() +
+         "                     (--view camera shoots with the file's intrinsics and camera pose)\n"
          "  --urdf FILE        another cell description; --mesh-path DIR where its meshes resolve\n"
          "  --show-plan POLICY draw the next action of random, pull or stack: ghost grippers, pull\n"
          "                     arrows, drop markers, the items it takes highlighted (overview only)\n"
@@ -68,6 +71,7 @@ RenderParse parseRenderOptions(const std::vector<std::string>& args) {
   std::optional<ImageSize> size;
   cli::CommandLine line(o.help);
   line.option("--scene", o.scene_file);
+  line.option("--cell", o.cell_file);
   line.option("--tier", o.tier, cli::tier());
   line.option("--seed", o.seed, cli::seed());
   line.option("--view", o.view, cli::oneOf({"camera", "overview"}));
@@ -83,6 +87,8 @@ RenderParse parseRenderOptions(const std::vector<std::string>& args) {
   line.option("--bench", o.bench_frames, cli::wholeNumber(1, std::numeric_limits<int>::max(), "a number of frames"));
   result.error = line.parse(args);
   if (!result.error.empty() || o.help) return result;
+  result.error = cli::armBesideCell(line.given("--arm"), line.given("--cell"));
+  if (!result.error.empty()) return result;
   if (size) {
     o.width = size->width;
     o.height = size->height;

@@ -13,6 +13,7 @@ namespace busboy {
 
 struct RenderOptions {
   std::optional<std::string> scene_file;
+  std::optional<std::string> cell_file;  // --cell: the cell file; default the design's cell
   Tier tier = Tier::Two;
   std::uint64_t seed = 1;
   std::string view = "camera";  // or "overview"

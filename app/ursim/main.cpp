@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cell_option.h"
 #include "common/log.h"
 #include "emulator/rtde_server.h"
 #include "ursim/ursim_options.h"
@@ -39,7 +40,9 @@ int main(int argc, char** argv) {
     std::cerr << "busboy-ursim: listening on " << o.emulator.address << ", beyond loopback, as asked\n";
   }
   try {
-    Ursim sim(o.emulator);
+    UrsimOptions emulator = o.emulator;
+    if (o.cell_file) emulator.controller.arm = cli::loadToolCell(o.cell_file).file.arm;
+    Ursim sim(emulator);
     if (o.ports_file) {
       const UrPorts p = sim.ports();
       const nlohmann::json ports{{"address", o.emulator.address}, {"rtde", p.rtde},          {"primary", p.primary},
@@ -53,7 +56,7 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    std::cout << "busboy-ursim: " << o.emulator.controller.arm << " controller listening: " << sim.describe()
+    std::cout << "busboy-ursim: " << emulator.controller.arm << " controller listening: " << sim.describe()
               << std::endl;
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);

@@ -2,12 +2,13 @@
 
 #include <arpa/inet.h>
 
+#include "cli/cell_option.h"
 #include "cli/command_line.h"
 
 namespace busboy {
 
 std::string ursimHelpText() {
-  return "Usage: busboy-ursim [options]\n"
+  return std::string("Usage: busboy-ursim [options]\n"
          "\n"
          "Emulates a Universal Robots controller with a Robotiq 2F-85 on loopback, speaking the real\n"
          "protocols: RTDE (30004), primary and secondary (30001, 30002), dashboard (29999) and the\n"
@@ -23,6 +24,9 @@ std::string ursimHelpText() {
          "  --free-ports              every port a free one (see --ports-file)\n"
          "  --ports-file FILE         write the bound ports as JSON\n"
          "  --arm ARM                 ur5 (default) or ur5e\n"
+         "  --cell FILE               the cell file (docs/cell-file.md): the emulated arm is its\n"
+         "                            robot.arm (a controller knows nothing of the table, so the\n"
+         "                            rest of the file is checked and not used); not with --arm\n"
          "  --time-scale X            simulated seconds per second, 0.1 to 20 (default 1)\n"
          "  --powered                 start powered on, brakes released (default: powered off)\n"
          "  --nominal-calibration     no calibration offsets\n"
@@ -33,7 +37,8 @@ std::string ursimHelpText() {
          "  --emergency-stop-at S     --drop-connection-at S     --gripper-fault-at S\n"
          "  --latency MS              added before every reply and state package\n"
          "  The dashboard port also takes 'busboy help' and the commands it lists, at any time.\n"
-         "  -h, --help                this help\n";
+         "  -h, --help                this help\n"
+         "Exit status: 0, 1 when a port cannot be bound or the cell file is refused, 2 for bad options.\n");
 }
 
 namespace {
@@ -71,6 +76,7 @@ UrsimParse parseUrsimOptions(const std::vector<std::string>& args) {
   line.option("--gripper-port", e.ports.gripper, port);
   line.flag("--free-ports", free_ports);
   line.option("--ports-file", o.ports_file);
+  line.option("--cell", o.cell_file);
   line.option("--arm", e.controller.arm, cli::oneOf({"ur5", "ur5e"}));
   line.option("--time-scale", e.controller.time_scale, cli::number(0.1, 20.0, "a time scale from 0.1 to 20"));
   line.flag("--powered", e.controller.powered);
@@ -85,6 +91,8 @@ UrsimParse parseUrsimOptions(const std::vector<std::string>& args) {
   line.option("--latency", latency, cli::wholeNumber(0, 10000, "milliseconds from 0 to 10000"));
   out.error = line.parse(args);
   if (!out.error.empty() || o.help) return out;
+  out.error = cli::armBesideCell(line.given("--arm"), line.given("--cell"));
+  if (!out.error.empty()) return out;
   if (free_ports) e.ports = UrPorts{0, 0, 0, 0, 0};
   e.controller.perturb_calibration = !nominal;
   o.duration_s = duration;

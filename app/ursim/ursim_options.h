@@ -12,6 +12,7 @@ namespace busboy {
 struct UrsimCommandLine {
   UrsimOptions emulator;
   std::optional<std::string> ports_file;  // the bound ports as JSON, for scripts and tests
+  std::optional<std::string> cell_file;   // --cell: the arm is the file's robot.arm
   std::optional<double> duration_s;       // stop after this long (wall s); default: until a signal
   bool help = false;
 };

@@ -3,6 +3,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -11,6 +12,8 @@
 #include <sstream>
 
 #include "common/format.h"
+#include "kinematics/dh_from_chain.h"
+#include "model/cell_parameters.h"
 
 namespace busboy {
 namespace {
@@ -19,6 +22,9 @@ constexpr std::array<const char*, kArmJoints> kJointNames{
     "shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
     "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
 constexpr double kFormTolerance = 1e-9;
+// How near a chain's derived DH parameters must come to a UR's (m, rad). The official description
+// rounds pi/2 to 1.570796327 (2e-10 off); a calibrated one is centimetres and degrees off.
+constexpr double kUrFormTolerance = 1e-8;
 
 // urdfdom reports through console_bridge, which prints; collect the text for the exception
 // instead, since libraries here never print.
@@ -38,33 +44,13 @@ Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
   return t;
 }
 
-struct DhPart {
-  double d;
-  double a;
-  double alpha;
-};
-
-// Reads a joint origin of the form xyz="a 0 d" rpy="alpha 0 0".
-DhPart dhFromOrigin(const urdf::Pose& pose, const std::string& where) {
-  double roll = 0.0;
-  double pitch = 0.0;
-  double yaw = 0.0;
-  pose.rotation.getRPY(roll, pitch, yaw);
-  if (std::abs(pose.position.y) > kFormTolerance || std::abs(pitch) > kFormTolerance ||
-      std::abs(yaw) > kFormTolerance) {
-    throw UrdfError(where + ": origin xyz=\"" + formatFixed(pose.position.x, 6) + " " +
-                    formatFixed(pose.position.y, 6) + " " + formatFixed(pose.position.z, 6) +
-                    "\" rpy=\"" + formatFixed(roll, 6) + " " + formatFixed(pitch, 6) + " " +
-                    formatFixed(yaw, 6) +
-                    "\" is not of the UR form xyz=\"a 0 d\" rpy=\"alpha 0 0\"");
-  }
-  return {pose.position.z, pose.position.x, roll};
-}
-
 urdf::JointConstSharedPtr requireJoint(const urdf::ModelInterface& m, const std::string& name,
                                        const std::string& file) {
   auto joint = m.getJoint(name);
-  if (!joint) throw UrdfError(file + ": joint '" + name + "' is missing");
+  if (!joint) {
+    throw UrdfError(file + ": joint '" + name + "' is missing (a UR's arm joints are shoulder_pan_joint, " +
+                    "shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint and wrist_3_joint)");
+  }
   return joint;
 }
 
@@ -78,6 +64,148 @@ urdf::JointConstSharedPtr fixedJointBetween(const urdf::ModelInterface& m, const
     throw UrdfError(file + ": link '" + child + "' must hang on '" + parent + "' by a fixed joint");
   }
   return joint;
+}
+
+std::string typeName(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::FIXED: return "fixed";
+    default: return "of unknown type";
+  }
+}
+
+// The joint tree, parents first (breadth-first from the root).
+std::vector<UrdfJoint> jointTree(const urdf::ModelInterface& m) {
+  std::vector<UrdfJoint> joints;
+  std::vector<urdf::LinkConstSharedPtr> frontier{m.getRoot()};
+  for (std::size_t k = 0; k < frontier.size(); ++k) {
+    for (const auto& child : frontier[k]->child_links) {
+      const auto& j = child->parent_joint;
+      UrdfJoint joint;
+      joint.name = j->name;
+      joint.type = j->type == urdf::Joint::PRISMATIC ? UrdfJoint::Type::Prismatic
+                   : (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
+                       ? UrdfJoint::Type::Revolute
+                       : UrdfJoint::Type::Fixed;
+      joint.parent = j->parent_link_name;
+      joint.child = j->child_link_name;
+      joint.origin = toEigen(j->parent_to_joint_origin_transform);
+      joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+      joints.push_back(std::move(joint));
+      frontier.push_back(child);
+    }
+  }
+  return joints;
+}
+
+std::map<std::string, Eigen::Isometry3d> posesOf(const std::string& root, const std::vector<UrdfJoint>& joints,
+                                                 const std::map<std::string, double>& joint_values) {
+  std::map<std::string, Eigen::Isometry3d> poses{{root, Eigen::Isometry3d::Identity()}};
+  for (const UrdfJoint& j : joints) {
+    const auto value = joint_values.find(j.name);
+    const double v = value == joint_values.end() ? 0.0 : value->second;
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    if (j.type == UrdfJoint::Type::Revolute) motion.linear() = Eigen::AngleAxisd(v, j.axis.normalized()).toRotationMatrix();
+    if (j.type == UrdfJoint::Type::Prismatic) motion.translation() = v * j.axis.normalized();
+    poses[j.child] = poses.at(j.parent) * j.origin * motion;
+  }
+  return poses;
+}
+
+// Whether `link` hangs on `ancestor` (through fixed joints only, if `fixed_only`).
+bool hangsBelow(const urdf::ModelInterface& m, const std::string& ancestor, const std::string& link,
+                bool fixed_only = true) {
+  for (auto l = m.getLink(link); l; l = m.getLink(l->parent_joint->parent_link_name)) {
+    if (l->name == ancestor) return true;
+    if (!l->parent_joint || (fixed_only && l->parent_joint->type != urdf::Joint::FIXED)) return false;
+  }
+  return false;
+}
+
+// The frame the RobotModel's flange is (DH frame 6, z out of the flange): the project's own
+// "flange", or the official description's "tool0" (whose "flange" has its x axis out of the flange).
+struct FlangeChoice {
+  std::string link;
+  bool own_form = false;  // the project's form, which names its tool centre point "tcp" on "flange"
+};
+
+FlangeChoice chooseFlange(const urdf::ModelInterface& m, const std::map<std::string, Eigen::Isometry3d>& zero,
+                          const std::string& wrist3, const AxisLine& axis6, const std::string& file) {
+  constexpr double kAlong = 1e-3;  // rad; nearer misfits are reported by the UR form check
+  auto why_not = [&](const std::string& name) -> std::string {
+    if (!m.getLink(name)) return "link '" + name + "' is missing";
+    // Moving joints between are reported by checkChain.
+    if (!hangsBelow(m, wrist3, name, false)) return "link '" + name + "' does not hang on '" + wrist3 + "'";
+    const double c = zero.at(name).linear().col(2).dot(axis6.direction);
+    if (c < std::cos(kAlong)) {
+      return "link '" + name + "' has its z axis at " + formatFixed(std::acos(std::clamp(c, -1.0, 1.0)), 6) +
+             " rad to the axis of 'wrist_3_joint'";
+    }
+    return {};
+  };
+  const std::string flange = why_not("flange");
+  if (flange.empty()) return {"flange", true};
+  const std::string tool0 = why_not("tool0");
+  if (tool0.empty()) return {"tool0", false};
+  if (!m.getLink("tool0")) throw UrdfError(file + ": " + flange);
+  throw UrdfError(file + ": no flange frame (a link on '" + wrist3 +
+                  "' with its z axis along the axis of 'wrist_3_joint', named 'flange' or 'tool0'): " + flange + "; " + tool0);
+}
+
+// The joints from the root to the flange: the six arm joints in order, every other one fixed.
+void checkChain(const urdf::ModelInterface& m, const std::string& flange, const std::string& file) {
+  std::vector<urdf::JointConstSharedPtr> path;
+  for (auto link = m.getLink(flange); link && link->parent_joint; link = m.getLink(link->parent_joint->parent_link_name)) {
+    path.push_back(link->parent_joint);
+  }
+  std::reverse(path.begin(), path.end());
+  const std::string chain = "the chain from '" + m.getRoot()->name + "' to '" + flange + "'";
+  std::size_t next = 0;
+  for (const auto& j : path) {
+    const auto it = std::find_if(kJointNames.begin(), kJointNames.end(), [&](const char* n) { return j->name == n; });
+    if (it == kJointNames.end()) {
+      if (j->type != urdf::Joint::FIXED) {
+        throw UrdfError(file + ": joint '" + j->name + "': a " + typeName(j->type) + " joint on " + chain +
+                        ", where a UR moves by its six arm joints alone");
+      }
+      continue;
+    }
+    if (static_cast<std::size_t>(it - kJointNames.begin()) != next) {
+      throw UrdfError(file + ": joint '" + kJointNames[next] + "' is not on " + chain + " before '" + j->name + "'");
+    }
+    ++next;
+  }
+  if (next != kArmJoints) throw UrdfError(file + ": joint '" + kJointNames[next] + "' is not on " + chain);
+}
+
+// The tool centre point's distance along the flange's z: the project's form names it by a link
+// "tcp" on "flange"; the official description has none unless added, and the cell's gripper
+// (CellParameters::tcp_offset) is assumed.
+double toolOffsetOf(const urdf::ModelInterface& m, const std::map<std::string, Eigen::Isometry3d>& zero,
+                    const FlangeChoice& flange, const std::string& file) {
+  Eigen::Isometry3d t;
+  std::string where;
+  if (flange.own_form) {
+    const auto tcp = fixedJointBetween(m, "flange", "tcp", file);
+    t = toEigen(tcp->parent_to_joint_origin_transform);
+    where = "joint '" + tcp->name + "'";
+  } else if (m.getLink("tcp")) {
+    if (!hangsBelow(m, flange.link, "tcp")) {
+      throw UrdfError(file + ": link 'tcp' must hang on '" + flange.link + "' by fixed joints");
+    }
+    t = zero.at(flange.link).inverse() * zero.at("tcp");
+    where = "link 'tcp'";
+  } else {
+    return defaultCell().tcp_offset;
+  }
+  if (std::abs(t.translation().x()) + std::abs(t.translation().y()) + Eigen::AngleAxisd(t.linear()).angle() > kFormTolerance) {
+    throw UrdfError(file + ": " + where + ": the tool centre point must lie on the flange's z axis");
+  }
+  return t.translation().z();
 }
 
 }  // namespace
@@ -95,6 +223,10 @@ std::filesystem::path resolveMeshPath(const std::string& reference, const std::f
     for (const auto& root : search_path) {
       candidates.push_back(root / inside);
       candidates.push_back(root / package / inside);
+    }
+    // A URDF inside its own package (ur_description/urdf/ur5.urdf) finds the package's meshes.
+    for (auto dir = urdf_dir; !dir.empty() && dir != dir.root_path(); dir = dir.parent_path()) {
+      if (dir.filename() == package) candidates.push_back(dir / inside);
     }
   } else {
     const std::filesystem::path p = reference.rfind(kFile, 0) == 0 ? reference.substr(kFile.size()) : reference;
@@ -144,81 +276,50 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
 
   UrParameters params;
   params.name = model->getName();
+  std::array<urdf::JointConstSharedPtr, kArmJoints> arm;
   for (std::size_t i = 0; i < kArmJoints; ++i) {
     const auto joint = requireJoint(*model, kJointNames[i], file);
+    arm[i] = joint;
     const std::string where = file + ": joint '" + kJointNames[i] + "'";
     if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS) {
-      throw UrdfError(where + ": must be revolute");
+      throw UrdfError(where + ": must be revolute, as a UR's arm joints are, not " + typeName(joint->type));
     }
-    if (std::abs(joint->axis.x) > kFormTolerance || std::abs(joint->axis.y) > kFormTolerance ||
-        std::abs(joint->axis.z - 1.0) > kFormTolerance) {
-      throw UrdfError(where + ": axis must be \"0 0 1\"");
-    }
-    if (i > 0) {
-      if (joint->parent_link_name != requireJoint(*model, kJointNames[i - 1], file)->child_link_name) {
-        throw UrdfError(where + ": does not follow '" + kJointNames[i - 1] + "'");
-      }
-      const DhPart dh = dhFromOrigin(joint->parent_to_joint_origin_transform, where);
-      params.d[i - 1] = dh.d;
-      params.a[i - 1] = dh.a;
-      params.alpha[i - 1] = dh.alpha;
-    } else {
-      const urdf::Pose& o = joint->parent_to_joint_origin_transform;
-      double r = 0.0, p = 0.0, y = 0.0;
-      o.rotation.getRPY(r, p, y);
-      if (std::hypot(o.position.x, o.position.y, o.position.z) > kFormTolerance ||
-          std::abs(r) + std::abs(p) + std::abs(y) > kFormTolerance) {
-        throw UrdfError(where + ": origin must be the identity (the base frame is the DH base)");
-      }
-    }
+    const urdf::Vector3& axis = joint->axis;
+    if (std::hypot(axis.x, axis.y, axis.z) < 1e-9) throw UrdfError(where + ": axis \"0 0 0\" has no direction");
     const bool continuous = joint->type == urdf::Joint::CONTINUOUS || !joint->limits;
     params.lower[i] = continuous ? -2.0 * 3.141592653589793 : joint->limits->lower;
     params.upper[i] = continuous ? 2.0 * 3.141592653589793 : joint->limits->upper;
     params.max_speed[i] = joint->limits && joint->limits->velocity > 0.0 ? joint->limits->velocity : 3.141592653589793;
   }
-  const std::string wrist3 = requireJoint(*model, kJointNames[5], file)->child_link_name;
-  const auto flange = fixedJointBetween(*model, wrist3, "flange", file);
-  const DhPart last = dhFromOrigin(flange->parent_to_joint_origin_transform, file + ": joint '" + flange->name + "'");
-  params.d[5] = last.d;
-  params.a[5] = last.a;
-  params.alpha[5] = last.alpha;
-  const auto tcp = fixedJointBetween(*model, "flange", "tcp", file);
-  const urdf::Pose& t = tcp->parent_to_joint_origin_transform;
-  double tr = 0.0, tp = 0.0, ty = 0.0;
-  t.rotation.getRPY(tr, tp, ty);
-  if (std::abs(t.position.x) + std::abs(t.position.y) + std::abs(tr) + std::abs(tp) + std::abs(ty) > kFormTolerance) {
-    throw UrdfError(file + ": joint '" + tcp->name + "': the tool centre point must lie on the flange's z axis");
-  }
-  // The base's pose in the root frame: compose the joints above base_link.
-  const std::string base_name = requireJoint(*model, kJointNames[0], file)->parent_link_name;
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  for (auto link = model->getLink(base_name); link && link->parent_joint; link = model->getLink(link->parent_joint->parent_link_name)) {
-    if (link->parent_joint->type != urdf::Joint::FIXED) {
-      throw UrdfError(file + ": joint '" + link->parent_joint->name + "' above the base must be fixed");
-    }
-    base = toEigen(link->parent_joint->parent_to_joint_origin_transform) * base;
-  }
 
-  UrdfRobot robot{RobotModel(params, base, t.position.z), {}, model->getRoot()->name, {}};
-  // The joint tree, parents first (breadth-first from the root).
-  std::vector<urdf::LinkConstSharedPtr> frontier{model->getRoot()};
-  for (std::size_t k = 0; k < frontier.size(); ++k) {
-    for (const auto& child : frontier[k]->child_links) {
-      const auto& j = child->parent_joint;
-      UrdfJoint joint;
-      joint.name = j->name;
-      joint.type = j->type == urdf::Joint::PRISMATIC ? UrdfJoint::Type::Prismatic
-                   : (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
-                       ? UrdfJoint::Type::Revolute
-                       : UrdfJoint::Type::Fixed;
-      joint.parent = j->parent_link_name;
-      joint.child = j->child_link_name;
-      joint.origin = toEigen(j->parent_to_joint_origin_transform);
-      joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
-      robot.joints.push_back(std::move(joint));
-      frontier.push_back(child);
-    }
+  // The chain at its zero pose: the six axis lines and the flange frame, in the root's frame; the
+  // DH parameters and the base follow from their geometry, whatever convention the origins use.
+  const std::string root = model->getRoot()->name;
+  std::vector<UrdfJoint> joints = jointTree(*model);
+  const auto zero = posesOf(root, joints, {});
+  std::array<AxisLine, kArmJoints> axes;
+  std::array<std::string, kArmJoints> names;
+  for (std::size_t i = 0; i < kArmJoints; ++i) {
+    names[i] = kJointNames[i];
+    const Eigen::Isometry3d frame = zero.at(arm[i]->parent_link_name) * toEigen(arm[i]->parent_to_joint_origin_transform);
+    const Eigen::Vector3d axis(arm[i]->axis.x, arm[i]->axis.y, arm[i]->axis.z);
+    axes[i] = AxisLine{frame.translation(), frame.linear() * axis.normalized()};
   }
+  const FlangeChoice flange = chooseFlange(*model, zero, arm[kArmJoints - 1]->child_link_name, axes[kArmJoints - 1], file);
+  checkChain(*model, flange.link, file);
+  const DhChain chain = dhFromAxes(axes, zero.at(arm[0]->parent_link_name).translation(), zero.at(flange.link));
+  if (const auto problems = urFormDeviations(chain, names, flange.link, kUrFormTolerance); !problems.empty()) {
+    std::string why;
+    for (const std::string& p : problems) why += (why.empty() ? "" : "; ") + p;
+    throw UrdfError(file + ": the chain from '" + root + "' to '" + flange.link +
+                    "' is not of the UR form (its joint origins and axes must place the six axes as a UR's): " + why);
+  }
+  params.d = chain.d;
+  params.a = chain.a;
+  params.alpha = chain.alpha;
+  const double tool_offset = toolOffsetOf(*model, zero, flange, file);
+
+  UrdfRobot robot{RobotModel(params, chain.base, tool_offset), {}, root, std::move(joints)};
   std::vector<urdf::LinkSharedPtr> links;
   model->getLinks(links);
   const std::filesystem::path dir = urdf_path.parent_path();
@@ -247,16 +348,7 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
 
 std::map<std::string, Eigen::Isometry3d> linkPoses(const UrdfRobot& robot,
                                                    const std::map<std::string, double>& joint_values) {
-  std::map<std::string, Eigen::Isometry3d> poses{{robot.root, Eigen::Isometry3d::Identity()}};
-  for (const UrdfJoint& j : robot.joints) {
-    const auto value = joint_values.find(j.name);
-    const double v = value == joint_values.end() ? 0.0 : value->second;
-    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-    if (j.type == UrdfJoint::Type::Revolute) motion.linear() = Eigen::AngleAxisd(v, j.axis.normalized()).toRotationMatrix();
-    if (j.type == UrdfJoint::Type::Prismatic) motion.translation() = v * j.axis.normalized();
-    poses[j.child] = poses.at(j.parent) * j.origin * motion;
-  }
-  return poses;
+  return posesOf(robot.root, robot.joints, joint_values);
 }
 
 std::map<std::string, double> armJointValues(const JointVector& q) {
@@ -274,11 +366,5 @@ std::filesystem::path cellUrdfPath(const std::string& arm) {
   return resourceDirectory() / "urdf" / (arm + "_cell.urdf");
 }
 
-UrdfRobot loadCellRobot(const std::string& arm, const std::filesystem::path& urdf,
-                        const std::vector<std::filesystem::path>& mesh_paths) {
-  std::vector<std::filesystem::path> search = mesh_paths;
-  search.push_back(resourceDirectory());
-  return loadUrdfRobot(urdf.empty() ? cellUrdfPath(arm) : urdf, search);
-}
 
 }  // namespace busboy

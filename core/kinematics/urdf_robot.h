@@ -1,13 +1,19 @@
 // Loading the cell's robot from a URDF with urdfdom into the immutable RobotModel.
 //
-// The URDF must hold the UR chain by its usual joint names (shoulder_pan_joint ... wrist_3_joint),
-// revolute about z, with each joint origin in the DH form xyz="a 0 d" rpy="alpha 0 0" (the form
-// the closed-form inverse kinematics relies on), a fixed link "flange" after wrist_3_link and a
-// fixed link "tcp" after the flange. The base's pose is read from the chain of fixed joints above
-// base_link, so the model comes out in the URDF root's frame (the table frame for the cell).
+// The URDF must hold a UR chain by its usual joint names (shoulder_pan_joint ... wrist_3_joint),
+// revolute, from its root to the flange frame, with no other moving joint on the way. The joint
+// origins and axes may use any convention: the DH parameters, the base (DH frame 0 in the root's
+// frame) and the flange come from the chain's geometry at zero (kinematics/dh_from_chain.h), and
+// a chain that is not a UR's is refused saying which joints differ and how. Two forms are known:
+// - the project's own (resources/make_cell_description.py): a link "flange" with z out of the
+//   flange and a fixed link "tcp" on it, on the flange's z axis, that sets the tool offset;
+// - the official ur_description's (xacro output): its "flange" has x out of the flange, so its
+//   "tool0" is the flange frame; a link "tcp" below tool0 sets the tool offset, else the cell's
+//   gripper (CellParameters::tcp_offset) is assumed.
+// The model comes out in the URDF root's frame (the table frame for the cell).
 // Every mesh a visual names must exist: relative paths resolve against the URDF's folder and then
 // each search-path entry, `package://NAME/rest` against each entry as ENTRY/rest and ENTRY/NAME/rest,
-// so a user can point busboy at the official UR description's meshes too.
+// then against a folder NAME holding the URDF, so the official UR description's meshes resolve too.
 #pragma once
 
 #include <filesystem>
@@ -62,7 +68,7 @@ std::filesystem::path resolveMeshPath(const std::string& reference, const std::f
                                       const std::vector<std::filesystem::path>& search_path);
 
 // Throws UrdfError("<file>: <element>: <what>") for an unreadable or malformed file, a missing
-// joint or link, a joint not in the UR form, or a missing mesh.
+// joint or link, a chain that is not a UR's, or a missing mesh.
 UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf,
                         const std::vector<std::filesystem::path>& mesh_search_path = {});
 
@@ -71,7 +77,10 @@ std::filesystem::path resourceDirectory();
 // resources/urdf/<arm>_cell.urdf for "ur5" or "ur5e".
 std::filesystem::path cellUrdfPath(const std::string& arm = "ur5");
 // The cell's robot as every tool loads it: `urdf` when given, else the project's cell for `arm`;
-// meshes are searched in `mesh_paths`, then in the project's resources.
+// meshes are searched in `mesh_paths`, then in the project's resources. A `urdf` with no link
+// "table" (a robot alone, the official description's say) stands in the project's cell for `arm`:
+// its DH base where the cell's arm stands, the cell's table, bin and camera around it, and the
+// cell's gripper on its flange frame unless it names a "tcp" of its own.
 UrdfRobot loadCellRobot(const std::string& arm = "ur5", const std::filesystem::path& urdf = {},
                         const std::vector<std::filesystem::path>& mesh_paths = {});
 

@@ -52,12 +52,25 @@ void DetectionScore::add(const DetectionScore& o) {
   centre_errors.insert(centre_errors.end(), o.centre_errors.begin(), o.centre_errors.end());
   angle_errors.insert(angle_errors.end(), o.angle_errors.begin(), o.angle_errors.end());
   mistakes.insert(mistakes.end(), o.mistakes.begin(), o.mistakes.end());
+  for (std::size_t k = 0; k < true_of_kind.size(); ++k) {
+    true_of_kind[k] += o.true_of_kind[k];
+    detected_of_kind[k] += o.detected_of_kind[k];
+    matched_of_kind[k] += o.matched_of_kind[k];
+  }
 }
 
 double DetectionScore::recall() const { return ratio(matched, true_items); }
 double DetectionScore::precision() const { return ratio(matched, detected_items); }
 double DetectionScore::kindAccuracy() const { return ratio(kind_right, matched); }
 double DetectionScore::variantAccuracy() const { return ratio(variant_right, variant_items); }
+double DetectionScore::recall(Kind kind) const {
+  const auto k = static_cast<std::size_t>(kind);
+  return ratio(matched_of_kind[k], true_of_kind[k]);
+}
+double DetectionScore::precision(Kind kind) const {
+  const auto k = static_cast<std::size_t>(kind);
+  return ratio(matched_of_kind[k], detected_of_kind[k]);
+}
 double DetectionScore::stackAccuracy() const { return ratio(stacks_right, true_stacks); }
 double DetectionScore::stackExactAccuracy() const { return ratio(stacks_exact, true_stacks); }
 
@@ -96,6 +109,13 @@ DetectionScore scoreDetection(const TableState& truth, const TableState& detecte
   std::vector<bool> used(d.size(), false);
   for (const auto& m : match_of_true) {
     if (m) used[*m] = true;
+  }
+  for (const Placed& p : t) ++score.true_of_kind[static_cast<std::size_t>(p.item.kind)];
+  for (const Placed& p : d) ++score.detected_of_kind[static_cast<std::size_t>(p.item.kind)];
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (match_of_true[i] && d[*match_of_true[i]].item.kind == t[i].item.kind) {
+      ++score.matched_of_kind[static_cast<std::size_t>(t[i].item.kind)];
+    }
   }
   for (std::size_t i = 0; i < t.size(); ++i) {
     const Item& ti = t[i].item;

@@ -4,6 +4,7 @@
 // within a gating distance; stacks are matched by their bottom items.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,11 @@ struct DetectionScore {
   std::vector<double> centre_errors;  // m, per matched item
   std::vector<double> angle_errors;   // radians, per matched utensil of the right kind
   std::vector<std::string> mistakes;  // one line per missed, phantom, wrong or misstacked item
+  // Per kind (index Kind::Cup, Bowl, Utensil): true items, detected items, and the matches of the
+  // same kind, for recall (matched / true) and precision (matched / detected) kind by kind.
+  std::array<int, 3> true_of_kind{};
+  std::array<int, 3> detected_of_kind{};
+  std::array<int, 3> matched_of_kind{};
 
   void add(const DetectionScore& other);
   double recall() const;
@@ -32,6 +38,8 @@ struct DetectionScore {
   double variantAccuracy() const;
   double stackAccuracy() const;  // 1 when there were no stacks
   double stackExactAccuracy() const;
+  double recall(Kind kind) const;
+  double precision(Kind kind) const;
 };
 
 // One true item and the detected item it was matched to (the same physical thing).

@@ -69,6 +69,20 @@ Eigen::Vector2d HeightMap::cellCentre(int column, int row) const {
   return {x0_ + (column + 0.5) * cell_, y0_ + (row + 0.5) * cell_};
 }
 
+std::optional<int> HeightMap::cellIndex(double x, double y) const {
+  const int c = static_cast<int>(std::floor((x - x0_) / cell_));
+  const int r = static_cast<int>(std::floor((y - y0_) / cell_));
+  if (c < 0 || r < 0 || c >= columns_ || r >= rows_) return std::nullopt;
+  return r * columns_ + c;
+}
+
+void HeightMap::markMetal(int index, float height) {
+  if (metal_.empty()) metal_.assign(height_.size(), 0);
+  const auto i = static_cast<std::size_t>(index);
+  metal_.at(i) = 1;
+  if (std::isnan(height_[i]) || height_[i] < height) height_[i] = height;
+}
+
 double HeightMap::coverage() const {
   std::size_t seen = 0;
   for (const float h : height_) seen += std::isnan(h) ? 0 : 1;

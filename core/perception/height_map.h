@@ -3,6 +3,7 @@
 // it lay on the table would be off by centimetres there: parallax).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -35,6 +36,13 @@ class HeightMap {
   const std::vector<float>& heights() const { return height_; }
   // The share of cells that something was seen in.
   double coverage() const;
+  // The index (row * columns + column) of the cell holding table point (x, y), or nullopt outside.
+  std::optional<int> cellIndex(double x, double y) const;
+  // Marks a cell as showing metal in the colour image (perception/metal_pixels.h) and raises it
+  // to at least `height` (m): metal there is an object even where depth reads it no higher than
+  // the table's noise.
+  void markMetal(int index, float height);
+  bool metal(int index) const { return !metal_.empty() && metal_[static_cast<std::size_t>(index)]; }
 
  private:
   double cell_;
@@ -43,6 +51,7 @@ class HeightMap {
   int columns_;
   int rows_;
   std::vector<float> height_;  // NaN where unseen, row-major, row 0 at y0
+  std::vector<std::uint8_t> metal_;  // empty until a cell is marked
 };
 
 }  // namespace busboy

@@ -90,7 +90,7 @@ Assignment assignCells(const HeightMap& map, const std::vector<DishStack>& stack
     }
     const std::vector<double>& profile = surface[*owner];
     const double rise = v - profile[std::min(profile.size() - 1, static_cast<std::size_t>(std::lround(owner_d / kStep)))];
-    if (!(rise > p.utensil_rise)) continue;  // the dish's own surface
+    if (!(rise > (map.metal(i) ? p.metal_rise : p.utensil_rise))) continue;  // the dish's own surface
     // Above it: inside its rims a utensil lying in it; outside, something beside it.
     if (owner_d > reach[*owner] - p.dish_margin - dims.cup.wall) {
       a.free.push_back(i);
@@ -132,8 +132,8 @@ bool twoDeep(const FoundUtensil& u, const std::vector<Item>& below, const Tablew
 
 // Fork or spoon again, from the camera's pixels, which see between a fork's tines; of that and
 // the height map's answer, the surer one stands.
-void refineVariants(const RgbdFrame& frame, std::vector<Stack>& stacks, std::vector<DetectedItem>& items,
-                    const TablewareDimensions& dims) {
+void refineVariants(const RgbdFrame& frame, const std::vector<std::uint8_t>& metal, std::vector<Stack>& stacks,
+                    std::vector<DetectedItem>& items, const TablewareDimensions& dims) {
   for (Stack& stack : stacks) {
     const std::vector<double> base = baseHeights(stack, dims);
     std::vector<Kind> dishes;
@@ -145,9 +145,11 @@ void refineVariants(const RgbdFrame& frame, std::vector<Stack>& stacks, std::vec
     for (std::size_t level = 0; level < stack.items.size(); ++level) {
       Item& it = stack.items[level];
       if (it.kind != Kind::Utensil) continue;
-      const VariantFit fit = classifyFromPixels(frame, UtensilPose{{it.x, it.y}, it.theta, base[level]}, dims.utensil, surface);
       auto found = std::find_if(items.begin(), items.end(), [&](const DetectedItem& d) { return d.item.id == it.id; });
-      // The surer of the two answers.
+      const double length = found == items.end() ? 0.0 : found->visible_length;
+      const VariantFit fit = classifyFromPixels(frame, metal, UtensilPose{{it.x, it.y}, it.theta, base[level], length}, dims.utensil, surface);
+      // The surer of the two answers (measured: letting the colour's answer always stand is worse,
+      // since the height map sees a fork's outline whole where the pixels' tines blur).
       if (found == items.end() || fit.confidence <= found->variant_confidence) continue;
       it.variant = fit.variant;
       found->item.variant = fit.variant;
@@ -204,7 +206,12 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
   // One threshold for "an object stands here", the utensil finder's included.
   DetectorParameters p = parameters;
   p.utensils.min_height = p.min_height;
-  const HeightMap map(frame, cell.table, p.cell);
+  // Depth completed where the colour shows metal it lost, and the metal's cells marked.
+  const std::vector<std::uint8_t> metal = metalPixels(frame, cell.table, p.metal);
+  RgbdFrame completed = frame;
+  fillMetalDepth(completed, metal, p.metal);
+  HeightMap map(completed, cell.table, p.cell);
+  markMetalCells(map, completed, cell.table, metal, p.metal);
   if (map.coverage() < 0.2) {
     throw FrameError("frame: the depth sees " + formatFixed(100.0 * map.coverage(), 0) +
                      "% of the table: is camera_to_table the camera's pose in the table frame?");
@@ -311,7 +318,7 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
     add(stack, utensilItem(u, dims.utensil, 0.0, 0));
     stacks.push_back(std::move(stack));
   }
-  refineVariants(frame, stacks, out.items, dims);
+  refineVariants(completed, metal, stacks, out.items, dims);
   out.unexplained = describeLeftovers(map, leftover, p);
   out.state = TableState(cell.table, std::move(stacks), dims);
   return out;

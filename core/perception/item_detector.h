@@ -1,5 +1,6 @@
 // From an RGB-D frame to the table state: cups, bowls, utensils and stacks of them, in the table
-// frame, from the depth alone (the table-frame height map, perception/height_map.h).
+// frame, from the table-frame height map (perception/height_map.h) of the depth, completed where
+// the colour shows metal that the depth lost (perception/metal_pixels.h).
 //
 //  1. Dish rims: circle Hough on the height map's lip cells with each kind's known rim radius;
 //     concentric rims make one stack whose composition follows from the rims' heights
@@ -21,6 +22,7 @@
 #include "model/cell_parameters.h"
 #include "model/table_state.h"
 #include "perception/dish_finder.h"
+#include "perception/metal_pixels.h"
 #include "perception/rgbd_frame.h"
 #include "perception/utensil_finder.h"
 
@@ -31,11 +33,13 @@ struct DetectorParameters {
   double min_height = 0.004;        // m above the table: an object (4.5 sigma of the D455's depth noise)
   double min_area = 4e-4;           // m^2: a smaller unexplained blob is noise
   double utensil_rise = 0.004;      // m above a dish's surface: a utensil lying in it
+  double metal_rise = 0.001;        // m above it where the colour shows metal (a flat utensil)
   double utensil_max_rise = 0.03;   // m above a dish's surface: higher is not a utensil in it
   double dish_margin = 0.003;       // m beyond a stack's outer rim that still belongs to it
   double utensil_stack_gap = 0.02;  // m between the centres of utensils stacked crosswise
   DishFinderParameters dishes{};
   UtensilFinderParameters utensils{};
+  MetalColourParameters metal{};
 };
 
 struct DetectedItem {

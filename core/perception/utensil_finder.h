@@ -29,7 +29,7 @@ struct UtensilFinderParameters {
   double window_half_width = 0.009;   // m: half the window a line is searched with
   double inlier_half_width = 0.011;   // m: cells this close to the line are the utensil's
   double max_gap = 0.03;              // m along the axis a run may bridge (any, where it is hidden)
-  double max_length = 0.2;            // m: no utensil is longer
+  double max_length = 0.22;           // m: no utensil is longer (cutlery runs from 0.15 to 0.21)
   double middle_half_length = 0.03;   // m about the centre: its arch's top
   double min_crossing_angle = 0.14;   // radians between two utensils lying in one dish
   double min_bottom_share = 0.2;      // of a two-deep pair's cells the bottom one shows, to get its own axis

@@ -51,7 +51,12 @@ VariantFit classifyVariant(const WidthProfile& profile, WidthKind kind) {
         ++n;
       }
       // Variance about the mean difference: the fit with the best common offset.
-      errors[v][dir] = n > 0 ? sum_d2 / n - (sum_d / n) * (sum_d / n) : std::numeric_limits<double>::infinity();
+      // The outline (height map) is compared less a common offset; the material (the colour's
+      // metal pixels) as measured, since its widths are true to the millimetre and a spoon's
+      // waist is what is narrower.
+      errors[v][dir] = n == 0 ? std::numeric_limits<double>::infinity()
+                       : kind == WidthKind::Material ? sum_d2 / n
+                                                     : sum_d2 / n - (sum_d / n) * (sum_d / n);
     }
   }
   const double fork = std::min(errors[0][0], errors[0][1]);
@@ -62,6 +67,7 @@ VariantFit classifyVariant(const WidthProfile& profile, WidthKind kind) {
   fit.head_positive = errors[v][1] <= errors[v][0];
   const double best = std::min(fork, spoon);
   const double other = std::max(fork, spoon);
+  fit.error = best;
   fit.confidence = std::isfinite(other) && other > 0.0 ? (other - best) / other : 0.0;
   return fit;
 }

@@ -55,10 +55,12 @@ struct VariantFit {
   UtensilVariant variant = UtensilVariant::Fork;
   double confidence = 0.0;  // 0 when both shapes fit alike, towards 1 as one fits far better
   bool head_positive = true;  // the head lies towards +s
+  double error = 0.0;         // m^2: the chosen shape's variance of width differences
 };
 
-// The shape (either way round) whose widths, less a common offset (the height map widens every
-// edge by part of a cell), are closest to the profile's over the bins in view.
+// The shape (either way round) whose widths are closest to the profile's over the bins in view:
+// an outline's less a common offset (the height map widens every edge by part of a cell), a
+// material profile's as measured (the colour image's widths are true).
 VariantFit classifyVariant(const WidthProfile& profile, WidthKind kind = WidthKind::Outline);
 
 }  // namespace busboy

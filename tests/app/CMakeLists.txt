@@ -128,3 +128,26 @@ busboy_gl_test(busboy_perception_bench.bad_scenes busboy-perception-bench 2
                "--scenes: expected a whole number of at least 1, got 'many'" --scenes many)
 busboy_gl_test(busboy_perception_bench.bad_tier busboy-perception-bench 2 "--tiers: unknown tier '9'" --tiers 9)
 busboy_gl_test(busboy_perception_bench.bad_option busboy-perception-bench 2 "unknown argument '--fast'" --fast)
+
+# --cell FILE in every tool: a good file runs, a bad one is refused with its field and value.
+busboy_cli_test(busboy_eval.cell_file 0 "\\| 1 \\| random \\| 2 \\|"
+                --cell ${data}/ur5e_cell.json --tiers 1 --scenes 2 --noise off --no-progress)
+busboy_cli_test(busboy_eval.bad_cell_file 1 "bad_cell.json: camera.intrinsics.fx: -3 must be positive"
+                --cell ${data}/bad_cell.json --tiers 1 --scenes 1 --no-progress)
+busboy_cli_test(busboy_eval.cell_and_arm 2 "--arm and --cell: the cell file names the arm"
+                --cell ${data}/ur5e_cell.json --arm ur5)
+busboy_render_test(busboy_render.cell_file 0 "wrote" --cell ${data}/ur5e_cell.json --tier 1 --view camera
+                   --out ${out}/cell_frame --noise off)
+busboy_render_test(busboy_render.blind_camera 1
+                   "blind_camera_cell.json: camera.camera_to_table: .*the camera cannot see the table"
+                   --cell ${data}/blind_camera_cell.json --out ${out}/blind)
+busboy_detect_test(busboy_detect.bad_cell_file 1 "bad_cell.json: camera.intrinsics.fx: -3 must be positive"
+                   ${out}/frame --cell ${data}/bad_cell.json)
+set_tests_properties(busboy_detect.bad_cell_file PROPERTIES FIXTURES_REQUIRED rendered_frame)
+add_test(NAME busboy_ursim.bad_cell_file COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:busboy-ursim>;--cell;${data}/bad_cell.json"
+         -DEXPECT_CODE=1 "-DEXPECT_OUTPUT=bad_cell.json: camera.intrinsics.fx: -3 must be positive" -P ${expect})
+add_test(NAME busboy_console.bad_cell_file
+         COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen ${CMAKE_COMMAND}
+                 "-DCOMMAND=$<TARGET_FILE:busboy>;--offscreen;--cell;${data}/blind_camera_cell.json" -DEXPECT_CODE=2
+                 "-DEXPECT_OUTPUT=blind_camera_cell.json: camera.camera_to_table: .*the camera cannot see the table"
+                 -P ${expect})

@@ -42,6 +42,23 @@ TEST(BenchOptions, ReadsEveryOption) {
   EXPECT_THAT(benchHelpText(), HasSubstr("Usage: busboy-perception-bench"));
 }
 
+TEST(BenchOptions, TheD455sArtifactsAndVariedCutleryAreOnUnlessSwitchedOff) {
+  const BenchOptions defaults = parseBenchOptions({}).options;
+  EXPECT_TRUE(defaults.artifacts);
+  EXPECT_TRUE(defaults.varied_utensils);
+  EXPECT_TRUE(defaults.without.empty());
+  EXPECT_FALSE(defaults.cell_file);
+  const BenchParse parsed =
+      parseBenchOptions({"--artifacts", "on", "--without", "metal,thin", "--utensils", "plain", "--cell", "c.json"});
+  ASSERT_EQ(parsed.error, "");
+  EXPECT_EQ(parsed.options.without, (std::vector<std::string>{"metal", "thin"}));
+  EXPECT_FALSE(parsed.options.varied_utensils);
+  EXPECT_EQ(parsed.options.cell_file, "c.json");
+  EXPECT_FALSE(parseBenchOptions({"--artifacts", "off"}).options.artifacts);
+  EXPECT_THAT(benchHelpText(), HasSubstr("--without LIST"));
+  EXPECT_THAT(benchHelpText(), HasSubstr("--cell FILE"));
+}
+
 class BenchOptionsRejects : public ::testing::TestWithParam<BadLine> {};
 
 TEST_P(BenchOptionsRejects, WithTheMessage) { EXPECT_EQ(parseBenchOptions(GetParam().args).error, GetParam().message); }
@@ -57,7 +74,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadLine{{"scenes"}, "unknown argument 'scenes' (see --help)"},
         BadLine{{"--failures"}, "--failures needs a value (see --help)"},
         BadLine{{"--no-progress", "--no-progress"}, "--no-progress: given more than once"},
-        BadLine{{"--seed", "1", "--seed", "2"}, "--seed: given more than once ('1', then '2')"}));
+        BadLine{{"--seed", "1", "--seed", "2"}, "--seed: given more than once ('1', then '2')"},
+        BadLine{{"--utensils", "silver"}, "--utensils: expected varied or plain, got 'silver'"},
+        BadLine{{"--artifacts", "off", "--without", "thin"},
+                "--without: switches artefacts off one by one, so it needs --artifacts on"}));
 
 }  // namespace
 }  // namespace busboy

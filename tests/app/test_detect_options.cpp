@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "detect/detect_options.h"
+#include "cell_file_lines.h"
 
 namespace busboy {
 namespace {
@@ -47,6 +48,24 @@ INSTANTIATE_TEST_SUITE_P(
                       BadLine{{"frame", "other"}, "unknown argument 'other' (see --help)"},
                       BadLine{{"frame", "--json"}, "--json needs a value (see --help)"},
                       BadLine{{"frame", "--json", "a", "--json", "b"}, "--json: given more than once ('a', then 'b')"}));
+
+TEST(DetectOptions, ReadsTheCellFileAtStartUp) {
+  const std::string good = test::writeCellFile("detect-cell.json", [](nlohmann::json& doc) {
+    doc["tableware"]["cups"][0]["rim_radius"] = 0.05;
+  });
+  const DetectParse parsed = parseDetectOptions({"frame", "--cell", good});
+  ASSERT_EQ(parsed.error, "");
+  EXPECT_EQ(parsed.options.cell_file, good);
+  EXPECT_EQ(cli::loadToolCell(parsed.options.cell_file).file.cell.tableware.cup.rim_radius, 0.05);
+  const std::string bad = test::badCellFile();
+  EXPECT_EQ(test::startUpMessage(parseDetectOptions({"frame", "--cell", bad}).options.cell_file),
+            test::badCellMessage(bad));
+  EXPECT_EQ(test::startUpMessage(std::string("/nowhere/cell.json")),
+            "/nowhere/cell.json: cannot open the cell file for reading");
+  EXPECT_THAT(detectHelpText(), HasSubstr("--cell FILE"));
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
+}
 
 }  // namespace
 }  // namespace busboy

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "eval/eval_options.h"
+#include "cell_file_lines.h"
 
 namespace busboy {
 namespace {
@@ -187,6 +188,25 @@ TEST(EvalOptions, HelpListsEveryOption) {
                              "--perception", "--drop-penalty", "--shard", "--db", "--merge", "--partial"}) {
     EXPECT_THAT(help, HasSubstr(option));
   }
+}
+
+TEST(EvalOptions, ReadsTheCellFileAtStartUp) {
+  const std::string good = test::writeCellFile("eval-cell.json", [](nlohmann::json& doc) {
+    doc["robot"]["base_in_table"]["translation"] = {0.0, -0.44, 0.0};
+  });
+  const EvalParse parsed = parseEvalOptions({"--cell", good, "--tiers", "1"});
+  ASSERT_EQ(parsed.error, "");
+  EXPECT_EQ(parsed.options.cell_file, good);
+  EXPECT_EQ(cli::loadToolCell(parsed.options.cell_file).file.cell.robot_base, (Vec2{0.0, -0.44}));
+  const std::string bad = test::badCellFile();
+  EXPECT_EQ(test::startUpMessage(parseEvalOptions({"--cell", bad}).options.cell_file), test::badCellMessage(bad));
+  EXPECT_EQ(parseEvalOptions({"--cell", good, "--arm", "ur5e"}).error,
+            "--arm and --cell: the cell file names the arm (robot.arm); give one of them");
+  EXPECT_EQ(parseEvalOptions({"--merge", "a.json", "--cell", good}).error,
+            "--cell does not go with --merge (the files hold their configuration)");
+  EXPECT_THAT(evalHelpText(), HasSubstr("--cell FILE"));
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
 }
 
 }  // namespace

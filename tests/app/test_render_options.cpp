@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "render/render_options.h"
+#include "cell_file_lines.h"
 
 namespace busboy {
 namespace {
@@ -58,6 +59,57 @@ INSTANTIATE_TEST_SUITE_P(
         BadLine{{"--out"}, "--out needs a value (see --help)"},
         BadLine{{"--out", "a", "--out", "b"}, "--out: given more than once ('a', then 'b')"},
         BadLine{{"--fast", "x", "--out", "o"}, "unknown argument '--fast' (see --help)"}));
+
+TEST(RenderOptions, ReadsTheCellFileAtStartUp) {
+  const std::string good = test::writeCellFile("render-cell.json", [](nlohmann::json& doc) {
+    doc["robot"]["arm"] = "ur5e";
+    doc["camera"]["camera_to_table"]["translation"] = {0.01, 0.0, 0.9};
+  });
+  const RenderParse parsed = parseRenderOptions({"--cell", good, "--out", "x"});
+  ASSERT_EQ(parsed.error, "");
+  EXPECT_EQ(parsed.options.cell_file, good);
+  const cli::ToolCell cell = cli::loadToolCell(parsed.options.cell_file, parsed.options.arm);
+  EXPECT_EQ(cell.file.arm, "ur5e");
+  EXPECT_EQ(cell.file.camera_to_table.translation().z(), 0.9);
+  EXPECT_EQ(cell.file.cell.camera_height, 0.9);
+  // Without --cell, the design's cell with the line's arm.
+  EXPECT_EQ(cli::loadToolCell(std::nullopt, "ur5e").file.arm, "ur5e");
+  EXPECT_FALSE(cli::loadToolCell(std::nullopt).path);
+
+  const std::string bad = test::badCellFile();
+  const RenderParse with_bad = parseRenderOptions({"--cell", bad, "--out", "x"});
+  ASSERT_EQ(with_bad.error, "");  // read at start-up, not while parsing
+  EXPECT_EQ(test::startUpMessage(with_bad.options.cell_file), test::badCellMessage(bad));
+  EXPECT_EQ(parseRenderOptions({"--cell", good, "--arm", "ur5", "--out", "x"}).error,
+            "--arm and --cell: the cell file names the arm (robot.arm); give one of them");
+  EXPECT_EQ(parseRenderOptions({"--out", "x", "--cell"}).error, "--cell needs a value (see --help)");
+  EXPECT_NE(renderHelpText().find("--cell FILE"), std::string::npos);
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
+}
+
+// The arm stands where the file says, and the twin's links follow it: the URDF's flange is the
+// model's at every joint angle.
+TEST(RenderOptions, TheCellFilePlacesTheArm) {
+  const std::string path = test::writeCellFile("placed-cell.json", [](nlohmann::json& doc) {
+    doc["robot"]["base_in_table"] = {{"translation", {0.03, -0.46, 0.01}}, {"quaternion", {0.9998, 0.0, 0.0, 0.0199987}}};
+    doc["robot"]["tcp_offset"] = 0.18;
+  });
+  const cli::ToolCell cell = cli::loadToolCell(path);
+  UrdfRobot robot = loadCellRobot(cell.file.arm);
+  cli::placeRobot(robot, cell);
+  EXPECT_TRUE(robot.model.baseInTable().isApprox(cell.file.base_in_table, 1e-12));
+  EXPECT_EQ(robot.model.toolOffset(), 0.18);
+  const JointVector q{0.3, -1.2, 1.4, -0.5, 1.2, 0.4};
+  const auto links = linkPoses(robot, armJointValues(q));
+  ASSERT_TRUE(links.contains("flange"));
+  EXPECT_TRUE(links.at("flange").isApprox(flangePose(robot.model, q), 1e-9));
+  // Without a file the robot stays where its URDF puts it.
+  UrdfRobot unmoved = loadCellRobot("ur5e");
+  cli::placeRobot(unmoved, cli::loadToolCell(std::nullopt, "ur5e"));
+  EXPECT_NEAR(unmoved.model.baseInTable().translation().y(), -0.44, 1e-12);
+  std::filesystem::remove(path);
+}
 
 }  // namespace
 }  // namespace busboy

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ursim/ursim_options.h"
+#include "cell_file_lines.h"
 
 namespace busboy {
 namespace {
@@ -63,6 +64,21 @@ TEST(UrsimOptions, BadLinesSayWhatIsWrong) {
   EXPECT_NE(parseUrsimOptions({"--time-scale", "0"}).error.find("--time-scale"), std::string::npos);
   EXPECT_EQ(parseUrsimOptions({"--fast"}).error, "unknown argument '--fast' (see --help)");
   EXPECT_TRUE(parseUrsimOptions({"--help"}).options.help);
+}
+
+TEST(UrsimOptions, ReadsTheCellFileAtStartUp) {
+  const std::string good = test::writeCellFile("ursim-cell.json", [](nlohmann::json& doc) { doc["robot"]["arm"] = "ur5e"; });
+  const UrsimParse parsed = parseUrsimOptions({"--cell", good});
+  ASSERT_EQ(parsed.error, "");
+  EXPECT_EQ(parsed.options.cell_file, good);
+  EXPECT_EQ(cli::loadToolCell(parsed.options.cell_file).file.arm, "ur5e");
+  const std::string bad = test::badCellFile();
+  EXPECT_EQ(test::startUpMessage(parseUrsimOptions({"--cell", bad}).options.cell_file), test::badCellMessage(bad));
+  EXPECT_EQ(parseUrsimOptions({"--cell", good, "--arm", "ur5"}).error,
+            "--arm and --cell: the cell file names the arm (robot.arm); give one of them");
+  EXPECT_NE(ursimHelpText().find("--cell FILE"), std::string::npos);
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 # The real devices' protocols against literal bytes, the clients against the emulator on
 # loopback. Each part lists its tests in its own file.
 set(busboy_robot_io_tests test_byte_io.cpp test_tcp.cpp test_move_script.cpp test_primary_packages.cpp
-    test_rtde_client.cpp)
+    test_rtde_client.cpp test_realsense_frames.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/rtde_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gripper_dashboard_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gripper_driver_tests.cmake)

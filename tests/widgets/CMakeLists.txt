@@ -60,3 +60,14 @@ foreach(test tier1ClearsThroughTheEmulatorAsInTheSimulatedCell aProtectiveStopPa
   add_test(NAME ConsoleRobot.${test} COMMAND console_robot_tests ${test})
   set_tests_properties(ConsoleRobot.${test} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=;XDG_RUNTIME_DIR=/tmp")
 endforeach()
+
+# The Calibration dock, offscreen (QtTest): the simulated cell calibrated from its own frames,
+# and a frame without the board refused. One CTest test per function.
+add_executable(calibration_dock_tests test_calibration_dock.cpp)
+set_target_properties(calibration_dock_tests PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_include_directories(calibration_dock_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(calibration_dock_tests PRIVATE busboy_console_app busboy::widgets Qt5::Test busboy_warnings)
+foreach(test theSimulatedCellCalibratesFromItsOwnFrames theStepsWaitWhileARunGoesOn aFrameWithoutTheBoardIsRefusedWithTheReason)
+  add_test(NAME CalibrationDock.${test} COMMAND calibration_dock_tests ${test})
+  set_tests_properties(CalibrationDock.${test} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=;XDG_RUNTIME_DIR=/tmp")
+endforeach()

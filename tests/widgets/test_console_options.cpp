@@ -117,10 +117,21 @@ TEST(ConsoleOptions, RecordAndPlayBack) {
     const ConsoleParse r = parse(std::move(args));
     return r.error ? r.error->toStdString() : std::string("(no error)");
   };
-  EXPECT_EQ(error({"--camera", "d455"}), "--camera: 'd455' is not twin or recording:FOLDER");
-  EXPECT_EQ(error({"--camera", "recording:"}), "--camera: 'recording:' is not twin or recording:FOLDER");
+  EXPECT_EQ(error({"--camera", "d455"}), "--camera: 'd455' is not twin, recording:FOLDER or realsense[:SERIAL]");
+  EXPECT_EQ(error({"--camera", "recording:"}), "--camera: 'recording:' is not twin, recording:FOLDER or realsense[:SERIAL]");
+  EXPECT_EQ(error({"--camera", "realsense"}), "--camera realsense: the live camera looks at a real cell; it needs --robot");
   EXPECT_EQ(error({"--robot", "127.0.0.1", "--camera", "recording:r"}),
             "--camera recording: plays a recording on the simulated cell; it contradicts --robot");
+}
+
+TEST(ConsoleOptions, TheLiveRealsenseGoesWithARobot) {
+  const ConsoleParse first = parse({"--robot", "127.0.0.1", "--camera", "realsense"});
+  ASSERT_FALSE(first.error.has_value()) << first.error->toStdString();
+  EXPECT_EQ(first.options.realsense, std::string());
+  const ConsoleParse serial = parse({"--robot", "127.0.0.1", "--camera", "realsense:213622070123"});
+  ASSERT_FALSE(serial.error.has_value()) << serial.error->toStdString();
+  EXPECT_EQ(serial.options.realsense, std::string("213622070123"));
+  EXPECT_FALSE(parse({"--robot", "127.0.0.1"}).options.realsense.has_value());
 }
 
 }  // namespace
