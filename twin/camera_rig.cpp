@@ -22,6 +22,13 @@ RgbdFrame CameraRig::shoot(const TableState& truth, Rng& rng) {
   return camera_->capture(*scene_, rng);
 }
 
+RgbdFrame CameraRig::shootWithDecal(const TableState& truth, osg::ref_ptr<osg::Node> decal, Rng& rng) {
+  scene_->setTableDecal(std::move(decal));
+  RgbdFrame frame = shoot(truth, rng);
+  scene_->setTableDecal(nullptr);
+  return frame;
+}
+
 void CameraRig::setUtensilShapeSeed(std::uint64_t seed) { scene_->setUtensilShapeSeed(seed); }
 
 std::shared_ptr<TwinCamera> CameraRig::camera(std::uint64_t seed) {

@@ -45,6 +45,9 @@ class CameraRig {
   // The rig as a Camera device, its noise seeded with `seed`; it shows what setTruth last set.
   // The rig must outlive it.
   std::shared_ptr<TwinCamera> camera(std::uint64_t seed);
+  // The frame of `truth` with `decal` lying on the table (a calibration board), which is taken
+  // away again after.
+  RgbdFrame shootWithDecal(const TableState& truth, osg::ref_ptr<osg::Node> decal, Rng& rng);
   // The utensils' shapes from now on (twin/utensil_shapes.h).
   void setUtensilShapeSeed(std::uint64_t seed);
 

@@ -216,8 +216,7 @@ std::vector<std::uint16_t> applyD455Artifacts(const D455Artifacts& a, StereoView
       const std::size_t i = im.at(u, v);
       if (!(z[i] > 0.0f)) continue;
       if (rgb && a.dark_dropout > 0.0) {
-        const double luminance = (0.299 * (*rgb)[3 * i] + 0.587 * (*rgb)[3 * i + 1] + 0.114 * (*rgb)[3 * i + 2]) / 255.0;
-        if (luminance < a.dark_level && dark.blob(u, v, a.blob_size) < a.dark_dropout) continue;
+        if (rec601Luma(&(*rgb)[3 * i]) < a.dark_level && dark.blob(u, v, a.blob_size) < a.dark_dropout) continue;
       }
       mm[i] = static_cast<std::uint16_t>(std::clamp(z[i] * 1000.0 + 0.5, 0.0, 65535.0));
     }

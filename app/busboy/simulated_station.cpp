@@ -120,13 +120,6 @@ SimulatedStation::SimulatedStation(SimulatedStationOptions options)
   if (!options_.playback.empty()) (void)RecordedCamera(options_.playback);  // refused now, not mid-run
 }
 
-// A cell scene and a simulated camera made as the camera rig makes its own, for the frames of the
-// calibration board (the rig has no way to lay the board on its table).
-struct SimulatedStation::BoardBench {
-  std::unique_ptr<CellScene> scene;
-  std::unique_ptr<SimulatedCamera> camera;
-};
-
 SimulatedStation::~SimulatedStation() = default;
 
 std::string SimulatedStation::name() const {
@@ -171,19 +164,10 @@ Result<RgbdFrame> SimulatedStation::boardFrame() {
     return Result<RgbdFrame>::refused("the station plays the recording " + options_.playback.string() +
                                       ": no board can be laid on its table");
   }
-  if (!bench_) {
-    UrdfRobot robot = loadCellRobot(options_.arm, options_.urdf, options_.mesh_paths);
-    bench_ = std::make_unique<BoardBench>();
-    bench_->scene = std::make_unique<CellScene>(std::move(robot), model_.cell, resourceDirectory() / "meshes" / "tableware");
-    bench_->scene->setArm(motion_->home(), model_.cell.gripper.max_opening);  // parked, out of the camera's view
-    bench_->camera = std::make_unique<SimulatedCamera>(options_.cell.file.intrinsics, options_.cell.file.camera_to_table,
-                                                       CameraNoise{options_.noise});
-  }
-  // The board as drawn lies on the spec's pose; makeCharucoBoardNode lifts it by kBoardLift.
-  bench_->scene->setTableDecal(makeCharucoBoardNode(CharucoBoardSpec{}));
+  // The board on the bare table, through the twin's own camera. The board as drawn lies on the
+  // spec's pose; makeCharucoBoardNode lifts it by kBoardLift.
   Rng rng(mixSeed(++looks_, "console board frame"));
-  RgbdFrame frame = bench_->camera->capture(*bench_->scene, rng);
-  bench_->scene->setTableDecal(nullptr);
+  RgbdFrame frame = rig_->shootWithDecal(TableState(model_.cell.table), makeCharucoBoardNode(CharucoBoardSpec{}), rng);
   frame.captured_at = std::chrono::steady_clock::now();
   log(LogLevel::Info, "calibration: took a frame of the board on the twin's table");
   return Result<RgbdFrame>::success(std::move(frame));

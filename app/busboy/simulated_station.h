@@ -115,8 +115,6 @@ class SimulatedStation final : public Station {
   std::unique_ptr<KinematicTimeModels> models_;
   std::uint64_t looks_ = 0;
   // The twin's D455 for the board's frames, made at the first: the rig keeps its scene to itself.
-  struct BoardBench;
-  std::unique_ptr<BoardBench> bench_;
   std::optional<JointVector> touched_at_;  // the arm's joints at the last point touched (IK's nearest solution)
 };
 

@@ -10,9 +10,21 @@ std::optional<Eigen::Vector3d> backProject(const RgbdFrame& frame, int u, int v)
   const std::uint16_t mm = frame.depth_mm[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
                                           static_cast<std::size_t>(u)];
   if (mm == 0) return std::nullopt;
-  const double z = mm * 0.001;
-  const Eigen::Vector3d optical((u - k.cx) * z / k.fx, (v - k.cy) * z / k.fy, z);
-  return frame.camera_to_table * optical;
+  return pointAtDepth(frame, u, v, mm * 0.001);
+}
+
+Eigen::Vector3d pointAtDepth(const RgbdFrame& frame, double u, double v, double z) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  return frame.camera_to_table * Eigen::Vector3d((u - k.cx) * z / k.fx, (v - k.cy) * z / k.fy, z);
+}
+
+std::optional<double> depthAtHeight(const RgbdFrame& frame, double u, double v, double height) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  const Eigen::Vector3d ray = frame.camera_to_table.linear() * Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+  if (!(ray.z() < -1e-6)) return std::nullopt;
+  const double z = (height - frame.camera_to_table.translation().z()) / ray.z();
+  if (!(z > 0.0)) return std::nullopt;
+  return z;
 }
 
 HeightMap::HeightMap(const RgbdFrame& frame, const TableSize& table, double cell)

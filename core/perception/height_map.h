@@ -16,6 +16,11 @@ namespace busboy {
 
 // The table-frame point (m) seen at pixel (u, v) with a depth reading, or nullopt for 0.
 std::optional<Eigen::Vector3d> backProject(const RgbdFrame& frame, int u, int v);
+// The table-frame point on pixel (u, v)'s ray at depth z (m along the optical axis).
+Eigen::Vector3d pointAtDepth(const RgbdFrame& frame, double u, double v, double z);
+// The depth (m along the optical axis) at which pixel (u, v)'s ray meets the table-frame plane
+// z = height, or nullopt where the ray does not go down to it.
+std::optional<double> depthAtHeight(const RgbdFrame& frame, double u, double v, double height);
 
 // A top-down raster over the table of the highest point seen in each cell.
 class HeightMap {

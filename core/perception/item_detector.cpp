@@ -208,7 +208,12 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
   p.utensils.min_height = p.min_height;
   // Depth completed where the colour shows metal it lost, and the metal's cells marked.
   const std::vector<std::uint8_t> metal = metalPixels(frame, cell.table, p.metal);
-  RgbdFrame completed = frame;
+  // Depth only: nothing after this reads the colour but through `metal`.
+  RgbdFrame completed;
+  completed.intrinsics = frame.intrinsics;
+  completed.camera_to_table = frame.camera_to_table;
+  completed.depth_mm = frame.depth_mm;
+  completed.captured_at = frame.captured_at;
   fillMetalDepth(completed, metal, p.metal);
   HeightMap map(completed, cell.table, p.cell);
   markMetalCells(map, completed, cell.table, metal, p.metal);

@@ -6,7 +6,7 @@
 namespace busboy {
 namespace {
 
-double luminance(const std::uint8_t* rgb) { return (0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2]) / 255.0; }
+double luminance(const std::uint8_t* rgb) { return rec601Luma(rgb); }
 
 // The pixels [u0, u1) x [v0, v1) that can see the table top or anything standing on it.
 struct PixelBox {
@@ -85,8 +85,6 @@ void fillMetalDepth(RgbdFrame& frame, const std::vector<std::uint8_t>& metal, co
   const CameraIntrinsics& k = frame.intrinsics;
   const auto index = [&](int u, int v) { return static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u); };
   std::vector<std::pair<std::size_t, std::uint16_t>> fills;  // applied at the end: heights come from readings only
-  const Eigen::Matrix3d& rotation = frame.camera_to_table.linear();
-  const Eigen::Vector3d t = frame.camera_to_table.translation();
   for (int v = 0; v < k.height; ++v) {
     for (int u = 0; u < k.width; ++u) {
       const std::size_t i = index(u, v);
@@ -101,11 +99,10 @@ void fillMetalDepth(RgbdFrame& frame, const std::vector<std::uint8_t>& metal, co
           }
         }
       }
-      // Where the pixel's ray meets the plane at that height: depth z along the optical axis.
-      const Eigen::Vector3d ray = rotation * Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
-      if (!(ray.z() < -1e-6)) continue;
-      const double z = (height.value_or(p.fill_height) - t.z()) / ray.z();
-      if (z > 0.0) fills.emplace_back(i, static_cast<std::uint16_t>(std::clamp(z * 1000.0 + 0.5, 1.0, 65535.0)));
+      // Where the pixel's ray meets the plane at that height.
+      if (const std::optional<double> z = depthAtHeight(frame, u, v, height.value_or(p.fill_height))) {
+        fills.emplace_back(i, static_cast<std::uint16_t>(std::clamp(*z * 1000.0 + 0.5, 1.0, 65535.0)));
+      }
     }
   }
   for (const auto& [i, mm] : fills) frame.depth_mm[i] = mm;

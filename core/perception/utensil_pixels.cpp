@@ -20,10 +20,9 @@ constexpr double kMidHeight = 0.005;   // m above its support: where a pixel wit
 // The table point a pixel sees: by its depth, or, with none, where its ray meets the plane `z`.
 std::optional<Eigen::Vector3d> pointOf(const RgbdFrame& frame, int u, int v, double z) {
   if (auto p = backProject(frame, u, v)) return p;
-  const CameraIntrinsics& k = frame.intrinsics;
-  const Eigen::Vector3d ray = frame.camera_to_table.linear() * Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
-  if (!(ray.z() < -1e-6)) return std::nullopt;
-  return frame.camera_to_table.translation() + ray * ((z - frame.camera_to_table.translation().z()) / ray.z());
+  const std::optional<double> depth = depthAtHeight(frame, u, v, z);
+  if (!depth) return std::nullopt;
+  return pointAtDepth(frame, u, v, *depth);
 }
 
 }  // namespace
