@@ -39,7 +39,7 @@ std::string trackedId(const Item& detected, const TableState* tracked) {
   for (const Stack& s : tracked->stacks()) {
     for (const Item& it : s.items) {
       const double d = std::hypot(it.x - detected.x, it.y - detected.y);
-      if (it.kind == detected.kind && d <= best_d) {
+      if (it.kind == detected.kind && it.model == detected.model && d <= best_d) {
         best_d = d;
         best = it.id;
       }
@@ -56,7 +56,7 @@ void addItem(CameraOverlay& out, const Projector& px, const Item& it, double lip
   double pick = 0.0;
   Eigen::Vector2d label_at;
   if (isDish(it.kind)) {
-    const double r = found && found->radius > 0.0 ? found->radius : dishDimensions(it.kind, dims).rim_radius;
+    const double r = found && found->radius > 0.0 ? found->radius : dishDimensions(it, dims).rim_radius;
     pick = (px(it.x + r, it.y, lip) - centre).norm();
     out.shapes.push_back(shape(OverlayShape::Type::Circle, role, {centre}, pick));
     out.shapes.push_back(shape(OverlayShape::Type::Cross, role, {centre}, 6.0));
@@ -79,7 +79,7 @@ void addItem(CameraOverlay& out, const Projector& px, const Item& it, double lip
     pick = (px(it.x + h * a.x, it.y + h * a.y, lip) - centre).norm() * 0.6;
     label_at = px(it.x + 0.02 * n.x, it.y + 0.02 * n.y, lip);
   }
-  const std::string kind(typeName(it));
+  const std::string kind = catalogueName(it, dims);
   out.shapes.push_back(shape(OverlayShape::Type::Label, role, {label_at}, 0.0,
                              id + " " + kind + " " + std::to_string(static_cast<int>(std::lround(100.0 * confidence))) + "%"));
   out.items.push_back(OverlayItem{id, kind, Eigen::Vector3d(it.x, it.y, lip), confidence, centre, std::max(pick, 6.0)});

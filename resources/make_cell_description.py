@@ -134,35 +134,6 @@ def cell_meshes():
 
 # --- tableware -------------------------------------------------------------------------
 
-def revolve(profile, segments=48):
-    """Triangles of a closed profile [(r, z), ...] turned about z (r = 0 points stay on the axis)."""
-    verts, faces, rings = [], [], []
-    for r, z in profile:
-        if r == 0:
-            rings.append([len(verts)] * segments)
-            verts.append([0.0, 0.0, z])
-        else:
-            ring = []
-            for k in range(segments):
-                t = 2 * PI * k / segments
-                ring.append(len(verts))
-                verts.append([r * math.cos(t), r * math.sin(t), z])
-            rings.append(ring)
-    for a, b in zip(rings, rings[1:]):
-        for k in range(segments):
-            k2 = (k + 1) % segments
-            if a[k] != a[k2]:
-                faces.append((a[k], a[k2], b[k2]))
-            if b[k] != b[k2]:
-                faces.append((a[k], b[k2], b[k]))
-    return verts, faces
-
-
-def dish(rim, base, height, wall=0.003, floor=0.005):
-    """Outer wall from the foot up to the lip, the lip, the inner wall down to the floor."""
-    return revolve([(0, 0), (base, 0), (rim, height), (rim - wall, height), (base - wall, floor), (0, floor)])
-
-
 def arch(x, half_length=0.085, rise=0.012):
     """Height of a utensil's underside: it lies on its ends and arches to its highest point in the middle."""
     return rise * (1 - (x / half_length) ** 2)
@@ -209,8 +180,7 @@ def strip(x0, x1, w0, w1, pieces=6, y=0.0):
 
 
 def tableware_meshes():
-    write_obj("meshes/tableware/cup.obj", dish(0.045, 0.032, 0.09), "cup: rim radius 0.045, foot 0.032, height 0.09")
-    write_obj("meshes/tableware/bowl.obj", dish(0.085, 0.050, 0.06), "bowl: rim radius 0.085, foot 0.050, height 0.06")
+    # Cups and bowls are made by the twin from the cell's tableware catalogue (twin/dish_mesh.cpp).
     # Each utensil in three underside profiles: fork.obj arches to 0.015 at its middle, fork_flat.obj
     # lies flat (0.003 high), fork_neck.obj rises at the neck; the twin stretches them along x to
     # lengths of 0.15 to 0.21 m.

@@ -8,6 +8,7 @@ add_library(busboy_twin STATIC
   action_animation.cpp
   camera_rig.cpp
   cell_scene.cpp
+  dish_mesh.cpp
   charuco_texture.cpp
   d455_artifacts.cpp
   headless_gl.cpp

@@ -3,6 +3,7 @@
 #include <osg/LightModel>
 #include <osg/Material>
 
+#include "dish_mesh.h"
 #include "headless_gl.h"
 #include "model/stack_geometry.h"
 #include "utensil_shapes.h"
@@ -12,13 +13,15 @@
 namespace busboy {
 namespace {
 
-// Dark tableware on the white table, as in the paper's experiments.
+// Dark tableware on the white table, as in the paper's experiments; every model of cup (of bowl)
+// in the cups' (the bowls') colour.
 const std::map<std::string, osg::Vec4> kTablewareColours{
     {"cup", {0.10f, 0.16f, 0.38f, 1.0f}},
     {"bowl", {0.34f, 0.13f, 0.10f, 1.0f}},
     {"fork", {0.16f, 0.16f, 0.17f, 1.0f}},
     {"spoon", {0.20f, 0.19f, 0.16f, 1.0f}},
 };
+const std::vector<std::string> kUtensilMeshes{"fork", "spoon"};
 
 void setColour(osg::Node& node, const osg::Vec4& rgba) {
   osg::ref_ptr<osg::Material> material = new osg::Material;
@@ -27,9 +30,12 @@ void setColour(osg::Node& node, const osg::Vec4& rgba) {
   node.getOrCreateStateSet()->setAttributeAndModes(material, osg::StateAttribute::ON);
 }
 
-std::string meshName(const Item& item) {
+// A dish's mesh is its model's, under a prefix no utensil mesh has.
+std::string dishMeshName(const DishDimensions& dish) { return "dish:" + dish.name; }
+
+std::string meshName(const Item& item, const TablewareDimensions& dims) {
   if (item.kind == Kind::Utensil) return item.variant == UtensilVariant::Spoon ? "spoon" : "fork";
-  return std::string(toString(item.kind));
+  return dishMeshName(dishDimensions(item, dims));
 }
 
 }  // namespace
@@ -74,11 +80,18 @@ CellScene::CellScene(UrdfRobot robot, const CellParameters& cell, const std::fil
                                  static_cast<float>(visual.rgba[2]), static_cast<float>(visual.rgba[3])));
     link->addChild(offset);
   }
-  for (const auto& [name, colour] : kTablewareColours) {
+  for (const DishModel model : allDishModels(cell_.tableware)) {
+    const DishDimensions& dish = dishDimensions(model, cell_.tableware);
+    osg::ref_ptr<osg::Group> coloured = new osg::Group;
+    coloured->addChild(meshes_.loadText(dishMeshName(dish), dishObj(dish, cell_.tableware.floor_thickness), "obj"));
+    setColour(*coloured, kTablewareColours.at(std::string(toString(model.kind))));
+    coloured->setNodeMask(kCellMask);
+    tableware_meshes_[dishMeshName(dish)] = coloured;
+  }
+  for (const std::string& name : kUtensilMeshes) {
     osg::ref_ptr<osg::Group> coloured = new osg::Group;
     coloured->addChild(meshes_.load(tableware_dir / (name + ".obj")));
-    setColour(*coloured, colour);
-    coloured->setNodeMask(kCellMask);
+    setColour(*coloured, kTablewareColours.at(name));
     tableware_meshes_[name] = coloured;
   }
   // The utensils' other shapes, in their plain mesh's colour; utensils are the cell's metal.
@@ -118,7 +131,7 @@ std::vector<PlacedItem> placeItems(const TableState& state, const TablewareDimen
     const std::vector<double> z = baseHeights(stack, dims);
     for (std::size_t level = 0; level < stack.size(); ++level) {
       const Item& item = stack.items[level];
-      PlacedItem placed{item.id, meshName(item), Eigen::Isometry3d::Identity()};
+      PlacedItem placed{item.id, meshName(item, dims), Eigen::Isometry3d::Identity()};
       placed.pose.translation() = Eigen::Vector3d(item.x, item.y, z[level]);
       placed.pose.linear() = Eigen::AngleAxisd(item.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       items.push_back(std::move(placed));

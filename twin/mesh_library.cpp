@@ -10,22 +10,24 @@
 #include "headless_gl.h"
 
 namespace busboy {
+namespace {
 
-osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
-  if (const auto it = cache_.find(file); it != cache_.end()) return it->second;
-  if (!std::filesystem::is_regular_file(file)) throw TwinError(file.string() + ": mesh file not found");
-  Assimp::Importer importer;
+constexpr unsigned kPostProcessing = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
+                                     aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
+
+void configure(Assimp::Importer& importer) {
   // Smooth only across gentle bends: a box's edges keep their faces' own normals.
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
   // A Collada file's geometry stays in its own coordinates, as RViz and Gazebo show it: assimp
   // would turn a Z_UP file to Y_UP (a quarter turn about x), which the URDF's visual origins do
   // not expect. Its <unit meter="..."/> still scales it to metres. STL and OBJ load as they are.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(
-      file.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
-                         aiProcess_PreTransformVertices);
+}
+
+// The scene's triangles as OSG geometry; `name` says where they came from in messages.
+osg::ref_ptr<osg::Geode> toGeode(const aiScene* scene, const Assimp::Importer& importer, const std::string& name) {
   if (!scene || !scene->mRootNode) {
-    throw TwinError(file.string() + ": cannot read the mesh: " + importer.GetErrorString());
+    throw TwinError(name + ": cannot read the mesh: " + importer.GetErrorString());
   }
   osg::ref_ptr<osg::Geode> geode = new osg::Geode;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -49,8 +51,29 @@ osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
     geometry->setUseVertexBufferObjects(true);
     geode->addDrawable(geometry);
   }
-  if (geode->getNumDrawables() == 0) throw TwinError(file.string() + ": the mesh holds no triangles");
+  if (geode->getNumDrawables() == 0) throw TwinError(name + ": the mesh holds no triangles");
+  return geode;
+}
+
+}  // namespace
+
+osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
+  if (const auto it = cache_.find(file); it != cache_.end()) return it->second;
+  if (!std::filesystem::is_regular_file(file)) throw TwinError(file.string() + ": mesh file not found");
+  Assimp::Importer importer;
+  configure(importer);
+  osg::ref_ptr<osg::Geode> geode = toGeode(importer.ReadFile(file.string(), kPostProcessing), importer, file.string());
   cache_[file] = geode;
+  return geode;
+}
+
+osg::ref_ptr<osg::Geode> MeshLibrary::loadText(const std::string& key, const std::string& text, const char* extension) {
+  if (const auto it = made_.find(key); it != made_.end()) return it->second;
+  Assimp::Importer importer;
+  configure(importer);
+  osg::ref_ptr<osg::Geode> geode =
+      toGeode(importer.ReadFileFromMemory(text.data(), text.size(), kPostProcessing, extension), importer, key);
+  made_[key] = geode;
   return geode;
 }
 

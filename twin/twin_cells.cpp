@@ -16,6 +16,9 @@ std::unique_ptr<SimulatedCell> perceivingTwinCell(CameraRig& rig, std::shared_pt
   options.overheads = overheads;
   options.real_time_factor = twin.real_time_factor;
   options.camera = camera;
+  // The detector looks for the cell's own tableware, table and camera (a cell file's, not the
+  // design's).
+  options.perception.cell = simulator.model().cell;
   if (twin_camera) options.show = [twin_camera](const TableState& truth) { twin_camera->setTruth(truth); };
   options.record_world = twin.record_world;
   options.devices_arm = twin.arm;

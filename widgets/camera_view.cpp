@@ -252,7 +252,7 @@ void CameraView::display(std::shared_ptr<const Sighting> sighting, const Action*
   if (first && sighting_ && sighting_->frame) canvas_->fitTo(tableInImage(*sighting_->frame, sighting_->table.table()));
   if (sighting_ && sighting_->frame && sighting_->detection) {
     const TableState* tracked = sighting_->tracked ? &sighting_->tracked->state : nullptr;
-    canvas_->setOverlay(cameraOverlay(*sighting_->frame, *sighting_->detection, tracked, offered, defaultCell().tableware));
+    canvas_->setOverlay(cameraOverlay(*sighting_->frame, *sighting_->detection, tracked, offered, tableware_));
     const Detection& d = *sighting_->detection;
     summary_->setText(tr("%1 items detected%2").arg(d.items.size()).arg(d.unexplained.empty() ? QString() : tr(", %1 unexplained").arg(d.unexplained.size())));
   } else {

@@ -66,6 +66,8 @@ class CameraView : public QWidget {
 
  public:
   explicit CameraView(QWidget* parent = nullptr);
+  // The catalogue the overlay draws dishes of (rims where the detector gave no radius).
+  void setTableware(const TablewareDimensions& dims) { tableware_ = dims; }
   // The sighting on show and the action on offer in it (null: none).
   void display(std::shared_ptr<const Sighting> sighting, const Action* offered);
   bool showingDepth() const { return depth_->isChecked(); }
@@ -79,6 +81,7 @@ class CameraView : public QWidget {
   void refreshAge();
 
   CameraCanvas* canvas_;
+  TablewareDimensions tableware_ = defaultCell().tableware;
   QToolButton* depth_;
   QLabel* age_;
   QLabel* summary_;

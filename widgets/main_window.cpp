@@ -51,6 +51,7 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
 
   camera_ = new CameraView(this);
+  camera_->setTableware(options_.twin.cell.tableware);
   twin_ = new TwinView(options_.twin, this);
   plan_ = new PlanPanel(this);
   preview_ = new PreviewPanel(this);

@@ -34,7 +34,7 @@ namespace busboy {
 struct WindowOptions {
   QString settings_file;  // empty: the user's QSettings for busboy
   bool reset_layout = false;
-  TwinScene twin;
+  TwinScene twin;  // its cell is the cell the window generates, opens and draws scenes of
 };
 
 // The table in front of the cell and where it came from.

@@ -87,7 +87,7 @@ void MainWindow::setTable(TableChoice table) {
 void MainWindow::generateTable(Tier tier, std::uint64_t seed) {
   // busboy-eval's scene 0 of this tier and seed, so a run here and there can be compared.
   TableChoice t;
-  t.scene = generateTierScenes(tier, 1, seed).scenes.front();
+  t.scene = generateTierScenes(tier, 1, seed, options_.twin.cell).scenes.front();
   t.tier = tier;
   t.seed = seed;
   t.label = "Tier " + std::string(toString(tier)) + ", seed " + std::to_string(seed);
@@ -96,7 +96,7 @@ void MainWindow::generateTable(Tier tier, std::uint64_t seed) {
 
 bool MainWindow::openScene(const QString& path) {
   try {
-    const SceneDocument doc = loadScene(path.toStdString(), defaultCell());
+    const SceneDocument doc = loadScene(path.toStdString(), options_.twin.cell);
     for (const std::string& w : doc.warnings) log(LogLevel::Warning, path.toStdString() + ": " + w);
     TableChoice t;
     t.scene = doc.state;
@@ -114,7 +114,7 @@ bool MainWindow::openScene(const QString& path) {
 
 bool MainWindow::saveScene(const QString& path) {
   try {
-    busboy::saveScene(path.toStdString(), table_.scene);
+    busboy::saveScene(path.toStdString(), table_.scene, nlohmann::json::object(), options_.twin.cell.tableware);
     statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
     return true;
   } catch (const std::exception& e) {

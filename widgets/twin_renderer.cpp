@@ -57,7 +57,7 @@ void TwinRenderer::loop() {
   std::optional<JointVector> home;
   std::uint64_t table_version = ~0ull;
   std::uint64_t plan_version = ~0ull;
-  const CellParameters& cell = defaultCell();
+  const CellParameters& cell = scene_.cell;
   for (;;) {
     TwinRequest r;
     {

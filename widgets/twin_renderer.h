@@ -27,6 +27,7 @@ namespace busboy {
 struct TwinScene {
   std::filesystem::path urdf;                     // empty: the project's UR5 cell
   std::vector<std::filesystem::path> mesh_paths;  // searched before the project's resources
+  CellParameters cell = defaultCell();            // the cell drawn: its table, bin and tableware catalogue
 };
 
 struct TwinRequest {

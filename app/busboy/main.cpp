@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
     make_station = [robot] { return std::make_unique<RobotStation>(robot); };
   }
   RunEngine engine(EngineOptions{make_station, db});
-  MainWindow window(engine, WindowOptions{{}, o.reset_layout, {}});
+  MainWindow window(engine, WindowOptions{{}, o.reset_layout, TwinScene{{}, {}, cell.file.cell}});
   if (o.dark) window.setDarkTheme(true);
   window.show();
   if (o.scene_file) {

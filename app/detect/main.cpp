@@ -90,9 +90,9 @@ int main(int argc, char** argv) {
     const TableState& state = d.state;
     for (const UnexplainedBlob& u : d.unexplained) std::cerr << "busboy-detect: unexplained: " << u.description << "\n";
     if (o.json) {
-      saveScene(*o.json, state);
+      saveScene(*o.json, state, nlohmann::json::object(), cell.tableware);
     } else {
-      std::cout << serializeScene(state);
+      std::cout << serializeScene(state, nlohmann::json::object(), cell.tableware);
     }
     if (o.annotate) annotate(frame, d, cell, *o.annotate);
   } catch (const std::exception& e) {

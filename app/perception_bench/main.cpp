@@ -89,7 +89,7 @@ int run(const BenchOptions& o) {
   const int frames = o.scenes * static_cast<int>(o.tiers.size());
   int done = 0;
   for (const Tier t : o.tiers) {
-    const SceneSet set = generateTierScenes(t, o.scenes, o.seed);
+    const SceneSet set = generateTierScenes(t, o.scenes, o.seed, cell.file.cell);
     TierFigures f;
     f.tier = set.label;
     f.scenes = o.scenes;
@@ -104,7 +104,7 @@ int run(const BenchOptions& o) {
       for (std::string& m : s.mistakes) m = set.label + " scene " + std::to_string(i) + ": " + m;
       if (o.failures && !s.mistakes.empty()) {
         const std::filesystem::path dir = std::filesystem::path(*o.failures) / (set.label + "-" + std::to_string(i));
-        writeFrame(dir, frame);
+        writeFrame(dir, frame, &set.scenes[i], cell.file.cell.tableware);
         std::ofstream(dir / "mistakes.txt") << [&] {
           std::string text;
           for (const std::string& m : s.mistakes) text += m + "\n";

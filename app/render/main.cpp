@@ -87,7 +87,7 @@ int run(const RenderOptions& o) {
   if (o.view == "camera") {
     SimulatedCamera camera(tool.file.intrinsics, tool.file.camera_to_table, CameraNoise{o.noise});
     Rng rng(mixSeed(o.seed, "camera"));
-    writeFrame(*o.out, camera.capture(scene, rng), &state);
+    writeFrame(*o.out, camera.capture(scene, rng), &state, tool.file.cell.tableware);
     std::cout << "busboy-render: wrote " << *o.out << "/color.png, depth.png, camera.json, scene.json\n";
   } else {
     OffscreenRenderer renderer(o.width, o.height);

@@ -103,7 +103,7 @@ double closedWidth(const TableState& state, const Grasp& grasp, const PlanningMo
       continue;
     }
     for (std::size_t level = loc->level; level < s.size(); ++level) {
-      if (isDish(s.items[level].kind)) width += 2.0 * dishDimensions(s.items[level].kind, dims).wall;
+      if (isDish(s.items[level].kind)) width += 2.0 * dishDimensions(s.items[level], dims).wall;
     }
   }
   if (grasp.targets.size() == 2) {

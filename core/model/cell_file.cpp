@@ -42,7 +42,7 @@ class Reader {
       if (names.contains(item.key())) continue;
       std::string list;
       for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      fail(join(path, item.key()), "unknown field (version 1 knows " + list + ")");
+      fail(join(path, item.key()), "unknown field (known: " + list + ")");
     }
   }
 
@@ -136,27 +136,53 @@ class Reader {
   std::string_view source_;
 };
 
-DishDimensions readDish(const json& list, const std::string& field, const Reader& r, const DishDimensions& d) {
-  if (!list.is_array() || list.size() != 1) {
-    r.fail(field, "version 1 takes a list of exactly one kind, got " + list.dump());
+// A model the defaults hold at the same place takes their values for the fields it leaves out
+// (so a cell file may change one size of the design's cup); a further model gives every field.
+std::vector<DishDimensions> readDishes(const json& list, const std::string& field, const Reader& r, const char* kind,
+                                       const std::vector<DishDimensions>& defaults) {
+  if (!list.is_array() || list.empty()) r.fail(field, "expected a list of one or more models, got " + list.dump());
+  std::vector<DishDimensions> models;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) r.fail(at, "expected an object, got " + list[i].dump());
+    const json& e = list[i];
+    r.onlyFields(e, at, {"name", "rim_radius", "base_radius", "height", "wall"});
+    const DishDimensions* d = i < defaults.size() ? &defaults[i] : nullptr;
+    const auto value = [&](const char* key, double DishDimensions::*member) {
+      return r.number(e, key, at, d ? std::optional<double>((*d).*member) : std::nullopt);
+    };
+    // Unnamed models are named after their kind, as version 1 files (one model each) leave them.
+    const std::string fallback = d ? d->name : std::string(kind) + "-" + std::to_string(i + 1);
+    models.push_back(DishDimensions{value("rim_radius", &DishDimensions::rim_radius),
+                                    value("base_radius", &DishDimensions::base_radius),
+                                    value("height", &DishDimensions::height), value("wall", &DishDimensions::wall),
+                                    e.contains("name") ? r.text(e, "name", at) : fallback});
   }
-  const std::string at = field + "[0]";
-  if (!list[0].is_object()) r.fail(at, "expected an object, got " + list[0].dump());
-  const json& e = list[0];
-  r.onlyFields(e, at, {"name", "rim_radius", "base_radius", "height", "wall"});
-  if (e.contains("name")) (void)r.text(e, "name", at);
-  return DishDimensions{r.number(e, "rim_radius", at, d.rim_radius), r.number(e, "base_radius", at, d.base_radius),
-                        r.number(e, "height", at, d.height), r.number(e, "wall", at, d.wall)};
+  return models;
+}
+
+std::vector<NestingRise> readNesting(const json& list, const Reader& r) {
+  if (!list.is_array()) r.fail("tableware.nesting", "expected a list, got " + list.dump());
+  std::vector<NestingRise> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = "tableware.nesting[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) r.fail(at, "expected an object, got " + list[i].dump());
+    r.onlyFields(list[i], at, {"above", "below", "rise"});
+    out.push_back(NestingRise{r.text(list[i], "above", at), r.text(list[i], "below", at),
+                              r.number(list[i], "rise", at, std::nullopt)});
+  }
+  return out;
 }
 
 TablewareDimensions readTableware(const json& t, const Reader& r, TablewareDimensions w) {
-  r.onlyFields(t, "tableware", {"cups", "bowls", "utensils", "same_kind_nesting_rise", "floor_thickness"});
-  if (t.contains("cups")) w.cup = readDish(t.at("cups"), "tableware.cups", r, w.cup);
-  if (t.contains("bowls")) w.bowl = readDish(t.at("bowls"), "tableware.bowls", r, w.bowl);
+  r.onlyFields(t, "tableware", {"cups", "bowls", "utensils", "same_kind_nesting_rise", "floor_thickness", "nesting"});
+  if (t.contains("cups")) w.cups = readDishes(t.at("cups"), "tableware.cups", r, "cup", w.cups);
+  if (t.contains("bowls")) w.bowls = readDishes(t.at("bowls"), "tableware.bowls", r, "bowl", w.bowls);
+  if (t.contains("nesting")) w.nesting = readNesting(t.at("nesting"), r);
   if (t.contains("utensils")) {
     const json& list = t.at("utensils");
     if (!list.is_array() || list.size() != 1) {
-      r.fail("tableware.utensils", "version 1 takes a list of exactly one kind, got " + list.dump());
+      r.fail("tableware.utensils", "takes a list of exactly one kind (forks and spoons share it), got " + list.dump());
     }
     const std::string at = "tableware.utensils[0]";
     if (!list[0].is_object()) r.fail(at, "expected an object, got " + list[0].dump());
@@ -225,14 +251,17 @@ CellFile parseCellFile(std::string_view text, std::string_view source) {
   const std::string format = r.text(doc, "format", "");
   if (format != kCellFormat) r.fail("format", "expected \"busboy-cell\", got \"" + format + "\"");
   if (!doc.contains("version") || !doc.at("version").is_number_integer()) {
-    r.fail("version", "missing or not a whole number (this build reads version 1)");
+    r.fail("version", "missing or not a whole number (this build reads versions 1 to " + std::to_string(kCellVersion) + ")");
   }
   const json& version = doc.at("version");
-  if (version != kCellVersion) {
-    const bool newer = version.is_number_unsigned() ? version.get<std::uint64_t>() > std::uint64_t(kCellVersion)
-                                                    : version.get<std::int64_t>() > kCellVersion;
-    r.fail("version", version.dump() + (newer ? " is newer than this build reads (1); use a newer busboy"
-                                              : " is not a version this build reads (1)"));
+  // Version 2 lets the catalogue list several cups and bowls and their nesting; a version 1 file
+  // (one of each) reads the same.
+  if (!(version.is_number_unsigned() && version.get<std::uint64_t>() >= 1 &&
+        version.get<std::uint64_t>() <= std::uint64_t(kCellVersion))) {
+    const bool newer = version.is_number_unsigned() && version.get<std::uint64_t>() > std::uint64_t(kCellVersion);
+    const std::string versions = "1 to " + std::to_string(kCellVersion);
+    r.fail("version", version.dump() + (newer ? " is newer than this build reads (" + versions + "); use a newer busboy"
+                                              : " is not a version this build reads (" + versions + ")"));
   }
   r.onlyFields(doc, "", {"format", "version", "camera", "robot", "table", "bin", "gripper", "tableware"});
 
@@ -292,9 +321,13 @@ json poseJson(const Eigen::Isometry3d& pose) {
   return json{{"translation", {t.x(), t.y(), t.z()}}, {"rotation", rows}};
 }
 
-json dishJson(const char* name, const DishDimensions& d) {
-  return json::array({json{{"name", name}, {"rim_radius", d.rim_radius}, {"base_radius", d.base_radius},
-                           {"height", d.height}, {"wall", d.wall}}});
+json dishesJson(const std::vector<DishDimensions>& models) {
+  json list = json::array();
+  for (const DishDimensions& d : models) {
+    list.push_back(json{{"name", d.name}, {"rim_radius", d.rim_radius}, {"base_radius", d.base_radius},
+                        {"height", d.height}, {"wall", d.wall}});
+  }
+  return list;
 }
 
 }  // namespace
@@ -319,8 +352,11 @@ nlohmann::json cellFileToJson(const CellFile& f) {
                 {"rim_z", c.bin.rim_z}};
   doc["gripper"] = {{"max_opening", c.gripper.max_opening}, {"jaw_height", c.gripper.jaw_height},
                     {"rim_grasp_depth", c.gripper.rim_grasp_depth}};
-  doc["tableware"] = {{"cups", dishJson("cup", c.tableware.cup)},
-                      {"bowls", dishJson("bowl", c.tableware.bowl)},
+  json nesting = json::array();
+  for (const NestingRise& n : c.tableware.nesting) nesting.push_back({{"above", n.above}, {"below", n.below}, {"rise", n.rise}});
+  doc["tableware"] = {{"cups", dishesJson(c.tableware.cups)},
+                      {"bowls", dishesJson(c.tableware.bowls)},
+                      {"nesting", std::move(nesting)},
                       {"utensils", json::array({json{{"name", "utensil"}, {"length", u.length}, {"width", u.width},
                                                      {"highest_point", u.highest_point},
                                                      {"thickness", u.thickness}}})},

@@ -3,7 +3,7 @@
 // well it was calibrated), where the robot base stands, which arm it is, and the cell's sizes
 // (table, bin, gripper, tableware). docs/cell-file.md documents every field; in short:
 //
-//   {"format": "busboy-cell", "version": 1,
+//   {"format": "busboy-cell", "version": 2,
 //    "camera": {"intrinsics": {"width": 1280, "height": 720, "fx": 645.7, "fy": 644.8, "cx": 643.0, "cy": 361.0},
 //               "camera_to_table": {"translation": [0, 0, 0.83], "rotation": [[1, 0, 0], [0, -1, 0], [0, 0, -1]]}},
 //    "robot": {"arm": "ur5", "base_in_table": {"translation": [0, -0.42, 0], "rotation": [[1, 0, 0], ...]}},
@@ -35,7 +35,8 @@ class CellFileError : public std::runtime_error {
 };
 
 inline constexpr std::string_view kCellFormat = "busboy-cell";
-inline constexpr int kCellVersion = 1;
+// Version 1: one cup, one bowl; version 2: the catalogue lists several and their nesting.
+inline constexpr int kCellVersion = 2;
 
 struct CellFile {
   // Sizes of the cell. Kept consistent with the poses below: cell.camera_height is

@@ -3,6 +3,10 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <set>
+#include <utility>
+
+#include "model/tableware.h"
 
 namespace busboy::cell_file_detail {
 
@@ -133,6 +137,36 @@ void checkBin(const CellParameters& cell, Checks& c) {
   }
 }
 
+void checkCatalogue(const TablewareDimensions& w, Checks& c) {
+  if (w.cups.empty()) c.fail("tableware.cups", "must list at least one cup");
+  if (w.bowls.empty()) c.fail("tableware.bowls", "must list at least one bowl");
+  if (w.cups.size() > kMaxDishModels) c.fail("tableware.cups", "lists " + std::to_string(w.cups.size()) + " models; at most " + std::to_string(kMaxDishModels));
+  if (w.bowls.size() > kMaxDishModels) c.fail("tableware.bowls", "lists " + std::to_string(w.bowls.size()) + " models; at most " + std::to_string(kMaxDishModels));
+  std::set<std::string> names;
+  for (const auto& [field, models] : {std::pair{"tableware.cups", &w.cups}, std::pair{"tableware.bowls", &w.bowls}}) {
+    for (std::size_t i = 0; i < models->size(); ++i) {
+      const std::string at = std::string(field) + "[" + std::to_string(i) + "]";
+      const DishDimensions& d = (*models)[i];
+      c.dish(at, d);
+      if (d.name.empty()) c.fail(at + ".name", "must not be empty");
+      if (!names.insert(d.name).second) c.fail(at + ".name", "\"" + d.name + "\" names two dish models; names are unique");
+    }
+  }
+  for (std::size_t i = 0; i < w.nesting.size(); ++i) {
+    const std::string at = "tableware.nesting[" + std::to_string(i) + "]";
+    const NestingRise& n = w.nesting[i];
+    const std::optional<DishModel> above = findDishModel(n.above, w);
+    const std::optional<DishModel> below = findDishModel(n.below, w);
+    if (!above) c.fail(at + ".above", "\"" + n.above + "\" is not a cup or bowl of the catalogue");
+    if (!below) c.fail(at + ".below", "\"" + n.below + "\" is not a cup or bowl of the catalogue");
+    if (!above || !below) continue;
+    const double height = dishDimensions(*below, w).height;
+    if (!(n.rise >= 0.0 && n.rise <= height)) {
+      c.fail(at + ".rise", number(n.rise) + " must be from 0 to the height of the " + n.below + ", " + number(height));
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<Problem> firstProblem(const CellFile& f) {
@@ -147,8 +181,7 @@ std::optional<Problem> firstProblem(const CellFile& f) {
   c.positive("gripper.jaw_height", g.jaw_height);
   c.positive("gripper.rim_grasp_depth", g.rim_grasp_depth);
   const TablewareDimensions& w = f.cell.tableware;
-  c.dish("tableware.cups[0]", w.cup);
-  c.dish("tableware.bowls[0]", w.bowl);
+  checkCatalogue(w, c);
   c.positive("tableware.utensils[0].length", w.utensil.length);
   c.positive("tableware.utensils[0].width", w.utensil.width);
   c.positive("tableware.utensils[0].highest_point", w.utensil.highest_point);

@@ -5,6 +5,9 @@
 // A CellParameters value is a fixed description: build it once, share it by const reference.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "model/vec.h"
 
 namespace busboy {
@@ -15,6 +18,19 @@ struct DishDimensions {
   double base_radius;  // outer radius of the foot; smaller than the rim, so dishes taper
   double height;       // from the base to the lip
   double wall;         // wall thickness
+  std::string name;    // the catalogue's name for this model, unique among the cell's dishes
+
+  friend bool operator==(const DishDimensions&, const DishDimensions&) = default;
+};
+
+// How one dish model nests in another, where the cell says so rather than the shapes: the base of
+// a dish `above` resting in a dish `below` stands `rise` metres above the base of `below`.
+struct NestingRise {
+  std::string above;  // a dish model's name
+  std::string below;
+  double rise = 0.0;
+
+  friend bool operator==(const NestingRise&, const NestingRise&) = default;
 };
 
 // A fork or a spoon lying flat.
@@ -25,14 +41,24 @@ struct UtensilDimensions {
   double thickness = 0.005;      // how much a utensil lying on another raises it
 };
 
+// A catalogue lists at most this many models of cup, and of bowl (table states carry their radii).
+inline constexpr int kMaxDishModels = 8;
+
+// The tableware catalogue: every model of cup and bowl the cell knows, and its utensils. An item
+// names its model by an index into `cups` or `bowls` (Item::model); neither list is ever empty and
+// the first of each is the model an item has unless it says otherwise.
 struct TablewareDimensions {
-  DishDimensions cup{0.045, 0.032, 0.09, 0.003};
-  DishDimensions bowl{0.085, 0.050, 0.06, 0.003};
+  std::vector<DishDimensions> cups{{0.045, 0.032, 0.09, 0.003, "cup"}};
+  std::vector<DishDimensions> bowls{{0.085, 0.050, 0.06, 0.003, "bowl"}};
   UtensilDimensions utensil{};
-  // A dish nested in a dish of the same kind sits this much higher than the one below.
+  // A dish nested in a dish of its own model sits this much higher than the one below (measured;
+  // the paper's stacks).
   double same_kind_nesting_rise = 0.020;
-  // A cup in a bowl, or a utensil in a dish, rests on the floor: this far above the dish's base.
+  // A dish or a utensil resting on a dish's floor stands this far above the dish's base.
   double floor_thickness = 0.005;
+  // Pairs of models whose nesting the cell gives; any other pair of different models nests as
+  // their shapes allow (nestingRise in model/stack_geometry.h).
+  std::vector<NestingRise> nesting;
 };
 
 struct GripperDimensions {

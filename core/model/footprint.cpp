@@ -134,7 +134,7 @@ std::vector<Vec2> convexHull(std::vector<Vec2> points) {
 Footprint discFootprint(Vec2 centre, double radius) { return Footprint{{centre}, radius}; }
 
 Footprint itemFootprint(const Item& item, const TablewareDimensions& dims) {
-  if (isDish(item.kind)) return discFootprint(item.centre(), dishDimensions(item.kind, dims).rim_radius);
+  if (isDish(item.kind)) return discFootprint(item.centre(), dishDimensions(item, dims).rim_radius);
   // sin and cos of the project's own (stableDirection), so overlaps decided here come out the
   // same with every maths library, and generated scenes with them.
   const Vec2 axis = stableDirection(item.theta);

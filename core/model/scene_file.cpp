@@ -43,9 +43,23 @@ class Reader {
 };
 
 const std::set<std::string, std::less<>> kTopFields{"format", "version", "units", "table", "items"};
-const std::set<std::string, std::less<>> kItemFields{"id", "kind", "variant", "x", "y", "theta", "on"};
-// Fields a dish does not use: kept as extras so they are written back.
+const std::set<std::string, std::less<>> kItemFields{"id", "kind", "variant", "model", "x", "y", "theta", "on"};
+// Fields a dish does not use, and one a utensil does not: kept as extras so they are written back.
 const std::set<std::string, std::less<>> kUtensilOnlyFields{"variant", "theta"};
+const std::set<std::string, std::less<>> kDishOnlyFields{"model"};
+
+// The catalogue's model of a dish named in its "model" field.
+int readModel(const json& entry, const std::string& at, Kind kind, const TablewareDimensions& dims,
+              const Reader& reader) {
+  const std::string name = reader.text(entry, "model", at + ".model");
+  const std::vector<DishDimensions>& models = dishModels(kind, dims);
+  std::string known;
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    if (models[m].name == name) return static_cast<int>(m);
+    known += (known.empty() ? "" : ", ") + models[m].name;
+  }
+  reader.fail(at + ".model", "no " + std::string(toString(kind)) + " \"" + name + "\" in the cell's catalogue (it has " + known + ")");
+}
 
 TableSize readTable(const json& doc, const Reader& reader, const CellParameters& cell,
                     std::vector<std::string>& warnings) {
@@ -129,6 +143,7 @@ SceneDocument parseScene(std::string_view text, std::string_view source, const C
       reader.fail(at + ".kind", "unknown kind \"" + kind_name + "\" (expected cup, bowl or utensil)");
     }
     p.item.kind = *kind;
+    if (isDish(p.item.kind) && entry.contains("model")) p.item.model = readModel(entry, at, p.item.kind, cell.tableware, reader);
     p.item.x = reader.number(entry, "x", at + ".x");
     p.item.y = reader.number(entry, "y", at + ".y");
     if (p.item.kind == Kind::Utensil) {
@@ -148,6 +163,7 @@ SceneDocument parseScene(std::string_view text, std::string_view source, const C
       }
     } else {
       if (entry.contains("variant")) warnings.push_back(at + ".variant: a " + kind_name + " has no variant; ignored, kept");
+      if (entry.contains("model") && !isDish(p.item.kind)) warnings.push_back(at + ".model: a utensil has no model; ignored, kept");
       if (entry.contains("theta")) {
         (void)reader.number(entry, "theta", at + ".theta");
         warnings.push_back(at + ".theta: a " + kind_name + " has no orientation; ignored, kept");
@@ -164,7 +180,8 @@ SceneDocument parseScene(std::string_view text, std::string_view source, const C
       if (!kItemFields.contains(key)) {
         warnings.push_back(at + "." + key + ": unknown field, kept");
         item_extras[key] = value;
-      } else if (isDish(p.item.kind) && kUtensilOnlyFields.contains(key)) {
+      } else if ((isDish(p.item.kind) && kUtensilOnlyFields.contains(key)) ||
+                 (!isDish(p.item.kind) && kDishOnlyFields.contains(key))) {
         item_extras[key] = value;
       }
     }
@@ -189,7 +206,7 @@ SceneDocument loadScene(const std::filesystem::path& path, const CellParameters&
   return parseScene(text.str(), path.string(), cell);
 }
 
-nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras) {
+nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras, const TablewareDimensions& dims) {
   using nlohmann::json;
   json doc = json::object();
   doc["format"] = kSceneFormat;
@@ -204,6 +221,7 @@ nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras
       entry["id"] = it.id;
       entry["kind"] = toString(it.kind);
       if (it.kind == Kind::Utensil) entry["variant"] = toString(it.variant);
+      if (isDish(it.kind) && dishModels(it.kind, dims).size() > 1) entry["model"] = dishDimensions(it, dims).name;
       entry["x"] = it.x;
       entry["y"] = it.y;
       if (it.kind == Kind::Utensil) entry["theta"] = it.theta;
@@ -225,13 +243,13 @@ nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras
   return doc;
 }
 
-std::string serializeScene(const TableState& state, const nlohmann::json& extras) {
-  return sceneToJson(state, extras).dump(2) + "\n";
+std::string serializeScene(const TableState& state, const nlohmann::json& extras, const TablewareDimensions& dims) {
+  return sceneToJson(state, extras, dims).dump(2) + "\n";
 }
 
-void saveScene(const std::filesystem::path& path, const TableState& state,
-               const nlohmann::json& extras) {
-  const std::string text = serializeScene(state, extras);
+void saveScene(const std::filesystem::path& path, const TableState& state, const nlohmann::json& extras,
+               const TablewareDimensions& dims) {
+  const std::string text = serializeScene(state, extras, dims);
   std::filesystem::path temporary = path;
   temporary += ".tmp";
   {

@@ -1,12 +1,13 @@
 // Scene files: the one JSON format every busboy tool reads and writes.
 //
 //   {"format": "busboy-scene", "version": 1, "units": "m", "table": {"size": [0.78, 0.61]},
-//    "items": [{"id": "cup-1", "kind": "cup", "x": 0.10, "y": -0.05, "on": null},
+//    "items": [{"id": "cup-1", "kind": "cup", "model": "espresso", "x": 0.10, "y": -0.05, "on": null},
 //              {"id": "fork-1", "kind": "utensil", "variant": "fork", "x": 0.2, "y": 0.1,
 //               "theta": 0.3, "on": "bowl-2"}]}
 //
 // x, y: centre of the item's footprint in the table frame (metres); theta: a utensil's axis
-// (radians); on: the id of the item directly below, or null for an item on the table.
+// (radians); on: the id of the item directly below, or null for an item on the table; model: a
+// dish's model in the cell's tableware catalogue (cell_file.h), the first of its kind if absent.
 // Loading validates everything and throws SceneError with a message naming the source, the
 // field and the value. Fields busboy does not know are kept (and written back on save) and
 // reported as warnings, never fatal.
@@ -46,12 +47,14 @@ SceneDocument parseScene(std::string_view text, std::string_view source,
                          const CellParameters& cell = defaultCell());
 SceneDocument loadScene(const std::filesystem::path& path, const CellParameters& cell = defaultCell());
 
-nlohmann::json sceneToJson(const TableState& state,
-                           const nlohmann::json& extras = nlohmann::json::object());
-std::string serializeScene(const TableState& state,
-                           const nlohmann::json& extras = nlohmann::json::object());
+// A dish's "model" (its catalogue name) is written when `dims` has more than one model of its kind.
+nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras = nlohmann::json::object(),
+                           const TablewareDimensions& dims = defaultCell().tableware);
+std::string serializeScene(const TableState& state, const nlohmann::json& extras = nlohmann::json::object(),
+                           const TablewareDimensions& dims = defaultCell().tableware);
 // Writes atomically (a temporary file renamed over the target); throws SceneError on failure.
 void saveScene(const std::filesystem::path& path, const TableState& state,
-               const nlohmann::json& extras = nlohmann::json::object());
+               const nlohmann::json& extras = nlohmann::json::object(),
+               const TablewareDimensions& dims = defaultCell().tableware);
 
 }  // namespace busboy

@@ -68,14 +68,14 @@ TableState assembleScene(const std::vector<ParsedItem>& items, const TableSize& 
       const ParsedItem& p = items[*k];
       if (!s.items.empty()) {
         const Item& support = s.items.back();
-        if (stackingRadius(p.item.kind, dims) > stackingRadius(support.kind, dims)) {
+        if (stackingRadius(p.item, dims) > stackingRadius(support, dims)) {
           fail(label(p) + ".on: unstable stack: a " + std::string(toString(p.item.kind)) +
-               " (radius " + formatMetres(stackingRadius(p.item.kind, dims)) + ") cannot stand on the " +
+               " (radius " + formatMetres(stackingRadius(p.item, dims)) + ") cannot stand on the " +
                std::string(toString(support.kind)) + " \"" + support.id + "\" (radius " +
-               formatMetres(stackingRadius(support.kind, dims)) + ")");
+               formatMetres(stackingRadius(support, dims)) + ")");
         }
         const double offset = distance(p.item.centre(), support.centre());
-        const double allowed = stackingRadius(support.kind, dims);
+        const double allowed = stackingRadius(support, dims);
         if (offset > allowed) {
           fail(label(p) + ".x/y: unstable stack: its centre is " + formatMetres(offset) +
                " from the centre of \"" + support.id + "\" it stands on, beyond " + formatMetres(allowed));

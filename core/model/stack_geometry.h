@@ -1,8 +1,10 @@
 // Heights in a stack, in metres above the table top (z of the table frame).
 //
-// Nesting follows the design notes: a dish in a dish of the same kind rises
-// same_kind_nesting_rise; a cup in a bowl or a utensil in a dish rests on the floor
-// (floor_thickness above the dish's base); a utensil on a utensil rises by its thickness.
+// Nesting follows the design notes: anything on a utensil rises by the utensil's thickness; a
+// utensil in a dish rests on the floor (floor_thickness above the dish's base); a dish in a dish
+// rises as the cell's nesting list says for the pair, or else by same_kind_nesting_rise in one of
+// its own model and, in another model, as their shapes allow (shapeNestingRise): a cup in the
+// design's bowl rests on the floor.
 // The "lip" of a dish is its rim's top; for a utensil it is its highest point.
 #pragma once
 
@@ -13,6 +15,14 @@
 #include "model/table_state.h"
 
 namespace busboy {
+
+// The least height (m) above the base of dish `below` at which dish `above` rests inside it:
+// its foot on the floor (floor_thickness up) when it fits there, else where its wall meets the
+// inner wall of `below` (both walls straight cones), or on the lip when it cannot go in.
+double shapeNestingRise(const DishDimensions& above, const DishDimensions& below, double floor_thickness);
+// The height of the underside of `above`, resting directly on `below`, above the underside of
+// `below`, by the rules above.
+double nestingRise(const Item& below, const Item& above, const TablewareDimensions& dims);
 
 // z of the underside of every item, bottom to top.
 std::vector<double> baseHeights(const Stack& stack, const TablewareDimensions& dims);

@@ -12,17 +12,41 @@ namespace busboy {
 
 std::optional<std::size_t> firstUnstableLevel(const Stack& stack, const TablewareDimensions& dims) {
   for (std::size_t level = 1; level < stack.items.size(); ++level) {
-    if (stackingRadius(stack.items[level].kind, dims) >
-        stackingRadius(stack.items[level - 1].kind, dims)) {
+    if (stackingRadius(stack.items[level], dims) >
+        stackingRadius(stack.items[level - 1], dims)) {
       return level;
     }
   }
   return std::nullopt;
 }
 
+StackingRadii::StackingRadii(const TablewareDimensions& dims)
+    : cup_models_(static_cast<int>(dims.cups.size())), bowl_models_(static_cast<int>(dims.bowls.size())),
+      utensil_(dims.utensil.width) {
+  BUSBOY_CHECK(cup_models_ <= kMaxDishModels && bowl_models_ <= kMaxDishModels,
+               "a catalogue lists at most " + std::to_string(kMaxDishModels) + " models of a kind");
+  for (int m = 0; m < cup_models_; ++m) cups_[static_cast<std::size_t>(m)] = dims.cups[static_cast<std::size_t>(m)].rim_radius;
+  for (int m = 0; m < bowl_models_; ++m) bowls_[static_cast<std::size_t>(m)] = dims.bowls[static_cast<std::size_t>(m)].rim_radius;
+}
+
+double StackingRadii::of(const Item& item) const {
+  if (item.kind == Kind::Utensil) return utensil_;
+  const bool cup = item.kind == Kind::Cup;
+  BUSBOY_CHECK(item.model >= 0 && item.model < (cup ? cup_models_ : bowl_models_),
+               "item '" + item.id + "' is " + std::string(toString(item.kind)) + " model " + std::to_string(item.model) +
+                   "; the catalogue has " + std::to_string(cup ? cup_models_ : bowl_models_));
+  return (cup ? cups_ : bowls_)[static_cast<std::size_t>(item.model)];
+}
+
 TableState::TableState(TableSize table, std::vector<Stack> stacks, const TablewareDimensions& dims)
-    : table_(table), stacks_(std::move(stacks)), dims_(dims) {
+    : table_(table), stacks_(std::move(stacks)), radii_(dims) {
   BUSBOY_CHECK(table_.x > 0.0 && table_.y > 0.0, "the table must have a positive size");
+  for (const Stack& s : stacks_) checkStack(s);
+  checkUniqueIds();
+}
+
+TableState::TableState(const TableState& like, std::vector<Stack> stacks)
+    : table_(like.table_), stacks_(std::move(stacks)), radii_(like.radii_) {
   for (const Stack& s : stacks_) checkStack(s);
   checkUniqueIds();
 }
@@ -120,7 +144,10 @@ void TableState::checkStack(const Stack& s) const {
     BUSBOY_CHECK(std::isfinite(it.x) && std::isfinite(it.y) && std::isfinite(it.theta),
                  "item '" + it.id + "' has a non-finite pose");
   }
-  const auto unstable = firstUnstableLevel(s, dims_);
+  std::optional<std::size_t> unstable;
+  for (std::size_t level = 1; level < s.items.size() && !unstable; ++level) {
+    if (radii_.of(s.items[level]) > radii_.of(s.items[level - 1])) unstable = level;
+  }
   BUSBOY_CHECK(!unstable, "stack with '" + s.items.front().id + "' at the bottom is unstable at '" +
                               (unstable ? s.items[*unstable].id : std::string()) + "'");
 }

@@ -4,6 +4,7 @@
 // r_0 >= r_1 >= ... >= r_s on stackingRadius()).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string_view>
@@ -34,10 +35,28 @@ struct ItemLocation {
 // one below. Used by the class invariant and by the scene-file validation.
 std::optional<std::size_t> firstUnstableLevel(const Stack& stack, const TablewareDimensions& dims);
 
+// The stacking radius (m) of every model of the catalogue: what a table state's stability
+// invariant needs of it, held by value and without allocation since states are copied often.
+class StackingRadii {
+ public:
+  explicit StackingRadii(const TablewareDimensions& dims);
+  // stackingRadius(item, dims); an InternalError naming the item for a model the catalogue lacks.
+  double of(const Item& item) const;
+
+ private:
+  std::array<double, kMaxDishModels> cups_{};
+  std::array<double, kMaxDishModels> bowls_{};
+  int cup_models_ = 0;
+  int bowl_models_ = 0;
+  double utensil_ = 0.0;
+};
+
 class TableState {
  public:
   explicit TableState(TableSize table = {}, std::vector<Stack> stacks = {},
                       const TablewareDimensions& dims = defaultCell().tableware);
+  // The same table and catalogue as `like`, with other stacks.
+  TableState(const TableState& like, std::vector<Stack> stacks);
   TableState(const TableState&) = default;
   TableState& operator=(const TableState&) = default;
   TableState(TableState&&) noexcept = default;
@@ -80,7 +99,7 @@ class TableState {
 
   TableSize table_;
   std::vector<Stack> stacks_;
-  TablewareDimensions dims_;
+  StackingRadii radii_;
 };
 
 // The first pair of items in different stacks whose footprints overlap, or nullopt.

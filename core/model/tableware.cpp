@@ -1,5 +1,7 @@
 #include "model/tableware.h"
 
+#include <string>
+
 #include "common/check.h"
 
 namespace busboy {
@@ -39,18 +41,40 @@ std::optional<UtensilVariant> parseUtensilVariant(std::string_view name) {
   return std::nullopt;
 }
 
-double stackingRadius(Kind kind, const TablewareDimensions& dims) {
-  switch (kind) {
-    case Kind::Cup: return dims.cup.rim_radius;
-    case Kind::Bowl: return dims.bowl.rim_radius;
-    case Kind::Utensil: return dims.utensil.width;
-  }
-  return 0.0;
+double stackingRadius(const Item& item, const TablewareDimensions& dims) {
+  if (item.kind == Kind::Utensil) return dims.utensil.width;
+  return dishDimensions(item, dims).rim_radius;
 }
 
-const DishDimensions& dishDimensions(Kind kind, const TablewareDimensions& dims) {
-  BUSBOY_CHECK(kind != Kind::Utensil, "a utensil has no dish dimensions");
-  return kind == Kind::Cup ? dims.cup : dims.bowl;
+const std::vector<DishDimensions>& dishModels(Kind kind, const TablewareDimensions& dims) {
+  BUSBOY_CHECK(kind != Kind::Utensil, "a utensil has no dish models");
+  return kind == Kind::Cup ? dims.cups : dims.bowls;
+}
+
+const DishDimensions& dishDimensions(DishModel dish, const TablewareDimensions& dims) {
+  const std::vector<DishDimensions>& models = dishModels(dish.kind, dims);
+  BUSBOY_CHECK(dish.model >= 0 && static_cast<std::size_t>(dish.model) < models.size(),
+               "the catalogue has " + std::to_string(models.size()) + " " + std::string(toString(dish.kind)) +
+                   " model(s); there is no model " + std::to_string(dish.model));
+  return models[static_cast<std::size_t>(dish.model)];
+}
+
+std::optional<DishModel> findDishModel(std::string_view name, const TablewareDimensions& dims) {
+  for (const DishModel d : allDishModels(dims)) {
+    if (dishDimensions(d, dims).name == name) return d;
+  }
+  return std::nullopt;
+}
+
+std::string catalogueName(const Item& item, const TablewareDimensions& dims) {
+  return isDish(item.kind) ? dishDimensions(item, dims).name : std::string(typeName(item));
+}
+
+std::vector<DishModel> allDishModels(const TablewareDimensions& dims) {
+  std::vector<DishModel> out;
+  for (int m = 0; m < static_cast<int>(dims.cups.size()); ++m) out.push_back({Kind::Cup, m});
+  for (int m = 0; m < static_cast<int>(dims.bowls.size()); ++m) out.push_back({Kind::Bowl, m});
+  return out;
 }
 
 }  // namespace busboy

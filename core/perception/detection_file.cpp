@@ -24,7 +24,7 @@ double optionalNumber(const json& j, const char* key) {
   return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
 }
 
-Item itemOf(const json& j, std::string_view source, const std::string& at) {
+Item itemOf(const json& j, std::string_view source, const std::string& at, const TablewareDimensions& dims) {
   Item it;
   if (!j.contains("id") || !j["id"].is_string()) fail(source, at + ".id", "expected a string");
   it.id = j["id"].get<std::string>();
@@ -37,6 +37,14 @@ Item itemOf(const json& j, std::string_view source, const std::string& at) {
     if (!v) fail(source, at + ".variant", "expected fork or spoon");
     it.variant = *v;
     it.theta = number(j, "theta", source, at);
+  } else if (j.contains("model_index")) {
+    if (!j["model_index"].is_number_integer() || j["model_index"].get<int>() < 0) fail(source, at + ".model_index", "expected a whole number");
+    it.model = j["model_index"].get<int>();
+  } else if (j.contains("model")) {
+    const std::optional<DishModel> model =
+        j["model"].is_string() ? findDishModel(j["model"].get<std::string>(), dims) : std::nullopt;
+    if (!model || model->kind != it.kind) fail(source, at + ".model", "expected a " + std::string(toString(it.kind)) + " of the cell's catalogue");
+    it.model = model->model;
   }
   it.x = number(j, "x", source, at);
   it.y = number(j, "y", source, at);
@@ -45,12 +53,14 @@ Item itemOf(const json& j, std::string_view source, const std::string& at) {
 
 }  // namespace
 
-std::string detectionToText(const Detection& detection) {
+std::string detectionToText(const Detection& detection, const TablewareDimensions& dims) {
   json extras = {{"items", json::object()}, {"scene", json::object()}};
   for (const DetectedItem& d : detection.items) {
     json e = {{"confidence", d.confidence}, {"variant_confidence", d.variant_confidence}, {"radius", d.radius},
               {"visible_length", d.visible_length}};
     if (d.grasp_point) e["grasp_point"] = {d.grasp_point->x(), d.grasp_point->y(), d.grasp_point->z()};
+    // The model's index as well as its name, so that a log read without the cell loses nothing.
+    if (isDish(d.item.kind) && d.item.model != 0) e["model_index"] = d.item.model;
     extras["items"][d.item.id] = std::move(e);
   }
   json blobs = json::array();
@@ -59,10 +69,10 @@ std::string detectionToText(const Detection& detection) {
                      {"description", b.description}});
   }
   extras["scene"]["unexplained"] = std::move(blobs);
-  return sceneToJson(detection.state, extras).dump() + "\n";
+  return sceneToJson(detection.state, extras, dims).dump() + "\n";
 }
 
-Detection detectionFromText(std::string_view text, std::string_view source) {
+Detection detectionFromText(std::string_view text, std::string_view source, const TablewareDimensions& dims) {
   const json doc = json::parse(text, nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) fail(source, "detection", "not JSON");
   if (doc.value("format", "") != kSceneFormat) fail(source, "format", "expected \"busboy-scene\"");
@@ -79,7 +89,7 @@ Detection detectionFromText(std::string_view text, std::string_view source) {
     const json& j = doc["items"][i];
     const std::string at = "items[" + std::to_string(i) + "]";
     DetectedItem d;
-    d.item = itemOf(j, source, at);
+    d.item = itemOf(j, source, at, dims);
     d.confidence = optionalNumber(j, "confidence");
     d.variant_confidence = optionalNumber(j, "variant_confidence");
     d.radius = optionalNumber(j, "radius");
@@ -99,7 +109,7 @@ Detection detectionFromText(std::string_view text, std::string_view source) {
     out.items.push_back(std::move(d));
   }
   try {
-    out.state = TableState(table, std::move(stacks));
+    out.state = TableState(table, std::move(stacks), dims);
   } catch (const std::exception& e) {
     fail(source, "items", e.what());
   }

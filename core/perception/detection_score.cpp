@@ -25,8 +25,13 @@ std::vector<Placed> placedItems(const TableState& s) {
   return out;
 }
 
+// Of the same kind and, for dishes, the same model of the catalogue.
+bool sameKind(const Item& a, const Item& b) { return a.kind == b.kind && a.model == b.model; }
+
 std::string name(const Item& it) {
-  return std::string(typeName(it));
+  std::string out(typeName(it));
+  if (it.model != 0) out += " (model " + std::to_string(it.model) + ")";
+  return out;
 }
 
 std::string composition(const Stack& s) {
@@ -81,7 +86,7 @@ std::vector<std::optional<std::size_t>> matchPlaced(const std::vector<Placed>& t
   return greedyMatch(t.size(), d.size(), [&](std::size_t i, std::size_t j) -> std::optional<double> {
     const double dist = distance(t[i].item.centre(), d[j].item.centre());
     if (dist > gate) return std::nullopt;
-    return dist + (t[i].item.kind != d[j].item.kind ? 0.01 : 0.0) + (t[i].level != d[j].level ? 0.002 : 0.0);
+    return dist + (!sameKind(t[i].item, d[j].item) ? 0.01 : 0.0) + (t[i].level != d[j].level ? 0.002 : 0.0);
   });
 }
 
@@ -113,7 +118,7 @@ DetectionScore scoreDetection(const TableState& truth, const TableState& detecte
   for (const Placed& p : t) ++score.true_of_kind[static_cast<std::size_t>(p.item.kind)];
   for (const Placed& p : d) ++score.detected_of_kind[static_cast<std::size_t>(p.item.kind)];
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (match_of_true[i] && d[*match_of_true[i]].item.kind == t[i].item.kind) {
+    if (match_of_true[i] && sameKind(d[*match_of_true[i]].item, t[i].item)) {
       ++score.matched_of_kind[static_cast<std::size_t>(t[i].item.kind)];
     }
   }
@@ -129,7 +134,7 @@ DetectionScore scoreDetection(const TableState& truth, const TableState& detecte
     if (score.centre_errors.back() > centre_limit) {
       score.mistakes.push_back(ti.id + " seen " + formatFixed(1000.0 * score.centre_errors.back(), 1) + " mm off");
     }
-    if (ti.kind != di.kind) {
+    if (!sameKind(ti, di)) {
       score.mistakes.push_back(ti.id + " seen as a " + name(di));
       continue;
     }
@@ -163,7 +168,7 @@ DetectionScore scoreDetection(const TableState& truth, const TableState& detecte
       for (std::size_t l = 0; l < ts.size(); ++l) {
         const Item& a = ts.items[l];
         const Item& b = ds->items[l];
-        if (a.kind != b.kind || (with_variant && a.variant != b.variant)) return false;
+        if (!sameKind(a, b) || (with_variant && a.variant != b.variant)) return false;
       }
       return true;
     };

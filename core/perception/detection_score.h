@@ -16,7 +16,7 @@ struct DetectionScore {
   int true_items = 0;
   int detected_items = 0;
   int matched = 0;            // true items with a detection within the gate
-  int kind_right = 0;         // matched with the right kind
+  int kind_right = 0;         // matched with the right kind (and, for dishes, model)
   int variant_items = 0;      // matched utensils of the right kind
   int variant_right = 0;      // of those, fork or spoon right
   int true_stacks = 0;        // stacks of two or more items

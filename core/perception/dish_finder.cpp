@@ -31,7 +31,7 @@ std::vector<Offset> ringOffsets(double radius) {
 }
 
 // Cells that are the highest of their neighbourhood (within lip_band) and high enough for a lip.
-std::vector<std::uint8_t> lipMask(const HeightMap& map, const DishFinderParameters& p) {
+std::vector<std::uint8_t> lipMask(const HeightMap& map, double lip_min_height, const DishFinderParameters& p) {
   const std::vector<float>& h = map.heights();
   cv::Mat heights(map.rows(), map.columns(), CV_32F);
   for (int i = 0; i < static_cast<int>(h.size()); ++i) {
@@ -48,20 +48,20 @@ std::vector<std::uint8_t> lipMask(const HeightMap& map, const DishFinderParamete
     const int c = i % map.columns();
     const float v = heights.at<float>(r, c);
     // A rim drops away steeply beside it; a flat dish floor high in a stack does not.
-    lip[static_cast<std::size_t>(i)] = v >= p.lip_min_height && v >= local_max.at<float>(r, c) - p.lip_band &&
+    lip[static_cast<std::size_t>(i)] = v >= lip_min_height && v >= local_max.at<float>(r, c) - p.lip_band &&
                                        v - local_min.at<float>(r, c) >= p.lip_drop;
   }
   return lip;
 }
 
 struct Peak {
-  Kind kind;
+  DishModel dish;
   int index;
   double support;
 };
 
-// Hough votes of every lip cell for the centres of rims of one kind; peaks above min_support.
-void votePeaks(const HeightMap& map, const std::vector<int>& lip_cells, Kind kind, double rim_radius,
+// Hough votes of every lip cell for the centres of rims of one model; peaks above min_support.
+void votePeaks(const HeightMap& map, const std::vector<int>& lip_cells, DishModel dish, double rim_radius,
                const DishFinderParameters& p, std::vector<Peak>& peaks) {
   const int columns = map.columns();
   const int rows = map.rows();
@@ -91,16 +91,16 @@ void votePeaks(const HeightMap& map, const std::vector<int>& lip_cells, Kind kin
           }
         }
       }
-      if (is_max) peaks.push_back({kind, r * columns + c, static_cast<double>(v) / static_cast<double>(ring.size())});
+      if (is_max) peaks.push_back({dish, r * columns + c, static_cast<double>(v) / static_cast<double>(ring.size())});
     }
   }
 }
 
-// The lip cells within `band` of the circle, fitted; nullopt when the fit strays from the kind.
-std::optional<DishRing> refine(const HeightMap& map, const std::vector<int>& lip_cells, Kind kind, Eigen::Vector2d centre,
+// The lip cells within `band` of the circle, fitted; nullopt when the fit strays from the model.
+std::optional<DishRing> refine(const HeightMap& map, const std::vector<int>& lip_cells, DishModel dish, Eigen::Vector2d centre,
                                double rim_radius, const DishFinderParameters& p) {
   DishRing ring;
-  ring.kind = kind;
+  ring.dish = dish;
   double radius = rim_radius;
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<Eigen::Vector2d> points;
@@ -133,27 +133,42 @@ std::optional<DishRing> refine(const HeightMap& map, const std::vector<int>& lip
   return ring;
 }
 
-// The dishes of a stack from the rims seen: every composition of bowls under cups is scored by
-// how far its predicted top-lip height of each kind is from the measured one.
+// The middle of a model's rim, where its lip cells lie: the outer radius less half the wall.
+double votingRadius(DishModel dish, const TablewareDimensions& dims) {
+  const DishDimensions& d = dishDimensions(dish, dims);
+  return d.rim_radius - 0.5 * d.wall;
+}
+
+// The dishes of a stack from the rims seen (one per model, widest first): every count of each
+// model is scored by how far its predicted top-lip height of each model is from the measured one.
 void decideComposition(DishStack& stack, const TablewareDimensions& dims, const DishFinderParameters& p) {
-  std::optional<double> bowl_lip;
-  std::optional<double> cup_lip;
-  for (const DishRing& r : stack.rings) (r.kind == Kind::Bowl ? bowl_lip : cup_lip) = r.lip_height;
+  const std::size_t seen = stack.rings.size();
+  std::vector<int> counts(seen, 1);
   double best = std::numeric_limits<double>::infinity();
-  for (int bowls = bowl_lip ? 1 : 0; bowls <= (bowl_lip ? p.max_per_kind : 0); ++bowls) {
-    for (int cups = cup_lip ? 1 : 0; cups <= (cup_lip ? p.max_per_kind : 0); ++cups) {
-      Stack candidate;
-      for (int k = 0; k < bowls + cups; ++k) candidate.items.push_back(Item{"", k < bowls ? Kind::Bowl : Kind::Cup});
-      const std::vector<double> lips = lipHeights(candidate, dims);
-      double error = 0.0;
-      if (bowl_lip) error = std::max(error, std::abs(lips[static_cast<std::size_t>(bowls - 1)] - *bowl_lip));
-      if (cup_lip) error = std::max(error, std::abs(lips.back() - *cup_lip));
-      if (error < best) {
-        best = error;
-        stack.dishes.clear();
-        for (const Item& it : candidate.items) stack.dishes.push_back(it.kind);
+  while (true) {
+    Stack candidate;
+    std::vector<std::size_t> top_of(seen);
+    for (std::size_t m = 0; m < seen; ++m) {
+      for (int k = 0; k < counts[m]; ++k) {
+        Item dish{"", stack.rings[m].dish.kind};
+        dish.model = stack.rings[m].dish.model;
+        candidate.items.push_back(dish);
       }
+      top_of[m] = candidate.items.size() - 1;
     }
+    const std::vector<double> lips = lipHeights(candidate, dims);
+    double error = 0.0;
+    for (std::size_t m = 0; m < seen; ++m) error = std::max(error, std::abs(lips[top_of[m]] - stack.rings[m].lip_height));
+    if (error < best) {
+      best = error;
+      stack.dishes.clear();
+      for (const Item& it : candidate.items) stack.dishes.push_back(dishModel(it));
+    }
+    // The next combination of counts, 1..max_per_kind each.
+    std::size_t m = 0;
+    while (m < seen && counts[m] == p.max_per_kind) counts[m++] = 1;
+    if (m == seen) break;
+    ++counts[m];
   }
   stack.height_error = best;
 }
@@ -161,31 +176,35 @@ void decideComposition(DishStack& stack, const TablewareDimensions& dims, const 
 }  // namespace
 
 std::vector<DishRing> findDishRings(const HeightMap& map, const TablewareDimensions& dims, const DishFinderParameters& p) {
-  const std::vector<std::uint8_t> lip = lipMask(map, p);
+  const std::vector<DishModel> models = allDishModels(dims);
+  double lowest_dish = std::numeric_limits<double>::infinity();
+  for (const DishModel m : models) lowest_dish = std::min(lowest_dish, dishDimensions(m, dims).height);
+  const std::vector<std::uint8_t> lip = lipMask(map, std::min(p.lip_min_height, 0.75 * lowest_dish), p);
   std::vector<int> lip_cells;
   for (int i = 0; i < static_cast<int>(lip.size()); ++i) {
     if (lip[static_cast<std::size_t>(i)]) lip_cells.push_back(i);
   }
-  // Votes go to the rim's middle: its outer radius less half the wall.
-  const double cup_r = dims.cup.rim_radius - 0.5 * dims.cup.wall;
-  const double bowl_r = dims.bowl.rim_radius - 0.5 * dims.bowl.wall;
+  // Wider models vote first, so that equal support keeps the order the design's bowls and cups had.
+  std::vector<DishModel> by_width = models;
+  std::stable_sort(by_width.begin(), by_width.end(), [&](DishModel a, DishModel b) {
+    return votingRadius(a, dims) > votingRadius(b, dims);
+  });
   std::vector<Peak> peaks;
-  votePeaks(map, lip_cells, Kind::Bowl, bowl_r, p, peaks);
-  votePeaks(map, lip_cells, Kind::Cup, cup_r, p, peaks);
+  for (const DishModel m : by_width) votePeaks(map, lip_cells, m, votingRadius(m, dims), p, peaks);
   std::stable_sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return a.support > b.support; });
 
   std::vector<DishRing> rings;
   std::vector<std::uint8_t> claimed(lip.size(), 0);
   for (const Peak& peak : peaks) {
     const Eigen::Vector2d centre = map.cellCentre(peak.index % map.columns(), peak.index / map.columns());
-    const double r = peak.kind == Kind::Bowl ? bowl_r : cup_r;
-    std::optional<DishRing> ring = refine(map, lip_cells, peak.kind, centre, r, p);
+    const double r = votingRadius(peak.dish, dims);
+    std::optional<DishRing> ring = refine(map, lip_cells, peak.dish, centre, r, p);
     if (!ring) continue;
     const auto taken = std::count_if(ring->cells.begin(), ring->cells.end(),
                                      [&](int i) { return claimed[static_cast<std::size_t>(i)] != 0; });
     if (2 * taken > static_cast<std::ptrdiff_t>(ring->cells.size())) continue;  // another ring's cells
     const bool duplicate = std::any_of(rings.begin(), rings.end(), [&](const DishRing& o) {
-      return o.kind == ring->kind && (o.centre - ring->centre).norm() < r;
+      return o.dish == ring->dish && (o.centre - ring->centre).norm() < r;
     });
     if (duplicate) continue;
     for (const int i : ring->cells) claimed[static_cast<std::size_t>(i)] = 1;
@@ -196,37 +215,48 @@ std::vector<DishRing> findDishRings(const HeightMap& map, const TablewareDimensi
 
 std::vector<DishStack> groupDishStacks(const std::vector<DishRing>& rings, const TablewareDimensions& dims,
                                        const DishFinderParameters& p) {
+  // Widest models first: a narrower ring joins the wider ring it is concentric with, one ring of
+  // each model per stack.
+  std::vector<std::size_t> order(rings.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto width = [&](std::size_t i) { return votingRadius(rings[i].dish, dims); };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return width(a) > width(b); });
   std::vector<DishStack> stacks;
   std::vector<bool> used(rings.size(), false);
-  // Bowls first: a cup ring joins the bowl ring it is concentric with.
-  for (const Kind kind : {Kind::Bowl, Kind::Cup}) {
-    for (std::size_t i = 0; i < rings.size(); ++i) {
-      if (used[i] || rings[i].kind != kind) continue;
-      DishStack stack;
-      stack.rings.push_back(rings[i]);
-      used[i] = true;
-      for (std::size_t j = 0; j < rings.size() && kind == Kind::Bowl; ++j) {
-        if (used[j] || rings[j].kind != Kind::Cup) continue;
-        if ((rings[j].centre - rings[i].centre).norm() <= p.concentric) {
-          stack.rings.push_back(rings[j]);
-          used[j] = true;
-          break;
-        }
+  for (const std::size_t i : order) {
+    if (used[i]) continue;
+    DishStack stack;
+    stack.rings.push_back(rings[i]);
+    used[i] = true;
+    for (const std::size_t j : order) {
+      if (used[j] || !(width(j) < width(i))) continue;
+      const double off = (rings[j].centre - rings[i].centre).norm();
+      // Strictly narrower than the ring below it, so no model comes twice.
+      if (off <= p.concentric && width(j) < votingRadius(stack.rings.back().dish, dims)) {
+        stack.rings.push_back(rings[j]);
+        used[j] = true;
+      } else if (off > p.concentric && off + width(j) <= width(i) + p.concentric) {
+        // Wholly inside this rim but off its centre: a dish in a dish stands at its centre, so
+        // this is the inside of the stack (its inner walls, what lies in it), not a dish.
+        used[j] = true;
       }
-      stack.centre = stack.rings.back().centre;
-      decideComposition(stack, dims, p);
-      double coverage = 1.0;
-      for (const DishRing& r : stack.rings) coverage = std::min(coverage, r.coverage);
-      stack.confidence = std::clamp(coverage * (1.0 - stack.height_error / (0.5 * dims.same_kind_nesting_rise)), 0.0, 1.0);
-      stacks.push_back(std::move(stack));
     }
+    stack.centre = stack.rings.back().centre;
+    decideComposition(stack, dims, p);
+    double coverage = 1.0;
+    for (const DishRing& r : stack.rings) coverage = std::min(coverage, r.coverage);
+    stack.confidence = std::clamp(coverage * (1.0 - stack.height_error / (0.5 * dims.same_kind_nesting_rise)), 0.0, 1.0);
+    stacks.push_back(std::move(stack));
   }
   return stacks;
 }
 
-double dishStackSurface(const std::vector<Kind>& dishes, double r, const TablewareDimensions& dims) {
+double dishStackSurface(const std::vector<DishModel>& dishes, double r, const TablewareDimensions& dims) {
   Stack stack;
-  for (const Kind k : dishes) stack.items.push_back(Item{"", k});
+  for (const DishModel k : dishes) {
+    stack.items.push_back(Item{"", k.kind});
+    stack.items.back().model = k.model;
+  }
   const std::vector<double> base = baseHeights(stack, dims);
   double top = 0.0;
   for (std::size_t i = 0; i < dishes.size(); ++i) {

@@ -38,11 +38,13 @@ void checkFrame(const RgbdFrame& frame) {
   }
 }
 
-// A dish stack's outer radius: its widest rim.
-double outerRadius(const DishStack& s, const TablewareDimensions& dims) {
-  double r = 0.0;
-  for (const Kind k : s.dishes) r = std::max(r, dishDimensions(k, dims).rim_radius);
-  return r;
+// A dish stack's widest dish: the one whose rim is its outline.
+const DishDimensions& outerDish(const DishStack& s, const TablewareDimensions& dims) {
+  const DishDimensions* widest = &dishDimensions(s.dishes.front(), dims);
+  for (const DishModel k : s.dishes) {
+    if (dishDimensions(k, dims).rim_radius > widest->rim_radius) widest = &dishDimensions(k, dims);
+  }
+  return *widest;
 }
 
 struct Assignment {
@@ -62,7 +64,7 @@ Assignment assignCells(const HeightMap& map, const std::vector<DishStack>& stack
   const double half = 0.75 * map.cell();
   std::vector<std::vector<double>> surface(stacks.size());
   for (std::size_t k = 0; k < stacks.size(); ++k) {
-    reach[k] = outerRadius(stacks[k], dims) + p.dish_margin;
+    reach[k] = outerDish(stacks[k], dims).rim_radius + p.dish_margin;
     const auto& dishes = stacks[k].dishes;
     for (int step = 0; step * kStep <= reach[k] + kStep; ++step) {
       const double r = step * kStep;
@@ -92,7 +94,7 @@ Assignment assignCells(const HeightMap& map, const std::vector<DishStack>& stack
     const double rise = v - profile[std::min(profile.size() - 1, static_cast<std::size_t>(std::lround(owner_d / kStep)))];
     if (!(rise > (map.metal(i) ? p.metal_rise : p.utensil_rise))) continue;  // the dish's own surface
     // Above it: inside its rims a utensil lying in it; outside, something beside it.
-    if (owner_d > reach[*owner] - p.dish_margin - dims.cup.wall) {
+    if (owner_d > reach[*owner] - p.dish_margin - outerDish(stacks[*owner], dims).wall) {
       a.free.push_back(i);
     } else if (rise < p.utensil_max_rise) {
       a.evidence[*owner].push_back(i);
@@ -136,9 +138,9 @@ void refineVariants(const RgbdFrame& frame, const std::vector<std::uint8_t>& met
                     std::vector<DetectedItem>& items, const TablewareDimensions& dims) {
   for (Stack& stack : stacks) {
     const std::vector<double> base = baseHeights(stack, dims);
-    std::vector<Kind> dishes;
+    std::vector<DishModel> dishes;
     for (const Item& it : stack.items) {
-      if (isDish(it.kind)) dishes.push_back(it.kind);
+      if (isDish(it.kind)) dishes.push_back(dishModel(it));
     }
     const Eigen::Vector2d centre(stack.bottom().x, stack.bottom().y);
     const auto surface = [&](const Eigen::Vector2d& q) { return dishes.empty() ? 0.0 : dishStackSurface(dishes, (q - centre).norm(), dims); };
@@ -198,7 +200,7 @@ void nameByKind(Detection& detection) {
   for (Stack& s : stacks) {
     for (Item& it : s.items) it.id = renamed.at(it.id);
   }
-  detection.state = TableState(detection.state.table(), std::move(stacks));
+  detection.state = TableState(detection.state, std::move(stacks));
 }
 
 Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const DetectorParameters& parameters) {
@@ -259,11 +261,12 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
     Stack stack;
     for (std::size_t level = 0; level < ds.dishes.size(); ++level) {
       DetectedItem d;
-      d.item.kind = ds.dishes[level];
+      d.item.kind = ds.dishes[level].kind;
+      d.item.model = ds.dishes[level].model;
       d.item.x = ds.centre.x();
       d.item.y = ds.centre.y();
       for (const DishRing& r : ds.rings) {
-        if (r.kind == d.item.kind) d.radius = r.radius;
+        if (r.dish == ds.dishes[level]) d.radius = r.radius;
       }
       d.confidence = ds.confidence;
       add(stack, std::move(d));

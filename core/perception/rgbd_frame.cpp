@@ -26,7 +26,8 @@ nlohmann::json cameraJson(const RgbdFrame& frame) {
   return cam;
 }
 
-void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const TableState* truth) {
+void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const TableState* truth,
+                const TablewareDimensions& dims) {
   const CameraIntrinsics& k = frame.intrinsics;
   const std::size_t pixels = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
   if (frame.color.size() != 3 * pixels || frame.depth_mm.size() != pixels) {
@@ -46,7 +47,7 @@ void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const 
   std::ofstream out(dir / "camera.json");
   out << cam.dump(2) << "\n";
   if (!out) throw FrameError((dir / "camera.json").string() + ": cannot write");
-  if (truth) saveScene(dir / "scene.json", *truth);
+  if (truth) saveScene(dir / "scene.json", *truth, nlohmann::json::object(), dims);
 }
 
 void writeColourPng(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb) {

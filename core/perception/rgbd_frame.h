@@ -35,7 +35,8 @@ nlohmann::json cameraJson(const RgbdFrame& frame);
 
 // Writes the folder (created if needed); throws FrameError naming the file on failure.
 // `truth`, where given, is written as scene.json (the twin's frames carry it; a camera's do not).
-void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const TableState* truth = nullptr);
+void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const TableState* truth = nullptr,
+                const TablewareDimensions& dims = defaultCell().tableware);
 // Writes an 8-bit RGB image (row 0 at the top) as PNG; throws FrameError naming the file.
 void writeColourPng(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb);
 

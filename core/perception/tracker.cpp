@@ -27,10 +27,12 @@ int serial(const std::string& id) {
 TrackResult trackItems(const TableState& expected, const TableState& detected, const TrackerParameters& parameters) {
   const std::vector<Item> before = expected.allItems();
   const std::vector<Item> seen = detected.allItems();
-  // Same kind and variant, within the gate, nearest first.
+  // Same kind, model and variant, within the gate, nearest first.
   const std::vector<std::optional<std::size_t>> of_seen =
       greedyMatch(seen.size(), before.size(), [&](std::size_t s, std::size_t b) -> std::optional<double> {
-        if (before[b].kind != seen[s].kind || before[b].variant != seen[s].variant) return std::nullopt;
+        if (before[b].kind != seen[s].kind || before[b].model != seen[s].model || before[b].variant != seen[s].variant) {
+          return std::nullopt;
+        }
         const double d = distance(before[b].centre(), seen[s].centre());
         if (d > parameters.gate) return std::nullopt;
         return d;
@@ -66,7 +68,7 @@ TrackResult trackItems(const TableState& expected, const TableState& detected, c
   for (Stack& stack : stacks) {
     for (Item& it : stack.items) it.id = renamed.at(it.id);
   }
-  result.state = TableState(detected.table(), std::move(stacks));
+  result.state = TableState(detected, std::move(stacks));
   return result;
 }
 

@@ -12,7 +12,7 @@ Vec2 unitCentre(const TableState& state, ItemLocation unit) { return state.item(
 double unitGraspRadius(const TableState& state, ItemLocation unit, const PlanningModel& model) {
   const Item& lowest = state.item(unit);
   if (!isDish(lowest.kind)) return 0.0;
-  return dishDimensions(lowest.kind, model.cell.tableware).rim_radius;
+  return dishDimensions(lowest, model.cell.tableware).rim_radius;
 }
 
 double unitGraspHeight(const TableState& state, ItemLocation unit, const PlanningModel& model) {

@@ -170,7 +170,7 @@ Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::siz
   if (dishes) {
     // Internal pull: the closed gripper stands inside the dish near the floor and drags it by
     // the inner wall on the side it moves to.
-    const DishDimensions& dish = dishDimensions(a.bottom().kind, dims);
+    const DishDimensions& dish = dishDimensions(a.bottom(), dims);
     const Vec2 start = ca + (0.5 * dish.base_radius) * heading;
     const double z = dims.floor_thickness + 0.01;
     pull.start = {start.x, start.y, z};
@@ -195,8 +195,8 @@ Result<StackMove> planStack(const TableState& state, ItemLocation moved, std::si
   if (Result<void> v = checkGraspUnit(state, moved, model); !v) return Planned::refused(v.reason);
   const Item& lowest = state.item(moved);
   const Item& target = state.stack(onto_stack).top();
-  const double ra = stackingRadius(lowest.kind, dims);
-  const double rb = stackingRadius(target.kind, dims);
+  const double ra = stackingRadius(lowest, dims);
+  const double rb = stackingRadius(target, dims);
   if (ra > rb) {
     return Planned::refused("a " + std::string(toString(lowest.kind)) + " (radius " + formatMetres(ra) +
                            ") cannot go onto a " + std::string(toString(target.kind)) +

@@ -21,7 +21,7 @@ constexpr int kSceneRestarts = 100;
 // Half extents of an item's footprint along x and y.
 Vec2 halfExtents(const Item& item, const TablewareDimensions& dims) {
   if (isDish(item.kind)) {
-    const double r = dishDimensions(item.kind, dims).rim_radius;
+    const double r = dishDimensions(item, dims).rim_radius;
     return {r, r};
   }
   const Vec2 axis = stableDirection(item.theta);
@@ -85,10 +85,19 @@ std::optional<Stack> mergeInto(const Item& item, const std::vector<Stack>& stack
   return std::nullopt;
 }
 
-std::vector<Item> makeItems(const TierSpec& spec, Rng& rng) {
+// A dish of `kind` of one of the catalogue's models, each equally likely. A catalogue of one model
+// per kind draws nothing, so the design's scenes stay what they were.
+Item makeDish(Kind kind, int number, const TablewareDimensions& dims, Rng& rng) {
+  Item dish{std::string(toString(kind)) + "-" + std::to_string(number), kind};
+  const std::size_t models = dishModels(kind, dims).size();
+  if (models > 1) dish.model = static_cast<int>(rng.below(models));
+  return dish;
+}
+
+std::vector<Item> makeItems(const TierSpec& spec, const TablewareDimensions& dims, Rng& rng) {
   std::vector<Item> items;
-  for (int i = 1; i <= spec.cups; ++i) items.push_back({"cup-" + std::to_string(i), Kind::Cup});
-  for (int i = 1; i <= spec.bowls; ++i) items.push_back({"bowl-" + std::to_string(i), Kind::Bowl});
+  for (int i = 1; i <= spec.cups; ++i) items.push_back(makeDish(Kind::Cup, i, dims, rng));
+  for (int i = 1; i <= spec.bowls; ++i) items.push_back(makeDish(Kind::Bowl, i, dims, rng));
   int forks = 0;
   int spoons = 0;
   for (int i = 0; i < spec.utensils; ++i) {
@@ -111,7 +120,7 @@ std::optional<std::vector<Stack>> tryGenerate(const TierSpec& spec, Rng& rng,
   const TableSize& table = cell.table;
   std::vector<Stack> stacks;
   int intersections = 0;
-  for (Item item : makeItems(spec, rng)) {
+  for (Item item : makeItems(spec, cell.tableware, rng)) {
     bool placed = false;
     for (int attempt = 0; attempt < kSamplesPerItem && !placed; ++attempt) {
       if (item.kind == Kind::Utensil) item.theta = rng.uniform01() * std::numbers::pi;

@@ -67,11 +67,11 @@ double OutcomeSimulator::graspFailureProbability(const Stack& stack, std::size_t
   return std::clamp(p, 0.0, 1.0);
 }
 
-double OutcomeSimulator::stackPlacementTolerance(Kind moved, Kind target) const {
+double OutcomeSimulator::stackPlacementTolerance(const Item& moved, const Item& target) const {
   const TablewareDimensions& dims = model_.cell.tableware;
-  if (!isDish(target)) return dims.utensil.width;
+  if (!isDish(target.kind)) return dims.utensil.width;
   return dishDimensions(target, dims).rim_radius -
-         (isDish(moved) ? dishDimensions(moved, dims).base_radius : 0.5 * dims.utensil.width);
+         (isDish(moved.kind) ? dishDimensions(moved, dims).base_radius : 0.5 * dims.utensil.width);
 }
 
 StepOutcome OutcomeSimulator::apply(const TableState& truth, const Action& action, Rng& rng) const {
@@ -227,8 +227,8 @@ void OutcomeSimulator::stack(const StackMove& s, StepOutcome& out, Rng& rng) con
   const Item target = out.state.stack(onto.stack).top();
   const Vec2 error{rng.normal(0.0, noise_.stack_placement_sigma),
                    rng.normal(0.0, noise_.stack_placement_sigma)};
-  const double tolerance = stackPlacementTolerance(lowest.kind, target.kind);
-  const bool stable = stackingRadius(lowest.kind, dims) <= stackingRadius(target.kind, dims);
+  const double tolerance = stackPlacementTolerance(lowest, target);
+  const bool stable = stackingRadius(lowest, dims) <= stackingRadius(target, dims);
   if (stable && norm(error) <= tolerance) {
     Stack merged = stackedResult(out.state, moved, onto.stack);
     const std::size_t keep = out.state.stack(onto.stack).size();
@@ -244,7 +244,7 @@ void OutcomeSimulator::stack(const StackMove& s, StepOutcome& out, Rng& rng) con
   Stack group{std::vector<Item>(source.items.begin() + static_cast<std::ptrdiff_t>(k), source.items.end())};
   const Vec2 target_centre = target.centre();
   const double reach = stackOuterRadius(out.state.stack(onto.stack), dims) +
-                       (isDish(lowest.kind) ? dishDimensions(lowest.kind, dims).rim_radius
+                       (isDish(lowest.kind) ? dishDimensions(lowest, dims).rim_radius
                                             : 0.5 * dims.utensil.length);
   TableState without = out.state;
   without.takeFrom(moved);

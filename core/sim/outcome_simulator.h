@@ -42,7 +42,7 @@ class OutcomeSimulator {
   double graspFailureProbability(const Stack& stack, std::size_t level) const;
   // How far (m) a stacked unit whose lowest item is `moved` may land from the centre of the
   // `target` it is put on and still be funnelled into place.
-  double stackPlacementTolerance(Kind moved, Kind target) const;
+  double stackPlacementTolerance(const Item& moved, const Item& target) const;
 
  private:
   void grasp(const Grasp& g, StepOutcome& out, Rng& rng) const;

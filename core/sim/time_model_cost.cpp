@@ -71,11 +71,11 @@ Result<ActionEstimate> TimeModelCost::estimate(const Action& action, const Table
     const ItemLocation moved = requireLocation(before, sg->stack.moved);
     const ItemLocation onto = requireLocation(before, sg->stack.onto);
     const Stack& source = before.stack(moved.stack);
-    const Kind kind = source.items[moved.level].kind;
+    const Item& lowest = source.items[moved.level];
     double p = outcomes_.graspFailureProbability(source, moved.level);
-    if (kind == Kind::Utensil) p += noise.utensil_slip;
+    if (lowest.kind == Kind::Utensil) p += noise.utensil_slip;
     if (noise.stack_placement_sigma > 0.0) {
-      const double tolerance = outcomes_.stackPlacementTolerance(kind, before.item(onto).kind);
+      const double tolerance = outcomes_.stackPlacementTolerance(lowest, before.item(onto));
       const double sigma = noise.stack_placement_sigma;
       p += std::exp(-tolerance * tolerance / (2.0 * sigma * sigma));
     }

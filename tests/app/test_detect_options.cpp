@@ -56,7 +56,7 @@ TEST(DetectOptions, ReadsTheCellFileAtStartUp) {
   const DetectParse parsed = parseDetectOptions({"frame", "--cell", good});
   ASSERT_EQ(parsed.error, "");
   EXPECT_EQ(parsed.options.cell_file, good);
-  EXPECT_EQ(cli::loadToolCell(parsed.options.cell_file).file.cell.tableware.cup.rim_radius, 0.05);
+  EXPECT_EQ(cli::loadToolCell(parsed.options.cell_file).file.cell.tableware.cups[0].rim_radius, 0.05);
   const std::string bad = test::badCellFile();
   EXPECT_EQ(test::startUpMessage(parseDetectOptions({"frame", "--cell", bad}).options.cell_file),
             test::badCellMessage(bad));

@@ -138,23 +138,23 @@ TEST(MeshLibrary, AGarbageFileIsAnErrorNamingIt) {
 
 TEST(MeshLibrary, LoadsAFileOnce) {
   MeshLibrary meshes;
-  const fs::path cup = resourceDirectory() / "meshes" / "tableware" / "cup.obj";
-  const auto a = meshes.load(cup);
+  const fs::path fork = resourceDirectory() / "meshes" / "tableware" / "fork.obj";
+  const auto a = meshes.load(fork);
   ASSERT_TRUE(a.valid());
   EXPECT_GT(a->getNumDrawables(), 0u);
-  EXPECT_EQ(meshes.load(cup).get(), a.get());
+  EXPECT_EQ(meshes.load(fork).get(), a.get());
 }
 
-TEST(CellSceneFiles, ATablewareFolderWithoutTheCupIsAnErrorNamingIt) {
+TEST(CellSceneFiles, ATablewareFolderWithoutTheForkIsAnErrorNamingIt) {
   const test::TempDir dir;
-  for (const char* name : {"bowl.obj", "fork.obj", "spoon.obj"}) {
+  for (const char* name : {"spoon.obj", "fork_flat.obj", "fork_neck.obj", "spoon_flat.obj", "spoon_neck.obj"}) {
     fs::copy_file(resourceDirectory() / "meshes" / "tableware" / name, dir.path() / name);
   }
   try {
     CellScene scene(test::loadCellRobot(), defaultCell(), dir.path());
     FAIL() << "no exception";
   } catch (const TwinError& e) {
-    EXPECT_THAT(e.what(), HasSubstr((dir.path() / "cup.obj").string()));
+    EXPECT_THAT(e.what(), HasSubstr((dir.path() / "fork.obj").string()));
   }
 }
 

@@ -74,7 +74,7 @@ TEST_F(ItemDetectorTest, FindsEveryKindWhereItIsEvenAtTheCorners) {
       EXPECT_LT(std::hypot(it.grasp_point->x() - it.item.x, it.grasp_point->y() - it.item.y), 0.03);
       EXPECT_NEAR(it.grasp_point->z(), 0.015, 0.004);
     } else {
-      EXPECT_NEAR(it.radius, dishDimensions(it.item.kind, defaultCell().tableware).rim_radius, 0.004);
+      EXPECT_NEAR(it.radius, dishDimensions(it.item, defaultCell().tableware).rim_radius, 0.004);
     }
   }
 }

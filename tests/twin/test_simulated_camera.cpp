@@ -35,12 +35,12 @@ struct Dish {
 TEST_F(CameraGeometry, DishRimsAreCentredWhereTheIntrinsicsProjectThemEvenAtTheCorners) {
   const CellParameters& cell = defaultCell();
   const Dish dishes[] = {
-      {test::cup("cup-centre", 0.05, 0.03), cell.tableware.cup.height},
-      {test::cup("cup-ne", 0.31, 0.22), cell.tableware.cup.height},
-      {test::cup("cup-nw", -0.31, 0.22), cell.tableware.cup.height},
-      {test::cup("cup-sw", -0.31, -0.22), cell.tableware.cup.height},
-      {test::cup("cup-se", 0.31, -0.22), cell.tableware.cup.height},
-      {test::bowl("bowl-w", -0.12, 0.0), cell.tableware.bowl.height},
+      {test::cup("cup-centre", 0.05, 0.03), cell.tableware.cups[0].height},
+      {test::cup("cup-ne", 0.31, 0.22), cell.tableware.cups[0].height},
+      {test::cup("cup-nw", -0.31, 0.22), cell.tableware.cups[0].height},
+      {test::cup("cup-sw", -0.31, -0.22), cell.tableware.cups[0].height},
+      {test::cup("cup-se", 0.31, -0.22), cell.tableware.cups[0].height},
+      {test::bowl("bowl-w", -0.12, 0.0), cell.tableware.bowls[0].height},
   };
   std::vector<std::vector<Item>> stacks;
   for (const Dish& d : dishes) stacks.push_back({d.item});
@@ -185,7 +185,7 @@ TEST_F(CameraGeometry, TablewareIsDarkOnTheWhiteTable) {
   for (const Item& item : items) {
     SCOPED_TRACE(item.id);
     const double rim = item.kind == Kind::Utensil ? dims.utensil.length / 2
-                                                  : dishDimensions(item.kind, dims).rim_radius;
+                                                  : dishDimensions(item, dims).rim_radius;
     const Eigen::Vector2d c = predictedPixel(f, {item.x, item.y, 0.0});
     const int half = nearest(1.8 * rim * 800.0);
     double item_sum = 0.0, table_sum = 0.0;

@@ -107,7 +107,7 @@ TEST(CellMotion, SingleGraspSteps) {
   // The fingers close from the full stroke onto the cup's two walls, and open again at the bin.
   const auto& close = std::get<GripperStroke>(plan.steps[2].motion);
   const auto& release = std::get<GripperStroke>(plan.steps[5].motion);
-  const double walls = 2 * defaultCell().tableware.cup.wall;
+  const double walls = 2 * defaultCell().tableware.cups[0].wall;
   EXPECT_NEAR(close.from_width, 0.085, 1e-12);
   EXPECT_NEAR(close.to_width, walls, 1e-12);
   EXPECT_NEAR(close.duration, (0.085 - walls) / 0.15 + 0.10, 1e-12);

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "model/cell_file.h"
+#include "model/tableware.h"
 
 namespace busboy {
 namespace {
@@ -44,12 +45,9 @@ void expectSameCell(const CellFile& a, const CellFile& b) {
   const CellParameters& x = a.cell;
   const CellParameters& y = b.cell;
   EXPECT_EQ(x.table, y.table);
-  for (const auto& [p, q] : {std::pair{x.tableware.cup, y.tableware.cup}, std::pair{x.tableware.bowl, y.tableware.bowl}}) {
-    EXPECT_EQ(p.rim_radius, q.rim_radius);
-    EXPECT_EQ(p.base_radius, q.base_radius);
-    EXPECT_EQ(p.height, q.height);
-    EXPECT_EQ(p.wall, q.wall);
-  }
+  EXPECT_EQ(x.tableware.cups, y.tableware.cups);
+  EXPECT_EQ(x.tableware.bowls, y.tableware.bowls);
+  EXPECT_EQ(x.tableware.nesting, y.tableware.nesting);
   EXPECT_EQ(x.tableware.utensil.length, y.tableware.utensil.length);
   EXPECT_EQ(x.tableware.utensil.width, y.tableware.utensil.width);
   EXPECT_EQ(x.tableware.utensil.highest_point, y.tableware.utensil.highest_point);
@@ -89,8 +87,9 @@ CellFile calibratedCell() {
   f.cell.table = TableSize{0.9, 0.6};
   f.cell.bin = BinGeometry{Vec2{0.7, -0.1}, 0.35, 0.25, 0.12};
   f.cell.gripper = GripperDimensions{0.08, 0.04, 0.012};
-  f.cell.tableware.cup = DishDimensions{0.041, 0.03, 0.1, 0.0025};
-  f.cell.tableware.bowl = DishDimensions{0.09, 0.055, 0.065, 0.004};
+  f.cell.tableware.cups = {DishDimensions{0.041, 0.03, 0.1, 0.0025, "mug"}, DishDimensions{0.03, 0.022, 0.06, 0.002, "espresso"}};
+  f.cell.tableware.bowls = {DishDimensions{0.09, 0.055, 0.065, 0.004, "bowl"}};
+  f.cell.tableware.nesting = {NestingRise{"espresso", "mug", 0.031}};
   f.cell.tableware.utensil = UtensilDimensions{0.19, 0.02, 0.012, 0.004};
   f.cell.tableware.same_kind_nesting_rise = 0.018;
   f.cell.tableware.floor_thickness = 0.006;
@@ -123,9 +122,11 @@ TEST(CellFile, WritesThenReadsTheSameValues) {
   std::ifstream in(path);
   const json written = json::parse(in);
   EXPECT_EQ(written["format"], "busboy-cell");
-  EXPECT_EQ(written["version"], 1);
+  EXPECT_EQ(written["version"], 2);
   EXPECT_EQ(written["camera"]["calibration"]["reprojection_error_px"], 0.37);
-  EXPECT_EQ(written["tableware"]["cups"].size(), 1u);
+  EXPECT_EQ(written["tableware"]["cups"].size(), 2u);
+  EXPECT_EQ(written["tableware"]["cups"][1]["name"], "espresso");
+  EXPECT_EQ(written["tableware"]["nesting"][0]["rise"], 0.031);
   std::filesystem::remove(path);
 }
 
@@ -137,9 +138,9 @@ TEST(CellFile, OptionalFieldsTakeTheDefaults) {
   const CellFile f = parseCellFile(doc.dump(), kSource);
   EXPECT_EQ(f.cell.gripper.max_opening, 0.08);
   EXPECT_EQ(f.cell.gripper.jaw_height, defaultCell().gripper.jaw_height);
-  EXPECT_EQ(f.cell.tableware.bowl.rim_radius, 0.1);
-  EXPECT_EQ(f.cell.tableware.bowl.base_radius, defaultCell().tableware.bowl.base_radius);
-  EXPECT_EQ(f.cell.tableware.cup.rim_radius, defaultCell().tableware.cup.rim_radius);
+  EXPECT_EQ(f.cell.tableware.bowls[0].rim_radius, 0.1);
+  EXPECT_EQ(f.cell.tableware.bowls[0].base_radius, defaultCell().tableware.bowls[0].base_radius);
+  EXPECT_EQ(f.cell.tableware.cups[0].rim_radius, defaultCell().tableware.cups[0].rim_radius);
 }
 
 TEST(CellFile, ThePosesSetTheHeightsThePlannerReads) {
@@ -164,10 +165,12 @@ TEST(CellFile, RefusesAnotherFormatAndOtherVersions) {
   doc["format"] = "busboy-scene";
   EXPECT_EQ(messageOf(doc), "cell.json: format: expected \"busboy-cell\", got \"busboy-scene\"");
   doc = minimal();
-  doc["version"] = 2;
-  EXPECT_EQ(messageOf(doc), "cell.json: version: 2 is newer than this build reads (1); use a newer busboy");
+  doc["version"] = 3;
+  EXPECT_EQ(messageOf(doc), "cell.json: version: 3 is newer than this build reads (1 to 2); use a newer busboy");
   doc["version"] = 0;
-  EXPECT_EQ(messageOf(doc), "cell.json: version: 0 is not a version this build reads (1)");
+  EXPECT_EQ(messageOf(doc), "cell.json: version: 0 is not a version this build reads (1 to 2)");
+  doc["version"] = 1;  // a version 1 file (one cup, one bowl) reads as it did
+  EXPECT_EQ(messageOf(doc), "(accepted)");
   doc["version"] = "1";
   EXPECT_THAT(messageOf(doc), HasSubstr("cell.json: version: missing or not a whole number"));
   EXPECT_THAT(messageOf(json::array()), HasSubstr("cell.json: (document): expected a JSON object"));
@@ -213,7 +216,7 @@ TEST(CellFile, RefusesMissingRequiredAndUnknownFields) {
   EXPECT_THAT(messageOf(doc), HasSubstr("cell.json: robot.base_in_table: missing \"rotation\""));
   doc = minimal();
   doc["gripper"] = {{"max_openning", 0.08}};
-  EXPECT_THAT(messageOf(doc), HasSubstr("cell.json: gripper.max_openning: unknown field (version 1 knows max_opening"));
+  EXPECT_THAT(messageOf(doc), HasSubstr("cell.json: gripper.max_openning: unknown field (known: max_opening"));
 }
 
 TEST(CellFile, RefusesSizesThatAreNotPositive) {
@@ -244,8 +247,39 @@ TEST(CellFile, RefusesDishesThatDoNotTaper) {
                             "0.045 (dishes taper towards the base)");
   doc["tableware"] = {{"bowls", {{{"wall", 0.06}}}}};
   EXPECT_EQ(messageOf(doc), "cell.json: tableware.bowls[0].wall: 0.06 must be smaller than the base_radius 0.05");
+  // A second model has no defaults to fall back on.
   doc["tableware"] = {{"bowls", json::array({{{"name", "soup"}}, {{"name", "cereal"}}})}};
-  EXPECT_THAT(messageOf(doc), HasSubstr("cell.json: tableware.bowls: version 1 takes a list of exactly one kind"));
+  EXPECT_EQ(messageOf(doc), "cell.json: tableware.bowls[1].rim_radius: missing (a number)");
+}
+
+TEST(CellFile, ACatalogueListsSeveralModelsAndTheirNesting) {
+  json doc = minimal();
+  const json espresso{{"name", "espresso"}, {"rim_radius", 0.032}, {"base_radius", 0.022}, {"height", 0.06}, {"wall", 0.0025}};
+  const json plate{{"name", "plate"}, {"rim_radius", 0.1}, {"base_radius", 0.07}, {"height", 0.03}, {"wall", 0.003}};
+  doc["tableware"] = {{"cups", json::array({json::object(), espresso})},
+                      {"bowls", json::array({json::object(), plate})},
+                      {"nesting", json::array({{{"above", "espresso"}, {"below", "cup"}, {"rise", 0.035}}})}};
+  const CellFile f = parseCellFile(doc.dump(), "cell.json");
+  const TablewareDimensions& w = f.cell.tableware;
+  ASSERT_EQ(w.cups.size(), 2u);
+  EXPECT_EQ(w.cups[0], defaultCell().tableware.cups[0]);  // the design's cup, named "cup"
+  EXPECT_EQ(w.cups[1], (DishDimensions{0.032, 0.022, 0.06, 0.0025, "espresso"}));
+  EXPECT_EQ(w.bowls[1].name, "plate");
+  EXPECT_EQ(w.nesting, (std::vector<NestingRise>{{"espresso", "cup", 0.035}}));
+  EXPECT_EQ(findDishModel("plate", w), (DishModel{Kind::Bowl, 1}));
+
+  json bad = doc;
+  bad["tableware"]["cups"][1]["name"] = "bowl";
+  EXPECT_EQ(messageOf(bad), "cell.json: tableware.bowls[0].name: \"bowl\" names two dish models; names are unique");
+  bad = doc;
+  bad["tableware"]["nesting"][0]["below"] = "saucer";
+  EXPECT_EQ(messageOf(bad), "cell.json: tableware.nesting[0].below: \"saucer\" is not a cup or bowl of the catalogue");
+  bad = doc;
+  bad["tableware"]["nesting"][0]["rise"] = 0.2;
+  EXPECT_EQ(messageOf(bad), "cell.json: tableware.nesting[0].rise: 0.2 must be from 0 to the height of the cup, 0.09");
+  bad = doc;
+  bad["tableware"]["cups"] = json::array();
+  EXPECT_EQ(messageOf(bad), "cell.json: tableware.cups: expected a list of one or more models, got []");
 }
 
 TEST(CellFile, RefusesRotationsThatAreNotRotations) {

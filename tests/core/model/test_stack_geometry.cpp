@@ -25,10 +25,10 @@ const TablewareDimensions& dims() { return defaultCell().tableware; }
 const GripperDimensions& gripper() { return defaultCell().gripper; }
 
 TEST(StackGeometry, DefaultsMatchTheDesignNotes) {
-  EXPECT_DOUBLE_EQ(dims().cup.height, 0.09);
-  EXPECT_DOUBLE_EQ(dims().bowl.height, 0.06);
-  EXPECT_DOUBLE_EQ(dims().cup.rim_radius, 0.045);
-  EXPECT_DOUBLE_EQ(dims().bowl.rim_radius, 0.085);
+  EXPECT_DOUBLE_EQ(dims().cups[0].height, 0.09);
+  EXPECT_DOUBLE_EQ(dims().bowls[0].height, 0.06);
+  EXPECT_DOUBLE_EQ(dims().cups[0].rim_radius, 0.045);
+  EXPECT_DOUBLE_EQ(dims().bowls[0].rim_radius, 0.085);
   EXPECT_DOUBLE_EQ(dims().same_kind_nesting_rise, 0.020);
   EXPECT_DOUBLE_EQ(dims().floor_thickness, 0.005);
   EXPECT_DOUBLE_EQ(dims().utensil.highest_point, 0.015);
@@ -184,10 +184,56 @@ TEST(StackGeometry, JawHeightBoundaryIsInclusive) {
 
 TEST(StackGeometry, CustomDimensionsAreUsed) {
   TablewareDimensions tall = dims();
-  tall.cup.height = 0.12;
+  tall.cups[0].height = 0.12;
   tall.same_kind_nesting_rise = 0.03;
   const Stack s = makeStack({makeCup("c1"), makeCup("c2")});
   EXPECT_THAT(lipHeights(s, tall), ElementsAre(DoubleNear(0.12, kEps), DoubleNear(0.15, kEps)));
+}
+
+// The design's cup (rim 0.045, foot 0.032, 0.09 high, wall 0.003), an espresso cup and a plate.
+const DishDimensions kCup{0.045, 0.032, 0.09, 0.003, "cup"};
+const DishDimensions kEspresso{0.032, 0.022, 0.065, 0.0025, "espresso"};
+const DishDimensions kPlate{0.10, 0.07, 0.03, 0.003, "plate"};
+
+TEST(StackGeometry, DishesOfOtherModelsNestAsTheirShapesAllow) {
+  // A foot that fits on the floor rests there: a cup in the design's bowl, an espresso in a cup.
+  EXPECT_NEAR(shapeNestingRise(kCup, dims().bowls[0], 0.005), 0.005, kEps);
+  EXPECT_NEAR(shapeNestingRise(kEspresso, kCup, 0.005), 0.005, kEps);
+  // A foot wider than the floor stops where the inner wall is as wide as it: a cup in a cup
+  // (inner wall 0.029 at 5 mm up, flaring 0.013 over 0.085) at 5 mm + 0.003 / (0.013 / 0.085).
+  EXPECT_NEAR(shapeNestingRise(kCup, kCup, 0.005), 0.005 + 0.003 * 0.085 / 0.013, 1e-12);
+  // Too wide to go in: on the lip.
+  EXPECT_NEAR(shapeNestingRise(kPlate, kEspresso, 0.005), kEspresso.height, kEps);
+  // Where the lip of the dish below is narrower than the wall of the one above where it passes.
+  const DishDimensions wide_foot{0.05, 0.030, 0.03, 0.002, "tumbler"};
+  const DishDimensions steep{0.04, 0.036, 0.02, 0.002, "ramekin"};
+  const double z = shapeNestingRise(wide_foot, steep, 0.005);
+  EXPECT_GT(z, 0.005);
+  EXPECT_LE(wide_foot.base_radius + (wide_foot.rim_radius - wide_foot.base_radius) * (steep.height - z) / wide_foot.height,
+            steep.rim_radius - steep.wall + 1e-12);
+}
+
+TEST(StackGeometry, TheCatalogueNamesHowPairsNest) {
+  TablewareDimensions w = dims();
+  w.cups.push_back(kEspresso);
+  w.bowls.push_back(kPlate);
+  Item espresso = makeCup("e");
+  espresso.model = 1;
+  Item plate = makeBowl("p");
+  plate.model = 1;
+  Item plate2 = plate;
+  plate2.id = "p2";
+  EXPECT_NEAR(nestingRise(makeCup("c"), espresso, w), 0.005, kEps);  // by shape
+  EXPECT_NEAR(nestingRise(makeCup("c"), makeCup("c2"), w), 0.020, kEps);  // its own model
+  EXPECT_NEAR(nestingRise(plate, plate2, w), 0.020, kEps);
+  w.nesting = {NestingRise{"plate", "plate", 0.008}, NestingRise{"espresso", "cup", 0.03}};
+  EXPECT_NEAR(nestingRise(plate, plate2, w), 0.008, kEps);  // the list comes first
+  EXPECT_NEAR(nestingRise(makeCup("c"), espresso, w), 0.03, kEps);
+  const Stack s = makeStack({plate, plate2, espresso});
+  EXPECT_THAT(lipHeights(s, w), ElementsAre(DoubleNear(0.03, kEps), DoubleNear(0.038, kEps),
+                                            DoubleNear(0.008 + 0.005 + 0.065, kEps)));
+  espresso.model = 2;
+  EXPECT_THROW((void)lipHeights(makeStack({espresso}), w), InternalError);
 }
 
 TEST(StackGeometry, LevelsBeyondTheTopAreInternalErrors) {

@@ -69,9 +69,9 @@ TEST(UtensilShape, ASpoonHasAWaistWhereAForkIsFullWidth) {
 
 DishRing ring(Kind kind, double x, double lip) {
   DishRing r;
-  r.kind = kind;
+  r.dish = DishModel{kind, 0};
   r.centre = {x, 0.0};
-  r.radius = dishDimensions(kind, dims()).rim_radius;
+  r.radius = dishDimensions(r.dish, dims()).rim_radius;
   r.lip_height = lip;
   r.coverage = 1.0;
   return r;
@@ -83,16 +83,18 @@ TEST(DishStacks, CompositionFollowsFromTheRimHeights) {
       {ring(Kind::Bowl, -0.2, 0.101), ring(Kind::Bowl, 0.0, 0.059), ring(Kind::Cup, 0.002, 0.096), ring(Kind::Cup, 0.2, 0.111)},
       dims());
   ASSERT_EQ(stacks.size(), 3u);
-  EXPECT_EQ(stacks[0].dishes, (std::vector<Kind>{Kind::Bowl, Kind::Bowl, Kind::Bowl}));
-  EXPECT_EQ(stacks[1].dishes, (std::vector<Kind>{Kind::Bowl, Kind::Cup}));
-  EXPECT_EQ(stacks[2].dishes, (std::vector<Kind>{Kind::Cup, Kind::Cup}));
+  const DishModel bowl{Kind::Bowl, 0};
+  const DishModel cup{Kind::Cup, 0};
+  EXPECT_EQ(stacks[0].dishes, (std::vector<DishModel>{bowl, bowl, bowl}));
+  EXPECT_EQ(stacks[1].dishes, (std::vector<DishModel>{bowl, cup}));
+  EXPECT_EQ(stacks[2].dishes, (std::vector<DishModel>{cup, cup}));
   EXPECT_NEAR(stacks[1].centre.x(), 0.002, 1e-12);  // the top ring's centre
   EXPECT_LT(stacks[0].height_error, 0.002);
   EXPECT_GT(stacks[0].confidence, 0.8);
 }
 
 TEST(DishStacks, TheSurfaceOfACupInABowl) {
-  const std::vector<Kind> stack{Kind::Bowl, Kind::Cup};
+  const std::vector<DishModel> stack{{Kind::Bowl, 0}, {Kind::Cup, 0}};
   EXPECT_NEAR(dishStackSurface(stack, 0.0, dims()), 0.01, 1e-12);    // the cup's floor, on the bowl's
   EXPECT_NEAR(dishStackSurface(stack, 0.044, dims()), 0.095, 1e-12);  // the cup's lip
   EXPECT_NEAR(dishStackSurface(stack, 0.084, dims()), 0.06, 1e-12);   // the bowl's lip
