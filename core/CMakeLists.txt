@@ -23,7 +23,7 @@ function(busboy_layer name)
 endfunction()
 
 busboy_layer(common
-  SOURCES common/check.cpp common/format.cpp common/log.cpp common/rng.cpp
+  SOURCES common/atomic_file.cpp common/check.cpp common/format.cpp common/log.cpp common/rng.cpp
   PRIVATE Threads::Threads)
 
 busboy_layer(model

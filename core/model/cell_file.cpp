@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "model/cell_file_checks.h"
 
 namespace busboy {
@@ -367,21 +368,8 @@ nlohmann::json cellFileToJson(const CellFile& f) {
 
 void writeCellFile(const std::filesystem::path& path, const CellFile& file) {
   validateCellFile(file, path.string());
-  const std::string text = cellFileToJson(file).dump(2) + "\n";
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw CellFileError(path.string() + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw CellFileError(path.string() + ": write error");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw CellFileError(path.string() + ": cannot replace the file: " + ec.message());
+  if (const auto failed = writeFileAtomically(path, cellFileToJson(file).dump(2) + "\n")) {
+    throw CellFileError(path.string() + ": " + *failed);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "common/format.h"
 #include "model/scene_validation.h"
 
@@ -249,21 +250,8 @@ std::string serializeScene(const TableState& state, const nlohmann::json& extras
 
 void saveScene(const std::filesystem::path& path, const TableState& state, const nlohmann::json& extras,
                const TablewareDimensions& dims) {
-  const std::string text = serializeScene(state, extras, dims);
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw SceneError(path.string() + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw SceneError(path.string() + ": write error");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw SceneError(path.string() + ": cannot replace the file: " + ec.message());
+  if (const auto failed = writeFileAtomically(path, serializeScene(state, extras, dims))) {
+    throw SceneError(path.string() + ": " + *failed);
   }
 }
 

@@ -7,18 +7,6 @@
 namespace busboy {
 namespace {
 
-double riseOn(const Item& below, const Item& above, const TablewareDimensions& dims) {
-  if (below.kind == Kind::Utensil) return dims.utensil.thickness;
-  if (above.kind == Kind::Utensil) return dims.floor_thickness;
-  const DishDimensions& a = dishDimensions(above, dims);
-  const DishDimensions& b = dishDimensions(below, dims);
-  for (const NestingRise& n : dims.nesting) {
-    if (n.above == a.name && n.below == b.name) return n.rise;
-  }
-  if (dishModel(above) == dishModel(below)) return dims.same_kind_nesting_rise;
-  return shapeNestingRise(a, b, dims.floor_thickness);
-}
-
 double lipAbove(const Item& item, double base_z, const TablewareDimensions& dims) {
   if (item.kind == Kind::Utensil) return base_z + dims.utensil.highest_point;
   return base_z + dishDimensions(item, dims).height;
@@ -57,13 +45,21 @@ double shapeNestingRise(const DishDimensions& above, const DishDimensions& below
 }
 
 double nestingRise(const Item& below, const Item& above, const TablewareDimensions& dims) {
-  return riseOn(below, above, dims);
+  if (below.kind == Kind::Utensil) return dims.utensil.thickness;
+  if (above.kind == Kind::Utensil) return dims.floor_thickness;
+  const DishDimensions& a = dishDimensions(above, dims);
+  const DishDimensions& b = dishDimensions(below, dims);
+  for (const NestingRise& n : dims.nesting) {
+    if (n.above == a.name && n.below == b.name) return n.rise;
+  }
+  if (dishModel(above) == dishModel(below)) return dims.same_kind_nesting_rise;
+  return shapeNestingRise(a, b, dims.floor_thickness);
 }
 
 std::vector<double> baseHeights(const Stack& stack, const TablewareDimensions& dims) {
   std::vector<double> z(stack.items.size(), 0.0);
   for (std::size_t i = 1; i < stack.items.size(); ++i) {
-    z[i] = z[i - 1] + riseOn(stack.items[i - 1], stack.items[i], dims);
+    z[i] = z[i - 1] + nestingRise(stack.items[i - 1], stack.items[i], dims);
   }
   return z;
 }
