@@ -15,6 +15,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(BUSBOY_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BUSBOY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(BUSBOY_WERROR "Treat compiler warnings as errors" OFF)
+# The libFuzzer targets (tests/fuzz/) need clang: the preset "fuzz" builds them.
+option(BUSBOY_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 
 # Warnings are set here, once, and every target links this interface target.
 add_library(busboy_warnings INTERFACE)
@@ -42,9 +44,13 @@ add_subdirectory(report)
 add_subdirectory(console)
 add_subdirectory(widgets)
 add_subdirectory(app)
+add_subdirectory(packaging)
 
 if(BUSBOY_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(BUSBOY_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

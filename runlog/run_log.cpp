@@ -31,7 +31,7 @@ const char* const kRunColumns =
     " dropped, left_on_table, failures, opt, cleared, fault, simulated, source, tier, scene_index, table_label, batch,"
     " elapsed_s";
 
-LoggedRun runOf(const QSqlQuery& q) {
+LoggedRun runOf(const QSqlQuery& q, const RunDatabase& db) {
   LoggedRun r;
   r.id = q.value(0).toLongLong();
   r.started_at = text(q.value(1));
@@ -40,7 +40,12 @@ LoggedRun runOf(const QSqlQuery& q) {
   r.policy = text(q.value(4));
   r.parameters = jsonOf(q.value(5));
   r.mode = text(q.value(6));
-  r.seed = std::stoull(text(q.value(7)));
+  bool seed_ok = false;
+  r.seed = q.value(7).toString().toULongLong(&seed_ok);  // stored as text: all 64 bits
+  if (!seed_ok) {
+    throw RunLogError(db.path().string() + ": run " + std::to_string(r.id) + ": seed '" + text(q.value(7)) +
+                      "' is not a whole number from 0 to 18446744073709551615");
+  }
   r.scene = text(q.value(8));
   r.cell = text(q.value(9));
   r.time_s = q.value(10).toDouble();
@@ -318,7 +323,7 @@ std::vector<LoggedRun> readRuns(const RunDatabase& db) {
   q.prepare(QString("SELECT %1 FROM runs ORDER BY id DESC").arg(kRunColumns));
   db.exec(q, "cannot read the runs");
   std::vector<LoggedRun> out;
-  while (q.next()) out.push_back(runOf(q));
+  while (q.next()) out.push_back(runOf(q, db));
   return out;
 }
 
@@ -328,7 +333,7 @@ std::optional<LoggedRun> readRun(const RunDatabase& db, std::int64_t id) {
   q.addBindValue(static_cast<qlonglong>(id));
   db.exec(q, "cannot read run " + std::to_string(id));
   if (!q.next()) return std::nullopt;
-  return runOf(q);
+  return runOf(q, db);
 }
 
 std::vector<LoggedAction> readActions(const RunDatabase& db, std::int64_t run) {

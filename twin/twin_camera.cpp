@@ -1,5 +1,7 @@
 #include "twin_camera.h"
 
+#include "common/check.h"
+
 namespace busboy {
 
 void TwinCamera::setTruth(const TableState& truth) { scene_.setTable(truth); }
@@ -16,6 +18,11 @@ DeviceResult TwinCamera::capture(RgbdFrame& frame, std::chrono::milliseconds tim
     frame = camera_.capture(scene_, rng_);
   } catch (const std::exception& e) {
     return DeviceResult::failed(DeviceStatus::Fault, e.what());
+  }
+  const std::lock_guard lock(mutex_);
+  if (corrupt_frames_ > 0) {
+    --corrupt_frames_;
+    frame.depth_mm.resize(frame.depth_mm.size() / 2);
   }
   return DeviceResult::ok();
 }
@@ -34,6 +41,12 @@ DeviceResult TwinCamera::resetFault() {
 void TwinCamera::injectFault(DeviceStatus status) {
   const std::lock_guard lock(mutex_);
   fault_ = status;
+}
+
+void TwinCamera::corruptNextFrames(int frames) {
+  BUSBOY_CHECK(frames >= 0, "TwinCamera::corruptNextFrames: the count must not be negative, got " + std::to_string(frames));
+  const std::lock_guard lock(mutex_);
+  corrupt_frames_ = frames;
 }
 
 }  // namespace busboy

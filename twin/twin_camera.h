@@ -27,6 +27,10 @@ class TwinCamera final : public Camera {
   // Every capture from now on fails with `status` (Timeout: no frame within the timeout;
   // ConnectionLost: the USB link dropped) until resetFault.
   void injectFault(DeviceStatus status);
+  // The next `frames` captures succeed but deliver a frame cut short in transfer: the depth image
+  // ends after its first half, as a USB transfer that broke off leaves it. The detector refuses
+  // such a frame (FrameError), which the run reports as a camera fault ("bad frame: ...").
+  void corruptNextFrames(int frames);
 
  private:
   CellScene& scene_;
@@ -34,6 +38,7 @@ class TwinCamera final : public Camera {
   Rng rng_;
   mutable std::mutex mutex_;
   DeviceStatus fault_ = DeviceStatus::Ok;
+  int corrupt_frames_ = 0;
 };
 
 }  // namespace busboy

@@ -28,7 +28,7 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
       "  busboy --offscreen --policy consolidate --tier 2 --seed 3 --mode auto --run --quit-when-done --screenshot shot.png");
   p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
   const QCommandLineOption help({"h", "help"}, "Print this help and exit.");
-  const QCommandLineOption version("version", "Print the version and exit.");
+  const QCommandLineOption version("version", "Print the version, the git revision and the resources' folder, and exit.");
   const QCommandLineOption offscreen("offscreen", "Run the whole console with no display and no X server (Qt's offscreen platform).");
   const QCommandLineOption policy("policy", "The policy: random, pull, stack or consolidate (default consolidate).", "P");
   const QCommandLineOption tier("tier", "Generate the table of this tier: 0-cups, 0-bowls, 0-utensils, 1 or 2 (default 2).", "T");
@@ -51,7 +51,7 @@ ConsoleParse parseConsoleOptions(const QStringList& arguments) {
   const QCommandLineOption reset_layout("reset-layout", "Forget the saved window layout and start with the default one.");
   const QCommandLineOption dark("dark", "Start with the dark theme.");
   const QCommandLineOption record("record", "Record every run's frames into a new folder in DIR (run-<UTC time>, the frame-folder format with an index), to play back with --camera recording:FOLDER or read with busboy-detect.", "DIR");
-  const QCommandLineOption camera("camera", "Where the table is seen: twin (the twin's D455, default), recording:FOLDER (a recording played back from its first frame; give the table it was made on, e.g. the same --tier and --seed) or, with --robot, realsense[:SERIAL] (the live D455 through librealsense2, posed by --cell's calibration; only in a build that found librealsense2).", "twin|recording:FOLDER|realsense[:SERIAL]");
+  const QCommandLineOption camera("camera", "Where the table is seen (SOURCE): twin (the twin's D455, default), recording:FOLDER (a recording played back from its first frame; give the table it was made on, e.g. the same --tier and --seed) or, with --robot, realsense[:SERIAL] (the live D455 through librealsense2, posed by --cell's calibration; only in a build that found librealsense2).", "SOURCE");
   const QCommandLineOption robot("robot", "Drive the UR controller at this IPv4 address (a real UR5 with its Robotiq 2F-85, or busboy-ursim at 127.0.0.1) instead of the simulated arm; the table is still the twin's. The speed then starts at 0.3 unless --speed says otherwise.", "HOST");
   const QCommandLineOption rtde_port("rtde-port", "With --robot: the controller's RTDE port (default 30004).", "N");
   const QCommandLineOption secondary_port("secondary-port", "With --robot: its secondary interface's port (default 30002).", "N");

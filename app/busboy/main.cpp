@@ -7,8 +7,10 @@
 #include <QApplication>
 #include <QTimer>
 
+#include "cli/build_info.h"
 #include "common/format.h"
 #include "console_options.h"
+#include "long_run_memory.h"
 #include "main_window.h"
 #include "run_log.h"
 #include "robot_station.h"
@@ -69,6 +71,7 @@ std::string metricsLine(const RunMetrics& m) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  keepLargeBuffersMapped();
   // The line is read under a plain QCoreApplication (the help text needs one), before the GUI
   // application exists, so that --offscreen can still choose Qt's platform.
   ConsoleParse parsed;
@@ -85,7 +88,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (parsed.version) {
-    std::cout << "busboy " << BUSBOY_VERSION << " (git " << BUSBOY_GIT_REVISION << ")\n";
+    std::cout << cli::versionText("busboy");
     return 0;
   }
   const ConsoleOptions& o = parsed.options;
@@ -110,7 +113,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setOrganizationName("busboy");
   QApplication::setApplicationName("busboy");
-  QApplication::setApplicationVersion(BUSBOY_VERSION);
+  QApplication::setApplicationVersion(QString::fromStdString(std::string(cli::version())));
 
   std::filesystem::path db;
   if (!o.no_db) db = o.db ? std::filesystem::path(o.db->toStdString()) : RunLog::defaultPath();

@@ -25,16 +25,19 @@ std::string optionName(const std::string& arg) { return arg.substr(0, arg.find('
 struct CommandLine::Parser {
   CLI::App app;
   CLI::Option* help = nullptr;
+  CLI::Option* version = nullptr;
   std::map<const CLI::Option*, Binding> bindings;
 };
 
-CommandLine::CommandLine(bool& help_asked) : parser_(std::make_unique<Parser>()), help_asked_(help_asked) {
+CommandLine::CommandLine(bool& help_asked, bool& version_asked)
+    : parser_(std::make_unique<Parser>()), help_asked_(help_asked), version_asked_(version_asked) {
   CLI::App& app = parser_->app;
   // The tools print their own, hand-written help, so CLI11's generated one is switched off.
   app.set_help_flag();
   // CLI11 would refuse unknown arguments in its own words; keeping them lets parse() word them.
   app.allow_extras();
   parser_->help = app.add_flag("-h,--help");
+  parser_->version = app.add_flag("--version");
 }
 
 CommandLine::~CommandLine() = default;
@@ -88,6 +91,10 @@ std::string CommandLine::parse(const std::vector<std::string>& args) {
   }
   if (parser_->help->count() > 0) {
     help_asked_ = true;
+    return {};
+  }
+  if (parser_->version->count() > 0) {
+    version_asked_ = true;
     return {};
   }
   for (const std::string& extra : app.remaining()) {

@@ -24,9 +24,9 @@ namespace busboy::cli {
 
 class CommandLine {
  public:
-  // -h and --help set `help_asked`. Asking for help wins over any problem on the line: someone who
-  // cannot get a command right should still get the help.
-  explicit CommandLine(bool& help_asked);
+  // -h and --help set `help_asked`, --version `version_asked`. Asking for either wins over any
+  // problem on the line: someone who cannot get a command right should still get the help.
+  CommandLine(bool& help_asked, bool& version_asked);
   ~CommandLine();
   CommandLine(const CommandLine&) = delete;
   CommandLine& operator=(const CommandLine&) = delete;
@@ -72,6 +72,7 @@ class CommandLine {
   struct Parser;  // CLI11's state, kept out of this header so that only command_line.cpp compiles CLI11
   std::unique_ptr<Parser> parser_;
   bool& help_asked_;
+  bool& version_asked_;
 };
 
 // The message for something a tool needs and did not get: "--out is required (see --help)".

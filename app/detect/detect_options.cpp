@@ -20,19 +20,20 @@ std::string detectHelpText() {
          "                     busboy-detect takes the table, the bin and the tableware sizes from it;\n"
          "                     the camera is the frame's own (its camera.json)\n"
          "  -h, --help       this help\n"
+         "  --version        the version, the git revision and the resources' folder\n"
          "Exit status: 0, 1 when the frame or the cell file cannot be read, 2 for bad options.\n";
 }
 
 DetectParse parseDetectOptions(const std::vector<std::string>& args) {
   DetectParse result;
   DetectOptions& o = result.options;
-  cli::CommandLine line(o.help);
+  cli::CommandLine line(o.help, o.version);
   line.positional("frame", o.frame);
   line.option("--json", o.json);
   line.option("--annotate", o.annotate);
   line.option("--cell", o.cell_file);
   result.error = line.parse(args);
-  if (result.error.empty() && !o.help && o.frame.empty()) result.error = cli::required("a frame folder");
+  if (result.error.empty() && !o.help && !o.version && o.frame.empty()) result.error = cli::required("a frame folder");
   return result;
 }
 

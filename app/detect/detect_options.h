@@ -13,6 +13,7 @@ struct DetectOptions {
   std::optional<std::string> annotate;  // write the annotated colour image here
   std::optional<std::string> cell_file; // --cell: the cell file; default the design's cell
   bool help = false;
+  bool version = false;  // --version
 };
 
 struct DetectParse {

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "camera_overlay.h"
+#include "cli/build_info.h"
 #include "cli/cell_option.h"
 #include "detect/detect_options.h"
 #include "model/scene_file.h"
@@ -78,6 +79,10 @@ int main(int argc, char** argv) {
   }
   if (parsed.options.help) {
     std::cout << detectHelpText();
+    return 0;
+  }
+  if (parsed.options.version) {
+    std::cout << cli::versionText("busboy-detect");
     return 0;
   }
   const DetectOptions& o = parsed.options;

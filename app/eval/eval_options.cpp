@@ -107,8 +107,8 @@ std::string evalHelpText() {
          "  --json FILE        also write the rows, every episode and the configuration as JSON\n"
          "  --csv FILE         also write the rows as CSV\n"
          "  --no-progress      do not show progress on standard error\n"
-         "  --version          print the version and exit\n"
          "  -h, --help         print this help and exit\n"
+         "  --version          print the version, the git revision and the resources' folder, and exit\n"
          "\n"
          "Exit status: 0 on success, 1 when a run or a file fails, 2 for bad options.\n";
 }
@@ -119,10 +119,9 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
   MergeSplit split = takeMergeInputs(args);
   o.merge_inputs = std::move(split.inputs);
   bool merge = false;
-  cli::CommandLine line(o.help);
+  cli::CommandLine line(o.help, o.version);
   line.flag("--merge", merge);
   line.flag("--partial", o.partial);
-  line.flag("--version", o.version);
   line.flag("--no-progress", o.progress, false);
   line.flag("--calibrate", o.calibrate);
   line.flag("--paper", o.paper);
@@ -151,7 +150,7 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
     return result;
   };
   if (std::string error = line.parse(split.rest); !error.empty()) return fail(std::move(error));
-  if (o.help) return result;
+  if (o.help || o.version) return result;
   if (merge) {
     if (o.merge_inputs.empty()) return fail("--merge needs the files to merge (see --help)");
     for (const char* option : kRunOptions) {

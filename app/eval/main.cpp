@@ -9,6 +9,7 @@
 #include <memory>
 #include <thread>
 
+#include "cli/build_info.h"
 #include "cli/cell_option.h"
 #include "common/format.h"
 #include "common/log.h"
@@ -95,7 +96,7 @@ nlohmann::json evaluationConfig(const EvalOptions& o, const EvaluationSettings& 
   config["perception"] = o.perception ? "on" : "off";
   config["shard"] = o.shard ? nlohmann::json{{"index", o.shard->index}, {"count", o.shard->count}} : nlohmann::json(nullptr);
   // Shards of one evaluation are merged only when the same build ran them.
-  config["busboy"] = {{"version", BUSBOY_VERSION}, {"git_revision", BUSBOY_GIT_REVISION}};
+  config["busboy"] = {{"version", cli::version()}, {"git_revision", cli::gitRevision()}};
   return config;
 }
 
@@ -223,7 +224,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (parsed.options.version) {
-    std::cout << "busboy-eval " << BUSBOY_VERSION << " (git " << BUSBOY_GIT_REVISION << ")\n";
+    std::cout << cli::versionText("busboy-eval");
     return 0;
   }
   setLogSink([](LogLevel level, std::string_view message) {

@@ -21,7 +21,8 @@ std::string framesHelpText() {
          "  --fps F            frames per second where a name has no time (default 30)\n"
          "  The camera is taken to stand where the cell's D455 does (0.83 m above the table's centre).\n"
          "info    lists a recording: its frames, their times, the camera's intrinsics.\n"
-         "  -h, --help         this help\n";
+         "  -h, --help         this help\n"
+         "  --version          the version, the git revision and the resources' folder\n";
 }
 
 FramesParse parseFramesOptions(const std::vector<std::string>& args) {
@@ -35,12 +36,16 @@ FramesParse parseFramesOptions(const std::vector<std::string>& args) {
     o.help = true;
     return out;
   }
+  if (args.front() == "--version") {
+    o.version = true;
+    return out;
+  }
   o.command = args.front();
   if (o.command != "import" && o.command != "info") {
     out.error = "unknown command '" + o.command + "': import or info (see --help)";
     return out;
   }
-  cli::CommandLine line(o.help);
+  cli::CommandLine line(o.help, o.version);
   line.positional(o.command == "import" ? "SOURCE" : "RECORDING", o.source);
   if (o.command == "import") {
     line.option("--out", o.out);
@@ -49,7 +54,7 @@ FramesParse parseFramesOptions(const std::vector<std::string>& args) {
     line.option("--fps", o.fps, cli::number(0.1, 1000.0, "frames per second"));
   }
   out.error = line.parse(std::vector<std::string>(args.begin() + 1, args.end()));
-  if (!out.error.empty() || o.help) return out;
+  if (!out.error.empty() || o.help || o.version) return out;
   if (o.source.empty()) {
     out.error = cli::required(o.command == "import" ? "SOURCE, the exported frames' folder," : "RECORDING");
   } else if (o.command == "import" && !o.out) {

@@ -15,6 +15,7 @@ struct FramesOptions {
   double depth_scale = 0.001;  // m per depth unit
   double fps = 30.0;
   bool help = false;
+  bool version = false;  // --version
 };
 
 struct FramesParse {

@@ -1,6 +1,7 @@
 // busboy-frames: recordings in and out (frame_import.h, recording.h).
 #include <iostream>
 
+#include "cli/build_info.h"
 #include "common/format.h"
 #include "frames/frames_options.h"
 #include "perception/rgbd_frame.h"
@@ -12,6 +13,10 @@ int main(int argc, char** argv) {
   const FramesParse parse = parseFramesOptions(std::vector<std::string>(argv + 1, argv + argc));
   if (parse.options.help) {
     std::cout << framesHelpText();
+    return 0;
+  }
+  if (parse.options.version) {
+    std::cout << cli::versionText("busboy-frames");
     return 0;
   }
   if (!parse.error.empty()) {

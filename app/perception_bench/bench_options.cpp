@@ -30,13 +30,14 @@ std::string benchHelpText() {
          "  --json FILE      also write the figures as JSON\n"
          "  --no-progress    do not show progress on standard error\n"
          "  -h, --help       this help\n"
+         "  --version        the version, the git revision and the resources' folder\n"
          "Exit status: 0, 1 when rendering or a file fails, 2 for bad options.\n";
 }
 
 BenchParse parseBenchOptions(const std::vector<std::string>& args) {
   BenchParse result;
   BenchOptions& o = result.options;
-  cli::CommandLine line(o.help);
+  cli::CommandLine line(o.help, o.version);
   line.option("--tiers", o.tiers, cli::tiers());
   line.option("--scenes", o.scenes, cli::count(1));
   line.option("--seed", o.seed, cli::seed());
@@ -51,7 +52,7 @@ BenchParse parseBenchOptions(const std::vector<std::string>& args) {
   line.flag("--no-progress", o.progress, false);
   result.error = line.parse(args);
   o.varied_utensils = utensils == "varied";
-  if (result.error.empty() && !o.without.empty() && !o.artifacts) {
+  if (result.error.empty() && !o.help && !o.version && !o.without.empty() && !o.artifacts) {
     result.error = "--without: switches artefacts off one by one, so it needs --artifacts on";
   }
   return result;

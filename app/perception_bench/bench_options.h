@@ -24,6 +24,7 @@ struct BenchOptions {
   std::optional<std::string> json;
   bool progress = true;
   bool help = false;
+  bool version = false;  // --version
 };
 
 struct BenchParse {

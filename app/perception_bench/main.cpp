@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "camera_rig.h"
+#include "cli/build_info.h"
 #include "cli/cell_option.h"
 #include "common/format.h"
 #include "perception/detection_score.h"
@@ -166,6 +167,10 @@ int main(int argc, char** argv) {
   }
   if (parsed.options.help) {
     std::cout << benchHelpText();
+    return 0;
+  }
+  if (parsed.options.version) {
+    std::cout << cli::versionText("busboy-perception-bench");
     return 0;
   }
   try {

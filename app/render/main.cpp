@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cell_scene.h"
+#include "cli/build_info.h"
 #include "cli/cell_option.h"
 #include "common/format.h"
 #include "execution/cell_motion.h"
@@ -110,6 +111,10 @@ int main(int argc, char** argv) {
   }
   if (parsed.options.help) {
     std::cout << renderHelpText();
+    return 0;
+  }
+  if (parsed.options.version) {
+    std::cout << cli::versionText("busboy-render");
     return 0;
   }
   try {

@@ -32,7 +32,8 @@ std::string renderHelpText() {
          "                     arrows, drop markers, the items it takes highlighted (overview only)\n"
          "  --size WxH         overview image size (default 1280x720)\n"
          "  --bench N          render N frames of each view and print the median frame times\n"
-         "  -h, --help         this help\n";
+         "  -h, --help         this help\n"
+         "  --version          the version, the git revision and the resources' folder\n";
 }
 
 namespace {
@@ -69,7 +70,7 @@ RenderParse parseRenderOptions(const std::vector<std::string>& args) {
   RenderParse result;
   RenderOptions& o = result.options;
   std::optional<ImageSize> size;
-  cli::CommandLine line(o.help);
+  cli::CommandLine line(o.help, o.version);
   line.option("--scene", o.scene_file);
   line.option("--cell", o.cell_file);
   line.option("--tier", o.tier, cli::tier());
@@ -86,7 +87,7 @@ RenderParse parseRenderOptions(const std::vector<std::string>& args) {
   line.option("--show-plan", o.show_plan, cli::oneOf({"random", "pull", "stack"}));
   line.option("--bench", o.bench_frames, cli::wholeNumber(1, std::numeric_limits<int>::max(), "a number of frames"));
   result.error = line.parse(args);
-  if (!result.error.empty() || o.help) return result;
+  if (!result.error.empty() || o.help || o.version) return result;
   result.error = cli::armBesideCell(line.given("--arm"), line.given("--cell"));
   if (!result.error.empty()) return result;
   if (size) {

@@ -29,6 +29,7 @@ struct RenderOptions {
   std::optional<std::string> show_plan;  // a policy: draw its next action's overlays
   int bench_frames = 0;  // > 0: time this many frames of each view and print the medians
   bool help = false;
+  bool version = false;  // --version
 };
 
 struct RenderParse {

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/build_info.h"
 #include "cli/cell_option.h"
 #include "common/log.h"
 #include "emulator/rtde_server.h"
@@ -26,6 +27,10 @@ int main(int argc, char** argv) {
   const UrsimParse parse = parseUrsimOptions(std::vector<std::string>(argv + 1, argv + argc));
   if (parse.options.help) {
     std::cout << ursimHelpText();
+    return 0;
+  }
+  if (parse.options.version) {
+    std::cout << cli::versionText("busboy-ursim");
     return 0;
   }
   if (!parse.error.empty()) {

@@ -38,6 +38,7 @@ std::string ursimHelpText() {
          "  --latency MS              added before every reply and state package\n"
          "  The dashboard port also takes 'busboy help' and the commands it lists, at any time.\n"
          "  -h, --help                this help\n"
+         "  --version                 the version, the git revision and the resources' folder\n"
          "Exit status: 0, 1 when a port cannot be bound or the cell file is refused, 2 for bad options.\n");
 }
 
@@ -63,7 +64,7 @@ UrsimParse parseUrsimOptions(const std::vector<std::string>& args) {
   UrsimParse out;
   UrsimCommandLine& o = out.options;
   UrsimOptions& e = o.emulator;
-  cli::CommandLine line(o.help);
+  cli::CommandLine line(o.help, o.version);
   bool free_ports = false, nominal = false;
   std::optional<double> duration, pstop_at, estop_at, drop_at, gripper_at;
   std::optional<int> pstop_move;
@@ -90,7 +91,7 @@ UrsimParse parseUrsimOptions(const std::vector<std::string>& args) {
   line.option("--gripper-fault-at", gripper_at, cli::number(0.0, 1e6, "seconds"));
   line.option("--latency", latency, cli::wholeNumber(0, 10000, "milliseconds from 0 to 10000"));
   out.error = line.parse(args);
-  if (!out.error.empty() || o.help) return out;
+  if (!out.error.empty() || o.help || o.version) return out;
   out.error = cli::armBesideCell(line.given("--arm"), line.given("--cell"));
   if (!out.error.empty()) return out;
   if (free_ports) e.ports = UrPorts{0, 0, 0, 0, 0};

@@ -15,6 +15,7 @@ struct UrsimCommandLine {
   std::optional<std::string> cell_file;   // --cell: the arm is the file's robot.arm
   std::optional<double> duration_s;       // stop after this long (wall s); default: until a signal
   bool help = false;
+  bool version = false;  // --version
 };
 
 struct UrsimParse {

@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
+#include <string_view>
 
 #include "common/format.h"
 #include "kinematics/dh_from_chain.h"
@@ -76,6 +78,54 @@ std::string typeName(int type) {
     case urdf::Joint::FIXED: return "fixed";
     default: return "of unknown type";
   }
+}
+
+// urdfdom takes joints that close a loop (a link the child of itself or of its own descendant):
+// the loop's links then hang on no path from the root, or on two, and walking the tree would never
+// end. Such a model is refused before anything walks it, its links' ties cut so that the loop of
+// shared pointers is freed with it.
+void checkTree(urdf::ModelInterface& m, const std::string& file) {
+  const std::string root = m.getRoot()->name;
+  std::string problem;
+  std::set<std::string> reached{root};
+  std::vector<urdf::LinkConstSharedPtr> frontier{m.getRoot()};
+  for (std::size_t k = 0; k < frontier.size() && problem.empty(); ++k) {
+    for (const auto& child : frontier[k]->child_links) {
+      if (!child->parent_joint || child->parent_joint->parent_link_name != frontier[k]->name ||
+          !reached.insert(child->name).second) {
+        problem = "link '" + child->name + "' is the child of more than one joint (the joints close a loop)";
+        break;
+      }
+      frontier.push_back(child);
+    }
+  }
+  for (auto it = m.links_.begin(); it != m.links_.end() && problem.empty(); ++it) {
+    if (reached.count(it->first) == 0) {
+      problem = "link '" + it->first + "' hangs on no path from the root '" + root + "' (its joints close a loop)";
+    }
+  }
+  if (problem.empty()) return;
+  for (auto& [name, link] : m.links_) {
+    link->child_links.clear();
+    link->child_joints.clear();
+  }
+  throw UrdfError(file + ": " + problem);
+}
+
+// The offset of the first byte of `text` that is not UTF-8, or npos. XML is UTF-8 unless it says
+// otherwise, and TinyXML (under urdfdom) takes a lead byte's length on trust: a sequence cut short
+// by the end of the text has it read past the end.
+std::size_t invalidUtf8At(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > text.size()) return i;
+    for (std::size_t k = 1; k < n; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return i;
+    }
+    i += n;
+  }
+  return std::string_view::npos;
 }
 
 // The joint tree, parents first (breadth-first from the root).
@@ -255,6 +305,10 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
   std::ostringstream text;
   text << in.rdbuf();
 
+  if (const std::size_t at = invalidUtf8At(text.view()); at != std::string_view::npos) {
+    throw UrdfError(file + ": not a valid URDF: byte " + std::to_string(at) + " is not UTF-8");
+  }
+
   urdf::ModelInterfaceSharedPtr model;
   {
     static std::mutex parser_mutex;  // console_bridge's handler is process-wide
@@ -273,6 +327,7 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
       throw UrdfError(file + ": not a valid URDF" + (handler.messages.empty() ? "" : ": " + handler.messages));
     }
   }
+  checkTree(*model, file);
 
   UrParameters params;
   params.name = model->getName();
@@ -359,7 +414,15 @@ std::map<std::string, double> armJointValues(const JointVector& q) {
 
 std::filesystem::path resourceDirectory() {
   if (const char* env = std::getenv("BUSBOY_RESOURCES"); env && *env) return env;
-  return BUSBOY_SOURCE_RESOURCES;
+  // Read once: the program does not move while it runs.
+  static const std::filesystem::path installed = [] {
+    std::error_code error;
+    const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error || program.parent_path().filename() != "bin") return std::filesystem::path();
+    const std::filesystem::path share = program.parent_path().parent_path() / "share" / "busboy";
+    return std::filesystem::is_directory(share / "urdf", error) ? share : std::filesystem::path();
+  }();
+  return installed.empty() ? std::filesystem::path(BUSBOY_SOURCE_RESOURCES) : installed;
 }
 
 std::filesystem::path cellUrdfPath(const std::string& arm) {

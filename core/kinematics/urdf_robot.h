@@ -72,7 +72,12 @@ std::filesystem::path resolveMeshPath(const std::string& reference, const std::f
 UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf,
                         const std::vector<std::filesystem::path>& mesh_search_path = {});
 
-// The project's resources/ folder: $BUSBOY_RESOURCES when set, else the source tree's copy.
+// The folder of the URDFs, meshes and cell files, found in this order:
+//   1. $BUSBOY_RESOURCES, when set;
+//   2. share/busboy beside the running program's bin/ folder (<prefix>/bin/busboy ->
+//      <prefix>/share/busboy), where the package installs them; relative to the program rather
+//      than a fixed /usr, so that a package unpacked anywhere (dpkg -x) finds its own;
+//   3. the source tree's resources/, for programs run from the build tree.
 std::filesystem::path resourceDirectory();
 // resources/urdf/<arm>_cell.urdf for "ur5" or "ur5e".
 std::filesystem::path cellUrdfPath(const std::string& arm = "ur5");

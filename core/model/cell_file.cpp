@@ -247,6 +247,8 @@ CellFile parseCellFile(std::string_view text, std::string_view source) {
     doc = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     throw CellFileError(std::string(source) + ": malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+  } catch (const json::out_of_range& e) {  // a number beyond a double's range, 1e400
+    throw CellFileError(std::string(source) + ": malformed JSON: " + e.what());
   }
   if (!doc.is_object()) r.fail("(document)", std::string("expected a JSON object, got ") + doc.type_name());
   const std::string format = r.text(doc, "format", "");

@@ -93,6 +93,8 @@ SceneDocument parseScene(std::string_view text, std::string_view source, const C
   } catch (const json::parse_error& e) {
     throw SceneError(std::string(source) + ": malformed JSON at byte " + std::to_string(e.byte) +
                      ": " + e.what());
+  } catch (const json::out_of_range& e) {  // a number beyond a double's range, 1e400
+    throw SceneError(std::string(source) + ": malformed JSON: " + e.what());
   }
   if (!doc.is_object()) reader.fail("(document)", std::string("expected a JSON object, got ") + doc.type_name());
   std::vector<std::string> warnings;

@@ -1,7 +1,12 @@
 #include "perception/rgbd_frame.h"
 
+#include <algorithm>
+#include <array>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -11,6 +16,40 @@
 #include "model/scene_file.h"
 
 namespace busboy {
+namespace {
+
+// The frames busboy reads are a camera's, well below this (the D455 gives 1280 x 800).
+constexpr long long kMaxFramePixels = 4096LL * 4096LL;
+
+// The width and height a PNG file's header (its IHDR chunk) declares, read before decoding so that
+// a small file declaring a huge image is refused instead of decoded; nullopt for no PNG.
+std::optional<std::pair<std::uint32_t, std::uint32_t>> pngSize(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::array<unsigned char, 24> h{};
+  if (!in.read(reinterpret_cast<char*>(h.data()), static_cast<std::streamsize>(h.size()))) return std::nullopt;
+  constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  constexpr std::array<unsigned char, 4> kIhdr{'I', 'H', 'D', 'R'};
+  if (!std::equal(kSignature.begin(), kSignature.end(), h.begin()) ||
+      !std::equal(kIhdr.begin(), kIhdr.end(), h.begin() + 12)) {
+    return std::nullopt;
+  }
+  const auto be32 = [&h](std::size_t at) {
+    return std::uint32_t{h[at]} << 24 | std::uint32_t{h[at + 1]} << 16 | std::uint32_t{h[at + 2]} << 8 | h[at + 3];
+  };
+  return std::pair{be32(16), be32(20)};
+}
+
+// camera.json's width or height: a whole number (get<int> of a larger one, which JSON holds as
+// a double, would be undefined).
+int wholePixels(const nlohmann::json& v, const char* field, const std::string& where) {
+  if (!v.is_number_integer() || v.get<double>() < std::numeric_limits<int>::min() ||
+      v.get<double>() > std::numeric_limits<int>::max()) {
+    throw FrameError(where + "/camera.json: " + field + ": " + v.dump() + " is not a whole number of pixels");
+  }
+  return v.get<int>();
+}
+
+}  // namespace
 
 nlohmann::json cameraJson(const RgbdFrame& frame) {
   const CameraIntrinsics& k = frame.intrinsics;
@@ -73,8 +112,8 @@ RgbdFrame readFrame(const std::filesystem::path& dir) {
   }
   try {
     CameraIntrinsics& k = frame.intrinsics;
-    k.width = cam.at("width").get<int>();
-    k.height = cam.at("height").get<int>();
+    k.width = wholePixels(cam.at("width"), "width", where);
+    k.height = wholePixels(cam.at("height"), "height", where);
     k.fx = cam.at("fx").get<double>();
     k.fy = cam.at("fy").get<double>();
     k.cx = cam.at("cx").get<double>();
@@ -90,6 +129,19 @@ RgbdFrame readFrame(const std::filesystem::path& dir) {
   const CameraIntrinsics& k = frame.intrinsics;
   if (k.width <= 0 || k.height <= 0 || !(k.fx > 0.0) || !(k.fy > 0.0)) {
     throw FrameError(where + "/camera.json: width, height, fx and fy must be positive");
+  }
+  const std::string size = std::to_string(k.width) + " x " + std::to_string(k.height);
+  if (static_cast<long long>(k.width) * k.height > kMaxFramePixels) {
+    throw FrameError(where + "/camera.json: " + size + " is more than the 4096 x 4096 pixels busboy reads");
+  }
+  // The images' headers first: decoding allocates what a header declares.
+  for (const char* name : {"color.png", "depth.png"}) {
+    const auto png = pngSize(dir / name);
+    if (!png) throw FrameError(where + "/" + name + ": missing or unreadable (no PNG header)");
+    if (png->first != static_cast<std::uint32_t>(k.width) || png->second != static_cast<std::uint32_t>(k.height)) {
+      throw FrameError(where + "/" + name + ": " + std::to_string(png->first) + " x " + std::to_string(png->second) +
+                       " does not match camera.json's " + size);
+    }
   }
   const cv::Mat bgr = cv::imread((dir / "color.png").string(), cv::IMREAD_COLOR);
   if (bgr.empty()) throw FrameError(where + "/color.png: missing or unreadable");

@@ -37,7 +37,9 @@ RecordingIndex readRecording(const fs::path& dir) {
   } catch (const nlohmann::json::exception& e) {
     refuse(file, std::string("not JSON: ") + e.what());
   }
-  if (!j.is_object() || j.value("format", "") != "busboy-recording") refuse(file, "format: not \"busboy-recording\"");
+  if (!j.is_object() || !j.contains("format") || j["format"] != "busboy-recording") {
+    refuse(file, "format: not \"busboy-recording\"");
+  }
   if (!j.contains("version") || !j["version"].is_number_integer()) refuse(file, "version: missing or not a whole number");
   const int version = j["version"].get<int>();
   if (version < 1 || version > kRecordingVersion) {

@@ -120,9 +120,11 @@ void EmulatedController::servo(std::stop_token stop) {
     next += period;
     std::this_thread::sleep_until(next);
     if (std::chrono::steady_clock::now() > next + 20 * period) next = std::chrono::steady_clock::now();
+    // The arm is read under the lock, as the program's register writes read it (call()): a
+    // sample can then never pair a move's "reached" register with joints read before it ended.
+    const std::lock_guard lock(mutex_);
     const ArmState arm = arm_->state();
     const double t = now();
-    const std::lock_guard lock(mutex_);
     const double dt = t - snapshot_.time;
     for (std::size_t i = 0; i < kArmJoints; ++i) {
       snapshot_.qd[i] = dt > 0.0 ? (arm.joints[i] - snapshot_.q[i]) / dt : 0.0;
@@ -236,6 +238,12 @@ bool EmulatedController::call(const ScriptCall& c, std::stop_token stop) {
     if (reg < 0 || reg > 47) return fail("register " + std::to_string(reg) + " outside 0 to 47");
     const std::lock_guard lock(mutex_);
     snapshot_.int_registers[static_cast<std::size_t>(reg)] = static_cast<std::int32_t>(number(1, "value", 0));
+    // A real controller writes the register in the control cycle the move ended in, whose sample
+    // holds the final joints: so does this one, rather than the servo's last, older reading.
+    // (Under load the servo's reading lagged, and the driver saw a move "reached" 1 mrad short.)
+    const ArmState arm = arm_->state();
+    snapshot_.q = arm.joints;
+    snapshot_.tcp_in_base = flangePose(robot_, arm.joints) * tcp_;
     return true;
   }
   if (c.function == "set_tcp") {

@@ -10,7 +10,8 @@ add_dependencies(app_eval_run_tests busboy-eval)
 
 # The command-line glue the tools share, and the other tools' command lines.
 busboy_add_gtest(app_cli_tests test_command_line.cpp test_value_readers.cpp test_detect_options.cpp
-                 test_bench_options.cpp test_render_options.cpp)
+                 test_bench_options.cpp test_render_options.cpp test_build_info.cpp)
+target_compile_definitions(app_cli_tests PRIVATE BUSBOY_VERSION="${PROJECT_VERSION}" BUSBOY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(app_cli_tests PRIVATE busboy_cli busboy_detect_cli busboy_bench_cli busboy_render_cli)
 
 # busboy-ursim's and busboy-frames' command lines.

@@ -10,6 +10,7 @@ namespace {
 // A tool with one of each kind of option, as the real tools bind them.
 struct Tool {
   bool help = false;
+  bool version = false;
   bool quiet = false;
   bool progress = true;
   int scenes = 100;
@@ -27,7 +28,7 @@ struct Parsed {
 Parsed parse(const std::vector<std::string>& args, bool with_positional = false) {
   Parsed parsed;
   Tool& t = parsed.tool;
-  CommandLine line(t.help);
+  CommandLine line(t.help, t.version);
   line.flag("--quiet", t.quiet);
   line.flag("--no-progress", t.progress, false);
   line.option("--scenes", t.scenes, count(1));
@@ -37,6 +38,17 @@ Parsed parse(const std::vector<std::string>& args, bool with_positional = false)
   parsed.error = line.parse(args);
   parsed.scenes_given = line.given("--scenes");
   return parsed;
+}
+
+TEST(CommandLine, VersionIsAskedForLikeHelpAndWinsOverProblems) {
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"--version"}, {"--fast", "--version"}, {"--scenes", "0", "--version"}}) {
+    const Parsed parsed = parse(args);
+    EXPECT_EQ(parsed.error, "") << args.front();
+    EXPECT_TRUE(parsed.tool.version) << args.front();
+    EXPECT_FALSE(parsed.tool.help) << args.front();
+  }
+  EXPECT_FALSE(parse({}).tool.version);
 }
 
 TEST(CommandLine, AbsentOptionsKeepTheirDefaults) {

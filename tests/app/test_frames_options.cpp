@@ -25,6 +25,13 @@ TEST(FramesOptions, ReadsInfo) {
   EXPECT_EQ(p.options.source, "rec");
 }
 
+TEST(FramesOptions, VersionIsAskedForWithOrWithoutACommand) {
+  EXPECT_TRUE(parseFramesOptions({"--version"}).options.version);
+  EXPECT_EQ(parseFramesOptions({"--version"}).error, "");
+  EXPECT_TRUE(parseFramesOptions({"info", "--version"}).options.version);
+  EXPECT_EQ(parseFramesOptions({"import", "--version"}).error, "");  // not "SOURCE is required"
+}
+
 TEST(FramesOptions, BadLinesSayWhatIsWrong) {
   EXPECT_EQ(parseFramesOptions({}).error, "a command is required: import or info (see --help)");
   EXPECT_EQ(parseFramesOptions({"export"}).error, "unknown command 'export': import or info (see --help)");

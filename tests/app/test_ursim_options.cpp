@@ -24,6 +24,12 @@ TEST(UrsimOptions, DefaultsAreLoopbackOnTheControllersPorts) {
   EXPECT_FALSE(parsed.options.duration_s);
 }
 
+TEST(UrsimOptions, VersionIsAskedFor) {
+  const UrsimParse p = parseUrsimOptions({"--version", "--bind", "localhost"});
+  EXPECT_EQ(p.error, "");
+  EXPECT_TRUE(p.options.version);
+}
+
 TEST(UrsimOptions, ReadsEveryOption) {
   const UrsimParse parsed = parseUrsimOptions(
       {"--bind", "10.0.0.5", "--rtde-port", "40004", "--dashboard-port", "0", "--arm", "ur5e", "--time-scale", "4",

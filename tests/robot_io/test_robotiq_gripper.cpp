@@ -260,6 +260,40 @@ TEST_F(RobotiqGripperSocket, SlowServerGivesTimeoutAndTheLinkRecovers) {
   EXPECT_GE(server->clientsServed(), 2u);
 }
 
+// A gripper that takes every request but never leaves "activation under way" (a 2F-85 whose
+// fingers are blocked, or powered too weakly to finish the stroke).
+class NeverActivatingLink final : public RobotiqLink {
+ public:
+  DeviceResult write(const RobotiqActionRequest& request) override {
+    activated_ = request.activate;
+    return DeviceResult::ok();
+  }
+  DeviceResult read(RobotiqStatus& status) override {
+    status = RobotiqStatus{};
+    status.activated = activated_;
+    status.activation = activated_ ? RobotiqActivation::Activating : RobotiqActivation::Reset;
+    return DeviceResult::ok();
+  }
+  std::string describe() const override { return "socket 127.0.0.1:63352"; }
+
+ private:
+  bool activated_ = false;
+};
+
+TEST(RobotiqGripper, AGripperThatNeverActivatesTimesOutNamingItselfAndStaysNotReady) {
+  RobotiqGripperOptions options;
+  options.activation_timeout = 200ms;
+  RobotiqGripper gripper(std::make_unique<NeverActivatingLink>(), options);
+  const DeviceResult r = gripper.activate();
+  EXPECT_EQ(r.status, DeviceStatus::Timeout);
+  EXPECT_THAT(r.message, HasSubstr("socket 127.0.0.1:63352"));
+  EXPECT_THAT(r.message, HasSubstr("activation"));
+  EXPECT_THAT(r.message, HasSubstr("200 ms"));
+  // Nothing changed: the gripper is not active and refuses to move.
+  EXPECT_FALSE(gripper.state().active);
+  EXPECT_EQ(gripper.moveTo(0.03, kFastest, kForce, FingerWait::UntilStopped, {}).status, DeviceStatus::NotReady);
+}
+
 TEST(RobotiqSocketServer, BadLinesGetNoAnswerAndAreCounted) {
   EmulatedGripper emulated(EmulatedGripper::Options{1000.0});
   GripperSocketServer server(emulated, GripperSocketServer::Options{0});

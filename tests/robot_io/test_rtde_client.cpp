@@ -13,6 +13,8 @@
 #include "emulator/rtde_server.h"
 #include "rtde/rtde_setup.h"
 #include "rtde/rtde_stream_reader.h"
+#include "fake_peer.h"
+#include "rtde/rtde_control.h"
 #include "waits.h"
 
 namespace busboy {
@@ -142,6 +144,25 @@ TEST(RtdeClient, ASilentControllerTripsTheWatchdog) {
   EXPECT_TRUE(eventually([&] { return client.lost(); }));
   EXPECT_THAT(client.lostReason(), HasSubstr("no RTDE data for 100 ms (at least 5 periods)"));
   controller.join();
+}
+
+// A controller that speaks another RTDE version (version 1 only, as before CB3 3.3) refuses the
+// client's request for version 2: the client says so, naming the controller, and stays
+// disconnected, with nothing received and no receiving thread left behind.
+TEST(RtdeClient, AControllerThatRefusesProtocolVersion2IsNamedAndNothingStarts) {
+  test::FakePeer version_1_only([](TcpConnection& c, const std::atomic<bool>& stop) {
+    std::vector<std::uint8_t> got;
+    for (int i = 0; i < 100 && !stop && got.size() < 5; ++i) (void)c.receiveSome(got, 64, 50ms);
+    (void)c.sendAll(RtdeRequestProtocolVersionReply{false}.serialize(), 1s);
+    test::holdOpen(stop);
+  });
+  RtdeClient client(optionsFor(version_1_only.port()));
+  const NetResult r = client.connect();
+  EXPECT_FALSE(r.ok());
+  EXPECT_THAT(r.message, HasSubstr("127.0.0.1:" + std::to_string(version_1_only.port())));
+  EXPECT_THAT(r.message, HasSubstr("refused RTDE protocol version 2"));
+  EXPECT_EQ(client.packagesReceived(), 0u);
+  EXPECT_FALSE(client.latest().has_value());
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <QVariant>
 
 #include "../support/temp_dir.h"
+#include "../support/version1_run_log.h"
 #include "model/scene_file.h"
 #include "planning/action_json.h"
 #include "run_log.h"
@@ -39,27 +40,14 @@ void execOn(const fs::path& file, const std::vector<std::string>& statements) {
 // A file as busboy 0.1's console wrote it: schema version 1, one finished run with two actions
 // and one left running by a console that died.
 void writeVersion1(const fs::path& file) {
-  execOn(file, {
-      "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)",
-      "CREATE TABLE runs (id INTEGER PRIMARY KEY AUTOINCREMENT, started_at TEXT NOT NULL, ended_at TEXT,"
-      " status TEXT NOT NULL CHECK (status IN ('running', 'done', 'aborted', 'faulted', 'interrupted')),"
-      " policy TEXT NOT NULL, parameters TEXT NOT NULL, mode TEXT NOT NULL, seed TEXT NOT NULL,"
-      " scene TEXT NOT NULL, cell TEXT NOT NULL, time_s REAL, actions INTEGER, trips INTEGER, binned INTEGER,"
-      " dropped INTEGER, left_on_table INTEGER, failures INTEGER, opt REAL, cleared INTEGER, fault TEXT)",
-      "CREATE TABLE actions (run_id INTEGER NOT NULL REFERENCES runs(id), row INTEGER NOT NULL,"
-      " action_index INTEGER NOT NULL, action TEXT NOT NULL, kind TEXT NOT NULL, reason TEXT NOT NULL,"
-      " predicted_s REAL, measured_s REAL NOT NULL, outcome TEXT NOT NULL,"
-      " decided_by TEXT NOT NULL CHECK (decided_by IN ('auto', 'stepped', 'approved', 'skipped')),"
-      " PRIMARY KEY (run_id, row))",
-      "INSERT INTO meta VALUES ('schema_version', '1')",
-      "INSERT INTO runs VALUES (1, '2026-12-01T09:00:00.000Z', '2026-12-01T09:01:00.000Z', 'done', 'stack', '{}',"
-      " 'auto', '7', '{}', 'simulated cell (twin)', 61.5, 2, 2, 3, 0, 0, 0, 1.5, 1, NULL)",
+  std::vector<std::string> statements(test::kVersion1RunLog.begin(), test::kVersion1RunLog.end());
+  statements.insert(statements.end(), {
       "INSERT INTO runs (id, started_at, status, policy, parameters, mode, seed, scene, cell) VALUES"
       " (2, '2026-12-01T10:00:00.000Z', 'running', 'random', '{}', 'step', '8', '{}', 'simulated cell (twin)')",
-      "INSERT INTO actions VALUES (1, 0, 0, 'grasp [cup-1]', 'grasp', 'nearest', 30.0, 30.5, 'succeeded', 'auto')",
       "INSERT INTO actions VALUES (1, 1, 1, 'stack-grasp ...', 'stack-grasp', 'pairs', NULL, 31.0, 'succeeded',"
       " 'auto')",
   });
+  execOn(file, statements);
 }
 
 TEST(RunDatabase, AVersion1FileIsUpgradedInPlaceKeepingItsRuns) {
@@ -123,6 +111,25 @@ TEST(RunDatabase, AMetaTableOfSomethingElseIsRefused) {
   execOn(file, {"CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)",
                 "INSERT INTO meta VALUES ('schema_version', 'banana')"});
   EXPECT_THROW({ RunDatabase db(file); }, RunLogError);
+}
+
+// Found by tests/fuzz/fuzz_run_database: the fuzzer's file (the seed live.sqlite with run 1's
+// seed text turned into ' ', kept in tests/fuzz/corpus/fuzz_run_database/) made the replay's
+// readRuns throw std::invalid_argument out of std::stoull.
+TEST(RunDatabase, ARunWhoseSeedIsNoNumberIsRefusedNamingTheRunAndTheSeed) {
+  const TempDir dir;
+  const fs::path file = dir.path() / "corrupt.sqlite";
+  writeVersion1(file);
+  execOn(file, {"UPDATE runs SET seed = ' ' WHERE id = 1"});
+  const RunDatabase db(file);
+  try {
+    (void)readRuns(db);
+    FAIL() << "read a run whose seed is ' '";
+  } catch (const RunLogError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(file.string() + ": run 1: seed ' ' is not a whole number"));
+  }
+  EXPECT_THROW((void)readRun(db, 1), RunLogError);
+  EXPECT_EQ(readRun(db, 2)->seed, 8u);  // the other run reads as before
 }
 
 TEST(RunDatabase, ARunALiveWriterHoldsIsNotMarkedInterrupted) {

@@ -159,6 +159,53 @@ TEST_F(BadFrame, ACameraJsonWithoutFx) {
   EXPECT_THAT(error, HasSubstr("fx"));
 }
 
+// Found by tests/fuzz/fuzz_frame_folder: a width too large for an integer, which JSON holds as a
+// double, went through get<int> (undefined behaviour: UndefinedBehaviorSanitizer's
+// float-cast-overflow). The fuzzer's camera.json, with the start of a PNG it ran into after it.
+TEST_F(BadFrame, AWidthThatIsNoWholeNumberOfPixels) {
+  const std::string json = R"({
+  "camera_to_table": [
+    [
+      1.0,
+      0.0,
+      0.0,
+      0.0
+    ],
+    [
+      0.0,
+      -1.0,
+      0.0,
+        0.0,
+      0.0,
+      0.0,
+      1.0
+    ]
+  ],
+  "cx": 3.5,
+  "cy": 2.5,
+  "depth_unit": "mm",
+  "format": "busboy-camera",
+  "fx": 7.5,
+  "fy": 7.5,
+  "height": 6,
+  "version": 1,
+  "width": 888888888888888888888888
+}
+)";
+  const std::string after(
+      "\x6a\x00\x00\x00\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52"
+      "\x00\x00\x00\x08\x00\x00\x00\x06\x08\x02\x00\x00\x00\x71\x67\x48\xac\x00\x00\x00"
+      "\x31\x49\x44\x41\x54\x08\x1d\x1d\x63\xe4\xe2\x17\xe1\xc7\x06\x18",
+      56);
+  std::ofstream(folder() / "camera.json", std::ios::binary) << json + after;
+  EXPECT_THAT(readError(), HasSubstr("camera.json: width: 8.888888888888889e+23 is not a whole number of pixels"));
+  editCamera([](nlohmann::json& cam) {
+    cam["width"] = 32;
+    cam["height"] = 24.5;
+  });
+  EXPECT_THAT(readError(), HasSubstr("camera.json: height: 24.5 is not a whole number of pixels"));
+}
+
 TEST_F(BadFrame, ANonPositiveFocalLength) {
   editCamera([](nlohmann::json& cam) { cam["fy"] = -41.5; });
   EXPECT_THAT(readError(), HasSubstr("camera.json: width, height, fx and fy must be positive"));
@@ -191,6 +238,28 @@ TEST_F(BadFrame, ADepthImageOfAnotherSize) {
   writeFrame(other, syntheticFrame(32, 20));
   fs::copy_file(other / "depth.png", folder() / "depth.png", fs::copy_options::overwrite_existing);
   EXPECT_THAT(readError(), HasSubstr("depth.png: 32 x 20 does not match camera.json's 32 x 24"));
+}
+
+// Found looking into tests/fuzz/fuzz_frame_folder's reach: a 174-byte color.png whose header
+// declares 32000 x 32000 pixels (one row of data) made readFrame decode it into 3 GB.
+TEST_F(BadFrame, AColourPngDeclaringAHugeImageIsRefusedBeforeDecoding) {
+  const std::string png(
+      "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x7d\x00\x00\x00\x7d\x00"
+      "\x08\x02\x00\x00\x00\x0c\xe0\x45\x5a\x00\x00\x00\x75\x49\x44\x41\x54\x78\xda\xed\xc1\x81\x00\x00"
+      "\x00\x00\x02\xa0\x11\xf6\xa7\x9d\x60\x83\x2a\x05\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+      "\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+      "\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+      "\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+      "\x00\x00\x00\x00\x00\x00\x00\x00\x38\x06\xbc\xcb\x71\x5a\x45\xd7\x33\x2f\x00\x00\x00\x00\x49\x45"
+      "\x4e\x44\xae\x42\x60\x82",
+      174);
+  std::ofstream(folder() / "color.png", std::ios::binary) << png;
+  EXPECT_THAT(readError(), HasSubstr("color.png: 32000 x 32000 does not match camera.json's 32 x 24"));
+  editCamera([](nlohmann::json& cam) {
+    cam["width"] = 32000;
+    cam["height"] = 32000;
+  });
+  EXPECT_THAT(readError(), HasSubstr("camera.json: 32000 x 32000 is more than the 4096 x 4096 pixels busboy reads"));
 }
 
 TEST_F(BadFrame, AllZeroDepth) {

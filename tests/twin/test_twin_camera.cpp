@@ -1,6 +1,9 @@
 // The twin's Camera device: frames of the truth the world set, stamped; injected faults.
 #include "twin_camera.h"
 
+#include <gmock/gmock.h>
+
+#include "perception/item_detector.h"
 #include "twin_test_support.h"
 
 namespace busboy {
@@ -44,6 +47,25 @@ TEST_F(TwinCameraTest, AnInjectedFaultFailsEveryCaptureUntilReset) {
   EXPECT_EQ(device.capture(frame, std::chrono::milliseconds(250)).status, DeviceStatus::ConnectionLost);
   ASSERT_TRUE(device.resetFault());
   EXPECT_TRUE(device.capture(frame, std::chrono::milliseconds(250)));
+}
+
+TEST_F(TwinCameraTest, ACorruptedFrameIsDeliveredAndTheDetectorRefusesItThenFramesAreWholeAgain) {
+  TwinCamera device(scene(), camera(), 7);
+  device.setTruth(test::tableWith({}));
+  device.corruptNextFrames(1);
+  RgbdFrame frame;
+  ASSERT_TRUE(device.capture(frame, std::chrono::milliseconds(250)));  // the transfer "succeeded"
+  const std::size_t pixels = static_cast<std::size_t>(frame.intrinsics.width) * static_cast<std::size_t>(frame.intrinsics.height);
+  EXPECT_EQ(frame.depth_mm.size(), pixels / 2);
+  try {
+    (void)detectItems(frame, defaultCell());
+    FAIL() << "a frame cut short was detected";
+  } catch (const FrameError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("the depth image has " + std::to_string(pixels / 2) + " pixels"));
+  }
+  ASSERT_TRUE(device.capture(frame, std::chrono::milliseconds(250)));
+  EXPECT_EQ(frame.depth_mm.size(), pixels);
+  EXPECT_THROW(device.corruptNextFrames(-1), std::logic_error);
 }
 
 }  // namespace

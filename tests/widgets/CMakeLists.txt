@@ -7,7 +7,8 @@ target_compile_definitions(console_window_tests PRIVATE BUSBOY_CONSOLE_EXE="$<TA
 add_dependencies(console_window_tests busboy)
 foreach(test stepThreeActions approveWithOneSkip pauseMidActionThenResume abortIsLogged autoRunEqualsBusboyEval
         protectiveStopRaisesTheBannerUntilAcknowledged layoutSurvivesARestart cameraViewShowsTheFrameAndHoverNamesItems
-        twinViewIsNotBlankAndFollowsTheArm aRecordedRunPlaysBackToTheSameClearing executableWritesItsScreenshotAndMetrics)
+        twinViewIsNotBlankAndFollowsTheArm aRecordedRunPlaysBackToTheSameClearing executableWritesItsScreenshotAndMetrics
+        aSceneWithAnItemOffTheTableIsRefusedAndTheTableStays logPanelKeepsTheNewestEntriesAndFilters)
   add_test(NAME ConsoleWindow.${test} COMMAND console_window_tests ${test})
   set_tests_properties(ConsoleWindow.${test} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=;XDG_RUNTIME_DIR=/tmp")
 endforeach()

@@ -2,12 +2,16 @@
 // Skip, Pause and Resume mid-action, Abort, an Auto run against busboy-eval, a protective stop,
 // the layout across a restart, what the camera and twin views show, and the executable's
 // screenshot.
+#include <QFile>
 #include <QProcess>
+#include <QStatusBar>
 #include <QSignalSpy>
 
 #include "console_fixture.h"
+#include "log_panel.h"
 #include "recording/recording.h"
 #include "kinematics/urdf_robot.h"
+#include "model/scene_file.h"
 #include "run_log.h"
 #include "sim/evaluation.h"
 #include "sim/simulated_cell.h"
@@ -298,6 +302,51 @@ class ConsoleWindowTest : public QObject {
     QCOMPARE(played.actions, recorded.actions);
     QCOMPARE(played.trips, recorded.trips);
     QCOMPARE(played.opt, recorded.opt);
+  }
+
+  // Bad input gets its message and changes nothing: a scene with a cup off the table is
+  // refused, naming the item, and the table in front of the cell stays as it was.
+  void aSceneWithAnItemOffTheTableIsRefusedAndTheTableStays() {
+    QTemporaryDir dir;
+    test::Console c(dir);
+    c.window->generateTable(Tier::One, 1);
+    const TableChoice before = c.window->table();
+    nlohmann::json doc = sceneToJson(before.scene);
+    doc["items"][0]["x"] = 2.0;
+    const QString path = dir.filePath("off-the-table.json");
+    {
+      QFile file(path);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write(QByteArray::fromStdString(doc.dump(2)));
+    }
+    QVERIFY(!c.window->openScene(path));
+    const QString said = c.window->statusBar()->currentMessage();
+    QVERIFY2(said.contains("outside the table") && said.contains("items[0]"), qPrintable(said));
+    QVERIFY(c.window->table().scene == before.scene);
+    QCOMPARE(c.window->table().label, before.label);
+    QCOMPARE(c.window->table().seed, before.seed);
+  }
+
+  // The Log dock over a long shift: rows are the book's bounded entries, filtered, with no widget
+  // item per cell; the oldest go first and the filter and copy still see the right ones.
+  void logPanelKeepsTheNewestEntriesAndFilters() {
+    LogPanel panel;
+    std::vector<LogEntry> entries;
+    for (int i = 0; i < 25000; ++i) {
+      entries.push_back(LogEntry{"12:00:00.000", i % 100 == 0 ? LogLevel::Warning : LogLevel::Info, "message " + std::to_string(i)});
+    }
+    panel.add(std::move(entries));
+    QCOMPARE(panel.book().size(), std::size_t{20000});
+    QCOMPARE(panel.book().dropped(), std::size_t{5000});
+    QCOMPARE(panel.table()->model()->rowCount(), 20000);
+    QCOMPARE(panel.table()->model()->index(0, 2).data().toString(), QString("message 5000"));
+    panel.setMinimumLevel(LogLevel::Warning);
+    QCOMPARE(panel.table()->model()->rowCount(), 200);
+    panel.setSearch("message 249");
+    QCOMPARE(panel.table()->model()->rowCount(), 1);
+    QVERIFY(panel.copyText().contains("WARNING  message 24900"));
+    QCOMPARE(panel.table()->model()->index(0, 1).data().toString(), QString("warning"));
+    QVERIFY(panel.table()->model()->index(0, 1).data(Qt::ForegroundRole).value<QColor>().isValid());
   }
 
   void executableWritesItsScreenshotAndMetrics() {

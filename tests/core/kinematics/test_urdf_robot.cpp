@@ -200,6 +200,64 @@ TEST_F(UrdfFiles, MissingTcpIsNamed) {
                  {"link 'tcp' is missing"});
 }
 
+// Found by tests/fuzz/fuzz_urdf (the cell's URDF, mutated; the input is in
+// tests/fuzz/corpus/fuzz_urdf/): urdfdom takes a joint that holds a link on itself, whose links
+// then hang on no path from the root, and the loader threw std::out_of_range (map::at).
+TEST_F(UrdfFiles, AJointThatHoldsALinkOnItselfIsRejected) {
+  expectRejected(edited("<parent link=\"wrist_1_link\"/><child link=\"wrist_2_link\"/>",
+                        "<parent link=\"wrist_2_link\"/><child link=\"wrist_2_link\"/>"),
+                 {"hangs on no path from the root 'table'", "close a loop"});
+}
+
+// A joint back up the chain gives a link two parents: the loader walked the loop for ever.
+TEST_F(UrdfFiles, AJointThatClosesALoopIsRejected) {
+  expectRejected(edited("  <joint name=\"wrist_3_to_flange\" type=\"fixed\">",
+                        "  <joint name=\"loop_back\" type=\"fixed\">\n"
+                        "    <parent link=\"wrist_3_link\"/><child link=\"wrist_1_link\"/>\n"
+                        "  </joint>\n"
+                        "  <joint name=\"wrist_3_to_flange\" type=\"fixed\">"),
+                 {"link 'wrist_1_link' is the child of more than one joint"});
+}
+
+// Found by tests/fuzz/fuzz_urdf: two seeds spliced, ending in a UTF-8 sequence cut short (0xDA,
+// a two-byte lead, at the very end). TinyXML, under urdfdom, took the lead byte's length on trust
+// and read past the end of the text (AddressSanitizer: heap-buffer-overflow).
+constexpr const char* kSplicedUrdfHead = R"(<?xml version="1.0"?>
+<!-- The busboy cell with a UR5E: written by resources/make_cell_description.py. Table frame at the centre of the table top, z up. -->
+<robot name="busboy_cell_ur5e">
+  <link name="table">
+    <visual><geometry><mesh filename="package://busboy/meshes/cell/table.obj"/><?xml version="1.0"?>
+<!-- Test fixture: a UR5 in the form of the official ur_description URDF (xacro output):
+     joint origins not in DH form, base_link turned half a turn against the DH base, "flange"
+     with x out of the flange, "tool0" with z out of it. Written for busboy from the published
+     DH parameters and mesh offsets. -->
+<robot name="ur5">
+  <link name="world"/>
+  <joint name="base_joint" type="fixed">
+    <parent link="world"/>
+    <child link="base_link"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <link name="base_link"/>
+  <link name="base_link_inertia">
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 3.141592653589793"/>
+      <geometry><mesh filename="package://ur_description/meshes/ur5/visual/base.dae"/></geometry>
+      <material name="LightGrey"><color rgba="0.7 0.7 0.7 1.0"/></material>
+    </visual>
+  </link>
+  <link name="shoulder_link">
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 3.141592653589793"/>
+      <geometry><mesh filename="package://ur_description/meshes/ur5/visual/shoulder.dae"/></geometry>
+      <material name="LightGrey"><color rgba=")";
+
+TEST_F(UrdfFiles, TextThatIsNotUtf8IsRejectedBeforeParsing) {
+  const std::string text = kSplicedUrdfHead + std::string(49, '\xda') + "</g\xda";
+  ASSERT_EQ(text.size(), 1448u);
+  expectRejected(text, {"not a valid URDF: byte 1395 is not UTF-8"});
+}
+
 TEST_F(UrdfFiles, LimitsAndBasePoseComeFromTheFile) {
   const std::string limit = "<limit lower=\"-6.283185307179586\" upper=\"6.283185307179586\" velocity=\"3.141592653589793\" effort=\"28\"/>\n  </joint>\n  <link name=\"flange\"/>";
   const fs::path file = write("robot.urdf", edited({

@@ -186,6 +186,23 @@ TEST(CellFile, NamesTheFileOfMalformedJson) {
   EXPECT_THROW((void)readCellFile("/nowhere/cell.json"), CellFileError);
 }
 
+// Found by tests/fuzz/fuzz_cell_file: nlohmann::json throws out_of_range, not parse_error, for a
+// number beyond a double's range (641e308), and it left parseCellFile as that.
+TEST(CellFile, ANumberBeyondADoublesRangeIsMalformedJson) {
+  const std::string text =
+      "{\"format\": \"busboy-cell\", \"version\": 1,\n"
+      " \"camera\": {\"intrinsics\": {\"width\": 1280, \"height\": 720, \"fx\": -3, \"fy\": 644.8, \"cx\": 641e308 "
+      "\"ranslation\": [0, -0.z2, 0], \"rotation\": [\x7f"
+      "[1, 0, 0], [0, 1, 0], [0, 0, 1]]}}}\n";
+  try {
+    (void)parseCellFile(text, kSource);
+    FAIL() << "accepted";
+  } catch (const CellFileError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cell.json: malformed JSON: "));
+    EXPECT_THAT(e.what(), HasSubstr("number overflow parsing '641e308'"));
+  }
+}
+
 TEST(CellFile, NamesTheFieldOfAWrongType) {
   json doc = minimal();
   doc["camera"]["intrinsics"]["fx"] = "large";

@@ -65,6 +65,122 @@ std::string errorOf(const std::string& text) {
   return sceneErrorFrom([&] { (void)parseScene(text, kSource); });
 }
 
+// Found by tests/fuzz/fuzz_scene_file (a saved tier-2 scene, mutated): nlohmann::json throws
+// out_of_range, not parse_error, for a number beyond a double's range, and it left parseScene
+// as that.
+constexpr const char* kSceneWithAnOverflowingNumber = R"({
+  "format": "busboy-scene",
+  "items": [
+    {
+      "id": "bowl-1",
+      "kind": "bowl",
+      "on": null,
+      "x": 0.2382307877769289,
+      "y": -0.18459938454942443
+    },
+    {
+      "id": "cup-1",
+      "kind": "cup",
+      "on": "bowl-1",
+      "x": 0.2382307877769289,
+      "y": -0.18459938454942443
+    },
+    {
+      "id": "spoon-1",
+      "kind": "utensil",
+      "on": null,
+      "theta": 1.5436527645599842,
+      "variant": "spoon",
+      "x": -0.34399253018289033,
+      "y": -0.191753490128435
+    },
+    {
+      "id": "bowl-2",
+      "kind": "bowl",
+      "on": null,
+      "x": 0.06758321033055703,
+      "y": -0.06610277448396298
+    },
+    {
+      "id": "cup-3",
+      "kind": "cup",
+      "on": "bowl-2",
+      "x": 0.06758321033055703,
+      "y": -0.06610277448396298
+    },
+    {
+      "id": "fork-2",
+      "kind": "utensil",
+      "on": "cup-3",
+      "theta": 2.6309789520946163,
+    "  variant": "fork",
+      "x": 0.06758321033055703,
+      "y": -0.06610277448396298
+    },
+    {
+      "id": "bowl-3",
+      "kind": "bowl",
+      "on": null,
+      "x": -0.16114532618407934,
+      "y": -0.11121921929503333
+    },
+    {
+      "id": "fork-1",
+      "kind": "utensil",
+      "on": "bowl-3",
+      "theta": 1.2705885677201902,
+      "variant": "fork",
+      "x": -0.16114532618407934,
+      "y": -0.11121921929503333
+    },
+    {
+      "id": "bowl-4",
+      "kind": "bowl",
+      "on": null,
+      "x": 0.21620306803036166,
+      "y": 0.11050296143776589
+    },
+    {
+      "id": "cup-2",
+      "kind": "cup",
+      "on": null,
+      "x": 0.263060065803605,
+      "y": -0.03746131713143161
+    },
+    {
+      "id": "cup-4",
+      "kind": "cup",
+      "on": null,
+      "x": -0.0724948339767803,
+      "y": 0.077551e3084575331
+    },
+    {
+      "id": "spoon-2",
+      "kind": "utensil",
+      "on": null,
+      "theta": 0.26319478741165026,
+      "variant": "spoon",
+      "x": -0.2940608454680201,
+      "y": -0.00306922091619366
+    }
+  ],
+  "table": {
+    "size": [
+      0.78,
+      0.61
+    ]
+  },
+  "units": "m",
+  "version": 1
+}
+)";
+
+TEST(SceneFile, ANumberBeyondADoublesRangeIsMalformedJson) {
+  const std::string message = errorOf(kSceneWithAnOverflowingNumber);
+  EXPECT_THAT(message, HasSubstr("scenes/under-test.json: malformed JSON: "));
+  EXPECT_THAT(message, HasSubstr("number overflow parsing '0.077551e3084575331'"));
+}
+
 TEST(SceneFile, ParsesAFullScene) {
   const SceneDocument doc = parseScene(fullScene().dump(), kSource);
   EXPECT_TRUE(doc.warnings.empty()) << doc.warnings.front();

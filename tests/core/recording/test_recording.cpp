@@ -180,5 +180,16 @@ TEST(Recording, ABadIndexIsRefusedWithTheFileTheEntryAndTheField) {
   }
 }
 
+// Found by tests/fuzz/fuzz_recording_index: a format that is no string (here a number, the JSON
+// followed by bytes the reader never gets to) made json::value throw type_error out of
+// readRecording.
+TEST(Recording, AFormatThatIsNoStringIsRefused) {
+  TempDir dir;
+  writeIndex(dir.path, "{\n \"format\": 0.0\n} }e-0000{");
+  EXPECT_THAT(refusal(dir.path), HasSubstr("recording.json: format: not \"busboy-recording\""));
+  writeIndex(dir.path, R"({"format": ["busboy-recording"], "version": 1, "frames": []})");
+  EXPECT_THAT(refusal(dir.path), HasSubstr("format: not \"busboy-recording\""));
+}
+
 }  // namespace
 }  // namespace busboy
