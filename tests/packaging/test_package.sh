@@ -55,7 +55,13 @@ file "$root/usr/bin/busboy" | grep -q "stripped" && ! file "$root/usr/bin/busboy
 # The tools run from the scratch root in a scratch home, with no hint of where resources are.
 mkdir -p "$scratch/home" "$scratch/run"
 cd "$scratch/run"
-run() { env -u BUSBOY_RESOURCES -u DISPLAY -u WAYLAND_DISPLAY HOME="$scratch/home" XDG_DATA_HOME="$scratch/home/data" "$@"; }
+# in_home HOME COMMAND...: COMMAND with HOME as its home and data folder, and no display.
+in_home() {
+  local home="$1"
+  shift
+  env -u BUSBOY_RESOURCES -u DISPLAY -u WAYLAND_DISPLAY HOME="$home" XDG_DATA_HOME="$home/data" "$@"
+}
+run() { in_home "$scratch/home" "$@"; }
 built_revision="$("$build/bin/busboy" --version | head -1 | sed -n 's/.*(git \(.*\))$/\1/p')"
 for tool in "${tools[@]}"; do
   out="$(run "$root/usr/bin/$tool" --version)"
@@ -91,10 +97,7 @@ if [ "$(id -u)" -eq 0 ]; then
   chown nobody:nogroup "$user_home"
   as_user=(setpriv --reuid=nobody --regid=nogroup --clear-groups)
 fi
-user_run() {
-  env -u BUSBOY_RESOURCES -u DISPLAY -u WAYLAND_DISPLAY HOME="$user_home" XDG_DATA_HOME="$user_home/data" \
-    XDG_RUNTIME_DIR="$user_home" "${as_user[@]}" bash -c 'umask 027 && exec "$@"' user_run "$@"
-}
+user_run() { in_home "$user_home" XDG_RUNTIME_DIR="$user_home" "${as_user[@]}" bash -c 'umask 027 && exec "$@"' user_run "$@"; }
 user_run "$root/usr/bin/busboy" --offscreen --policy consolidate --tier 0-cups --seed 1 --noise off --mode auto --run \
   --quit-when-done --pace 0 --screenshot "$user_home/shot.png" >"$scratch/user.log" 2>&1 ||
   { cat "$scratch/user.log"; fail "the console did not run unprivileged"; }

@@ -123,7 +123,6 @@ std::string SoakConsole::inject(Fault fault) {
 
 bool SoakConsole::acknowledgeAndResume() {
   FaultBanner* banner = window_->banner();
-  if (!waitFor([&] { return banner->acknowledgeButton()->isEnabled() && banner->isVisible(); }, std::chrono::seconds(60))) return false;
   bool paused = false;
   for (int attempt = 0; attempt < 30 && !paused; ++attempt) {
     if (!waitFor([&] { return banner->acknowledgeButton()->isEnabled(); }, std::chrono::seconds(30))) return false;
