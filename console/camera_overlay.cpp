@@ -17,17 +17,20 @@ struct Projector {
   // Points behind the camera cannot occur for a table under an overhead camera; they are put at
   // the image's corner rather than dropped so that a shape keeps its points.
   Eigen::Vector2d operator()(double x, double y, double z) const {
-    return projectToPixel(frame.intrinsics, frame.camera_to_table, Eigen::Vector3d(x, y, z)).value_or(Eigen::Vector2d::Zero());
+    return projectToPixel(frame.intrinsics, frame.camera_to_table, Eigen::Vector3d(x, y, z))
+        .value_or(Eigen::Vector2d::Zero());
   }
   Eigen::Vector2d operator()(const Vec3& p) const { return (*this)(p.x, p.y, p.z); }
 };
 
 OverlayRole roleOf(Kind kind) {
-  return kind == Kind::Cup ? OverlayRole::Cup : kind == Kind::Bowl ? OverlayRole::Bowl : OverlayRole::Utensil;
+  return kind == Kind::Cup    ? OverlayRole::Cup
+         : kind == Kind::Bowl ? OverlayRole::Bowl
+                              : OverlayRole::Utensil;
 }
 
-OverlayShape shape(OverlayShape::Type type, OverlayRole role, std::vector<Eigen::Vector2d> points, double radius = 0.0,
-                   std::string text = {}) {
+OverlayShape shape(OverlayShape::Type type, OverlayRole role, std::vector<Eigen::Vector2d> points,
+                   double radius = 0.0, std::string text = {}) {
   return OverlayShape{type, role, std::move(points), radius, std::move(text)};
 }
 
@@ -48,15 +51,17 @@ std::string trackedId(const Item& detected, const TableState* tracked) {
   return best;
 }
 
-void addItem(CameraOverlay& out, const Projector& px, const Item& it, double lip, const DetectedItem* found,
-             const std::string& id, std::size_t level, const TablewareDimensions& dims) {
+void addItem(CameraOverlay& out, const Projector& px, const Item& it, double lip,
+             const DetectedItem* found, const std::string& id, std::size_t level,
+             const TablewareDimensions& dims) {
   const OverlayRole role = roleOf(it.kind);
   const double confidence = found ? found->confidence : 0.0;
   const Eigen::Vector2d centre = px(it.x, it.y, lip);
   double pick = 0.0;
   Eigen::Vector2d label_at;
   if (isDish(it.kind)) {
-    const double r = found && found->radius > 0.0 ? found->radius : dishDimensions(it, dims).rim_radius;
+    const double r =
+        found && found->radius > 0.0 ? found->radius : dishDimensions(it, dims).rim_radius;
     pick = (px(it.x + r, it.y, lip) - centre).norm();
     out.shapes.push_back(shape(OverlayShape::Type::Circle, role, {centre}, pick));
     out.shapes.push_back(shape(OverlayShape::Type::Cross, role, {centre}, 6.0));
@@ -68,21 +73,28 @@ void addItem(CameraOverlay& out, const Projector& px, const Item& it, double lip
     const double w = 0.5 * dims.utensil.width;
     std::vector<Eigen::Vector2d> box;
     for (const auto& [sa, sn] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
-      box.push_back(px(it.x + sa * h * a.x + sn * w * n.x, it.y + sa * h * a.y + sn * w * n.y, lip));
+      box.push_back(
+          px(it.x + sa * h * a.x + sn * w * n.x, it.y + sa * h * a.y + sn * w * n.y, lip));
     }
     out.shapes.push_back(shape(OverlayShape::Type::Polygon, role, std::move(box)));
-    out.shapes.push_back(shape(OverlayShape::Type::Line, role, {px(it.x - h * a.x, it.y - h * a.y, lip), px(it.x + h * a.x, it.y + h * a.y, lip)}));
+    out.shapes.push_back(
+        shape(OverlayShape::Type::Line, role,
+              {px(it.x - h * a.x, it.y - h * a.y, lip), px(it.x + h * a.x, it.y + h * a.y, lip)}));
     if (found && found->grasp_point) {
       const Eigen::Vector3d& g = *found->grasp_point;
-      out.shapes.push_back(shape(OverlayShape::Type::Diamond, OverlayRole::GraspPoint, {px(g.x(), g.y(), g.z())}, 5.0));
+      out.shapes.push_back(shape(OverlayShape::Type::Diamond, OverlayRole::GraspPoint,
+                                 {px(g.x(), g.y(), g.z())}, 5.0));
     }
     pick = (px(it.x + h * a.x, it.y + h * a.y, lip) - centre).norm() * 0.6;
     label_at = px(it.x + 0.02 * n.x, it.y + 0.02 * n.y, lip);
   }
   const std::string kind = catalogueName(it, dims);
   out.shapes.push_back(shape(OverlayShape::Type::Label, role, {label_at}, 0.0,
-                             id + " " + kind + " " + std::to_string(static_cast<int>(std::lround(100.0 * confidence))) + "%"));
-  out.items.push_back(OverlayItem{id, kind, Eigen::Vector3d(it.x, it.y, lip), confidence, centre, std::max(pick, 6.0)});
+                             id + " " + kind + " " +
+                                 std::to_string(static_cast<int>(std::lround(100.0 * confidence))) +
+                                 "%"));
+  out.items.push_back(OverlayItem{id, kind, Eigen::Vector3d(it.x, it.y, lip), confidence, centre,
+                                  std::max(pick, 6.0)});
 }
 
 // Two finger pads either side of the grasp point, across the closing direction.
@@ -92,9 +104,10 @@ void addJaws(CameraOverlay& out, const Projector& px, const GraspPose& g) {
   for (const double side : {-1.0, 1.0}) {
     const double ox = g.point.x + side * 0.5 * kJawOpening * c.x;
     const double oy = g.point.y + side * 0.5 * kJawOpening * c.y;
-    out.shapes.push_back(shape(OverlayShape::Type::Line, OverlayRole::Offered,
-                               {px(ox - 0.5 * kPadLength * across.x, oy - 0.5 * kPadLength * across.y, g.point.z),
-                                px(ox + 0.5 * kPadLength * across.x, oy + 0.5 * kPadLength * across.y, g.point.z)}));
+    out.shapes.push_back(
+        shape(OverlayShape::Type::Line, OverlayRole::Offered,
+              {px(ox - 0.5 * kPadLength * across.x, oy - 0.5 * kPadLength * across.y, g.point.z),
+               px(ox + 0.5 * kPadLength * across.x, oy + 0.5 * kPadLength * across.y, g.point.z)}));
   }
   out.shapes.push_back(shape(OverlayShape::Type::Cross, OverlayRole::Offered, {px(g.point)}, 4.0));
 }
@@ -103,27 +116,34 @@ void addAction(CameraOverlay& out, const Projector& px, const Action& action) {
   const Pull* pull = pullOf(action);
   const StackMove* stack = stackMoveOf(action);
   if (pull) {
-    out.shapes.push_back(shape(OverlayShape::Type::Arrow, OverlayRole::Offered, {px(pull->start), px(pull->end)}));
-    out.shapes.push_back(shape(OverlayShape::Type::Label, OverlayRole::Offered, {px(pull->end)}, 0.0, "pull"));
+    out.shapes.push_back(
+        shape(OverlayShape::Type::Arrow, OverlayRole::Offered, {px(pull->start), px(pull->end)}));
+    out.shapes.push_back(
+        shape(OverlayShape::Type::Label, OverlayRole::Offered, {px(pull->end)}, 0.0, "pull"));
   }
   if (stack) {
     addJaws(out, px, stack->pick);
-    out.shapes.push_back(shape(OverlayShape::Type::Arrow, OverlayRole::Offered, {px(stack->pick.point), px(stack->place)}));
-    out.shapes.push_back(shape(OverlayShape::Type::Circle, OverlayRole::Offered, {px(stack->place)}, 8.0));
-    out.shapes.push_back(shape(OverlayShape::Type::Label, OverlayRole::Offered, {px(stack->place)}, 0.0, "stack onto " + stack->onto));
+    out.shapes.push_back(shape(OverlayShape::Type::Arrow, OverlayRole::Offered,
+                               {px(stack->pick.point), px(stack->place)}));
+    out.shapes.push_back(
+        shape(OverlayShape::Type::Circle, OverlayRole::Offered, {px(stack->place)}, 8.0));
+    out.shapes.push_back(shape(OverlayShape::Type::Label, OverlayRole::Offered, {px(stack->place)},
+                               0.0, "stack onto " + stack->onto));
   }
   if (const Grasp* g = finalGrasp(action)) {
     addJaws(out, px, g->pose);
     std::string targets;
     for (const std::string& t : g->targets) targets += (targets.empty() ? "" : " + ") + t;
-    out.shapes.push_back(shape(OverlayShape::Type::Label, OverlayRole::Offered, {px(g->pose.point)}, 0.0, "grasp " + targets));
+    out.shapes.push_back(shape(OverlayShape::Type::Label, OverlayRole::Offered, {px(g->pose.point)},
+                               0.0, "grasp " + targets));
   }
 }
 
 }  // namespace
 
-CameraOverlay cameraOverlay(const RgbdFrame& frame, const Detection& detection, const TableState* tracked,
-                            const Action* offered, const TablewareDimensions& dims) {
+CameraOverlay cameraOverlay(const RgbdFrame& frame, const Detection& detection,
+                            const TableState* tracked, const Action* offered,
+                            const TablewareDimensions& dims) {
   CameraOverlay out;
   const Projector px{frame};
   for (const Stack& stack : detection.state.stacks()) {
@@ -132,14 +152,18 @@ CameraOverlay cameraOverlay(const RgbdFrame& frame, const Detection& detection, 
       const Item& it = stack.items[level];
       const auto found = std::find_if(detection.items.begin(), detection.items.end(),
                                       [&](const DetectedItem& f) { return f.item.id == it.id; });
-      addItem(out, px, it, lips[level], found != detection.items.end() ? &*found : nullptr, trackedId(it, tracked), level, dims);
+      addItem(out, px, it, lips[level], found != detection.items.end() ? &*found : nullptr,
+              trackedId(it, tracked), level, dims);
     }
   }
   for (const UnexplainedBlob& blob : detection.unexplained) {
     const Eigen::Vector2d c = px(blob.centre.x(), blob.centre.y(), blob.top);
-    const double r = std::max(8.0, (px(blob.centre.x() + std::sqrt(blob.area / M_PI), blob.centre.y(), blob.top) - c).norm());
+    const double r = std::max(
+        8.0,
+        (px(blob.centre.x() + std::sqrt(blob.area / M_PI), blob.centre.y(), blob.top) - c).norm());
     out.shapes.push_back(shape(OverlayShape::Type::Circle, OverlayRole::Unexplained, {c}, r));
-    out.shapes.push_back(shape(OverlayShape::Type::Label, OverlayRole::Unexplained, {c + Eigen::Vector2d(r, 0.0)}, 0.0, "unexplained"));
+    out.shapes.push_back(shape(OverlayShape::Type::Label, OverlayRole::Unexplained,
+                               {c + Eigen::Vector2d(r, 0.0)}, 0.0, "unexplained"));
   }
   if (offered) addAction(out, px, *offered);
   return out;
@@ -159,8 +183,9 @@ const OverlayItem* itemAt(const CameraOverlay& overlay, const Eigen::Vector2d& p
 }
 
 std::string describe(const OverlayItem& item) {
-  return item.id + " (" + item.kind + ") at (" + formatFixed(item.position.x(), 3) + ", " + formatFixed(item.position.y(), 3) +
-         ", " + formatFixed(item.position.z(), 3) + ") m, confidence " +
+  return item.id + " (" + item.kind + ") at (" + formatFixed(item.position.x(), 3) + ", " +
+         formatFixed(item.position.y(), 3) + ", " + formatFixed(item.position.z(), 3) +
+         ") m, confidence " +
          std::to_string(static_cast<int>(std::lround(100.0 * item.confidence))) + "%";
 }
 

@@ -24,19 +24,20 @@ struct OverlayShape {
   enum class Type { Circle, Polygon, Line, Arrow, Cross, Diamond, Label };
   Type type = Type::Line;
   OverlayRole role = OverlayRole::Offered;
-  std::vector<Eigen::Vector2d> points;  // Circle, Cross, Diamond, Label: the centre (or anchor) first
-  double radius = 0.0;                  // Circle: px; Cross, Diamond: half size, px
-  std::string text;                     // Label
+  std::vector<Eigen::Vector2d>
+      points;           // Circle, Cross, Diamond, Label: the centre (or anchor) first
+  double radius = 0.0;  // Circle: px; Cross, Diamond: half size, px
+  std::string text;     // Label
 };
 
 // A detected item as the hover text describes it, with where it is in the image.
 struct OverlayItem {
   std::string id;
-  std::string kind;                     // "cup", "bowl", "fork", "spoon"
-  Eigen::Vector3d position;             // table frame, m: the footprint's centre at its rim's height
-  double confidence = 0.0;              // 0..1
-  Eigen::Vector2d pixel;                // where it is in the image
-  double pick_radius = 0.0;             // px: the hover hits within this distance
+  std::string kind;          // "cup", "bowl", "fork", "spoon"
+  Eigen::Vector3d position;  // table frame, m: the footprint's centre at its rim's height
+  double confidence = 0.0;   // 0..1
+  Eigen::Vector2d pixel;     // where it is in the image
+  double pick_radius = 0.0;  // px: the hover hits within this distance
 };
 
 struct CameraOverlay {
@@ -46,8 +47,9 @@ struct CameraOverlay {
 
 // The detections of `detection` (items named as in `tracked`, where given: the ids the run
 // decides with) and the action on offer, for a frame with these intrinsics and pose.
-CameraOverlay cameraOverlay(const RgbdFrame& frame, const Detection& detection, const TableState* tracked,
-                            const Action* offered, const TablewareDimensions& dims);
+CameraOverlay cameraOverlay(const RgbdFrame& frame, const Detection& detection,
+                            const TableState* tracked, const Action* offered,
+                            const TablewareDimensions& dims);
 
 // The item under `pixel` (the nearest whose pick radius holds it), or null.
 const OverlayItem* itemAt(const CameraOverlay& overlay, const Eigen::Vector2d& pixel);

@@ -35,13 +35,15 @@ std::string describeChange(const PoseChange& change);
 
 // Step 1's work, done off the GUI thread: the camera's calibration from the station's frame of
 // the board, or the station's refusal to take one (its reason kept).
-Result<CameraCalibration> calibrateFromFrame(const Result<RgbdFrame>& frame, const CharucoBoardSpec& board,
+Result<CameraCalibration> calibrateFromFrame(const Result<RgbdFrame>& frame,
+                                             const CharucoBoardSpec& board,
                                              const CameraCalibrationOptions& options = {});
 
 // One marked point of step 2 as the dock lists it.
 struct PointRow {
   std::string label;   // "Point 1: corner 0 (top-left of the board's image)"
-  std::string status;  // "not recorded", "TCP (x, y, z) mm in the base frame, residual 0.02 mm", "refused: ..."
+  std::string status;  // "not recorded", "TCP (x, y, z) mm in the base frame, residual 0.02 mm",
+                       // "refused: ..."
   bool recorded = false;
   bool refused = false;  // the station could not read the TCP there
 };

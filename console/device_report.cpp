@@ -30,7 +30,8 @@ DeviceReport absent(const char* arm, const char* gripper, const char* camera) {
 }  // namespace
 
 DeviceReport reportDevices(Arm* arm, Gripper* gripper, Camera* camera) {
-  DeviceReport r = absent("Arm: none (actions timed)", "Gripper: none", "Camera: none (the truth is seen)");
+  DeviceReport r =
+      absent("Arm: none (actions timed)", "Gripper: none", "Camera: none (the truth is seen)");
   if (arm) {
     const ArmState s = arm->state();
     r.arm = line("Arm", s.status, s.moving ? "moving" : "still");
@@ -54,7 +55,8 @@ DeviceReport reportDevices(Arm* arm, Gripper* gripper, Camera* camera) {
 }
 
 DeviceReport reportBeforeFirstRun() {
-  return absent("Arm: connects when a run starts", "Gripper: connects when a run starts", "Camera: connects when a run starts");
+  return absent("Arm: connects when a run starts", "Gripper: connects when a run starts",
+                "Camera: connects when a run starts");
 }
 
 }  // namespace busboy

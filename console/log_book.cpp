@@ -10,7 +10,9 @@ namespace {
 
 bool containsIgnoringCase(std::string_view text, std::string_view search) {
   if (search.empty()) return true;
-  const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  const auto lower = [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
   return std::search(text.begin(), text.end(), search.begin(), search.end(),
                      [&](char a, char b) { return lower(a) == lower(b); }) != text.end();
 }
@@ -46,7 +48,9 @@ std::string LogBook::text(const std::vector<std::size_t>& indices) const {
   for (const std::size_t i : indices) {
     const LogEntry& e = entries_.at(i);
     std::string level(toString(e.level));
-    std::transform(level.begin(), level.end(), level.begin(), [](char c) { return static_cast<char>(std::toupper(static_cast<unsigned char>(c))); });
+    std::transform(level.begin(), level.end(), level.begin(), [](char c) {
+      return static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    });
     out += e.time + "  " + level + "  " + e.text + "\n";
   }
   return out;

@@ -25,7 +25,8 @@ OrbitView::OrbitView(ViewPreset preset) { setPreset(preset); }
 
 void OrbitView::setPreset(ViewPreset preset) {
   switch (preset) {
-    case ViewPreset::Camera:  // the D455's place and field of view: 0.83 m over the centre, image up = +y
+    case ViewPreset::Camera:  // the D455's place and field of view: 0.83 m over the centre, image
+                              // up = +y
       target_ = Eigen::Vector3d::Zero();
       yaw_ = -M_PI / 2.0;
       pitch_ = kMaxPitch;
@@ -62,10 +63,13 @@ void OrbitView::pan(double dx_px, double dy_px, int height_px) {
   target_ += metres_per_px * (-dx_px * right + dy_px * screen_up);
 }
 
-void OrbitView::zoom(double steps) { distance_ = std::clamp(distance_ * std::pow(0.88, steps), kMinDistance, kMaxDistance); }
+void OrbitView::zoom(double steps) {
+  distance_ = std::clamp(distance_ * std::pow(0.88, steps), kMinDistance, kMaxDistance);
+}
 
 Eigen::Vector3d OrbitView::eye() const {
-  return target_ + distance_ * Eigen::Vector3d(std::cos(pitch_) * std::cos(yaw_), std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_));
+  return target_ + distance_ * Eigen::Vector3d(std::cos(pitch_) * std::cos(yaw_),
+                                               std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_));
 }
 
 Eigen::Vector3d OrbitView::up() const { return Eigen::Vector3d::UnitZ(); }
@@ -85,7 +89,8 @@ Eigen::Matrix4d OrbitView::viewMatrix() const {
   return m;
 }
 
-Eigen::Matrix4d OrbitView::projectionMatrix(int width, int height, double near_m, double far_m) const {
+Eigen::Matrix4d OrbitView::projectionMatrix(int width, int height, double near_m,
+                                            double far_m) const {
   const double aspect = static_cast<double>(std::max(1, width)) / std::max(1, height);
   const double t = 1.0 / std::tan(0.5 * fov_y_);
   Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
@@ -97,7 +102,8 @@ Eigen::Matrix4d OrbitView::projectionMatrix(int width, int height, double near_m
   return p;
 }
 
-std::optional<Eigen::Vector2d> OrbitView::project(const Eigen::Vector3d& point, int width, int height) const {
+std::optional<Eigen::Vector2d> OrbitView::project(const Eigen::Vector3d& point, int width,
+                                                  int height) const {
   const Eigen::Vector4d clip = projectionMatrix(width, height) * viewMatrix() * point.homogeneous();
   if (clip.w() <= 1e-9) return std::nullopt;
   const Eigen::Vector3d ndc = clip.head<3>() / clip.w();

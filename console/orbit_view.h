@@ -36,7 +36,8 @@ class OrbitView {
   // World (table frame) to OpenGL eye (x right, y up, looking along -z), column-vector convention.
   Eigen::Matrix4d viewMatrix() const;
   // Eye to clip for an image `width` x `height`, near and far planes in m.
-  Eigen::Matrix4d projectionMatrix(int width, int height, double near_m = 0.05, double far_m = 20.0) const;
+  Eigen::Matrix4d projectionMatrix(int width, int height, double near_m = 0.05,
+                                   double far_m = 20.0) const;
   // Pixel (x right, y down, top-left pixel's centre at (0, 0)) of a table-frame point, or nullopt
   // behind the eye.
   std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& point, int width, int height) const;

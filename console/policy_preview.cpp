@@ -7,7 +7,8 @@
 
 namespace busboy {
 
-std::vector<PolicyPreview> previewPolicies(const TableState& perceived, std::span<const std::string_view> policies,
+std::vector<PolicyPreview> previewPolicies(const TableState& perceived,
+                                           std::span<const std::string_view> policies,
                                            const TimeModel& time_model, const PlanningModel& model,
                                            std::uint64_t seed, double drop_penalty_s) {
   const NoiseModel exact = NoiseModel::off();

@@ -19,14 +19,15 @@ struct PolicyPreview {
   double time_s = 0.0;  // predicted time to clear, seconds
   int actions = 0;
   int trips = 0;
-  double opt = 0.0;     // objects per trip
+  double opt = 0.0;  // objects per trip
   bool cleared = false;
 };
 
 // One row per policy, in the order given. `time_model` times the actions and is what
 // consolidate minimises (with `drop_penalty_s` per dropped item, s). An empty table gives rows of
 // nothing to do. Throws std::invalid_argument for an unknown policy name.
-std::vector<PolicyPreview> previewPolicies(const TableState& perceived, std::span<const std::string_view> policies,
+std::vector<PolicyPreview> previewPolicies(const TableState& perceived,
+                                           std::span<const std::string_view> policies,
                                            const TimeModel& time_model, const PlanningModel& model,
                                            std::uint64_t seed, double drop_penalty_s = 60.0);
 

@@ -7,7 +7,9 @@
 namespace busboy {
 namespace {
 
-bool allowed(RunControl c, const RunSnapshot& s) { return controlAllowed(c, s.state, s.mode, s.pause_pending).ok(); }
+bool allowed(RunControl c, const RunSnapshot& s) {
+  return controlAllowed(c, s.state, s.mode, s.pause_pending).ok();
+}
 
 std::string stateLine(const RunSnapshot& s) {
   const int next_action = s.metrics.actions + 1;
@@ -16,11 +18,14 @@ std::string stateLine(const RunSnapshot& s) {
     case RunState::Perceiving: return "Looking at the table";
     case RunState::Deciding: return "Deciding action " + std::to_string(next_action);
     case RunState::AwaitingOperator:
-      return s.mode == RunMode::Step ? "Action " + std::to_string(next_action) + " waits for Next"
-                                     : "Action " + std::to_string(next_action) + " waits for Approve or Skip";
+      return s.mode == RunMode::Step
+                 ? "Action " + std::to_string(next_action) + " waits for Next"
+                 : "Action " + std::to_string(next_action) + " waits for Approve or Skip";
     case RunState::Executing:
-      return "Executing action " + std::to_string(next_action) + (s.step ? ": " + *s.step : std::string());
-    case RunState::Paused: return "Paused" + std::string(s.step ? " during " + *s.step : "") + ": Resume goes on";
+      return "Executing action " + std::to_string(next_action) +
+             (s.step ? ": " + *s.step : std::string());
+    case RunState::Paused:
+      return "Paused" + std::string(s.step ? " during " + *s.step : "") + ": Resume goes on";
     case RunState::Faulted: return "Faulted: acknowledge to go on";
     case RunState::Done: return s.metrics.cleared ? "Done: the table is clear" : "Done";
     case RunState::Aborted: return "Aborted";
@@ -74,10 +79,12 @@ RunPresentation present(const std::optional<RunSnapshot>& run) {
     if (const std::shared_ptr<const Plan>& plan = s.offered->plan) {
       for (std::size_t i = 0; i < plan->steps.size(); ++i) {
         const PlanStep& step = plan->steps[i];
-        p.plan.push_back(PlanRow{static_cast<int>(i) + 1, describe(step.action), std::string(actionName(step.action)),
-                                 step.estimate.expected_seconds, static_cast<int>(step.binned.size())});
+        p.plan.push_back(PlanRow{
+            static_cast<int>(i) + 1, describe(step.action), std::string(actionName(step.action)),
+            step.estimate.expected_seconds, static_cast<int>(step.binned.size())});
       }
-      p.plan_summary = std::to_string(plan->steps.size()) + " steps, " + std::to_string(plan->trips) + " trips, " +
+      p.plan_summary = std::to_string(plan->steps.size()) + " steps, " +
+                       std::to_string(plan->trips) + " trips, " +
                        formatFixed(plan->expected_seconds, 1) + " s expected" +
                        (plan->exact ? " (optimal)" : "");
     }
@@ -94,13 +101,14 @@ RunPresentation present(const std::optional<RunSnapshot>& run) {
   const bool live = !isFinal(s.state) && s.sighting;
   f.left = live ? static_cast<int>(s.sighting->table.itemCount()) : m.left_on_table;
   f.failures = isFinal(s.state) ? m.failures : m.dropped;
-  p.metrics_line = "elapsed " + formatDuration(f.elapsed_s) + ", " + std::to_string(f.actions) + " actions, " +
-                   std::to_string(f.trips) + " trips, " + std::to_string(f.binned) + " binned, OpT " +
-                   formatFixed(f.opt, 2) + ", " + std::to_string(f.dropped) + " dropped, " + std::to_string(f.left) +
-                   " left";
+  p.metrics_line = "elapsed " + formatDuration(f.elapsed_s) + ", " + std::to_string(f.actions) +
+                   " actions, " + std::to_string(f.trips) + " trips, " + std::to_string(f.binned) +
+                   " binned, OpT " + formatFixed(f.opt, 2) + ", " + std::to_string(f.dropped) +
+                   " dropped, " + std::to_string(f.left) + " left";
   for (const ActionRecord& r : m.records) {
     p.timeline.push_back(TimelineRow{r.index + 1, std::string(actionName(r.decision.action)),
-                                     std::string(toString(r.how)), r.predicted_s, r.measured_s, outcomeOf(r)});
+                                     std::string(toString(r.how)), r.predicted_s, r.measured_s,
+                                     outcomeOf(r)});
   }
   return p;
 }

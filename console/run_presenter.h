@@ -24,11 +24,11 @@ struct ButtonStates {
 };
 
 struct PlanRow {
-  int number = 0;            // 1 is the action on offer
-  std::string action;        // describe(action)
-  std::string kind;          // actionName(action)
-  double expected_s = 0.0;   // the step's expected seconds
-  int binned = 0;            // items it takes to the bin
+  int number = 0;           // 1 is the action on offer
+  std::string action;       // describe(action)
+  std::string kind;         // actionName(action)
+  double expected_s = 0.0;  // the step's expected seconds
+  int binned = 0;           // items it takes to the bin
 };
 
 struct TimelineRow {
@@ -47,23 +47,23 @@ struct RunFigures {
   int actions = 0;
   int trips = 0;
   int binned = 0;
-  double opt = 0.0;        // objects per trip so far
+  double opt = 0.0;  // objects per trip so far
   int dropped = 0;
-  int failures = 0;        // dropped, and at the end what was left
-  int left = 0;            // on the table: as last perceived while running, as counted at the end
+  int failures = 0;  // dropped, and at the end what was left
+  int left = 0;      // on the table: as last perceived while running, as counted at the end
 };
 
 struct RunPresentation {
   ButtonStates buttons;
-  std::string state_line;             // e.g. "Executing action 3: descend"
-  std::optional<std::string> banner;  // while Faulted: what happened and what to do
+  std::string state_line;                     // e.g. "Executing action 3: descend"
+  std::optional<std::string> banner;          // while Faulted: what happened and what to do
   std::string offered_title = "Next action";  // what the action shown is: on offer, or replayed
-  std::string offered;                // the action on offer, in words; empty when none
+  std::string offered;                        // the action on offer, in words; empty when none
   std::string reason;
-  std::string predicted;              // "predicted 12.3 s", or empty
-  std::vector<PlanRow> plan;          // the remaining plan, where the policy has one
-  std::string plan_summary;           // "6 steps, 3 trips, 54.4 s expected (optimal)"
-  std::string metrics_line;           // "elapsed 1:02, 4 actions, 2 trips, 5 binned, OpT 2.50, ..."
+  std::string predicted;      // "predicted 12.3 s", or empty
+  std::vector<PlanRow> plan;  // the remaining plan, where the policy has one
+  std::string plan_summary;   // "6 steps, 3 trips, 54.4 s expected (optimal)"
+  std::string metrics_line;   // "elapsed 1:02, 4 actions, 2 trips, 5 binned, OpT 2.50, ..."
   RunFigures figures;
   std::vector<TimelineRow> timeline;
 };

@@ -33,14 +33,14 @@ ReplayRecord loadReplay(const RunDatabase& db, std::int64_t run);
 
 // One decision, for the views.
 struct ReplayStep {
-  int number = 0;                            // 1-based, of ReplayRecord::actions
-  const LoggedAction* logged = nullptr;      // into the record
-  std::optional<Action> action;              // nullopt for a version-1 row (no geometry kept)
-  std::optional<TableState> perceived;       // the table the decision was made on
+  int number = 0;                              // 1-based, of ReplayRecord::actions
+  const LoggedAction* logged = nullptr;        // into the record
+  std::optional<Action> action;                // nullopt for a version-1 row (no geometry kept)
+  std::optional<TableState> perceived;         // the table the decision was made on
   std::shared_ptr<const Detection> detection;  // what the detector saw in its frame
-  std::filesystem::path frame_folder;        // the images; empty when none were kept
-  std::optional<JointVector> arm_q;          // rad
-  std::vector<std::string> problems;         // what of this step could not be read, and why
+  std::filesystem::path frame_folder;          // the images; empty when none were kept
+  std::optional<JointVector> arm_q;            // rad
+  std::vector<std::string> problems;           // what of this step could not be read, and why
 };
 
 // `step` in [0, actions.size()); InternalError otherwise.

@@ -35,14 +35,14 @@ struct RunRequest {
   std::string policy = "consolidate";  // random, pull, stack, consolidate
   double bin_delay_s = 0.0;            // each way to the bin, s
   double drop_penalty_s = 60.0;        // consolidate's price of a dropped item, s
-  std::uint64_t seed = 1;              // busboy-eval's --seed: outcomes, camera noise, the policy's choices
+  std::uint64_t seed = 1;  // busboy-eval's --seed: outcomes, camera noise, the policy's choices
   RunMode mode = RunMode::Step;
-  double speed_fraction = 1.0;         // of the arm's planned speed, (0, 1]
-  TableState scene{TableSize{}};       // the table to clear
+  double speed_fraction = 1.0;    // of the arm's planned speed, (0, 1]
+  TableState scene{TableSize{}};  // the table to clear
   // Where the scene came from: the tier it was generated for (its episode seed is then the one
   // busboy-eval gives scene 0 of that tier), else a scene file or an edited table.
   std::optional<Tier> tier;
-  std::string table_label;             // "Tier 2, seed 3", "kitchen.json", ...
+  std::string table_label;  // "Tier 2, seed 3", "kitchen.json", ...
 };
 
 // Everything one run needs, owned together for the run's length.
@@ -93,7 +93,9 @@ class Station {
   virtual CharucoBoardSpec calibrationBoard() const { return CharucoBoardSpec{}; }
   // One frame of the table with calibrationBoard() lying on it (step 1): the simulated cell lays
   // it on the twin's table for the frame; a real camera sees the board the operator laid.
-  virtual Result<RgbdFrame> boardFrame() { return Result<RgbdFrame>::refused("this station cannot take a frame of the board"); }
+  virtual Result<RgbdFrame> boardFrame() {
+    return Result<RgbdFrame>::refused("this station cannot take a frame of the board");
+  }
   // The tool centre point's position in the robot's base frame (m) while it rests on
   // `point_in_table` (step 2): the simulated arm moves there; a real arm is where the operator
   // jogged it, and `point_in_table` only says where that should be.

@@ -28,7 +28,8 @@ Spread spreadOf(const std::vector<double>& values) {
   return s;
 }
 
-const PolicySpread* PerPolicyChart::find(const std::string& group, const std::string& policy) const {
+const PolicySpread* PerPolicyChart::find(const std::string& group,
+                                         const std::string& policy) const {
   for (const PolicySpread& c : cells) {
     if (c.group == group && c.policy == policy) return &c;
   }
@@ -43,9 +44,12 @@ DayAxis dayAxis(int first_day, int last_day, int max_ticks) {
   return DayAxis{first_day, first_day + ticks * step, ticks + 1};
 }
 
-double valueOf(const RunPoint& point, ChartMetric metric) { return metric == ChartMetric::Time ? point.time_s : point.opt; }
+double valueOf(const RunPoint& point, ChartMetric metric) {
+  return metric == ChartMetric::Time ? point.time_s : point.opt;
+}
 
-HistoryCharts chartData(const std::vector<RunSummary>& runs, const std::vector<std::size_t>& shown) {
+HistoryCharts chartData(const std::vector<RunSummary>& runs,
+                        const std::vector<std::size_t>& shown) {
   HistoryCharts charts;
   // Group key: the tier's index, "no tier" after every tier.
   constexpr int kUntiered = std::numeric_limits<int>::max();
@@ -73,18 +77,22 @@ HistoryCharts chartData(const std::vector<RunSummary>& runs, const std::vector<s
 
   std::vector<std::string> policies;
   for (const auto& [key, values] : per_policy) {
-    const std::string group = tierGroup(key.first == kUntiered ? std::nullopt : std::optional<int>(key.first));
-    if (charts.per_policy.groups.empty() || charts.per_policy.groups.back() != group) charts.per_policy.groups.push_back(group);
+    const std::string group =
+        tierGroup(key.first == kUntiered ? std::nullopt : std::optional<int>(key.first));
+    if (charts.per_policy.groups.empty() || charts.per_policy.groups.back() != group)
+      charts.per_policy.groups.push_back(group);
     policies.push_back(key.second);
-    charts.per_policy.cells.push_back(PolicySpread{group, key.second, spreadOf(values.time_s), spreadOf(values.opt)});
+    charts.per_policy.cells.push_back(
+        PolicySpread{group, key.second, spreadOf(values.time_s), spreadOf(values.opt)});
   }
   std::sort(policies.begin(), policies.end());
   policies.erase(std::unique(policies.begin(), policies.end()), policies.end());
   charts.per_policy.policies = std::move(policies);
 
   for (auto& [policy, days] : over_days) {
-    std::stable_sort(days.runs.begin(), days.runs.end(),
-                     [](const RunPoint& a, const RunPoint& b) { return a.started_ms < b.started_ms; });
+    std::stable_sort(days.runs.begin(), days.runs.end(), [](const RunPoint& a, const RunPoint& b) {
+      return a.started_ms < b.started_ms;
+    });
     // Runs are by start, so each day's runs are consecutive.
     for (std::size_t b = 0; b < days.runs.size();) {
       const int day = utcDay(days.runs[b].started_ms);
@@ -108,7 +116,8 @@ HistoryCharts chartData(const std::vector<RunSummary>& runs, const std::vector<s
   return charts;
 }
 
-std::vector<std::size_t> thinForDrawing(const std::vector<RunPoint>& points, ChartMetric metric, int slices) {
+std::vector<std::size_t> thinForDrawing(const std::vector<RunPoint>& points, ChartMetric metric,
+                                        int slices) {
   std::vector<std::size_t> keep;
   if (slices < 1 || points.size() <= 2 * static_cast<std::size_t>(slices)) {
     keep.resize(points.size());
@@ -118,12 +127,13 @@ std::vector<std::size_t> thinForDrawing(const std::vector<RunPoint>& points, Cha
   const std::int64_t first = points.front().started_ms;
   const double span = static_cast<double>(points.back().started_ms - first) + 1.0;
   for (std::size_t b = 0; b < points.size();) {
-    const auto slice = static_cast<int>(static_cast<double>(points[b].started_ms - first) / span * slices);
+    const auto slice =
+        static_cast<int>(static_cast<double>(points[b].started_ms - first) / span * slices);
     std::size_t low = b;
     std::size_t high = b;
     std::size_t e = b;
-    while (e < points.size() &&
-           static_cast<int>(static_cast<double>(points[e].started_ms - first) / span * slices) == slice) {
+    while (e < points.size() && static_cast<int>(static_cast<double>(points[e].started_ms - first) /
+                                                 span * slices) == slice) {
       if (valueOf(points[e], metric) < valueOf(points[low], metric)) low = e;
       if (valueOf(points[e], metric) > valueOf(points[high], metric)) high = e;
       ++e;
@@ -135,7 +145,8 @@ std::vector<std::size_t> thinForDrawing(const std::vector<RunPoint>& points, Cha
   return keep;
 }
 
-std::optional<std::size_t> nearestPoint(const std::vector<RunPoint>& points, const std::vector<std::size_t>& candidates,
+std::optional<std::size_t> nearestPoint(const std::vector<RunPoint>& points,
+                                        const std::vector<std::size_t>& candidates,
                                         ChartMetric metric, double x_ms, double y, double ms_per_px,
                                         double value_per_px, double max_px) {
   if (ms_per_px <= 0.0 || value_per_px <= 0.0) return std::nullopt;

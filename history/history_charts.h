@@ -40,7 +40,8 @@ struct PolicySpread {
 struct PerPolicyChart {
   std::vector<std::string> groups;    // in tier order, "no tier" last
   std::vector<std::string> policies;  // sorted by name
-  std::vector<PolicySpread> cells;    // the (group, policy) pairs that have runs, by group then policy
+  std::vector<PolicySpread>
+      cells;  // the (group, policy) pairs that have runs, by group then policy
   const PolicySpread* find(const std::string& group, const std::string& policy) const;
 };
 
@@ -54,8 +55,8 @@ struct RunPoint {
 
 // One day's mean of one policy.
 struct DayMean {
-  int day = 0;                  // days since 1970-01-01, UTC
-  std::int64_t noon_ms = 0;     // where it is drawn: that day's 12:00 UTC, ms since the epoch
+  int day = 0;               // days since 1970-01-01, UTC
+  std::int64_t noon_ms = 0;  // where it is drawn: that day's 12:00 UTC, ms since the epoch
   int count = 0;
   double time_s = 0.0;  // mean, s
   double opt = 0.0;     // mean
@@ -92,12 +93,14 @@ double valueOf(const RunPoint& point, ChartMetric metric);
 // Indices into `points` (sorted by start) to draw: all of them when there are at most
 // 2 * `slices`, else in each of `slices` equal slices of the time span the runs with the lowest
 // and the highest value of `metric` (ascending indices).
-std::vector<std::size_t> thinForDrawing(const std::vector<RunPoint>& points, ChartMetric metric, int slices);
+std::vector<std::size_t> thinForDrawing(const std::vector<RunPoint>& points, ChartMetric metric,
+                                        int slices);
 
 // Hovering: the point of `candidates` (indices into `points`) nearest to (x_ms, y) on screen,
 // where one pixel is `ms_per_px` along and `value_per_px` up; nullopt when none is within
 // `max_px`.
-std::optional<std::size_t> nearestPoint(const std::vector<RunPoint>& points, const std::vector<std::size_t>& candidates,
+std::optional<std::size_t> nearestPoint(const std::vector<RunPoint>& points,
+                                        const std::vector<std::size_t>& candidates,
                                         ChartMetric metric, double x_ms, double y, double ms_per_px,
                                         double value_per_px, double max_px);
 

@@ -82,11 +82,16 @@ bool lessThan(const RunSummary& a, const RunSummary& b, HistoryColumn column) {
   return false;
 }
 
-void sortRows(const std::vector<RunSummary>& runs, std::vector<std::size_t>& rows, HistoryColumn column, bool ascending) {
+void sortRows(const std::vector<RunSummary>& runs, std::vector<std::size_t>& rows,
+              HistoryColumn column, bool ascending) {
   if (ascending) {
-    std::stable_sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return lessThan(runs[a], runs[b], column); });
+    std::stable_sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) {
+      return lessThan(runs[a], runs[b], column);
+    });
   } else {
-    std::stable_sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return lessThan(runs[b], runs[a], column); });
+    std::stable_sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) {
+      return lessThan(runs[b], runs[a], column);
+    });
   }
 }
 

@@ -12,7 +12,22 @@
 
 namespace busboy {
 
-enum class HistoryColumn { Id, Started, Policy, Tier, Table, Cell, Source, Status, Time, OpT, Trips, Binned, Failures, Actions };
+enum class HistoryColumn {
+  Id,
+  Started,
+  Policy,
+  Tier,
+  Table,
+  Cell,
+  Source,
+  Status,
+  Time,
+  OpT,
+  Trips,
+  Binned,
+  Failures,
+  Actions
+};
 inline constexpr std::size_t kHistoryColumnCount = 14;
 std::string_view title(HistoryColumn column);  // "Time (s)", ...
 std::string cellText(const RunSummary& run, HistoryColumn column);
@@ -20,6 +35,7 @@ std::string cellText(const RunSummary& run, HistoryColumn column);
 bool lessThan(const RunSummary& a, const RunSummary& b, HistoryColumn column);
 
 // Sorts `rows` (indices into `runs`) by `column`, stable, ascending or descending.
-void sortRows(const std::vector<RunSummary>& runs, std::vector<std::size_t>& rows, HistoryColumn column, bool ascending);
+void sortRows(const std::vector<RunSummary>& runs, std::vector<std::size_t>& rows,
+              HistoryColumn column, bool ascending);
 
 }  // namespace busboy

@@ -20,7 +20,8 @@ std::string csvField(std::string_view text);
 // The header's column names: id, started_at, ..., then one count column per primitive and skipped.
 std::vector<std::string> csvColumns();
 // runs[rows[0]], runs[rows[1]], ... after the header.
-void writeRunsCsv(std::ostream& out, const std::vector<RunSummary>& runs, const std::vector<std::size_t>& rows);
+void writeRunsCsv(std::ostream& out, const std::vector<RunSummary>& runs,
+                  const std::vector<std::size_t>& rows);
 // The same into `path` (replaced). Throws HistoryError naming the file when it cannot be written.
 void exportRunsCsv(const std::filesystem::path& path, const std::vector<RunSummary>& runs,
                    const std::vector<std::size_t>& rows);

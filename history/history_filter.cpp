@@ -8,7 +8,9 @@ namespace busboy {
 namespace {
 
 bool containsIgnoringCase(const std::string& text, const std::string& part) {
-  const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  const auto lower = [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
   return std::search(text.begin(), text.end(), part.begin(), part.end(),
                      [&](char a, char b) { return lower(a) == lower(b); }) != text.end();
 }
@@ -30,7 +32,8 @@ bool HistoryFilter::matches(const RunSummary& run) const {
   return true;
 }
 
-std::vector<std::size_t> applyFilter(const std::vector<RunSummary>& runs, const HistoryFilter& filter) {
+std::vector<std::size_t> applyFilter(const std::vector<RunSummary>& runs,
+                                     const HistoryFilter& filter) {
   std::vector<std::size_t> shown;
   shown.reserve(runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {

@@ -15,8 +15,8 @@ inline constexpr int kNoTier = -1;  // HistoryFilter::tier: runs on a scene file
 
 struct HistoryFilter {
   std::optional<std::string> policy;
-  std::optional<int> tier;      // Tier as int, or kNoTier
-  std::string scene;            // contained in the table label, ignoring case; empty: any
+  std::optional<int> tier;        // Tier as int, or kNoTier
+  std::string scene;              // contained in the table label, ignoring case; empty: any
   std::optional<bool> simulated;  // true: the simulated cell (or batch simulator), false: a robot
   std::optional<std::string> status;
   std::optional<int> from_day;  // days since 1970-01-01 (UTC), both ends included
@@ -28,7 +28,8 @@ struct HistoryFilter {
 };
 
 // Indices into `runs` of those that pass, in the order of `runs`.
-std::vector<std::size_t> applyFilter(const std::vector<RunSummary>& runs, const HistoryFilter& filter);
+std::vector<std::size_t> applyFilter(const std::vector<RunSummary>& runs,
+                                     const HistoryFilter& filter);
 
 // What the filter's choices offer: the values present in the loaded runs, sorted.
 struct FilterChoices {

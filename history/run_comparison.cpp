@@ -29,9 +29,10 @@ RunComparison compareRuns(const std::vector<RunDetails>& runs) {
   const auto column = [&](HistoryColumn col) {
     row(std::string(title(col)), [col](const RunSummary& s) { return cellText(s, col); });
   };
-  for (const HistoryColumn col : {HistoryColumn::Started, HistoryColumn::Policy, HistoryColumn::Tier, HistoryColumn::Table,
-                                  HistoryColumn::Cell, HistoryColumn::Source, HistoryColumn::Status, HistoryColumn::Time,
-                                  HistoryColumn::OpT, HistoryColumn::Trips, HistoryColumn::Binned}) {
+  for (const HistoryColumn col :
+       {HistoryColumn::Started, HistoryColumn::Policy, HistoryColumn::Tier, HistoryColumn::Table,
+        HistoryColumn::Cell, HistoryColumn::Source, HistoryColumn::Status, HistoryColumn::Time,
+        HistoryColumn::OpT, HistoryColumn::Trips, HistoryColumn::Binned}) {
     column(col);
   }
   row("Dropped", [](const RunSummary& s) { return std::to_string(s.dropped); });
@@ -52,7 +53,8 @@ RunComparison compareRuns(const std::vector<RunDetails>& runs) {
   for (const std::string& key : keys) {
     ComparisonRow r{key, {}};
     for (const RunDetails& d : runs) {
-      r.values.push_back(d.parameters.is_object() && d.parameters.contains(key) ? d.parameters[key].dump() : "-");
+      r.values.push_back(
+          d.parameters.is_object() && d.parameters.contains(key) ? d.parameters[key].dump() : "-");
     }
     c.metrics.push_back(std::move(r));
   }
@@ -68,7 +70,8 @@ RunComparison compareRuns(const std::vector<RunDetails>& runs) {
 
   for (const RunDetails& d : runs) {
     c.timelines.push_back(d.timeline);
-    for (const TimelineAction& a : d.timeline) c.longest_s = std::max(c.longest_s, a.started_s + a.measured_s);
+    for (const TimelineAction& a : d.timeline)
+      c.longest_s = std::max(c.longest_s, a.started_s + a.measured_s);
   }
   return c;
 }

@@ -24,7 +24,7 @@ struct CountRow {
 struct RunComparison {
   std::vector<std::int64_t> runs;  // in the order asked for
   std::vector<ComparisonRow> metrics;
-  std::vector<CountRow> primitives;  // every primitive, then skips
+  std::vector<CountRow> primitives;                    // every primitive, then skips
   std::vector<std::vector<TimelineAction>> timelines;  // one per run
   double longest_s = 0.0;  // the end of the longest timeline: one scale for every run, s
   // The metric row called `name` (nullptr if there is none).

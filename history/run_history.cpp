@@ -15,7 +15,9 @@ namespace busboy {
 namespace {
 
 std::string text(const QVariant& v) { return v.toString().toStdString(); }
-std::optional<int> optionalInt(const QVariant& v) { return v.isNull() ? std::nullopt : std::optional<int>(v.toInt()); }
+std::optional<int> optionalInt(const QVariant& v) {
+  return v.isNull() ? std::nullopt : std::optional<int>(v.toInt());
+}
 std::optional<double> optionalDouble(const QVariant& v) {
   return v.isNull() ? std::nullopt : std::optional<double>(v.toDouble());
 }
@@ -79,7 +81,8 @@ void addCount(ActionCounts& counts, const std::string& kind, bool skipped, int n
 
 // Where a frame row's folder is on disk, when it lies inside the database's frame root (a row
 // pointing elsewhere is never followed: deleting runs must not reach outside their frames).
-std::optional<std::filesystem::path> frameFolder(const std::filesystem::path& database, const std::string& folder) {
+std::optional<std::filesystem::path> frameFolder(const std::filesystem::path& database,
+                                                 const std::string& folder) {
   if (folder.empty()) return std::nullopt;
   const std::filesystem::path root = frameRoot(database).lexically_normal();
   const std::filesystem::path full = FrameStore::locate(database, folder).lexically_normal();
@@ -90,7 +93,8 @@ std::optional<std::filesystem::path> frameFolder(const std::filesystem::path& da
 
 }  // namespace
 
-RunHistory::RunHistory(const std::filesystem::path& path) : db_(std::make_unique<RunDatabase>(path)) {}
+RunHistory::RunHistory(const std::filesystem::path& path)
+    : db_(std::make_unique<RunDatabase>(path)) {}
 
 RunHistory::~RunHistory() = default;
 
@@ -129,7 +133,8 @@ std::vector<RunSummary> RunHistory::readRuns() const {
 std::vector<TimelineAction> RunHistory::readTimeline(std::int64_t run) const {
   QSqlQuery q = db_->query();
   q.setForwardOnly(true);
-  q.prepare("SELECT row, kind, action, started_s, measured_s, outcome, decided_by FROM actions WHERE run_id = ? ORDER BY row");
+  q.prepare(
+      "SELECT row, kind, action, started_s, measured_s, outcome, decided_by FROM actions WHERE run_id = ? ORDER BY row");
   q.addBindValue(static_cast<qlonglong>(run));
   db_->exec(q, "cannot read the actions of run " + std::to_string(run));
   std::vector<TimelineAction> out;
@@ -163,7 +168,8 @@ std::vector<RunDetails> RunHistory::readDetails(const std::vector<std::int64_t>&
     d.parameters = nlohmann::json::parse(text(q.value(24)), nullptr, false);
     if (d.parameters.is_discarded()) d.parameters = nullptr;
     d.timeline = readTimeline(id);
-    for (const TimelineAction& a : d.timeline) addCount(d.summary.counts, a.kind, a.decided_by == "skipped", 1);
+    for (const TimelineAction& a : d.timeline)
+      addCount(d.summary.counts, a.kind, a.decided_by == "skipped", 1);
     out.push_back(std::move(d));
   }
   return out;
@@ -191,7 +197,8 @@ DeletedRuns RunHistory::deleteRuns(const std::vector<std::int64_t>& ids) {
       frames.addBindValue(static_cast<qlonglong>(id));
       db_->exec(frames, "cannot read the frames of run " + std::to_string(id));
       while (frames.next()) {
-        if (auto folder = frameFolder(path(), text(frames.value(0)))) folders.push_back(std::move(*folder));
+        if (auto folder = frameFolder(path(), text(frames.value(0))))
+          folders.push_back(std::move(*folder));
       }
       const auto remove = [&](const char* table, const char* key) {
         QSqlQuery q = db_->query();

@@ -26,7 +26,8 @@ std::optional<std::chrono::sys_days> dayOf(std::string_view text) {
   const auto m = digits(text, 5, 2);
   const auto d = digits(text, 8, 2);
   if (!y || !m || !d) return std::nullopt;
-  const std::chrono::year_month_day ymd{std::chrono::year(*y), std::chrono::month(static_cast<unsigned>(*m)),
+  const std::chrono::year_month_day ymd{std::chrono::year(*y),
+                                        std::chrono::month(static_cast<unsigned>(*m)),
                                         std::chrono::day(static_cast<unsigned>(*d))};
   if (!ymd.ok()) return std::nullopt;
   return std::chrono::sys_days(ymd);
@@ -61,7 +62,9 @@ std::string tierLabel(int tier) {
   return "?" + std::to_string(tier);
 }
 
-std::string tierGroup(const std::optional<int>& tier) { return tier ? "Tier " + tierLabel(*tier) : "no tier"; }
+std::string tierGroup(const std::optional<int>& tier) {
+  return tier ? "Tier " + tierLabel(*tier) : "no tier";
+}
 
 std::optional<std::int64_t> parseIsoUtcMs(std::string_view text) {
   const auto day = dayOf(text);
@@ -72,7 +75,8 @@ std::optional<std::int64_t> parseIsoUtcMs(std::string_view text) {
   const auto h = digits(text, 11, 2);
   const auto mi = digits(text, 14, 2);
   const auto s = digits(text, 17, 2);
-  if (!h || !mi || !s || text[13] != ':' || text[16] != ':' || *h > 23 || *mi > 59 || *s > 60) return std::nullopt;
+  if (!h || !mi || !s || text[13] != ':' || text[16] != ':' || *h > 23 || *mi > 59 || *s > 60)
+    return std::nullopt;
   ms += (static_cast<std::int64_t>(*h) * 3600 + *mi * 60 + *s) * 1000;
   std::size_t pos = 19;
   if (pos < text.size() && text[pos] == '.') {
@@ -85,7 +89,8 @@ std::optional<std::int64_t> parseIsoUtcMs(std::string_view text) {
     }
   }
   const std::string_view zone = text.substr(pos);
-  if (!zone.empty() && zone != "Z" && zone != "+00:00") return std::nullopt;  // the log writes UTC only
+  if (!zone.empty() && zone != "Z" && zone != "+00:00")
+    return std::nullopt;  // the log writes UTC only
   return ms;
 }
 
@@ -104,8 +109,8 @@ int utcDay(std::int64_t ms) {
 std::string isoDay(int day) {
   const std::chrono::year_month_day ymd{std::chrono::sys_days(std::chrono::days(day))};
   char out[16];
-  std::snprintf(out, sizeof out, "%04d-%02u-%02u", static_cast<int>(ymd.year()), static_cast<unsigned>(ymd.month()),
-                static_cast<unsigned>(ymd.day()));
+  std::snprintf(out, sizeof out, "%04d-%02u-%02u", static_cast<int>(ymd.year()),
+                static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day()));
   return out;
 }
 

@@ -6,8 +6,8 @@
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <string>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace busboy {
@@ -23,7 +23,8 @@ class HistoryError : public std::runtime_error {
 enum class Primitive { Grasp, MultiGrasp, Pull, Stack, PullGrasp, StackGrasp };
 inline constexpr std::size_t kPrimitiveCount = 6;
 inline constexpr std::array<Primitive, kPrimitiveCount> kPrimitives = {
-    Primitive::Grasp, Primitive::MultiGrasp, Primitive::Pull, Primitive::Stack, Primitive::PullGrasp, Primitive::StackGrasp};
+    Primitive::Grasp, Primitive::MultiGrasp, Primitive::Pull,
+    Primitive::Stack, Primitive::PullGrasp,  Primitive::StackGrasp};
 std::string_view toString(Primitive primitive);  // "grasp", "multi-grasp", ...
 std::optional<Primitive> parsePrimitive(std::string_view kind);
 
@@ -51,8 +52,8 @@ struct RunSummary {
   std::uint64_t seed = 0;
   std::string cell;
   bool simulated = true;
-  std::string source;           // live, batch
-  std::optional<int> tier;      // Tier as int (scenario/tiers.h)
+  std::string source;       // live, batch
+  std::optional<int> tier;  // Tier as int (scenario/tiers.h)
   std::optional<int> scene_index;
   std::string table_label;
   // The figures: nullopt until the run ended (a run still going, or interrupted before its end).

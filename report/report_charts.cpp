@@ -15,14 +15,16 @@ constexpr int kLeft = 70, kRight = 20, kTop = 34, kBottom = 60;
 
 QColor policyColour(const std::string& policy, std::size_t index) {
   if (policy == "random") return QColor(120, 120, 120);
-  if (policy == "pull") return QColor(199, 21, 133);   // the paper's VioletRed
-  if (policy == "stack") return QColor(30, 90, 200);   // the paper's blue
+  if (policy == "pull") return QColor(199, 21, 133);  // the paper's VioletRed
+  if (policy == "stack") return QColor(30, 90, 200);  // the paper's blue
   if (policy == "consolidate") return QColor(0, 150, 90);
   static const QColor kOthers[] = {QColor(230, 140, 0), QColor(120, 60, 170), QColor(0, 150, 170)};
   return kOthers[index % 3];
 }
 
-const char* metricName(ChartMetric m) { return m == ChartMetric::Time ? "time to clear (s)" : "objects per trip"; }
+const char* metricName(ChartMetric m) {
+  return m == ChartMetric::Time ? "time to clear (s)" : "objects per trip";
+}
 
 // A round step for about `ticks` ticks over [0, top].
 double niceStep(double top, int ticks) {
@@ -52,7 +54,8 @@ Frame drawAxes(QPainter& p, const QImage& image, double top, const QString& titl
     p.setPen(QColor(225, 225, 225));
     p.drawLine(QPointF(f.plot.left(), f.y(v)), QPointF(f.plot.right(), f.y(v)));
     p.setPen(Qt::black);
-    p.drawText(QRectF(0, f.y(v) - 9, kLeft - 6, 18), Qt::AlignRight | Qt::AlignVCenter, QString::number(v, 'g', 4));
+    p.drawText(QRectF(0, f.y(v) - 9, kLeft - 6, 18), Qt::AlignRight | Qt::AlignVCenter,
+               QString::number(v, 'g', 4));
   }
   p.drawLine(f.plot.bottomLeft(), f.plot.bottomRight());
   p.drawLine(f.plot.bottomLeft(), f.plot.topLeft());
@@ -88,25 +91,33 @@ QImage drawPerPolicy(const PerPolicyChart& chart, ChartMetric metric, int width,
     const Spread& s = metric == ChartMetric::Time ? c.time_s : c.opt;
     top = std::max(top, s.mean + s.stddev);
   }
-  const Frame f = drawAxes(p, image, top, QString("%1 per policy and tier, mean ± standard deviation").arg(metricName(metric)));
-  const double group_w = f.plot.width() / static_cast<double>(std::max<std::size_t>(1, chart.groups.size()));
-  const double bar_w = group_w * 0.8 / static_cast<double>(std::max<std::size_t>(1, chart.policies.size()));
+  const Frame f = drawAxes(
+      p, image, top,
+      QString("%1 per policy and tier, mean ± standard deviation").arg(metricName(metric)));
+  const double group_w =
+      f.plot.width() / static_cast<double>(std::max<std::size_t>(1, chart.groups.size()));
+  const double bar_w =
+      group_w * 0.8 / static_cast<double>(std::max<std::size_t>(1, chart.policies.size()));
   for (std::size_t g = 0; g < chart.groups.size(); ++g) {
     const double x0 = f.plot.left() + static_cast<double>(g) * group_w + group_w * 0.1;
     p.setPen(Qt::black);
-    p.drawText(QRectF(f.plot.left() + static_cast<double>(g) * group_w, f.plot.bottom() + 2, group_w, 18), Qt::AlignCenter,
-               QString::fromStdString(chart.groups[g]));
+    p.drawText(
+        QRectF(f.plot.left() + static_cast<double>(g) * group_w, f.plot.bottom() + 2, group_w, 18),
+        Qt::AlignCenter, QString::fromStdString(chart.groups[g]));
     for (std::size_t k = 0; k < chart.policies.size(); ++k) {
       const PolicySpread* c = chart.find(chart.groups[g], chart.policies[k]);
       if (!c) continue;
       const Spread& s = metric == ChartMetric::Time ? c->time_s : c->opt;
-      const QRectF bar(x0 + static_cast<double>(k) * bar_w + 1, f.y(s.mean), bar_w - 2, f.plot.bottom() - f.y(s.mean));
+      const QRectF bar(x0 + static_cast<double>(k) * bar_w + 1, f.y(s.mean), bar_w - 2,
+                       f.plot.bottom() - f.y(s.mean));
       p.fillRect(bar, policyColour(chart.policies[k], k));
       if (s.count > 1) {
         const double cx = bar.center().x();
         p.setPen(QPen(Qt::black, 1.5));
-        p.drawLine(QPointF(cx, f.y(std::max(0.0, s.mean - s.stddev))), QPointF(cx, f.y(s.mean + s.stddev)));
-        p.drawLine(QPointF(cx - 4, f.y(s.mean + s.stddev)), QPointF(cx + 4, f.y(s.mean + s.stddev)));
+        p.drawLine(QPointF(cx, f.y(std::max(0.0, s.mean - s.stddev))),
+                   QPointF(cx, f.y(s.mean + s.stddev)));
+        p.drawLine(QPointF(cx - 4, f.y(s.mean + s.stddev)),
+                   QPointF(cx + 4, f.y(s.mean + s.stddev)));
       }
     }
   }
@@ -114,7 +125,8 @@ QImage drawPerPolicy(const PerPolicyChart& chart, ChartMetric metric, int width,
   return image;
 }
 
-QImage drawOverDays(const std::vector<PolicyDays>& days, ChartMetric metric, int width, int height) {
+QImage drawOverDays(const std::vector<PolicyDays>& days, ChartMetric metric, int width,
+                    int height) {
   QImage image = blank(width, height);
   QPainter p(&image);
   p.setRenderHint(QPainter::Antialiasing);
@@ -131,14 +143,21 @@ QImage drawOverDays(const std::vector<PolicyDays>& days, ChartMetric metric, int
       any = true;
     }
   }
-  const Frame f = drawAxes(p, image, top, QString("%1 over the days: each run, and each day's mean").arg(metricName(metric)));
+  const Frame f =
+      drawAxes(p, image, top,
+               QString("%1 over the days: each run, and each day's mean").arg(metricName(metric)));
   const double span = std::max<double>(static_cast<double>(last - first), 3600e3);
-  const auto x = [&](std::int64_t ms) { return f.plot.left() + (static_cast<double>(ms - first) / span) * f.plot.width(); };
+  const auto x = [&](std::int64_t ms) {
+    return f.plot.left() + (static_cast<double>(ms - first) / span) * f.plot.width();
+  };
   p.setPen(Qt::black);
-  const auto date = [](std::int64_t ms) { return QDateTime::fromMSecsSinceEpoch(ms, Qt::UTC).toString("yyyy-MM-dd hh:mm"); };
+  const auto date = [](std::int64_t ms) {
+    return QDateTime::fromMSecsSinceEpoch(ms, Qt::UTC).toString("yyyy-MM-dd hh:mm");
+  };
   if (any) {
     p.drawText(QRectF(f.plot.left(), f.plot.bottom() + 2, 200, 18), Qt::AlignLeft, date(first));
-    p.drawText(QRectF(f.plot.right() - 200, f.plot.bottom() + 2, 200, 18), Qt::AlignRight, date(first + static_cast<std::int64_t>(span)));
+    p.drawText(QRectF(f.plot.right() - 200, f.plot.bottom() + 2, 200, 18), Qt::AlignRight,
+               date(first + static_cast<std::int64_t>(span)));
   }
   for (std::size_t k = 0; k < days.size(); ++k) {
     const QColor c = policyColour(days[k].policy, k);
@@ -178,11 +197,14 @@ QImage drawTimeline(const std::vector<TimelineAction>& timeline, int width, int 
     const QColor c = outcomeColour(a.outcome);
     p.fillRect(QRectF(x0, band.top(), w - 1, band.height()), c);
     p.setPen(Qt::white);
-    p.drawText(QRectF(x0, band.top(), w - 1, band.height()), Qt::AlignCenter, QString::number(i + 1));
+    p.drawText(QRectF(x0, band.top(), w - 1, band.height()), Qt::AlignCenter,
+               QString::number(i + 1));
   }
   p.setPen(Qt::black);
-  p.drawText(QRectF(10, height - 26, width - 20, 20), Qt::AlignLeft,
-             QString("0 s ... %1 s of actions; green succeeded, amber failed or closed empty, red stopped").arg(end, 0, 'f', 1));
+  p.drawText(
+      QRectF(10, height - 26, width - 20, 20), Qt::AlignLeft,
+      QString("0 s ... %1 s of actions; green succeeded, amber failed or closed empty, red stopped")
+          .arg(end, 0, 'f', 1));
   return image;
 }
 

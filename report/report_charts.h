@@ -13,8 +13,10 @@
 namespace busboy {
 
 // `width` x `height` pixels, white.
-QImage drawPerPolicy(const PerPolicyChart& chart, ChartMetric metric, int width = 900, int height = 360);
-QImage drawOverDays(const std::vector<PolicyDays>& days, ChartMetric metric, int width = 900, int height = 360);
+QImage drawPerPolicy(const PerPolicyChart& chart, ChartMetric metric, int width = 900,
+                     int height = 360);
+QImage drawOverDays(const std::vector<PolicyDays>& days, ChartMetric metric, int width = 900,
+                    int height = 360);
 QImage drawTimeline(const std::vector<TimelineAction>& timeline, int width = 900, int height = 90);
 
 }  // namespace busboy

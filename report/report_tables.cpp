@@ -43,7 +43,8 @@ std::string meanWithSpread(const Spread& s, int decimals) {
   return out;
 }
 
-std::vector<TableOneRow> tableOne(const std::vector<RunSummary>& runs, const std::vector<std::size_t>& shown) {
+std::vector<TableOneRow> tableOne(const std::vector<RunSummary>& runs,
+                                  const std::vector<std::size_t>& shown) {
   struct Values {
     std::vector<double> time_s, opt;
     int failures = 0;

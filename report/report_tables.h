@@ -15,10 +15,10 @@
 namespace busboy {
 
 struct TableOneRow {
-  std::string group;     // tierGroup: "Tier 2", "no tier"
+  std::string group;  // tierGroup: "Tier 2", "no tier"
   std::string policy;
-  int runs = 0;          // with figures
-  Spread time_s;         // s
+  int runs = 0;   // with figures
+  Spread time_s;  // s
   Spread opt;
   double failures = 0.0;  // mean per run
   int failures_total = 0;
@@ -30,7 +30,8 @@ struct TableOneRow {
 
 // By tier (as the charts order them), then policy: random, pull, stack, consolidate, others
 // by name. Runs without figures (still going, interrupted) are left out.
-std::vector<TableOneRow> tableOne(const std::vector<RunSummary>& runs, const std::vector<std::size_t>& shown);
+std::vector<TableOneRow> tableOne(const std::vector<RunSummary>& runs,
+                                  const std::vector<std::size_t>& shown);
 
 // The filter in words, as the report names its selection: "policy consolidate, Tier 2, batch
 // runs, 2026-12-01 to 2026-12-16"; "every run" when nothing is filtered.

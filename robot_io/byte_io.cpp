@@ -27,18 +27,21 @@ void ByteWriter::text(std::string_view s) {
 }
 
 void ByteWriter::patchU16(std::size_t offset, std::uint16_t v) {
-  if (offset + 2 > bytes_.size()) throw ProtocolError("patch at byte " + std::to_string(offset) + " past the end");
+  if (offset + 2 > bytes_.size())
+    throw ProtocolError("patch at byte " + std::to_string(offset) + " past the end");
   bytes_[offset] = static_cast<std::uint8_t>(v >> 8);
   bytes_[offset + 1] = static_cast<std::uint8_t>(v);
 }
 
 void ByteReader::fail(const std::string& why) const {
-  throw ProtocolError(what_ + ": " + why + " (at byte " + std::to_string(at_) + " of " + std::to_string(bytes_.size()) + ")");
+  throw ProtocolError(what_ + ": " + why + " (at byte " + std::to_string(at_) + " of " +
+                      std::to_string(bytes_.size()) + ")");
 }
 
 void ByteReader::need(std::size_t n, const char* field) const {
   if (left() < n) {
-    fail(std::string(field) + ": needs " + std::to_string(n) + " bytes, " + std::to_string(left()) + " left");
+    fail(std::string(field) + ": needs " + std::to_string(n) + " bytes, " + std::to_string(left()) +
+         " left");
   }
 }
 

@@ -29,7 +29,7 @@ class ByteWriter {
   void u32(std::uint32_t v);
   void u64(std::uint64_t v);
   void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
-  void f64(double v);  // IEEE 754 binary64, big-endian
+  void f64(double v);             // IEEE 754 binary64, big-endian
   void text(std::string_view s);  // the characters, no length, no terminator
   void raw(std::span<const std::uint8_t> b) { bytes_.insert(bytes_.end(), b.begin(), b.end()); }
   // Overwrites the big-endian uint16 at `offset` (a size field known once the payload is written).
@@ -45,7 +45,8 @@ class ByteWriter {
 class ByteReader {
  public:
   // `what` names the package in messages ("RTDE text message").
-  ByteReader(std::span<const std::uint8_t> bytes, std::string what) : bytes_(bytes), what_(std::move(what)) {}
+  ByteReader(std::span<const std::uint8_t> bytes, std::string what)
+      : bytes_(bytes), what_(std::move(what)) {}
   std::uint8_t u8(const char* field);
   std::uint16_t u16(const char* field);
   std::uint32_t u32(const char* field);

@@ -10,7 +10,8 @@ namespace busboy {
 namespace {
 
 // The columns `table` has in both the log's database and the attached `schema`, but `skip`.
-QStringList sharedColumns(const RunDatabase& db, const QString& schema, const QString& table, const QString& skip) {
+QStringList sharedColumns(const RunDatabase& db, const QString& schema, const QString& table,
+                          const QString& skip) {
   const auto columns = [&](const QString& of) {
     QSqlQuery q = db.query();
     q.prepare(QString("PRAGMA %1.table_info(%2)").arg(of, table));
@@ -29,7 +30,8 @@ QStringList sharedColumns(const RunDatabase& db, const QString& schema, const QS
 
 }  // namespace
 
-AttachedRunDatabase::AttachedRunDatabase(RunLog& log, const std::filesystem::path& file) : log_(log) {
+AttachedRunDatabase::AttachedRunDatabase(RunLog& log, const std::filesystem::path& file)
+    : log_(log) {
   static std::atomic<int> attached{0};
   schema_ = "attached" + std::to_string(++attached);
   QSqlQuery attach = log_.database().query();
@@ -48,14 +50,17 @@ std::int64_t AttachedRunDatabase::copyRun(std::int64_t run) {
   const QString schema = QString::fromStdString(schema_);
   const QString runs = sharedColumns(db, schema, "runs", "id").join(", ");
   QSqlQuery q = db.query();
-  q.prepare(QString("INSERT INTO main.runs (%1) SELECT %1 FROM %2.runs WHERE id = ?").arg(runs, schema));
+  q.prepare(
+      QString("INSERT INTO main.runs (%1) SELECT %1 FROM %2.runs WHERE id = ?").arg(runs, schema));
   q.addBindValue(static_cast<qlonglong>(run));
   db.exec(q, "cannot copy run " + std::to_string(run));
   const qlonglong copy = q.lastInsertId().toLongLong();
   for (const QString table : {"actions", "events", "frames"}) {
     const QString columns = sharedColumns(db, schema, table, "run_id").join(", ");
     QSqlQuery rows = db.query();
-    rows.prepare(QString("INSERT INTO main.%1 (run_id, %2) SELECT ?, %2 FROM %3.%1 WHERE run_id = ?").arg(table, columns, schema));
+    rows.prepare(
+        QString("INSERT INTO main.%1 (run_id, %2) SELECT ?, %2 FROM %3.%1 WHERE run_id = ?")
+            .arg(table, columns, schema));
     rows.addBindValue(copy);
     rows.addBindValue(static_cast<qlonglong>(run));
     db.exec(rows, "cannot copy the " + table.toStdString() + " of run " + std::to_string(run));

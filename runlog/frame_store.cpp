@@ -31,7 +31,8 @@ std::int64_t folderBytes(const std::filesystem::path& dir) {
 
 }  // namespace
 
-FrameStore::FrameStore(const std::filesystem::path& database) : database_(database), thread_([this] { loop(); }) {}
+FrameStore::FrameStore(const std::filesystem::path& database)
+    : database_(database), thread_([this] { loop(); }) {}
 
 FrameStore::~FrameStore() {
   {
@@ -42,7 +43,8 @@ FrameStore::~FrameStore() {
   thread_.join();
 }
 
-std::filesystem::path FrameStore::locate(const std::filesystem::path& database, const std::string& folder) {
+std::filesystem::path FrameStore::locate(const std::filesystem::path& database,
+                                         const std::string& folder) {
   return database.parent_path() / folder;
 }
 

@@ -28,8 +28,8 @@ class FrameStore {
   struct Written {
     std::int64_t run = 0;
     int seq = 0;
-    std::int64_t bytes = 0;     // on disk; 0 when it could not be written
-    std::string error;          // why not, when it could not
+    std::int64_t bytes = 0;  // on disk; 0 when it could not be written
+    std::string error;       // why not, when it could not
   };
 
   explicit FrameStore(const std::filesystem::path& database);
@@ -47,7 +47,8 @@ class FrameStore {
   void flush();
 
   // The frame folder named `folder` of the database at `database`.
-  static std::filesystem::path locate(const std::filesystem::path& database, const std::string& folder);
+  static std::filesystem::path locate(const std::filesystem::path& database,
+                                      const std::string& folder);
   // Removes run `run`'s frames from disk (deleting a run from the history).
   static void removeRun(const std::filesystem::path& database, std::int64_t run);
 

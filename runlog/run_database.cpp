@@ -9,10 +9,12 @@
 #include <QSqlQuery>
 #include <QVariant>
 
+#include "qt_text.h"
+
 namespace busboy {
 namespace {
 
-QString text(const std::string& s) { return QString::fromStdString(s); }
+using runlog_detail::qtText;
 
 // Version 1: runs and their actions.
 const std::vector<std::string> kVersion1 = {
@@ -71,14 +73,14 @@ RunDatabase::RunDatabase(const std::filesystem::path& path) : path_(path) {
   connection_ = "busboy-run-db-" + std::to_string(++opened);
   std::error_code ec;
   if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path(), ec);
-  QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", text(connection_));
-  db.setDatabaseName(text(path_.string()));
+  QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", qtText(connection_));
+  db.setDatabaseName(qtText(path_.string()));
   // Another process writing (a console and busboy-eval on one file) holds the lock briefly.
   db.setConnectOptions("QSQLITE_BUSY_TIMEOUT=5000");
   if (!db.open()) {
     const std::string why = db.lastError().text().toStdString();
     db = QSqlDatabase();
-    QSqlDatabase::removeDatabase(text(connection_));
+    QSqlDatabase::removeDatabase(qtText(connection_));
     throw RunLogError(path_.string() + ": cannot open the run log: " + why);
   }
   try {
@@ -89,36 +91,42 @@ RunDatabase::RunDatabase(const std::filesystem::path& path) : path_(path) {
   } catch (...) {
     db.close();
     db = QSqlDatabase();  // no handle may outlive the connection
-    QSqlDatabase::removeDatabase(text(connection_));
+    QSqlDatabase::removeDatabase(qtText(connection_));
     throw;
   }
 }
 
 RunDatabase::~RunDatabase() {
   {
-    QSqlDatabase db = QSqlDatabase::database(text(connection_), false);
+    QSqlDatabase db = QSqlDatabase::database(qtText(connection_), false);
     db.close();
   }
-  QSqlDatabase::removeDatabase(text(connection_));
+  QSqlDatabase::removeDatabase(qtText(connection_));
 }
 
-QSqlQuery RunDatabase::query() const { return QSqlQuery(QSqlDatabase::database(text(connection_), false)); }
+QSqlQuery RunDatabase::query() const {
+  return QSqlQuery(QSqlDatabase::database(qtText(connection_), false));
+}
 
 void RunDatabase::exec(const std::string& sql) const {
   QSqlQuery q = query();
-  if (!q.exec(text(sql))) {
-    throw RunLogError(path_.string() + ": " + q.lastError().text().toStdString() + " (" + sql + ")");
+  if (!q.exec(qtText(sql))) {
+    throw RunLogError(path_.string() + ": " + q.lastError().text().toStdString() + " (" + sql +
+                      ")");
   }
 }
 
 void RunDatabase::exec(QSqlQuery& q, const std::string& what) const {
-  if (!q.exec()) throw RunLogError(path_.string() + ": " + what + ": " + q.lastError().text().toStdString());
+  if (!q.exec())
+    throw RunLogError(path_.string() + ": " + what + ": " + q.lastError().text().toStdString());
 }
 
 int RunDatabase::storedVersion() const {
   QSqlQuery tables = query();
-  if (!tables.exec("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'") || !tables.next()) {
-    throw RunLogError(path_.string() + ": not a run log: " + tables.lastError().text().toStdString());
+  if (!tables.exec("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'") ||
+      !tables.next()) {
+    throw RunLogError(path_.string() +
+                      ": not a run log: " + tables.lastError().text().toStdString());
   }
   if (tables.value(0).toInt() == 0) return 0;
   QSqlQuery v = query();
@@ -128,13 +136,14 @@ int RunDatabase::storedVersion() const {
   bool ok = false;
   const int version = v.value(0).toString().toInt(&ok);
   if (!ok || version < kOldestRunLogSchemaVersion) {
-    throw RunLogError(path_.string() + ": the run log's schema version '" + v.value(0).toString().toStdString() +
-                      "' is not one busboy ever wrote");
+    throw RunLogError(path_.string() + ": the run log's schema version '" +
+                      v.value(0).toString().toStdString() + "' is not one busboy ever wrote");
   }
   if (version > kRunLogSchemaVersion) {
-    throw RunLogError(path_.string() + ": the run log has schema version " + std::to_string(version) +
-                      ", newer than this busboy, which reads versions " + std::to_string(kOldestRunLogSchemaVersion) +
-                      " to " + std::to_string(kRunLogSchemaVersion));
+    throw RunLogError(path_.string() + ": the run log has schema version " +
+                      std::to_string(version) + ", newer than this busboy, which reads versions " +
+                      std::to_string(kOldestRunLogSchemaVersion) + " to " +
+                      std::to_string(kRunLogSchemaVersion));
   }
   return version;
 }
@@ -150,7 +159,8 @@ void RunDatabase::migrate() {
     for (int step = version; step < kRunLogSchemaVersion; ++step) {
       for (const std::string& sql : *kMigrations[step]) exec(sql);
       exec(step == 0 ? "INSERT INTO meta (key, value) VALUES ('schema_version', '1')"
-                     : "UPDATE meta SET value = '" + std::to_string(step + 1) + "' WHERE key = 'schema_version'");
+                     : "UPDATE meta SET value = '" + std::to_string(step + 1) +
+                           "' WHERE key = 'schema_version'");
     }
     exec("COMMIT");
   } catch (...) {

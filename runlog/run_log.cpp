@@ -10,18 +10,20 @@
 #include "model/scene_file.h"
 #include "planning/action.h"
 #include "planning/action_json.h"
+#include "qt_text.h"
 #include "session_lock.h"
 
 namespace busboy {
 namespace {
 
-QString text(const std::string& s) { return QString::fromStdString(s); }
-std::string text(const QVariant& v) { return v.toString().toStdString(); }
+using runlog_detail::qtText;
 QVariant orNull(const std::optional<int>& v) { return v ? QVariant(*v) : QVariant(); }
 QVariant orNull(const std::optional<double>& v) { return v ? QVariant(*v) : QVariant(); }
-std::optional<int> optionalInt(const QVariant& v) { return v.isNull() ? std::nullopt : std::optional<int>(v.toInt()); }
+std::optional<int> optionalInt(const QVariant& v) {
+  return v.isNull() ? std::nullopt : std::optional<int>(v.toInt());
+}
 nlohmann::json jsonOf(const QVariant& v) {
-  return v.isNull() ? nlohmann::json(nullptr) : nlohmann::json::parse(text(v), nullptr, false);
+  return v.isNull() ? nlohmann::json(nullptr) : nlohmann::json::parse(qtText(v), nullptr, false);
 }
 
 QString nowUtc() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs); }
@@ -34,20 +36,21 @@ const char* const kRunColumns =
 LoggedRun runOf(const QSqlQuery& q, const RunDatabase& db) {
   LoggedRun r;
   r.id = q.value(0).toLongLong();
-  r.started_at = text(q.value(1));
-  r.ended_at = text(q.value(2));
-  r.status = text(q.value(3));
-  r.policy = text(q.value(4));
+  r.started_at = qtText(q.value(1));
+  r.ended_at = qtText(q.value(2));
+  r.status = qtText(q.value(3));
+  r.policy = qtText(q.value(4));
   r.parameters = jsonOf(q.value(5));
-  r.mode = text(q.value(6));
+  r.mode = qtText(q.value(6));
   bool seed_ok = false;
   r.seed = q.value(7).toString().toULongLong(&seed_ok);  // stored as text: all 64 bits
   if (!seed_ok) {
-    throw RunLogError(db.path().string() + ": run " + std::to_string(r.id) + ": seed '" + text(q.value(7)) +
+    throw RunLogError(db.path().string() + ": run " + std::to_string(r.id) + ": seed '" +
+                      qtText(q.value(7)) +
                       "' is not a whole number from 0 to 18446744073709551615");
   }
-  r.scene = text(q.value(8));
-  r.cell = text(q.value(9));
+  r.scene = qtText(q.value(8));
+  r.cell = qtText(q.value(9));
   r.time_s = q.value(10).toDouble();
   r.actions = q.value(11).toInt();
   r.trips = q.value(12).toInt();
@@ -57,18 +60,20 @@ LoggedRun runOf(const QSqlQuery& q, const RunDatabase& db) {
   r.failures = q.value(16).toInt();
   r.opt = q.value(17).toDouble();
   r.cleared = q.value(18).toInt() != 0;
-  r.fault = text(q.value(19));
+  r.fault = qtText(q.value(19));
   r.simulated = q.value(20).toInt() != 0;
-  r.source = text(q.value(21));
+  r.source = qtText(q.value(21));
   r.tier = optionalInt(q.value(22));
   r.scene_index = optionalInt(q.value(23));
-  r.table_label = text(q.value(24));
+  r.table_label = qtText(q.value(24));
   r.batch = jsonOf(q.value(25));
   r.elapsed_s = q.value(26).toDouble();
   return r;
 }
 
-nlohmann::json jointsJson(const JointVector& q) { return nlohmann::json(std::vector<double>(q.begin(), q.end())); }
+nlohmann::json jointsJson(const JointVector& q) {
+  return nlohmann::json(std::vector<double>(q.begin(), q.end()));
+}
 
 std::optional<JointVector> jointsOf(const QVariant& v) {
   const nlohmann::json j = jsonOf(v);
@@ -116,12 +121,14 @@ RunLog::RunLog(const std::filesystem::path& path)
   db_->exec(running, "cannot read the running runs");
   std::vector<std::pair<qlonglong, std::string>> gone;
   while (running.next()) {
-    const std::string session = text(running.value(1));
-    if (SessionLock::isGone(path, session)) gone.emplace_back(running.value(0).toLongLong(), session);
+    const std::string session = qtText(running.value(1));
+    if (SessionLock::isGone(path, session))
+      gone.emplace_back(running.value(0).toLongLong(), session);
   }
   for (const auto& [id, session] : gone) {
     QSqlQuery mark = db_->query();
-    mark.prepare("UPDATE runs SET status = 'interrupted', ended_at = ? WHERE id = ? AND status = 'running'");
+    mark.prepare(
+        "UPDATE runs SET status = 'interrupted', ended_at = ? WHERE id = ? AND status = 'running'");
     mark.addBindValue(nowUtc());
     mark.addBindValue(id);
     db_->exec(mark, "cannot mark run " + std::to_string(id) + " interrupted");
@@ -133,17 +140,21 @@ RunLog::RunLog(const std::filesystem::path& path)
 RunLog::~RunLog() = default;
 
 RunLog::Transaction::Transaction(RunLog& log) : log_(log) {
-  QSqlDatabase db = QSqlDatabase::database(text(log_.db_->connection()), false);
-  if (!db.transaction()) throw RunLogError(log_.path().string() + ": cannot begin: " + db.lastError().text().toStdString());
+  QSqlDatabase db = QSqlDatabase::database(qtText(log_.db_->connection()), false);
+  if (!db.transaction())
+    throw RunLogError(log_.path().string() +
+                      ": cannot begin: " + db.lastError().text().toStdString());
 }
 
 RunLog::Transaction::~Transaction() {
-  if (!done_) QSqlDatabase::database(text(log_.db_->connection()), false).rollback();
+  if (!done_) QSqlDatabase::database(qtText(log_.db_->connection()), false).rollback();
 }
 
 void RunLog::Transaction::commit() {
-  QSqlDatabase db = QSqlDatabase::database(text(log_.db_->connection()), false);
-  if (!db.commit()) throw RunLogError(log_.path().string() + ": cannot commit: " + db.lastError().text().toStdString());
+  QSqlDatabase db = QSqlDatabase::database(qtText(log_.db_->connection()), false);
+  if (!db.commit())
+    throw RunLogError(log_.path().string() +
+                      ": cannot commit: " + db.lastError().text().toStdString());
   done_ = true;
 }
 
@@ -153,19 +164,19 @@ std::int64_t RunLog::beginRun(const RunStart& start) {
       "INSERT INTO runs (started_at, status, policy, parameters, mode, seed, scene, cell, simulated, source, tier,"
       " scene_index, table_label, batch, session) VALUES (?, 'running', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   q.addBindValue(nowUtc());
-  q.addBindValue(text(start.policy));
-  q.addBindValue(text(start.parameters.dump()));
-  q.addBindValue(text(std::string(toString(start.mode))));
-  q.addBindValue(text(std::to_string(start.seed)));
-  q.addBindValue(text(serializeScene(start.scene)));
-  q.addBindValue(text(start.cell));
+  q.addBindValue(qtText(start.policy));
+  q.addBindValue(qtText(start.parameters.dump()));
+  q.addBindValue(qtText(std::string(toString(start.mode))));
+  q.addBindValue(qtText(std::to_string(start.seed)));
+  q.addBindValue(qtText(serializeScene(start.scene)));
+  q.addBindValue(qtText(start.cell));
   q.addBindValue(start.simulated ? 1 : 0);
-  q.addBindValue(text(std::string(toString(start.source))));
+  q.addBindValue(qtText(std::string(toString(start.source))));
   q.addBindValue(orNull(start.tier));
   q.addBindValue(orNull(start.scene_index));
-  q.addBindValue(text(start.table_label));
-  q.addBindValue(start.batch.is_null() ? QVariant() : QVariant(text(start.batch.dump())));
-  q.addBindValue(text(session_->id()));
+  q.addBindValue(qtText(start.table_label));
+  q.addBindValue(start.batch.is_null() ? QVariant() : QVariant(qtText(start.batch.dump())));
+  q.addBindValue(qtText(session_->id()));
   db_->exec(q, "cannot log the run");
   return q.lastInsertId().toLongLong();
 }
@@ -201,18 +212,18 @@ void bindAction(QSqlQuery& q, std::int64_t run, int row, const ActionRow& a) {
   q.addBindValue(static_cast<qlonglong>(run));
   q.addBindValue(row);
   q.addBindValue(a.index);
-  q.addBindValue(text(describe(a.decision->action)));
-  q.addBindValue(text(std::string(actionName(a.decision->action))));
-  q.addBindValue(text(a.decision->reason));
+  q.addBindValue(qtText(describe(a.decision->action)));
+  q.addBindValue(qtText(std::string(actionName(a.decision->action))));
+  q.addBindValue(qtText(a.decision->reason));
   q.addBindValue(orNull(a.predicted));
   q.addBindValue(a.measured);
-  q.addBindValue(text(a.outcome));
-  q.addBindValue(text(std::string(toString(a.how))));
-  q.addBindValue(text(actionToJson(a.decision->action).dump()));
+  q.addBindValue(qtText(a.outcome));
+  q.addBindValue(qtText(std::string(toString(a.how))));
+  q.addBindValue(qtText(actionToJson(a.decision->action).dump()));
   q.addBindValue(orNull(a.frame));
-  q.addBindValue(a.arm_q ? QVariant(text(jointsJson(*a.arm_q).dump())) : QVariant());
+  q.addBindValue(a.arm_q ? QVariant(qtText(jointsJson(*a.arm_q).dump())) : QVariant());
   q.addBindValue(orNull(a.started_s));
-  q.addBindValue(text(nlohmann::json(a.effects).dump()));
+  q.addBindValue(qtText(nlohmann::json(a.effects).dump()));
 }
 
 std::vector<std::string> effectsOf(const ActionEffects& e) {
@@ -225,14 +236,16 @@ std::vector<std::string> effectsOf(const ActionEffects& e) {
 
 }  // namespace
 
-void RunLog::recordAction(std::int64_t run, const ActionRecord& record, const std::optional<int>& frame,
-                          const std::optional<JointVector>& arm_q, const std::optional<double>& started_s) {
+void RunLog::recordAction(std::int64_t run, const ActionRecord& record,
+                          const std::optional<int>& frame, const std::optional<JointVector>& arm_q,
+                          const std::optional<double>& started_s) {
   ActionRow a;
   a.index = record.index;
   a.decision = &record.decision;
   a.predicted = record.predicted_s;
   a.measured = record.measured_s;
-  a.outcome = record.execution.empty_grasp ? "empty grasp" : std::string(toString(record.execution.status));
+  a.outcome =
+      record.execution.empty_grasp ? "empty grasp" : std::string(toString(record.execution.status));
   a.how = record.how;
   a.frame = frame;
   a.arm_q = arm_q;
@@ -243,7 +256,8 @@ void RunLog::recordAction(std::int64_t run, const ActionRecord& record, const st
   db_->exec(q, "cannot log the action");
 }
 
-void RunLog::recordSkip(std::int64_t run, const SkippedAction& skipped, const std::optional<int>& frame) {
+void RunLog::recordSkip(std::int64_t run, const SkippedAction& skipped,
+                        const std::optional<int>& frame) {
   ActionRow a;
   a.index = skipped.index;
   a.decision = &skipped.decision;
@@ -255,7 +269,8 @@ void RunLog::recordSkip(std::int64_t run, const SkippedAction& skipped, const st
   db_->exec(q, "cannot log the skip");
 }
 
-void RunLog::recordEvent(std::int64_t run, RunEventKind kind, double run_s, const std::string& what) {
+void RunLog::recordEvent(std::int64_t run, RunEventKind kind, double run_s,
+                         const std::string& what) {
   QSqlQuery q = db_->query();
   q.prepare(
       "INSERT INTO events (run_id, seq, at, run_s, kind, text) VALUES (?, (SELECT COALESCE(MAX(seq), -1) + 1 FROM"
@@ -264,8 +279,8 @@ void RunLog::recordEvent(std::int64_t run, RunEventKind kind, double run_s, cons
   q.addBindValue(static_cast<qlonglong>(run));
   q.addBindValue(nowUtc());
   q.addBindValue(run_s);
-  q.addBindValue(text(std::string(toString(kind))));
-  q.addBindValue(text(what));
+  q.addBindValue(qtText(std::string(toString(kind))));
+  q.addBindValue(qtText(what));
   db_->exec(q, "cannot log the event");
 }
 
@@ -276,11 +291,11 @@ void RunLog::recordFrame(std::int64_t run, const LoggedFrame& f) {
       " VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
   q.addBindValue(static_cast<qlonglong>(run));
   q.addBindValue(f.seq);
-  q.addBindValue(f.captured_at.empty() ? nowUtc() : text(f.captured_at));
-  q.addBindValue(text(f.folder));
-  q.addBindValue(text(f.camera.dump()));
-  q.addBindValue(text(f.detections));
-  q.addBindValue(text(f.perceived));
+  q.addBindValue(f.captured_at.empty() ? nowUtc() : qtText(f.captured_at));
+  q.addBindValue(qtText(f.folder));
+  q.addBindValue(qtText(f.camera.dump()));
+  q.addBindValue(qtText(f.detections));
+  q.addBindValue(qtText(f.perceived));
   q.addBindValue(static_cast<qlonglong>(f.bytes));
   db_->exec(q, "cannot log the frame");
 }
@@ -311,11 +326,12 @@ void RunLog::endRun(std::int64_t run, RunState final_state, const RunMetrics& m)
   q.addBindValue(m.failures);
   q.addBindValue(m.opt);
   q.addBindValue(m.cleared ? 1 : 0);
-  q.addBindValue(m.fault ? QVariant(text(*m.fault)) : QVariant());
+  q.addBindValue(m.fault ? QVariant(qtText(*m.fault)) : QVariant());
   q.addBindValue(m.elapsed_s);
   q.addBindValue(static_cast<qlonglong>(run));
   db_->exec(q, "cannot end the run");
-  if (q.numRowsAffected() != 1) throw RunLogError(path().string() + ": no run " + std::to_string(run) + " to end");
+  if (q.numRowsAffected() != 1)
+    throw RunLogError(path().string() + ": no run " + std::to_string(run) + " to end");
 }
 
 std::vector<LoggedRun> readRuns(const RunDatabase& db) {
@@ -348,13 +364,13 @@ std::vector<LoggedAction> readActions(const RunDatabase& db, std::int64_t run) {
     LoggedAction a;
     a.row = q.value(0).toInt();
     a.index = q.value(1).toInt();
-    a.action = text(q.value(2));
-    a.kind = text(q.value(3));
-    a.reason = text(q.value(4));
+    a.action = qtText(q.value(2));
+    a.kind = qtText(q.value(3));
+    a.reason = qtText(q.value(4));
     if (!q.value(5).isNull()) a.predicted_s = q.value(5).toDouble();
     a.measured_s = q.value(6).toDouble();
-    a.outcome = text(q.value(7));
-    a.decided_by = text(q.value(8));
+    a.outcome = qtText(q.value(7));
+    a.decided_by = qtText(q.value(8));
     a.action_json = jsonOf(q.value(9));
     a.frame = optionalInt(q.value(10));
     a.arm_q = jointsOf(q.value(11));
@@ -377,26 +393,27 @@ std::vector<LoggedEvent> readEvents(const RunDatabase& db, std::int64_t run) {
   db.exec(q, "cannot read the events");
   std::vector<LoggedEvent> out;
   while (q.next()) {
-    out.push_back(LoggedEvent{q.value(0).toInt(), text(q.value(1)), q.value(2).toDouble(), text(q.value(3)),
-                              text(q.value(4))});
+    out.push_back(LoggedEvent{q.value(0).toInt(), qtText(q.value(1)), q.value(2).toDouble(),
+                              qtText(q.value(3)), qtText(q.value(4))});
   }
   return out;
 }
 
 std::vector<LoggedFrame> readFrames(const RunDatabase& db, std::int64_t run) {
   QSqlQuery q = db.query();
-  q.prepare("SELECT seq, captured_at, folder, camera, detections, perceived, bytes FROM frames WHERE run_id = ? ORDER BY seq");
+  q.prepare(
+      "SELECT seq, captured_at, folder, camera, detections, perceived, bytes FROM frames WHERE run_id = ? ORDER BY seq");
   q.addBindValue(static_cast<qlonglong>(run));
   db.exec(q, "cannot read the frames");
   std::vector<LoggedFrame> out;
   while (q.next()) {
     LoggedFrame f;
     f.seq = q.value(0).toInt();
-    f.captured_at = text(q.value(1));
-    f.folder = text(q.value(2));
+    f.captured_at = qtText(q.value(1));
+    f.folder = qtText(q.value(2));
     f.camera = jsonOf(q.value(3));
-    f.detections = text(q.value(4));
-    f.perceived = text(q.value(5));
+    f.detections = qtText(q.value(4));
+    f.perceived = qtText(q.value(5));
     f.bytes = q.value(6).toLongLong();
     out.push_back(std::move(f));
   }

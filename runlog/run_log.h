@@ -40,16 +40,17 @@ std::string_view toString(RunSource source);  // "live", "batch"
 // What is known of a run when it starts.
 struct RunStart {
   std::string policy;
-  nlohmann::json parameters = nlohmann::json::object();  // the policy's: bin delay, drop penalty, ...
+  nlohmann::json parameters =
+      nlohmann::json::object();  // the policy's: bin delay, drop penalty, ...
   RunMode mode = RunMode::Auto;
   std::uint64_t seed = 0;
   TableState scene{TableSize{}};
-  std::string cell;                  // which cell ran it: "simulated cell (twin)", "UR5 at ..."
-  bool simulated = true;             // the cell is the twin (or the batch simulator), not a robot
+  std::string cell;       // which cell ran it: "simulated cell (twin)", "UR5 at ..."
+  bool simulated = true;  // the cell is the twin (or the batch simulator), not a robot
   RunSource source = RunSource::Live;
-  std::optional<int> tier;           // the scenario tier's index (Tier as int) it was generated for
-  std::optional<int> scene_index;    // batch: the scene's index within its tier
-  std::string table_label;           // "Tier 2, seed 3", "kitchen.json", ...
+  std::optional<int> tier;         // the scenario tier's index (Tier as int) it was generated for
+  std::optional<int> scene_index;  // batch: the scene's index within its tier
+  std::string table_label;         // "Tier 2, seed 3", "kitchen.json", ...
   // Batch: the evaluation's configuration (busboy-eval's options, version); null for live runs.
   nlohmann::json batch = nullptr;
 };
@@ -86,20 +87,20 @@ struct LoggedRun {
 };
 
 struct LoggedAction {
-  int row = 0;          // order within the run, skips included
-  int index = 0;        // the action index it was offered at
-  std::string action;   // describe(action)
-  std::string kind;     // actionName(action)
+  int row = 0;         // order within the run, skips included
+  int index = 0;       // the action index it was offered at
+  std::string action;  // describe(action)
+  std::string kind;    // actionName(action)
   std::string reason;
   std::optional<double> predicted_s;
   double measured_s = 0.0;
-  std::string outcome;     // the execution status, or "skipped"
-  std::string decided_by;  // auto, stepped, approved, skipped
-  nlohmann::json action_json;         // planning/action_json.h; null in a version-1 file
-  std::optional<int> frame;           // the frame (LoggedFrame::seq) it was decided on
-  std::optional<JointVector> arm_q;   // the arm's joints when the action began, rad
-  std::optional<double> started_s;    // run time (the actions' measured time before it), s
-  std::vector<std::string> effects;   // what the cell noticed: "cup-2 dropped", ...
+  std::string outcome;               // the execution status, or "skipped"
+  std::string decided_by;            // auto, stepped, approved, skipped
+  nlohmann::json action_json;        // planning/action_json.h; null in a version-1 file
+  std::optional<int> frame;          // the frame (LoggedFrame::seq) it was decided on
+  std::optional<JointVector> arm_q;  // the arm's joints when the action began, rad
+  std::optional<double> started_s;   // run time (the actions' measured time before it), s
+  std::vector<std::string> effects;  // what the cell noticed: "cup-2 dropped", ...
 };
 
 // The operator's and the devices' events of a run.
@@ -116,13 +117,13 @@ struct LoggedEvent {
 
 // A decision's frame: the images on disk (FrameStore), the rest in the row.
 struct LoggedFrame {
-  int seq = 0;                     // 0, 1, ... within the run
-  std::string captured_at;         // ISO 8601, UTC
-  std::string folder;              // relative to the database's folder (frameRoot's parent)
-  nlohmann::json camera;           // the frame's camera.json: intrinsics and camera_to_table
-  std::string detections;          // what the detector saw (perception/detection_file.h)
-  std::string perceived;           // the table the run decided on (tracked ids), a scene file
-  std::int64_t bytes = 0;          // the images' size on disk, 0 until written
+  int seq = 0;              // 0, 1, ... within the run
+  std::string captured_at;  // ISO 8601, UTC
+  std::string folder;       // relative to the database's folder (frameRoot's parent)
+  nlohmann::json camera;    // the frame's camera.json: intrinsics and camera_to_table
+  std::string detections;   // what the detector saw (perception/detection_file.h)
+  std::string perceived;    // the table the run decided on (tracked ids), a scene file
+  std::int64_t bytes = 0;   // the images' size on disk, 0 until written
 };
 
 class RunLog {
@@ -140,10 +141,12 @@ class RunLog {
   // The id of the new run.
   std::int64_t beginRun(const RunStart& start);
   // `arm_q`, `frame`, `started_s`: where the console knows them.
-  void recordAction(std::int64_t run, const ActionRecord& record, const std::optional<int>& frame = std::nullopt,
+  void recordAction(std::int64_t run, const ActionRecord& record,
+                    const std::optional<int>& frame = std::nullopt,
                     const std::optional<JointVector>& arm_q = std::nullopt,
                     const std::optional<double>& started_s = std::nullopt);
-  void recordSkip(std::int64_t run, const SkippedAction& skipped, const std::optional<int>& frame = std::nullopt);
+  void recordSkip(std::int64_t run, const SkippedAction& skipped,
+                  const std::optional<int>& frame = std::nullopt);
   void recordEvent(std::int64_t run, RunEventKind kind, double run_s, const std::string& text);
   // The frame row of decision `seq`; its images go to `folder` through a FrameStore.
   void recordFrame(std::int64_t run, const LoggedFrame& frame);

@@ -8,7 +8,8 @@
 
 namespace busboy {
 
-RunRecorder::RunRecorder(RunLog& log, std::int64_t run, FrameStore* frames, const Arm* arm, ErrorSink on_error)
+RunRecorder::RunRecorder(RunLog& log, std::int64_t run, FrameStore* frames, const Arm* arm,
+                         ErrorSink on_error)
     : log_(log), run_(run), frames_(frames), arm_(arm), on_error_(std::move(on_error)) {}
 
 template <typename F>
@@ -64,8 +65,9 @@ void RunRecorder::decided(const Decision&, std::optional<double>) {
 void RunRecorder::skipped(const SkippedAction& s) {
   write("the skip", [&] {
     log_.recordSkip(run_, s, frame_);
-    log_.recordEvent(run_, RunEventKind::Skip, runSeconds(), "skipped action " + std::to_string(s.index + 1) + ": " +
-                                                                   describe(s.decision.action));
+    log_.recordEvent(
+        run_, RunEventKind::Skip, runSeconds(),
+        "skipped action " + std::to_string(s.index + 1) + ": " + describe(s.decision.action));
   });
 }
 

@@ -26,7 +26,8 @@ class RunRecorder final : public RunObserver {
  public:
   using ErrorSink = std::function<void(const std::string&)>;
   // `frames` (may be null: no images kept) and `arm` (may be null) must outlive the recorder.
-  RunRecorder(RunLog& log, std::int64_t run, FrameStore* frames, const Arm* arm, ErrorSink on_error);
+  RunRecorder(RunLog& log, std::int64_t run, FrameStore* frames, const Arm* arm,
+              ErrorSink on_error);
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
   RunRecorder(RunRecorder&&) = delete;
@@ -56,9 +57,9 @@ class RunRecorder final : public RunObserver {
   ErrorSink on_error_;
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   int next_frame_ = 0;
-  std::optional<int> frame_;             // the latest frame: the one the next decision is made on
-  std::optional<JointVector> arm_q_;     // the arm's joints at the latest decision
-  double run_time_s_ = 0.0;              // the ended actions' measured time
+  std::optional<int> frame_;          // the latest frame: the one the next decision is made on
+  std::optional<JointVector> arm_q_;  // the arm's joints at the latest decision
+  double run_time_s_ = 0.0;           // the ended actions' measured time
 };
 
 }  // namespace busboy

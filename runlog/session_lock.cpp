@@ -47,7 +47,8 @@ SessionLock::SessionLock(const std::filesystem::path& database) : id_(freshId())
   std::filesystem::create_directories(sessionFolder(database), ec);
   file_ = lockFile(database, id_);
   fd_ = ::open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw RunLogError(file_.string() + ": cannot make the session lock: " + std::strerror(errno));
+  if (fd_ < 0)
+    throw RunLogError(file_.string() + ": cannot make the session lock: " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     ::close(fd_);

@@ -31,11 +31,19 @@ const PlacedItem* find(const std::vector<PlacedItem>& items, const std::string& 
 
 }  // namespace
 
-ActionAnimation::ActionAnimation(const CellMotion& motion, const Action& action, const MotionPlan& plan,
-                                 const TableState& before, const StepOutcome& outcome, const CellParameters& cell)
-    : motion_(motion), plan_(plan), before_(placeItems(before, cell.tableware)), pick_(kNone), place_(kNone),
-      grasp_close_(kNone), grasp_release_(kNone), drag_(kNone) {
-  const bool stacks = std::holds_alternative<StackMove>(action) || std::holds_alternative<StackGrasp>(action);
+ActionAnimation::ActionAnimation(const CellMotion& motion, const Action& action,
+                                 const MotionPlan& plan, const TableState& before,
+                                 const StepOutcome& outcome, const CellParameters& cell)
+    : motion_(motion),
+      plan_(plan),
+      before_(placeItems(before, cell.tableware)),
+      pick_(kNone),
+      place_(kNone),
+      grasp_close_(kNone),
+      grasp_release_(kNone),
+      drag_(kNone) {
+  const bool stacks =
+      std::holds_alternative<StackMove>(action) || std::holds_alternative<StackGrasp>(action);
   double t = 0.0;
   for (std::size_t i = 0; i < plan_.steps.size(); ++i) {
     step_start_.push_back(t);
@@ -68,7 +76,8 @@ ActionAnimation::ActionAnimation(const CellMotion& motion, const Action& action,
     PlacedItem in_bin = *was;
     const double dx = (static_cast<double>(k % 3) - 1.0) * 0.08;
     const double dy = (static_cast<double>(k / 3 % 3) - 1.0) * 0.08;
-    in_bin.pose.translation() = Eigen::Vector3d(cell.bin.centre.x + dx, cell.bin.centre.y + dy, 0.005);
+    in_bin.pose.translation() =
+        Eigen::Vector3d(cell.bin.centre.x + dx, cell.bin.centre.y + dy, 0.005);
     after_.push_back(in_bin);
   }
 }
@@ -104,10 +113,13 @@ AnimationFrame ActionAnimation::at(double t) const {
   // Items: riding with the tool between a close and its release, sliding during a drag; after
   // the pull or the stack part they stand where it put them.
   const Eigen::Isometry3d tool_now = toolPose(motion_.robot(), q);
-  const auto between = [&](std::size_t from, std::size_t to) { return from != kNone && k > from && (to == kNone || k <= to); };
+  const auto between = [&](std::size_t from, std::size_t to) {
+    return from != kNone && k > from && (to == kNone || k <= to);
+  };
   const auto carried = [&](const PlacedItem& at_close, std::size_t close) {
     PlacedItem item = at_close;
-    item.pose = tool_now * toolPose(motion_.robot(), plan_.steps[close].end).inverse() * at_close.pose;
+    item.pose =
+        tool_now * toolPose(motion_.robot(), plan_.steps[close].end).inverse() * at_close.pose;
     return item;
   };
   const bool first_part_done = (place_ != kNone && k > place_) || (drag_ != kNone && k > drag_);
@@ -122,7 +134,8 @@ AnimationFrame ActionAnimation::at(double t) const {
     } else if (drag_ != kNone && k == drag_ && contains(pulled_, item.id)) {
       PlacedItem sliding = item;
       const double s = std::clamp(local / std::max(step.duration, 1e-9), 0.0, 1.0);
-      sliding.pose.translation() += Eigen::Vector3d(s * pull_displacement_.x, s * pull_displacement_.y, 0.0);
+      sliding.pose.translation() +=
+          Eigen::Vector3d(s * pull_displacement_.x, s * pull_displacement_.y, 0.0);
       frame.items.push_back(std::move(sliding));
     } else {
       frame.items.push_back(item);

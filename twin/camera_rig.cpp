@@ -7,11 +7,13 @@ namespace busboy {
 CameraRig::CameraRig(const CameraRigOptions& o, const CellParameters& cell) {
   UrdfRobot robot = loadCellRobot(o.arm, o.urdf, o.mesh_paths);
   const CellMotion motion(robot.model, cell);
-  scene_ = std::make_unique<CellScene>(std::move(robot), cell, resourceDirectory() / "meshes" / "tableware");
+  scene_ = std::make_unique<CellScene>(std::move(robot), cell,
+                                       resourceDirectory() / "meshes" / "tableware");
   scene_->setArm(motion.home(), cell.gripper.max_opening);
   scene_->setUtensilShapeSeed(o.utensil_shape_seed);
   camera_ = std::make_unique<SimulatedCamera>(o.intrinsics.value_or(CameraIntrinsics{}),
-                                              o.camera_to_table.value_or(overheadCameraPose(cell)), CameraNoise{o.noise});
+                                              o.camera_to_table.value_or(overheadCameraPose(cell)),
+                                              CameraNoise{o.noise});
   camera_->setArtifacts(o.artifacts);
 }
 
@@ -22,7 +24,8 @@ RgbdFrame CameraRig::shoot(const TableState& truth, Rng& rng) {
   return camera_->capture(*scene_, rng);
 }
 
-RgbdFrame CameraRig::shootWithDecal(const TableState& truth, osg::ref_ptr<osg::Node> decal, Rng& rng) {
+RgbdFrame CameraRig::shootWithDecal(const TableState& truth, osg::ref_ptr<osg::Node> decal,
+                                    Rng& rng) {
   scene_->setTableDecal(std::move(decal));
   RgbdFrame frame = shoot(truth, rng);
   scene_->setTableDecal(nullptr);

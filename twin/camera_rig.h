@@ -18,22 +18,25 @@
 namespace busboy {
 
 struct CameraRigOptions {
-  std::filesystem::path urdf;                     // empty: the project's cell for `arm`
+  std::filesystem::path urdf;  // empty: the project's cell for `arm`
   std::string arm = "ur5";
   std::vector<std::filesystem::path> mesh_paths;  // searched before the project's resources
   bool noise = true;                              // the D455's depth and colour noise
   D455Artifacts artifacts{};                      // active stereo's artefacts (off by default)
-  std::uint64_t utensil_shape_seed = 0;           // 0: plain utensils; else shapes per item (utensil_shapes.h)
+  std::uint64_t utensil_shape_seed =
+      0;  // 0: plain utensils; else shapes per item (utensil_shapes.h)
   // Where the camera is and how it sees (a cell file's); unset: the D455's factory intrinsics
   // and the design's overhead pose at the cell's camera height.
   std::optional<CameraIntrinsics> intrinsics;
-  std::optional<Eigen::Isometry3d> camera_to_table;  // the colour camera's optical frame in the table frame
+  std::optional<Eigen::Isometry3d>
+      camera_to_table;  // the colour camera's optical frame in the table frame
 };
 
 class CameraRig {
  public:
   // Throws what loading the URDF or the meshes, or making the GL context, throws.
-  explicit CameraRig(const CameraRigOptions& options = {}, const CellParameters& cell = defaultCell());
+  explicit CameraRig(const CameraRigOptions& options = {},
+                     const CellParameters& cell = defaultCell());
   CameraRig(const CameraRig&) = delete;
   CameraRig& operator=(const CameraRig&) = delete;
   CameraRig(CameraRig&&) = delete;

@@ -52,8 +52,12 @@ Eigen::Isometry3d fromOsg(const osg::Matrixd& matrix) {
   return Eigen::Isometry3d(m);
 }
 
-CellScene::CellScene(UrdfRobot robot, const CellParameters& cell, const std::filesystem::path& tableware_dir)
-    : robot_(std::move(robot)), cell_(cell), root_(new osg::Group), tableware_(new osg::Group),
+CellScene::CellScene(UrdfRobot robot, const CellParameters& cell,
+                     const std::filesystem::path& tableware_dir)
+    : robot_(std::move(robot)),
+      cell_(cell),
+      root_(new osg::Group),
+      tableware_(new osg::Group),
       overlays_(new osg::Group) {
   osg::ref_ptr<osg::LightModel> light_model = new osg::LightModel;
   light_model->setTwoSided(true);
@@ -71,19 +75,22 @@ CellScene::CellScene(UrdfRobot robot, const CellParameters& cell, const std::fil
     auto& link = links_[visual.link];
     if (!link) throw TwinError("visual of '" + visual.link + "', a link outside the joint tree");
     osg::ref_ptr<osg::MatrixTransform> offset = new osg::MatrixTransform(
-        osg::Matrixd::scale(visual.scale.x(), visual.scale.y(), visual.scale.z()) * toOsg(visual.origin));
+        osg::Matrixd::scale(visual.scale.x(), visual.scale.y(), visual.scale.z()) *
+        toOsg(visual.origin));
     if (visual.scale != Eigen::Vector3d::Ones()) {
       offset->getOrCreateStateSet()->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
     }
     offset->addChild(meshes_.load(visual.mesh));
-    setColour(*offset, osg::Vec4(static_cast<float>(visual.rgba[0]), static_cast<float>(visual.rgba[1]),
-                                 static_cast<float>(visual.rgba[2]), static_cast<float>(visual.rgba[3])));
+    setColour(*offset,
+              osg::Vec4(static_cast<float>(visual.rgba[0]), static_cast<float>(visual.rgba[1]),
+                        static_cast<float>(visual.rgba[2]), static_cast<float>(visual.rgba[3])));
     link->addChild(offset);
   }
   for (const DishModel model : allDishModels(cell_.tableware)) {
     const DishDimensions& dish = dishDimensions(model, cell_.tableware);
     osg::ref_ptr<osg::Group> coloured = new osg::Group;
-    coloured->addChild(meshes_.loadText(dishMeshName(dish), dishObj(dish, cell_.tableware.floor_thickness), "obj"));
+    coloured->addChild(meshes_.loadText(dishMeshName(dish),
+                                        dishObj(dish, cell_.tableware.floor_thickness), "obj"));
     setColour(*coloured, kTablewareColours.at(std::string(toString(model.kind))));
     coloured->setNodeMask(kCellMask);
     tableware_meshes_[dishMeshName(dish)] = coloured;
@@ -121,7 +128,8 @@ void CellScene::setArm(const JointVector& q, double gripper_width) {
   values["right_finger_joint"] = half;
   const auto poses = linkPoses(robot_, values);
   for (auto& [name, transform] : links_) {
-    if (const auto it = poses.find(name); it != poses.end()) transform->setMatrix(toOsg(it->second));
+    if (const auto it = poses.find(name); it != poses.end())
+      transform->setMatrix(toOsg(it->second));
   }
 }
 
@@ -133,7 +141,8 @@ std::vector<PlacedItem> placeItems(const TableState& state, const TablewareDimen
       const Item& item = stack.items[level];
       PlacedItem placed{item.id, meshName(item, dims), Eigen::Isometry3d::Identity()};
       placed.pose.translation() = Eigen::Vector3d(item.x, item.y, z[level]);
-      placed.pose.linear() = Eigen::AngleAxisd(item.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      placed.pose.linear() =
+          Eigen::AngleAxisd(item.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       items.push_back(std::move(placed));
     }
   }
@@ -147,13 +156,17 @@ void CellScene::setItems(const std::vector<PlacedItem>& items) {
   tableware_->removeChildren(0, tableware_->getNumChildren());
   for (const PlacedItem& item : items_) {
     const bool utensil = item.mesh == "fork" || item.mesh == "spoon";
-    const UtensilShape shape = utensil ? utensilShape(item.mesh, item.id, utensil_shape_seed_) : UtensilShape{item.mesh};
+    const UtensilShape shape =
+        utensil ? utensilShape(item.mesh, item.id, utensil_shape_seed_) : UtensilShape{item.mesh};
     const auto mesh = tableware_meshes_.find(shape.mesh);
-    if (mesh == tableware_meshes_.end()) throw TwinError("no tableware mesh '" + shape.mesh + "' for '" + item.id + "'");
+    if (mesh == tableware_meshes_.end())
+      throw TwinError("no tableware mesh '" + shape.mesh + "' for '" + item.id + "'");
     // A utensil's length is its mesh stretched along its axis (x).
     const double stretch = utensil ? shape.length / kUtensilMeshLength : 1.0;
-    osg::ref_ptr<osg::MatrixTransform> placed = new osg::MatrixTransform(osg::Matrixd::scale(stretch, 1.0, 1.0) * toOsg(item.pose));
-    if (stretch != 1.0) placed->getOrCreateStateSet()->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
+    osg::ref_ptr<osg::MatrixTransform> placed =
+        new osg::MatrixTransform(osg::Matrixd::scale(stretch, 1.0, 1.0) * toOsg(item.pose));
+    if (stretch != 1.0)
+      placed->getOrCreateStateSet()->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
     placed->setName(item.id);
     placed->addChild(mesh->second);
     if (std::find(highlighted_.begin(), highlighted_.end(), item.id) != highlighted_.end()) {
@@ -161,7 +174,8 @@ void CellScene::setItems(const std::vector<PlacedItem>& items) {
       osg::ref_ptr<osg::Material> glow = new osg::Material;
       glow->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(0.95f, 0.75f, 0.10f, 1.0f));
       glow->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(0.35f, 0.25f, 0.0f, 1.0f));
-      placed->getOrCreateStateSet()->setAttributeAndModes(glow, osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+      placed->getOrCreateStateSet()->setAttributeAndModes(
+          glow, osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
     }
     tableware_->addChild(placed);
   }

@@ -41,7 +41,8 @@ class CellScene {
   // tableware_dir holds the utensils' meshes, fork.obj, spoon.obj and their other shapes
   // (twin/utensil_shapes.h; TwinError when one is missing); cups and bowls are made from the
   // cell's tableware catalogue (twin/dish_mesh.h).
-  CellScene(UrdfRobot robot, const CellParameters& cell, const std::filesystem::path& tableware_dir);
+  CellScene(UrdfRobot robot, const CellParameters& cell,
+            const std::filesystem::path& tableware_dir);
   CellScene(const CellScene&) = delete;
   CellScene& operator=(const CellScene&) = delete;
   CellScene(CellScene&&) = delete;

@@ -21,6 +21,7 @@ inline constexpr double kBoardLift = 0.0005;
 // board.board_to_table. pixels_per_square sets the texture's resolution; a power of two keeps
 // every mipmap level aligned with the squares. For CellScene::setTableDecal. Throws what
 // renderCharucoBoard throws.
-osg::ref_ptr<osg::Node> makeCharucoBoardNode(const CharucoBoardSpec& board, int pixels_per_square = 256);
+osg::ref_ptr<osg::Node> makeCharucoBoardNode(const CharucoBoardSpec& board,
+                                             int pixels_per_square = 256);
 
 }  // namespace busboy

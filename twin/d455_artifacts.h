@@ -33,19 +33,19 @@ struct D455Artifacts {
   double colour_offset_x = -0.059;  // the colour camera's position along x (about; per unit)
   // Disparity: the D4 ASIC's subpixel step (px); noise RMS comes from CameraNoise.
   double subpixel_step = 1.0 / 32.0;
-  bool occlusion = true;           // no reading where the right imager is blocked
-  bool align_to_colour = true;     // depth mapped into the colour camera (leaves its own holes)
+  bool occlusion = true;        // no reading where the right imager is blocked
+  bool align_to_colour = true;  // depth mapped into the colour camera (leaves its own holes)
   // Flying pixels: a pixel whose 4-neighbour lies this much farther or nearer is on an edge, and
   // with this probability reads a blend of the two depths (uniform in between).
-  double edge_jump = 0.01;         // m
+  double edge_jump = 0.01;  // m
   double flying_rate = 0.5;
   // Dropouts, each a share of the surface's pixels, in square blobs of blob_size pixels.
-  double metal_dropout = 0.35;     // shiny metal: the utensils
-  double dark_dropout = 0.05;      // dark surfaces (luminance below dark_level, 0..1)
+  double metal_dropout = 0.35;  // shiny metal: the utensils
+  double dark_dropout = 0.05;   // dark surfaces (luminance below dark_level, 0..1)
   double dark_level = 0.3;
-  double steep_start = 1.22;       // rad between surface normal and view ray: dropouts begin (70 deg)
-  double steep_full = 1.48;        // rad: no reading at all (85 deg)
-  int blob_size = 4;               // px
+  double steep_start = 1.22;  // rad between surface normal and view ray: dropouts begin (70 deg)
+  double steep_full = 1.48;   // rad: no reading at all (85 deg)
+  int blob_size = 4;          // px
   // Metal narrower than this (px, in any direction) gives no reading: a fork's tines.
   int thin_width = 3;
 };
@@ -58,9 +58,9 @@ void switchOff(D455Artifacts& artifacts, std::string_view name);
 
 // The artefacts applied to one rendered view. All images are width * height, row 0 at the top.
 struct StereoViews {
-  CameraIntrinsics intrinsics;            // of both the depth and the colour images
-  std::vector<float> depth_z;             // m along the left imager's z, 0 where nothing
-  std::vector<std::uint8_t> metal;        // 1 where the left imager sees metal
+  CameraIntrinsics intrinsics;      // of both the depth and the colour images
+  std::vector<float> depth_z;       // m along the left imager's z, 0 where nothing
+  std::vector<std::uint8_t> metal;  // 1 where the left imager sees metal
   const std::vector<std::uint8_t>* colour = nullptr;  // RGB of the colour camera
 };
 

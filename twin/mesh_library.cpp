@@ -13,7 +13,8 @@ namespace busboy {
 namespace {
 
 constexpr unsigned kPostProcessing = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
-                                     aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
+                                     aiProcess_JoinIdenticalVertices |
+                                     aiProcess_PreTransformVertices;
 
 void configure(Assimp::Importer& importer) {
   // Smooth only across gentle bends: a box's edges keep their faces' own normals.
@@ -25,7 +26,8 @@ void configure(Assimp::Importer& importer) {
 }
 
 // The scene's triangles as OSG geometry; `name` says where they came from in messages.
-osg::ref_ptr<osg::Geode> toGeode(const aiScene* scene, const Assimp::Importer& importer, const std::string& name) {
+osg::ref_ptr<osg::Geode> toGeode(const aiScene* scene, const Assimp::Importer& importer,
+                                 const std::string& name) {
   if (!scene || !scene->mRootNode) {
     throw TwinError(name + ": cannot read the mesh: " + importer.GetErrorString());
   }
@@ -37,7 +39,8 @@ osg::ref_ptr<osg::Geode> toGeode(const aiScene* scene, const Assimp::Importer& i
     osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       vertices->push_back({mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z});
-      if (mesh->mNormals) normals->push_back({mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z});
+      if (mesh->mNormals)
+        normals->push_back({mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z});
     }
     osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -59,20 +62,24 @@ osg::ref_ptr<osg::Geode> toGeode(const aiScene* scene, const Assimp::Importer& i
 
 osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
   if (const auto it = cache_.find(file); it != cache_.end()) return it->second;
-  if (!std::filesystem::is_regular_file(file)) throw TwinError(file.string() + ": mesh file not found");
+  if (!std::filesystem::is_regular_file(file))
+    throw TwinError(file.string() + ": mesh file not found");
   Assimp::Importer importer;
   configure(importer);
-  osg::ref_ptr<osg::Geode> geode = toGeode(importer.ReadFile(file.string(), kPostProcessing), importer, file.string());
+  osg::ref_ptr<osg::Geode> geode =
+      toGeode(importer.ReadFile(file.string(), kPostProcessing), importer, file.string());
   cache_[file] = geode;
   return geode;
 }
 
-osg::ref_ptr<osg::Geode> MeshLibrary::loadText(const std::string& key, const std::string& text, const char* extension) {
+osg::ref_ptr<osg::Geode> MeshLibrary::loadText(const std::string& key, const std::string& text,
+                                               const char* extension) {
   if (const auto it = made_.find(key); it != made_.end()) return it->second;
   Assimp::Importer importer;
   configure(importer);
   osg::ref_ptr<osg::Geode> geode =
-      toGeode(importer.ReadFileFromMemory(text.data(), text.size(), kPostProcessing, extension), importer, key);
+      toGeode(importer.ReadFileFromMemory(text.data(), text.size(), kPostProcessing, extension),
+              importer, key);
   made_[key] = geode;
   return geode;
 }

@@ -25,7 +25,8 @@ class MeshLibrary {
   // A mesh made in memory (`text`, in the format `extension` names, e.g. "obj"), read and smoothed
   // exactly as a file is, and kept under `key`: a second call with the same key returns the first
   // mesh. Throws TwinError naming `key` when the text holds no triangles.
-  osg::ref_ptr<osg::Geode> loadText(const std::string& key, const std::string& text, const char* extension);
+  osg::ref_ptr<osg::Geode> loadText(const std::string& key, const std::string& text,
+                                    const char* extension);
 
  private:
   std::map<std::filesystem::path, osg::ref_ptr<osg::Geode>> cache_;

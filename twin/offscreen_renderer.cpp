@@ -8,14 +8,18 @@ namespace busboy {
 namespace {
 // Checked before the context is made, so a bad size is reported as such on any machine.
 int positiveSize(int n) {
-  if (n <= 0) throw TwinError("renderer: the image size must be positive, got " + std::to_string(n));
+  if (n <= 0)
+    throw TwinError("renderer: the image size must be positive, got " + std::to_string(n));
   return n;
 }
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(int width, int height)
-    : width_(positiveSize(width)), height_(positiveSize(height)), viewer_(new osgViewer::Viewer),
-      color_(new osg::Image), depth_(new osg::Image) {
+    : width_(positiveSize(width)),
+      height_(positiveSize(height)),
+      viewer_(new osgViewer::Viewer),
+      color_(new osg::Image),
+      depth_(new osg::Image) {
   gl_.makeCurrent();
   viewer_->setUpViewerAsEmbeddedInWindow(0, 0, width, height);
   viewer_->setThreadingModel(osgViewer::ViewerBase::SingleThreaded);
@@ -41,8 +45,8 @@ OffscreenRenderer::~OffscreenRenderer() {
   viewer_ = nullptr;
 }
 
-RenderedImage OffscreenRenderer::render(osg::Node* scene, const osg::Matrixd& view, const osg::Matrixd& projection,
-                                        unsigned cull_mask) {
+RenderedImage OffscreenRenderer::render(osg::Node* scene, const osg::Matrixd& view,
+                                        const osg::Matrixd& projection, unsigned cull_mask) {
   gl_.makeCurrent();
   if (viewer_->getSceneData() != scene) viewer_->setSceneData(scene);
   osg::Camera* camera = viewer_->getCamera();
@@ -59,7 +63,8 @@ RenderedImage OffscreenRenderer::render(osg::Node* scene, const osg::Matrixd& vi
   for (int r = 0; r < height_; ++r) {
     // OpenGL's rows start at the bottom; images start at the top.
     const int src = height_ - 1 - r;
-    std::memcpy(out.color.data() + static_cast<std::size_t>(r) * row_bytes, color_->data(0, src), row_bytes);
+    std::memcpy(out.color.data() + static_cast<std::size_t>(r) * row_bytes, color_->data(0, src),
+                row_bytes);
     const auto* d = reinterpret_cast<const float*>(depth_->data(0, src));
     std::copy(d, d + width_, out.depth.begin() + static_cast<std::ptrdiff_t>(r) * width_);
   }

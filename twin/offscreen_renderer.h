@@ -19,7 +19,7 @@ struct RenderedImage {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> color;  // RGB, row 0 at the top
-  std::vector<float> depth;         // window depth in [0, 1], 1 where nothing was drawn; row 0 at the top
+  std::vector<float> depth;  // window depth in [0, 1], 1 where nothing was drawn; row 0 at the top
 };
 
 class OffscreenRenderer {

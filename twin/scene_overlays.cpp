@@ -20,8 +20,10 @@ void translucent(osg::Node& node, const osg::Vec4& rgba) {
   material->setAmbient(osg::Material::FRONT_AND_BACK, rgba * 0.5f);
   material->setAlpha(osg::Material::FRONT_AND_BACK, rgba.a());
   state->setAttributeAndModes(material, osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
-  state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), osg::StateAttribute::ON);
-  state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false), osg::StateAttribute::ON);
+  state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
+                              osg::StateAttribute::ON);
+  state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false),
+                              osg::StateAttribute::ON);
   state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
 }
 
@@ -32,8 +34,10 @@ osg::Quat fromZ(const osg::Vec3& direction) {
 }
 
 osg::ref_ptr<osg::Node> arrow(const Vec3& from, const Vec3& to) {
-  const osg::Vec3 a(static_cast<float>(from.x), static_cast<float>(from.y), static_cast<float>(from.z + 0.02));
-  const osg::Vec3 b(static_cast<float>(to.x), static_cast<float>(to.y), static_cast<float>(to.z + 0.02));
+  const osg::Vec3 a(static_cast<float>(from.x), static_cast<float>(from.y),
+                    static_cast<float>(from.z + 0.02));
+  const osg::Vec3 b(static_cast<float>(to.x), static_cast<float>(to.y),
+                    static_cast<float>(to.z + 0.02));
   osg::Vec3 d = b - a;
   const float length = d.length();
   d.normalize();
@@ -51,8 +55,9 @@ osg::ref_ptr<osg::Node> arrow(const Vec3& from, const Vec3& to) {
 
 osg::ref_ptr<osg::Node> dropMarker(const Vec3& at) {
   osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-  geode->addDrawable(new osg::ShapeDrawable(
-      new osg::Cylinder(osg::Vec3(static_cast<float>(at.x), static_cast<float>(at.y), static_cast<float>(at.z)), 0.03f, 0.004f)));
+  geode->addDrawable(new osg::ShapeDrawable(new osg::Cylinder(
+      osg::Vec3(static_cast<float>(at.x), static_cast<float>(at.y), static_cast<float>(at.z)),
+      0.03f, 0.004f)));
   translucent(*geode, osg::Vec4(0.1f, 0.8f, 0.3f, 0.6f));
   return geode;
 }
@@ -92,8 +97,10 @@ void CellScene::showPlan(const Action& action) {
 void CellScene::addPlan(const Action& action) {
   const Eigen::Isometry3d tool_to_flange = robot_.model.flangeToTool().inverse();
   const auto ghost_at = [&](const GraspPose& g) {
-    const Eigen::Isometry3d tool = topDownToolPose(Eigen::Vector3d(g.point.x, g.point.y, g.point.z), g.theta);
-    osg::ref_ptr<osg::MatrixTransform> placed = new osg::MatrixTransform(toOsg(tool * tool_to_flange));
+    const Eigen::Isometry3d tool =
+        topDownToolPose(Eigen::Vector3d(g.point.x, g.point.y, g.point.z), g.theta);
+    osg::ref_ptr<osg::MatrixTransform> placed =
+        new osg::MatrixTransform(toOsg(tool * tool_to_flange));
     placed->addChild(ghost_gripper_);
     overlays_->addChild(placed);
   };

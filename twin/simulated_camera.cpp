@@ -12,8 +12,9 @@ osg::Matrixd opticalViewMatrix(const Eigen::Isometry3d& camera_to_table) {
   return toOsg(eye.inverse());
 }
 
-SimulatedCamera::SimulatedCamera(const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& camera_to_table,
-                                 CameraNoise noise, double near_m, double far_m)
+SimulatedCamera::SimulatedCamera(const CameraIntrinsics& intrinsics,
+                                 const Eigen::Isometry3d& camera_to_table, CameraNoise noise,
+                                 double near_m, double far_m)
     : intrinsics_(intrinsics),
       camera_to_table_(camera_to_table),
       noise_(noise),
@@ -28,18 +29,24 @@ SimulatedCamera::SimulatedCamera(const CameraIntrinsics& intrinsics, const Eigen
 RenderedImage SimulatedCamera::renderRaw(const CellScene& scene) {
   const CameraIntrinsics& k = intrinsics_;
   return renderer_.render(scene.root(), opticalViewMatrix(camera_to_table_),
-                          pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_), kCellMask);
+                          pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_),
+                          kCellMask);
 }
 
 RgbdFrame SimulatedCamera::captureThroughStereo(const CellScene& scene, Rng& rng) {
   const CameraIntrinsics& k = intrinsics_;
-  const osg::Matrixd projection = pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_);
+  const osg::Matrixd projection =
+      pinholeProjection(k.width, k.height, k.fx, k.fy, k.cx, k.cy, near_, far_);
   // The left imager: the colour camera's pose moved back by the colour camera's offset.
   Eigen::Isometry3d left = camera_to_table_;
-  if (artifacts_.align_to_colour) left = camera_to_table_ * Eigen::Translation3d(-artifacts_.colour_offset_x, 0.0, 0.0);
-  RenderedImage colour = renderer_.render(scene.root(), opticalViewMatrix(camera_to_table_), projection, kCellMask);
-  const RenderedImage depth = renderer_.render(scene.root(), opticalViewMatrix(left), projection, kCellMask);
-  const RenderedImage metal = renderer_.render(scene.root(), opticalViewMatrix(left), projection, kMetalMask);
+  if (artifacts_.align_to_colour)
+    left = camera_to_table_ * Eigen::Translation3d(-artifacts_.colour_offset_x, 0.0, 0.0);
+  RenderedImage colour =
+      renderer_.render(scene.root(), opticalViewMatrix(camera_to_table_), projection, kCellMask);
+  const RenderedImage depth =
+      renderer_.render(scene.root(), opticalViewMatrix(left), projection, kCellMask);
+  const RenderedImage metal =
+      renderer_.render(scene.root(), opticalViewMatrix(left), projection, kMetalMask);
   StereoViews views;
   views.intrinsics = k;
   views.depth_z.resize(depth.depth.size());
@@ -49,10 +56,12 @@ RgbdFrame SimulatedCamera::captureThroughStereo(const CellScene& scene, Rng& rng
     const double z = linearDepth(depth.depth[i], near_, far_);
     views.depth_z[i] = static_cast<float>(z);
     // Metal where the metal alone is drawn at the depth the whole scene shows.
-    views.metal[i] = metal.depth[i] < 1.0f && std::abs(linearDepth(metal.depth[i], near_, far_) - z) < 0.002;
+    views.metal[i] =
+        metal.depth[i] < 1.0f && std::abs(linearDepth(metal.depth[i], near_, far_) - z) < 0.002;
   }
   views.colour = &colour.color;
-  const double disparity_sigma = noise_.enabled ? noise_.depth_noise_factor * artifacts_.baseline : 0.0;
+  const double disparity_sigma =
+      noise_.enabled ? noise_.depth_noise_factor * artifacts_.baseline : 0.0;
   RgbdFrame frame;
   frame.intrinsics = k;
   frame.camera_to_table = camera_to_table_;
@@ -70,7 +79,8 @@ void SimulatedCamera::addColourNoise(RgbdFrame& frame, Rng& rng) const {
   const std::size_t stride = 2 * rng.below(normals_.size() / 2) + 1;
   for (std::uint8_t& c : frame.color) {
     at = (at + stride) & mask;
-    c = static_cast<std::uint8_t>(std::clamp(c + normals_[at] * noise_.colour_sigma + 0.5, 0.0, 255.0));
+    c = static_cast<std::uint8_t>(
+        std::clamp(c + normals_[at] * noise_.colour_sigma + 0.5, 0.0, 255.0));
   }
 }
 
@@ -105,7 +115,8 @@ RgbdFrame SimulatedCamera::capture(const CellScene& scene, Rng& rng) {
   }
   if (noisy && noise_.colour_sigma > 0.0) {
     for (std::uint8_t& c : frame.color) {
-      c = static_cast<std::uint8_t>(std::clamp(c + next_normal() * noise_.colour_sigma + 0.5, 0.0, 255.0));
+      c = static_cast<std::uint8_t>(
+          std::clamp(c + next_normal() * noise_.colour_sigma + 0.5, 0.0, 255.0));
     }
   }
   frame.captured_at = std::chrono::steady_clock::now();

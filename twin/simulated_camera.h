@@ -10,8 +10,8 @@
 #include <Eigen/Geometry>
 
 #include "cell_scene.h"
-#include "d455_artifacts.h"
 #include "common/rng.h"
+#include "d455_artifacts.h"
 #include "offscreen_renderer.h"
 #include "perception/rgbd_frame.h"
 

@@ -10,9 +10,11 @@ DeviceResult TwinCamera::capture(RgbdFrame& frame, std::chrono::milliseconds tim
   {
     const std::lock_guard lock(mutex_);
     if (fault_ == DeviceStatus::Timeout) {
-      return DeviceResult::failed(fault_, "no frame within " + std::to_string(timeout.count()) + " ms");
+      return DeviceResult::failed(fault_,
+                                  "no frame within " + std::to_string(timeout.count()) + " ms");
     }
-    if (fault_ != DeviceStatus::Ok) return DeviceResult::failed(fault_, "the camera is in " + std::string(toString(fault_)));
+    if (fault_ != DeviceStatus::Ok)
+      return DeviceResult::failed(fault_, "the camera is in " + std::string(toString(fault_)));
   }
   try {
     frame = camera_.capture(scene_, rng_);
@@ -44,7 +46,8 @@ void TwinCamera::injectFault(DeviceStatus status) {
 }
 
 void TwinCamera::corruptNextFrames(int frames) {
-  BUSBOY_CHECK(frames >= 0, "TwinCamera::corruptNextFrames: the count must not be negative, got " + std::to_string(frames));
+  BUSBOY_CHECK(frames >= 0, "TwinCamera::corruptNextFrames: the count must not be negative, got " +
+                                std::to_string(frames));
   const std::lock_guard lock(mutex_);
   corrupt_frames_ = frames;
 }

@@ -13,7 +13,8 @@ namespace busboy {
 class TwinCamera final : public Camera {
  public:
   // The scene and the camera must outlive the device; `seed` seeds its noise.
-  TwinCamera(CellScene& scene, SimulatedCamera& camera, std::uint64_t seed) : scene_(scene), camera_(camera), rng_(seed) {}
+  TwinCamera(CellScene& scene, SimulatedCamera& camera, std::uint64_t seed)
+      : scene_(scene), camera_(camera), rng_(seed) {}
 
   // What the camera will see from now on.
   void setTruth(const TableState& truth);

@@ -30,14 +30,18 @@ struct TwinCellOptions {
 
 // One simulated cell on `scene` whose decisions come from what `rig`'s camera sees, its noise
 // seeded from mixSeed(seed, "observer"). The rig and the simulator must outlive the cell.
-std::unique_ptr<SimulatedCell> perceivingTwinCell(CameraRig& rig, std::shared_ptr<const CellMotion> motion,
+std::unique_ptr<SimulatedCell> perceivingTwinCell(CameraRig& rig,
+                                                  std::shared_ptr<const CellMotion> motion,
                                                   const KinematicTimeModel::Parameters& overheads,
                                                   const TableState& scene, std::uint64_t seed,
-                                                  const OutcomeSimulator& simulator, const TwinCellOptions& options = {});
+                                                  const OutcomeSimulator& simulator,
+                                                  const TwinCellOptions& options = {});
 
 // One cell per episode; each worker thread makes its camera rig (a GL context) on its first
 // episode and keeps it. The camera's noise of an episode is seeded from mixSeed(seed, "observer").
-CellFactory perceivingTwinCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads,
-                                const CameraRigOptions& rig = {}, const CellParameters& cell = defaultCell());
+CellFactory perceivingTwinCells(std::shared_ptr<const CellMotion> motion,
+                                const KinematicTimeModel::Parameters& overheads,
+                                const CameraRigOptions& rig = {},
+                                const CellParameters& cell = defaultCell());
 
 }  // namespace busboy

@@ -17,7 +17,8 @@ UtensilShape utensilShape(std::string_view mesh, std::string_view id, std::uint6
 }
 
 const std::vector<std::string>& utensilMeshNames() {
-  static const std::vector<std::string> names{"fork", "spoon", "fork_flat", "spoon_flat", "fork_neck", "spoon_neck"};
+  static const std::vector<std::string> names{"fork",       "spoon",     "fork_flat",
+                                              "spoon_flat", "fork_neck", "spoon_neck"};
   return names;
 }
 

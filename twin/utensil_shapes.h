@@ -12,7 +12,8 @@
 namespace busboy {
 
 struct UtensilShape {
-  std::string mesh;     // "fork", "fork_flat", "fork_neck", "spoon", ...: resources/meshes/tableware/<mesh>.obj
+  std::string mesh;      // "fork", "fork_flat", "fork_neck", "spoon", ...:
+                         // resources/meshes/tableware/<mesh>.obj
   double length = 0.17;  // m along the axis; the meshes are drawn 0.17 m long
 };
 

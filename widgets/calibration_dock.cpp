@@ -39,7 +39,9 @@ enum class Verdict { None, Accepted, Refused };
 
 void showVerdict(QLabel* label, const std::string& text, Verdict verdict) {
   label->setText(QString::fromStdString(text));
-  const char* colour = verdict == Verdict::Accepted ? "color: #1b7f2a;" : verdict == Verdict::Refused ? "color: #b3261e;" : "";
+  const char* colour = verdict == Verdict::Accepted  ? "color: #1b7f2a;"
+                       : verdict == Verdict::Refused ? "color: #b3261e;"
+                                                     : "";
   label->setStyleSheet(colour);
 }
 
@@ -64,10 +66,13 @@ CalibrationDock::CalibrationDock(RunEngine& engine, QWidget* parent)
   activity_ = textLabel(content);
   layout->addWidget(activity_);
 
-  layout->addWidget(heading(content, tr("1. Camera: lay the ChArUco board on the cleared table, then take a frame of it.")));
+  layout->addWidget(heading(
+      content,
+      tr("1. Camera: lay the ChArUco board on the cleared table, then take a frame of it.")));
   board_button_ = new QPushButton(tr("Take board frame"), content);
   board_button_->setObjectName("takeBoardFrameButton");
-  board_button_->setToolTip(tr("One frame of the board through the station's camera; the camera's pose from it"));
+  board_button_->setToolTip(
+      tr("One frame of the board through the station's camera; the camera's pose from it"));
   layout->addWidget(board_button_, 0, Qt::AlignLeft);
   board_image_ = new QLabel(content);
   board_image_->setObjectName("boardImage");
@@ -87,7 +92,9 @@ CalibrationDock::CalibrationDock(RunEngine& engine, QWidget* parent)
   camera_row->addLayout(camera_text, 1);
   layout->addLayout(camera_row);
 
-  layout->addWidget(heading(content, tr("2. Robot base: touch the tool centre point to each marked point in turn and record it.")));
+  layout->addWidget(heading(
+      content,
+      tr("2. Robot base: touch the tool centre point to each marked point in turn and record it.")));
   points_box_ = new QWidget(content);
   layout->addWidget(points_box_);
   base_status_ = textLabel(content);
@@ -97,7 +104,8 @@ CalibrationDock::CalibrationDock(RunEngine& engine, QWidget* parent)
   layout->addWidget(base_status_);
   layout->addWidget(base_pose_);
 
-  layout->addWidget(heading(content, tr("3. Save the accepted results into a cell file (busboy --cell).")));
+  layout->addWidget(
+      heading(content, tr("3. Save the accepted results into a cell file (busboy --cell).")));
   save_summary_ = textLabel(content);
   layout->addWidget(save_summary_);
   save_button_ = new QPushButton(tr("Save to cell file..."), content);
@@ -118,16 +126,21 @@ CalibrationDock::CalibrationDock(RunEngine& engine, QWidget* parent)
 
   connect(board_button_, &QPushButton::clicked, this, [this] { takeBoardFrame(); });
   connect(save_button_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save to cell file"), "cell.json", tr("Cell files (*.json)"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save to cell file"), "cell.json",
+                                                      tr("Cell files (*.json)"));
     if (!path.isEmpty()) saveTo(path);
   });
-  connect(&engine_, &RunEngine::stationUsed, this, [this] { collect(); }, Qt::QueuedConnection);
+  connect(
+      &engine_, &RunEngine::stationUsed, this, [this] { collect(); }, Qt::QueuedConnection);
   // The station is the run's while one goes on: the buttons wait for its end.
   for (auto signal : {&RunEngine::runStarted, &RunEngine::runEnded, &RunEngine::startFailed}) {
-    connect(&engine_, signal, this, [this] {
-      if (!calibration_ && !busy() && !engine_.runGoing()) askSetup();  // refused during a run
-      showState();
-    }, Qt::QueuedConnection);
+    connect(
+        &engine_, signal, this,
+        [this] {
+          if (!calibration_ && !busy() && !engine_.runGoing()) askSetup();  // refused during a run
+          showState();
+        },
+        Qt::QueuedConnection);
   }
   askSetup();
   showState();
@@ -145,16 +158,17 @@ void CalibrationDock::askSetup() {
 CalibrationDock::~CalibrationDock() = default;
 
 void CalibrationDock::ask(std::function<void(Station&)> task) {
-  const Result<void> asked = engine_.useStation([mailbox = mailbox_, task = std::move(task)](Station& station) {
-    try {
-      task(station);
-    } catch (const std::exception& e) {
-      const std::lock_guard lock(mailbox->mutex);
-      mailbox->errors.emplace_back(e.what());
-    }
-    const std::lock_guard lock(mailbox->mutex);
-    ++mailbox->done;
-  });
+  const Result<void> asked =
+      engine_.useStation([mailbox = mailbox_, task = std::move(task)](Station& station) {
+        try {
+          task(station);
+        } catch (const std::exception& e) {
+          const std::lock_guard lock(mailbox->mutex);
+          mailbox->errors.emplace_back(e.what());
+        }
+        const std::lock_guard lock(mailbox->mutex);
+        ++mailbox->done;
+      });
   if (!asked) {
     note_ = QString::fromStdString(asked.reason);
     showState();
@@ -166,10 +180,13 @@ void CalibrationDock::ask(std::function<void(Station&)> task) {
 
 void CalibrationDock::takeBoardFrame() {
   if (!calibration_) return;
-  ask([mailbox = mailbox_, board = calibration_->board(), options = calibration_->cameraOptions()](Station& station) {
+  ask([mailbox = mailbox_, board = calibration_->board(),
+       options = calibration_->cameraOptions()](Station& station) {
     const Result<RgbdFrame> frame = station.boardFrame();
     Result<CameraCalibration> result = calibrateFromFrame(frame, board, options);
-    QImage image = frame ? colourImage(*frame).scaledToWidth(kBoardImageWidth, Qt::SmoothTransformation) : QImage();
+    QImage image =
+        frame ? colourImage(*frame).scaledToWidth(kBoardImageWidth, Qt::SmoothTransformation)
+              : QImage();
     const std::lock_guard lock(mailbox->mutex);
     mailbox->camera = std::move(result);
     mailbox->board_image = std::move(image);
@@ -177,7 +194,9 @@ void CalibrationDock::takeBoardFrame() {
 }
 
 void CalibrationDock::recordPoint(int index) {
-  if (!calibration_ || index < 0 || static_cast<std::size_t>(index) >= calibration_->points().size()) return;
+  if (!calibration_ || index < 0 ||
+      static_cast<std::size_t>(index) >= calibration_->points().size())
+    return;
   const auto i = static_cast<std::size_t>(index);
   ask([mailbox = mailbox_, i, point = calibration_->points()[i].in_table](Station& station) {
     Result<Eigen::Vector3d> tcp = station.touchPoint(point);
@@ -189,9 +208,10 @@ void CalibrationDock::recordPoint(int index) {
 bool CalibrationDock::saveTo(const QString& path) {
   if (!calibration_) return false;
   const Result<void> saved = calibration_->save(path.toStdString());
-  const std::string text = saved ? "Saved to " + path.toStdString() + "; start busboy with --cell " + path.toStdString() +
-                                       " to run on it"
-                                 : "Not saved: " + saved.reason;
+  const std::string text = saved
+                               ? "Saved to " + path.toStdString() + "; start busboy with --cell " +
+                                     path.toStdString() + " to run on it"
+                               : "Not saved: " + saved.reason;
   showVerdict(save_status_, text, saved ? Verdict::Accepted : Verdict::Refused);
   log(saved ? LogLevel::Info : LogLevel::Error, "calibration: " + text);
   return saved.ok();
@@ -222,7 +242,9 @@ void CalibrationDock::collect() {
     }
     for (auto& [i, tcp] : taken.points) calibration_->recordPoint(i, std::move(tcp));
   }
-  note_ = taken.errors.empty() ? QString() : QString::fromStdString("The station failed: " + taken.errors.back());
+  note_ = taken.errors.empty()
+              ? QString()
+              : QString::fromStdString("The station failed: " + taken.errors.back());
   showState();
   emit updated();
 }
@@ -234,7 +256,8 @@ void CalibrationDock::buildPointRows() {
   for (std::size_t i = 0; i < calibration_->points().size(); ++i) {
     auto* button = new QPushButton(tr("Record point %1").arg(i + 1), points_box_);
     button->setObjectName(QString("recordPointButton%1").arg(i + 1));
-    button->setToolTip(tr("The TCP rests on this point: read its position in the robot's base frame"));
+    button->setToolTip(
+        tr("The TCP rests on this point: read its position in the robot's base frame"));
     QLabel* label = textLabel(points_box_);
     QLabel* status = textLabel(points_box_);
     grid->addWidget(button, static_cast<int>(2 * i), 0, Qt::AlignTop);
@@ -255,7 +278,8 @@ void CalibrationDock::showState() {
   board_button_->setEnabled(ready);
   for (QPushButton* b : point_buttons_) b->setEnabled(ready);
   if (busy()) {
-    activity_->setText(calibration_ ? tr("The station is working...") : tr("Asking the station for its cell..."));
+    activity_->setText(calibration_ ? tr("The station is working...")
+                                    : tr("Asking the station for its cell..."));
   } else if (running) {
     activity_->setText(tr("A run is going on: calibrate between runs."));
   } else {
@@ -267,16 +291,21 @@ void CalibrationDock::showState() {
     return;
   }
   const CellCalibration& c = *calibration_;
-  const Verdict camera = !c.camera() ? Verdict::None : c.cameraAccepted() ? Verdict::Accepted : Verdict::Refused;
+  const Verdict camera = !c.camera()          ? Verdict::None
+                         : c.cameraAccepted() ? Verdict::Accepted
+                                              : Verdict::Refused;
   showVerdict(camera_status_, "Camera: " + c.cameraStatus(), camera);
   camera_pose_->setText(QString::fromStdString(c.cameraPose()));
   camera_pose_->setVisible(c.cameraAccepted());
   const std::vector<PointRow> rows = c.pointRows();
   for (std::size_t i = 0; i < rows.size() && i < point_labels_.size(); ++i) {
     point_labels_[i]->setText(QString::fromStdString(rows[i].label));
-    showVerdict(point_status_[i], rows[i].status, rows[i].refused ? Verdict::Refused : Verdict::None);
+    showVerdict(point_status_[i], rows[i].status,
+                rows[i].refused ? Verdict::Refused : Verdict::None);
   }
-  const Verdict base = !c.fit() ? Verdict::None : c.baseAccepted() ? Verdict::Accepted : Verdict::Refused;
+  const Verdict base = !c.fit()           ? Verdict::None
+                       : c.baseAccepted() ? Verdict::Accepted
+                                          : Verdict::Refused;
   showVerdict(base_status_, "Base: " + c.baseStatus(), base);
   base_pose_->setText(QString::fromStdString(c.basePose()));
   base_pose_->setVisible(c.baseAccepted());

@@ -40,14 +40,20 @@ class CalibrationDock : public QWidget {
   const CellCalibration* calibration() const { return calibration_ ? &*calibration_ : nullptr; }
   bool busy() const { return pending_ > 0; }
   QPushButton* boardButton() const { return board_button_; }
-  QPushButton* pointButton(int index) const { return point_buttons_.at(static_cast<std::size_t>(index)); }
+  QPushButton* pointButton(int index) const {
+    return point_buttons_.at(static_cast<std::size_t>(index));
+  }
   QPushButton* saveButton() const { return save_button_; }
-  bool showsBoardImage() const { return board_image_->isVisibleTo(this) && !board_image_->pixmap(Qt::ReturnByValue).isNull(); }
+  bool showsBoardImage() const {
+    return board_image_->isVisibleTo(this) && !board_image_->pixmap(Qt::ReturnByValue).isNull();
+  }
   QString activityText() const { return activity_->text(); }
   QString cameraStatusText() const { return camera_status_->text(); }
   QString cameraPoseText() const { return camera_pose_->text(); }
   QString baseStatusText() const { return base_status_->text(); }
-  QString pointStatusText(int index) const { return point_status_.at(static_cast<std::size_t>(index))->text(); }
+  QString pointStatusText(int index) const {
+    return point_status_.at(static_cast<std::size_t>(index))->text();
+  }
   QString saveStatusText() const { return save_status_->text(); }
 
  signals:

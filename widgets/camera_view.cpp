@@ -20,7 +20,8 @@ namespace busboy {
 CameraCanvas::CameraCanvas(QWidget* parent) : QWidget(parent) {
   setMouseTracking(true);
   setMinimumSize(240, 160);
-  setToolTip(tr("Wheel: zoom; drag: pan; double click: fit. Hover an item for its id, kind, position and confidence."));
+  setToolTip(tr(
+      "Wheel: zoom; drag: pan; double click: fit. Hover an item for its id, kind, position and confidence."));
 }
 
 void CameraCanvas::setImage(QImage image) {
@@ -50,8 +51,11 @@ void CameraCanvas::applyFit() {
   pan_ = QPointF();
   if (!fit_rect_.isEmpty() && !image_.isNull()) {
     const double s = scale();
-    zoom_ = std::clamp(std::min(width() / (s * fit_rect_.width()), height() / (s * fit_rect_.height())), 1.0, 16.0);
-    const QPointF centre = toWidget(Eigen::Vector2d(fit_rect_.center().x(), fit_rect_.center().y()));
+    zoom_ =
+        std::clamp(std::min(width() / (s * fit_rect_.width()), height() / (s * fit_rect_.height())),
+                   1.0, 16.0);
+    const QPointF centre =
+        toWidget(Eigen::Vector2d(fit_rect_.center().x(), fit_rect_.center().y()));
     pan_ = QPointF(0.5 * width(), 0.5 * height()) - centre;
   }
   update();
@@ -61,18 +65,21 @@ void CameraCanvas::resizeEvent(QResizeEvent*) { applyFit(); }
 
 double CameraCanvas::scale() const {
   if (image_.isNull()) return 1.0;
-  return zoom_ * std::min(static_cast<double>(width()) / image_.width(), static_cast<double>(height()) / image_.height());
+  return zoom_ * std::min(static_cast<double>(width()) / image_.width(),
+                          static_cast<double>(height()) / image_.height());
 }
 
 QPointF CameraCanvas::toWidget(const Eigen::Vector2d& p) const {
   const double s = scale();
-  const QPointF origin(0.5 * (width() - s * image_.width()), 0.5 * (height() - s * image_.height()));
+  const QPointF origin(0.5 * (width() - s * image_.width()),
+                       0.5 * (height() - s * image_.height()));
   return origin + pan_ + QPointF((p.x() + 0.5) * s, (p.y() + 0.5) * s);
 }
 
 QPointF CameraCanvas::toImage(const QPointF& w) const {
   const double s = scale();
-  const QPointF origin(0.5 * (width() - s * image_.width()), 0.5 * (height() - s * image_.height()));
+  const QPointF origin(0.5 * (width() - s * image_.width()),
+                       0.5 * (height() - s * image_.height()));
   const QPointF q = (w - origin - pan_) / s;
   return q - QPointF(0.5, 0.5);
 }
@@ -109,7 +116,9 @@ void CameraCanvas::paintEvent(QPaintEvent*) {
     const double r = shape.radius * (shape.type == OverlayShape::Type::Circle ? s : 1.0);
     switch (shape.type) {
       case OverlayShape::Type::Circle: painter.drawEllipse(pts[0], r, r); break;
-      case OverlayShape::Type::Polygon: painter.drawPolygon(pts.data(), static_cast<int>(pts.size())); break;
+      case OverlayShape::Type::Polygon:
+        painter.drawPolygon(pts.data(), static_cast<int>(pts.size()));
+        break;
       case OverlayShape::Type::Line: painter.drawLine(pts[0], pts[1]); break;
       case OverlayShape::Type::Arrow: {
         painter.drawLine(pts[0], pts[1]);
@@ -129,7 +138,8 @@ void CameraCanvas::paintEvent(QPaintEvent*) {
         painter.drawLine(pts[0] - QPointF(0, r), pts[0] + QPointF(0, r));
         break;
       case OverlayShape::Type::Diamond: {
-        const QPointF d[] = {pts[0] + QPointF(0, -r), pts[0] + QPointF(r, 0), pts[0] + QPointF(0, r), pts[0] + QPointF(-r, 0)};
+        const QPointF d[] = {pts[0] + QPointF(0, -r), pts[0] + QPointF(r, 0),
+                             pts[0] + QPointF(0, r), pts[0] + QPointF(-r, 0)};
         painter.drawPolygon(d, 4);
         break;
       }
@@ -145,7 +155,8 @@ void CameraCanvas::paintEvent(QPaintEvent*) {
     }
   }
   if (!hover_.isEmpty()) {
-    const QRectF box = painter.boundingRect(QRectF(hover_at_ + QPointF(14, 14), QSizeF(400, 40)), Qt::AlignLeft | Qt::TextWordWrap, hover_);
+    const QRectF box = painter.boundingRect(QRectF(hover_at_ + QPointF(14, 14), QSizeF(400, 40)),
+                                            Qt::AlignLeft | Qt::TextWordWrap, hover_);
     painter.setPen(Qt::NoPen);
     painter.setBrush(QColor(0, 0, 0, 190));
     painter.drawRect(box.adjusted(-4, -2, 4, 2));
@@ -192,7 +203,8 @@ QRectF tableInImage(const RgbdFrame& frame, const TableSize& table) {
   QRectF r;
   for (const double sx : {-0.5, 0.5}) {
     for (const double sy : {-0.5, 0.5}) {
-      const auto p = projectToPixel(frame.intrinsics, frame.camera_to_table, Eigen::Vector3d(sx * table.x, sy * table.y, 0.0));
+      const auto p = projectToPixel(frame.intrinsics, frame.camera_to_table,
+                                    Eigen::Vector3d(sx * table.x, sy * table.y, 0.0));
       if (!p) return {};
       const QRectF corner(QPointF(p->x(), p->y()), QSizeF(1, 1));
       r = r.isNull() ? corner : r.united(corner);
@@ -207,7 +219,8 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent), canvas_(new CameraCan
   depth_ = new QToolButton(this);
   depth_->setText(tr("Depth"));
   depth_->setCheckable(true);
-  depth_->setToolTip(tr("Show the depth stream through a colour map (near red, far blue, no reading black) instead of colour"));
+  depth_->setToolTip(tr(
+      "Show the depth stream through a colour map (near red, far blue, no reading black) instead of colour"));
   auto* fit = new QToolButton(this);
   fit->setText(tr("Fit"));
   fit->setToolTip(tr("Fit the whole frame in the view (double click: the same)"));
@@ -235,7 +248,8 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent), canvas_(new CameraCan
   connect(depth_, &QToolButton::toggled, this, [this] { refreshImage(); });
   connect(fit, &QToolButton::clicked, canvas_, &CameraCanvas::fit);
   connect(table, &QToolButton::clicked, this, [this] {
-    if (sighting_ && sighting_->frame) canvas_->fitTo(tableInImage(*sighting_->frame, sighting_->table.table()));
+    if (sighting_ && sighting_->frame)
+      canvas_->fitTo(tableInImage(*sighting_->frame, sighting_->table.table()));
   });
   connect(&age_timer_, &QTimer::timeout, this, [this] { refreshAge(); });
   age_timer_.start(250);
@@ -249,15 +263,23 @@ void CameraView::display(std::shared_ptr<const Sighting> sighting, const Action*
   sighting_ = std::move(sighting);
   if (new_frame) refreshImage();
   // The first frame opens on the table, where everything happens.
-  if (first && sighting_ && sighting_->frame) canvas_->fitTo(tableInImage(*sighting_->frame, sighting_->table.table()));
+  if (first && sighting_ && sighting_->frame)
+    canvas_->fitTo(tableInImage(*sighting_->frame, sighting_->table.table()));
   if (sighting_ && sighting_->frame && sighting_->detection) {
     const TableState* tracked = sighting_->tracked ? &sighting_->tracked->state : nullptr;
-    canvas_->setOverlay(cameraOverlay(*sighting_->frame, *sighting_->detection, tracked, offered, tableware_));
+    canvas_->setOverlay(
+        cameraOverlay(*sighting_->frame, *sighting_->detection, tracked, offered, tableware_));
     const Detection& d = *sighting_->detection;
-    summary_->setText(tr("%1 items detected%2").arg(d.items.size()).arg(d.unexplained.empty() ? QString() : tr(", %1 unexplained").arg(d.unexplained.size())));
+    summary_->setText(tr("%1 items detected%2")
+                          .arg(d.items.size())
+                          .arg(d.unexplained.empty()
+                                   ? QString()
+                                   : tr(", %1 unexplained").arg(d.unexplained.size())));
   } else {
     canvas_->setOverlay({});
-    summary_->setText(sighting_ ? tr("%1 items (no camera: the truth is seen)").arg(sighting_->table.itemCount()) : QString());
+    summary_->setText(
+        sighting_ ? tr("%1 items (no camera: the truth is seen)").arg(sighting_->table.itemCount())
+                  : QString());
   }
   refreshAge();
 }
@@ -267,7 +289,8 @@ void CameraView::refreshImage() {
     canvas_->setImage({});
     return;
   }
-  canvas_->setImage(depth_->isChecked() ? depthImage(*sighting_->frame) : colourImage(*sighting_->frame));
+  canvas_->setImage(depth_->isChecked() ? depthImage(*sighting_->frame)
+                                        : colourImage(*sighting_->frame));
 }
 
 void CameraView::refreshAge() {

@@ -53,9 +53,9 @@ class CameraCanvas : public QWidget {
 
   QImage image_;
   CameraOverlay overlay_;
-  QRectF fit_rect_;  // empty: the whole image
-  double zoom_ = 1.0;   // over the fitted scale
-  QPointF pan_;         // widget px
+  QRectF fit_rect_;    // empty: the whole image
+  double zoom_ = 1.0;  // over the fitted scale
+  QPointF pan_;        // widget px
   std::optional<QPointF> drag_from_;
   QString hover_;
   QPointF hover_at_;

@@ -26,16 +26,22 @@ using namespace QtCharts;
 constexpr double kReachPx = 8.0;  // how near the mouse a point must be to be named
 
 // Colours told apart by most eyes (Okabe and Ito), one per policy in name order.
-const QColor kPolicyColours[] = {QColor(0, 114, 178), QColor(230, 159, 0), QColor(0, 158, 115), QColor(204, 121, 167),
-                                 QColor(86, 180, 233), QColor(213, 94, 0), QColor(120, 120, 120), QColor(240, 228, 66)};
+const QColor kPolicyColours[] = {QColor(0, 114, 178),   QColor(230, 159, 0),  QColor(0, 158, 115),
+                                 QColor(204, 121, 167), QColor(86, 180, 233), QColor(213, 94, 0),
+                                 QColor(120, 120, 120), QColor(240, 228, 66)};
 
 bool isTime(HistoryChartViews::Chart c) {
   return c == HistoryChartViews::Chart::PolicyTime || c == HistoryChartViews::Chart::DaysTime;
 }
-ChartMetric metricOf(HistoryChartViews::Chart c) { return isTime(c) ? ChartMetric::Time : ChartMetric::OpT; }
-std::size_t daysIndex(HistoryChartViews::Chart c) { return c == HistoryChartViews::Chart::DaysTime ? 0 : 1; }
+ChartMetric metricOf(HistoryChartViews::Chart c) {
+  return isTime(c) ? ChartMetric::Time : ChartMetric::OpT;
+}
+std::size_t daysIndex(HistoryChartViews::Chart c) {
+  return c == HistoryChartViews::Chart::DaysTime ? 0 : 1;
+}
 QString figure(ChartMetric m, double v) {
-  return QString::fromStdString(m == ChartMetric::Time ? formatFixed(v, 1) + " s" : formatFixed(v, 2));
+  return QString::fromStdString(m == ChartMetric::Time ? formatFixed(v, 1) + " s"
+                                                       : formatFixed(v, 2));
 }
 
 QString when(std::int64_t ms) {
@@ -62,7 +68,8 @@ void styleAxis(QAbstractAxis* axis, const QFont& font) {
 }
 
 // The chart's x axis as given and its value axis, styled alike and attached; the value axis.
-QValueAxis* attachAxes(QChart* chart, QAbstractAxis* x, HistoryChartViews::Chart which, const QFont& font) {
+QValueAxis* attachAxes(QChart* chart, QAbstractAxis* x, HistoryChartViews::Chart which,
+                       const QFont& font) {
   auto* y = new QValueAxis;
   y->setLabelFormat(isTime(which) ? "%.0f" : "%.1f");
   const QFont labels = smaller(font, 0.85);
@@ -94,9 +101,11 @@ QChartView* chartView(const QString& title, QWidget* parent) {
 
 }  // namespace
 
-HistoryChartViews::HistoryChartViews(QWidget* parent) : QWidget(parent), tabs_(new QTabWidget(this)) {
+HistoryChartViews::HistoryChartViews(QWidget* parent)
+    : QWidget(parent), tabs_(new QTabWidget(this)) {
   const QString titles[] = {tr("Time to clear per policy (s)"), tr("Objects per trip per policy"),
-                            tr("Time to clear over the days (s)"), tr("Objects per trip over the days")};
+                            tr("Time to clear over the days (s)"),
+                            tr("Objects per trip over the days")};
   for (std::size_t i = 0; i < views_.size(); ++i) {
     views_[i] = chartView(titles[i], this);
     views_[i]->viewport()->installEventFilter(this);
@@ -111,10 +120,14 @@ HistoryChartViews::HistoryChartViews(QWidget* parent) : QWidget(parent), tabs_(n
   };
   tabs_->addTab(page(views_[0], views_[1]), tr("Per policy"));
   tabs_->addTab(page(views_[2], views_[3]), tr("Over the days"));
-  tabs_->setTabToolTip(0, tr("Per tier: the box is the mean \u00b1 one standard deviation, the whiskers the fastest and "
-                             "slowest run (lowest and highest OpT), the line the mean"));
-  tabs_->setTabToolTip(1, tr("Every run a dot (past %1 runs of a policy, each slice of time keeps its extremes), "
-                             "each day's mean a line; hover a dot to see its run").arg(2 * kSlices));
+  tabs_->setTabToolTip(
+      0,
+      tr("Per tier: the box is the mean \u00b1 one standard deviation, the whiskers the fastest and "
+         "slowest run (lowest and highest OpT), the line the mean"));
+  tabs_->setTabToolTip(
+      1, tr("Every run a dot (past %1 runs of a policy, each slice of time keeps its extremes), "
+            "each day's mean a line; hover a dot to see its run")
+             .arg(2 * kSlices));
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(tabs_);
@@ -126,7 +139,8 @@ QColor HistoryChartViews::colourOf(const std::string& policy) const {
   return kPolicyColours[i % std::size(kPolicyColours)];
 }
 
-void HistoryChartViews::draw(const HistoryCharts& charts, const std::vector<std::string>& policies) {
+void HistoryChartViews::draw(const HistoryCharts& charts,
+                             const std::vector<std::string>& policies) {
   policies_ = policies;
   days_ = charts.over_days;
   drawPerPolicy(Chart::PolicyTime, charts);
@@ -173,20 +187,22 @@ void HistoryChartViews::drawPerPolicy(Chart which, const HistoryCharts& charts) 
     chart->addSeries(series);
     series->attachAxis(x);
     series->attachAxis(y);
-    connect(series, &QBoxPlotSeries::hovered, this, [this, series, spreads, metric, policy](bool on, QBoxSet* set) {
-      const int i = series->boxSets().indexOf(set);
-      if (!on || i < 0 || !spreads[static_cast<std::size_t>(i)]) {
-        emit hovered({});
-        return;
-      }
-      const Spread& s = *spreads[static_cast<std::size_t>(i)];
-      const QString text = tr("%1 on %2: mean %3, sd %4, min %5, max %6, %7 runs")
-                               .arg(QString::fromStdString(policy), set->label(), figure(metric, s.mean),
-                                    figure(metric, s.stddev), figure(metric, s.min), figure(metric, s.max))
-                               .arg(s.count);
-      QToolTip::showText(QCursor::pos(), text);
-      emit hovered(text);
-    });
+    connect(series, &QBoxPlotSeries::hovered, this,
+            [this, series, spreads, metric, policy](bool on, QBoxSet* set) {
+              const int i = series->boxSets().indexOf(set);
+              if (!on || i < 0 || !spreads[static_cast<std::size_t>(i)]) {
+                emit hovered({});
+                return;
+              }
+              const Spread& s = *spreads[static_cast<std::size_t>(i)];
+              const QString text =
+                  tr("%1 on %2: mean %3, sd %4, min %5, max %6, %7 runs")
+                      .arg(QString::fromStdString(policy), set->label(), figure(metric, s.mean),
+                           figure(metric, s.stddev), figure(metric, s.min), figure(metric, s.max))
+                      .arg(s.count);
+              QToolTip::showText(QCursor::pos(), text);
+              emit hovered(text);
+            });
   }
   y->setRange(0.0, top > 0.0 ? top * 1.1 : 1.0);
   y->applyNiceNumbers();
@@ -236,7 +252,8 @@ void HistoryChartViews::drawOverDays(Chart which, const HistoryCharts& charts) {
     means->setPointsVisible(true);
     QVector<QPointF> line;
     for (const DayMean& m : d.days) {
-      line.append(QPointF(static_cast<double>(m.noon_ms), metric == ChartMetric::Time ? m.time_s : m.opt));
+      line.append(
+          QPointF(static_cast<double>(m.noon_ms), metric == ChartMetric::Time ? m.time_s : m.opt));
     }
     means->replace(line);
     for (QLineSeries* s : {dot_series, means}) {
@@ -275,12 +292,16 @@ QString HistoryChartViews::describeAt(Chart which, const QPoint& pos) const {
   if (chart->series().isEmpty()) return {};
   const QPointF at = chart->mapFromScene(view(which)->mapToScene(pos));
   const QRectF area = chart->plotArea();
-  if (!area.adjusted(-kReachPx, -kReachPx, kReachPx, kReachPx).contains(at) || area.width() <= 0 || area.height() <= 0) return {};
+  if (!area.adjusted(-kReachPx, -kReachPx, kReachPx, kReachPx).contains(at) || area.width() <= 0 ||
+      area.height() <= 0)
+    return {};
   const QPointF value = chart->mapToValue(at, chart->series().first());
   const auto* x = qobject_cast<const QDateTimeAxis*>(chart->axes(Qt::Horizontal).value(0));
   const auto* y = qobject_cast<const QValueAxis*>(chart->axes(Qt::Vertical).value(0));
   if (!x || !y) return {};
-  const double ms_per_px = static_cast<double>(x->max().toMSecsSinceEpoch() - x->min().toMSecsSinceEpoch()) / area.width();
+  const double ms_per_px =
+      static_cast<double>(x->max().toMSecsSinceEpoch() - x->min().toMSecsSinceEpoch()) /
+      area.width();
   const double value_per_px = (y->max() - y->min()) / area.height();
   const ChartMetric metric = metricOf(which);
   const auto distance = [&](double x_ms, double v) {
@@ -291,7 +312,8 @@ QString HistoryChartViews::describeAt(Chart which, const QPoint& pos) const {
   double best_px = kReachPx;
   for (const Drawn& d : drawn_[daysIndex(which)]) {
     const PolicyDays& days = days_[d.policy];
-    const auto i = nearestPoint(days.runs, d.points, metric, value.x(), value.y(), ms_per_px, value_per_px, best_px);
+    const auto i = nearestPoint(days.runs, d.points, metric, value.x(), value.y(), ms_per_px,
+                                value_per_px, best_px);
     if (!i) continue;
     best = &days.runs[*i];
     best_policy = &days;
@@ -300,15 +322,16 @@ QString HistoryChartViews::describeAt(Chart which, const QPoint& pos) const {
   if (best) {
     return tr("run %1: %2, started %3, time %4, OpT %5")
         .arg(best->run)
-        .arg(QString::fromStdString(best_policy->policy), when(best->started_ms), figure(ChartMetric::Time, best->time_s),
-             figure(ChartMetric::OpT, best->opt));
+        .arg(QString::fromStdString(best_policy->policy), when(best->started_ms),
+             figure(ChartMetric::Time, best->time_s), figure(ChartMetric::OpT, best->opt));
   }
   for (const PolicyDays& days : days_) {
     for (const DayMean& m : days.days) {
       const double v = metric == ChartMetric::Time ? m.time_s : m.opt;
       if (distance(static_cast<double>(m.noon_ms), v) <= kReachPx) {
         return tr("%1 on %2: mean %3 over %4 runs")
-            .arg(QString::fromStdString(days.policy), QString::fromStdString(isoDay(m.day)), figure(metric, v))
+            .arg(QString::fromStdString(days.policy), QString::fromStdString(isoDay(m.day)),
+                 figure(metric, v))
             .arg(m.count);
       }
     }
@@ -324,8 +347,9 @@ std::optional<QPoint> HistoryChartViews::dotPosition(Chart which, std::int64_t r
     for (const std::size_t i : d.points) {
       const RunPoint& r = days_[d.policy].runs[i];
       if (r.run != run) continue;
-      const QPointF in_chart =
-          chart->mapToPosition(QPointF(static_cast<double>(r.started_ms), valueOf(r, metricOf(which))), chart->series().first());
+      const QPointF in_chart = chart->mapToPosition(
+          QPointF(static_cast<double>(r.started_ms), valueOf(r, metricOf(which))),
+          chart->series().first());
       return view(which)->mapFromScene(chart->mapToScene(in_chart));
     }
   }

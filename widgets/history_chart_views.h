@@ -55,7 +55,7 @@ class HistoryChartViews : public QWidget {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
-  struct Drawn {  // one policy's dots as drawn in one over-the-days chart
+  struct Drawn {                      // one policy's dots as drawn in one over-the-days chart
     std::size_t policy = 0;           // index into days_
     std::vector<std::size_t> points;  // indices into days_[policy].runs
   };

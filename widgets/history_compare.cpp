@@ -30,8 +30,9 @@ QString seconds(double s) { return QString::fromStdString(formatFixed(s, 1) + " 
 
 CompareTimelines::CompareTimelines(QWidget* parent) : QWidget(parent) {
   setMinimumHeight(kAxisHeight + 2 * kLaneHeight);
-  setToolTip(tr("Each run's actions on one time scale: green succeeded, amber failed or closed empty, grey skipped, "
-                "red stopped"));
+  setToolTip(tr(
+      "Each run's actions on one time scale: green succeeded, amber failed or closed empty, grey skipped, "
+      "red stopped"));
 }
 
 void CompareTimelines::setComparison(const RunComparison& comparison) {
@@ -42,18 +43,23 @@ void CompareTimelines::setComparison(const RunComparison& comparison) {
 }
 
 QSize CompareTimelines::sizeHint() const {
-  return {700, kAxisHeight + kLaneHeight * static_cast<int>(std::max<std::size_t>(2, comparison_.runs.size())) + 4};
+  return {700,
+          kAxisHeight +
+              kLaneHeight * static_cast<int>(std::max<std::size_t>(2, comparison_.runs.size())) +
+              4};
 }
 
 QRectF CompareTimelines::laneOf(std::size_t run) const {
-  return QRectF(kLabelWidth, kAxisHeight + kLaneHeight * static_cast<double>(run), width() - kLabelWidth - 8, kLaneHeight);
+  return QRectF(kLabelWidth, kAxisHeight + kLaneHeight * static_cast<double>(run),
+                width() - kLabelWidth - 8, kLaneHeight);
 }
 
 QRectF CompareTimelines::barOf(std::size_t run, const TimelineAction& a) const {
   const QRectF lane = laneOf(run);
   const double scale = comparison_.longest_s > 0.0 ? lane.width() / comparison_.longest_s : 0.0;
   // A skip takes no time; it is drawn as a thin mark so it can be seen and hovered.
-  return QRectF(lane.left() + a.started_s * scale, lane.top() + 3, std::max(2.0, a.measured_s * scale - 1.0), lane.height() - 6);
+  return QRectF(lane.left() + a.started_s * scale, lane.top() + 3,
+                std::max(2.0, a.measured_s * scale - 1.0), lane.height() - 6);
 }
 
 void CompareTimelines::paintEvent(QPaintEvent*) {
@@ -68,14 +74,15 @@ void CompareTimelines::paintEvent(QPaintEvent*) {
     if (t % 2 == 0) {
       // The labels stay inside the widget: the last one ends at the axis' end.
       const double left = std::min(x - 30.0, width() - 62.0);
-      painter.drawText(QRectF(left, 0, 60, kAxisHeight - 4), Qt::AlignCenter, seconds(comparison_.longest_s * t / 10.0));
+      painter.drawText(QRectF(left, 0, 60, kAxisHeight - 4), Qt::AlignCenter,
+                       seconds(comparison_.longest_s * t / 10.0));
     }
   }
   for (std::size_t r = 0; r < comparison_.runs.size(); ++r) {
     const QRectF lane = laneOf(r);
     painter.setPen(palette().color(QPalette::Text));
-    painter.drawText(QRectF(4, lane.top(), kLabelWidth - 8, lane.height()), Qt::AlignVCenter | Qt::AlignLeft,
-                     tr("run %1").arg(comparison_.runs[r]));
+    painter.drawText(QRectF(4, lane.top(), kLabelWidth - 8, lane.height()),
+                     Qt::AlignVCenter | Qt::AlignLeft, tr("run %1").arg(comparison_.runs[r]));
     painter.fillRect(lane, palette().alternateBase());
     for (const TimelineAction& a : comparison_.timelines[r]) {
       const QRectF bar = barOf(r, a);
@@ -95,8 +102,8 @@ QString CompareTimelines::describeAt(const QPoint& pos) const {
       return tr("run %1, #%2 %3 at %4 for %5: %6\n%7")
           .arg(comparison_.runs[r])
           .arg(a.row + 1)
-          .arg(QString::fromStdString(a.kind), seconds(a.started_s), seconds(a.measured_s), QString::fromStdString(a.outcome),
-               QString::fromStdString(a.action));
+          .arg(QString::fromStdString(a.kind), seconds(a.started_s), seconds(a.measured_s),
+               QString::fromStdString(a.outcome), QString::fromStdString(a.action));
     }
   }
   return {};
@@ -117,7 +124,10 @@ bool CompareTimelines::event(QEvent* event) {
 }
 
 HistoryCompareDialog::HistoryCompareDialog(RunComparison comparison, QWidget* parent)
-    : QDialog(parent), comparison_(std::move(comparison)), metrics_(new QTableWidget(this)), timelines_(new CompareTimelines(this)) {
+    : QDialog(parent),
+      comparison_(std::move(comparison)),
+      metrics_(new QTableWidget(this)),
+      timelines_(new CompareTimelines(this)) {
   setWindowTitle(tr("Compare %1 runs").arg(comparison_.runs.size()));
   setObjectName("historyCompareDialog");
   const int runs = static_cast<int>(comparison_.runs.size());
@@ -126,14 +136,18 @@ HistoryCompareDialog::HistoryCompareDialog(RunComparison comparison, QWidget* pa
 
   metrics_->setColumnCount(runs);
   metrics_->setHorizontalHeaderLabels(headers);
-  metrics_->setRowCount(static_cast<int>(comparison_.metrics.size() + comparison_.primitives.size()));
+  metrics_->setRowCount(
+      static_cast<int>(comparison_.metrics.size() + comparison_.primitives.size()));
   metrics_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   metrics_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   QStringList rows;
   int row = 0;
   for (const ComparisonRow& m : comparison_.metrics) {
     rows << QString::fromStdString(m.name);
-    for (int c = 0; c < runs; ++c) metrics_->setItem(row, c, new QTableWidgetItem(QString::fromStdString(m.values[static_cast<std::size_t>(c)])));
+    for (int c = 0; c < runs; ++c)
+      metrics_->setItem(
+          row, c,
+          new QTableWidgetItem(QString::fromStdString(m.values[static_cast<std::size_t>(c)])));
     ++row;
   }
   for (const CountRow& p : comparison_.primitives) {
@@ -152,14 +166,20 @@ HistoryCompareDialog::HistoryCompareDialog(RunComparison comparison, QWidget* pa
   auto* columns = new QHBoxLayout(per_run);
   columns->setContentsMargins(0, 0, 0, 0);
   for (int c = 0; c < runs; ++c) {
-    const std::vector<TimelineAction>& timeline = comparison_.timelines[static_cast<std::size_t>(c)];
-    QTableWidget* t = readOnlyTable({tr("#"), tr("Start"), tr("Took"), tr("Kind"), tr("Outcome"), tr("Decided")},
-                                    tr("Run %1's actions in order").arg(comparison_.runs[static_cast<std::size_t>(c)]), per_run);
+    const std::vector<TimelineAction>& timeline =
+        comparison_.timelines[static_cast<std::size_t>(c)];
+    QTableWidget* t = readOnlyTable(
+        {tr("#"), tr("Start"), tr("Took"), tr("Kind"), tr("Outcome"), tr("Decided")},
+        tr("Run %1's actions in order").arg(comparison_.runs[static_cast<std::size_t>(c)]),
+        per_run);
     t->setRowCount(static_cast<int>(timeline.size()));
     for (int i = 0; i < static_cast<int>(timeline.size()); ++i) {
       const TimelineAction& a = timeline[static_cast<std::size_t>(i)];
-      const QStringList cells = {QString::number(a.row + 1), seconds(a.started_s), seconds(a.measured_s),
-                                 QString::fromStdString(a.kind), QString::fromStdString(a.outcome),
+      const QStringList cells = {QString::number(a.row + 1),
+                                 seconds(a.started_s),
+                                 seconds(a.measured_s),
+                                 QString::fromStdString(a.kind),
+                                 QString::fromStdString(a.outcome),
                                  QString::fromStdString(a.decided_by)};
       for (int k = 0; k < cells.size(); ++k) t->setItem(i, k, new QTableWidgetItem(cells[k]));
       t->item(i, 4)->setForeground(outcomeColour(a.outcome));

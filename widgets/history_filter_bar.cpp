@@ -56,10 +56,12 @@ HistoryFilterBar::HistoryFilterBar(QWidget* parent)
   // Each control may shrink below its size hint (its text clipped): the dock shares the
   // bottom of the window and must not set the window's minimum width.
   const int narrow = fontMetrics().horizontalAdvance("0000");
-  for (QWidget* w : std::initializer_list<QWidget*>{policy_, tier_, scene_, cell_, status_, source_, from_, to_}) {
+  for (QWidget* w : std::initializer_list<QWidget*>{policy_, tier_, scene_, cell_, status_, source_,
+                                                    from_, to_}) {
     w->setMinimumWidth(narrow);
   }
-  scene_->setToolTip(tr("Only runs whose table label contains this text (\"seed 3\", \"kitchen\"), ignoring case"));
+  scene_->setToolTip(tr(
+      "Only runs whose table label contains this text (\"seed 3\", \"kitchen\"), ignoring case"));
   cell_->setToolTip(tr("Runs on the simulated cell, or on a robot"));
   status_->setToolTip(tr("Only runs that ended so (or are still running)"));
   source_->setToolTip(tr("Runs of the console (live) or of busboy-eval (batch)"));
@@ -73,9 +75,12 @@ HistoryFilterBar::HistoryFilterBar(QWidget* parent)
 
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(0, 0, 0, 0);
-  for (QWidget* w : {static_cast<QWidget*>(policy_), static_cast<QWidget*>(tier_)}) row->addWidget(w);
+  for (QWidget* w : {static_cast<QWidget*>(policy_), static_cast<QWidget*>(tier_)})
+    row->addWidget(w);
   row->addWidget(scene_, 1);
-  for (QWidget* w : {static_cast<QWidget*>(cell_), static_cast<QWidget*>(status_), static_cast<QWidget*>(source_)}) row->addWidget(w);
+  for (QWidget* w : {static_cast<QWidget*>(cell_), static_cast<QWidget*>(status_),
+                     static_cast<QWidget*>(source_)})
+    row->addWidget(w);
   row->addWidget(new QLabel(tr("from"), this));
   row->addWidget(from_);
   row->addWidget(new QLabel(tr("to"), this));
@@ -87,13 +92,16 @@ HistoryFilterBar::HistoryFilterBar(QWidget* parent)
   connect(&typing_, &QTimer::timeout, this, [this] { emitUnlessQuiet(); });
   connect(scene_, &QLineEdit::textChanged, this, [this] { typing_.start(); });
   for (QComboBox* box : {policy_, tier_, cell_, status_, source_}) {
-    connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { emitUnlessQuiet(); });
+    connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this] { emitUnlessQuiet(); });
   }
-  for (QDateEdit* e : {from_, to_}) connect(e, &QDateEdit::dateChanged, this, [this] { emitUnlessQuiet(); });
+  for (QDateEdit* e : {from_, to_})
+    connect(e, &QDateEdit::dateChanged, this, [this] { emitUnlessQuiet(); });
   connect(clear_, &QToolButton::clicked, this, [this] { clear(); });
 }
 
-void HistoryFilterBar::refill(QComboBox* box, const QString& any, const QList<QPair<QString, QVariant>>& items) {
+void HistoryFilterBar::refill(QComboBox* box, const QString& any,
+                              const QList<QPair<QString, QVariant>>& items) {
   const QSignalBlocker block(box);
   const QVariant chosen = box->currentData();
   box->clear();
@@ -105,18 +113,23 @@ void HistoryFilterBar::refill(QComboBox* box, const QString& any, const QList<QP
 void HistoryFilterBar::setChoices(const FilterChoices& choices) {
   const HistoryFilter before = filter();
   QList<QPair<QString, QVariant>> items;
-  for (const std::string& p : choices.policies) items.append({QString::fromStdString(p), QString::fromStdString(p)});
+  for (const std::string& p : choices.policies)
+    items.append({QString::fromStdString(p), QString::fromStdString(p)});
   refill(policy_, tr("any policy"), items);
   items.clear();
   for (const int t : choices.tiers) {
-    items.append({QString::fromStdString(t == kNoTier ? std::string("no tier (scene file)") : tierGroup(t)), t});
+    items.append(
+        {QString::fromStdString(t == kNoTier ? std::string("no tier (scene file)") : tierGroup(t)),
+         t});
   }
   refill(tier_, tr("any table"), items);
   items.clear();
-  for (const std::string& s : choices.statuses) items.append({QString::fromStdString(s), QString::fromStdString(s)});
+  for (const std::string& s : choices.statuses)
+    items.append({QString::fromStdString(s), QString::fromStdString(s)});
   refill(status_, tr("any status"), items);
   items.clear();
-  for (const std::string& s : choices.sources) items.append({QString::fromStdString(s), QString::fromStdString(s)});
+  for (const std::string& s : choices.sources)
+    items.append({QString::fromStdString(s), QString::fromStdString(s)});
   refill(source_, tr("live and batch"), items);
   if (filter() != before) emit changed();  // a chosen value no longer offered fell back to "any"
 }
@@ -136,7 +149,9 @@ HistoryFilter HistoryFilterBar::filter() const {
 
 void HistoryFilterBar::setFilter(const HistoryFilter& f) {
   quiet_ = true;
-  const auto text = [](const std::optional<std::string>& s) { return s ? QVariant(QString::fromStdString(*s)) : QVariant(); };
+  const auto text = [](const std::optional<std::string>& s) {
+    return s ? QVariant(QString::fromStdString(*s)) : QVariant();
+  };
   choose(policy_, text(f.policy));
   choose(tier_, f.tier ? QVariant(*f.tier) : QVariant());
   scene_->setText(QString::fromStdString(f.scene));

@@ -50,10 +50,13 @@ HistoryPanel::HistoryPanel(QWidget* parent)
   table_->horizontalHeader()->setStretchLastSection(true);
   const int digit = table_->fontMetrics().horizontalAdvance('0');
   const int widths[kHistoryColumnCount] = {7, 20, 12, 7, 18, 10, 7, 10, 9, 6, 6, 7, 8, 8};
-  for (std::size_t c = 0; c < kHistoryColumnCount; ++c) table_->setColumnWidth(static_cast<int>(c), widths[c] * digit);
-  table_->horizontalHeader()->setSortIndicator(static_cast<int>(HistoryColumn::Id), Qt::DescendingOrder);
+  for (std::size_t c = 0; c < kHistoryColumnCount; ++c)
+    table_->setColumnWidth(static_cast<int>(c), widths[c] * digit);
+  table_->horizontalHeader()->setSortIndicator(static_cast<int>(HistoryColumn::Id),
+                                               Qt::DescendingOrder);
   table_->setSortingEnabled(true);
-  table_->setToolTip(tr("Every run of the run log; click a header to sort, select runs to compare, export or delete"));
+  table_->setToolTip(tr(
+      "Every run of the run log; click a header to sort, select runs to compare, export or delete"));
   status_->setObjectName("historyStatus");
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   status_->setMinimumWidth(1);  // a long hover text is clipped, never widens the dock
@@ -65,13 +68,19 @@ HistoryPanel::HistoryPanel(QWidget* parent)
     buttons_.push_back(b);
     return b;
   };
-  QPushButton* refresh = make(tr("Refresh"), "historyRefresh", tr("Read the run log again (busboy-eval may have added runs)"));
-  QPushButton* compare = make(tr("Compare"), "historyCompare", tr("The selected runs side by side (2 to %1)").arg(kMostCompared));
-  QPushButton* replay = make(tr("Replay"), "historyReplay", tr("Step through the selected run as it was recorded"));
-  QPushButton* report = make(tr("Report..."), "historyReport",
-                             tr("The selected run, or the shown runs, as an HTML and a PDF report"));
-  QPushButton* csv = make(tr("Export CSV..."), "historyExport", tr("Write the shown runs (the filter's) to a CSV file"));
-  QPushButton* remove = make(tr("Delete..."), "historyDelete", tr("Delete the selected runs with their actions, events and frames"));
+  QPushButton* refresh = make(tr("Refresh"), "historyRefresh",
+                              tr("Read the run log again (busboy-eval may have added runs)"));
+  QPushButton* compare = make(tr("Compare"), "historyCompare",
+                              tr("The selected runs side by side (2 to %1)").arg(kMostCompared));
+  QPushButton* replay =
+      make(tr("Replay"), "historyReplay", tr("Step through the selected run as it was recorded"));
+  QPushButton* report =
+      make(tr("Report..."), "historyReport",
+           tr("The selected run, or the shown runs, as an HTML and a PDF report"));
+  QPushButton* csv = make(tr("Export CSV..."), "historyExport",
+                          tr("Write the shown runs (the filter's) to a CSV file"));
+  QPushButton* remove = make(tr("Delete..."), "historyDelete",
+                             tr("Delete the selected runs with their actions, events and frames"));
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(table_);
@@ -90,17 +99,23 @@ HistoryPanel::HistoryPanel(QWidget* parent)
   layout->addLayout(buttons);
 
   dialogs_.confirm = [this](const QString& question) {
-    return QMessageBox::question(this, tr("Delete runs"), question, QMessageBox::Yes | QMessageBox::Cancel,
+    return QMessageBox::question(this, tr("Delete runs"), question,
+                                 QMessageBox::Yes | QMessageBox::Cancel,
                                  QMessageBox::Cancel) == QMessageBox::Yes;
   };
   dialogs_.save_file = [this] {
-    return QFileDialog::getSaveFileName(this, tr("Export the shown runs"), "runs.csv", tr("CSV files (*.csv)"));
+    return QFileDialog::getSaveFileName(this, tr("Export the shown runs"), "runs.csv",
+                                        tr("CSV files (*.csv)"));
   };
-  dialogs_.warn = [this](const QString& message) { QMessageBox::warning(this, tr("History"), message); };
+  dialogs_.warn = [this](const QString& message) {
+    QMessageBox::warning(this, tr("History"), message);
+  };
 
   connect(filters_, &HistoryFilterBar::changed, this, [this] { applyFilter(); });
-  connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] { updateButtons(); });
-  connect(table_, &QTableView::doubleClicked, this, [this](const QModelIndex& i) { emit replayRequested(model_->runId(i.row())); });
+  connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+          [this] { updateButtons(); });
+  connect(table_, &QTableView::doubleClicked, this,
+          [this](const QModelIndex& i) { emit replayRequested(model_->runId(i.row())); });
   connect(charts_, &HistoryChartViews::hovered, this, [this](const QString& text) {
     if (text.isEmpty()) {
       showCounts();
@@ -108,7 +123,8 @@ HistoryPanel::HistoryPanel(QWidget* parent)
       status_->setText(text);
     }
   });
-  connect(&watcher_, &QFutureWatcher<Loaded>::finished, this, [this] { showLoaded(watcher_.result()); });
+  connect(&watcher_, &QFutureWatcher<Loaded>::finished, this,
+          [this] { showLoaded(watcher_.result()); });
   connect(refresh, &QPushButton::clicked, this, [this] { reload(); });
   connect(compare, &QPushButton::clicked, this, [this] { compareSelected(); });
   connect(replay, &QPushButton::clicked, this, [this] {
@@ -176,7 +192,8 @@ void HistoryPanel::reload() {
 void HistoryPanel::showLoaded(Loaded loaded) {
   loading_ = false;
   load_error_ = QString::fromStdString(loaded.error);
-  if (loaded.missing) load_error_ = tr("No runs yet in %1.").arg(QString::fromStdString(database_.string()));
+  if (loaded.missing)
+    load_error_ = tr("No runs yet in %1.").arg(QString::fromStdString(database_.string()));
   if (loaded.error.empty()) {
     const std::vector<std::int64_t> selected = selectedRuns();
     model_->resetWith([&] { browser_.setRuns(std::move(loaded.runs)); });
@@ -215,7 +232,8 @@ void HistoryPanel::selectRuns(const std::vector<std::int64_t>& ids) {
   table_->selectionModel()->clearSelection();
   if (ids.empty()) return;
   std::unordered_map<std::int64_t, int> row_of;
-  for (std::size_t r = 0; r < browser_.rowCount(); ++r) row_of.emplace(browser_.row(r).id, static_cast<int>(r));
+  for (std::size_t r = 0; r < browser_.rowCount(); ++r)
+    row_of.emplace(browser_.row(r).id, static_cast<int>(r));
   std::vector<int> rows;
   for (const std::int64_t id : ids) {
     if (const auto it = row_of.find(id); it != row_of.end()) rows.push_back(it->second);
@@ -226,14 +244,17 @@ void HistoryPanel::selectRuns(const std::vector<std::int64_t>& ids) {
   for (std::size_t b = 0; b < rows.size();) {
     std::size_t e = b;
     while (e + 1 < rows.size() && rows[e + 1] == rows[e] + 1) ++e;
-    selection.select(model_->index(rows[b], 0), model_->index(rows[e], static_cast<int>(kHistoryColumnCount) - 1));
+    selection.select(model_->index(rows[b], 0),
+                     model_->index(rows[e], static_cast<int>(kHistoryColumnCount) - 1));
     b = e + 1;
   }
-  table_->selectionModel()->select(selection, QItemSelectionModel::Select | QItemSelectionModel::Rows);
+  table_->selectionModel()->select(selection,
+                                   QItemSelectionModel::Select | QItemSelectionModel::Rows);
 }
 
 void HistoryPanel::updateButtons() {
-  const std::size_t selected = static_cast<std::size_t>(table_->selectionModel()->selectedRows().size());
+  const std::size_t selected =
+      static_cast<std::size_t>(table_->selectionModel()->selectedRows().size());
   button("historyRefresh")->setEnabled(!database_.empty());
   button("historyCompare")->setEnabled(selected >= 2 && selected <= kMostCompared);
   button("historyReplay")->setEnabled(selected == 1);
@@ -249,7 +270,8 @@ void HistoryPanel::showCounts() {
   }
   const HistoryCharts& c = browser_.charts();
   QString text = tr("%1 of %2 runs shown").arg(browser_.rowCount()).arg(browser_.runs().size());
-  if (c.without_figures > 0) text += tr("; %1 without figures (running or interrupted) not charted").arg(c.without_figures);
+  if (c.without_figures > 0)
+    text += tr("; %1 without figures (running or interrupted) not charted").arg(c.without_figures);
   status_->setText(text);
 }
 
@@ -292,10 +314,12 @@ bool HistoryPanel::deleteSelected() {
   const std::vector<std::int64_t> ids = selectedRuns();
   if (ids.empty()) return false;
   const QString question =
-      ids.size() == 1 ? tr("Delete run %1 with its actions, events and frames? This cannot be undone.").arg(ids.front())
-                      : tr("Delete %1 runs (%2) with their actions, events and frames? This cannot be undone.")
-                            .arg(ids.size())
-                            .arg(runList(ids));
+      ids.size() == 1
+          ? tr("Delete run %1 with its actions, events and frames? This cannot be undone.")
+                .arg(ids.front())
+          : tr("Delete %1 runs (%2) with their actions, events and frames? This cannot be undone.")
+                .arg(ids.size())
+                .arg(runList(ids));
   if (!dialogs_.confirm(question)) return false;
   DeletedRuns deleted;
   try {
@@ -316,7 +340,10 @@ bool HistoryPanel::deleteSelected() {
   model_->resetWith([&] { browser_.setRuns(std::move(kept)); });
   redrawCharts();
   updateButtons();
-  status_->setText(tr("Deleted %1 runs, %2 actions, %3 frames").arg(deleted.runs).arg(deleted.actions).arg(deleted.frames));
+  status_->setText(tr("Deleted %1 runs, %2 actions, %3 frames")
+                       .arg(deleted.runs)
+                       .arg(deleted.actions)
+                       .arg(deleted.frames));
   if (!deleted.problems.empty()) {
     dialogs_.warn(tr("Some frame folders could not be removed:\n%1")
                       .arg(QString::fromStdString(deleted.problems.front())));

@@ -31,7 +31,7 @@ namespace busboy {
 // The panel's questions to the operator; tests answer them instead of a modal dialog.
 struct HistoryDialogs {
   std::function<bool(const QString& question)> confirm;  // true: go on
-  std::function<QString()> save_file;                     // the CSV file to write; empty: cancelled
+  std::function<QString()> save_file;                    // the CSV file to write; empty: cancelled
   std::function<void(const QString& message)> warn;
 };
 

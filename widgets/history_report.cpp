@@ -27,11 +27,12 @@ bool HistoryReporter::write(const std::filesystem::path& database, const History
   const std::string selection = describeFilter(browser.filter());
   watcher_.setFuture(QtConcurrent::run([=]() -> Outcome {
     try {
-      const Report report = run ? runReport(database, *run) : selectionReport(runs, shown, selection, database);
+      const Report report =
+          run ? runReport(database, *run) : selectionReport(runs, shown, selection, database);
       writeHtml(report, html);
       const int pages = writePdf(report, pdf);
-      return {true, "report written: " + html.string() + " and " + pdf.string() + " (" + std::to_string(pages) +
-                        (pages == 1 ? " page)" : " pages)")};
+      return {true, "report written: " + html.string() + " and " + pdf.string() + " (" +
+                        std::to_string(pages) + (pages == 1 ? " page)" : " pages)")};
     } catch (const std::exception& e) {
       return {false, std::string("cannot write the report: ") + e.what()};
     }

@@ -28,8 +28,8 @@ class HistoryReporter : public QObject {
 
   // `html`: the HTML file; the PDF goes beside it (.pdf). `run`: one run's report, else the
   // browser's shown runs. False (nothing started) while another report is being written.
-  bool write(const std::filesystem::path& database, const HistoryBrowser& browser, std::optional<std::int64_t> run,
-             const std::filesystem::path& html);
+  bool write(const std::filesystem::path& database, const HistoryBrowser& browser,
+             std::optional<std::int64_t> run, const std::filesystem::path& html);
   bool busy() const { return watcher_.isRunning(); }
 
  signals:

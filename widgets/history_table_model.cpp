@@ -51,11 +51,14 @@ QVariant HistoryTableModel::data(const QModelIndex& index, int role) const {
   switch (role) {
     case Qt::DisplayRole: return QString::fromStdString(cellText(run, column));
     case Qt::TextAlignmentRole:
-      return isNumber(column) ? QVariant(Qt::AlignRight | Qt::AlignVCenter) : QVariant(Qt::AlignLeft | Qt::AlignVCenter);
-    case Qt::ForegroundRole: return column == HistoryColumn::Status ? statusColour(run.status) : QVariant();
+      return isNumber(column) ? QVariant(Qt::AlignRight | Qt::AlignVCenter)
+                              : QVariant(Qt::AlignLeft | Qt::AlignVCenter);
+    case Qt::ForegroundRole:
+      return column == HistoryColumn::Status ? statusColour(run.status) : QVariant();
     case Qt::ToolTipRole:
       if (column == HistoryColumn::Cell) return QString::fromStdString(run.cell);
-      if (column == HistoryColumn::Status && !run.fault.empty()) return QString::fromStdString(run.fault);
+      if (column == HistoryColumn::Status && !run.fault.empty())
+        return QString::fromStdString(run.fault);
       return {};
     case kRunIdRole: return static_cast<qint64>(run.id);
     default: return {};
@@ -81,7 +84,8 @@ void HistoryTableModel::sort(int column, Qt::SortOrder order) {
   browser_.sortBy(columnOf(column), order == Qt::AscendingOrder);
   std::unordered_map<qint64, int> row_of;
   row_of.reserve(browser_.rowCount());
-  for (std::size_t r = 0; r < browser_.rowCount(); ++r) row_of.emplace(browser_.row(r).id, static_cast<int>(r));
+  for (std::size_t r = 0; r < browser_.rowCount(); ++r)
+    row_of.emplace(browser_.row(r).id, static_cast<int>(r));
   QModelIndexList after;
   after.reserve(before.size());
   for (int k = 0; k < before.size(); ++k) {

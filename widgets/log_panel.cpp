@@ -10,7 +10,6 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-
 namespace busboy {
 namespace {
 
@@ -63,12 +62,17 @@ LogPanel::LogPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(table_, 1);
   connect(level_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
   connect(search_, &QLineEdit::textChanged, this, [this] { rebuild(); });
-  connect(copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(copyText()); });
+  connect(copy, &QPushButton::clicked, this,
+          [this] { QApplication::clipboard()->setText(copyText()); });
 }
 
-LogLevel LogPanel::minimumLevel() const { return static_cast<LogLevel>(level_->currentData().toInt()); }
+LogLevel LogPanel::minimumLevel() const {
+  return static_cast<LogLevel>(level_->currentData().toInt());
+}
 
-void LogPanel::setMinimumLevel(LogLevel level) { level_->setCurrentIndex(level_->findData(static_cast<int>(level))); }
+void LogPanel::setMinimumLevel(LogLevel level) {
+  level_->setCurrentIndex(level_->findData(static_cast<int>(level)));
+}
 
 void LogPanel::setSearch(const QString& text) { search_->setText(text); }
 
@@ -90,7 +94,9 @@ void LogPanel::add(std::vector<LogEntry> entries) {
   table_->scrollToBottom();
 }
 
-void LogPanel::rebuild() { rows_->reset(book_.filter(minimumLevel(), search_->text().toStdString())); }
+void LogPanel::rebuild() {
+  rows_->reset(book_.filter(minimumLevel(), search_->text().toStdString()));
+}
 
 QString LogPanel::copyText() const {
   std::vector<std::size_t> rows;
@@ -101,12 +107,15 @@ QString LogPanel::copyText() const {
   return QString::fromStdString(book_.text(rows.empty() ? rows_->shown() : rows));
 }
 
-int LogRows::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : static_cast<int>(shown_.size()); }
+int LogRows::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(shown_.size());
+}
 
 int LogRows::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : 3; }
 
 QVariant LogRows::data(const QModelIndex& index, int role) const {
-  if (!index.isValid() || index.row() < 0 || static_cast<std::size_t>(index.row()) >= shown_.size()) return {};
+  if (!index.isValid() || index.row() < 0 || static_cast<std::size_t>(index.row()) >= shown_.size())
+    return {};
   const LogEntry& e = book_.at(shown_[static_cast<std::size_t>(index.row())]);
   if (role == Qt::DisplayRole) {
     switch (index.column()) {

@@ -6,8 +6,8 @@
 #include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QStatusBar>
 #include <QScreen>
+#include <QStatusBar>
 #include <QStyleFactory>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -17,7 +17,8 @@
 namespace busboy {
 namespace {
 
-constexpr int kLayoutVersion = 3;  // bump when the docks change, so an old saved layout is not restored
+constexpr int kLayoutVersion =
+    3;  // bump when the docks change, so an old saved layout is not restored
 
 QPalette darkPalette() {
   QPalette p;
@@ -42,8 +43,9 @@ QPalette darkPalette() {
 
 MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent)
     : QMainWindow(parent), engine_(engine), options_(std::move(options)) {
-  settings_ = options_.settings_file.isEmpty() ? std::make_unique<QSettings>()
-                                               : std::make_unique<QSettings>(options_.settings_file, QSettings::IniFormat);
+  settings_ = options_.settings_file.isEmpty()
+                  ? std::make_unique<QSettings>()
+                  : std::make_unique<QSettings>(options_.settings_file, QSettings::IniFormat);
   setWindowTitle(tr("busboy: table-clearing cell console"));
   setObjectName("busboyMainWindow");
   setDockNestingEnabled(true);
@@ -80,7 +82,9 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   placeDocksByDefault();
   buildMenus();
   // Most of the screen, as a console is used; the offscreen platform's screen is small.
-  const QRect screen = QGuiApplication::primaryScreen() ? QGuiApplication::primaryScreen()->availableGeometry() : QRect();
+  const QRect screen = QGuiApplication::primaryScreen()
+                           ? QGuiApplication::primaryScreen()->availableGeometry()
+                           : QRect();
   resize(std::max(1600, screen.width() * 9 / 10), std::max(1000, screen.height() * 9 / 10));
   default_state_ = saveState(kLayoutVersion);
   if (options_.reset_layout) {
@@ -91,21 +95,32 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
   if (!options_.reset_layout) restoreLayout();
   setDarkTheme(settings_->value("window/dark", false).toBool());
 
-  connect(&engine_, &RunEngine::runChanged, this, [this] { refresh(); }, Qt::QueuedConnection);
-  connect(&engine_, &RunEngine::runStarted, this, [this] { refresh(); }, Qt::QueuedConnection);
-  connect(&engine_, &RunEngine::runEnded, this, [this] { refresh(); }, Qt::QueuedConnection);
+  connect(
+      &engine_, &RunEngine::runChanged, this, [this] { refresh(); }, Qt::QueuedConnection);
+  connect(
+      &engine_, &RunEngine::runStarted, this, [this] { refresh(); }, Qt::QueuedConnection);
+  connect(
+      &engine_, &RunEngine::runEnded, this, [this] { refresh(); }, Qt::QueuedConnection);
   // The History dock reads the database the engine writes, again as each run starts and ends.
   history_->setDatabase(engine_.databasePath());
   connect(&engine_, &RunEngine::runStarted, history_, &HistoryPanel::reload, Qt::QueuedConnection);
   connect(&engine_, &RunEngine::runEnded, history_, &HistoryPanel::reload, Qt::QueuedConnection);
   connect(history_, &HistoryPanel::replayRequested, this, [this](qint64 run) { openReplay(run); });
-  connect(history_, &HistoryPanel::reportRequested, this, [this] { action("reportAction")->trigger(); });
-  connect(&engine_, &RunEngine::looked, this, [this] { refresh(); }, Qt::QueuedConnection);
-  connect(&engine_, &RunEngine::startFailed, this, [this] {
-    statusBar()->showMessage(tr("Cannot start: %1").arg(QString::fromStdString(engine_.lastError().value_or(""))), 10000);
-    refresh();
-  }, Qt::QueuedConnection);
-  connect(&engine_, &RunEngine::messagesAdded, this, [this] { takeMessages(); }, Qt::QueuedConnection);
+  connect(history_, &HistoryPanel::reportRequested, this,
+          [this] { action("reportAction")->trigger(); });
+  connect(
+      &engine_, &RunEngine::looked, this, [this] { refresh(); }, Qt::QueuedConnection);
+  connect(
+      &engine_, &RunEngine::startFailed, this,
+      [this] {
+        statusBar()->showMessage(
+            tr("Cannot start: %1").arg(QString::fromStdString(engine_.lastError().value_or(""))),
+            10000);
+        refresh();
+      },
+      Qt::QueuedConnection);
+  connect(
+      &engine_, &RunEngine::messagesAdded, this, [this] { takeMessages(); }, Qt::QueuedConnection);
   connect(plan_, &PlanPanel::startRequested, this, [this] { report(startRun()); });
   connect(plan_, &PlanPanel::controlRequested, this, [this](RunControl c) { report(control(c)); });
   connect(plan_, &PlanPanel::modeChanged, this, [this](RunMode m) {
@@ -122,7 +137,8 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
     if (replay_->active()) refresh();
   });
   connect(replay_bar_, &ReplayBar::closeRequested, this, [this] { closeReplay(); });
-  connect(banner_, &FaultBanner::acknowledged, this, [this] { report(control(RunControl::Acknowledge)); });
+  connect(banner_, &FaultBanner::acknowledged, this,
+          [this] { report(control(RunControl::Acknowledge)); });
   connect(&device_timer_, &QTimer::timeout, this, [this] { pollDevices(); });
   device_timer_.start(33);  // the twin's arm follows at 30 Hz
   connect(&refresh_timer_, &QTimer::timeout, this, [this] {
@@ -134,7 +150,8 @@ MainWindow::MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent
 
 MainWindow::~MainWindow() = default;
 
-QDockWidget* MainWindow::addDock(QWidget* content, const QString& title, const QString& object_name, Qt::DockWidgetArea area) {
+QDockWidget* MainWindow::addDock(QWidget* content, const QString& title, const QString& object_name,
+                                 Qt::DockWidgetArea area) {
   auto* dock = new QDockWidget(title, this);
   dock->setObjectName(object_name);
   dock->setWidget(content);
@@ -175,15 +192,20 @@ void MainWindow::placeDocksByDefault() {
 
 void MainWindow::sizeDocksByDefault() {
   const auto dock = [this](const char* name) { return findChild<QDockWidget*>(name); };
-  resizeDocks({dock("planDock"), dock("previewDock")}, {height() * 62 / 100, height() * 30 / 100}, Qt::Vertical);
-  resizeDocks({dock("cameraDock"), dock("twinDock")}, {width() * 36 / 100, width() * 37 / 100}, Qt::Horizontal);
-  resizeDocks({dock("runDock"), dock("logDock")}, {width() * 36 / 100, width() * 37 / 100}, Qt::Horizontal);
+  resizeDocks({dock("planDock"), dock("previewDock")}, {height() * 62 / 100, height() * 30 / 100},
+              Qt::Vertical);
+  resizeDocks({dock("cameraDock"), dock("twinDock")}, {width() * 36 / 100, width() * 37 / 100},
+              Qt::Horizontal);
+  resizeDocks({dock("runDock"), dock("logDock")}, {width() * 36 / 100, width() * 37 / 100},
+              Qt::Horizontal);
   resizeDocks({dock("planDock")}, {width() * 27 / 100}, Qt::Horizontal);
-  resizeDocks({dock("cameraDock"), dock("runDock")}, {height() * 62 / 100, height() * 30 / 100}, Qt::Vertical);
+  resizeDocks({dock("cameraDock"), dock("runDock")}, {height() * 62 / 100, height() * 30 / 100},
+              Qt::Vertical);
 }
 
 void MainWindow::buildMenus() {
-  const auto make = [this](const QString& text, const QString& name, const QString& tip, const QKeySequence& key = {}) {
+  const auto make = [this](const QString& text, const QString& name, const QString& tip,
+                           const QKeySequence& key = {}) {
     auto* a = new QAction(text, this);
     a->setObjectName(name);
     a->setToolTip(tip);
@@ -195,23 +217,44 @@ void MainWindow::buildMenus() {
     addAction(a);
     return a;
   };
-  QAction* open = make(tr("&Open scene..."), "openAction", tr("Put the table of a scene file in front of the cell"), QKeySequence::Open);
-  QAction* save = make(tr("&Save scene..."), "saveAction", tr("Save the table in front of the cell as a scene file"), QKeySequence::Save);
-  QAction* write_report = make(tr("&Report on the history..."), "reportAction",
-                         tr("The History dock's selected run, or its filtered runs, as an HTML and a PDF report"));
-  QAction* quit = make(tr("&Quit"), "quitAction", tr("Quit the console (a run going on is aborted)"), QKeySequence::Quit);
-  QAction* generate = make(tr("&Generate..."), "generateAction", tr("Generate a table of one of the paper's tiers from a seed"), QKeySequence("Ctrl+G"));
-  QAction* reset_table = make(tr("&Reset simulated table"), "resetTableAction", tr("Put the table back as it was before the last run"), QKeySequence("Ctrl+R"));
-  QAction* start = make(tr("&Start"), "startAction", tr("Start a run on the table in front of the cell"), QKeySequence("Ctrl+Return"));
-  QAction* go = make(tr("&Next / Approve"), "goAction", tr("Execute the action on offer (Next in Step mode, Approve in Approve mode)"), QKeySequence(Qt::Key_Space));
-  QAction* skip = make(tr("S&kip"), "skipAction", tr("Skip the action on offer (Approve mode)"), QKeySequence(Qt::Key_S));
-  QAction* pause = make(tr("&Pause / Resume"), "pauseAction", tr("Pause at once, or resume"), QKeySequence(Qt::Key_P));
-  QAction* abort = make(tr("&Abort"), "abortAction", tr("End the run now; the arm stops"), QKeySequence("Ctrl+Shift+A"));
-  QAction* ack = make(tr("A&cknowledge fault"), "acknowledgeAction", tr("You have seen the fault: reset the devices and pause"));
-  QAction* reset_layout = make(tr("&Reset layout"), "resetLayoutAction", tr("Put every dock back where it starts"));
-  QAction* dark = make(tr("&Dark theme"), "darkAction", tr("A dark theme (Fusion) for dim control rooms"));
+  QAction* open =
+      make(tr("&Open scene..."), "openAction",
+           tr("Put the table of a scene file in front of the cell"), QKeySequence::Open);
+  QAction* save =
+      make(tr("&Save scene..."), "saveAction",
+           tr("Save the table in front of the cell as a scene file"), QKeySequence::Save);
+  QAction* write_report = make(
+      tr("&Report on the history..."), "reportAction",
+      tr("The History dock's selected run, or its filtered runs, as an HTML and a PDF report"));
+  QAction* quit = make(tr("&Quit"), "quitAction",
+                       tr("Quit the console (a run going on is aborted)"), QKeySequence::Quit);
+  QAction* generate =
+      make(tr("&Generate..."), "generateAction",
+           tr("Generate a table of one of the paper's tiers from a seed"), QKeySequence("Ctrl+G"));
+  QAction* reset_table =
+      make(tr("&Reset simulated table"), "resetTableAction",
+           tr("Put the table back as it was before the last run"), QKeySequence("Ctrl+R"));
+  QAction* start =
+      make(tr("&Start"), "startAction", tr("Start a run on the table in front of the cell"),
+           QKeySequence("Ctrl+Return"));
+  QAction* go = make(tr("&Next / Approve"), "goAction",
+                     tr("Execute the action on offer (Next in Step mode, Approve in Approve mode)"),
+                     QKeySequence(Qt::Key_Space));
+  QAction* skip = make(tr("S&kip"), "skipAction", tr("Skip the action on offer (Approve mode)"),
+                       QKeySequence(Qt::Key_S));
+  QAction* pause = make(tr("&Pause / Resume"), "pauseAction", tr("Pause at once, or resume"),
+                        QKeySequence(Qt::Key_P));
+  QAction* abort = make(tr("&Abort"), "abortAction", tr("End the run now; the arm stops"),
+                        QKeySequence("Ctrl+Shift+A"));
+  QAction* ack = make(tr("A&cknowledge fault"), "acknowledgeAction",
+                      tr("You have seen the fault: reset the devices and pause"));
+  QAction* reset_layout =
+      make(tr("&Reset layout"), "resetLayoutAction", tr("Put every dock back where it starts"));
+  QAction* dark =
+      make(tr("&Dark theme"), "darkAction", tr("A dark theme (Fusion) for dim control rooms"));
   dark->setCheckable(true);
-  QAction* shortcuts = make(tr("&Keyboard shortcuts"), "shortcutsAction", tr("The console's keys"), QKeySequence::HelpContents);
+  QAction* shortcuts = make(tr("&Keyboard shortcuts"), "shortcutsAction", tr("The console's keys"),
+                            QKeySequence::HelpContents);
   QAction* about = make(tr("&About busboy"), "aboutAction", tr("What this is"));
 
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -242,15 +285,18 @@ void MainWindow::buildMenus() {
   bar->addAction(generate);
 
   connect(open, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), {}, tr("Scene files (*.json);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), {},
+                                                      tr("Scene files (*.json);;All files (*)"));
     if (!path.isEmpty()) openScene(path);
   });
   connect(save, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), "table.json", tr("Scene files (*.json)"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), "table.json",
+                                                      tr("Scene files (*.json)"));
     if (!path.isEmpty()) saveScene(path);
   });
   connect(write_report, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Write a report"), "busboy-report.html", tr("HTML (*.html)"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Write a report"),
+                                                      "busboy-report.html", tr("HTML (*.html)"));
     if (!path.isEmpty()) writeReport(path);
   });
   connect(reporter_, &HistoryReporter::written, this, [this](bool ok, const QString& message) {
@@ -262,10 +308,12 @@ void MainWindow::buildMenus() {
     bool ok = false;
     QStringList tiers;
     for (const Tier t : allTiers()) tiers << QString::fromStdString(std::string(toString(t)));
-    const QString tier = QInputDialog::getItem(this, tr("Generate a table"), tr("The paper's tier"), tiers,
-                                               static_cast<int>(tiers.size()) - 1, false, &ok);
+    const QString tier =
+        QInputDialog::getItem(this, tr("Generate a table"), tr("The paper's tier"), tiers,
+                              static_cast<int>(tiers.size()) - 1, false, &ok);
     if (!ok) return;
-    const int seed = QInputDialog::getInt(this, tr("Generate a table"), tr("Seed"), static_cast<int>(table_.seed), 0, 2147483647, 1, &ok);
+    const int seed = QInputDialog::getInt(this, tr("Generate a table"), tr("Seed"),
+                                          static_cast<int>(table_.seed), 0, 2147483647, 1, &ok);
     if (ok) generateTable(*parseTier(tier.toStdString()), static_cast<std::uint64_t>(seed));
   });
   connect(reset_table, &QAction::triggered, this, [this] { setTable(table_); });
@@ -277,7 +325,8 @@ void MainWindow::buildMenus() {
   connect(skip, &QAction::triggered, this, [this] { report(control(RunControl::Skip)); });
   connect(pause, &QAction::triggered, this, [this] {
     const RunPresentation p = present(engine_.snapshot());
-    report(control(p.buttons.pause_resume_label == "Resume" ? RunControl::Resume : RunControl::Pause));
+    report(
+        control(p.buttons.pause_resume_label == "Resume" ? RunControl::Resume : RunControl::Pause));
   });
   connect(abort, &QAction::triggered, this, [this] { report(control(RunControl::Abort)); });
   connect(ack, &QAction::triggered, this, [this] { report(control(RunControl::Acknowledge)); });
@@ -285,13 +334,17 @@ void MainWindow::buildMenus() {
   connect(dark, &QAction::toggled, this, [this](bool on) { setDarkTheme(on); });
   connect(shortcuts, &QAction::triggered, this, [this] { showShortcuts(); });
   connect(about, &QAction::triggered, this, [this] {
-    QMessageBox::about(this, tr("About busboy"),
-                       tr("busboy %1\nAn operator console with a digital twin for a UR5 cell that clears tables "
-                          "(the Busboy Problem, Srinivas et al.).").arg(QApplication::applicationVersion()));
+    QMessageBox::about(
+        this, tr("About busboy"),
+        tr("busboy %1\nAn operator console with a digital twin for a UR5 cell that clears tables "
+           "(the Busboy Problem, Srinivas et al.).")
+            .arg(QApplication::applicationVersion()));
   });
 }
 
-QAction* MainWindow::action(const QString& object_name) const { return findChild<QAction*>(object_name); }
+QAction* MainWindow::action(const QString& object_name) const {
+  return findChild<QAction*>(object_name);
+}
 
 void MainWindow::showShortcuts() {
   QMessageBox::information(this, tr("Keyboard shortcuts"),
@@ -343,9 +396,7 @@ void MainWindow::showEvent(QShowEvent* event) {
   QMainWindow::showEvent(event);
   if (shown_before_) return;
   shown_before_ = true;
-  if (!restored_) QTimer::singleShot(0, this, [this] {
-    sizeDocksByDefault();
-  });
+  if (!restored_) QTimer::singleShot(0, this, [this] { sizeDocksByDefault(); });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

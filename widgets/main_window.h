@@ -17,10 +17,10 @@
 #include "calibration_dock.h"
 #include "camera_view.h"
 #include "history_panel.h"
+#include "history_report.h"
 #include "log_panel.h"
 #include "plan_panel.h"
 #include "preview_panel.h"
-#include "history_report.h"
 #include "replay_bar.h"
 #include "replay_controller.h"
 #include "run_engine.h"
@@ -95,7 +95,8 @@ class MainWindow : public QMainWindow {
   void showEvent(QShowEvent* event) override;
 
  private:
-  QDockWidget* addDock(QWidget* content, const QString& title, const QString& object_name, Qt::DockWidgetArea area);
+  QDockWidget* addDock(QWidget* content, const QString& title, const QString& object_name,
+                       Qt::DockWidgetArea area);
   void buildMenus();
   void placeDocksByDefault();
   void sizeDocksByDefault();
@@ -119,7 +120,7 @@ class MainWindow : public QMainWindow {
   PreviewPanel* preview_;
   RunPanel* run_;
   LogPanel* log_;
-  HistoryPanel* history_;  // the runs of the engine's run database
+  HistoryPanel* history_;         // the runs of the engine's run database
   CalibrationDock* calibration_;  // the camera's and the base's calibration
   FaultBanner* banner_;
   DeviceIndicators* indicators_;

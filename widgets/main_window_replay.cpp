@@ -26,7 +26,8 @@ bool MainWindow::openReplay(std::int64_t run) {
     statusBar()->showMessage(QString::fromStdString(e.what()), 10000);
     return false;
   }
-  log(LogLevel::Info, "replay of run " + std::to_string(run) + ": " + std::to_string(replay_->count()) +
+  log(LogLevel::Info, "replay of run " + std::to_string(run) + ": " +
+                          std::to_string(replay_->count()) +
                           " actions; nothing is sent to any device while replaying");
   if (QDockWidget* dock = findChild<QDockWidget*>("replayDock")) {
     dock->show();
@@ -53,8 +54,9 @@ void MainWindow::refreshReplay() {
   run_->apply(p);
   run_->timeline()->selectRow(step);  // the replayed action in the run's timeline
   banner_->notice(p.banner.value_or(""));
-  for (const char* name : {"startAction", "goAction", "skipAction", "pauseAction", "abortAction", "acknowledgeAction",
-                           "generateAction", "openAction", "resetTableAction"}) {
+  for (const char* name :
+       {"startAction", "goAction", "skipAction", "pauseAction", "abortAction", "acknowledgeAction",
+        "generateAction", "openAction", "resetTableAction"}) {
     action(name)->setEnabled(false);
   }
   const ReplayStep& s = replay_->current();
@@ -71,13 +73,15 @@ namespace busboy {
 
 bool MainWindow::writeReport(const QString& html) {
   const std::vector<std::int64_t> selected = history_->selectedRuns();
-  const std::optional<std::int64_t> run = selected.size() == 1 ? std::optional<std::int64_t>(selected.front()) : std::nullopt;
+  const std::optional<std::int64_t> run =
+      selected.size() == 1 ? std::optional<std::int64_t>(selected.front()) : std::nullopt;
   if (!reporter_->write(engine_.databasePath(), history_->browser(), run, html.toStdString())) {
     statusBar()->showMessage(tr("A report is being written; wait for it"), 6000);
     return false;
   }
-  statusBar()->showMessage(run ? tr("Writing the report of run %1...").arg(*run)
-                               : tr("Writing the report of %1 runs...").arg(history_->browser().rowCount()));
+  statusBar()->showMessage(
+      run ? tr("Writing the report of run %1...").arg(*run)
+          : tr("Writing the report of %1 runs...").arg(history_->browser().rowCount()));
   return true;
 }
 

@@ -7,8 +7,8 @@
 #include "common/log.h"
 #include "main_window.h"
 #include "model/scene_file.h"
-#include "sim/evaluation.h"
 #include "scenario/tiers.h"
+#include "sim/evaluation.h"
 
 namespace busboy {
 
@@ -29,22 +29,29 @@ void MainWindow::refresh() {
   run_->apply(p);
   banner_->apply(p.banner, p.buttons.acknowledge);
   const ButtonStates& b = p.buttons;
-  const std::pair<const char*, bool> enabled[] = {{"startAction", b.start},        {"goAction", b.next || b.approve},
-                                                  {"skipAction", b.skip},          {"pauseAction", b.pause_resume},
-                                                  {"abortAction", b.abort},        {"acknowledgeAction", b.acknowledge}};
+  const std::pair<const char*, bool> enabled[] = {
+      {"startAction", b.start}, {"goAction", b.next || b.approve},
+      {"skipAction", b.skip},   {"pauseAction", b.pause_resume},
+      {"abortAction", b.abort}, {"acknowledgeAction", b.acknowledge}};
   for (const auto& [name, on] : enabled) action(name)->setEnabled(on);
-  action("pauseAction")->setText(p.buttons.pause_resume_label == "Resume" ? tr("&Resume") : tr("&Pause"));
+  action("pauseAction")
+      ->setText(p.buttons.pause_resume_label == "Resume" ? tr("&Resume") : tr("&Pause"));
   action("generateAction")->setEnabled(!running);
   action("openAction")->setEnabled(!running);
   action("resetTableAction")->setEnabled(!running);
 
-  const std::shared_ptr<const Sighting> sighting = shown && shown->sighting ? shown->sighting : look;
-  const Action* offered = shown && shown->offered && !isFinal(shown->state) ? &shown->offered->action : nullptr;
+  const std::shared_ptr<const Sighting> sighting =
+      shown && shown->sighting ? shown->sighting : look;
+  const Action* offered =
+      shown && shown->offered && !isFinal(shown->state) ? &shown->offered->action : nullptr;
   camera_->display(sighting, offered);
-  const Plan* plan = shown && shown->offered && !isFinal(shown->state) ? shown->offered->plan.get() : nullptr;
+  const Plan* plan =
+      shown && shown->offered && !isFinal(shown->state) ? shown->offered->plan.get() : nullptr;
   twin_->setPlan(offered, plan);
-  std::optional<TableState> perceived = sighting ? std::optional<TableState>(sighting->table) : std::nullopt;
-  std::optional<TableState> truth = running || shown ? engine_.truth() : std::optional<TableState>(table_.scene);
+  std::optional<TableState> perceived =
+      sighting ? std::optional<TableState>(sighting->table) : std::nullopt;
+  std::optional<TableState> truth =
+      running || shown ? engine_.truth() : std::optional<TableState>(table_.scene);
   if (!perceived) perceived = table_.scene;
   twin_->setTables(perceived, truth);
   if (sighting && (!shown || !isFinal(shown->state))) updatePreview(sighting);
@@ -56,7 +63,8 @@ void MainWindow::updatePreview(const std::shared_ptr<const Sighting>& sighting) 
   std::shared_ptr<const TimeModel> model = engine_.timeModel(c.bin_delay_s);
   if (!model || !engine_.model()) return;
   previewed_ = sighting;
-  preview_->compute(PreviewInput{sighting->table, std::move(model), engine_.model(), c.seed, c.drop_penalty_s, c.policy});
+  preview_->compute(PreviewInput{sighting->table, std::move(model), engine_.model(), c.seed,
+                                 c.drop_penalty_s, c.policy});
 }
 
 void MainWindow::pollDevices() {
@@ -70,7 +78,8 @@ void MainWindow::pollDevices() {
 void MainWindow::takeMessages() {
   std::vector<LogEntry> entries = engine_.takeMessages();
   for (const LogEntry& e : entries) {
-    if (e.level >= LogLevel::Warning) statusBar()->showMessage(QString::fromStdString(e.text), 8000);
+    if (e.level >= LogLevel::Warning)
+      statusBar()->showMessage(QString::fromStdString(e.text), 8000);
   }
   log_->add(std::move(entries));
 }
@@ -107,25 +116,29 @@ bool MainWindow::openScene(const QString& path) {
   } catch (const std::exception& e) {
     log(LogLevel::Error, e.what());
     statusBar()->showMessage(QString::fromStdString(e.what()), 10000);
-    if (QGuiApplication::platformName() != "offscreen") QMessageBox::warning(this, tr("Cannot open the scene"), QString::fromStdString(e.what()));
+    if (QGuiApplication::platformName() != "offscreen")
+      QMessageBox::warning(this, tr("Cannot open the scene"), QString::fromStdString(e.what()));
     return false;
   }
 }
 
 bool MainWindow::saveScene(const QString& path) {
   try {
-    busboy::saveScene(path.toStdString(), table_.scene, nlohmann::json::object(), options_.twin.cell.tableware);
+    busboy::saveScene(path.toStdString(), table_.scene, nlohmann::json::object(),
+                      options_.twin.cell.tableware);
     statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
     return true;
   } catch (const std::exception& e) {
     log(LogLevel::Error, e.what());
-    if (QGuiApplication::platformName() != "offscreen") QMessageBox::warning(this, tr("Cannot save the scene"), QString::fromStdString(e.what()));
+    if (QGuiApplication::platformName() != "offscreen")
+      QMessageBox::warning(this, tr("Cannot save the scene"), QString::fromStdString(e.what()));
     return false;
   }
 }
 
 Result<void> MainWindow::startRun() {
-  if (table_.scene.empty()) return Result<void>::refused("start: the table is empty; generate or open one first");
+  if (table_.scene.empty())
+    return Result<void>::refused("start: the table is empty; generate or open one first");
   const PolicyChoice c = plan_->choice();
   RunRequest r;
   r.policy = c.policy;

@@ -30,13 +30,16 @@ QPushButton* button(const QString& text, const QString& tip, QWidget* parent) {
 
 PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   policy_ = new QComboBox(this);
-  for (const std::string_view name : policyNames()) policy_->addItem(QString::fromUtf8(name.data(), static_cast<int>(name.size())));
+  for (const std::string_view name : policyNames())
+    policy_->addItem(QString::fromUtf8(name.data(), static_cast<int>(name.size())));
   policy_->setCurrentText("consolidate");
-  policy_->setToolTip(tr("random, pull, stack: the paper's policies; consolidate: plans the whole table for the least expected time"));
+  policy_->setToolTip(tr(
+      "random, pull, stack: the paper's policies; consolidate: plans the whole table for the least expected time"));
   bin_delay_ = new QDoubleSpinBox(this);
   bin_delay_->setRange(0.0, 120.0);
   bin_delay_->setSuffix(" s");
-  bin_delay_->setToolTip(tr("Extra time each way to the bin on every trip (the paper's bin delay)"));
+  bin_delay_->setToolTip(
+      tr("Extra time each way to the bin on every trip (the paper's bin delay)"));
   drop_penalty_ = new QDoubleSpinBox(this);
   drop_penalty_->setRange(0.0, 3600.0);
   drop_penalty_->setValue(60.0);
@@ -45,12 +48,14 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   seed_ = new QSpinBox(this);
   seed_->setRange(0, 2147483647);
   seed_->setValue(1);
-  seed_->setToolTip(tr("Seed of the run's outcomes, camera noise and the policy's choices (busboy-eval's --seed)"));
+  seed_->setToolTip(tr(
+      "Seed of the run's outcomes, camera noise and the policy's choices (busboy-eval's --seed)"));
   mode_ = new QComboBox(this);
   mode_->addItem(tr("Step"), static_cast<int>(RunMode::Step));
   mode_->addItem(tr("Approve"), static_cast<int>(RunMode::Approve));
   mode_->addItem(tr("Auto"), static_cast<int>(RunMode::Auto));
-  mode_->setToolTip(tr("Step: press Next before each action. Approve: approve or skip each action. Auto: go on alone"));
+  mode_->setToolTip(tr(
+      "Step: press Next before each action. Approve: approve or skip each action. Auto: go on alone"));
   speed_ = new QSlider(Qt::Horizontal, this);
   speed_->setRange(5, 100);
   speed_->setValue(100);
@@ -71,10 +76,13 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   start_ = button(tr("Start"), tr("Start a run on the table in front of the cell"), this);
   next_ = button(tr("Next"), tr("Step mode: execute the action on offer (Space)"), this);
   approve_ = button(tr("Approve"), tr("Approve mode: execute the action on offer (Space)"), this);
-  skip_ = button(tr("Skip"), tr("Approve mode: do not execute this action; ask the policy for another (S)"), this);
+  skip_ =
+      button(tr("Skip"),
+             tr("Approve mode: do not execute this action; ask the policy for another (S)"), this);
   pause_ = button(tr("Pause"), tr("Pause at once (the arm holds) or resume (P)"), this);
   abort_ = button(tr("Abort"), tr("End the run now; the arm stops (Ctrl+Shift+A)"), this);
-  for (QPushButton* b : {start_, next_, approve_, skip_, pause_, abort_}) b->setObjectName(b->text().toLower() + "Button");
+  for (QPushButton* b : {start_, next_, approve_, skip_, pause_, abort_})
+    b->setObjectName(b->text().toLower() + "Button");
   auto* buttons = new QGridLayout;
   buttons->addWidget(start_, 0, 0);
   buttons->addWidget(next_, 0, 1);
@@ -102,7 +110,8 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   plan_->setColumnCount(5);
   plan_->setHeaderLabels({tr("#"), tr("Action"), tr("Kind"), tr("Expected"), tr("Binned")});
   plan_->setRootIsDecorated(false);
-  plan_->setToolTip(tr("Consolidate's remaining plan, first step first, with each step's expected time"));
+  plan_->setToolTip(
+      tr("Consolidate's remaining plan, first step first, with each step's expected time"));
   plan_->header()->setSectionResizeMode(1, QHeaderView::Stretch);
   plan_->header()->setStretchLastSection(false);
   summary_ = wrappingLabel(this);
@@ -120,10 +129,14 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
 
   connect(start_, &QPushButton::clicked, this, &PlanPanel::startRequested);
   connect(next_, &QPushButton::clicked, this, [this] { emit controlRequested(RunControl::Next); });
-  connect(approve_, &QPushButton::clicked, this, [this] { emit controlRequested(RunControl::Approve); });
+  connect(approve_, &QPushButton::clicked, this,
+          [this] { emit controlRequested(RunControl::Approve); });
   connect(skip_, &QPushButton::clicked, this, [this] { emit controlRequested(RunControl::Skip); });
-  connect(pause_, &QPushButton::clicked, this, [this] { emit controlRequested(pause_is_resume_ ? RunControl::Resume : RunControl::Pause); });
-  connect(abort_, &QPushButton::clicked, this, [this] { emit controlRequested(RunControl::Abort); });
+  connect(pause_, &QPushButton::clicked, this, [this] {
+    emit controlRequested(pause_is_resume_ ? RunControl::Resume : RunControl::Pause);
+  });
+  connect(abort_, &QPushButton::clicked, this,
+          [this] { emit controlRequested(RunControl::Abort); });
   connect(mode_, qOverload<int>(&QComboBox::currentIndexChanged), this,
           [this] { emit modeChanged(static_cast<RunMode>(mode_->currentData().toInt())); });
   connect(speed_, &QSlider::valueChanged, this, [this](int v) {
@@ -131,8 +144,10 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
     emit speedChanged(v / 100.0);
   });
   connect(policy_, &QComboBox::currentTextChanged, this, &PlanPanel::choiceChanged);
-  connect(bin_delay_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PlanPanel::choiceChanged);
-  connect(drop_penalty_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PlanPanel::choiceChanged);
+  connect(bin_delay_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          &PlanPanel::choiceChanged);
+  connect(drop_penalty_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          &PlanPanel::choiceChanged);
   apply(present(std::nullopt));
 }
 
@@ -148,10 +163,12 @@ void PlanPanel::apply(const RunPresentation& shown) {
   pause_is_resume_ = b.pause_resume_label == "Resume";
   abort_->setEnabled(b.abort);
   // A run's policy is fixed while it goes on; its mode and speed are not.
-  for (QWidget* w : std::initializer_list<QWidget*>{policy_, bin_delay_, drop_penalty_, seed_}) w->setEnabled(b.start);
+  for (QWidget* w : std::initializer_list<QWidget*>{policy_, bin_delay_, drop_penalty_, seed_})
+    w->setEnabled(b.start);
   state_->setText(QString::fromStdString(shown.state_line));
   offered_->setText(shown.offered.empty() ? tr("(none)") : QString::fromStdString(shown.offered));
-  reason_->setText(shown.reason.empty() ? QString() : tr("Why: %1").arg(QString::fromStdString(shown.reason)));
+  reason_->setText(shown.reason.empty() ? QString()
+                                        : tr("Why: %1").arg(QString::fromStdString(shown.reason)));
   predicted_->setText(QString::fromStdString(shown.predicted));
   plan_->clear();
   for (const PlanRow& row : shown.plan) {
@@ -167,8 +184,11 @@ void PlanPanel::apply(const RunPresentation& shown) {
 }
 
 PolicyChoice PlanPanel::choice() const {
-  return PolicyChoice{policy_->currentText().toStdString(), bin_delay_->value(), drop_penalty_->value(),
-                      static_cast<std::uint64_t>(seed_->value()), static_cast<RunMode>(mode_->currentData().toInt()),
+  return PolicyChoice{policy_->currentText().toStdString(),
+                      bin_delay_->value(),
+                      drop_penalty_->value(),
+                      static_cast<std::uint64_t>(seed_->value()),
+                      static_cast<RunMode>(mode_->currentData().toInt()),
                       speed_->value() / 100.0};
 }
 
@@ -181,6 +201,8 @@ void PlanPanel::setChoice(const PolicyChoice& c) {
   speed_->setValue(static_cast<int>(std::lround(c.speed_fraction * 100.0)));
 }
 
-void PlanPanel::setSeed(std::uint64_t seed) { seed_->setValue(static_cast<int>(std::min<std::uint64_t>(seed, 2147483647))); }
+void PlanPanel::setSeed(std::uint64_t seed) {
+  seed_->setValue(static_cast<int>(std::min<std::uint64_t>(seed, 2147483647)));
+}
 
 }  // namespace busboy

@@ -14,14 +14,17 @@ namespace busboy {
 PreviewPanel::PreviewPanel(QWidget* parent)
     : QWidget(parent),
       status_(new QLabel(this)),
-      table_(readOnlyTable({tr("Policy"), tr("Time"), tr("Trips"), tr("OpT"), tr("Clears")},
-                           tr("Each policy simulated to the end from the table as perceived now, with noise off"), this)) {
+      table_(readOnlyTable(
+          {tr("Policy"), tr("Time"), tr("Trips"), tr("OpT"), tr("Clears")},
+          tr("Each policy simulated to the end from the table as perceived now, with noise off"),
+          this)) {
   status_->setWordWrap(true);
   status_->setText(tr("Load a table to see what each policy would do with it"));
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(status_);
   layout->addWidget(table_, 1);
-  connect(&watcher_, &QFutureWatcher<std::vector<PolicyPreview>>::finished, this, [this] { finished(); });
+  connect(&watcher_, &QFutureWatcher<std::vector<PolicyPreview>>::finished, this,
+          [this] { finished(); });
 }
 
 PreviewPanel::~PreviewPanel() { watcher_.waitForFinished(); }
@@ -59,12 +62,15 @@ void PreviewPanel::finished() {
     table_->setRowCount(static_cast<int>(rows.size()));
     for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
       const PolicyPreview& r = rows[static_cast<std::size_t>(i)];
-      const QStringList cells = {QString::fromStdString(r.policy) + (r.policy == chosen_ ? tr(" (chosen)") : QString()),
-                                 QString::fromStdString(formatFixed(r.time_s, 1) + " s"), QString::number(r.trips),
-                                 QString::fromStdString(formatFixed(r.opt, 2)), r.cleared ? tr("yes") : tr("no")};
+      const QStringList cells = {
+          QString::fromStdString(r.policy) + (r.policy == chosen_ ? tr(" (chosen)") : QString()),
+          QString::fromStdString(formatFixed(r.time_s, 1) + " s"), QString::number(r.trips),
+          QString::fromStdString(formatFixed(r.opt, 2)), r.cleared ? tr("yes") : tr("no")};
       for (int c = 0; c < cells.size(); ++c) table_->setItem(i, c, new QTableWidgetItem(cells[c]));
     }
-    status_->setText(tr("The table as perceived now, every policy simulated to the end with noise off (%1 ms)").arg(ms));
+    status_->setText(
+        tr("The table as perceived now, every policy simulated to the end with noise off (%1 ms)")
+            .arg(ms));
   }
   emit computed();
   if (queued_) {

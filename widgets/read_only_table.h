@@ -7,7 +7,8 @@
 
 namespace busboy {
 
-inline QTableWidget* readOnlyTable(const QStringList& headers, const QString& tip, QWidget* parent) {
+inline QTableWidget* readOnlyTable(const QStringList& headers, const QString& tip,
+                                   QWidget* parent) {
   auto* t = new QTableWidget(parent);
   t->setColumnCount(static_cast<int>(headers.size()));
   t->setHorizontalHeaderLabels(headers);

@@ -25,12 +25,14 @@ ReplayBar::ReplayBar(ReplayController& replay, QWidget* parent)
   next_->setToolTip(tr("The decision after (Alt+Right)"));
   previous_->setShortcut(QKeySequence("Alt+Left"));
   next_->setShortcut(QKeySequence("Alt+Right"));
-  rerun_->setToolTip(tr("Run the current detector on this frame and compare with what was recorded"));
+  rerun_->setToolTip(
+      tr("Run the current detector on this frame and compare with what was recorded"));
   timeline_->setToolTip(tr("Scrub through the run's decisions"));
   timeline_->setPageStep(1);
   timeline_->setTickPosition(QSlider::TicksBelow);
   timeline_->setMinimumWidth(80);
-  step_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // gives way when the dock is narrow
+  step_->setSizePolicy(QSizePolicy::Ignored,
+                       QSizePolicy::Preferred);  // gives way when the dock is narrow
   notes_->setReadOnly(true);
   notes_->setMaximumBlockCount(200);
   notes_->setPlaceholderText(tr("Nothing is sent to any device while replaying."));
@@ -73,7 +75,10 @@ void ReplayBar::refresh() {
     notes_->clear();
     return;
   }
-  step_->setText(tr("action %1 of %2%3").arg(replay_.step() + 1).arg(n).arg(replay_.frameLoading() ? tr(", reading the frame") : QString()));
+  step_->setText(tr("action %1 of %2%3")
+                     .arg(replay_.step() + 1)
+                     .arg(n)
+                     .arg(replay_.frameLoading() ? tr(", reading the frame") : QString()));
   QStringList lines;
   lines << tr("Replaying run %1: nothing is sent to any device.").arg(replay_.record().run.id);
   for (const std::string& p : replay_.current().problems) lines << QString::fromStdString(p);

@@ -10,7 +10,8 @@ namespace {
 
 // The step's sighting as the camera view takes it: the recorded detection, its items named as
 // the run named them (the perceived table, as the tracker's state).
-std::shared_ptr<const Sighting> sightingOf(const ReplayStep& step, std::shared_ptr<const RgbdFrame> frame,
+std::shared_ptr<const Sighting> sightingOf(const ReplayStep& step,
+                                           std::shared_ptr<const RgbdFrame> frame,
                                            std::shared_ptr<const Detection> detection) {
   auto s = std::make_shared<Sighting>();
   s->frame = std::move(frame);
@@ -32,7 +33,9 @@ ReplayController::ReplayController(QObject* parent) : QObject(parent) {
     if (generation != generation_) return;  // read for a step no longer on show
     loading_ = false;
     std::shared_ptr<const RgbdFrame> frame = frame_reader_.result();
-    if (!frame) current_.problems.push_back("the frame's images could not be read from " + current_.frame_folder.string());
+    if (!frame)
+      current_.problems.push_back("the frame's images could not be read from " +
+                                  current_.frame_folder.string());
     sighting_ = sightingOf(current_, std::move(frame), current_.detection);
     emit changed();
   });
@@ -43,9 +46,11 @@ ReplayController::ReplayController(QObject* parent) : QObject(parent) {
     if (!now) {
       rerun_lines_.push_back("the current detector could not read this frame");
     } else {
-      rerun_lines_ = current_.detection ? compareDetections(*current_.detection, *now)
-                                        : std::vector<std::string>{"current detector: " + std::to_string(now->items.size()) +
-                                                                   " items; nothing was recorded to compare with"};
+      rerun_lines_ =
+          current_.detection
+              ? compareDetections(*current_.detection, *now)
+              : std::vector<std::string>{"current detector: " + std::to_string(now->items.size()) +
+                                         " items; nothing was recorded to compare with"};
       // The new detection over the same frame; its items keep the detector's own names.
       auto s = std::make_shared<Sighting>(*sighting_);
       s->detection = now;

@@ -46,8 +46,8 @@ class ReplayController : public QObject {
   const std::vector<std::string>& rerunLines() const { return rerun_lines_; }
 
  signals:
-  void changed();         // the step, its frame or its re-run changed
-  void perceptionRerun(); // the comparison is ready (rerunLines, and the new detection shown)
+  void changed();          // the step, its frame or its re-run changed
+  void perceptionRerun();  // the comparison is ready (rerunLines, and the new detection shown)
 
  private:
   std::optional<ReplayRecord> record_;

@@ -5,9 +5,9 @@
 #include "common/check.h"
 #include "common/format.h"
 #include "common/log.h"
+#include "frame_store.h"
 #include "model/scene_file.h"
 #include "planning/action.h"
-#include "frame_store.h"
 #include "run_log.h"
 #include "run_recorder.h"
 
@@ -21,12 +21,14 @@ class RunEngine::Observer final : public RunObserver {
   explicit Observer(RunEngine& engine) : engine_(engine) {}
 
   void transitioned(const RunTransition& t) override {
-    engine_.addMessage(LogLevel::Info, "run: " + std::string(toString(t.from)) + " -> " + std::string(toString(t.to)) +
+    engine_.addMessage(LogLevel::Info, "run: " + std::string(toString(t.from)) + " -> " +
+                                           std::string(toString(t.to)) +
                                            (t.why.empty() ? "" : " (" + t.why + ")"));
     engine_.notifyRunChanged();
   }
   void perceived(const Sighting& s) override {
-    engine_.addMessage(LogLevel::Info, "perceived " + std::to_string(s.table.itemCount()) + " items");
+    engine_.addMessage(LogLevel::Info,
+                       "perceived " + std::to_string(s.table.itemCount()) + " items");
     engine_.notifyRunChanged();
   }
   void decided(const Decision& d, std::optional<double> predicted_s) override {
@@ -39,7 +41,9 @@ class RunEngine::Observer final : public RunObserver {
   void stepped(int, const StepProgress&) override { engine_.notifyRunChanged(); }
   void skipped(const SkippedAction&) override { engine_.notifyRunChanged(); }
   void actionEnded(const ActionRecord& record, const RunMetrics&) override {
-    for (const std::string& e : record.effects.events) engine_.addMessage(LogLevel::Warning, "action " + std::to_string(record.index + 1) + ": " + e);
+    for (const std::string& e : record.effects.events)
+      engine_.addMessage(LogLevel::Warning,
+                         "action " + std::to_string(record.index + 1) + ": " + e);
     engine_.notifyRunChanged();
   }
 
@@ -47,9 +51,13 @@ class RunEngine::Observer final : public RunObserver {
   RunEngine& engine_;
 };
 
-RunEngine::RunEngine(EngineOptions options, QObject* parent) : QObject(parent), options_(std::move(options)) {
-  BUSBOY_CHECK(static_cast<bool>(options_.make_station), "the engine needs a way to make its station");
-  setLogSink([this](LogLevel level, std::string_view message) { addMessage(level, std::string(message)); });
+RunEngine::RunEngine(EngineOptions options, QObject* parent)
+    : QObject(parent), options_(std::move(options)) {
+  BUSBOY_CHECK(static_cast<bool>(options_.make_station),
+               "the engine needs a way to make its station");
+  setLogSink([this](LogLevel level, std::string_view message) {
+    addMessage(level, std::string(message));
+  });
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -113,12 +121,14 @@ void RunEngine::ensureStation() {
     log_ = std::make_unique<RunLog>(options_.database);
     if (options_.record_frames) frames_ = std::make_unique<FrameStore>(options_.database);
     if (log_->versionOnOpen() > 0 && log_->versionOnOpen() < kRunLogSchemaVersion) {
-      addMessage(LogLevel::Info, "run log: upgraded from schema version " + std::to_string(log_->versionOnOpen()) +
-                                     " to " + std::to_string(kRunLogSchemaVersion));
+      addMessage(LogLevel::Info, "run log: upgraded from schema version " +
+                                     std::to_string(log_->versionOnOpen()) + " to " +
+                                     std::to_string(kRunLogSchemaVersion));
     }
     if (log_->interruptedOnOpen() > 0) {
-      addMessage(LogLevel::Warning, "run log: " + std::to_string(log_->interruptedOnOpen()) +
-                                        " run(s) of an earlier session were interrupted; marked so");
+      addMessage(LogLevel::Warning,
+                 "run log: " + std::to_string(log_->interruptedOnOpen()) +
+                     " run(s) of an earlier session were interrupted; marked so");
     }
     addMessage(LogLevel::Info, "run log: " + options_.database.string());
   }
@@ -145,7 +155,8 @@ void RunEngine::look(const TableState& scene) {
 }
 
 Result<void> RunEngine::useStation(std::function<void(Station&)> task) {
-  if (runGoing()) return Result<void>::refused("a run is going on: the station is busy until it ends");
+  if (runGoing())
+    return Result<void>::refused("a run is going on: the station is busy until it ends");
   post([this, task = std::move(task)] {
     try {
       ensureStation();
@@ -217,7 +228,8 @@ void RunEngine::runTask(const RunRequest& request) {
     run->addObserver(*recorder);
   }
   if (session->cell().arm()) {
-    if (const Result<void> r = run->setSpeedFraction(request.speed_fraction); !r) addMessage(LogLevel::Warning, r.reason);
+    if (const Result<void> r = run->setSpeedFraction(request.speed_fraction); !r)
+      addMessage(LogLevel::Warning, r.reason);
   }
   {
     std::lock_guard lock(mutex_);
@@ -228,8 +240,9 @@ void RunEngine::runTask(const RunRequest& request) {
     result_.reset();
     error_.reset();
   }
-  addMessage(LogLevel::Info, "run started: " + request.policy + " on " + request.table_label + ", " +
-                                 std::string(toString(request.mode)) + " mode, seed " + std::to_string(request.seed));
+  addMessage(LogLevel::Info, "run started: " + request.policy + " on " + request.table_label +
+                                 ", " + std::string(toString(request.mode)) + " mode, seed " +
+                                 std::to_string(request.seed));
   emit runStarted();
   RunMetrics metrics;
   try {
@@ -250,8 +263,9 @@ void RunEngine::runTask(const RunRequest& request) {
     }
   }
   addMessage(metrics.fault ? LogLevel::Error : LogLevel::Info,
-             "run " + std::string(toString(final_state)) + ": " + std::to_string(metrics.binned) + " binned in " +
-                 std::to_string(metrics.trips) + " trips, " + std::to_string(metrics.failures) + " failures");
+             "run " + std::string(toString(final_state)) + ": " + std::to_string(metrics.binned) +
+                 " binned in " + std::to_string(metrics.trips) + " trips, " +
+                 std::to_string(metrics.failures) + " failures");
   {
     std::lock_guard lock(mutex_);
     last_snapshot_ = run->snapshot();
@@ -354,7 +368,8 @@ Cell* RunEngine::cellForTesting() {
 }
 
 void RunEngine::addMessage(LogLevel level, std::string text) {
-  LogEntry entry{QTime::currentTime().toString("hh:mm:ss.zzz").toStdString(), level, std::move(text)};
+  LogEntry entry{QTime::currentTime().toString("hh:mm:ss.zzz").toStdString(), level,
+                 std::move(text)};
   {
     std::lock_guard lock(mutex_);
     messages_.push_back(std::move(entry));

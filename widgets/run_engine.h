@@ -20,8 +20,8 @@
 
 #include "device_report.h"
 #include "log_book.h"
-#include "station.h"
 #include "run/clearing_run.h"
+#include "station.h"
 
 namespace busboy {
 
@@ -82,10 +82,10 @@ class RunEngine : public QObject {
   Cell* cellForTesting();
 
  signals:
-  void runChanged();    // the snapshot changed
+  void runChanged();  // the snapshot changed
   void runStarted();
-  void runEnded();      // lastResult() holds its metrics
-  void startFailed();   // lastError() says why
+  void runEnded();     // lastResult() holds its metrics
+  void startFailed();  // lastError() says why
   void looked();
   void stationUsed();
   void messagesAdded();
@@ -101,8 +101,8 @@ class RunEngine : public QObject {
   void notifyRunChanged();
 
   EngineOptions options_;
-  std::unique_ptr<Station> station_;  // engine thread only, once made
-  std::unique_ptr<RunLog> log_;       // engine thread only
+  std::unique_ptr<Station> station_;    // engine thread only, once made
+  std::unique_ptr<RunLog> log_;         // engine thread only
   std::unique_ptr<FrameStore> frames_;  // made and ended with the log
 
   mutable std::mutex mutex_;

@@ -18,7 +18,8 @@ QString seconds(double s) { return QString::fromStdString(formatFixed(s, 1) + " 
 
 TimelineStrip::TimelineStrip(QWidget* parent) : QWidget(parent) {
   setMinimumHeight(22);
-  setToolTip(tr("Each action as wide as it took: green succeeded, amber failed or closed empty, red stopped"));
+  setToolTip(tr(
+      "Each action as wide as it took: green succeeded, amber failed or closed empty, red stopped"));
 }
 
 void TimelineStrip::setRows(std::vector<TimelineRow> rows) {
@@ -48,11 +49,13 @@ void TimelineStrip::paintEvent(QPaintEvent*) {
 RunPanel::RunPanel(QWidget* parent)
     : QWidget(parent),
       strip_(new TimelineStrip(this)),
-      table_(readOnlyTable({tr("#"), tr("Action"), tr("Decided"), tr("Predicted"), tr("Measured"), tr("Outcome")},
-                           tr("Every action of the run: how it was let through, its predicted and measured time, its outcome"),
-                           this)) {
+      table_(readOnlyTable(
+          {tr("#"), tr("Action"), tr("Decided"), tr("Predicted"), tr("Measured"), tr("Outcome")},
+          tr("Every action of the run: how it was let through, its predicted and measured time, its outcome"),
+          this)) {
   auto* grid = new QGridLayout;
-  const QStringList names = {tr("elapsed"), tr("time"), tr("actions"), tr("trips"), tr("binned"), tr("OpT"), tr("failures"), tr("left")};
+  const QStringList names = {tr("elapsed"), tr("time"), tr("actions"),  tr("trips"),
+                             tr("binned"),  tr("OpT"),  tr("failures"), tr("left")};
   const QStringList tips = {tr("Wall clock since the start, pauses and waits included"),
                             tr("The actions' measured time, as busboy-eval reports it"),
                             tr("Actions executed"),
@@ -82,17 +85,26 @@ RunPanel::RunPanel(QWidget* parent)
 
 void RunPanel::apply(const RunPresentation& shown) {
   const RunFigures& f = shown.figures;
-  const QStringList values = {QString::fromStdString(formatDuration(f.elapsed_s)), seconds(f.time_s), QString::number(f.actions),
-                              QString::number(f.trips), QString::number(f.binned), QString::fromStdString(formatFixed(f.opt, 2)),
-                              QString::number(f.failures), QString::number(f.left)};
-  for (std::size_t i = 0; i < figures_.size(); ++i) figures_[i].second->setText(values[static_cast<int>(i)]);
+  const QStringList values = {QString::fromStdString(formatDuration(f.elapsed_s)),
+                              seconds(f.time_s),
+                              QString::number(f.actions),
+                              QString::number(f.trips),
+                              QString::number(f.binned),
+                              QString::fromStdString(formatFixed(f.opt, 2)),
+                              QString::number(f.failures),
+                              QString::number(f.left)};
+  for (std::size_t i = 0; i < figures_.size(); ++i)
+    figures_[i].second->setText(values[static_cast<int>(i)]);
   strip_->setRows(shown.timeline);
   if (table_->rowCount() == static_cast<int>(shown.timeline.size())) return;
   table_->setRowCount(static_cast<int>(shown.timeline.size()));
   for (int i = 0; i < static_cast<int>(shown.timeline.size()); ++i) {
     const TimelineRow& r = shown.timeline[static_cast<std::size_t>(i)];
-    const QStringList cells = {QString::number(r.number), QString::fromStdString(r.kind), QString::fromStdString(r.decided_by),
-                               r.predicted_s ? seconds(*r.predicted_s) : QString("-"), seconds(r.measured_s),
+    const QStringList cells = {QString::number(r.number),
+                               QString::fromStdString(r.kind),
+                               QString::fromStdString(r.decided_by),
+                               r.predicted_s ? seconds(*r.predicted_s) : QString("-"),
+                               seconds(r.measured_s),
                                QString::fromStdString(r.outcome)};
     for (int c = 0; c < cells.size(); ++c) table_->setItem(i, c, new QTableWidgetItem(cells[c]));
     table_->item(i, 5)->setForeground(outcomeColour(r.outcome));

@@ -11,7 +11,8 @@ QString styleFor(DeviceHealth health) {
     case DeviceHealth::Ok: return "QLabel { color: #2e9e4f; padding: 0 6px; }";
     case DeviceHealth::Busy: return "QLabel { color: #2a7fd4; padding: 0 6px; }";
     case DeviceHealth::Warning: return "QLabel { color: #c98a00; padding: 0 6px; }";
-    case DeviceHealth::Fault: return "QLabel { color: white; background: #c62828; padding: 0 6px; }";
+    case DeviceHealth::Fault:
+      return "QLabel { color: white; background: #c62828; padding: 0 6px; }";
   }
   return {};
 }
@@ -47,14 +48,20 @@ void DeviceIndicators::apply(const DeviceReport& r) {
 }
 
 QString DeviceIndicators::text() const {
-  return QStringList{arm_->text(), gripper_->text(), camera_->text(), robot_->text(), safety_->text()}.join(" | ");
+  return QStringList{arm_->text(), gripper_->text(), camera_->text(), robot_->text(),
+                     safety_->text()}
+      .join(" | ");
 }
 
-FaultBanner::FaultBanner(QWidget* parent) : QFrame(parent), text_(new QLabel(this)), acknowledge_(new QPushButton(tr("Acknowledge"), this)) {
+FaultBanner::FaultBanner(QWidget* parent)
+    : QFrame(parent),
+      text_(new QLabel(this)),
+      acknowledge_(new QPushButton(tr("Acknowledge"), this)) {
   setObjectName("faultBanner");
   setNotice(false);
   text_->setWordWrap(true);
-  acknowledge_->setToolTip(tr("You have seen the fault: the devices' faults are reset and the run pauses; Resume goes on"));
+  acknowledge_->setToolTip(tr(
+      "You have seen the fault: the devices' faults are reset and the run pauses; Resume goes on"));
   acknowledge_->setObjectName("acknowledgeButton");
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(10, 6, 10, 6);
@@ -70,8 +77,10 @@ FaultBanner::FaultBanner(QWidget* parent) : QFrame(parent), text_(new QLabel(thi
 void FaultBanner::setNotice(bool notice) {
   if (notice == notice_) return;
   notice_ = notice;
-  setStyleSheet(notice ? "#faultBanner { background: #1565c0; } #faultBanner QLabel { color: white; font-weight: bold; }"
-                       : "#faultBanner { background: #b71c1c; } #faultBanner QLabel { color: white; font-weight: bold; }");
+  setStyleSheet(
+      notice
+          ? "#faultBanner { background: #1565c0; } #faultBanner QLabel { color: white; font-weight: bold; }"
+          : "#faultBanner { background: #b71c1c; } #faultBanner QLabel { color: white; font-weight: bold; }");
   acknowledge_->setVisible(!notice);
 }
 

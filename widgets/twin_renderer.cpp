@@ -13,13 +13,14 @@ namespace {
 
 // Eigen's column-vector matrix as OSG's row-vector one: the transpose.
 osg::Matrixd toOsgMatrix(const Eigen::Matrix4d& m) {
-  return osg::Matrixd(m(0, 0), m(1, 0), m(2, 0), m(3, 0), m(0, 1), m(1, 1), m(2, 1), m(3, 1), m(0, 2), m(1, 2), m(2, 2),
-                      m(3, 2), m(0, 3), m(1, 3), m(2, 3), m(3, 3));
+  return osg::Matrixd(m(0, 0), m(1, 0), m(2, 0), m(3, 0), m(0, 1), m(1, 1), m(2, 1), m(3, 1),
+                      m(0, 2), m(1, 2), m(2, 2), m(3, 2), m(0, 3), m(1, 3), m(2, 3), m(3, 3));
 }
 
 }  // namespace
 
-TwinRenderer::TwinRenderer(TwinScene scene, QObject* parent) : QObject(parent), scene_(std::move(scene)) {
+TwinRenderer::TwinRenderer(TwinScene scene, QObject* parent)
+    : QObject(parent), scene_(std::move(scene)) {
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -73,7 +74,8 @@ void TwinRenderer::loop() {
       if (!scene) {
         UrdfRobot robot = loadCellRobot("ur5", scene_.urdf, scene_.mesh_paths);
         home = CellMotion(robot.model, cell).home();
-        scene = std::make_unique<CellScene>(std::move(robot), cell, resourceDirectory() / "meshes" / "tableware");
+        scene = std::make_unique<CellScene>(std::move(robot), cell,
+                                            resourceDirectory() / "meshes" / "tableware");
       }
       if (!renderer || renderer->width() != r.width || renderer->height() != r.height) {
         renderer.reset();
@@ -90,14 +92,18 @@ void TwinRenderer::loop() {
         for (const Action& a : r.plan) scene->addPlan(a);
         plan_version = r.plan_version;
       }
-      const RenderedImage shot = renderer->render(scene->root(), toOsgMatrix(r.view.viewMatrix()),
-                                                  toOsgMatrix(r.view.projectionMatrix(r.width, r.height)));
+      const RenderedImage shot =
+          renderer->render(scene->root(), toOsgMatrix(r.view.viewMatrix()),
+                           toOsgMatrix(r.view.projectionMatrix(r.width, r.height)));
       QImage image(shot.width, shot.height, QImage::Format_RGB888);
       for (int row = 0; row < shot.height; ++row) {
-        std::memcpy(image.scanLine(row), shot.color.data() + static_cast<std::size_t>(row) * shot.width * 3,
+        std::memcpy(image.scanLine(row),
+                    shot.color.data() + static_cast<std::size_t>(row) * shot.width * 3,
                     static_cast<std::size_t>(shot.width) * 3);
       }
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+              .count();
       {
         std::lock_guard lock(mutex_);
         done_ = TwinImage{std::move(image), r.view, ms};

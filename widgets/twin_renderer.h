@@ -17,9 +17,9 @@
 #include <QImage>
 #include <QObject>
 
-#include "orbit_view.h"
 #include "model/joints.h"
 #include "model/table_state.h"
+#include "orbit_view.h"
 #include "planning/action.h"
 
 namespace busboy {
@@ -27,7 +27,7 @@ namespace busboy {
 struct TwinScene {
   std::filesystem::path urdf;                     // empty: the project's UR5 cell
   std::vector<std::filesystem::path> mesh_paths;  // searched before the project's resources
-  CellParameters cell = defaultCell();            // the cell drawn: its table, bin and tableware catalogue
+  CellParameters cell = defaultCell();  // the cell drawn: its table, bin and tableware catalogue
 };
 
 struct TwinRequest {
@@ -37,8 +37,8 @@ struct TwinRequest {
   std::optional<JointVector> joints;  // nullopt: the home pose
   double gripper_width = 0.085;       // m
   TableState table{TableSize{}};
-  std::uint64_t table_version = 0;    // the scene's tableware is rebuilt only when this changes
-  std::vector<Action> plan;           // drawn as ghosts and arrows; [0] is the action on offer
+  std::uint64_t table_version = 0;  // the scene's tableware is rebuilt only when this changes
+  std::vector<Action> plan;         // drawn as ghosts and arrows; [0] is the action on offer
   std::uint64_t plan_version = 0;
 };
 

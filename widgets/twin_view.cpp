@@ -16,9 +16,12 @@ constexpr int kMaxRenderSide = 1600;  // px: bigger views are drawn at this and 
 
 // Where a step's number goes: its final grasp, else the stack's target, else the pull's end.
 Eigen::Vector3d labelPoint(const Action& a) {
-  if (const Grasp* g = finalGrasp(a)) return Eigen::Vector3d(g->pose.point.x, g->pose.point.y, g->pose.point.z + 0.05);
-  if (const auto* s = std::get_if<StackMove>(&a)) return Eigen::Vector3d(s->place.x, s->place.y, s->place.z + 0.05);
-  if (const auto* p = std::get_if<Pull>(&a)) return Eigen::Vector3d(p->end.x, p->end.y, p->end.z + 0.05);
+  if (const Grasp* g = finalGrasp(a))
+    return Eigen::Vector3d(g->pose.point.x, g->pose.point.y, g->pose.point.z + 0.05);
+  if (const auto* s = std::get_if<StackMove>(&a))
+    return Eigen::Vector3d(s->place.x, s->place.y, s->place.z + 0.05);
+  if (const auto* p = std::get_if<Pull>(&a))
+    return Eigen::Vector3d(p->end.x, p->end.y, p->end.z + 0.05);
   return Eigen::Vector3d::Zero();
 }
 
@@ -70,7 +73,8 @@ void TwinCanvas::paintEvent(QPaintEvent*) {
   }
   if (!message_.isEmpty()) {
     painter.setPen(QColor(230, 230, 230));
-    painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap, message_);
+    painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+                     message_);
   }
 }
 
@@ -98,7 +102,8 @@ void TwinCanvas::mouseMoveEvent(QMouseEvent* event) {
 
 void TwinCanvas::mouseReleaseEvent(QMouseEvent*) { drag_from_.reset(); }
 
-TwinView::TwinView(TwinScene scene, QWidget* parent) : QWidget(parent), renderer_(std::move(scene)), canvas_(new TwinCanvas(this)) {
+TwinView::TwinView(TwinScene scene, QWidget* parent)
+    : QWidget(parent), renderer_(std::move(scene)), canvas_(new TwinCanvas(this)) {
   auto* bar = new QHBoxLayout;
   bar->setContentsMargins(4, 2, 4, 2);
   const auto preset_button = [&](const QString& text, const QString& tip, ViewPreset preset) {
@@ -109,7 +114,8 @@ TwinView::TwinView(TwinScene scene, QWidget* parent) : QWidget(parent), renderer
     bar->addWidget(b);
   };
   preset_button(tr("Camera"), tr("Look from the overhead camera's place"), ViewPreset::Camera);
-  preset_button(tr("Overview"), tr("The table, the arm and the bin from the front left"), ViewPreset::Overview);
+  preset_button(tr("Overview"), tr("The table, the arm and the bin from the front left"),
+                ViewPreset::Overview);
   preset_button(tr("Side"), tr("The cell from the side, level with the arm"), ViewPreset::Side);
   bar->addSpacing(8);
   truth_ = new QToolButton(this);
@@ -120,7 +126,8 @@ TwinView::TwinView(TwinScene scene, QWidget* parent) : QWidget(parent), renderer
   show_plan_ = new QToolButton(this);
   show_plan_->setText(tr("Show plan"));
   show_plan_->setCheckable(true);
-  show_plan_->setToolTip(tr("Draw every remaining step of the plan, numbered, not only the action on offer"));
+  show_plan_->setToolTip(
+      tr("Draw every remaining step of the plan, numbered, not only the action on offer"));
   bar->addWidget(truth_);
   bar->addWidget(show_plan_);
   bar->addStretch(1);
@@ -136,10 +143,16 @@ TwinView::TwinView(TwinScene scene, QWidget* parent) : QWidget(parent), renderer
   connect(canvas_, &TwinCanvas::viewChanged, this, [this] { dirty_ = true; });
   connect(truth_, &QToolButton::toggled, this, [this] { setTables(perceived_, truth_state_); });
   connect(show_plan_, &QToolButton::toggled, this, [this] { refreshPlan(); });
-  connect(&renderer_, &TwinRenderer::rendered, this, [this] { collect(); }, Qt::QueuedConnection);
-  connect(&renderer_, &TwinRenderer::failed, this, [this] {
-    canvas_->setMessage(tr("The twin cannot be drawn: %1").arg(QString::fromStdString(renderer_.error().value_or("unknown"))));
-  }, Qt::QueuedConnection);
+  connect(
+      &renderer_, &TwinRenderer::rendered, this, [this] { collect(); }, Qt::QueuedConnection);
+  connect(
+      &renderer_, &TwinRenderer::failed, this,
+      [this] {
+        canvas_->setMessage(
+            tr("The twin cannot be drawn: %1")
+                .arg(QString::fromStdString(renderer_.error().value_or("unknown"))));
+      },
+      Qt::QueuedConnection);
   connect(&timer_, &QTimer::timeout, this, [this] { tick(); });
   timer_.start(16);
   rate_clock_.start();
@@ -161,7 +174,8 @@ void TwinView::setTables(std::optional<TableState> perceived, std::optional<Tabl
   truth_->setEnabled(truth.has_value());
   perceived_ = std::move(perceived);
   truth_state_ = std::move(truth);
-  const std::optional<TableState>& shown = truth_->isChecked() && truth_state_ ? truth_state_ : perceived_;
+  const std::optional<TableState>& shown =
+      truth_->isChecked() && truth_state_ ? truth_state_ : perceived_;
   TableState table = shown.value_or(TableState(TableSize{}));
   if (table == next_.table && next_.table_version > 0) return;
   next_.table = std::move(table);
@@ -186,7 +200,8 @@ void TwinView::refreshPlan() {
   std::vector<std::pair<Eigen::Vector3d, QString>> labels;
   if (show_plan_->isChecked() && !plan_steps_.empty()) {
     drawn = plan_steps_;
-    for (std::size_t i = 0; i < drawn.size(); ++i) labels.emplace_back(labelPoint(drawn[i]), QString::number(i + 1));
+    for (std::size_t i = 0; i < drawn.size(); ++i)
+      labels.emplace_back(labelPoint(drawn[i]), QString::number(i + 1));
   } else if (offered_) {
     drawn.push_back(*offered_);
   }
@@ -199,14 +214,16 @@ void TwinView::refreshPlan() {
 void TwinView::tick() {
   if (rate_clock_.elapsed() >= 1000) {
     const std::uint64_t frames = renderer_.framesDrawn();
-    fps_ = 1000.0 * static_cast<double>(frames - rate_frames_) / static_cast<double>(rate_clock_.restart());
+    fps_ = 1000.0 * static_cast<double>(frames - rate_frames_) /
+           static_cast<double>(rate_clock_.restart());
     rate_frames_ = frames;
     // Frames are drawn when something moved: a still cell shows no rate.
     rate_->setText(fps_ >= 0.5 ? tr("%1 fps").arg(fps_, 0, 'f', 0) : tr("still"));
   }
   if (in_flight_ || !isVisible()) return;
   const double ratio = devicePixelRatioF();
-  const double scale = std::min(1.0, kMaxRenderSide / (ratio * std::max(canvas_->width(), canvas_->height())));
+  const double scale =
+      std::min(1.0, kMaxRenderSide / (ratio * std::max(canvas_->width(), canvas_->height())));
   const int width = std::max(16, static_cast<int>(std::lround(canvas_->width() * ratio * scale)));
   const int height = std::max(16, static_cast<int>(std::lround(canvas_->height() * ratio * scale)));
   if (!dirty_ && width == next_.width && height == next_.height) return;

@@ -20,10 +20,11 @@ struct ConsoleOptions {
   Tier tier = Tier::Two;
   std::uint64_t seed = 1;
   std::optional<QString> scene_file;
-  std::optional<QString> cell_file;  // --cell: the cell file (read by main); nullopt the design's cell
+  std::optional<QString>
+      cell_file;  // --cell: the cell file (read by main); nullopt the design's cell
   RunMode mode = RunMode::Step;
-  double speed = 1.0;   // the arm's speed fraction, (0, 1]
-  double pace = 1.0;    // wall seconds per simulated second of motion; 0 as fast as possible
+  double speed = 1.0;  // the arm's speed fraction, (0, 1]
+  double pace = 1.0;   // wall seconds per simulated second of motion; 0 as fast as possible
   double bin_delay_s = 0.0;
   double drop_penalty_s = 60.0;
   bool noise = true;
@@ -42,9 +43,10 @@ struct ConsoleOptions {
   std::uint16_t dashboard_port = 29999;
   std::uint16_t gripper_port = 63352;
   std::optional<std::string> gripper_serial;  // the gripper over Modbus RTU on this device
-  std::optional<QString> record_dir;  // every run's frames recorded into a folder here
-  std::optional<QString> playback;    // --camera recording:DIR
-  std::optional<std::string> realsense;  // --camera realsense[:SERIAL] with --robot; "" for the first found
+  std::optional<QString> record_dir;          // every run's frames recorded into a folder here
+  std::optional<QString> playback;            // --camera recording:DIR
+  std::optional<std::string>
+      realsense;  // --camera realsense[:SERIAL] with --robot; "" for the first found
   bool reset_layout = false;
   bool dark = false;
 };

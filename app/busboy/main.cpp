@@ -12,8 +12,8 @@
 #include "console_options.h"
 #include "long_run_memory.h"
 #include "main_window.h"
-#include "run_log.h"
 #include "robot_station.h"
+#include "run_log.h"
 #include "simulated_station.h"
 
 namespace {
@@ -24,7 +24,8 @@ using namespace busboy;
 // not news to anyone running with no display.
 QtMessageHandler qt_messages = nullptr;  // Qt's own handler, set when ours is installed
 
-void quietOffscreenNotes(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+void quietOffscreenNotes(QtMsgType type, const QMessageLogContext& context,
+                         const QString& message) {
   if (message.contains("does not support propagateSizeHints")) return;
   if (qt_messages) {
     qt_messages(type, context, message);
@@ -34,7 +35,8 @@ void quietOffscreenNotes(QtMsgType type, const QMessageLogContext& context, cons
 }
 
 bool haveDisplay() {
-  return !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") ||
+  return !qEnvironmentVariableIsEmpty("DISPLAY") ||
+         !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") ||
          !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
 }
 
@@ -42,13 +44,14 @@ bool haveDisplay() {
 void afterTwinCatchesUp(MainWindow& window, std::function<void()> then) {
   const std::uint64_t from = window.twinView()->framesDrawn();
   auto* timer = new QTimer(&window);
-  QObject::connect(timer, &QTimer::timeout, &window, [&window, timer, from, then, ticks = 0]() mutable {
-    window.refresh();
-    if (window.twinView()->framesDrawn() < from + 2 && ++ticks < 100) return;
-    timer->stop();
-    timer->deleteLater();
-    then();
-  });
+  QObject::connect(timer, &QTimer::timeout, &window,
+                   [&window, timer, from, then, ticks = 0]() mutable {
+                     window.refresh();
+                     if (window.twinView()->framesDrawn() < from + 2 && ++ticks < 100) return;
+                     timer->stop();
+                     timer->deleteLater();
+                     then();
+                   });
   timer->start(50);
 }
 
@@ -62,10 +65,11 @@ bool writeScreenshot(MainWindow& window, const QString& file) {
 }
 
 std::string metricsLine(const RunMetrics& m) {
-  return "time " + formatFixed(m.time_s, 1) + " s, " + std::to_string(m.actions) + " actions, " + std::to_string(m.trips) +
-         " trips, " + std::to_string(m.binned) + " of " + std::to_string(m.items) + " binned, OpT " + formatFixed(m.opt, 2) +
-         ", " + std::to_string(m.failures) + " failures, " + (m.cleared ? "cleared" : "not cleared") + ", elapsed " +
-         formatFixed(m.elapsed_s, 1) + " s";
+  return "time " + formatFixed(m.time_s, 1) + " s, " + std::to_string(m.actions) + " actions, " +
+         std::to_string(m.trips) + " trips, " + std::to_string(m.binned) + " of " +
+         std::to_string(m.items) + " binned, OpT " + formatFixed(m.opt, 2) + ", " +
+         std::to_string(m.failures) + " failures, " + (m.cleared ? "cleared" : "not cleared") +
+         ", elapsed " + formatFixed(m.elapsed_s, 1) + " s";
 }
 
 }  // namespace
@@ -95,7 +99,8 @@ int main(int argc, char** argv) {
   // The cell file is read before anything starts, so that a bad one is refused at once.
   cli::ToolCell cell;
   try {
-    cell = cli::loadToolCell(o.cell_file ? std::optional(o.cell_file->toStdString()) : std::nullopt);
+    cell =
+        cli::loadToolCell(o.cell_file ? std::optional(o.cell_file->toStdString()) : std::nullopt);
   } catch (const CellFileError& e) {
     std::cerr << "busboy: " << e.what() << "\n";
     return 2;
@@ -103,8 +108,9 @@ int main(int argc, char** argv) {
   if (o.offscreen) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
   } else if (!haveDisplay()) {
-    std::cerr << "busboy: no display (DISPLAY is not set); to run with none, add --offscreen, e.g. busboy --offscreen "
-                 "--mode auto --run --quit-when-done --screenshot shot.png\n";
+    std::cerr
+        << "busboy: no display (DISPLAY is not set); to run with none, add --offscreen, e.g. busboy --offscreen "
+           "--mode auto --run --quit-when-done --screenshot shot.png\n";
     return 2;
   }
   qt_messages = qInstallMessageHandler(quietOffscreenNotes);
@@ -124,7 +130,9 @@ int main(int argc, char** argv) {
   station.cell = cell;
   if (o.record_dir) station.record_dir = o.record_dir->toStdString();
   if (o.playback) station.playback = o.playback->toStdString();
-  std::function<std::unique_ptr<Station>()> make_station = [station] { return std::make_unique<SimulatedStation>(station); };
+  std::function<std::unique_ptr<Station>()> make_station = [station] {
+    return std::make_unique<SimulatedStation>(station);
+  };
   if (o.robot) {
     RobotStationOptions robot;
     robot.connection.host = *o.robot;
@@ -146,13 +154,15 @@ int main(int argc, char** argv) {
   window.show();
   if (o.scene_file) {
     if (!window.openScene(*o.scene_file)) {
-      std::cerr << "busboy: cannot open the scene " << o.scene_file->toStdString() << " (the log says why)\n";
+      std::cerr << "busboy: cannot open the scene " << o.scene_file->toStdString()
+                << " (the log says why)\n";
       if (o.run) return 1;
     }
   } else {
     window.generateTable(o.tier, o.seed);
   }
-  window.planPanel()->setChoice(PolicyChoice{o.policy, o.bin_delay_s, o.drop_penalty_s, o.seed, o.mode, o.speed});
+  window.planPanel()->setChoice(
+      PolicyChoice{o.policy, o.bin_delay_s, o.drop_penalty_s, o.seed, o.mode, o.speed});
 
   int exit_code = 0;
   bool shot_taken = false;  // the Step or Approve mode's screenshot
@@ -161,10 +171,12 @@ int main(int argc, char** argv) {
     const std::optional<RunSnapshot> s = engine.snapshot();
     const bool done = s && s->state == RunState::Done && m && !m->fault;
     if (m) {
-      std::cout << "busboy: run " << (s ? std::string(toString(s->state)) : "ended") << ": " << m->policy << " on "
-                << window.table().label << ": " << metricsLine(*m) << "\n";
+      std::cout << "busboy: run " << (s ? std::string(toString(s->state)) : "ended") << ": "
+                << m->policy << " on " << window.table().label << ": " << metricsLine(*m) << "\n";
       if (m->fault) std::cout << "busboy: fault: " << *m->fault << "\n";
-      if (engine.lastRunId() > 0) std::cout << "busboy: logged as run " << engine.lastRunId() << " in " << db.string() << "\n";
+      if (engine.lastRunId() > 0)
+        std::cout << "busboy: logged as run " << engine.lastRunId() << " in " << db.string()
+                  << "\n";
     }
     if (!o.quit_when_done && (!o.screenshot || shot_taken)) return;
     exit_code = done ? 0 : 1;

@@ -27,8 +27,10 @@ RobotStation::RobotStation(RobotStationOptions options)
   real_ = connection_->realRobot();
   UrdfRobot robot = loadCellRobot(options_.arm, {}, {});
   cli::placeRobot(robot, options_.cell);
-  calibrated_ = std::make_unique<RobotModel>(calibratedModel(robot.model, *connection_->kinematics()));
-  const CalibrationReport report = compareCalibration(robot.model, *calibrated_, *connection_->kinematics());
+  calibrated_ =
+      std::make_unique<RobotModel>(calibratedModel(robot.model, *connection_->kinematics()));
+  const CalibrationReport report =
+      compareCalibration(robot.model, *calibrated_, *connection_->kinematics());
   calibration_ = report.summary;
   log(LogLevel::Info, calibration_);
   if (const DeviceResult up = connection_->bringUp(std::chrono::seconds(30)); !up) {
@@ -42,20 +44,21 @@ RobotStation::RobotStation(RobotStationOptions options)
     link_options.timeout = std::chrono::milliseconds(1000);
     auto socket = RobotiqSocketLink::connect(c.host, c.ports.gripper, link_options);
     if (!socket.result) {
-      throw std::runtime_error("cannot reach the gripper on " + c.host + ":" + std::to_string(c.ports.gripper) + ": " +
-                               socket.result.message);
+      throw std::runtime_error("cannot reach the gripper on " + c.host + ":" +
+                               std::to_string(c.ports.gripper) + ": " + socket.result.message);
     }
     link = std::move(socket.link);
   } else {
     auto serial = RobotiqModbusLink::open(options_.gripper_serial);
     if (!serial.result) {
-      throw std::runtime_error("cannot open the gripper's serial line " + options_.gripper_serial + ": " +
-                               serial.result.message);
+      throw std::runtime_error("cannot open the gripper's serial line " + options_.gripper_serial +
+                               ": " + serial.result.message);
     }
     link = std::move(serial.link);
   }
   gripper_ = std::make_unique<RobotiqGripper>(std::move(link));
-  if (const DeviceResult a = gripper_->activate(); !a) throw std::runtime_error("the gripper does not activate: " + a.message);
+  if (const DeviceResult a = gripper_->activate(); !a)
+    throw std::runtime_error("the gripper does not activate: " + a.message);
   motion_ = std::make_shared<CellMotion>(*calibrated_, model_.cell);
   CameraRigOptions rig;
   rig.arm = options_.arm;
@@ -78,23 +81,27 @@ RobotStation::RobotStation(RobotStationOptions options)
 RobotStation::~RobotStation() = default;
 
 std::string RobotStation::name() const {
-  return std::string(real_ ? "UR controller" : "emulated UR controller") + " at " + options_.connection.host + " (" +
-         connection_->controllerVersion() + "), Robotiq 2F-85 (" + gripper_->link().describe() +
+  return std::string(real_ ? "UR controller" : "emulated UR controller") + " at " +
+         options_.connection.host + " (" + connection_->controllerVersion() + "), Robotiq 2F-85 (" +
+         gripper_->link().describe() +
          (camera_ ? "); table on the live RealSense D455" : "); table on the twin's D455");
 }
 
 std::unique_ptr<RunSession> RobotStation::open(const RunRequest& request) {
-  return openTwinSession(request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, 0.0,
-                         SessionDevices{arm_.get(), gripper_.get(), camera_,
-                                        options_.record_dir.empty() ? std::filesystem::path()
-                                                                    : newRecordingFolder(options_.record_dir)});
+  return openTwinSession(
+      request, model_, motion_, timeModel(request.bin_delay_s), *rig_, noise_, 0.0,
+      SessionDevices{arm_.get(), gripper_.get(), camera_,
+                     options_.record_dir.empty() ? std::filesystem::path()
+                                                 : newRecordingFolder(options_.record_dir)});
 }
 
 std::optional<Sighting> RobotStation::look(const TableState& scene) {
   return lookThroughRig(*rig_, model_.cell, scene, ++looks_);
 }
 
-std::shared_ptr<const TimeModel> RobotStation::timeModel(double bin_delay_s) const { return models_->get(bin_delay_s); }
+std::shared_ptr<const TimeModel> RobotStation::timeModel(double bin_delay_s) const {
+  return models_->get(bin_delay_s);
+}
 
 Result<RgbdFrame> RobotStation::boardFrame() {
   if (camera_) {
@@ -104,18 +111,23 @@ Result<RgbdFrame> RobotStation::boardFrame() {
     }
     return Result<RgbdFrame>::success(std::move(frame));
   }
-  return Result<RgbdFrame>::refused("this station sees the table through the twin's D455, not a real camera: "
-                                    "a real board cannot be seen (not available on this station yet)");
+  return Result<RgbdFrame>::refused(
+      "this station sees the table through the twin's D455, not a real camera: "
+      "a real board cannot be seen (not available on this station yet)");
 }
 
 Result<Eigen::Vector3d> RobotStation::touchPoint(const Eigen::Vector3d&) {
   const ArmState state = arm_->state();
   if (state.status != DeviceStatus::Ok) {
-    return Result<Eigen::Vector3d>::refused("the arm is " + std::string(toString(state.status)) + ": its TCP cannot be read");
+    return Result<Eigen::Vector3d>::refused("the arm is " + std::string(toString(state.status)) +
+                                            ": its TCP cannot be read");
   }
-  if (state.moving) return Result<Eigen::Vector3d>::refused("the arm is moving: record the point once it rests on it");
+  if (state.moving)
+    return Result<Eigen::Vector3d>::refused(
+        "the arm is moving: record the point once it rests on it");
   // The TCP as the controller computes it: its calibrated kinematics of the measured joints.
-  return Result<Eigen::Vector3d>::success(calibrated_->baseInTable().inverse() * toolPose(*calibrated_, state.joints).translation());
+  return Result<Eigen::Vector3d>::success(calibrated_->baseInTable().inverse() *
+                                          toolPose(*calibrated_, state.joints).translation());
 }
 
 }  // namespace busboy

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "camera_rig.h"
-#include "devices/devices.h"
 #include "cli/cell_option.h"
+#include "devices/devices.h"
 #include "execution/cell_motion.h"
 #include "kinematics/robot_model.h"
 #include "sim/noise_model.h"
@@ -31,7 +31,7 @@ struct RobotStationOptions {
   // The gripper over Modbus RTU on this serial device (a USB-RS485 adapter, "/dev/ttyUSB0");
   // empty: over the URCap's socket on the controller.
   std::string gripper_serial;
-  bool noise = true;        // the twin table's outcome and camera noise
+  bool noise = true;                 // the twin table's outcome and camera noise
   std::filesystem::path record_dir;  // each run's frames recorded here (newRecordingFolder)
   // The cell (--cell): its sizes, and with a file the arm's base and tool offset before the
   // controller's calibration corrects the joints; `arm` names the arm.

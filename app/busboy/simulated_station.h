@@ -31,7 +31,8 @@ struct SimulatedStationOptions {
   std::filesystem::path record_dir;
   // The table seen through this recording, played back, instead of the twin's camera.
   std::filesystem::path playback;
-  // The cell (--cell): its sizes, and with a file the arm's base and tool offset; `arm` names the arm.
+  // The cell (--cell): its sizes, and with a file the arm's base and tool offset; `arm` names the
+  // arm.
   cli::ToolCell cell;
 };
 
@@ -46,7 +47,8 @@ std::filesystem::path newRecordingFolder(const std::filesystem::path& dir);
 // The kinematic time models of a cell's motion, one per bin delay, made once each. Thread-safe.
 class KinematicTimeModels {
  public:
-  explicit KinematicTimeModels(std::shared_ptr<const CellMotion> motion) : motion_(std::move(motion)) {}
+  explicit KinematicTimeModels(std::shared_ptr<const CellMotion> motion)
+      : motion_(std::move(motion)) {}
   std::shared_ptr<const TimeModel> get(double bin_delay_s) const;
 
  private:
@@ -58,7 +60,8 @@ class KinematicTimeModels {
 // A frame detected in the cell, items named by kind.
 Sighting sightingOf(std::shared_ptr<RgbdFrame> frame, const CellParameters& cell);
 // The twin camera's look at `scene` (the `index`th look: its noise seed), detected in the cell.
-Sighting lookThroughRig(CameraRig& rig, const CellParameters& cell, const TableState& scene, std::uint64_t index);
+Sighting lookThroughRig(CameraRig& rig, const CellParameters& cell, const TableState& scene,
+                        std::uint64_t index);
 
 // What a twin session's cell uses besides the twin: a controller's arm and gripper (both or
 // neither), a camera instead of the twin's (a recording played back), and where to record what
@@ -74,8 +77,9 @@ struct SessionDevices {
 // actions carried out by the devices' arm and gripper when given, else by the twin's own
 // simulated devices paced by `pace`. Throws std::invalid_argument for an empty table.
 std::unique_ptr<RunSession> openTwinSession(const RunRequest& request, const PlanningModel& model,
-                                            std::shared_ptr<const CellMotion> motion, std::shared_ptr<const TimeModel> time,
-                                            CameraRig& rig, const NoiseModel& noise, double pace,
+                                            std::shared_ptr<const CellMotion> motion,
+                                            std::shared_ptr<const TimeModel> time, CameraRig& rig,
+                                            const NoiseModel& noise, double pace,
                                             const SessionDevices& devices = {});
 
 class SimulatedStation final : public Station {
@@ -115,7 +119,8 @@ class SimulatedStation final : public Station {
   std::unique_ptr<KinematicTimeModels> models_;
   std::uint64_t looks_ = 0;
   // The twin's D455 for the board's frames, made at the first: the rig keeps its scene to itself.
-  std::optional<JointVector> touched_at_;  // the arm's joints at the last point touched (IK's nearest solution)
+  std::optional<JointVector>
+      touched_at_;  // the arm's joints at the last point touched (IK's nearest solution)
 };
 
 }  // namespace busboy

@@ -37,14 +37,15 @@ void placeRobot(UrdfRobot& robot, const ToolCell& cell) {
     if (joint.name == "shoulder_pan_joint") base_link = joint.parent;
   }
   const auto link_pose = poses.find(base_link);
-  const Eigen::Isometry3d link_on_base = link_pose == poses.end()
-                                             ? Eigen::Isometry3d::Identity()
-                                             : robot.model.baseInTable().inverse() * link_pose->second;
+  const Eigen::Isometry3d link_on_base =
+      link_pose == poses.end() ? Eigen::Isometry3d::Identity()
+                               : robot.model.baseInTable().inverse() * link_pose->second;
   robot.model = RobotModel(robot.model.parameters(), f.base_in_table, f.cell.tcp_offset);
   for (UrdfJoint& joint : robot.joints) {
     if (joint.child != base_link || joint.type != UrdfJoint::Type::Fixed) continue;
     const auto parent = poses.find(joint.parent);
-    const Eigen::Isometry3d parent_pose = parent == poses.end() ? Eigen::Isometry3d::Identity() : parent->second;
+    const Eigen::Isometry3d parent_pose =
+        parent == poses.end() ? Eigen::Isometry3d::Identity() : parent->second;
     joint.origin = parent_pose.inverse() * f.base_in_table * link_on_base;
   }
 }

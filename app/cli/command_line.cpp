@@ -6,7 +6,8 @@
 
 namespace busboy::cli {
 
-namespace {
+// Named, not anonymous: CommandLine::Parser, which has external linkage, holds these.
+namespace command_line_detail {
 
 enum class Kind { Flag, Value, RepeatableValue };
 
@@ -16,6 +17,13 @@ struct Binding {
   Kind kind = Kind::Value;
   std::function<std::string(const std::string& text)> store;  // "" or what is wrong with the text
 };
+
+}  // namespace command_line_detail
+
+using command_line_detail::Binding;
+using command_line_detail::Kind;
+
+namespace {
 
 // "--scenes=" names the option "--scenes".
 std::string optionName(const std::string& arg) { return arg.substr(0, arg.find('=')); }
@@ -44,12 +52,13 @@ CommandLine::~CommandLine() = default;
 
 void CommandLine::flag(const std::string& name, bool& target, bool when_given) {
   CLI::Option* option = parser_->app.add_flag(name);
-  parser_->bindings[option] = Binding{name, Kind::Flag, [&target, when_given](const std::string& text) -> std::string {
-                                        // CLI11 records a bare flag as "true" and "--flag=x" as "x".
-                                        if (text != "true") return "takes no value, got '" + text + "'";
-                                        target = when_given;
-                                        return {};
-                                      }};
+  parser_->bindings[option] =
+      Binding{name, Kind::Flag, [&target, when_given](const std::string& text) -> std::string {
+                // CLI11 records a bare flag as "true" and "--flag=x" as "x".
+                if (text != "true") return "takes no value, got '" + text + "'";
+                target = when_given;
+                return {};
+              }};
 }
 
 void CommandLine::repeatable(const std::string& name, std::vector<std::string>& target) {
@@ -62,7 +71,8 @@ void CommandLine::repeatable(const std::string& name, std::vector<std::string>& 
 void CommandLine::positional(const std::string& name, std::string& target) {
   // A name without dashes makes a positional argument; once it has its value, CLI11 keeps any
   // further one among the extras, which parse() reports.
-  CLI::Option* option = parser_->app.add_option(name)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  CLI::Option* option =
+      parser_->app.add_option(name)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   parser_->bindings[option] = Binding{name, Kind::Value, [&target](const std::string& text) {
                                         target = text;
                                         return std::string();
@@ -71,23 +81,26 @@ void CommandLine::positional(const std::string& name, std::string& target) {
 
 void CommandLine::addValue(const std::string& name, Repeats repeats, Store store) {
   // TakeAll keeps every value given, so that parse() can word a repeat instead of CLI11.
-  CLI::Option* option = parser_->app.add_option(name)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  parser_->bindings[option] =
-      Binding{name, repeats == Repeats::Allowed ? Kind::RepeatableValue : Kind::Value, std::move(store)};
+  CLI::Option* option =
+      parser_->app.add_option(name)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  parser_->bindings[option] = Binding{
+      name, repeats == Repeats::Allowed ? Kind::RepeatableValue : Kind::Value, std::move(store)};
 }
 
 std::string CommandLine::parse(const std::vector<std::string>& args) {
   CLI::App& app = parser_->app;
   std::string missing_value;
   try {
-    std::vector<std::string> last_first(args.rbegin(), args.rend());  // the order CLI11 takes them in
+    std::vector<std::string> last_first(args.rbegin(),
+                                        args.rend());  // the order CLI11 takes them in
     app.parse(last_first);
   } catch (const CLI::ArgumentMismatch&) {
     // CLI11 takes the argument after an option as its value whatever it looks like, so a value
     // can only be missing when the option is the last argument.
     missing_value = optionName(args.back()) + " needs a value (see --help)";
   } catch (const CLI::ParseError& e) {
-    return e.what();  // none is expected with extras allowed; say what CLI11 says rather than hide it
+    return e
+        .what();  // none is expected with extras allowed; say what CLI11 says rather than hide it
   }
   if (parser_->help->count() > 0) {
     help_asked_ = true;
@@ -111,7 +124,8 @@ std::string CommandLine::parse(const std::vector<std::string>& args) {
     if (index >= values.size()) continue;  // more entries than values: nothing left to read
     if (index == 1 && binding.kind == Kind::Flag) return binding.name + ": given more than once";
     if (index == 1 && binding.kind == Kind::Value) {
-      return binding.name + ": given more than once ('" + values[0] + "', then '" + values[1] + "')";
+      return binding.name + ": given more than once ('" + values[0] + "', then '" + values[1] +
+             "')";
     }
     const std::string problem = binding.store(values[index]);
     if (!problem.empty()) return binding.name + ": " + problem;
@@ -119,7 +133,9 @@ std::string CommandLine::parse(const std::vector<std::string>& args) {
   return {};
 }
 
-bool CommandLine::given(const std::string& name) const { return parser_->app.get_option(name)->count() > 0; }
+bool CommandLine::given(const std::string& name) const {
+  return parser_->app.get_option(name)->count() > 0;
+}
 
 std::string required(const std::string& what) { return what + " is required (see --help)"; }
 

@@ -30,6 +30,8 @@ class CommandLine {
   ~CommandLine();
   CommandLine(const CommandLine&) = delete;
   CommandLine& operator=(const CommandLine&) = delete;
+  CommandLine(CommandLine&&) = delete;
+  CommandLine& operator=(CommandLine&&) = delete;
 
   // A flag, given at most once: `target` becomes `when_given`.
   void flag(const std::string& name, bool& target, bool when_given = true);
@@ -46,12 +48,15 @@ class CommandLine {
     });
   }
   // An option whose value is any text, such as a file name.
-  void option(const std::string& name, std::optional<std::string>& target) { option(name, target, anyText()); }
+  void option(const std::string& name, std::optional<std::string>& target) {
+    option(name, target, anyText());
+  }
 
   // An option that may be given again: each value is appended to `target`.
   void repeatable(const std::string& name, std::vector<std::string>& target);
 
-  // The tool's one positional argument; `name` is for CLI11 only, a tool words "is required" itself.
+  // The tool's one positional argument; `name` is for CLI11 only, a tool words "is required"
+  // itself.
   void positional(const std::string& name, std::string& target);
 
   // Reads `args` (the arguments after the program's name) into the bound targets. Returns the
@@ -69,7 +74,8 @@ class CommandLine {
 
   void addValue(const std::string& name, Repeats repeats, Store store);
 
-  struct Parser;  // CLI11's state, kept out of this header so that only command_line.cpp compiles CLI11
+  struct Parser;  // CLI11's state, kept out of this header so that only command_line.cpp compiles
+                  // CLI11
   std::unique_ptr<Parser> parser_;
   bool& help_asked_;
   bool& version_asked_;

@@ -36,13 +36,15 @@ Reader<int> wholeNumber(int least, int most, std::string what) {
 }
 
 Reader<int> count(int least) {
-  return wholeNumber(least, std::numeric_limits<int>::max(), "a whole number of at least " + std::to_string(least));
+  return wholeNumber(least, std::numeric_limits<int>::max(),
+                     "a whole number of at least " + std::to_string(least));
 }
 
 Reader<std::uint64_t> seed() {
   return [](const std::string& given) {
     std::uint64_t value = 0;
-    if (!parseNumber(given, value)) return Reading<std::uint64_t>::refused(expected("a non-negative whole number", given));
+    if (!parseNumber(given, value))
+      return Reading<std::uint64_t>::refused(expected("a non-negative whole number", given));
     return Reading<std::uint64_t>::accepted(value);
   };
 }
@@ -64,7 +66,8 @@ Reader<double> seconds(int most_s) {
 
 Reader<bool> onOff() {
   return [](const std::string& given) {
-    if (given != "on" && given != "off") return Reading<bool>::refused(expected("on or off", given));
+    if (given != "on" && given != "off")
+      return Reading<bool>::refused(expected("on or off", given));
     return Reading<bool>::accepted(given == "on");
   };
 }
@@ -84,7 +87,8 @@ Reader<Tier> tier() {
     if (!found) {
       std::vector<std::string> names;
       for (const Tier t : allTiers()) names.emplace_back(toString(t));
-      return Reading<Tier>::refused("unknown tier '" + given + "' (expected " + alternatives(names) + ")");
+      return Reading<Tier>::refused("unknown tier '" + given + "' (expected " +
+                                    alternatives(names) + ")");
     }
     return Reading<Tier>::accepted(*found);
   };
@@ -93,18 +97,22 @@ Reader<Tier> tier() {
 Reader<std::vector<Tier>> tiers() {
   return [](const std::string& given) {
     using Tiers = std::vector<Tier>;
-    if (given == "all") return Reading<Tiers>::accepted(Tiers(allTiers().begin(), allTiers().end()));
+    if (given == "all")
+      return Reading<Tiers>::accepted(Tiers(allTiers().begin(), allTiers().end()));
     Tiers found;
     for (const std::string& name : splitList(given)) {
       const auto t = parseTier(name);
-      if (!t) return Reading<Tiers>::refused("unknown tier '" + name + "' (expected all or " + tierList() + ")");
+      if (!t)
+        return Reading<Tiers>::refused("unknown tier '" + name + "' (expected all or " +
+                                       tierList() + ")");
       found.push_back(*t);
     }
     return Reading<Tiers>::accepted(std::move(found));
   };
 }
 
-Reader<std::vector<std::string>> distinctNames(std::string kind, std::span<const std::string_view> known) {
+Reader<std::vector<std::string>> distinctNames(std::string kind,
+                                               std::span<const std::string_view> known) {
   std::vector<std::string> names(known.begin(), known.end());
   return [kind = std::move(kind), names = std::move(names)](const std::string& given) {
     using Names = std::vector<std::string>;
@@ -112,9 +120,11 @@ Reader<std::vector<std::string>> distinctNames(std::string kind, std::span<const
     std::set<std::string> seen;
     for (const std::string& name : splitList(given)) {
       if (std::find(names.begin(), names.end(), name) == names.end()) {
-        return Reading<Names>::refused("unknown " + kind + " '" + name + "' (expected " + alternatives(names) + ")");
+        return Reading<Names>::refused("unknown " + kind + " '" + name + "' (expected " +
+                                       alternatives(names) + ")");
       }
-      if (!seen.insert(name).second) return Reading<Names>::refused("'" + name + "' is listed twice");
+      if (!seen.insert(name).second)
+        return Reading<Names>::refused("'" + name + "' is listed twice");
       found.push_back(name);
     }
     return Reading<Names>::accepted(std::move(found));

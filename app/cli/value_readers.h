@@ -60,7 +60,8 @@ Reader<Tier> tier();
 // "all" (the paper's tiers) or tiers by name, comma-separated.
 Reader<std::vector<Tier>> tiers();
 // Names from `known`, comma-separated, none twice; `kind` names one in the message ("policy").
-Reader<std::vector<std::string>> distinctNames(std::string kind, std::span<const std::string_view> known);
+Reader<std::vector<std::string>> distinctNames(std::string kind,
+                                               std::span<const std::string_view> known);
 
 // Comma-separated items, each read by `item`; the message names the item at fault.
 template <typename T>

@@ -8,10 +8,10 @@
 namespace busboy {
 
 struct DetectOptions {
-  std::string frame;                    // the frame folder to detect in
-  std::optional<std::string> json;      // write the scene file here instead of standard output
-  std::optional<std::string> annotate;  // write the annotated colour image here
-  std::optional<std::string> cell_file; // --cell: the cell file; default the design's cell
+  std::string frame;                     // the frame folder to detect in
+  std::optional<std::string> json;       // write the scene file here instead of standard output
+  std::optional<std::string> annotate;   // write the annotated colour image here
+  std::optional<std::string> cell_file;  // --cell: the cell file; default the design's cell
   bool help = false;
   bool version = false;  // --version
 };

@@ -39,7 +39,8 @@ cv::Scalar colourOf(OverlayRole role) {  // BGR
 
 // The console's camera overlay (console/camera_overlay.h), drawn with OpenCV, and every
 // unexplained blob's description at the top.
-void annotate(const RgbdFrame& frame, const Detection& d, const CellParameters& cell, const std::string& file) {
+void annotate(const RgbdFrame& frame, const Detection& d, const CellParameters& cell,
+              const std::string& file) {
   const CameraIntrinsics& k = frame.intrinsics;
   cv::Mat rgb(k.height, k.width, CV_8UC3, const_cast<std::uint8_t*>(frame.color.data()));
   cv::Mat image;
@@ -51,19 +52,33 @@ void annotate(const RgbdFrame& frame, const Detection& d, const CellParameters& 
     for (const Eigen::Vector2d& p : s.points) points.push_back(toCv(p));
     const int r = static_cast<int>(std::lround(s.radius));
     switch (s.type) {
-      case OverlayShape::Type::Circle: cv::circle(image, points[0], r, colour, 2, cv::LINE_AA); break;
-      case OverlayShape::Type::Polygon: cv::polylines(image, points, true, colour, 1, cv::LINE_AA); break;
-      case OverlayShape::Type::Line: cv::line(image, points[0], points[1], colour, 1, cv::LINE_AA); break;
-      case OverlayShape::Type::Arrow: cv::arrowedLine(image, points[0], points[1], colour, 2, cv::LINE_AA); break;
-      case OverlayShape::Type::Cross: cv::drawMarker(image, points[0], colour, cv::MARKER_CROSS, 2 * r, 2); break;
-      case OverlayShape::Type::Diamond: cv::drawMarker(image, points[0], colour, cv::MARKER_DIAMOND, 2 * r, 2); break;
+      case OverlayShape::Type::Circle:
+        cv::circle(image, points[0], r, colour, 2, cv::LINE_AA);
+        break;
+      case OverlayShape::Type::Polygon:
+        cv::polylines(image, points, true, colour, 1, cv::LINE_AA);
+        break;
+      case OverlayShape::Type::Line:
+        cv::line(image, points[0], points[1], colour, 1, cv::LINE_AA);
+        break;
+      case OverlayShape::Type::Arrow:
+        cv::arrowedLine(image, points[0], points[1], colour, 2, cv::LINE_AA);
+        break;
+      case OverlayShape::Type::Cross:
+        cv::drawMarker(image, points[0], colour, cv::MARKER_CROSS, 2 * r, 2);
+        break;
+      case OverlayShape::Type::Diamond:
+        cv::drawMarker(image, points[0], colour, cv::MARKER_DIAMOND, 2 * r, 2);
+        break;
       case OverlayShape::Type::Label:
-        cv::putText(image, s.text, points[0], cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
+        cv::putText(image, s.text, points[0], cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1,
+                    cv::LINE_AA);
         break;
     }
   }
   for (std::size_t i = 0; i < d.unexplained.size(); ++i) {
-    cv::putText(image, "unexplained: " + d.unexplained[i].description, cv::Point(10, 24 + 20 * static_cast<int>(i)), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+    cv::putText(image, "unexplained: " + d.unexplained[i].description,
+                cv::Point(10, 24 + 20 * static_cast<int>(i)), cv::FONT_HERSHEY_SIMPLEX, 0.5,
                 cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
   }
   if (!cv::imwrite(file, image)) throw FrameError(file + ": cannot write the annotated image");
@@ -93,7 +108,8 @@ int main(int argc, char** argv) {
     Detection d = detectItems(frame, cell);
     nameByKind(d);
     const TableState& state = d.state;
-    for (const UnexplainedBlob& u : d.unexplained) std::cerr << "busboy-detect: unexplained: " << u.description << "\n";
+    for (const UnexplainedBlob& u : d.unexplained)
+      std::cerr << "busboy-detect: unexplained: " << u.description << "\n";
     if (o.json) {
       saveScene(*o.json, state, nlohmann::json::object(), cell.tableware);
     } else {

@@ -124,7 +124,8 @@ void logMerged(const std::filesystem::path& path, const MergedEvaluation& merged
     if (origin.run) {
       shards.at(origin.input)->copyRun(*origin.run);
     } else {
-      logEpisode(log, merged.configs[origin.input], merged.episodes[i], scene_of(merged.episodes[i]));
+      logEpisode(log, merged.configs[origin.input], merged.episodes[i],
+                 scene_of(merged.episodes[i]));
     }
   }
   transaction.commit();

@@ -43,9 +43,7 @@ std::optional<double> optionalNumber(const Json& json, const char* key, const st
   return number(json, key, where);
 }
 
-Json optionalJson(const std::optional<double>& v) {
-  return v ? Json(*v) : Json(nullptr);
-}
+Json optionalJson(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
 // The index of `value` in `values`; `what` names the kind for the message.
 template <typename T>

@@ -15,8 +15,10 @@ cli::Reader<Shard> shardKOfN() {
     const std::size_t slash = given.find('/');
     Shard shard;
     if (slash == std::string::npos || !parseNumber(given.substr(0, slash), shard.index) ||
-        !parseNumber(given.substr(slash + 1), shard.count) || shard.index < 1 || shard.index > shard.count) {
-      return cli::Reading<Shard>::refused(cli::expected("K/N with whole numbers 1 <= K <= N", given));
+        !parseNumber(given.substr(slash + 1), shard.count) || shard.index < 1 ||
+        shard.index > shard.count) {
+      return cli::Reading<Shard>::refused(
+          cli::expected("K/N with whole numbers 1 <= K <= N", given));
     }
     return cli::Reading<Shard>::accepted(shard);
   };
@@ -49,9 +51,9 @@ MergeSplit takeMergeInputs(const std::vector<std::string>& args) {
 
 // What a run is configured with; a merge takes the configuration from its inputs.
 constexpr const char* kRunOptions[] = {
-    "--tiers", "--scene", "--policies", "--scenes", "--seed", "--noise", "--threads", "--time-model",
-    "--bin-delay", "--drop-penalty", "--arm", "--urdf", "--mesh-path", "--devices", "--perception",
-    "--calibrate", "--shard", "--cell"};
+    "--tiers",     "--scene",      "--policies",   "--scenes",       "--seed",  "--noise",
+    "--threads",   "--time-model", "--bin-delay",  "--drop-penalty", "--arm",   "--urdf",
+    "--mesh-path", "--devices",    "--perception", "--calibrate",    "--shard", "--cell"};
 
 }  // namespace
 
@@ -64,7 +66,9 @@ std::string evalHelpText() {
          "\n"
          "Options:\n"
          "  --tiers LIST       tiers to run, comma-separated, or 'all' (default: all)\n"
-         "                     tiers: " + tierList() + ", and banquet (60 items on a 2.4 x\n"
+         "                     tiers: " +
+         tierList() +
+         ", and banquet (60 items on a 2.4 x\n"
          "                     0.9 m table, beyond the arm's reach: needs --time-model simple)\n"
          "  --scene FILE       run on one scene file instead of generated tiers\n"
          "  --policies LIST    policies, comma-separated: random, pull, stack, consolidate\n"
@@ -79,7 +83,8 @@ std::string evalHelpText() {
          "  --drop-penalty S   seconds the consolidate policy and the optimum charge for an item\n"
          "                     dropped off the table (someone has to pick it up; default: 60)\n"
          "  --arm ARM          ur5 (default) or ur5e: which cell URDF the kinematic model loads;\n"
-         "                     with --cell, the file's robot.arm\n" + cli::cellHelp() +
+         "                     with --cell, the file's robot.arm\n" +
+         cli::cellHelp() +
          "                     (busboy-eval: its sizes, arm, base and tool offset; the twin camera\n"
          "                     of --perception on stays the design's overhead D455)\n"
          "  --urdf FILE        load this URDF instead of the project's cell\n"
@@ -154,25 +159,32 @@ EvalParse parseEvalOptions(const std::vector<std::string>& args) {
   if (merge) {
     if (o.merge_inputs.empty()) return fail("--merge needs the files to merge (see --help)");
     for (const char* option : kRunOptions) {
-      if (line.given(option)) return fail(std::string(option) + " does not go with --merge (the files hold their configuration)");
+      if (line.given(option))
+        return fail(std::string(option) +
+                    " does not go with --merge (the files hold their configuration)");
     }
     return result;
   }
   if (o.partial) return fail("--partial needs --merge");
-  if (std::string error = cli::armBesideCell(line.given("--arm"), line.given("--cell")); !error.empty()) {
+  if (std::string error = cli::armBesideCell(line.given("--arm"), line.given("--cell"));
+      !error.empty()) {
     return fail(std::move(error));
   }
   const bool tiers_given = line.given("--tiers");
   if (o.scene_file && tiers_given) return fail("--scene and --tiers exclude each other");
-  if (o.devices == "twin" && o.time_model != "kinematic") return fail("--devices twin needs --time-model kinematic");
-  if (o.perception && o.devices != "twin") return fail("--perception on needs --devices twin (the camera is the twin's)");
+  if (o.devices == "twin" && o.time_model != "kinematic")
+    return fail("--devices twin needs --time-model kinematic");
+  if (o.perception && o.devices != "twin")
+    return fail("--perception on needs --devices twin (the camera is the twin's)");
   for (const Tier t : o.tiers) {
     if (t == Tier::Banquet && o.time_model != "simple") {
       return fail("--tiers banquet needs --time-model simple (the arm cannot reach a 2.4 m table)");
     }
   }
-  if (o.calibrate && o.time_model != "kinematic") return fail("--calibrate needs --time-model kinematic");
-  if (o.calibrate && o.scene_file) return fail("--calibrate runs on the paper's tiers, not on --scene");
+  if (o.calibrate && o.time_model != "kinematic")
+    return fail("--calibrate needs --time-model kinematic");
+  if (o.calibrate && o.scene_file)
+    return fail("--calibrate runs on the paper's tiers, not on --scene");
   if (o.calibrate && o.shard) return fail("--calibrate runs every scene, not a --shard");
   if (o.calibrate && o.db_file) return fail("--calibrate writes no episodes, so no --db");
   if (!o.scene_file && !tiers_given) o.tiers.assign(allTiers().begin(), allTiers().end());

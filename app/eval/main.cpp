@@ -40,14 +40,15 @@ void writeFile(const std::string& path, const std::string& text) {
 
 std::shared_ptr<const CellMotion> loadCellMotion(const EvalOptions& o, const cli::ToolCell& cell,
                                                  const PlanningModel& model) {
-  UrdfRobot robot = loadCellRobot(cell.file.arm,
-                                  o.urdf_file ? std::filesystem::path(*o.urdf_file) : std::filesystem::path(),
-                                  {o.mesh_paths.begin(), o.mesh_paths.end()});
+  UrdfRobot robot = loadCellRobot(
+      cell.file.arm, o.urdf_file ? std::filesystem::path(*o.urdf_file) : std::filesystem::path(),
+      {o.mesh_paths.begin(), o.mesh_paths.end()});
   cli::placeRobot(robot, cell);
   return std::make_shared<CellMotion>(std::move(robot.model), model.cell);
 }
 
-std::unique_ptr<TimeModel> makeTimeModel(const EvalOptions& o, const std::shared_ptr<const CellMotion>& motion,
+std::unique_ptr<TimeModel> makeTimeModel(const EvalOptions& o,
+                                         const std::shared_ptr<const CellMotion>& motion,
                                          double bin_delay, double sensing_s) {
   if (o.time_model == "simple") return std::make_unique<SimpleTimeModel>();
   KinematicTimeModel::Parameters p;
@@ -64,13 +65,16 @@ int calibrate(const EvalOptions& o, const std::vector<SceneSet>& sets, const Pla
   const KinematicTimeModel zero(motion, p);
   const Calibration c = calibrateActionOverhead(evaluate(sets, settings, model, zero));
   std::cout << "busboy-eval: calibration of the per-action overhead on Random, " << o.scenes
-            << " scenes per tier, seed " << o.seed << ", noise " << (o.noise ? "on" : "off") << "\n\n"
-            << "planning_s = " << formatFixed(p.planning_s, 2) << " s (fixed), fitted sensing_s = "
-            << formatFixed(c.overhead_s, 3) << " s; largest error "
-            << formatFixed(100.0 * c.worst_error, 1) << "%\n\n| Tier | Predicted (s) | Paper (s) | Error |\n|---|---:|---:|---:|\n";
+            << " scenes per tier, seed " << o.seed << ", noise " << (o.noise ? "on" : "off")
+            << "\n\n"
+            << "planning_s = " << formatFixed(p.planning_s, 2)
+            << " s (fixed), fitted sensing_s = " << formatFixed(c.overhead_s, 3)
+            << " s; largest error " << formatFixed(100.0 * c.worst_error, 1)
+            << "%\n\n| Tier | Predicted (s) | Paper (s) | Error |\n|---|---:|---:|---:|\n";
   for (const CalibratedTier& t : c.tiers) {
-    std::cout << "| " << t.tier << " | " << formatFixed(t.predicted_s, 1) << " | " << formatFixed(t.paper_s, 1)
-              << " | " << formatFixed(100.0 * t.relative_error, 1) << "% |\n";
+    std::cout << "| " << t.tier << " | " << formatFixed(t.predicted_s, 1) << " | "
+              << formatFixed(t.paper_s, 1) << " | " << formatFixed(100.0 * t.relative_error, 1)
+              << "% |\n";
   }
   return 0;
 }
@@ -94,19 +98,21 @@ nlohmann::json evaluationConfig(const EvalOptions& o, const EvaluationSettings& 
   config["drop_penalty_s"] = o.drop_penalty_s;
   config["devices"] = o.devices;
   config["perception"] = o.perception ? "on" : "off";
-  config["shard"] = o.shard ? nlohmann::json{{"index", o.shard->index}, {"count", o.shard->count}} : nlohmann::json(nullptr);
+  config["shard"] = o.shard ? nlohmann::json{{"index", o.shard->index}, {"count", o.shard->count}}
+                            : nlohmann::json(nullptr);
   // Shards of one evaluation are merged only when the same build ran them.
   config["busboy"] = {{"version", cli::version()}, {"git_revision", cli::gitRevision()}};
   return config;
 }
 
 // The episodes of one bin delay's evaluation, their scenes named as in the whole run.
-void addReports(Evaluation& evaluation, const EvalScenes& scenes, const EvaluationSettings& settings, double delay,
+void addReports(Evaluation& evaluation, const EvalScenes& scenes,
+                const EvaluationSettings& settings, double delay,
                 std::vector<EpisodeReport>& reports) {
   for (EpisodeResult& r : evaluation.episodes) {
     reports.push_back(EpisodeReport{delay, scenes.sets[r.set].label, scenes.indices[r.set][r.scene],
-                                    settings.policies[r.policy], r.seed, std::move(r.metrics), r.optimal_time_s,
-                                    r.optimal_trips});
+                                    settings.policies[r.policy], r.seed, std::move(r.metrics),
+                                    r.optimal_time_s, r.optimal_trips});
   }
 }
 
@@ -118,7 +124,9 @@ int run(const EvalOptions& o) {
   EvaluationSettings settings;
   settings.policies = o.policies;
   settings.noise = o.noise ? NoiseModel{} : NoiseModel::off();
-  settings.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  settings.threads = o.threads > 0
+                         ? o.threads
+                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // The database keeps every action; evaluate() drops their table states, which would not fit.
   settings.episode.record_actions = o.db_file.has_value();
   const std::shared_ptr<const CellMotion> motion =
@@ -137,11 +145,13 @@ int run(const EvalOptions& o) {
   std::vector<EpisodeReport> episodes;
   for (std::size_t d = 0; d < o.bin_delays.size(); ++d) {
     const double delay = o.bin_delays[d];
-    const auto time_model = makeTimeModel(o, motion, delay, KinematicTimeModel::Parameters{}.sensing_s);
+    const auto time_model =
+        makeTimeModel(o, motion, delay, KinematicTimeModel::Parameters{}.sensing_s);
     const auto progress = [&](const EvaluationProgress& p) {
       if (!show_progress || (p.done % 50 != 0 && p.done != p.total)) return;
-      std::cerr << "\rbusboy-eval: bin delay " << formatFixed(delay, 1) << " s: " << p.done << "/" << p.total
-                << " episodes (" << (100 * p.done / p.total) << "%)" << (p.done == p.total ? "\n" : "") << std::flush;
+      std::cerr << "\rbusboy-eval: bin delay " << formatFixed(delay, 1) << " s: " << p.done << "/"
+                << p.total << " episodes (" << (100 * p.done / p.total) << "%)"
+                << (p.done == p.total ? "\n" : "") << std::flush;
     };
     KinematicTimeModel::Parameters overheads;
     overheads.bin_delay_s = delay;
@@ -151,11 +161,14 @@ int run(const EvalOptions& o) {
     with_cost.cost = &cost;
     // Every episode is a clearing run on the simulated cell: its actions executed by the twin's
     // arm and gripper (seeing the truth, or perceiving through the twin camera), or timed.
-    const CellFactory twin_cells =
-        o.perception ? perceivingTwinCells(motion, overheads, rig, model.cell) : deviceCells(motion, overheads);
-    Evaluation evaluation = o.devices == "twin" ? evaluateEpisodes(sets, with_cost, model, twin_cells, progress)
-                                                : evaluateEpisodes(sets, with_cost, model, *time_model, progress);
-    const double table_delay = o.time_model == "kinematic" ? delay : 0.0;  // the simple model has none
+    const CellFactory twin_cells = o.perception
+                                       ? perceivingTwinCells(motion, overheads, rig, model.cell)
+                                       : deviceCells(motion, overheads);
+    Evaluation evaluation = o.devices == "twin"
+                                ? evaluateEpisodes(sets, with_cost, model, twin_cells, progress)
+                                : evaluateEpisodes(sets, with_cost, model, *time_model, progress);
+    const double table_delay =
+        o.time_model == "kinematic" ? delay : 0.0;  // the simple model has none
     for (EvaluationRow& r : evaluation.rows) r.bin_delay_s = table_delay;
     if (const auto* k = dynamic_cast<const KinematicTimeModel*>(time_model.get())) {
       config["time_model_parameters"] = {{"sensing_s", k->parameters().sensing_s},
@@ -167,7 +180,8 @@ int run(const EvalOptions& o) {
     addReports(evaluation, scenes, settings, table_delay, episodes);
     if (o.time_model == "simple") break;  // the simple model has no bin delay
   }
-  if (o.json_file) writeFile(*o.json_file, evaluationDocument(config, all_rows, episodes).dump(2) + "\n");
+  if (o.json_file)
+    writeFile(*o.json_file, evaluationDocument(config, all_rows, episodes).dump(2) + "\n");
   if (o.csv_file) writeFile(*o.csv_file, evaluationCsv(all_rows));
   if (o.db_file) logEpisodes(*o.db_file, config, episodes, scenesOf(scenes));
   return 0;
@@ -179,7 +193,8 @@ int merge(const EvalOptions& o) {
   for (const std::string& file : o.merge_inputs) {
     std::error_code ec;
     if (o.db_file && std::filesystem::equivalent(*o.db_file, file, ec)) {
-      throw std::runtime_error("--db " + *o.db_file + " is one of the files to merge; give another database");
+      throw std::runtime_error("--db " + *o.db_file +
+                               " is one of the files to merge; give another database");
     }
     if (!isRunDatabase(file)) {
       inputs.push_back(readShardJson(file));
@@ -193,18 +208,22 @@ int merge(const EvalOptions& o) {
   const MergedEvaluation merged = mergeShards(std::move(inputs), o.partial);
   if (!merged.missing_shards.empty()) {
     std::string missing;
-    for (const int k : merged.missing_shards) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
-    std::cout << "busboy-eval: --partial: without shard" << (merged.missing_shards.size() > 1 ? "s " : " ") << missing
-              << " of " << merged.shard_count << "; the table has the other shards' scenes only\n\n";
+    for (const int k : merged.missing_shards)
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+    std::cout << "busboy-eval: --partial: without shard"
+              << (merged.missing_shards.size() > 1 ? "s " : " ") << missing << " of "
+              << merged.shard_count << "; the table has the other shards' scenes only\n\n";
   }
   std::cout << tablesReport(merged.config, merged.rows, o.paper);
-  if (o.json_file) writeFile(*o.json_file, evaluationDocument(merged.config, merged.rows, merged.episodes).dump(2) + "\n");
+  if (o.json_file)
+    writeFile(*o.json_file,
+              evaluationDocument(merged.config, merged.rows, merged.episodes).dump(2) + "\n");
   if (o.csv_file) writeFile(*o.csv_file, evaluationCsv(merged.rows));
   if (o.db_file) {
     // The scenes are regenerated in the cell the shards ran in.
     const nlohmann::json& cell_file = merged.config.value("cell_file", nlohmann::json());
-    const cli::ToolCell cell =
-        cli::loadToolCell(cell_file.is_string() ? std::optional(cell_file.get<std::string>()) : std::nullopt);
+    const cli::ToolCell cell = cli::loadToolCell(
+        cell_file.is_string() ? std::optional(cell_file.get<std::string>()) : std::nullopt);
     logMerged(*o.db_file, merged, scenesOfConfig(merged.config, cell.file.cell));
   }
   return 0;
@@ -228,7 +247,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   setLogSink([](LogLevel level, std::string_view message) {
-    if (level >= LogLevel::Warning) std::cerr << "busboy-eval: " << toString(level) << ": " << message << "\n";
+    if (level >= LogLevel::Warning)
+      std::cerr << "busboy-eval: " << toString(level) << ": " << message << "\n";
   });
   try {
     return parsed.options.merge_inputs.empty() ? run(parsed.options) : merge(parsed.options);

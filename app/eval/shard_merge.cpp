@@ -16,9 +16,7 @@ namespace {
 using Json = nlohmann::json;
 
 // What may differ between shards of one evaluation: which shard, and how many threads ran it.
-bool shardOnly(const std::string& key) {
-  return key == "shard" || key == "threads";
-}
+bool shardOnly(const std::string& key) { return key == "shard" || key == "threads"; }
 
 std::string shardName(const Shard& s) {
   return std::to_string(s.index) + "/" + std::to_string(s.count);

@@ -56,7 +56,8 @@ FramesParse parseFramesOptions(const std::vector<std::string>& args) {
   out.error = line.parse(std::vector<std::string>(args.begin() + 1, args.end()));
   if (!out.error.empty() || o.help || o.version) return out;
   if (o.source.empty()) {
-    out.error = cli::required(o.command == "import" ? "SOURCE, the exported frames' folder," : "RECORDING");
+    out.error =
+        cli::required(o.command == "import" ? "SOURCE, the exported frames' folder," : "RECORDING");
   } else if (o.command == "import" && !o.out) {
     out.error = cli::required("--out");
   } else if (o.command == "import" && !o.intrinsics) {

@@ -40,12 +40,14 @@ int main(int argc, char** argv) {
     std::cout << o.source << ": " << index.frames.size() << " frames";
     if (!index.frames.empty()) {
       const RgbdFrame first = readFrame(index.folderOf(0));
-      std::cout << " over " << formatFixed(index.frames.back().t, 3) << " s, " << first.intrinsics.width << "x"
-                << first.intrinsics.height << ", fx " << formatFixed(first.intrinsics.fx, 1) << " fy "
+      std::cout << " over " << formatFixed(index.frames.back().t, 3) << " s, "
+                << first.intrinsics.width << "x" << first.intrinsics.height << ", fx "
+                << formatFixed(first.intrinsics.fx, 1) << " fy "
                 << formatFixed(first.intrinsics.fy, 1);
     }
     std::cout << "\n";
-    for (const RecordingEntry& e : index.frames) std::cout << "  " << e.folder << "  t " << formatFixed(e.t, 3) << " s\n";
+    for (const RecordingEntry& e : index.frames)
+      std::cout << "  " << e.folder << "  t " << formatFixed(e.t, 3) << " s\n";
   } catch (const std::exception& e) {
     std::cerr << "busboy-frames: " << e.what() << "\n";
     return 1;

@@ -24,8 +24,8 @@ std::string benchHelpText() {
          "  --without LIST   artefacts to switch off, comma-separated: occlusion, align, quantisation,\n"
          "                   flying, metal, dark, steep, thin (to see what each costs)\n"
          "  --utensils varied|plain  forks and spoons of three profiles and 0.15-0.21 m long, or the\n"
-         "                   plain 0.17 m arched ones (default: varied)\n"
-         + cli::cellHelp() +
+         "                   plain 0.17 m arched ones (default: varied)\n" +
+         cli::cellHelp() +
          "  --failures DIR   write the frame folder of every scene with a mistake, and its mistakes\n"
          "  --json FILE      also write the figures as JSON\n"
          "  --no-progress    do not show progress on standard error\n"

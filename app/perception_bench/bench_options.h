@@ -13,14 +13,14 @@ namespace busboy {
 
 struct BenchOptions {
   std::vector<Tier> tiers{allTiers().begin(), allTiers().end()};
-  int scenes = 60;                      // per tier
-  std::uint64_t seed = 1;               // the scenes', as busboy-eval's
-  bool noise = true;                    // the camera's
-  bool artifacts = true;                // the D455's active-stereo artefacts
-  std::vector<std::string> without;     // artefacts switched off one by one (twin/d455_artifacts.h)
-  bool varied_utensils = true;          // utensils of several shapes and lengths (twin/utensil_shapes.h)
+  int scenes = 60;                   // per tier
+  std::uint64_t seed = 1;            // the scenes', as busboy-eval's
+  bool noise = true;                 // the camera's
+  bool artifacts = true;             // the D455's active-stereo artefacts
+  std::vector<std::string> without;  // artefacts switched off one by one (twin/d455_artifacts.h)
+  bool varied_utensils = true;  // utensils of several shapes and lengths (twin/utensil_shapes.h)
   std::optional<std::string> cell_file;  // --cell: the cell file (docs/cell-file.md)
-  std::optional<std::string> failures;  // folder for the frames of scenes with a mistake
+  std::optional<std::string> failures;   // folder for the frames of scenes with a mistake
   std::optional<std::string> json;
   bool progress = true;
   bool help = false;

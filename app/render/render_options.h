@@ -24,7 +24,7 @@ struct RenderOptions {
   std::string arm = "ur5";
   std::optional<std::string> urdf_file;
   std::vector<std::string> mesh_paths;
-  int width = 1280;   // overview image size
+  int width = 1280;  // overview image size
   int height = 720;
   std::optional<std::string> show_plan;  // a policy: draw its next action's overlays
   int bench_frames = 0;  // > 0: time this many frames of each view and print the medians

@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
   });
   const UrsimCommandLine& o = parse.options;
   if (o.emulator.address != "127.0.0.1") {
-    std::cerr << "busboy-ursim: listening on " << o.emulator.address << ", beyond loopback, as asked\n";
+    std::cerr << "busboy-ursim: listening on " << o.emulator.address
+              << ", beyond loopback, as asked\n";
   }
   try {
     UrsimOptions emulator = o.emulator;
@@ -50,8 +51,9 @@ int main(int argc, char** argv) {
     Ursim sim(emulator);
     if (o.ports_file) {
       const UrPorts p = sim.ports();
-      const nlohmann::json ports{{"address", o.emulator.address}, {"rtde", p.rtde},          {"primary", p.primary},
-                                 {"secondary", p.secondary},      {"dashboard", p.dashboard}, {"gripper", p.gripper},
+      const nlohmann::json ports{{"address", o.emulator.address}, {"rtde", p.rtde},
+                                 {"primary", p.primary},          {"secondary", p.secondary},
+                                 {"dashboard", p.dashboard},      {"gripper", p.gripper},
                                  {"modbus", sim.modbusPath()}};
       std::ofstream out(*o.ports_file + ".partial");
       out << ports.dump(2) << "\n";
@@ -61,18 +63,21 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    std::cout << "busboy-ursim: " << emulator.controller.arm << " controller listening: " << sim.describe()
-              << std::endl;
+    std::cout << "busboy-ursim: " << emulator.controller.arm
+              << " controller listening: " << sim.describe() << std::endl;
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     const auto start = std::chrono::steady_clock::now();
     while (!g_stop) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (o.duration_s && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > *o.duration_s) {
+      if (o.duration_s &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+              *o.duration_s) {
         break;
       }
     }
-    std::cout << "busboy-ursim: stopped after serving " << sim.rtde().packagesSent() << " RTDE packages" << std::endl;
+    std::cout << "busboy-ursim: stopped after serving " << sim.rtde().packagesSent()
+              << " RTDE packages" << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "busboy-ursim: " << e.what() << "\n";
     return 1;

@@ -8,38 +8,39 @@
 namespace busboy {
 
 std::string ursimHelpText() {
-  return std::string("Usage: busboy-ursim [options]\n"
-         "\n"
-         "Emulates a Universal Robots controller with a Robotiq 2F-85 on loopback, speaking the real\n"
-         "protocols: RTDE (30004), primary and secondary (30001, 30002), dashboard (29999) and the\n"
-         "gripper URCap's socket (63352). The arm moves by the cell's kinematics in real time; it has\n"
-         "a calibration of its own, slightly off the nominal, sent in the primary interface's\n"
-         "kinematics package. Stop it with Ctrl-C.\n"
-         "\n"
-         "Options:\n"
-         "  --bind ADDR               the address to listen on (default 127.0.0.1; anything else\n"
-         "                            exposes the emulator to the network)\n"
-         "  --rtde-port N, --primary-port N, --secondary-port N, --dashboard-port N, --gripper-port N\n"
-         "                            ports (0: a free one)\n"
-         "  --free-ports              every port a free one (see --ports-file)\n"
-         "  --ports-file FILE         write the bound ports as JSON\n"
-         "  --arm ARM                 ur5 (default) or ur5e\n"
-         "  --cell FILE               the cell file (docs/cell-file.md): the emulated arm is its\n"
-         "                            robot.arm (a controller knows nothing of the table, so the\n"
-         "                            rest of the file is checked and not used); not with --arm\n"
-         "  --time-scale X            simulated seconds per second, 0.1 to 20 (default 1)\n"
-         "  --powered                 start powered on, brakes released (default: powered off)\n"
-         "  --nominal-calibration     no calibration offsets\n"
-         "  --modbus-pty              also answer Modbus RTU on a pseudo-terminal (its path is printed)\n"
-         "  --duration S              stop after S seconds\n"
-         "Faults (times in simulated seconds since start):\n"
-         "  --protective-stop-at S    --protective-stop-move N (during the Nth move)\n"
-         "  --emergency-stop-at S     --drop-connection-at S     --gripper-fault-at S\n"
-         "  --latency MS              added before every reply and state package\n"
-         "  The dashboard port also takes 'busboy help' and the commands it lists, at any time.\n"
-         "  -h, --help                this help\n"
-         "  --version                 the version, the git revision and the resources' folder\n"
-         "Exit status: 0, 1 when a port cannot be bound or the cell file is refused, 2 for bad options.\n");
+  return std::string(
+      "Usage: busboy-ursim [options]\n"
+      "\n"
+      "Emulates a Universal Robots controller with a Robotiq 2F-85 on loopback, speaking the real\n"
+      "protocols: RTDE (30004), primary and secondary (30001, 30002), dashboard (29999) and the\n"
+      "gripper URCap's socket (63352). The arm moves by the cell's kinematics in real time; it has\n"
+      "a calibration of its own, slightly off the nominal, sent in the primary interface's\n"
+      "kinematics package. Stop it with Ctrl-C.\n"
+      "\n"
+      "Options:\n"
+      "  --bind ADDR               the address to listen on (default 127.0.0.1; anything else\n"
+      "                            exposes the emulator to the network)\n"
+      "  --rtde-port N, --primary-port N, --secondary-port N, --dashboard-port N, --gripper-port N\n"
+      "                            ports (0: a free one)\n"
+      "  --free-ports              every port a free one (see --ports-file)\n"
+      "  --ports-file FILE         write the bound ports as JSON\n"
+      "  --arm ARM                 ur5 (default) or ur5e\n"
+      "  --cell FILE               the cell file (docs/cell-file.md): the emulated arm is its\n"
+      "                            robot.arm (a controller knows nothing of the table, so the\n"
+      "                            rest of the file is checked and not used); not with --arm\n"
+      "  --time-scale X            simulated seconds per second, 0.1 to 20 (default 1)\n"
+      "  --powered                 start powered on, brakes released (default: powered off)\n"
+      "  --nominal-calibration     no calibration offsets\n"
+      "  --modbus-pty              also answer Modbus RTU on a pseudo-terminal (its path is printed)\n"
+      "  --duration S              stop after S seconds\n"
+      "Faults (times in simulated seconds since start):\n"
+      "  --protective-stop-at S    --protective-stop-move N (during the Nth move)\n"
+      "  --emergency-stop-at S     --drop-connection-at S     --gripper-fault-at S\n"
+      "  --latency MS              added before every reply and state package\n"
+      "  The dashboard port also takes 'busboy help' and the commands it lists, at any time.\n"
+      "  -h, --help                this help\n"
+      "  --version                 the version, the git revision and the resources' folder\n"
+      "Exit status: 0, 1 when a port cannot be bound or the cell file is refused, 2 for bad options.\n");
 }
 
 namespace {
@@ -53,7 +54,8 @@ cli::Reading<std::uint16_t> port(const std::string& text) {
 cli::Reading<std::string> ipv4(const std::string& text) {
   in_addr a{};
   if (inet_pton(AF_INET, text.c_str(), &a) != 1) {
-    return cli::Reading<std::string>::refused(cli::expected("a dotted IPv4 address such as 127.0.0.1", text));
+    return cli::Reading<std::string>::refused(
+        cli::expected("a dotted IPv4 address such as 127.0.0.1", text));
   }
   return cli::Reading<std::string>::accepted(text);
 }
@@ -79,7 +81,8 @@ UrsimParse parseUrsimOptions(const std::vector<std::string>& args) {
   line.option("--ports-file", o.ports_file);
   line.option("--cell", o.cell_file);
   line.option("--arm", e.controller.arm, cli::oneOf({"ur5", "ur5e"}));
-  line.option("--time-scale", e.controller.time_scale, cli::number(0.1, 20.0, "a time scale from 0.1 to 20"));
+  line.option("--time-scale", e.controller.time_scale,
+              cli::number(0.1, 20.0, "a time scale from 0.1 to 20"));
   line.flag("--powered", e.controller.powered);
   line.flag("--nominal-calibration", nominal);
   line.flag("--modbus-pty", e.modbus_pty);

@@ -16,9 +16,9 @@
 namespace busboy {
 
 struct CameraCalibrationOptions {
-  int min_corners = 12;            // fewer chessboard corners found: refused
-  double max_rms_px = 1.0;         // a larger RMS reprojection error: refused
-  double corner_blur_px = 1.5;     // Gaussian sigma of the image the corners are refined on; 0: none
+  int min_corners = 12;         // fewer chessboard corners found: refused
+  double max_rms_px = 1.0;      // a larger RMS reprojection error: refused
+  double corner_blur_px = 1.5;  // Gaussian sigma of the image the corners are refined on; 0: none
 };
 
 // An accepted calibration. Copyable value.

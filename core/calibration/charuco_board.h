@@ -34,15 +34,16 @@ struct CharucoBoardSpec {
   int squares_y = 7;
   double square_length = 0.065;  // m, a chessboard square's side
   double marker_length = 0.048;  // m, an ArUco marker's side, inside a white square
-  // An OpenCV predefined dictionary by its name: DICT_4X4_50 ... DICT_7X7_1000, DICT_ARUCO_ORIGINAL.
+  // An OpenCV predefined dictionary by its name: DICT_4X4_50 ... DICT_7X7_1000,
+  // DICT_ARUCO_ORIGINAL.
   std::string dictionary = "DICT_5X5_100";
   // The board frame in the table frame; a real board's face is its thickness above the table.
   // The default 0.585 x 0.455 board leaves 0.0975 m of white table on each side along x and
   // 0.0775 m along y.
   Eigen::Isometry3d board_to_table = boardCentredOnTable(9 * 0.065, 7 * 0.065);
 
-  double width() const { return squares_x * square_length; }    // m, along board x
-  double height() const { return squares_y * square_length; }   // m, along board y
+  double width() const { return squares_x * square_length; }   // m, along board x
+  double height() const { return squares_y * square_length; }  // m, along board y
   int cornerCount() const { return (squares_x - 1) * (squares_y - 1); }
 };
 

@@ -33,22 +33,24 @@ struct RobotTableFitOptions {
 
 // An accepted fit. Copyable value.
 struct RobotTableFit {
-  Eigen::Isometry3d base_to_table = Eigen::Isometry3d::Identity();  // the base frame in the table frame
+  Eigen::Isometry3d base_to_table =
+      Eigen::Isometry3d::Identity();  // the base frame in the table frame
   double rms_residual_m = 0.0;
   double worst_residual_m = 0.0;
-  std::size_t worst_index = 0;       // the pair with the worst residual
-  std::vector<double> residuals_m;   // |base_to_table * in_base - in_table| of each pair
+  std::size_t worst_index = 0;      // the pair with the worst residual
+  std::vector<double> residuals_m;  // |base_to_table * in_base - in_table| of each pair
 };
 
 // Refuses, saying which and the figure: fewer than 3 pairs; points (of either frame) collinear
 // or coincident within options.min_spread_m; a pair off by more than options.max_residual_m
 // after the fit (naming the pair). Throws std::invalid_argument for a coordinate that is not
 // finite, naming the pair.
-Result<RobotTableFit> fitRobotToTable(const std::vector<PointPair>& pairs, const RobotTableFitOptions& options = {});
+Result<RobotTableFit> fitRobotToTable(const std::vector<PointPair>& pairs,
+                                      const RobotTableFitOptions& options = {});
 
 // A point of the board to touch with the TCP. Copyable value.
 struct MarkedPoint {
-  std::string name;  // e.g. "corner 0 (top-left of the board's image)", for the operator
+  std::string name;   // e.g. "corner 0 (top-left of the board's image)", for the operator
   int corner_id = 0;  // its chessboard corner (charuco_board.h)
   Eigen::Vector3d in_table = Eigen::Vector3d::Zero();  // m
 };

@@ -5,7 +5,8 @@
 
 namespace busboy {
 
-std::optional<std::string> writeFileAtomically(const std::filesystem::path& path, std::string_view text) {
+std::optional<std::string> writeFileAtomically(const std::filesystem::path& path,
+                                               std::string_view text) {
   std::filesystem::path temporary = path;
   temporary += ".tmp";
   {

@@ -12,6 +12,7 @@ namespace busboy {
 // Writes `text` to `path` atomically. Returns nullopt on success, else what failed, to follow the
 // path in the caller's message: "cannot open for writing", "write error" or "cannot replace the
 // file: REASON" (the temporary file is then removed).
-std::optional<std::string> writeFileAtomically(const std::filesystem::path& path, std::string_view text);
+std::optional<std::string> writeFileAtomically(const std::filesystem::path& path,
+                                               std::string_view text);
 
 }  // namespace busboy

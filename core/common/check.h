@@ -18,7 +18,7 @@ class InternalError : public std::logic_error {
 
 }  // namespace busboy
 
-#define BUSBOY_CHECK(condition, detail)                                       \
-  do {                                                                        \
+#define BUSBOY_CHECK(condition, detail)                                                       \
+  do {                                                                                        \
     if (!(condition)) ::busboy::throwInternalError(#condition, __FILE__, __LINE__, (detail)); \
   } while (false)

@@ -16,6 +16,8 @@ std::string formatPoint(double x, double y, double z) {
   return "(" + formatFixed(x, 3) + ", " + formatFixed(y, 3) + ", " + formatFixed(z, 3) + ")";
 }
 
-std::string formatPoint(double x, double y) { return "(" + formatFixed(x, 3) + ", " + formatFixed(y, 3) + ")"; }
+std::string formatPoint(double x, double y) {
+  return "(" + formatFixed(x, 3) + ", " + formatFixed(y, 3) + ")";
+}
 
 }  // namespace busboy

@@ -73,7 +73,7 @@ std::string_view toString(SafetyMode mode);
 
 // One snapshot of the arm.
 struct ArmState {
-  JointVector joints{};                                       // rad
+  JointVector joints{};                                         // rad
   Eigen::Isometry3d tool_pose = Eigen::Isometry3d::Identity();  // tool centre point, table frame
   RobotMode robot_mode = RobotMode::Disconnected;
   SafetyMode safety_mode = SafetyMode::Normal;
@@ -97,8 +97,8 @@ class Arm {
   virtual DeviceResult moveJoints(const JointVector& target, double acceleration, double speed,
                                   std::stop_token stop) = 0;
   // movel: the tool centre point on a straight line, acceleration m/s^2, speed m/s.
-  virtual DeviceResult moveLinear(const Eigen::Isometry3d& target, double acceleration, double speed,
-                                  std::stop_token stop) = 0;
+  virtual DeviceResult moveLinear(const Eigen::Isometry3d& target, double acceleration,
+                                  double speed, std::stop_token stop) = 0;
   // Decelerates and holds; the running move returns Cancelled.
   virtual DeviceResult stop() = 0;
   // Scales the speed of all motion like the teach pendant's slider: fraction in (0, 1]
@@ -143,7 +143,8 @@ class Gripper {
 
   virtual DeviceResult activate() = 0;
   // Opening between the fingers, m; speed m/s; force N.
-  virtual DeviceResult moveTo(double width, double speed, double force, FingerWait wait, std::stop_token stop) = 0;
+  virtual DeviceResult moveTo(double width, double speed, double force, FingerWait wait,
+                              std::stop_token stop) = 0;
   virtual GripperState state() const = 0;
   // Holds the fingers where they are (and whatever they hold).
   virtual DeviceResult stop() = 0;

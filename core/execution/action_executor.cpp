@@ -17,7 +17,9 @@ ExecutionStatus statusOfDevice(DeviceStatus status) {
   }
 }
 
-bool isGripperStep(const MotionStep& step) { return std::holds_alternative<GripperStroke>(step.motion); }
+bool isGripperStep(const MotionStep& step) {
+  return std::holds_alternative<GripperStroke>(step.motion);
+}
 
 }  // namespace
 
@@ -38,15 +40,17 @@ ActionExecutor::ActionExecutor(const CellMotion& motion, Arm& arm, Gripper& grip
 DeviceResult ActionExecutor::send(const MotionStep& step, std::stop_token stop) {
   const MotionLimits& limits = motion_.limits();
   if (std::holds_alternative<JointMove>(step.motion)) {
-    return arm_.moveJoints(step.end, limits.joint_acceleration, limits.joint_speed, std::move(stop));
+    return arm_.moveJoints(step.end, limits.joint_acceleration, limits.joint_speed,
+                           std::move(stop));
   }
   if (const auto* line = std::get_if<LinearMove>(&step.motion)) {
-    return arm_.moveLinear(line->poseAt(line->duration()), limits.linear_acceleration, limits.linear_speed,
-                           std::move(stop));
+    return arm_.moveLinear(line->poseAt(line->duration()), limits.linear_acceleration,
+                           limits.linear_speed, std::move(stop));
   }
   const auto& stroke = std::get<GripperStroke>(step.motion);
   return gripper_.moveTo(stroke.to_width, motion_.gripper().speed, motion_.gripper().force,
-                         stroke.during_travel ? FingerWait::Return : FingerWait::UntilStopped, std::move(stop));
+                         stroke.during_travel ? FingerWait::Return : FingerWait::UntilStopped,
+                         std::move(stop));
 }
 
 void ActionExecutor::retreat(const MotionPlan& plan, int close_index) {
@@ -54,15 +58,18 @@ void ActionExecutor::retreat(const MotionPlan& plan, int close_index) {
   (void)gripper_.moveTo(motion_.gripper().stroke, motion_.gripper().speed, motion_.gripper().force,
                         FingerWait::UntilStopped, {});
   for (int i = close_index - 1; i >= 0; --i) {
-    if (!std::holds_alternative<JointMove>(plan.steps[static_cast<std::size_t>(i)].motion)) continue;
-    const Eigen::Isometry3d above = busboy::toolPose(motion_.robot(), plan.steps[static_cast<std::size_t>(i)].end);
+    if (!std::holds_alternative<JointMove>(plan.steps[static_cast<std::size_t>(i)].motion))
+      continue;
+    const Eigen::Isometry3d above =
+        busboy::toolPose(motion_.robot(), plan.steps[static_cast<std::size_t>(i)].end);
     (void)arm_.moveLinear(above, limits.linear_acceleration, limits.linear_speed, {});
     return;
   }
 }
 
-ExecutionResult ActionExecutor::execute(const Action& action, const TableState& planned_in, ExecutionControl* control,
-                                        const StepCallback& on_step, const HoldCallback& on_hold) {
+ExecutionResult ActionExecutor::execute(const Action& action, const TableState& planned_in,
+                                        ExecutionControl* control, const StepCallback& on_step,
+                                        const HoldCallback& on_hold) {
   ExecutionResult result;
   const auto stop_at = [&](int index, std::string label, ExecutionStatus status, std::string why) {
     result.status = status;
@@ -72,7 +79,8 @@ ExecutionResult ActionExecutor::execute(const Action& action, const TableState& 
     return result;
   };
   const Result<MotionPlan> expanded = motion_.expand(action, planned_in);
-  if (!expanded) return stop_at(0, "", ExecutionStatus::Failed, "not executable: " + expanded.reason);
+  if (!expanded)
+    return stop_at(0, "", ExecutionStatus::Failed, "not executable: " + expanded.reason);
   const MotionPlan& plan = *expanded;
   result.steps = static_cast<int>(plan.steps.size());
   const RobotModel& robot = motion_.robot();
@@ -101,18 +109,21 @@ ExecutionResult ActionExecutor::execute(const Action& action, const TableState& 
       std::optional<ExecutionControl::Command> command;
       if (control) {
         command = control->beginCommand(on_hold);
-        if (!command) return stopped(ExecutionStatus::Cancelled, step.label + ": aborted by the operator");
+        if (!command)
+          return stopped(ExecutionStatus::Cancelled, step.label + ": aborted by the operator");
       }
       sent = send(step, command ? command->token : std::stop_token{});
       // A pause cancels the command in progress: resumed, it is sent again from where the
       // devices hold, and the action goes on as planned.
-      if (sent.status == DeviceStatus::Cancelled && control && control->pausedSince(*command)) continue;
+      if (sent.status == DeviceStatus::Cancelled && control && control->pausedSince(*command))
+        continue;
       break;
     }
     if (!sent) {
       const std::string device = isGripperStep(step) ? "gripper" : "arm";
       if (sent.status == DeviceStatus::Cancelled) {
-        return stopped(ExecutionStatus::Cancelled, step.label + ": " + device + " stopped: " + sent.message);
+        return stopped(ExecutionStatus::Cancelled,
+                       step.label + ": " + device + " stopped: " + sent.message);
       }
       result.fault = DeviceFault{device, sent.status, sent.message};
       return stopped(statusOfDevice(sent.status), step.label + ": " + result.fault->describe());

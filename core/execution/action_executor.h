@@ -62,8 +62,9 @@ class ActionExecutor {
 
   // `planned_in` is the state the action was planned in (it sets the grasp widths). Without a
   // control the action cannot be paused or aborted.
-  ExecutionResult execute(const Action& action, const TableState& planned_in, ExecutionControl* control = nullptr,
-                          const StepCallback& on_step = {}, const HoldCallback& on_hold = {});
+  ExecutionResult execute(const Action& action, const TableState& planned_in,
+                          ExecutionControl* control = nullptr, const StepCallback& on_step = {},
+                          const HoldCallback& on_hold = {});
 
  private:
   DeviceResult send(const MotionStep& step, std::stop_token stop);

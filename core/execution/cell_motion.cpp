@@ -22,7 +22,8 @@ Eigen::Isometry3d toolAt(const Vec3& p, double theta, double z) {
 // cannot be reached it records why and ignores the rest.
 class Sequencer {
  public:
-  explicit Sequencer(const CellMotion& motion) : motion_(motion), q_(motion.home()), width_(motion.gripper().stroke) {}
+  explicit Sequencer(const CellMotion& motion)
+      : motion_(motion), q_(motion.home()), width_(motion.gripper().stroke) {}
 
   void moveJ(const std::string& label, const Eigen::Isometry3d& target) {
     if (problem_) return;
@@ -31,8 +32,8 @@ class Sequencer {
     if (!next) {
       const Eigen::Vector3d p = target.translation();
       return fail(label + ": " +
-                  (ik.reason.empty() ? "unreachable in the arm's configuration" : ik.reason) + " (tool at " +
-                  formatPoint(p.x(), p.y(), p.z()) + ")");
+                  (ik.reason.empty() ? "unreachable in the arm's configuration" : ik.reason) +
+                  " (tool at " + formatPoint(p.x(), p.y(), p.z()) + ")");
     }
     moveJTo(label, *next);
   }
@@ -45,7 +46,8 @@ class Sequencer {
 
   void moveL(const std::string& label, const Eigen::Isometry3d& target) {
     if (problem_) return;
-    Result<LinearMove> move = LinearMove::plan(motion_.robot(), q_, target, motion_.limits(), motion_.checkpointSpacing());
+    Result<LinearMove> move = LinearMove::plan(motion_.robot(), q_, target, motion_.limits(),
+                                               motion_.checkpointSpacing());
     if (!move) return fail(label + ": " + move.reason);
     const JointVector end = move->to();
     const double duration = move->duration();
@@ -54,7 +56,8 @@ class Sequencer {
 
   void gripper(const std::string& label, double to_width, bool grasps = false) {
     if (problem_) return;
-    const GripperStroke stroke{width_, to_width, motion_.gripperSeconds(width_, to_width), false, grasps};
+    const GripperStroke stroke{width_, to_width, motion_.gripperSeconds(width_, to_width), false,
+                               grasps};
     width_ = to_width;
     add(label, stroke.duration, stroke, q_);
   }
@@ -140,8 +143,8 @@ void pullSteps(Sequencer& seq, const Pull& p, const TableState& state, const Cel
   seq.moveL("lift", toolAt(p.end, p.theta_end, p.end.z + c.approach_height));
 }
 
-void stackSteps(Sequencer& seq, const StackMove& s, const TableState& state, const CellMotion& motion,
-                const PlanningModel& model) {
+void stackSteps(Sequencer& seq, const StackMove& s, const TableState& state,
+                const CellMotion& motion, const PlanningModel& model) {
   const MotionClearances& c = motion.clearances();
   const double transfer_z = std::max(s.pick.point.z, s.place.z) + c.approach_height;
   seq.presetGripper(motion.gripper().stroke);
@@ -172,7 +175,8 @@ Workspace workspaceOf(const CellParameters& cell, double margin) {
 }
 
 CellMotion::CellMotion(RobotModel robot, const CellParameters& cell, MotionLimits limits,
-                       GripperTiming gripper, MotionClearances clearances, double checkpoint_spacing)
+                       GripperTiming gripper, MotionClearances clearances,
+                       double checkpoint_spacing)
     : robot_(std::move(robot)),
       planning_(makePlanningModel(cell)),
       limits_(limits),
@@ -180,12 +184,14 @@ CellMotion::CellMotion(RobotModel robot, const CellParameters& cell, MotionLimit
       clearances_(clearances),
       spacing_(checkpoint_spacing),
       workspace_(workspaceOf(cell)),
-      bin_drop_(topDownToolPose(Eigen::Vector3d(cell.bin.centre.x, cell.bin.centre.y, clearances.bin_drop_height), 0.0)) {
+      bin_drop_(topDownToolPose(
+          Eigen::Vector3d(cell.bin.centre.x, cell.bin.centre.y, clearances.bin_drop_height), 0.0)) {
   // Home: the bin pose with the elbow up, the usual way to work over a table, and of the two
   // shoulder sides the one whose shoulder offset points away from the table, so the upper arm
   // stays out of the camera's view of the table.
   const IkResult ik = inverseKinematics(robot_, bin_drop_);
-  if (!ik.reachable()) throw std::invalid_argument("the bin drop pose is unreachable: " + ik.reason);
+  if (!ik.reachable())
+    throw std::invalid_argument("the bin drop pose is unreachable: " + ik.reason);
   double best_elbow = -std::numeric_limits<double>::infinity();
   std::vector<double> elbow(ik.solutions.size());
   std::vector<double> toward_table(ik.solutions.size());

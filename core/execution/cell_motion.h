@@ -42,7 +42,8 @@ struct Workspace {
   double z_min = 0.0;
   double z_max = 0.0;
   bool contains(const Eigen::Vector3d& p) const {
-    return p.x() >= x_min && p.x() <= x_max && p.y() >= y_min && p.y() <= y_max && p.z() >= z_min && p.z() <= z_max;
+    return p.x() >= x_min && p.x() <= x_max && p.y() >= y_min && p.y() <= y_max && p.z() >= z_min &&
+           p.z() <= z_max;
   }
 };
 // The table and the bin's opening grown by `margin` (m) sideways; z from the table top to

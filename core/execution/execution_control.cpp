@@ -45,7 +45,8 @@ void ExecutionControl::reset() {
   current_ = std::stop_source();
 }
 
-std::optional<ExecutionControl::Command> ExecutionControl::beginCommand(const std::function<void(bool)>& on_hold) {
+std::optional<ExecutionControl::Command> ExecutionControl::beginCommand(
+    const std::function<void(bool)>& on_hold) {
   std::unique_lock lock(mutex_);
   while (paused_ && !aborted_) {
     lock.unlock();

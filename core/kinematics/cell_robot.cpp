@@ -9,8 +9,8 @@ namespace busboy {
 namespace {
 
 bool hasLink(const UrdfRobot& robot, const std::string& name) {
-  return robot.root == name ||
-         std::any_of(robot.joints.begin(), robot.joints.end(), [&](const UrdfJoint& j) { return j.child == name; });
+  return robot.root == name || std::any_of(robot.joints.begin(), robot.joints.end(),
+                                           [&](const UrdfJoint& j) { return j.child == name; });
 }
 
 // `top` and every link below it.
@@ -46,7 +46,8 @@ std::string parentOfJoint(const UrdfRobot& robot, const std::string& joint) {
 // cell's arm stands, the cell's furniture (the tree outside the cell's arm) around it, and, when
 // the robot names no "tcp", the cell's gripper on its flange frame (tool0, else flange).
 UrdfRobot standInCell(UrdfRobot robot, const UrdfRobot& cell) {
-  const std::set<std::string> cell_arm = subtree(cell, branchOf(cell, parentOfJoint(cell, "shoulder_pan_joint")));
+  const std::set<std::string> cell_arm =
+      subtree(cell, branchOf(cell, parentOfJoint(cell, "shoulder_pan_joint")));
   const bool add_gripper = !hasLink(robot, "tcp") && hasLink(cell, "flange");
   const std::string flange = hasLink(robot, "tool0") ? "tool0" : "flange";
   std::set<std::string> gripper;
@@ -66,10 +67,11 @@ UrdfRobot standInCell(UrdfRobot robot, const UrdfRobot& cell) {
   }
   // The robot's tree hangs on the cell's root; a gripper joint may hang on the robot's flange,
   // so the robot's joints go before the gripper's (parents first).
-  auto first_gripper = std::find_if(joints.begin(), joints.end(), [&](const UrdfJoint& j) { return gripper.count(j.child) > 0; });
+  auto first_gripper = std::find_if(joints.begin(), joints.end(),
+                                    [&](const UrdfJoint& j) { return gripper.count(j.child) > 0; });
   std::vector<UrdfJoint> arm;
-  arm.push_back(UrdfJoint{"cell_to_" + robot.root, UrdfJoint::Type::Fixed, cell.root, robot.root, mount,
-                          Eigen::Vector3d::UnitZ()});
+  arm.push_back(UrdfJoint{"cell_to_" + robot.root, UrdfJoint::Type::Fixed, cell.root, robot.root,
+                          mount, Eigen::Vector3d::UnitZ()});
   arm.insert(arm.end(), robot.joints.begin(), robot.joints.end());
   joints.insert(first_gripper, arm.begin(), arm.end());
   std::vector<LinkVisual> visuals;
@@ -78,8 +80,8 @@ UrdfRobot standInCell(UrdfRobot robot, const UrdfRobot& cell) {
   }
   visuals.insert(visuals.end(), robot.visuals.begin(), robot.visuals.end());
   const RobotModel& m = robot.model;
-  return UrdfRobot{RobotModel(m.parameters(), mount * m.baseInTable(), m.toolOffset()), std::move(visuals), cell.root,
-                   std::move(joints)};
+  return UrdfRobot{RobotModel(m.parameters(), mount * m.baseInTable(), m.toolOffset()),
+                   std::move(visuals), cell.root, std::move(joints)};
 }
 
 }  // namespace

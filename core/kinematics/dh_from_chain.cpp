@@ -14,19 +14,21 @@ namespace {
 
 // |z_{k-1} x z_k| below which two axes count as parallel, and a normal as of zero length.
 constexpr double kParallel = 1e-9;
-constexpr double kPi = std::numbers::pi;
 
-double signedAngle(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& about) {
+double signedAngle(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                   const Eigen::Vector3d& about) {
   return std::atan2(from.cross(to).dot(about), from.dot(to));
 }
 
-Eigen::Vector3d projectOnto(const Eigen::Vector3d& p, const Eigen::Vector3d& point, const Eigen::Vector3d& direction) {
+Eigen::Vector3d projectOnto(const Eigen::Vector3d& p, const Eigen::Vector3d& point,
+                            const Eigen::Vector3d& direction) {
   return point + (p - point).dot(direction) * direction;
 }
 
 // A unit vector perpendicular to `z`.
 Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& z) {
-  const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d helper =
+      std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   return z.cross(helper).cross(z).normalized();
 }
 
@@ -105,9 +107,11 @@ DhChain dhFromAxes(const std::array<AxisLine, kArmJoints>& axes, const Eigen::Ve
   return chain;
 }
 
-std::vector<std::string> urFormDeviations(const DhChain& chain, const std::array<std::string, kArmJoints>& joints,
+std::vector<std::string> urFormDeviations(const DhChain& chain,
+                                          const std::array<std::string, kArmJoints>& joints,
                                           const std::string& flange_link, double tolerance) {
-  constexpr JointVector kUrAlpha{kPi / 2.0, 0.0, 0.0, kPi / 2.0, -kPi / 2.0, 0.0};
+  constexpr JointVector kUrAlpha{std::numbers::pi / 2.0,  0.0, 0.0, std::numbers::pi / 2.0,
+                                 -std::numbers::pi / 2.0, 0.0};
   const std::string flange = "link " + quoted(flange_link);
   std::vector<std::string> out;
   for (std::size_t i = 0; i + 1 < kArmJoints; ++i) {
@@ -115,8 +119,8 @@ std::vector<std::string> urFormDeviations(const DhChain& chain, const std::array
     const std::string from = quoted(joints[i]);
     const std::string to = quoted(joints[i + 1]);
     if (std::abs(wrapAngle(chain.alpha[i] - kUrAlpha[i])) > tolerance) {
-      out.push_back("the axis of " + to + " is turned " + number(chain.alpha[i]) + " rad from the axis of " + from +
-                    " (a UR's: " + number(kUrAlpha[i]) + ")");
+      out.push_back("the axis of " + to + " is turned " + number(chain.alpha[i]) +
+                    " rad from the axis of " + from + " (a UR's: " + number(kUrAlpha[i]) + ")");
     }
     const bool intersecting = i == 0 || i == 3 || i == 4;
     if (intersecting && std::abs(chain.a[i]) > tolerance) {
@@ -124,8 +128,8 @@ std::vector<std::string> urFormDeviations(const DhChain& chain, const std::array
                     " m apart (a UR's intersect)");
     }
     if ((i == 1 || i == 2) && std::abs(chain.d[i]) > tolerance) {
-      out.push_back("the axis of " + to + " is offset " + number(chain.d[i]) + " m along the axis of " + from +
-                    " (a UR's: 0)");
+      out.push_back("the axis of " + to + " is offset " + number(chain.d[i]) +
+                    " m along the axis of " + from + " (a UR's: 0)");
     }
     if (std::abs(wrapAngle(chain.theta[i])) > tolerance) {
       out.push_back("the zero of joint " + from + " is " + number(chain.theta[i]) +
@@ -134,10 +138,11 @@ std::vector<std::string> urFormDeviations(const DhChain& chain, const std::array
   }
   const std::string wrist3 = quoted(joints[kArmJoints - 1]);
   if (chain.flange_tilt > tolerance) {
-    out.push_back(flange + ": its z axis makes " + number(chain.flange_tilt) + " rad with the axis of " + wrist3 +
-                  " (a UR's flange: 0)");
+    out.push_back(flange + ": its z axis makes " + number(chain.flange_tilt) +
+                  " rad with the axis of " + wrist3 + " (a UR's flange: 0)");
   } else if (chain.flange_off_axis > tolerance) {
-    out.push_back(flange + ": its origin lies " + number(chain.flange_off_axis) + " m off the axis of " + wrist3);
+    out.push_back(flange + ": its origin lies " + number(chain.flange_off_axis) +
+                  " m off the axis of " + wrist3);
   } else if (std::abs(wrapAngle(chain.theta[kArmJoints - 1])) > tolerance) {
     out.push_back("the zero of joint " + wrist3 + " is " + number(chain.theta[kArmJoints - 1]) +
                   " rad from a UR's (set by the origins of " + wrist3 + " and " + flange + ")");

@@ -50,7 +50,8 @@ DhChain dhFromAxes(const std::array<AxisLine, kArmJoints>& axes, const Eigen::Ve
 // a5 = a6 = 0; d2 = d3 = 0; no zero offsets; end frame on axis 6 with its z along it), each item
 // naming the joints (joints[k] is joint k+1's name) or the end frame; empty for a UR. Lengths and
 // angles within `tolerance` (m, rad) count as equal.
-std::vector<std::string> urFormDeviations(const DhChain& chain, const std::array<std::string, kArmJoints>& joints,
+std::vector<std::string> urFormDeviations(const DhChain& chain,
+                                          const std::array<std::string, kArmJoints>& joints,
                                           const std::string& flange_link, double tolerance);
 
 }  // namespace busboy

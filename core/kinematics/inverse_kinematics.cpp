@@ -10,7 +10,6 @@
 namespace busboy {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // acos/asin arguments this far beyond +-1 are rounding, not unreachability.
 constexpr double kDomainSlack = 1e-9;
 // A candidate must reproduce the target this closely to count as a solution.
@@ -20,8 +19,8 @@ constexpr double kVerifyRotation = 1e-7;
 // To (-pi, pi]. The closed form's angles are within a few turns, so subtraction beats fmod.
 double wrap(double angle) {
   if (!std::isfinite(angle)) return angle;
-  while (angle > kPi) angle -= 2.0 * kPi;
-  while (angle <= -kPi) angle += 2.0 * kPi;
+  while (angle > std::numbers::pi) angle -= 2.0 * std::numbers::pi;
+  while (angle <= -std::numbers::pi) angle += 2.0 * std::numbers::pi;
   return angle;
 }
 
@@ -41,7 +40,9 @@ bool reproduces(const RobotModel& model, const JointVector& q, const Eigen::Isom
 bool sameSolution(const JointVector& a, const JointVector& b) {
   for (std::size_t i = 0; i < kArmJoints; ++i) {
     const double d = std::abs(a[i] - b[i]);
-    if (d > 1e-9 && std::abs(d - 2.0 * kPi) > 1e-9 && std::abs(d - 4.0 * kPi) > 1e-9) return false;
+    if (d > 1e-9 && std::abs(d - 2.0 * std::numbers::pi) > 1e-9 &&
+        std::abs(d - 4.0 * std::numbers::pi) > 1e-9)
+      return false;
   }
   return true;
 }
@@ -53,7 +54,7 @@ std::optional<JointVector> intoLimits(const RobotModel& model, const JointVector
   JointVector out{};
   for (std::size_t i = 0; i < kArmJoints; ++i) {
     double best = std::numeric_limits<double>::quiet_NaN();
-    for (const double v : {q[i], q[i] - 2.0 * kPi, q[i] + 2.0 * kPi}) {
+    for (const double v : {q[i], q[i] - 2.0 * std::numbers::pi, q[i] + 2.0 * std::numbers::pi}) {
       if (v < p.lower[i] || v > p.upper[i]) continue;
       if (std::isnan(best) || std::abs(v - reference[i]) < std::abs(best - reference[i])) best = v;
     }
@@ -92,7 +93,7 @@ IkResult inverseKinematics(const RobotModel& model, const Eigen::Isometry3d& too
   bool any_elbow = false;
   double worst_reach = 0.0;
   for (const int shoulder : {1, -1}) {
-    const double theta1 = psi + shoulder * phi + kPi / 2.0;
+    const double theta1 = psi + shoulder * phi + std::numbers::pi / 2.0;
     const double c1 = std::cos(theta1);
     const double s1 = std::sin(theta1);
     // The closed form is exact away from the edges of acos's domain and the wrist singularity;
@@ -105,21 +106,22 @@ IkResult inverseKinematics(const RobotModel& model, const Eigen::Isometry3d& too
       const double theta5 = wrist * std::acos(*c5);
       const double s5 = std::sin(theta5);
       // At the wrist singularity (s5 = 0) joints 4 and 6 are aligned: any theta6 works, 0 is kept.
-      const double theta6 = std::abs(s5) < 1e-12
-                                ? 0.0
-                                : std::atan2((-x60.y() * s1 + y60.y() * c1) / s5,
-                                             (x60.x() * s1 - y60.x() * c1) / s5);
+      const double theta6 = std::abs(s5) < 1e-12 ? 0.0
+                                                 : std::atan2((-x60.y() * s1 + y60.y() * c1) / s5,
+                                                              (x60.x() * s1 - y60.x() * c1) / s5);
       const Eigen::Isometry3d t01 = model.jointTransform(0, theta1);
       const Eigen::Isometry3d t45 = model.jointTransform(4, theta5);
       const Eigen::Isometry3d t56 = model.jointTransform(5, theta6);
-      const Eigen::Isometry3d t14 = t01.inverse(Eigen::Isometry) * t06 * (t45 * t56).inverse(Eigen::Isometry);
+      const Eigen::Isometry3d t14 =
+          t01.inverse(Eigen::Isometry) * t06 * (t45 * t56).inverse(Eigen::Isometry);
       // Joints 2, 3 and 4 are parallel: in frame 1 the wrist's position is a planar two-link
       // problem in x and y (z holds the constant offset d4).
       const double px = t14.translation().x();
       const double py = t14.translation().y();
       const double reach = std::hypot(px, py);
       bool near_elbow_edge = near_edge || std::abs(s5) < 1e-9;
-      const auto c3 = clampedUnit((reach * reach - a2 * a2 - a3 * a3) / (2.0 * a2 * a3), near_elbow_edge);
+      const auto c3 =
+          clampedUnit((reach * reach - a2 * a2 - a3 * a3) / (2.0 * a2 * a3), near_elbow_edge);
       if (!c3) {
         worst_reach = std::max(worst_reach, reach);
         continue;
@@ -127,18 +129,21 @@ IkResult inverseKinematics(const RobotModel& model, const Eigen::Isometry3d& too
       any_elbow = true;
       for (const int elbow : {1, -1}) {
         const double theta3 = elbow * std::acos(*c3);
-        const double theta2 = std::atan2(py, px) - std::atan2(a3 * std::sin(theta3),
-                                                              a2 + a3 * std::cos(theta3));
+        const double theta2 =
+            std::atan2(py, px) - std::atan2(a3 * std::sin(theta3), a2 + a3 * std::cos(theta3));
         const Eigen::Isometry3d t12 = model.jointTransform(1, theta2);
         const Eigen::Isometry3d t23 = model.jointTransform(2, theta3);
         const Eigen::Isometry3d t34 = (t12 * t23).inverse(Eigen::Isometry) * t14;
         const double theta4 = std::atan2(t34.linear()(1, 0), t34.linear()(0, 0));
-        JointVector q{wrap(theta1), wrap(theta2), wrap(theta3), wrap(theta4), wrap(theta5), wrap(theta6)};
+        JointVector q{wrap(theta1), wrap(theta2), wrap(theta3),
+                      wrap(theta4), wrap(theta5), wrap(theta6)};
         // Wrapped angles nearest zero; a turn away only where the limits exclude them.
-        const auto limited = model.withinLimits(q) ? std::optional<JointVector>(q) : intoLimits(model, q, JointVector{});
+        const auto limited = model.withinLimits(q) ? std::optional<JointVector>(q)
+                                                   : intoLimits(model, q, JointVector{});
         if (!limited || (near_elbow_edge && !reproduces(model, *limited, tool_in_table))) continue;
-        const bool duplicate = std::any_of(result.solutions.begin(), result.solutions.end(),
-                                           [&](const JointVector& s) { return sameSolution(s, *limited); });
+        const bool duplicate =
+            std::any_of(result.solutions.begin(), result.solutions.end(),
+                        [&](const JointVector& s) { return sameSolution(s, *limited); });
         if (!duplicate) {
           result.solutions.push_back(*limited);
           result.branches.push_back(IkBranch{shoulder, wrist, elbow});
@@ -151,7 +156,8 @@ IkResult inverseKinematics(const RobotModel& model, const Eigen::Isometry3d& too
       result.reason = "unreachable: no wrist orientation gives this tool pose";
     } else if (!any_elbow) {
       result.reason = "unreachable: out of the arm's reach (shoulder to wrist " +
-                      formatMetres(worst_reach) + ", at most " + formatMetres(std::abs(a2) + std::abs(a3)) + ")";
+                      formatMetres(worst_reach) + ", at most " +
+                      formatMetres(std::abs(a2) + std::abs(a3)) + ")";
     } else {
       result.reason = "unreachable: every solution breaks a joint limit";
     }
@@ -163,7 +169,8 @@ std::optional<IkBranch> branchOf(const RobotModel& model, const JointVector& q) 
   const IkResult ik = inverseKinematics(model, toolPose(model, q));
   for (std::size_t i = 0; i < ik.solutions.size(); ++i) {
     bool same = true;
-    for (std::size_t j = 0; j < kArmJoints; ++j) same = same && std::abs(wrap(ik.solutions[i][j] - q[j])) < 1e-6;
+    for (std::size_t j = 0; j < kArmJoints; ++j)
+      same = same && std::abs(wrap(ik.solutions[i][j] - q[j])) < 1e-6;
     if (same) return ik.branches[i];
   }
   return std::nullopt;
@@ -182,7 +189,7 @@ std::vector<JointVector> turnVariants(const RobotModel& model, const JointVector
   std::vector<JointVector> variants{JointVector{}};
   for (std::size_t i = 0; i < kArmJoints; ++i) {
     std::vector<JointVector> next;
-    for (const double v : {q[i], q[i] - 2.0 * kPi, q[i] + 2.0 * kPi}) {
+    for (const double v : {q[i], q[i] - 2.0 * std::numbers::pi, q[i] + 2.0 * std::numbers::pi}) {
       if (v < p.lower[i] || v > p.upper[i]) continue;
       for (JointVector partial : variants) {
         partial[i] = v;

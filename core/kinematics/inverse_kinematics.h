@@ -32,7 +32,7 @@ struct IkResult {
   // the only way into the limits).
   std::vector<JointVector> solutions;
   std::vector<IkBranch> branches;  // of each solution
-  std::string reason;  // why there is none, when there is none
+  std::string reason;              // why there is none, when there is none
   bool reachable() const { return !solutions.empty(); }
 };
 

@@ -43,10 +43,10 @@ JointMove::JointMove(const RobotModel& model, const JointVector& from, const Joi
                      const MotionLimits& limits)
     : from_(from),
       to_(to),
-      profile_(leadingDistance(from, to), limits.joint_acceleration,
-               std::min(limits.joint_speed,
-                        *std::min_element(model.parameters().max_speed.begin(),
-                                          model.parameters().max_speed.end()))) {}
+      profile_(
+          leadingDistance(from, to), limits.joint_acceleration,
+          std::min(limits.joint_speed, *std::min_element(model.parameters().max_speed.begin(),
+                                                         model.parameters().max_speed.end()))) {}
 
 JointVector JointMove::at(double t) const {
   const double lead = profile_.distance();
@@ -56,10 +56,14 @@ JointVector JointMove::at(double t) const {
 
 LinearMove::LinearMove(Eigen::Isometry3d start, Eigen::Isometry3d end, Trapezoid translation,
                        double duration)
-    : start_(std::move(start)), end_(std::move(end)), translation_(translation), duration_(duration) {}
+    : start_(std::move(start)),
+      end_(std::move(end)),
+      translation_(translation),
+      duration_(duration) {}
 
-Result<LinearMove> LinearMove::plan(const RobotModel& model, const JointVector& from, const Eigen::Isometry3d& to,
-                                    const MotionLimits& limits, double checkpoint_spacing) {
+Result<LinearMove> LinearMove::plan(const RobotModel& model, const JointVector& from,
+                                    const Eigen::Isometry3d& to, const MotionLimits& limits,
+                                    double checkpoint_spacing) {
   const Eigen::Isometry3d start = toolPose(model, from);
   const double length = (to.translation() - start.translation()).norm();
   const double angle = Eigen::AngleAxisd(start.linear().transpose() * to.linear()).angle();
@@ -96,7 +100,9 @@ double LinearMove::fractionAt(double t) const {
   return std::clamp(t / duration_, 0.0, 1.0);
 }
 
-Eigen::Isometry3d LinearMove::poseAt(double t) const { return interpolate(start_, end_, fractionAt(t)); }
+Eigen::Isometry3d LinearMove::poseAt(double t) const {
+  return interpolate(start_, end_, fractionAt(t));
+}
 
 JointVector LinearMove::at(double t) const {
   const double s = fractionAt(t) * static_cast<double>(samples_.size() - 1);

@@ -46,8 +46,9 @@ class LinearMove {
   // Plans the line from the tool pose at `from` to `to`; refused with the reason when some
   // point along it has no inverse kinematics solution near the previous one.
   // checkpoint_spacing (m) sets how densely the line is checked (at least both ends).
-  static Result<LinearMove> plan(const RobotModel& model, const JointVector& from, const Eigen::Isometry3d& to,
-                                 const MotionLimits& limits, double checkpoint_spacing = 0.005);
+  static Result<LinearMove> plan(const RobotModel& model, const JointVector& from,
+                                 const Eigen::Isometry3d& to, const MotionLimits& limits,
+                                 double checkpoint_spacing = 0.005);
 
   double duration() const { return duration_; }
   double length() const { return (end_.translation() - start_.translation()).norm(); }
@@ -58,7 +59,8 @@ class LinearMove {
   JointVector at(double t) const;
 
  private:
-  LinearMove(Eigen::Isometry3d start, Eigen::Isometry3d end, Trapezoid translation, double duration);
+  LinearMove(Eigen::Isometry3d start, Eigen::Isometry3d end, Trapezoid translation,
+             double duration);
   double fractionAt(double t) const;
 
   Eigen::Isometry3d start_;

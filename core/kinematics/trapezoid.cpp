@@ -10,7 +10,8 @@ namespace busboy {
 Trapezoid::Trapezoid(double distance, double acceleration, double speed)
     : distance_(distance), acceleration_(acceleration) {
   if (!(distance >= 0.0) || !std::isfinite(distance)) {
-    throw std::invalid_argument("trapezoid: distance must be finite and >= 0, got " + std::to_string(distance));
+    throw std::invalid_argument("trapezoid: distance must be finite and >= 0, got " +
+                                std::to_string(distance));
   }
   if (!(acceleration > 0.0) || !(speed > 0.0)) {
     throw std::invalid_argument("trapezoid: acceleration and speed must be > 0, got a=" +

@@ -5,18 +5,17 @@
 namespace busboy {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 UrParameters withUrAxes(std::string name, double d1, double a2, double a3, double d4, double d5,
                         double d6) {
   UrParameters p;
   p.name = std::move(name);
   p.d = {d1, 0.0, 0.0, d4, d5, d6};
   p.a = {0.0, a2, a3, 0.0, 0.0, 0.0};
-  p.alpha = {kPi / 2.0, 0.0, 0.0, kPi / 2.0, -kPi / 2.0, 0.0};
-  p.lower.fill(-2.0 * kPi);
-  p.upper.fill(2.0 * kPi);
-  p.max_speed.fill(kPi);
+  p.alpha = {std::numbers::pi / 2.0,  0.0, 0.0, std::numbers::pi / 2.0,
+             -std::numbers::pi / 2.0, 0.0};
+  p.lower.fill(-2.0 * std::numbers::pi);
+  p.upper.fill(2.0 * std::numbers::pi);
+  p.max_speed.fill(std::numbers::pi);
   return p;
 }
 

@@ -9,9 +9,9 @@
 namespace busboy {
 
 struct UrParameters {
-  std::string name;   // "ur5", "ur5e"
-  JointVector d{};    // offsets along z_{i-1}, m
-  JointVector a{};    // lengths along x_i, m
+  std::string name;     // "ur5", "ur5e"
+  JointVector d{};      // offsets along z_{i-1}, m
+  JointVector a{};      // lengths along x_i, m
   JointVector alpha{};  // twists about x_i, rad
   JointVector lower{};  // joint limits, rad
   JointVector upper{};

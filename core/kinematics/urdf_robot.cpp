@@ -33,7 +33,8 @@ constexpr double kUrFormTolerance = 1e-8;
 class CollectingHandler final : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      messages += (messages.empty() ? "" : "; ") + text;
   }
   std::string messages;
 };
@@ -41,8 +42,9 @@ class CollectingHandler final : public console_bridge::OutputHandler {
 Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .toRotationMatrix();
   return t;
 }
 
@@ -50,15 +52,17 @@ urdf::JointConstSharedPtr requireJoint(const urdf::ModelInterface& m, const std:
                                        const std::string& file) {
   auto joint = m.getJoint(name);
   if (!joint) {
-    throw UrdfError(file + ": joint '" + name + "' is missing (a UR's arm joints are shoulder_pan_joint, " +
-                    "shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint and wrist_3_joint)");
+    throw UrdfError(
+        file + ": joint '" + name + "' is missing (a UR's arm joints are shoulder_pan_joint, " +
+        "shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint and wrist_3_joint)");
   }
   return joint;
 }
 
 // The fixed joint whose child is `child`, checked to come from `parent`.
-urdf::JointConstSharedPtr fixedJointBetween(const urdf::ModelInterface& m, const std::string& parent,
-                                            const std::string& child, const std::string& file) {
+urdf::JointConstSharedPtr fixedJointBetween(const urdf::ModelInterface& m,
+                                            const std::string& parent, const std::string& child,
+                                            const std::string& file) {
   auto link = m.getLink(child);
   if (!link) throw UrdfError(file + ": link '" + child + "' is missing");
   auto joint = link->parent_joint;
@@ -93,7 +97,8 @@ void checkTree(urdf::ModelInterface& m, const std::string& file) {
     for (const auto& child : frontier[k]->child_links) {
       if (!child->parent_joint || child->parent_joint->parent_link_name != frontier[k]->name ||
           !reached.insert(child->name).second) {
-        problem = "link '" + child->name + "' is the child of more than one joint (the joints close a loop)";
+        problem = "link '" + child->name +
+                  "' is the child of more than one joint (the joints close a loop)";
         break;
       }
       frontier.push_back(child);
@@ -101,7 +106,8 @@ void checkTree(urdf::ModelInterface& m, const std::string& file) {
   }
   for (auto it = m.links_.begin(); it != m.links_.end() && problem.empty(); ++it) {
     if (reached.count(it->first) == 0) {
-      problem = "link '" + it->first + "' hangs on no path from the root '" + root + "' (its joints close a loop)";
+      problem = "link '" + it->first + "' hangs on no path from the root '" + root +
+                "' (its joints close a loop)";
     }
   }
   if (problem.empty()) return;
@@ -118,7 +124,11 @@ void checkTree(urdf::ModelInterface& m, const std::string& file) {
 std::size_t invalidUtf8At(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
     const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    const std::size_t n = c < 0x80           ? 1
+                          : (c >> 5) == 0x6  ? 2
+                          : (c >> 4) == 0xE  ? 3
+                          : (c >> 3) == 0x1E ? 4
+                                             : 0;
     if (n == 0 || i + n > text.size()) return i;
     for (std::size_t k = 1; k < n; ++k) {
       if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return i;
@@ -152,14 +162,16 @@ std::vector<UrdfJoint> jointTree(const urdf::ModelInterface& m) {
   return joints;
 }
 
-std::map<std::string, Eigen::Isometry3d> posesOf(const std::string& root, const std::vector<UrdfJoint>& joints,
-                                                 const std::map<std::string, double>& joint_values) {
+std::map<std::string, Eigen::Isometry3d> posesOf(
+    const std::string& root, const std::vector<UrdfJoint>& joints,
+    const std::map<std::string, double>& joint_values) {
   std::map<std::string, Eigen::Isometry3d> poses{{root, Eigen::Isometry3d::Identity()}};
   for (const UrdfJoint& j : joints) {
     const auto value = joint_values.find(j.name);
     const double v = value == joint_values.end() ? 0.0 : value->second;
     Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-    if (j.type == UrdfJoint::Type::Revolute) motion.linear() = Eigen::AngleAxisd(v, j.axis.normalized()).toRotationMatrix();
+    if (j.type == UrdfJoint::Type::Revolute)
+      motion.linear() = Eigen::AngleAxisd(v, j.axis.normalized()).toRotationMatrix();
     if (j.type == UrdfJoint::Type::Prismatic) motion.translation() = v * j.axis.normalized();
     poses[j.child] = poses.at(j.parent) * j.origin * motion;
   }
@@ -171,28 +183,34 @@ bool hangsBelow(const urdf::ModelInterface& m, const std::string& ancestor, cons
                 bool fixed_only = true) {
   for (auto l = m.getLink(link); l; l = m.getLink(l->parent_joint->parent_link_name)) {
     if (l->name == ancestor) return true;
-    if (!l->parent_joint || (fixed_only && l->parent_joint->type != urdf::Joint::FIXED)) return false;
+    if (!l->parent_joint || (fixed_only && l->parent_joint->type != urdf::Joint::FIXED))
+      return false;
   }
   return false;
 }
 
 // The frame the RobotModel's flange is (DH frame 6, z out of the flange): the project's own
-// "flange", or the official description's "tool0" (whose "flange" has its x axis out of the flange).
+// "flange", or the official description's "tool0" (whose "flange" has its x axis out of the
+// flange).
 struct FlangeChoice {
   std::string link;
   bool own_form = false;  // the project's form, which names its tool centre point "tcp" on "flange"
 };
 
-FlangeChoice chooseFlange(const urdf::ModelInterface& m, const std::map<std::string, Eigen::Isometry3d>& zero,
-                          const std::string& wrist3, const AxisLine& axis6, const std::string& file) {
+FlangeChoice chooseFlange(const urdf::ModelInterface& m,
+                          const std::map<std::string, Eigen::Isometry3d>& zero,
+                          const std::string& wrist3, const AxisLine& axis6,
+                          const std::string& file) {
   constexpr double kAlong = 1e-3;  // rad; nearer misfits are reported by the UR form check
   auto why_not = [&](const std::string& name) -> std::string {
     if (!m.getLink(name)) return "link '" + name + "' is missing";
     // Moving joints between are reported by checkChain.
-    if (!hangsBelow(m, wrist3, name, false)) return "link '" + name + "' does not hang on '" + wrist3 + "'";
+    if (!hangsBelow(m, wrist3, name, false))
+      return "link '" + name + "' does not hang on '" + wrist3 + "'";
     const double c = zero.at(name).linear().col(2).dot(axis6.direction);
     if (c < std::cos(kAlong)) {
-      return "link '" + name + "' has its z axis at " + formatFixed(std::acos(std::clamp(c, -1.0, 1.0)), 6) +
+      return "link '" + name + "' has its z axis at " +
+             formatFixed(std::acos(std::clamp(c, -1.0, 1.0)), 6) +
              " rad to the axis of 'wrist_3_joint'";
     }
     return {};
@@ -202,40 +220,47 @@ FlangeChoice chooseFlange(const urdf::ModelInterface& m, const std::map<std::str
   const std::string tool0 = why_not("tool0");
   if (tool0.empty()) return {"tool0", false};
   if (!m.getLink("tool0")) throw UrdfError(file + ": " + flange);
-  throw UrdfError(file + ": no flange frame (a link on '" + wrist3 +
-                  "' with its z axis along the axis of 'wrist_3_joint', named 'flange' or 'tool0'): " + flange + "; " + tool0);
+  throw UrdfError(
+      file + ": no flange frame (a link on '" + wrist3 +
+      "' with its z axis along the axis of 'wrist_3_joint', named 'flange' or 'tool0'): " + flange +
+      "; " + tool0);
 }
 
 // The joints from the root to the flange: the six arm joints in order, every other one fixed.
 void checkChain(const urdf::ModelInterface& m, const std::string& flange, const std::string& file) {
   std::vector<urdf::JointConstSharedPtr> path;
-  for (auto link = m.getLink(flange); link && link->parent_joint; link = m.getLink(link->parent_joint->parent_link_name)) {
+  for (auto link = m.getLink(flange); link && link->parent_joint;
+       link = m.getLink(link->parent_joint->parent_link_name)) {
     path.push_back(link->parent_joint);
   }
   std::reverse(path.begin(), path.end());
   const std::string chain = "the chain from '" + m.getRoot()->name + "' to '" + flange + "'";
   std::size_t next = 0;
   for (const auto& j : path) {
-    const auto it = std::find_if(kJointNames.begin(), kJointNames.end(), [&](const char* n) { return j->name == n; });
+    const auto it = std::find_if(kJointNames.begin(), kJointNames.end(),
+                                 [&](const char* n) { return j->name == n; });
     if (it == kJointNames.end()) {
       if (j->type != urdf::Joint::FIXED) {
-        throw UrdfError(file + ": joint '" + j->name + "': a " + typeName(j->type) + " joint on " + chain +
-                        ", where a UR moves by its six arm joints alone");
+        throw UrdfError(file + ": joint '" + j->name + "': a " + typeName(j->type) + " joint on " +
+                        chain + ", where a UR moves by its six arm joints alone");
       }
       continue;
     }
     if (static_cast<std::size_t>(it - kJointNames.begin()) != next) {
-      throw UrdfError(file + ": joint '" + kJointNames[next] + "' is not on " + chain + " before '" + j->name + "'");
+      throw UrdfError(file + ": joint '" + kJointNames[next] + "' is not on " + chain +
+                      " before '" + j->name + "'");
     }
     ++next;
   }
-  if (next != kArmJoints) throw UrdfError(file + ": joint '" + kJointNames[next] + "' is not on " + chain);
+  if (next != kArmJoints)
+    throw UrdfError(file + ": joint '" + kJointNames[next] + "' is not on " + chain);
 }
 
 // The tool centre point's distance along the flange's z: the project's form names it by a link
 // "tcp" on "flange"; the official description has none unless added, and the cell's gripper
 // (CellParameters::tcp_offset) is assumed.
-double toolOffsetOf(const urdf::ModelInterface& m, const std::map<std::string, Eigen::Isometry3d>& zero,
+double toolOffsetOf(const urdf::ModelInterface& m,
+                    const std::map<std::string, Eigen::Isometry3d>& zero,
                     const FlangeChoice& flange, const std::string& file) {
   Eigen::Isometry3d t;
   std::string where;
@@ -252,15 +277,19 @@ double toolOffsetOf(const urdf::ModelInterface& m, const std::map<std::string, E
   } else {
     return defaultCell().tcp_offset;
   }
-  if (std::abs(t.translation().x()) + std::abs(t.translation().y()) + Eigen::AngleAxisd(t.linear()).angle() > kFormTolerance) {
-    throw UrdfError(file + ": " + where + ": the tool centre point must lie on the flange's z axis");
+  if (std::abs(t.translation().x()) + std::abs(t.translation().y()) +
+          Eigen::AngleAxisd(t.linear()).angle() >
+      kFormTolerance) {
+    throw UrdfError(file + ": " + where +
+                    ": the tool centre point must lie on the flange's z axis");
   }
   return t.translation().z();
 }
 
 }  // namespace
 
-std::filesystem::path resolveMeshPath(const std::string& reference, const std::filesystem::path& urdf_dir,
+std::filesystem::path resolveMeshPath(const std::string& reference,
+                                      const std::filesystem::path& urdf_dir,
                                       const std::vector<std::filesystem::path>& search_path) {
   std::vector<std::filesystem::path> candidates;
   constexpr std::string_view kPackage = "package://";
@@ -279,7 +308,8 @@ std::filesystem::path resolveMeshPath(const std::string& reference, const std::f
       if (dir.filename() == package) candidates.push_back(dir / inside);
     }
   } else {
-    const std::filesystem::path p = reference.rfind(kFile, 0) == 0 ? reference.substr(kFile.size()) : reference;
+    const std::filesystem::path p =
+        reference.rfind(kFile, 0) == 0 ? reference.substr(kFile.size()) : reference;
     if (p.is_absolute()) {
       candidates.push_back(p);
     } else {
@@ -294,7 +324,8 @@ std::filesystem::path resolveMeshPath(const std::string& reference, const std::f
     searched += (searched.empty() ? "" : ", ") + c.string();
   }
   throw UrdfError("mesh '" + reference + "' not found (looked for " +
-                  (searched.empty() ? std::string("nothing: the search path is empty") : searched) + ")");
+                  (searched.empty() ? std::string("nothing: the search path is empty") : searched) +
+                  ")");
 }
 
 UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
@@ -324,7 +355,8 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
       model = urdf::parseURDF(text.str());
     }
     if (!model) {
-      throw UrdfError(file + ": not a valid URDF" + (handler.messages.empty() ? "" : ": " + handler.messages));
+      throw UrdfError(file + ": not a valid URDF" +
+                      (handler.messages.empty() ? "" : ": " + handler.messages));
     }
   }
   checkTree(*model, file);
@@ -337,14 +369,17 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
     arm[i] = joint;
     const std::string where = file + ": joint '" + kJointNames[i] + "'";
     if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS) {
-      throw UrdfError(where + ": must be revolute, as a UR's arm joints are, not " + typeName(joint->type));
+      throw UrdfError(where + ": must be revolute, as a UR's arm joints are, not " +
+                      typeName(joint->type));
     }
     const urdf::Vector3& axis = joint->axis;
-    if (std::hypot(axis.x, axis.y, axis.z) < 1e-9) throw UrdfError(where + ": axis \"0 0 0\" has no direction");
+    if (std::hypot(axis.x, axis.y, axis.z) < 1e-9)
+      throw UrdfError(where + ": axis \"0 0 0\" has no direction");
     const bool continuous = joint->type == urdf::Joint::CONTINUOUS || !joint->limits;
     params.lower[i] = continuous ? -2.0 * 3.141592653589793 : joint->limits->lower;
     params.upper[i] = continuous ? 2.0 * 3.141592653589793 : joint->limits->upper;
-    params.max_speed[i] = joint->limits && joint->limits->velocity > 0.0 ? joint->limits->velocity : 3.141592653589793;
+    params.max_speed[i] = joint->limits && joint->limits->velocity > 0.0 ? joint->limits->velocity
+                                                                         : 3.141592653589793;
   }
 
   // The chain at its zero pose: the six axis lines and the flange frame, in the root's frame; the
@@ -356,18 +391,24 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
   std::array<std::string, kArmJoints> names;
   for (std::size_t i = 0; i < kArmJoints; ++i) {
     names[i] = kJointNames[i];
-    const Eigen::Isometry3d frame = zero.at(arm[i]->parent_link_name) * toEigen(arm[i]->parent_to_joint_origin_transform);
+    const Eigen::Isometry3d frame =
+        zero.at(arm[i]->parent_link_name) * toEigen(arm[i]->parent_to_joint_origin_transform);
     const Eigen::Vector3d axis(arm[i]->axis.x, arm[i]->axis.y, arm[i]->axis.z);
     axes[i] = AxisLine{frame.translation(), frame.linear() * axis.normalized()};
   }
-  const FlangeChoice flange = chooseFlange(*model, zero, arm[kArmJoints - 1]->child_link_name, axes[kArmJoints - 1], file);
+  const FlangeChoice flange =
+      chooseFlange(*model, zero, arm[kArmJoints - 1]->child_link_name, axes[kArmJoints - 1], file);
   checkChain(*model, flange.link, file);
-  const DhChain chain = dhFromAxes(axes, zero.at(arm[0]->parent_link_name).translation(), zero.at(flange.link));
-  if (const auto problems = urFormDeviations(chain, names, flange.link, kUrFormTolerance); !problems.empty()) {
+  const DhChain chain =
+      dhFromAxes(axes, zero.at(arm[0]->parent_link_name).translation(), zero.at(flange.link));
+  if (const auto problems = urFormDeviations(chain, names, flange.link, kUrFormTolerance);
+      !problems.empty()) {
     std::string why;
     for (const std::string& p : problems) why += (why.empty() ? "" : "; ") + p;
-    throw UrdfError(file + ": the chain from '" + root + "' to '" + flange.link +
-                    "' is not of the UR form (its joint origins and axes must place the six axes as a UR's): " + why);
+    throw UrdfError(
+        file + ": the chain from '" + root + "' to '" + flange.link +
+        "' is not of the UR form (its joint origins and axes must place the six axes as a UR's): " +
+        why);
   }
   params.d = chain.d;
   params.a = chain.a;
@@ -401,8 +442,8 @@ UrdfRobot loadUrdfRobot(const std::filesystem::path& urdf_path,
   return robot;
 }
 
-std::map<std::string, Eigen::Isometry3d> linkPoses(const UrdfRobot& robot,
-                                                   const std::map<std::string, double>& joint_values) {
+std::map<std::string, Eigen::Isometry3d> linkPoses(
+    const UrdfRobot& robot, const std::map<std::string, double>& joint_values) {
   return posesOf(robot.root, robot.joints, joint_values);
 }
 
@@ -428,6 +469,5 @@ std::filesystem::path resourceDirectory() {
 std::filesystem::path cellUrdfPath(const std::string& arm) {
   return resourceDirectory() / "urdf" / (arm + "_cell.urdf");
 }
-
 
 }  // namespace busboy

@@ -12,8 +12,9 @@
 //   gripper (CellParameters::tcp_offset) is assumed.
 // The model comes out in the URDF root's frame (the table frame for the cell).
 // Every mesh a visual names must exist: relative paths resolve against the URDF's folder and then
-// each search-path entry, `package://NAME/rest` against each entry as ENTRY/rest and ENTRY/NAME/rest,
-// then against a folder NAME holding the URDF, so the official UR description's meshes resolve too.
+// each search-path entry, `package://NAME/rest` against each entry as ENTRY/rest and
+// ENTRY/NAME/rest, then against a folder NAME holding the URDF, so the official UR description's
+// meshes resolve too.
 #pragma once
 
 #include <filesystem>
@@ -33,9 +34,9 @@ class UrdfError : public std::runtime_error {
 
 struct LinkVisual {
   std::string link;
-  std::filesystem::path mesh;  // resolved, existing file
+  std::filesystem::path mesh;                                // resolved, existing file
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // mesh frame in the link frame
-  Eigen::Vector3d scale = Eigen::Vector3d::Ones();           // the URDF's mesh scale (mm meshes: 0.001)
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();  // the URDF's mesh scale (mm meshes: 0.001)
   std::array<double, 4> rgba{0.7, 0.7, 0.7, 1.0};
 };
 
@@ -58,13 +59,14 @@ struct UrdfRobot {
 };
 
 // Every link's pose in the root frame, for joint values by name (missing joints at 0).
-std::map<std::string, Eigen::Isometry3d> linkPoses(const UrdfRobot& robot,
-                                                   const std::map<std::string, double>& joint_values);
+std::map<std::string, Eigen::Isometry3d> linkPoses(
+    const UrdfRobot& robot, const std::map<std::string, double>& joint_values);
 // The values of the six arm joints by their URDF names.
 std::map<std::string, double> armJointValues(const JointVector& q);
 
 // Resolves a URDF mesh reference; throws UrdfError naming what was searched when none exists.
-std::filesystem::path resolveMeshPath(const std::string& reference, const std::filesystem::path& urdf_dir,
+std::filesystem::path resolveMeshPath(const std::string& reference,
+                                      const std::filesystem::path& urdf_dir,
                                       const std::vector<std::filesystem::path>& search_path);
 
 // Throws UrdfError("<file>: <element>: <what>") for an unreadable or malformed file, a missing

@@ -9,7 +9,8 @@ Eigen::Isometry3d overheadCameraPose(const CellParameters& cell) {
   return pose;
 }
 
-std::optional<Eigen::Vector2d> projectToPixel(const CameraIntrinsics& k, const Eigen::Isometry3d& camera_to_table,
+std::optional<Eigen::Vector2d> projectToPixel(const CameraIntrinsics& k,
+                                              const Eigen::Isometry3d& camera_to_table,
                                               const Eigen::Vector3d& point_in_table) {
   const Eigen::Vector3d p = camera_to_table.inverse() * point_in_table;
   if (p.z() <= 0.0) return std::nullopt;

@@ -40,10 +40,13 @@ struct RgbdFrame {
 Eigen::Isometry3d overheadCameraPose(const CellParameters& cell = defaultCell());
 
 // Rec. 601 luma of an RGB pixel, 0 (black) to 1 (white).
-inline double rec601Luma(const std::uint8_t* rgb) { return (0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2]) / 255.0; }
+inline double rec601Luma(const std::uint8_t* rgb) {
+  return (0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2]) / 255.0;
+}
 
 // Pixel (u, v) of a point in the table frame, or nullopt behind the camera.
-std::optional<Eigen::Vector2d> projectToPixel(const CameraIntrinsics& k, const Eigen::Isometry3d& camera_to_table,
+std::optional<Eigen::Vector2d> projectToPixel(const CameraIntrinsics& k,
+                                              const Eigen::Isometry3d& camera_to_table,
                                               const Eigen::Vector3d& point_in_table);
 
 }  // namespace busboy

@@ -12,20 +12,21 @@
 namespace busboy {
 namespace {
 
-using nlohmann::json;
 using cell_file_detail::join;
 using cell_file_detail::Problem;
+using nlohmann::json;
 
-class Reader {
+class CellReader {
  public:
-  explicit Reader(std::string_view source) : source_(source) {}
+  explicit CellReader(std::string_view source) : source_(source) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
     throw CellFileError(std::string(source_) + ": " + field + ": " + what);
   }
 
   // The object under `key`; nullptr when it is absent and not required.
-  const json* object(const json& parent, const std::string& key, const std::string& path, bool required) const {
+  const json* object(const json& parent, const std::string& key, const std::string& path,
+                     bool required) const {
     const std::string field = join(path, key);
     if (!parent.contains(key)) {
       if (required) fail(field, "missing (an object)");
@@ -37,7 +38,8 @@ class Reader {
   }
 
   // Refuses fields this version does not know, so that a misspelt one is not silently defaulted.
-  void onlyFields(const json& object, const std::string& path, std::initializer_list<std::string_view> known) const {
+  void onlyFields(const json& object, const std::string& path,
+                  std::initializer_list<std::string_view> known) const {
     const std::set<std::string_view> names(known);
     for (const auto& item : object.items()) {
       if (names.contains(item.key())) continue;
@@ -67,8 +69,9 @@ class Reader {
     if (!object.contains(key)) fail(field, "missing (a whole number of pixels)");
     const json& v = object.at(key);
     if (!v.is_number_integer()) fail(field, "expected a whole number of pixels, got " + v.dump());
-    if (v.is_number_unsigned() ? v.get<std::uint64_t>() > 100000 : (v.get<std::int64_t>() < -100000 ||
-                                                                     v.get<std::int64_t>() > 100000)) {
+    if (v.is_number_unsigned()
+            ? v.get<std::uint64_t>() > 100000
+            : (v.get<std::int64_t>() < -100000 || v.get<std::int64_t>() > 100000)) {
       fail(field, v.dump() + " is not a plausible image size (at most 100000 pixels)");
     }
     return v.get<int>();
@@ -83,43 +86,53 @@ class Reader {
   }
 
   // An array of n finite numbers.
-  std::vector<double> numbers(const json& v, std::size_t n, const std::string& field, const std::string& what) const {
+  std::vector<double> numbers(const json& v, std::size_t n, const std::string& field,
+                              const std::string& what) const {
     bool valid = v.is_array() && v.size() == n;
-    for (std::size_t i = 0; valid && i < n; ++i) valid = v[i].is_number() && std::isfinite(v[i].get<double>());
+    for (std::size_t i = 0; valid && i < n; ++i)
+      valid = v[i].is_number() && std::isfinite(v[i].get<double>());
     if (!valid) fail(field, "expected " + what + ", got " + v.dump());
     std::vector<double> out;
     for (const json& x : v) out.push_back(x.get<double>());
     return out;
   }
 
-  Vec2 pair(const json& object, const std::string& key, const std::string& path, Vec2 fallback) const {
+  Vec2 pair(const json& object, const std::string& key, const std::string& path,
+            Vec2 fallback) const {
     if (!object.contains(key)) return fallback;
     const std::vector<double> v = numbers(object.at(key), 2, join(path, key), "[x, y] in metres");
     return Vec2{v[0], v[1]};
   }
 
-  Eigen::Isometry3d pose(const json& parent, const std::string& key, const std::string& path) const {
+  Eigen::Isometry3d pose(const json& parent, const std::string& key,
+                         const std::string& path) const {
     const json& p = *object(parent, key, path, true);
     const std::string at = join(path, key);
     onlyFields(p, at, {"translation", "rotation", "quaternion"});
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     if (!p.contains("translation")) fail(join(at, "translation"), "missing ([x, y, z] in metres)");
-    const std::vector<double> t = numbers(p.at("translation"), 3, join(at, "translation"), "[x, y, z] in metres");
+    const std::vector<double> t =
+        numbers(p.at("translation"), 3, join(at, "translation"), "[x, y, z] in metres");
     pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
     const bool matrix = p.contains("rotation");
     if (matrix == p.contains("quaternion")) {
-      fail(at, matrix ? "give \"rotation\" or \"quaternion\", not both"
-                      : "missing \"rotation\" (a 3x3 matrix, rows) or \"quaternion\" ([w, x, y, z])");
+      fail(at, matrix
+                   ? "give \"rotation\" or \"quaternion\", not both"
+                   : "missing \"rotation\" (a 3x3 matrix, rows) or \"quaternion\" ([w, x, y, z])");
     }
     if (matrix) {
       const std::string field = join(at, "rotation");
       const json& r = p.at("rotation");
-      if (!r.is_array() || r.size() != 3) fail(field, "expected a 3x3 matrix as three rows, got " + r.dump());
+      if (!r.is_array() || r.size() != 3)
+        fail(field, "expected a 3x3 matrix as three rows, got " + r.dump());
       for (std::size_t i = 0; i < 3; ++i) {
-        const std::vector<double> row = numbers(r[i], 3, field, "a 3x3 matrix as three rows of three numbers");
-        for (std::size_t j = 0; j < 3; ++j) pose.linear()(Eigen::Index(i), Eigen::Index(j)) = row[j];
+        const std::vector<double> row =
+            numbers(r[i], 3, field, "a 3x3 matrix as three rows of three numbers");
+        for (std::size_t j = 0; j < 3; ++j)
+          pose.linear()(Eigen::Index(i), Eigen::Index(j)) = row[j];
       }
-      if (const auto problem = cell_file_detail::rotationProblem(pose.linear())) fail(field, r.dump() + " " + *problem);
+      if (const auto problem = cell_file_detail::rotationProblem(pose.linear()))
+        fail(field, r.dump() + " " + *problem);
     } else {
       const std::string field = join(at, "quaternion");
       const std::vector<double> q = numbers(p.at("quaternion"), 4, field, "[w, x, y, z]");
@@ -139,9 +152,11 @@ class Reader {
 
 // A model the defaults hold at the same place takes their values for the fields it leaves out
 // (so a cell file may change one size of the design's cup); a further model gives every field.
-std::vector<DishDimensions> readDishes(const json& list, const std::string& field, const Reader& r, const char* kind,
+std::vector<DishDimensions> readDishes(const json& list, const std::string& field,
+                                       const CellReader& r, const char* kind,
                                        const std::vector<DishDimensions>& defaults) {
-  if (!list.is_array() || list.empty()) r.fail(field, "expected a list of one or more models, got " + list.dump());
+  if (!list.is_array() || list.empty())
+    r.fail(field, "expected a list of one or more models, got " + list.dump());
   std::vector<DishDimensions> models;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = field + "[" + std::to_string(i) + "]";
@@ -156,13 +171,14 @@ std::vector<DishDimensions> readDishes(const json& list, const std::string& fiel
     const std::string fallback = d ? d->name : std::string(kind) + "-" + std::to_string(i + 1);
     models.push_back(DishDimensions{value("rim_radius", &DishDimensions::rim_radius),
                                     value("base_radius", &DishDimensions::base_radius),
-                                    value("height", &DishDimensions::height), value("wall", &DishDimensions::wall),
+                                    value("height", &DishDimensions::height),
+                                    value("wall", &DishDimensions::wall),
                                     e.contains("name") ? r.text(e, "name", at) : fallback});
   }
   return models;
 }
 
-std::vector<NestingRise> readNesting(const json& list, const Reader& r) {
+std::vector<NestingRise> readNesting(const json& list, const CellReader& r) {
   if (!list.is_array()) r.fail("tableware.nesting", "expected a list, got " + list.dump());
   std::vector<NestingRise> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -175,15 +191,19 @@ std::vector<NestingRise> readNesting(const json& list, const Reader& r) {
   return out;
 }
 
-TablewareDimensions readTableware(const json& t, const Reader& r, TablewareDimensions w) {
-  r.onlyFields(t, "tableware", {"cups", "bowls", "utensils", "same_kind_nesting_rise", "floor_thickness", "nesting"});
+TablewareDimensions readTableware(const json& t, const CellReader& r, TablewareDimensions w) {
+  r.onlyFields(
+      t, "tableware",
+      {"cups", "bowls", "utensils", "same_kind_nesting_rise", "floor_thickness", "nesting"});
   if (t.contains("cups")) w.cups = readDishes(t.at("cups"), "tableware.cups", r, "cup", w.cups);
-  if (t.contains("bowls")) w.bowls = readDishes(t.at("bowls"), "tableware.bowls", r, "bowl", w.bowls);
+  if (t.contains("bowls"))
+    w.bowls = readDishes(t.at("bowls"), "tableware.bowls", r, "bowl", w.bowls);
   if (t.contains("nesting")) w.nesting = readNesting(t.at("nesting"), r);
   if (t.contains("utensils")) {
     const json& list = t.at("utensils");
     if (!list.is_array() || list.size() != 1) {
-      r.fail("tableware.utensils", "takes a list of exactly one kind (forks and spoons share it), got " + list.dump());
+      r.fail("tableware.utensils",
+             "takes a list of exactly one kind (forks and spoons share it), got " + list.dump());
     }
     const std::string at = "tableware.utensils[0]";
     if (!list[0].is_object()) r.fail(at, "expected an object, got " + list[0].dump());
@@ -192,30 +212,36 @@ TablewareDimensions readTableware(const json& t, const Reader& r, TablewareDimen
     if (e.contains("name")) (void)r.text(e, "name", at);
     UtensilDimensions& u = w.utensil;
     u = UtensilDimensions{r.number(e, "length", at, u.length), r.number(e, "width", at, u.width),
-                          r.number(e, "highest_point", at, u.highest_point), r.number(e, "thickness", at, u.thickness)};
+                          r.number(e, "highest_point", at, u.highest_point),
+                          r.number(e, "thickness", at, u.thickness)};
   }
-  w.same_kind_nesting_rise = r.number(t, "same_kind_nesting_rise", "tableware", w.same_kind_nesting_rise);
+  w.same_kind_nesting_rise =
+      r.number(t, "same_kind_nesting_rise", "tableware", w.same_kind_nesting_rise);
   w.floor_thickness = r.number(t, "floor_thickness", "tableware", w.floor_thickness);
   return w;
 }
 
-void readCamera(const json& doc, const Reader& r, CellFile& f) {
+void readCamera(const json& doc, const CellReader& r, CellFile& f) {
   const json& camera = *r.object(doc, "camera", "", true);
   r.onlyFields(camera, "camera", {"intrinsics", "camera_to_table", "calibration"});
   const json& k = *r.object(camera, "intrinsics", "camera", true);
   const std::string at = "camera.intrinsics";
   r.onlyFields(k, at, {"width", "height", "fx", "fy", "cx", "cy"});
-  f.intrinsics = CameraIntrinsics{r.pixels(k, "width", at), r.pixels(k, "height", at),
-                                  r.number(k, "fx", at, std::nullopt), r.number(k, "fy", at, std::nullopt),
-                                  r.number(k, "cx", at, std::nullopt), r.number(k, "cy", at, std::nullopt)};
+  f.intrinsics = CameraIntrinsics{r.pixels(k, "width", at),
+                                  r.pixels(k, "height", at),
+                                  r.number(k, "fx", at, std::nullopt),
+                                  r.number(k, "fy", at, std::nullopt),
+                                  r.number(k, "cx", at, std::nullopt),
+                                  r.number(k, "cy", at, std::nullopt)};
   f.camera_to_table = r.pose(camera, "camera_to_table", "camera");
   if (const json* c = r.object(camera, "calibration", "camera", false)) {
     r.onlyFields(*c, "camera.calibration", {"reprojection_error_px"});
-    f.camera_reprojection_error_px = r.number(*c, "reprojection_error_px", "camera.calibration", std::nullopt);
+    f.camera_reprojection_error_px =
+        r.number(*c, "reprojection_error_px", "camera.calibration", std::nullopt);
   }
 }
 
-void readRobot(const json& doc, const Reader& r, CellFile& f) {
+void readRobot(const json& doc, const CellReader& r, CellFile& f) {
   const json& robot = *r.object(doc, "robot", "", true);
   r.onlyFields(robot, "robot", {"arm", "base_in_table", "tcp_offset", "calibration"});
   f.arm = r.text(robot, "arm", "robot");
@@ -241,32 +267,39 @@ CellFile defaultCellFile() {
 }
 
 CellFile parseCellFile(std::string_view text, std::string_view source) {
-  const Reader r(source);
+  const CellReader r(source);
   json doc;
   try {
     doc = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
-    throw CellFileError(std::string(source) + ": malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+    throw CellFileError(std::string(source) + ": malformed JSON at byte " + std::to_string(e.byte) +
+                        ": " + e.what());
   } catch (const json::out_of_range& e) {  // a number beyond a double's range, 1e400
     throw CellFileError(std::string(source) + ": malformed JSON: " + e.what());
   }
-  if (!doc.is_object()) r.fail("(document)", std::string("expected a JSON object, got ") + doc.type_name());
+  if (!doc.is_object())
+    r.fail("(document)", std::string("expected a JSON object, got ") + doc.type_name());
   const std::string format = r.text(doc, "format", "");
   if (format != kCellFormat) r.fail("format", "expected \"busboy-cell\", got \"" + format + "\"");
   if (!doc.contains("version") || !doc.at("version").is_number_integer()) {
-    r.fail("version", "missing or not a whole number (this build reads versions 1 to " + std::to_string(kCellVersion) + ")");
+    r.fail("version", "missing or not a whole number (this build reads versions 1 to " +
+                          std::to_string(kCellVersion) + ")");
   }
   const json& version = doc.at("version");
   // Version 2 lets the catalogue list several cups and bowls and their nesting; a version 1 file
   // (one of each) reads the same.
   if (!(version.is_number_unsigned() && version.get<std::uint64_t>() >= 1 &&
         version.get<std::uint64_t>() <= std::uint64_t(kCellVersion))) {
-    const bool newer = version.is_number_unsigned() && version.get<std::uint64_t>() > std::uint64_t(kCellVersion);
+    const bool newer =
+        version.is_number_unsigned() && version.get<std::uint64_t>() > std::uint64_t(kCellVersion);
     const std::string versions = "1 to " + std::to_string(kCellVersion);
-    r.fail("version", version.dump() + (newer ? " is newer than this build reads (" + versions + "); use a newer busboy"
-                                              : " is not a version this build reads (" + versions + ")"));
+    r.fail("version",
+           version.dump() +
+               (newer ? " is newer than this build reads (" + versions + "); use a newer busboy"
+                      : " is not a version this build reads (" + versions + ")"));
   }
-  r.onlyFields(doc, "", {"format", "version", "camera", "robot", "table", "bin", "gripper", "tableware"});
+  r.onlyFields(doc, "",
+               {"format", "version", "camera", "robot", "table", "bin", "gripper", "tableware"});
 
   CellFile f = defaultCellFile();
   readCamera(doc, r, f);
@@ -292,7 +325,8 @@ CellFile parseCellFile(std::string_view text, std::string_view source) {
     gripper.jaw_height = r.number(*g, "jaw_height", "gripper", gripper.jaw_height);
     gripper.rim_grasp_depth = r.number(*g, "rim_grasp_depth", "gripper", gripper.rim_grasp_depth);
   }
-  if (const json* t = r.object(doc, "tableware", "", false)) f.cell.tableware = readTableware(*t, r, f.cell.tableware);
+  if (const json* t = r.object(doc, "tableware", "", false))
+    f.cell.tableware = readTableware(*t, r, f.cell.tableware);
   // The sizes the planner reads follow the poses.
   f.cell.camera_height = f.camera_to_table.translation().z();
   f.cell.robot_base = Vec2{f.base_in_table.translation().x(), f.base_in_table.translation().y()};
@@ -320,15 +354,19 @@ namespace {
 json poseJson(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d t = pose.translation();
   json rows = json::array();
-  for (Eigen::Index i = 0; i < 3; ++i) rows.push_back({pose.linear()(i, 0), pose.linear()(i, 1), pose.linear()(i, 2)});
+  for (Eigen::Index i = 0; i < 3; ++i)
+    rows.push_back({pose.linear()(i, 0), pose.linear()(i, 1), pose.linear()(i, 2)});
   return json{{"translation", {t.x(), t.y(), t.z()}}, {"rotation", rows}};
 }
 
 json dishesJson(const std::vector<DishDimensions>& models) {
   json list = json::array();
   for (const DishDimensions& d : models) {
-    list.push_back(json{{"name", d.name}, {"rim_radius", d.rim_radius}, {"base_radius", d.base_radius},
-                        {"height", d.height}, {"wall", d.wall}});
+    list.push_back(json{{"name", d.name},
+                        {"rim_radius", d.rim_radius},
+                        {"base_radius", d.base_radius},
+                        {"height", d.height},
+                        {"wall", d.wall}});
   }
   return list;
 }
@@ -338,11 +376,18 @@ json dishesJson(const std::vector<DishDimensions>& models) {
 nlohmann::json cellFileToJson(const CellFile& f) {
   const CellParameters& c = f.cell;
   const CameraIntrinsics& k = f.intrinsics;
-  json camera{{"intrinsics", {{"width", k.width}, {"height", k.height}, {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx},
-                              {"cy", k.cy}}},
+  json camera{{"intrinsics",
+               {{"width", k.width},
+                {"height", k.height},
+                {"fx", k.fx},
+                {"fy", k.fy},
+                {"cx", k.cx},
+                {"cy", k.cy}}},
               {"camera_to_table", poseJson(f.camera_to_table)}};
-  if (f.camera_reprojection_error_px) camera["calibration"] = {{"reprojection_error_px", *f.camera_reprojection_error_px}};
-  json robot{{"arm", f.arm}, {"base_in_table", poseJson(f.base_in_table)}, {"tcp_offset", c.tcp_offset}};
+  if (f.camera_reprojection_error_px)
+    camera["calibration"] = {{"reprojection_error_px", *f.camera_reprojection_error_px}};
+  json robot{
+      {"arm", f.arm}, {"base_in_table", poseJson(f.base_in_table)}, {"tcp_offset", c.tcp_offset}};
   if (f.base_fit_residual_m) robot["calibration"] = {{"residual_m", *f.base_fit_residual_m}};
   const UtensilDimensions& u = c.tableware.utensil;
   json doc = json::object();
@@ -351,16 +396,21 @@ nlohmann::json cellFileToJson(const CellFile& f) {
   doc["camera"] = std::move(camera);
   doc["robot"] = std::move(robot);
   doc["table"] = {{"size", {c.table.x, c.table.y}}};
-  doc["bin"] = {{"centre", {c.bin.centre.x, c.bin.centre.y}}, {"opening", {c.bin.opening_x, c.bin.opening_y}},
+  doc["bin"] = {{"centre", {c.bin.centre.x, c.bin.centre.y}},
+                {"opening", {c.bin.opening_x, c.bin.opening_y}},
                 {"rim_z", c.bin.rim_z}};
-  doc["gripper"] = {{"max_opening", c.gripper.max_opening}, {"jaw_height", c.gripper.jaw_height},
+  doc["gripper"] = {{"max_opening", c.gripper.max_opening},
+                    {"jaw_height", c.gripper.jaw_height},
                     {"rim_grasp_depth", c.gripper.rim_grasp_depth}};
   json nesting = json::array();
-  for (const NestingRise& n : c.tableware.nesting) nesting.push_back({{"above", n.above}, {"below", n.below}, {"rise", n.rise}});
+  for (const NestingRise& n : c.tableware.nesting)
+    nesting.push_back({{"above", n.above}, {"below", n.below}, {"rise", n.rise}});
   doc["tableware"] = {{"cups", dishesJson(c.tableware.cups)},
                       {"bowls", dishesJson(c.tableware.bowls)},
                       {"nesting", std::move(nesting)},
-                      {"utensils", json::array({json{{"name", "utensil"}, {"length", u.length}, {"width", u.width},
+                      {"utensils", json::array({json{{"name", "utensil"},
+                                                     {"length", u.length},
+                                                     {"width", u.width},
                                                      {"highest_point", u.highest_point},
                                                      {"thickness", u.thickness}}})},
                       {"same_kind_nesting_rise", c.tableware.same_kind_nesting_rise},

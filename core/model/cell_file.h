@@ -4,10 +4,12 @@
 // (table, bin, gripper, tableware). docs/cell-file.md documents every field; in short:
 //
 //   {"format": "busboy-cell", "version": 2,
-//    "camera": {"intrinsics": {"width": 1280, "height": 720, "fx": 645.7, "fy": 644.8, "cx": 643.0, "cy": 361.0},
-//               "camera_to_table": {"translation": [0, 0, 0.83], "rotation": [[1, 0, 0], [0, -1, 0], [0, 0, -1]]}},
-//    "robot": {"arm": "ur5", "base_in_table": {"translation": [0, -0.42, 0], "rotation": [[1, 0, 0], ...]}},
-//    "table": {...}, "bin": {...}, "gripper": {...}, "tableware": {...}}
+//    "camera": {"intrinsics": {"width": 1280, "height": 720, "fx": 645.7, "fy": 644.8, "cx": 643.0,
+//    "cy": 361.0},
+//               "camera_to_table": {"translation": [0, 0, 0.83], "rotation": [[1, 0, 0], [0, -1,
+//               0], [0, 0, -1]]}},
+//    "robot": {"arm": "ur5", "base_in_table": {"translation": [0, -0.42, 0], "rotation": [[1, 0,
+//    0], ...]}}, "table": {...}, "bin": {...}, "gripper": {...}, "tableware": {...}}
 //
 // Units: metres, radians, pixels for the intrinsics. Frames: the table frame (origin at the centre
 // of the table top, z up, see vec.h); the camera's optical frame is x right, y down, z forward.

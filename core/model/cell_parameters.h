@@ -92,7 +92,7 @@ struct CellParameters {
   // (0, -0.40): there, the table edge within d4 = 0.109 m of the base axis cannot be reached
   // with the tool pointing down; from here every point of the table can.
   Vec2 robot_base{0.0, -0.42};
-  double tcp_offset = 0.16;     // tool centre point below the flange
+  double tcp_offset = 0.16;  // tool centre point below the flange
 };
 
 // The shared default cell of the paper's experiments.

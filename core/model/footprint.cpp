@@ -60,9 +60,8 @@ bool hullsIntersect(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
     if (insidePolygon(p, a)) return true;
   bool crossing = false;
   forEachEdge(a, [&](Vec2 a0, Vec2 a1) {
-    forEachEdge(b, [&](Vec2 b0, Vec2 b1) {
-      crossing = crossing || segmentsIntersect(a0, a1, b0, b1);
-    });
+    forEachEdge(
+        b, [&](Vec2 b0, Vec2 b1) { crossing = crossing || segmentsIntersect(a0, a1, b0, b1); });
   });
   return crossing;
 }
@@ -141,9 +140,9 @@ Footprint itemFootprint(const Item& item, const TablewareDimensions& dims) {
   const Vec2 along = 0.5 * dims.utensil.length * axis;
   const Vec2 across = 0.5 * dims.utensil.width * perpendicular(axis);
   const Vec2 c = item.centre();
-  return Footprint{convexHull({c - along - across, c + along - across, c + along + across,
-                               c - along + across}),
-                   0.0};
+  return Footprint{
+      convexHull({c - along - across, c + along - across, c + along + across, c - along + across}),
+      0.0};
 }
 
 Footprint sweep(const Footprint& footprint, Vec2 delta) {

@@ -15,9 +15,9 @@ namespace {
 
 using nlohmann::json;
 
-class Reader {
+class SceneReader {
  public:
-  explicit Reader(std::string_view source) : source_(source) {}
+  explicit SceneReader(std::string_view source) : source_(source) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
     throw SceneError(std::string(source_) + ": " + field + ": " + what);
@@ -44,14 +44,15 @@ class Reader {
 };
 
 const std::set<std::string, std::less<>> kTopFields{"format", "version", "units", "table", "items"};
-const std::set<std::string, std::less<>> kItemFields{"id", "kind", "variant", "model", "x", "y", "theta", "on"};
+const std::set<std::string, std::less<>> kItemFields{"id", "kind", "variant", "model",
+                                                     "x",  "y",    "theta",   "on"};
 // Fields a dish does not use, and one a utensil does not: kept as extras so they are written back.
 const std::set<std::string, std::less<>> kUtensilOnlyFields{"variant", "theta"};
 const std::set<std::string, std::less<>> kDishOnlyFields{"model"};
 
 // The catalogue's model of a dish named in its "model" field.
 int readModel(const json& entry, const std::string& at, Kind kind, const TablewareDimensions& dims,
-              const Reader& reader) {
+              const SceneReader& reader) {
   const std::string name = reader.text(entry, "model", at + ".model");
   const std::vector<DishDimensions>& models = dishModels(kind, dims);
   std::string known;
@@ -59,10 +60,11 @@ int readModel(const json& entry, const std::string& at, Kind kind, const Tablewa
     if (models[m].name == name) return static_cast<int>(m);
     known += (known.empty() ? "" : ", ") + models[m].name;
   }
-  reader.fail(at + ".model", "no " + std::string(toString(kind)) + " \"" + name + "\" in the cell's catalogue (it has " + known + ")");
+  reader.fail(at + ".model", "no " + std::string(toString(kind)) + " \"" + name +
+                                 "\" in the cell's catalogue (it has " + known + ")");
 }
 
-TableSize readTable(const json& doc, const Reader& reader, const CellParameters& cell,
+TableSize readTable(const json& doc, const SceneReader& reader, const CellParameters& cell,
                     std::vector<std::string>& warnings) {
   if (!doc.contains("table")) {
     warnings.push_back("table: missing; using the default " + formatFixed(cell.table.x, 2) + " x " +
@@ -85,8 +87,9 @@ TableSize readTable(const json& doc, const Reader& reader, const CellParameters&
 
 }  // namespace
 
-SceneDocument parseScene(std::string_view text, std::string_view source, const CellParameters& cell) {
-  const Reader reader(source);
+SceneDocument parseScene(std::string_view text, std::string_view source,
+                         const CellParameters& cell) {
+  const SceneReader reader(source);
   json doc;
   try {
     doc = json::parse(text.begin(), text.end());
@@ -96,7 +99,8 @@ SceneDocument parseScene(std::string_view text, std::string_view source, const C
   } catch (const json::out_of_range& e) {  // a number beyond a double's range, 1e400
     throw SceneError(std::string(source) + ": malformed JSON: " + e.what());
   }
-  if (!doc.is_object()) reader.fail("(document)", std::string("expected a JSON object, got ") + doc.type_name());
+  if (!doc.is_object())
+    reader.fail("(document)", std::string("expected a JSON object, got ") + doc.type_name());
   std::vector<std::string> warnings;
   json extras = json::object();
   extras["scene"] = json::object();
@@ -114,7 +118,8 @@ SceneDocument parseScene(std::string_view text, std::string_view source, const C
     reader.fail("version", doc.at("version").dump() + " is not a version this build reads (1)");
   }
   if (doc.contains("units")) {
-    if (doc.at("units") != "m") reader.fail("units", "expected \"m\", got " + doc.at("units").dump());
+    if (doc.at("units") != "m")
+      reader.fail("units", "expected \"m\", got " + doc.at("units").dump());
   } else {
     warnings.push_back("units: missing; assuming metres");
   }
@@ -143,17 +148,20 @@ SceneDocument parseScene(std::string_view text, std::string_view source, const C
     const std::string kind_name = reader.text(entry, "kind", at + ".kind");
     const auto kind = parseKind(kind_name);
     if (!kind) {
-      reader.fail(at + ".kind", "unknown kind \"" + kind_name + "\" (expected cup, bowl or utensil)");
+      reader.fail(at + ".kind",
+                  "unknown kind \"" + kind_name + "\" (expected cup, bowl or utensil)");
     }
     p.item.kind = *kind;
-    if (isDish(p.item.kind) && entry.contains("model")) p.item.model = readModel(entry, at, p.item.kind, cell.tableware, reader);
+    if (isDish(p.item.kind) && entry.contains("model"))
+      p.item.model = readModel(entry, at, p.item.kind, cell.tableware, reader);
     p.item.x = reader.number(entry, "x", at + ".x");
     p.item.y = reader.number(entry, "y", at + ".y");
     if (p.item.kind == Kind::Utensil) {
       if (entry.contains("variant")) {
         const std::string v = reader.text(entry, "variant", at + ".variant");
         const auto variant = parseUtensilVariant(v);
-        if (!variant) reader.fail(at + ".variant", "unknown variant \"" + v + "\" (expected fork or spoon)");
+        if (!variant)
+          reader.fail(at + ".variant", "unknown variant \"" + v + "\" (expected fork or spoon)");
         p.item.variant = *variant;
       } else {
         warnings.push_back(at + ".variant: missing; assuming fork");
@@ -165,8 +173,10 @@ SceneDocument parseScene(std::string_view text, std::string_view source, const C
         warnings.push_back(at + ".theta: missing; assuming 0");
       }
     } else {
-      if (entry.contains("variant")) warnings.push_back(at + ".variant: a " + kind_name + " has no variant; ignored, kept");
-      if (entry.contains("model") && !isDish(p.item.kind)) warnings.push_back(at + ".model: a utensil has no model; ignored, kept");
+      if (entry.contains("variant"))
+        warnings.push_back(at + ".variant: a " + kind_name + " has no variant; ignored, kept");
+      if (entry.contains("model") && !isDish(p.item.kind))
+        warnings.push_back(at + ".model: a utensil has no model; ignored, kept");
       if (entry.contains("theta")) {
         (void)reader.number(entry, "theta", at + ".theta");
         warnings.push_back(at + ".theta: a " + kind_name + " has no orientation; ignored, kept");
@@ -209,7 +219,8 @@ SceneDocument loadScene(const std::filesystem::path& path, const CellParameters&
   return parseScene(text.str(), path.string(), cell);
 }
 
-nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras, const TablewareDimensions& dims) {
+nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras,
+                           const TablewareDimensions& dims) {
   using nlohmann::json;
   json doc = json::object();
   doc["format"] = kSceneFormat;
@@ -224,7 +235,8 @@ nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras
       entry["id"] = it.id;
       entry["kind"] = toString(it.kind);
       if (it.kind == Kind::Utensil) entry["variant"] = toString(it.variant);
-      if (isDish(it.kind) && dishModels(it.kind, dims).size() > 1) entry["model"] = dishDimensions(it, dims).name;
+      if (isDish(it.kind) && dishModels(it.kind, dims).size() > 1)
+        entry["model"] = dishDimensions(it, dims).name;
       entry["x"] = it.x;
       entry["y"] = it.y;
       if (it.kind == Kind::Utensil) entry["theta"] = it.theta;
@@ -246,12 +258,13 @@ nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras
   return doc;
 }
 
-std::string serializeScene(const TableState& state, const nlohmann::json& extras, const TablewareDimensions& dims) {
+std::string serializeScene(const TableState& state, const nlohmann::json& extras,
+                           const TablewareDimensions& dims) {
   return sceneToJson(state, extras, dims).dump(2) + "\n";
 }
 
-void saveScene(const std::filesystem::path& path, const TableState& state, const nlohmann::json& extras,
-               const TablewareDimensions& dims) {
+void saveScene(const std::filesystem::path& path, const TableState& state,
+               const nlohmann::json& extras, const TablewareDimensions& dims) {
   if (const auto failed = writeFileAtomically(path, serializeScene(state, extras, dims))) {
     throw SceneError(path.string() + ": " + *failed);
   }

@@ -1,7 +1,8 @@
 // Scene files: the one JSON format every busboy tool reads and writes.
 //
 //   {"format": "busboy-scene", "version": 1, "units": "m", "table": {"size": [0.78, 0.61]},
-//    "items": [{"id": "cup-1", "kind": "cup", "model": "espresso", "x": 0.10, "y": -0.05, "on": null},
+//    "items": [{"id": "cup-1", "kind": "cup", "model": "espresso", "x": 0.10, "y": -0.05, "on":
+//    null},
 //              {"id": "fork-1", "kind": "utensil", "variant": "fork", "x": 0.2, "y": 0.1,
 //               "theta": 0.3, "on": "bowl-2"}]}
 //
@@ -45,12 +46,15 @@ inline constexpr int kSceneVersion = 1;
 // `source` names the text in messages (a file path, "<stdin>", ...).
 SceneDocument parseScene(std::string_view text, std::string_view source,
                          const CellParameters& cell = defaultCell());
-SceneDocument loadScene(const std::filesystem::path& path, const CellParameters& cell = defaultCell());
+SceneDocument loadScene(const std::filesystem::path& path,
+                        const CellParameters& cell = defaultCell());
 
 // A dish's "model" (its catalogue name) is written when `dims` has more than one model of its kind.
-nlohmann::json sceneToJson(const TableState& state, const nlohmann::json& extras = nlohmann::json::object(),
+nlohmann::json sceneToJson(const TableState& state,
+                           const nlohmann::json& extras = nlohmann::json::object(),
                            const TablewareDimensions& dims = defaultCell().tableware);
-std::string serializeScene(const TableState& state, const nlohmann::json& extras = nlohmann::json::object(),
+std::string serializeScene(const TableState& state,
+                           const nlohmann::json& extras = nlohmann::json::object(),
                            const TablewareDimensions& dims = defaultCell().tableware);
 // Writes atomically (a temporary file renamed over the target); throws SceneError on failure.
 void saveScene(const std::filesystem::path& path, const TableState& state,

@@ -12,7 +12,6 @@ std::string label(const ParsedItem& p) {
   return "items[" + std::to_string(p.index) + "] (\"" + p.item.id + "\")";
 }
 
-
 }  // namespace
 
 TableState assembleScene(const std::vector<ParsedItem>& items, const TableSize& table,
@@ -78,7 +77,8 @@ TableState assembleScene(const std::vector<ParsedItem>& items, const TableSize& 
         const double allowed = stackingRadius(support, dims);
         if (offset > allowed) {
           fail(label(p) + ".x/y: unstable stack: its centre is " + formatMetres(offset) +
-               " from the centre of \"" + support.id + "\" it stands on, beyond " + formatMetres(allowed));
+               " from the centre of \"" + support.id + "\" it stands on, beyond " +
+               formatMetres(allowed));
         }
       }
       s.items.push_back(p.item);

@@ -14,7 +14,7 @@
 namespace busboy {
 
 struct ParsedItem {
-  std::size_t index = 0;          // position in the file's "items" array, for messages
+  std::size_t index = 0;  // position in the file's "items" array, for messages
   Item item;
   std::optional<std::string> on;  // id of the item directly below
 };

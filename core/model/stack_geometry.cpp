@@ -14,14 +14,18 @@ double lipAbove(const Item& item, double base_z, const TablewareDimensions& dims
 
 }  // namespace
 
-double shapeNestingRise(const DishDimensions& above, const DishDimensions& below, double floor_thickness) {
+double shapeNestingRise(const DishDimensions& above, const DishDimensions& below,
+                        double floor_thickness) {
   // Both walls are straight cones, so `above` fits where its foot, and its lip or the point where
   // it passes the lip of `below`, are within the inner wall of `below`; each gives a least rise.
   const double inner_foot = below.base_radius - below.wall;
   const double inner_lip = below.rim_radius - below.wall;
-  const double flare_below = (inner_lip - inner_foot) / (below.height - floor_thickness);  // m of radius per m up
+  const double flare_below =
+      (inner_lip - inner_foot) / (below.height - floor_thickness);  // m of radius per m up
   const double flare_above = (above.rim_radius - above.base_radius) / above.height;
-  const auto innerRadiusAt = [&](double z) { return inner_foot + flare_below * (z - floor_thickness); };
+  const auto innerRadiusAt = [&](double z) {
+    return inner_foot + flare_below * (z - floor_thickness);
+  };
   double z = floor_thickness;
   if (above.base_radius > inner_foot) {
     if (flare_below <= 0.0) return below.height;
@@ -31,7 +35,8 @@ double shapeNestingRise(const DishDimensions& above, const DishDimensions& below
   if (z + above.height <= below.height) {
     if (above.rim_radius <= innerRadiusAt(z + above.height)) return z;  // wholly inside it
     if (flare_below > 0.0) {
-      const double rim_z = floor_thickness + (above.rim_radius - inner_foot) / flare_below - above.height;
+      const double rim_z =
+          floor_thickness + (above.rim_radius - inner_foot) / flare_below - above.height;
       if (rim_z + above.height <= below.height) return std::max(z, rim_z);
     }
   }
@@ -106,7 +111,8 @@ double graspHeight(const Stack& stack, std::size_t from_level, const TablewareDi
   for (std::size_t i = from_level; i < lips.size(); ++i) {
     if (isDish(stack.items[i].kind)) highest_dish_lip = std::max(highest_dish_lip, lips[i]);
   }
-  const double z = highest_dish_lip >= 0.0 ? highest_dish_lip - gripper.rim_grasp_depth : lips.back();
+  const double z =
+      highest_dish_lip >= 0.0 ? highest_dish_lip - gripper.rim_grasp_depth : lips.back();
   return std::max(z, 0.005);
 }
 

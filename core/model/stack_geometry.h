@@ -19,7 +19,8 @@ namespace busboy {
 // The least height (m) above the base of dish `below` at which dish `above` rests inside it:
 // its foot on the floor (floor_thickness up) when it fits there, else where its wall meets the
 // inner wall of `below` (both walls straight cones), or on the lip when it cannot go in.
-double shapeNestingRise(const DishDimensions& above, const DishDimensions& below, double floor_thickness);
+double shapeNestingRise(const DishDimensions& above, const DishDimensions& below,
+                        double floor_thickness);
 // The height of the underside of `above`, resting directly on `below`, above the underside of
 // `below`, by the rules above.
 double nestingRise(const Item& below, const Item& above, const TablewareDimensions& dims);

@@ -12,8 +12,7 @@ namespace busboy {
 
 std::optional<std::size_t> firstUnstableLevel(const Stack& stack, const TablewareDimensions& dims) {
   for (std::size_t level = 1; level < stack.items.size(); ++level) {
-    if (stackingRadius(stack.items[level], dims) >
-        stackingRadius(stack.items[level - 1], dims)) {
+    if (stackingRadius(stack.items[level], dims) > stackingRadius(stack.items[level - 1], dims)) {
       return level;
     }
   }
@@ -21,20 +20,24 @@ std::optional<std::size_t> firstUnstableLevel(const Stack& stack, const Tablewar
 }
 
 StackingRadii::StackingRadii(const TablewareDimensions& dims)
-    : cup_models_(static_cast<int>(dims.cups.size())), bowl_models_(static_cast<int>(dims.bowls.size())),
+    : cup_models_(static_cast<int>(dims.cups.size())),
+      bowl_models_(static_cast<int>(dims.bowls.size())),
       utensil_(dims.utensil.width) {
   BUSBOY_CHECK(cup_models_ <= kMaxDishModels && bowl_models_ <= kMaxDishModels,
                "a catalogue lists at most " + std::to_string(kMaxDishModels) + " models of a kind");
-  for (int m = 0; m < cup_models_; ++m) cups_[static_cast<std::size_t>(m)] = dims.cups[static_cast<std::size_t>(m)].rim_radius;
-  for (int m = 0; m < bowl_models_; ++m) bowls_[static_cast<std::size_t>(m)] = dims.bowls[static_cast<std::size_t>(m)].rim_radius;
+  for (int m = 0; m < cup_models_; ++m)
+    cups_[static_cast<std::size_t>(m)] = dims.cups[static_cast<std::size_t>(m)].rim_radius;
+  for (int m = 0; m < bowl_models_; ++m)
+    bowls_[static_cast<std::size_t>(m)] = dims.bowls[static_cast<std::size_t>(m)].rim_radius;
 }
 
 double StackingRadii::of(const Item& item) const {
   if (item.kind == Kind::Utensil) return utensil_;
   const bool cup = item.kind == Kind::Cup;
   BUSBOY_CHECK(item.model >= 0 && item.model < (cup ? cup_models_ : bowl_models_),
-               "item '" + item.id + "' is " + std::string(toString(item.kind)) + " model " + std::to_string(item.model) +
-                   "; the catalogue has " + std::to_string(cup ? cup_models_ : bowl_models_));
+               "item '" + item.id + "' is " + std::string(toString(item.kind)) + " model " +
+                   std::to_string(item.model) + "; the catalogue has " +
+                   std::to_string(cup ? cup_models_ : bowl_models_));
   return (cup ? cups_ : bowls_)[static_cast<std::size_t>(item.model)];
 }
 
@@ -122,7 +125,8 @@ void TableState::moveStack(std::size_t stack_index, Vec2 delta) {
 }
 
 void TableState::replaceStack(std::size_t stack_index, Stack stack) {
-  BUSBOY_CHECK(stack_index < stacks_.size(), "replaceStack: no stack " + std::to_string(stack_index));
+  BUSBOY_CHECK(stack_index < stacks_.size(),
+               "replaceStack: no stack " + std::to_string(stack_index));
   checkStack(stack);
   Stack old = std::move(stacks_[stack_index]);
   stacks_[stack_index] = Stack{};
@@ -155,8 +159,7 @@ void TableState::checkStack(const Stack& s) const {
 void TableState::checkNewIds(const std::vector<Item>& items) const {
   std::set<std::string_view> seen;
   for (const Item& it : items) {
-    BUSBOY_CHECK(seen.insert(it.id).second && !locate(it.id),
-                 "duplicate item id '" + it.id + "'");
+    BUSBOY_CHECK(seen.insert(it.id).second && !locate(it.id), "duplicate item id '" + it.id + "'");
   }
 }
 

@@ -54,8 +54,9 @@ const std::vector<DishDimensions>& dishModels(Kind kind, const TablewareDimensio
 const DishDimensions& dishDimensions(DishModel dish, const TablewareDimensions& dims) {
   const std::vector<DishDimensions>& models = dishModels(dish.kind, dims);
   BUSBOY_CHECK(dish.model >= 0 && static_cast<std::size_t>(dish.model) < models.size(),
-               "the catalogue has " + std::to_string(models.size()) + " " + std::string(toString(dish.kind)) +
-                   " model(s); there is no model " + std::to_string(dish.model));
+               "the catalogue has " + std::to_string(models.size()) + " " +
+                   std::string(toString(dish.kind)) + " model(s); there is no model " +
+                   std::to_string(dish.model));
   return models[static_cast<std::size_t>(dish.model)];
 }
 

@@ -25,7 +25,7 @@ struct Item {
   std::string id;
   Kind kind = Kind::Cup;
   UtensilVariant variant = UtensilVariant::None;  // Fork or Spoon for utensils, None otherwise
-  double x = 0.0;      // centre of the footprint in the table frame, metres
+  double x = 0.0;  // centre of the footprint in the table frame, metres
   double y = 0.0;
   double theta = 0.0;  // utensils: angle of the long axis from the x axis, radians; dishes: 0
   // Dishes: which of the catalogue's cups or bowls (TablewareDimensions::cups, bowls); 0, the

@@ -18,7 +18,8 @@ namespace busboy {
 // A dish's model is written by its name in `dims` (when `dims` has several of its kind) and, for
 // any but the first, by its index ("model_index"), which reading prefers: a log read without its
 // cell keeps every dish's model.
-std::string detectionToText(const Detection& detection, const TablewareDimensions& dims = defaultCell().tableware);
+std::string detectionToText(const Detection& detection,
+                            const TablewareDimensions& dims = defaultCell().tableware);
 // Throws SceneError naming `source` and the field that is missing or wrong.
 Detection detectionFromText(std::string_view text, std::string_view source,
                             const TablewareDimensions& dims = defaultCell().tableware);

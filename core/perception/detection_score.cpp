@@ -20,7 +20,8 @@ struct Placed {
 std::vector<Placed> placedItems(const TableState& s) {
   std::vector<Placed> out;
   for (std::size_t k = 0; k < s.stacks().size(); ++k) {
-    for (std::size_t l = 0; l < s.stacks()[k].items.size(); ++l) out.push_back({s.stacks()[k].items[l], k, l});
+    for (std::size_t l = 0; l < s.stacks()[k].items.size(); ++l)
+      out.push_back({s.stacks()[k].items[l], k, l});
   }
   return out;
 }
@@ -82,29 +83,35 @@ double DetectionScore::stackExactAccuracy() const { return ratio(stacks_exact, t
 namespace {
 
 // For each true item, the index of the detected item it was matched to.
-std::vector<std::optional<std::size_t>> matchPlaced(const std::vector<Placed>& t, const std::vector<Placed>& d, double gate) {
-  return greedyMatch(t.size(), d.size(), [&](std::size_t i, std::size_t j) -> std::optional<double> {
-    const double dist = distance(t[i].item.centre(), d[j].item.centre());
-    if (dist > gate) return std::nullopt;
-    return dist + (!sameKind(t[i].item, d[j].item) ? 0.01 : 0.0) + (t[i].level != d[j].level ? 0.002 : 0.0);
-  });
+std::vector<std::optional<std::size_t>> matchPlaced(const std::vector<Placed>& t,
+                                                    const std::vector<Placed>& d, double gate) {
+  return greedyMatch(t.size(), d.size(),
+                     [&](std::size_t i, std::size_t j) -> std::optional<double> {
+                       const double dist = distance(t[i].item.centre(), d[j].item.centre());
+                       if (dist > gate) return std::nullopt;
+                       return dist + (!sameKind(t[i].item, d[j].item) ? 0.01 : 0.0) +
+                              (t[i].level != d[j].level ? 0.002 : 0.0);
+                     });
 }
 
 }  // namespace
 
-std::vector<ItemMatch> matchItems(const TableState& truth, const TableState& detected, double gate) {
+std::vector<ItemMatch> matchItems(const TableState& truth, const TableState& detected,
+                                  double gate) {
   const std::vector<Placed> t = placedItems(truth);
   const std::vector<Placed> d = placedItems(detected);
   const auto match = matchPlaced(t, d, gate);
   std::vector<ItemMatch> out;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (match[i]) out.push_back({t[i].item.id, d[*match[i]].item.id, distance(t[i].item.centre(), d[*match[i]].item.centre())});
+    if (match[i])
+      out.push_back({t[i].item.id, d[*match[i]].item.id,
+                     distance(t[i].item.centre(), d[*match[i]].item.centre())});
   }
   return out;
 }
 
-DetectionScore scoreDetection(const TableState& truth, const TableState& detected, double gate, double centre_limit,
-                              double angle_limit) {
+DetectionScore scoreDetection(const TableState& truth, const TableState& detected, double gate,
+                              double centre_limit, double angle_limit) {
   DetectionScore score;
   const std::vector<Placed> t = placedItems(truth);
   const std::vector<Placed> d = placedItems(detected);
@@ -132,7 +139,8 @@ DetectionScore scoreDetection(const TableState& truth, const TableState& detecte
     ++score.matched;
     score.centre_errors.push_back(distance(ti.centre(), di.centre()));
     if (score.centre_errors.back() > centre_limit) {
-      score.mistakes.push_back(ti.id + " seen " + formatFixed(1000.0 * score.centre_errors.back(), 1) + " mm off");
+      score.mistakes.push_back(ti.id + " seen " +
+                               formatFixed(1000.0 * score.centre_errors.back(), 1) + " mm off");
     }
     if (!sameKind(ti, di)) {
       score.mistakes.push_back(ti.id + " seen as a " + name(di));
@@ -149,12 +157,15 @@ DetectionScore scoreDetection(const TableState& truth, const TableState& detecte
     const double a = std::abs(wrapAxisAngle(ti.theta) - wrapAxisAngle(di.theta));
     score.angle_errors.push_back(std::min(a, std::numbers::pi - a));
     if (score.angle_errors.back() > angle_limit) {
-      score.mistakes.push_back(ti.id + "'s axis seen " + formatFixed(score.angle_errors.back() * 180.0 / std::numbers::pi, 1) +
-                               " degrees off");
+      score.mistakes.push_back(
+          ti.id + "'s axis seen " +
+          formatFixed(score.angle_errors.back() * 180.0 / std::numbers::pi, 1) + " degrees off");
     }
   }
   for (std::size_t j = 0; j < d.size(); ++j) {
-    if (!used[j]) score.mistakes.push_back("phantom " + name(d[j].item) + " at " + formatPoint(d[j].item.x, d[j].item.y));
+    if (!used[j])
+      score.mistakes.push_back("phantom " + name(d[j].item) + " at " +
+                               formatPoint(d[j].item.x, d[j].item.y));
   }
   // Stacks: the detected stack holding the match of the true bottom item.
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -175,7 +186,8 @@ DetectionScore scoreDetection(const TableState& truth, const TableState& detecte
     if (same(false)) {
       ++score.stacks_right;
     } else {
-      score.mistakes.push_back("stack " + composition(ts) + " at " + formatPoint(ts.bottom().x, ts.bottom().y) + " seen as " +
+      score.mistakes.push_back("stack " + composition(ts) + " at " +
+                               formatPoint(ts.bottom().x, ts.bottom().y) + " seen as " +
                                (ds ? composition(*ds) : std::string("nothing")));
     }
     if (same(true)) ++score.stacks_exact;

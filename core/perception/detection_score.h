@@ -15,13 +15,13 @@ namespace busboy {
 struct DetectionScore {
   int true_items = 0;
   int detected_items = 0;
-  int matched = 0;            // true items with a detection within the gate
-  int kind_right = 0;         // matched with the right kind (and, for dishes, model)
-  int variant_items = 0;      // matched utensils of the right kind
-  int variant_right = 0;      // of those, fork or spoon right
-  int true_stacks = 0;        // stacks of two or more items
-  int stacks_right = 0;       // of those, detected with the same kinds bottom to top
-  int stacks_exact = 0;       // of those, with fork or spoon right as well
+  int matched = 0;                    // true items with a detection within the gate
+  int kind_right = 0;                 // matched with the right kind (and, for dishes, model)
+  int variant_items = 0;              // matched utensils of the right kind
+  int variant_right = 0;              // of those, fork or spoon right
+  int true_stacks = 0;                // stacks of two or more items
+  int stacks_right = 0;               // of those, detected with the same kinds bottom to top
+  int stacks_exact = 0;               // of those, with fork or spoon right as well
   std::vector<double> centre_errors;  // m, per matched item
   std::vector<double> angle_errors;   // radians, per matched utensil of the right kind
   std::vector<std::string> mistakes;  // one line per missed, phantom, wrong or misstacked item
@@ -51,11 +51,13 @@ struct ItemMatch {
 
 // One-to-one matches, nearest first; a differing kind counts 0.01 m farther, a differing stack
 // level 0.002 m, so items stacked at one centre pair up by kind and level.
-std::vector<ItemMatch> matchItems(const TableState& truth, const TableState& detected, double gate = 0.03);
+std::vector<ItemMatch> matchItems(const TableState& truth, const TableState& detected,
+                                  double gate = 0.03);
 
 // Mistakes also name every centre more than `centre_limit` (m) and every utensil axis more than
 // `angle_limit` (radians) off.
-DetectionScore scoreDetection(const TableState& truth, const TableState& detected, double gate = 0.03,
-                              double centre_limit = 0.005, double angle_limit = 0.0524);
+DetectionScore scoreDetection(const TableState& truth, const TableState& detected,
+                              double gate = 0.03, double centre_limit = 0.005,
+                              double angle_limit = 0.0524);
 
 }  // namespace busboy

@@ -12,7 +12,8 @@ namespace busboy {
 // cost(i, j): the cost of pairing a[i] with b[j], or nullopt where they may not pair. Returns,
 // for each i < count_a, the j it was paired with.
 template <typename Cost>
-std::vector<std::optional<std::size_t>> greedyMatch(std::size_t count_a, std::size_t count_b, Cost&& cost) {
+std::vector<std::optional<std::size_t>> greedyMatch(std::size_t count_a, std::size_t count_b,
+                                                    Cost&& cost) {
   struct Pair {
     double cost;
     std::size_t i;

@@ -7,8 +7,9 @@ namespace busboy {
 
 std::optional<Eigen::Vector3d> backProject(const RgbdFrame& frame, int u, int v) {
   const CameraIntrinsics& k = frame.intrinsics;
-  const std::uint16_t mm = frame.depth_mm[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
-                                          static_cast<std::size_t>(u)];
+  const std::uint16_t mm =
+      frame.depth_mm[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
+                     static_cast<std::size_t>(u)];
   if (mm == 0) return std::nullopt;
   return pointAtDepth(frame, u, v, mm * 0.001);
 }
@@ -20,7 +21,8 @@ Eigen::Vector3d pointAtDepth(const RgbdFrame& frame, double u, double v, double 
 
 std::optional<double> depthAtHeight(const RgbdFrame& frame, double u, double v, double height) {
   const CameraIntrinsics& k = frame.intrinsics;
-  const Eigen::Vector3d ray = frame.camera_to_table.linear() * Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+  const Eigen::Vector3d ray =
+      frame.camera_to_table.linear() * Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
   if (!(ray.z() < -1e-6)) return std::nullopt;
   const double z = (height - frame.camera_to_table.translation().z()) / ray.z();
   if (!(z > 0.0)) return std::nullopt;
@@ -31,9 +33,10 @@ HeightMap::HeightMap(const RgbdFrame& frame, const TableSize& table, double cell
     : cell_(cell), x0_(-0.5 * table.x), y0_(-0.5 * table.y) {
   const CameraIntrinsics& k = frame.intrinsics;
   if (!(cell > 0.0)) throw FrameError("height map: the cell size must be positive");
-  if (frame.depth_mm.size() != static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height)) {
-    throw FrameError("height map: the depth image does not match " + std::to_string(k.width) + " x " +
-                     std::to_string(k.height));
+  if (frame.depth_mm.size() !=
+      static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height)) {
+    throw FrameError("height map: the depth image does not match " + std::to_string(k.width) +
+                     " x " + std::to_string(k.height));
   }
   columns_ = static_cast<int>(std::ceil(table.x / cell));
   rows_ = static_cast<int>(std::ceil(table.y / cell));
@@ -46,8 +49,10 @@ HeightMap::HeightMap(const RgbdFrame& frame, const TableSize& table, double cell
   const Eigen::Vector3d du = rotation.col(0) / k.fx;
   const double inverse_cell = 1.0 / cell;
   for (int v = 0; v < k.height; ++v) {
-    const Eigen::Vector3d row_ray = rotation.col(1) * ((v - k.cy) / k.fy) + rotation.col(2) - du * k.cx;
-    const std::uint16_t* depth = frame.depth_mm.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width);
+    const Eigen::Vector3d row_ray =
+        rotation.col(1) * ((v - k.cy) / k.fy) + rotation.col(2) - du * k.cx;
+    const std::uint16_t* depth =
+        frame.depth_mm.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width);
     for (int u = 0; u < k.width; ++u) {
       if (depth[u] == 0) continue;
       const double z = depth[u] * 0.001;
@@ -57,7 +62,8 @@ HeightMap::HeightMap(const RgbdFrame& frame, const TableSize& table, double cell
       const int r = static_cast<int>(std::floor((py - y0_) * inverse_cell));
       if (c < 0 || r < 0 || c >= columns_ || r >= rows_) continue;
       const float pz = static_cast<float>(z * (row_ray.z() + du.z() * u) + t.z());
-      float& h = height_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)];
+      float& h = height_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) +
+                         static_cast<std::size_t>(c)];
       h = std::max(h, pz);
     }
   }
@@ -68,13 +74,15 @@ HeightMap::HeightMap(const RgbdFrame& frame, const TableSize& table, double cell
 
 std::optional<double> HeightMap::at(int column, int row) const {
   if (column < 0 || row < 0 || column >= columns_ || row >= rows_) return std::nullopt;
-  const float h = height_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(column)];
+  const float h = height_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
+                          static_cast<std::size_t>(column)];
   if (std::isnan(h)) return std::nullopt;
   return h;
 }
 
 std::optional<double> HeightMap::heightAt(double x, double y) const {
-  return at(static_cast<int>(std::floor((x - x0_) / cell_)), static_cast<int>(std::floor((y - y0_) / cell_)));
+  return at(static_cast<int>(std::floor((x - x0_) / cell_)),
+            static_cast<int>(std::floor((y - y0_) / cell_)));
 }
 
 Eigen::Vector2d HeightMap::cellCentre(int column, int row) const {

@@ -55,7 +55,7 @@ class HeightMap {
   double y0_;
   int columns_;
   int rows_;
-  std::vector<float> height_;  // NaN where unseen, row-major, row 0 at y0
+  std::vector<float> height_;        // NaN where unseen, row-major, row 0 at y0
   std::vector<std::uint8_t> metal_;  // empty until a cell is marked
 };
 

@@ -22,18 +22,20 @@ void checkFrame(const RgbdFrame& frame) {
     throw FrameError("frame: the intrinsics need a positive width, height, fx and fy");
   }
   if (!(k.cx >= 0.0 && k.cx <= k.width && k.cy >= 0.0 && k.cy <= k.height)) {
-    throw FrameError("frame: the principal point (" + formatFixed(k.cx, 1) + ", " + formatFixed(k.cy, 1) +
-                     ") lies outside the " + size + " image");
+    throw FrameError("frame: the principal point (" + formatFixed(k.cx, 1) + ", " +
+                     formatFixed(k.cy, 1) + ") lies outside the " + size + " image");
   }
   const std::size_t pixels = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
   if (frame.depth_mm.size() != pixels) {
-    throw FrameError("frame: the depth image has " + std::to_string(frame.depth_mm.size()) + " pixels, the intrinsics say " + size);
+    throw FrameError("frame: the depth image has " + std::to_string(frame.depth_mm.size()) +
+                     " pixels, the intrinsics say " + size);
   }
   if (!frame.color.empty() && frame.color.size() != 3 * pixels) {
-    throw FrameError("frame: the colour image has " + std::to_string(frame.color.size()) + " bytes, an RGB " + size +
-                     " image has " + std::to_string(3 * pixels));
+    throw FrameError("frame: the colour image has " + std::to_string(frame.color.size()) +
+                     " bytes, an RGB " + size + " image has " + std::to_string(3 * pixels));
   }
-  if (std::all_of(frame.depth_mm.begin(), frame.depth_mm.end(), [](std::uint16_t d) { return d == 0; })) {
+  if (std::all_of(frame.depth_mm.begin(), frame.depth_mm.end(),
+                  [](std::uint16_t d) { return d == 0; })) {
     throw FrameError("frame: no depth reading at all");
   }
 }
@@ -53,8 +55,8 @@ struct Assignment {
 };
 
 // Which cells each dish stack explains, which stand above its surface, which are free.
-Assignment assignCells(const HeightMap& map, const std::vector<DishStack>& stacks, const TablewareDimensions& dims,
-                       const DetectorParameters& p) {
+Assignment assignCells(const HeightMap& map, const std::vector<DishStack>& stacks,
+                       const TablewareDimensions& dims, const DetectorParameters& p) {
   Assignment a;
   a.evidence.resize(stacks.size());
   std::vector<double> reach(stacks.size());
@@ -68,8 +70,9 @@ Assignment assignCells(const HeightMap& map, const std::vector<DishStack>& stack
     const auto& dishes = stacks[k].dishes;
     for (int step = 0; step * kStep <= reach[k] + kStep; ++step) {
       const double r = step * kStep;
-      surface[k].push_back(std::max({dishStackSurface(dishes, r - half, dims), dishStackSurface(dishes, r, dims),
-                                     dishStackSurface(dishes, r + half, dims)}));
+      surface[k].push_back(
+          std::max({dishStackSurface(dishes, r - half, dims), dishStackSurface(dishes, r, dims),
+                    dishStackSurface(dishes, r + half, dims)}));
     }
   }
   const std::vector<float>& h = map.heights();
@@ -91,8 +94,11 @@ Assignment assignCells(const HeightMap& map, const std::vector<DishStack>& stack
       continue;
     }
     const std::vector<double>& profile = surface[*owner];
-    const double rise = v - profile[std::min(profile.size() - 1, static_cast<std::size_t>(std::lround(owner_d / kStep)))];
-    if (!(rise > (map.metal(i) ? p.metal_rise : p.utensil_rise))) continue;  // the dish's own surface
+    const double rise =
+        v - profile[std::min(profile.size() - 1,
+                             static_cast<std::size_t>(std::lround(owner_d / kStep)))];
+    if (!(rise > (map.metal(i) ? p.metal_rise : p.utensil_rise)))
+      continue;  // the dish's own surface
     // Above it: inside its rims a utensil lying in it; outside, something beside it.
     if (owner_d > reach[*owner] - p.dish_margin - outerDish(stacks[*owner], dims).wall) {
       a.free.push_back(i);
@@ -105,7 +111,8 @@ Assignment assignCells(const HeightMap& map, const std::vector<DishStack>& stack
 
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
 
-DetectedItem utensilItem(const FoundUtensil& u, const UtensilDimensions& dims, double expected_cells, std::size_t cells) {
+DetectedItem utensilItem(const FoundUtensil& u, const UtensilDimensions& dims,
+                         double expected_cells, std::size_t cells) {
   DetectedItem d;
   d.item.kind = Kind::Utensil;
   d.item.variant = u.variant;
@@ -115,8 +122,10 @@ DetectedItem utensilItem(const FoundUtensil& u, const UtensilDimensions& dims, d
   d.variant_confidence = u.variant_confidence;
   d.visible_length = u.visible_length;
   d.grasp_point = u.grasp_point;
-  d.confidence = expected_cells > 0.0 ? clamp01(static_cast<double>(cells) / expected_cells)
-                                      : clamp01(1.0 - std::abs(u.visible_length - 0.92 * dims.length) / (0.5 * dims.length));
+  d.confidence =
+      expected_cells > 0.0
+          ? clamp01(static_cast<double>(cells) / expected_cells)
+          : clamp01(1.0 - std::abs(u.visible_length - 0.92 * dims.length) / (0.5 * dims.length));
   return d;
 }
 
@@ -128,14 +137,17 @@ double supportOf(const std::vector<Item>& below, const TablewareDimensions& dims
   with.items.push_back(Item{"u", Kind::Utensil, UtensilVariant::Fork});
   return baseHeights(with, dims).back();
 }
-bool twoDeep(const FoundUtensil& u, const std::vector<Item>& below, const TablewareDimensions& dims) {
-  return u.middle_height - supportOf(below, dims) > dims.utensil.highest_point + 0.5 * dims.utensil.thickness;
+bool twoDeep(const FoundUtensil& u, const std::vector<Item>& below,
+             const TablewareDimensions& dims) {
+  return u.middle_height - supportOf(below, dims) >
+         dims.utensil.highest_point + 0.5 * dims.utensil.thickness;
 }
 
 // Fork or spoon again, from the camera's pixels, which see between a fork's tines; of that and
 // the height map's answer, the surer one stands.
-void refineVariants(const RgbdFrame& frame, const std::vector<std::uint8_t>& metal, std::vector<Stack>& stacks,
-                    std::vector<DetectedItem>& items, const TablewareDimensions& dims) {
+void refineVariants(const RgbdFrame& frame, const std::vector<std::uint8_t>& metal,
+                    std::vector<Stack>& stacks, std::vector<DetectedItem>& items,
+                    const TablewareDimensions& dims) {
   for (Stack& stack : stacks) {
     const std::vector<double> base = baseHeights(stack, dims);
     std::vector<DishModel> dishes;
@@ -143,13 +155,18 @@ void refineVariants(const RgbdFrame& frame, const std::vector<std::uint8_t>& met
       if (isDish(it.kind)) dishes.push_back(dishModel(it));
     }
     const Eigen::Vector2d centre(stack.bottom().x, stack.bottom().y);
-    const auto surface = [&](const Eigen::Vector2d& q) { return dishes.empty() ? 0.0 : dishStackSurface(dishes, (q - centre).norm(), dims); };
+    const auto surface = [&](const Eigen::Vector2d& q) {
+      return dishes.empty() ? 0.0 : dishStackSurface(dishes, (q - centre).norm(), dims);
+    };
     for (std::size_t level = 0; level < stack.items.size(); ++level) {
       Item& it = stack.items[level];
       if (it.kind != Kind::Utensil) continue;
-      auto found = std::find_if(items.begin(), items.end(), [&](const DetectedItem& d) { return d.item.id == it.id; });
+      auto found = std::find_if(items.begin(), items.end(),
+                                [&](const DetectedItem& d) { return d.item.id == it.id; });
       const double length = found == items.end() ? 0.0 : found->visible_length;
-      const VariantFit fit = classifyFromPixels(frame, metal, UtensilPose{{it.x, it.y}, it.theta, base[level], length}, dims.utensil, surface);
+      const VariantFit fit =
+          classifyFromPixels(frame, metal, UtensilPose{{it.x, it.y}, it.theta, base[level], length},
+                             dims.utensil, surface);
       // The surer of the two answers (measured: letting the colour's answer always stand is worse,
       // since the height map sees a fork's outline whole where the pixels' tines blur).
       if (found == items.end() || fit.confidence <= found->variant_confidence) continue;
@@ -161,7 +178,8 @@ void refineVariants(const RgbdFrame& frame, const std::vector<std::uint8_t>& met
 }
 
 // The unexplained blobs among `cells`, each large enough to matter, described.
-std::vector<UnexplainedBlob> describeLeftovers(const HeightMap& map, const std::vector<int>& cells, const DetectorParameters& p) {
+std::vector<UnexplainedBlob> describeLeftovers(const HeightMap& map, const std::vector<int>& cells,
+                                               const DetectorParameters& p) {
   cv::Mat mask(map.rows(), map.columns(), CV_8UC1, cv::Scalar(0));
   for (const int i : cells) mask.at<std::uint8_t>(i / map.columns(), i % map.columns()) = 255;
   cv::Mat labels;
@@ -175,9 +193,12 @@ std::vector<UnexplainedBlob> describeLeftovers(const HeightMap& map, const std::
     if (area < p.min_area) continue;
     double top = 0.0;
     for (const int i : cells) {
-      if (labels.at<int>(i / map.columns(), i % map.columns()) == l) top = std::max(top, static_cast<double>(map.heights()[static_cast<std::size_t>(i)]));
+      if (labels.at<int>(i / map.columns(), i % map.columns()) == l)
+        top = std::max(top, static_cast<double>(map.heights()[static_cast<std::size_t>(i)]));
     }
-    const Eigen::Vector2d centre = map.cellCentre(0, 0) + map.cell() * Eigen::Vector2d(centroids.at<double>(l, 0), centroids.at<double>(l, 1));
+    const Eigen::Vector2d centre =
+        map.cellCentre(0, 0) +
+        map.cell() * Eigen::Vector2d(centroids.at<double>(l, 0), centroids.at<double>(l, 1));
     out.push_back({centre, top, area,
                    "blob at " + at(centre) + ", " + formatFixed(top * 1000.0, 0) + " mm high, " +
                        formatFixed(area * 1e4, 0) + " cm^2: no known kind"});
@@ -203,7 +224,8 @@ void nameByKind(Detection& detection) {
   detection.state = TableState(detection.state, std::move(stacks));
 }
 
-Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const DetectorParameters& parameters) {
+Detection detectItems(const RgbdFrame& frame, const CellParameters& cell,
+                      const DetectorParameters& parameters) {
   checkFrame(frame);
   // One threshold for "an object stands here", the utensil finder's included.
   DetectorParameters p = parameters;
@@ -224,7 +246,8 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
                      "% of the table: is camera_to_table the camera's pose in the table frame?");
   }
   const TablewareDimensions& dims = cell.tableware;
-  const std::vector<DishStack> dish_stacks = groupDishStacks(findDishRings(map, dims, p.dishes), dims, p.dishes);
+  const std::vector<DishStack> dish_stacks =
+      groupDishStacks(findDishRings(map, dims, p.dishes), dims, p.dishes);
   Assignment cells = assignCells(map, dish_stacks, dims, p);
 
   // Nothing higher than a utensil can be one.
@@ -255,7 +278,8 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
     stack.items.push_back(d.item);
     out.items.push_back(std::move(d));
   };
-  const double utensil_cells = dims.utensil.width * dims.utensil.length * 0.75 / (map.cell() * map.cell());
+  const double utensil_cells =
+      dims.utensil.width * dims.utensil.length * 0.75 / (map.cell() * map.cell());
   for (std::size_t k = 0; k < dish_stacks.size(); ++k) {
     const DishStack& ds = dish_stacks[k];
     Stack stack;
@@ -272,13 +296,18 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
       add(stack, std::move(d));
     }
     const std::vector<Item> dishes = stack.items;
-    std::vector<FoundUtensil> in = findUtensilsThrough(map, cells.evidence[k], ds.centre, p.utensils);
-    std::sort(in.begin(), in.end(), [](const FoundUtensil& a, const FoundUtensil& b) { return a.median_height < b.median_height; });
+    std::vector<FoundUtensil> in =
+        findUtensilsThrough(map, cells.evidence[k], ds.centre, p.utensils);
+    std::sort(in.begin(), in.end(), [](const FoundUtensil& a, const FoundUtensil& b) {
+      return a.median_height < b.median_height;
+    });
     if (in.size() == 1 && twoDeep(in[0], dishes, dims)) {
-      const auto [lower, upper] = splitTwoDeep(map, in[0], supportOf(dishes, dims), dims.utensil, true, p.utensils);
+      const auto [lower, upper] =
+          splitTwoDeep(map, in[0], supportOf(dishes, dims), dims.utensil, true, p.utensils);
       in = {lower, upper};
     }
-    for (const FoundUtensil& u : in) add(stack, utensilItem(u, dims.utensil, 0.4 * utensil_cells, u.cells.size()));
+    for (const FoundUtensil& u : in)
+      add(stack, utensilItem(u, dims.utensil, 0.4 * utensil_cells, u.cells.size()));
     leftover.insert(leftover.end(), cells.evidence[k].begin(), cells.evidence[k].end());
     stacks.push_back(std::move(stack));
   }
@@ -294,10 +323,13 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
         placed[j] = true;
       }
     }
-    std::sort(group.begin(), group.end(), [](const FoundUtensil* a, const FoundUtensil* b) { return a->median_height < b->median_height; });
+    std::sort(group.begin(), group.end(), [](const FoundUtensil* a, const FoundUtensil* b) {
+      return a->median_height < b->median_height;
+    });
     Stack stack;
     if (group.size() == 1 && twoDeep(*group[0], {}, dims)) {
-      const auto [lower, upper] = splitTwoDeep(map, *group[0], 0.0, dims.utensil, false, p.utensils);
+      const auto [lower, upper] =
+          splitTwoDeep(map, *group[0], 0.0, dims.utensil, false, p.utensils);
       add(stack, utensilItem(lower, dims.utensil, 0.0, 0));
       add(stack, utensilItem(upper, dims.utensil, 0.0, 0));
     } else {
@@ -315,9 +347,9 @@ Detection detectItems(const RgbdFrame& frame, const CellParameters& cell, const 
   leftover.insert(leftover.end(), pieces.begin(), pieces.end());
   for (const FoundUtensil& u : broken) {
     // One centred on a dish would be in it, and what that dish's evidence left is no utensil.
-    const bool on_dish = std::any_of(dish_stacks.begin(), dish_stacks.end(), [&](const DishStack& ds) {
-      return (ds.centre - u.centre).norm() < p.utensil_stack_gap;
-    });
+    const bool on_dish = std::any_of(
+        dish_stacks.begin(), dish_stacks.end(),
+        [&](const DishStack& ds) { return (ds.centre - u.centre).norm() < p.utensil_stack_gap; });
     if (on_dish) {
       leftover.insert(leftover.end(), u.cells.begin(), u.cells.end());
       continue;

@@ -29,9 +29,9 @@
 namespace busboy {
 
 struct DetectorParameters {
-  double cell = 0.002;              // height-map resolution, m
-  double min_height = 0.004;        // m above the table: an object (4.5 sigma of the D455's depth noise)
-  double min_area = 4e-4;           // m^2: a smaller unexplained blob is noise
+  double cell = 0.002;        // height-map resolution, m
+  double min_height = 0.004;  // m above the table: an object (4.5 sigma of the D455's depth noise)
+  double min_area = 4e-4;     // m^2: a smaller unexplained blob is noise
   double utensil_rise = 0.004;      // m above a dish's surface: a utensil lying in it
   double metal_rise = 0.001;        // m above it where the colour shows metal (a flat utensil)
   double utensil_max_rise = 0.03;   // m above a dish's surface: higher is not a utensil in it
@@ -43,12 +43,13 @@ struct DetectorParameters {
 };
 
 struct DetectedItem {
-  Item item;                       // provisional id "det-N"
-  double confidence = 0.0;         // 0..1: how well what was seen fits the kind
+  Item item;                        // provisional id "det-N"
+  double confidence = 0.0;          // 0..1: how well what was seen fits the kind
   double variant_confidence = 0.0;  // utensils: 0..1, how clearly fork or spoon
-  double radius = 0.0;             // dishes: the fitted rim radius, m
-  double visible_length = 0.0;     // utensils: m seen along the axis
-  std::optional<Eigen::Vector3d> grasp_point;  // utensils: the highest point on the axis, table frame
+  double radius = 0.0;              // dishes: the fitted rim radius, m
+  double visible_length = 0.0;      // utensils: m seen along the axis
+  std::optional<Eigen::Vector3d>
+      grasp_point;  // utensils: the highest point on the axis, table frame
 };
 
 // A blob of no known kind: where it is, so a console can mark it, and why it is unexplained.
@@ -56,12 +57,12 @@ struct UnexplainedBlob {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // table frame, m
   double top = 0.0;                                  // highest point above the table, m
   double area = 0.0;                                 // m^2
-  std::string description;                           // "blob at (x, y), 12 mm high, 9 cm^2: no known kind"
+  std::string description;  // "blob at (x, y), 12 mm high, 9 cm^2: no known kind"
 };
 
 struct Detection {
-  TableState state;                      // the stacks, bottom to top, with the items' provisional ids
-  std::vector<DetectedItem> items;       // every item, stack by stack, bottom to top
+  TableState state;                 // the stacks, bottom to top, with the items' provisional ids
+  std::vector<DetectedItem> items;  // every item, stack by stack, bottom to top
   std::vector<UnexplainedBlob> unexplained;  // blobs of no known kind
 };
 

@@ -17,13 +17,14 @@
 namespace busboy {
 
 struct MetalColourParameters {
-  double max_luminance = 0.7;   // of the table's (its median luminance where depth sees the table)
-  double min_luminance = 0.08;  // of the table's: darker is a dish's shadowed inside, not steel
+  double max_luminance = 0.7;    // of the table's (its median luminance where depth sees the table)
+  double min_luminance = 0.08;   // of the table's: darker is a dish's shadowed inside, not steel
   double max_saturation = 0.35;  // (max - min) / max of R, G and B
-  int fill_reach = 12;          // px along a row or column to a metal pixel with a reading
-  double fill_height = 0.003;   // m above the table of a metal pixel no reading is near
-  double lift = 0.0045;         // m: a marked cell stands at least this high (above the object threshold)
-  double edge_margin = 0.005;   // m inside the table's edge: beyond, the colour is the floor's as much as metal's
+  int fill_reach = 12;           // px along a row or column to a metal pixel with a reading
+  double fill_height = 0.003;    // m above the table of a metal pixel no reading is near
+  double lift = 0.0045;  // m: a marked cell stands at least this high (above the object threshold)
+  double edge_margin =
+      0.005;  // m inside the table's edge: beyond, the colour is the floor's as much as metal's
 };
 
 inline constexpr std::uint8_t kMetalPixel = 1;
@@ -36,11 +37,13 @@ std::vector<std::uint8_t> metalPixels(const RgbdFrame& frame, const TableSize& t
                                       const MetalColourParameters& parameters = {});
 
 // The frame's depth where metal pixels had none, as described above.
-void fillMetalDepth(RgbdFrame& frame, const std::vector<std::uint8_t>& metal, const MetalColourParameters& parameters = {});
+void fillMetalDepth(RgbdFrame& frame, const std::vector<std::uint8_t>& metal,
+                    const MetalColourParameters& parameters = {});
 
 // Marks the cells of the metal pixels in `map`, placed by the (filled) depth; a metal pixel
 // beside a coloured one (a dish's rim blending into the table looks grey) is left out.
-void markMetalCells(HeightMap& map, const RgbdFrame& frame, const TableSize& table, const std::vector<std::uint8_t>& metal,
+void markMetalCells(HeightMap& map, const RgbdFrame& frame, const TableSize& table,
+                    const std::vector<std::uint8_t>& metal,
                     const MetalColourParameters& parameters = {});
 
 }  // namespace busboy

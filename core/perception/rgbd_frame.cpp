@@ -26,7 +26,8 @@ constexpr long long kMaxFramePixels = 4096LL * 4096LL;
 std::optional<std::pair<std::uint32_t, std::uint32_t>> pngSize(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::array<unsigned char, 24> h{};
-  if (!in.read(reinterpret_cast<char*>(h.data()), static_cast<std::streamsize>(h.size()))) return std::nullopt;
+  if (!in.read(reinterpret_cast<char*>(h.data()), static_cast<std::streamsize>(h.size())))
+    return std::nullopt;
   constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   constexpr std::array<unsigned char, 4> kIhdr{'I', 'H', 'D', 'R'};
   if (!std::equal(kSignature.begin(), kSignature.end(), h.begin()) ||
@@ -34,7 +35,8 @@ std::optional<std::pair<std::uint32_t, std::uint32_t>> pngSize(const std::filesy
     return std::nullopt;
   }
   const auto be32 = [&h](std::size_t at) {
-    return std::uint32_t{h[at]} << 24 | std::uint32_t{h[at + 1]} << 16 | std::uint32_t{h[at + 2]} << 8 | h[at + 3];
+    return std::uint32_t{h[at]} << 24 | std::uint32_t{h[at + 1]} << 16 |
+           std::uint32_t{h[at + 2]} << 8 | h[at + 3];
   };
   return std::pair{be32(16), be32(20)};
 }
@@ -44,7 +46,8 @@ std::optional<std::pair<std::uint32_t, std::uint32_t>> pngSize(const std::filesy
 int wholePixels(const nlohmann::json& v, const char* field, const std::string& where) {
   if (!v.is_number_integer() || v.get<double>() < std::numeric_limits<int>::min() ||
       v.get<double>() > std::numeric_limits<int>::max()) {
-    throw FrameError(where + "/camera.json: " + field + ": " + v.dump() + " is not a whole number of pixels");
+    throw FrameError(where + "/camera.json: " + field + ": " + v.dump() +
+                     " is not a whole number of pixels");
   }
   return v.get<int>();
 }
@@ -53,8 +56,15 @@ int wholePixels(const nlohmann::json& v, const char* field, const std::string& w
 
 nlohmann::json cameraJson(const RgbdFrame& frame) {
   const CameraIntrinsics& k = frame.intrinsics;
-  nlohmann::json cam{{"format", "busboy-camera"}, {"version", 1}, {"width", k.width}, {"height", k.height},
-                     {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"depth_unit", "mm"}};
+  nlohmann::json cam{{"format", "busboy-camera"},
+                     {"version", 1},
+                     {"width", k.width},
+                     {"height", k.height},
+                     {"fx", k.fx},
+                     {"fy", k.fy},
+                     {"cx", k.cx},
+                     {"cy", k.cy},
+                     {"depth_unit", "mm"}};
   nlohmann::json m = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) {
     nlohmann::json row = nlohmann::json::array();
@@ -79,9 +89,11 @@ void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const 
   cv::Mat rgb(k.height, k.width, CV_8UC3, const_cast<std::uint8_t*>(frame.color.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  if (!cv::imwrite((dir / "color.png").string(), bgr)) throw FrameError((dir / "color.png").string() + ": cannot write");
+  if (!cv::imwrite((dir / "color.png").string(), bgr))
+    throw FrameError((dir / "color.png").string() + ": cannot write");
   cv::Mat depth(k.height, k.width, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data()));
-  if (!cv::imwrite((dir / "depth.png").string(), depth)) throw FrameError((dir / "depth.png").string() + ": cannot write");
+  if (!cv::imwrite((dir / "depth.png").string(), depth))
+    throw FrameError((dir / "depth.png").string() + ": cannot write");
   const nlohmann::json cam = cameraJson(frame);
   std::ofstream out(dir / "camera.json");
   out << cam.dump(2) << "\n";
@@ -89,9 +101,11 @@ void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const 
   if (truth) saveScene(dir / "scene.json", *truth, nlohmann::json::object(), dims);
 }
 
-void writeColourPng(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb) {
+void writeColourPng(const std::filesystem::path& file, int width, int height,
+                    const std::vector<std::uint8_t>& rgb) {
   if (rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3) {
-    throw FrameError(file.string() + ": the image does not match " + std::to_string(width) + " x " + std::to_string(height));
+    throw FrameError(file.string() + ": the image does not match " + std::to_string(width) + " x " +
+                     std::to_string(height));
   }
   cv::Mat image(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data()));
   cv::Mat bgr;
@@ -121,7 +135,8 @@ RgbdFrame readFrame(const std::filesystem::path& dir) {
     const auto& m = cam.at("camera_to_table");
     Eigen::Matrix4d t;
     for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) t(r, c) = m.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
+      for (int c = 0; c < 4; ++c)
+        t(r, c) = m.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
     frame.camera_to_table = Eigen::Isometry3d(t);
   } catch (const nlohmann::json::exception& e) {
     throw FrameError(where + "/camera.json: " + e.what());
@@ -132,26 +147,30 @@ RgbdFrame readFrame(const std::filesystem::path& dir) {
   }
   const std::string size = std::to_string(k.width) + " x " + std::to_string(k.height);
   if (static_cast<long long>(k.width) * k.height > kMaxFramePixels) {
-    throw FrameError(where + "/camera.json: " + size + " is more than the 4096 x 4096 pixels busboy reads");
+    throw FrameError(where + "/camera.json: " + size +
+                     " is more than the 4096 x 4096 pixels busboy reads");
   }
   // The images' headers first: decoding allocates what a header declares.
   for (const char* name : {"color.png", "depth.png"}) {
     const auto png = pngSize(dir / name);
     if (!png) throw FrameError(where + "/" + name + ": missing or unreadable (no PNG header)");
-    if (png->first != static_cast<std::uint32_t>(k.width) || png->second != static_cast<std::uint32_t>(k.height)) {
-      throw FrameError(where + "/" + name + ": " + std::to_string(png->first) + " x " + std::to_string(png->second) +
-                       " does not match camera.json's " + size);
+    if (png->first != static_cast<std::uint32_t>(k.width) ||
+        png->second != static_cast<std::uint32_t>(k.height)) {
+      throw FrameError(where + "/" + name + ": " + std::to_string(png->first) + " x " +
+                       std::to_string(png->second) + " does not match camera.json's " + size);
     }
   }
   const cv::Mat bgr = cv::imread((dir / "color.png").string(), cv::IMREAD_COLOR);
   if (bgr.empty()) throw FrameError(where + "/color.png: missing or unreadable");
   const cv::Mat depth = cv::imread((dir / "depth.png").string(), cv::IMREAD_UNCHANGED);
   if (depth.empty()) throw FrameError(where + "/depth.png: missing or unreadable");
-  if (depth.type() != CV_16UC1) throw FrameError(where + "/depth.png: expected 16-bit single-channel depth");
+  if (depth.type() != CV_16UC1)
+    throw FrameError(where + "/depth.png: expected 16-bit single-channel depth");
   for (const auto& [name, image] : {std::pair{"color.png", bgr}, std::pair{"depth.png", depth}}) {
     if (image.cols != k.width || image.rows != k.height) {
-      throw FrameError(where + "/" + name + ": " + std::to_string(image.cols) + " x " + std::to_string(image.rows) +
-                       " does not match camera.json's " + std::to_string(k.width) + " x " + std::to_string(k.height));
+      throw FrameError(where + "/" + name + ": " + std::to_string(image.cols) + " x " +
+                       std::to_string(image.rows) + " does not match camera.json's " +
+                       std::to_string(k.width) + " x " + std::to_string(k.height));
     }
   }
   if (cv::countNonZero(depth) == 0) throw FrameError(where + "/depth.png: no depth reading at all");
@@ -161,7 +180,8 @@ RgbdFrame readFrame(const std::filesystem::path& dir) {
   frame.depth_mm.resize(depth.total());
   for (int r = 0; r < depth.rows; ++r) {
     const auto* row = depth.ptr<std::uint16_t>(r);
-    std::copy(row, row + depth.cols, frame.depth_mm.begin() + static_cast<std::ptrdiff_t>(r) * depth.cols);
+    std::copy(row, row + depth.cols,
+              frame.depth_mm.begin() + static_cast<std::ptrdiff_t>(r) * depth.cols);
   }
   return frame;
 }

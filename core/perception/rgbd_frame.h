@@ -1,5 +1,5 @@
-// The on-disk format of RGB-D frames (model/camera_frame.h), shared by the twin's simulated D455, a recorded real
-// camera and perception.
+// The on-disk format of RGB-D frames (model/camera_frame.h), shared by the twin's simulated D455, a
+// recorded real camera and perception.
 //
 // A frame folder holds:
 //   color.png    8-bit RGB, row 0 at the top
@@ -35,10 +35,12 @@ nlohmann::json cameraJson(const RgbdFrame& frame);
 
 // Writes the folder (created if needed); throws FrameError naming the file on failure.
 // `truth`, where given, is written as scene.json (the twin's frames carry it; a camera's do not).
-void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame, const TableState* truth = nullptr,
+void writeFrame(const std::filesystem::path& dir, const RgbdFrame& frame,
+                const TableState* truth = nullptr,
                 const TablewareDimensions& dims = defaultCell().tableware);
 // Writes an 8-bit RGB image (row 0 at the top) as PNG; throws FrameError naming the file.
-void writeColourPng(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb);
+void writeColourPng(const std::filesystem::path& file, int width, int height,
+                    const std::vector<std::uint8_t>& rgb);
 
 // Reads and checks a folder: sizes, intrinsics against the images, depth present.
 RgbdFrame readFrame(const std::filesystem::path& dir);

@@ -24,13 +24,15 @@ int serial(const std::string& id) {
 
 }  // namespace
 
-TrackResult trackItems(const TableState& expected, const TableState& detected, const TrackerParameters& parameters) {
+TrackResult trackItems(const TableState& expected, const TableState& detected,
+                       const TrackerParameters& parameters) {
   const std::vector<Item> before = expected.allItems();
   const std::vector<Item> seen = detected.allItems();
   // Same kind, model and variant, within the gate, nearest first.
-  const std::vector<std::optional<std::size_t>> of_seen =
-      greedyMatch(seen.size(), before.size(), [&](std::size_t s, std::size_t b) -> std::optional<double> {
-        if (before[b].kind != seen[s].kind || before[b].model != seen[s].model || before[b].variant != seen[s].variant) {
+  const std::vector<std::optional<std::size_t>> of_seen = greedyMatch(
+      seen.size(), before.size(), [&](std::size_t s, std::size_t b) -> std::optional<double> {
+        if (before[b].kind != seen[s].kind || before[b].model != seen[s].model ||
+            before[b].variant != seen[s].variant) {
           return std::nullopt;
         }
         const double d = distance(before[b].centre(), seen[s].centre());
@@ -46,14 +48,16 @@ TrackResult trackItems(const TableState& expected, const TableState& detected, c
   }
   TrackResult result;
   std::map<std::string, int> next_serial;
-  for (const Item& it : before) next_serial[prefix(it)] = std::max(next_serial[prefix(it)], serial(it.id));
+  for (const Item& it : before)
+    next_serial[prefix(it)] = std::max(next_serial[prefix(it)], serial(it.id));
   std::map<std::string, std::string> renamed;  // provisional id -> tracked id
   for (std::size_t s = 0; s < seen.size(); ++s) {
     if (match[s] >= 0) {
       const Item& was = before[static_cast<std::size_t>(match[s])];
       renamed[seen[s].id] = was.id;
       result.matched.push_back(was.id);
-      if (distance(was.centre(), seen[s].centre()) > parameters.moved_when) result.moved.push_back(was.id);
+      if (distance(was.centre(), seen[s].centre()) > parameters.moved_when)
+        result.moved.push_back(was.id);
     } else {
       const std::string p = prefix(seen[s]);
       const std::string id = p + "-" + std::to_string(++next_serial[p]);

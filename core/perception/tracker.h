@@ -18,11 +18,11 @@ struct TrackerParameters {
 };
 
 struct TrackResult {
-  TableState state;                    // the detections, stacks kept, with tracked ids
-  std::vector<std::string> matched;    // ids kept
-  std::vector<std::string> moved;      // ids kept that moved more than moved_when
-  std::vector<std::string> appeared;   // fresh ids given to unmatched detections
-  std::vector<std::string> vanished;   // expected ids with no detection
+  TableState state;                   // the detections, stacks kept, with tracked ids
+  std::vector<std::string> matched;   // ids kept
+  std::vector<std::string> moved;     // ids kept that moved more than moved_when
+  std::vector<std::string> appeared;  // fresh ids given to unmatched detections
+  std::vector<std::string> vanished;  // expected ids with no detection
 };
 
 // `detected` carries provisional ids (any unique strings); they are replaced.

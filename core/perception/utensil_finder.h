@@ -22,22 +22,25 @@
 namespace busboy {
 
 struct UtensilFinderParameters {
-  double min_height = 0.004;          // m above the table: an object (the detector sets its own)
-  double max_height = 0.03;           // m above the table: higher is no free utensil
-  double core_half_width = 0.004;     // m: within this of the axis every utensil is solid
-  double crossing_half_length = 0.015;  // m: the middle of a utensil in a dish, left out of its shape
-  double window_half_width = 0.009;   // m: half the window a line is searched with
-  double inlier_half_width = 0.011;   // m: cells this close to the line are the utensil's
-  double max_gap = 0.03;              // m along the axis a run may bridge (any, where it is hidden)
-  double max_length = 0.22;           // m: no utensil is longer (cutlery runs from 0.15 to 0.21)
-  double middle_half_length = 0.03;   // m about the centre: its arch's top
-  double min_crossing_angle = 0.14;   // radians between two utensils lying in one dish
-  double min_bottom_share = 0.2;      // of a two-deep pair's cells the bottom one shows, to get its own axis
-  double max_pair_spread = 0.1;       // radians either axis of a two-deep pair may lie off their common one
-  double min_length = 0.08;           // m: a free utensil shows at least this much
-  double reach = 0.09;                // m from a dish's centre a utensil in it extends, at most
-  int angle_steps = 180;              // over [0, pi)
-  int min_in_dish_cells = 40;         // evidence cells of a utensil in a dish, at least
+  double min_height = 0.004;       // m above the table: an object (the detector sets its own)
+  double max_height = 0.03;        // m above the table: higher is no free utensil
+  double core_half_width = 0.004;  // m: within this of the axis every utensil is solid
+  double crossing_half_length =
+      0.015;                         // m: the middle of a utensil in a dish, left out of its shape
+  double window_half_width = 0.009;  // m: half the window a line is searched with
+  double inlier_half_width = 0.011;  // m: cells this close to the line are the utensil's
+  double max_gap = 0.03;             // m along the axis a run may bridge (any, where it is hidden)
+  double max_length = 0.22;          // m: no utensil is longer (cutlery runs from 0.15 to 0.21)
+  double middle_half_length = 0.03;  // m about the centre: its arch's top
+  double min_crossing_angle = 0.14;  // radians between two utensils lying in one dish
+  double min_bottom_share =
+      0.2;  // of a two-deep pair's cells the bottom one shows, to get its own axis
+  double max_pair_spread =
+      0.1;                   // radians either axis of a two-deep pair may lie off their common one
+  double min_length = 0.08;  // m: a free utensil shows at least this much
+  double reach = 0.09;       // m from a dish's centre a utensil in it extends, at most
+  int angle_steps = 180;     // over [0, pi)
+  int min_in_dish_cells = 40;            // evidence cells of a utensil in a dish, at least
   double min_in_dish_half_share = 0.25;  // of them on each side of the centre
 };
 
@@ -46,11 +49,11 @@ struct FoundUtensil {
   double theta = 0.0;                // long axis from the table's x axis, [0, pi)
   double visible_length = 0.0;       // m along the axis
   UtensilVariant variant = UtensilVariant::Fork;
-  double variant_confidence = 0.0;   // 0..1: how much better the chosen shape fits
+  double variant_confidence = 0.0;             // 0..1: how much better the chosen shape fits
   Eigen::Vector3d grasp_point{0.0, 0.0, 0.0};  // the highest point along the axis, table frame
-  double median_height = 0.0;        // of its cells above the table, m
-  double middle_height = 0.0;        // of its cells near its middle (its arch's top), m
-  std::vector<int> cells;            // height-map indices it explains
+  double median_height = 0.0;                  // of its cells above the table, m
+  double middle_height = 0.0;                  // of its cells near its middle (its arch's top), m
+  std::vector<int> cells;                      // height-map indices it explains
 };
 
 // Utensils among `cells` (height-map indices of cells above the table), longest line first;
@@ -73,8 +76,9 @@ std::vector<FoundUtensil> findUtensilsThrough(const HeightMap& map, std::vector<
 // utensil's thickness too high over `support` (m above the table): the cells standing above
 // one utensil's arch are the top one's, the rest the bottom one's; each gets its own axis
 // through u's centre. Returns {bottom, top}.
-std::pair<FoundUtensil, FoundUtensil> splitTwoDeep(const HeightMap& map, const FoundUtensil& u, double support,
-                                                   const UtensilDimensions& dims, bool in_dish,
+std::pair<FoundUtensil, FoundUtensil> splitTwoDeep(const HeightMap& map, const FoundUtensil& u,
+                                                   double support, const UtensilDimensions& dims,
+                                                   bool in_dish,
                                                    const UtensilFinderParameters& parameters = {});
 
 }  // namespace busboy

@@ -27,8 +27,9 @@ std::optional<Eigen::Vector3d> pointOf(const RgbdFrame& frame, int u, int v, dou
 
 }  // namespace
 
-VariantFit classifyFromPixels(const RgbdFrame& frame, const std::vector<std::uint8_t>& metal, const UtensilPose& pose,
-                              const UtensilDimensions& dims, const std::function<double(const Eigen::Vector2d&)>& surface) {
+VariantFit classifyFromPixels(const RgbdFrame& frame, const std::vector<std::uint8_t>& metal,
+                              const UtensilPose& pose, const UtensilDimensions& dims,
+                              const std::function<double(const Eigen::Vector2d&)>& surface) {
   const Eigen::Vector2d axis(std::cos(pose.theta), std::sin(pose.theta));
   const Eigen::Vector2d normal(-axis.y(), axis.x());
   const bool plausible = pose.length >= 0.148 && pose.length <= 0.215;
@@ -42,7 +43,8 @@ VariantFit classifyFromPixels(const RgbdFrame& frame, const std::vector<std::uin
   for (const double a : {-half, half}) {
     for (const double b : {-kHalfSpan, kHalfSpan}) {
       const Eigen::Vector2d c = pose.centre + axis * a + normal * b;
-      const auto px = projectToPixel(frame.intrinsics, frame.camera_to_table, Eigen::Vector3d(c.x(), c.y(), pose.support + 0.01));
+      const auto px = projectToPixel(frame.intrinsics, frame.camera_to_table,
+                                     Eigen::Vector3d(c.x(), c.y(), pose.support + 0.01));
       if (!px) continue;
       u0 = std::min(u0, px->x());
       v0 = std::min(v0, px->y());
@@ -51,7 +53,7 @@ VariantFit classifyFromPixels(const RgbdFrame& frame, const std::vector<std::uin
     }
   }
   struct Sample {
-    double s;  // m along the axis from the centre
+    double s;           // m along the axis from the centre
     std::uint8_t what;  // 0 gap, 1 material, 2 hidden
   };
   std::vector<Sample> samples;
@@ -63,7 +65,9 @@ VariantFit classifyFromPixels(const RgbdFrame& frame, const std::vector<std::uin
   const double top = pose.support + dims.highest_point;
   for (int v = va; v <= vb; ++v) {
     for (int u = ua; u <= ub; ++u) {
-      const std::size_t pixel = static_cast<std::size_t>(v) * static_cast<std::size_t>(frame.intrinsics.width) + static_cast<std::size_t>(u);
+      const std::size_t pixel =
+          static_cast<std::size_t>(v) * static_cast<std::size_t>(frame.intrinsics.width) +
+          static_cast<std::size_t>(u);
       const std::optional<Eigen::Vector3d> p = pointOf(frame, u, v, pose.support + kMidHeight);
       if (!p || (!colour && frame.depth_mm[pixel] == 0)) continue;
       const Eigen::Vector2d d = p->head<2>() - pose.centre;

@@ -30,7 +30,8 @@ struct UtensilPose {
 // table, 0, or a dish's inside). Points where that surface stands above the utensil, or where
 // something stands over it, say nothing and are left out.
 // `metal`: metalPixels(frame), or empty to use depth alone.
-VariantFit classifyFromPixels(const RgbdFrame& frame, const std::vector<std::uint8_t>& metal, const UtensilPose& pose,
-                              const UtensilDimensions& dims, const std::function<double(const Eigen::Vector2d&)>& surface);
+VariantFit classifyFromPixels(const RgbdFrame& frame, const std::vector<std::uint8_t>& metal,
+                              const UtensilPose& pose, const UtensilDimensions& dims,
+                              const std::function<double(const Eigen::Vector2d&)>& surface);
 
 }  // namespace busboy

@@ -7,7 +7,9 @@
 namespace busboy {
 namespace {
 
-double lerp(double s, double s0, double s1, double w0, double w1) { return w0 + (w1 - w0) * (s - s0) / (s1 - s0); }
+double lerp(double s, double s0, double s1, double w0, double w1) {
+  return w0 + (w1 - w0) * (s - s0) / (s1 - s0);
+}
 
 }  // namespace
 
@@ -54,7 +56,7 @@ VariantFit classifyVariant(const WidthProfile& profile, WidthKind kind) {
       // The outline (height map) is compared less a common offset; the material (the colour's
       // metal pixels) as measured, since its widths are true to the millimetre and a spoon's
       // waist is what is narrower.
-      errors[v][dir] = n == 0 ? std::numeric_limits<double>::infinity()
+      errors[v][dir] = n == 0                        ? std::numeric_limits<double>::infinity()
                        : kind == WidthKind::Material ? sum_d2 / n
                                                      : sum_d2 / n - (sum_d / n) * (sum_d / n);
     }

@@ -53,7 +53,7 @@ class WidthProfile {
 
 struct VariantFit {
   UtensilVariant variant = UtensilVariant::Fork;
-  double confidence = 0.0;  // 0 when both shapes fit alike, towards 1 as one fits far better
+  double confidence = 0.0;    // 0 when both shapes fit alike, towards 1 as one fits far better
   bool head_positive = true;  // the head lies towards +s
   double error = 0.0;         // m^2: the chosen shape's variance of width differences
 };

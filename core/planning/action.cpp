@@ -7,7 +7,9 @@ namespace {
 
 std::string point(const Vec3& p) { return formatPoint(p.x, p.y, p.z); }
 
-std::string pose(const GraspPose& g) { return point(g.point) + " theta " + formatFixed(g.theta, 3); }
+std::string pose(const GraspPose& g) {
+  return point(g.point) + " theta " + formatFixed(g.theta, 3);
+}
 
 std::string describeGrasp(const Grasp& g) {
   std::string targets;
@@ -92,8 +94,9 @@ const StackMove* stackMoveOf(const Action& action) {
   return nullptr;
 }
 
-std::optional<Action> withItemIds(const Action& action,
-                                  const std::function<std::optional<std::string>(const std::string&)>& rename) {
+std::optional<Action> withItemIds(
+    const Action& action,
+    const std::function<std::optional<std::string>(const std::string&)>& rename) {
   bool ok = true;
   const auto one = [&](std::string& id) {
     if (const std::optional<std::string> to = rename(id)) {

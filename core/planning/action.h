@@ -92,7 +92,8 @@ const Pull* pullOf(const Action& action);
 const StackMove* stackMoveOf(const Action& action);
 // The action with every item id it names passed through `rename` (the perceived items of a
 // decision as the true ones they are, for one); nullopt when `rename` has no name for one.
-std::optional<Action> withItemIds(const Action& action,
-                                  const std::function<std::optional<std::string>(const std::string&)>& rename);
+std::optional<Action> withItemIds(
+    const Action& action,
+    const std::function<std::optional<std::string>(const std::string&)>& rename);
 
 }  // namespace busboy

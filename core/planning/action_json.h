@@ -6,7 +6,8 @@
 //   {"type": "pull", "moved", "toward", "start": [x, y, z], "theta_start", "end", "theta_end",
 //    "displacement": [dx, dy]}
 //   {"type": "stack", "moved", "onto", "pick": pose, "place": [x, y, z], "theta_place"}
-//   {"type": "pull-grasp", "pull": {...}, "grasp": {...}}, {"type": "stack-grasp", "stack", "grasp"}
+//   {"type": "pull-grasp", "pull": {...}, "grasp": {...}}, {"type": "stack-grasp", "stack",
+//   "grasp"}
 #pragma once
 
 #include <stdexcept>

@@ -40,11 +40,13 @@ class SubsetSolver {
     for (std::size_t k = 0; k < 64; ++k) {
       if (universe & stackBit(k)) local[k] = bits_++;
     }
-    BUSBOY_CHECK(bits_ <= kMaxExactStacks, "exact search over " + std::to_string(bits_) + " stacks is too large");
+    BUSBOY_CHECK(bits_ <= kMaxExactStacks,
+                 "exact search over " + std::to_string(bits_) + " stacks is too large");
     const auto compress = [&](StackSet set) {
       StackSet out = 0;
       for (std::size_t k = 0; k < 64; ++k) {
-        if ((set & stackBit(k)) && local[k] >= 0) out |= stackBit(static_cast<std::size_t>(local[k]));
+        if ((set & stackBit(k)) && local[k] >= 0)
+          out |= stackBit(static_cast<std::size_t>(local[k]));
       }
       return out;
     };
@@ -53,7 +55,8 @@ class SubsetSolver {
       if ((all[c].takes & ~universe) != 0) continue;
       const StackSet takes = compress(all[c].takes);
       const auto low = static_cast<std::size_t>(std::countr_zero(takes));
-      by_lowest_[low].push_back(Local{c, takes, compress(all[c].blocked_by), objectiveOf(all[c], objective)});
+      by_lowest_[low].push_back(
+          Local{c, takes, compress(all[c].blocked_by), objectiveOf(all[c], objective)});
     }
     const std::size_t states = std::size_t{1} << bits_;
     value_.assign(states, std::numeric_limits<double>::quiet_NaN());
@@ -66,7 +69,8 @@ class SubsetSolver {
     const StackSet full = allStacks(static_cast<std::size_t>(bits_));
     const double total = best(full);
     std::vector<std::size_t> order;
-    for (StackSet mask = full; mask != 0; mask &= ~choice_[mask]->takes) order.push_back(choice_[mask]->index);
+    for (StackSet mask = full; mask != 0; mask &= ~choice_[mask]->takes)
+      order.push_back(choice_[mask]->index);
     return {order, total};
   }
 
@@ -92,7 +96,8 @@ class SubsetSolver {
         }
       }
     }
-    BUSBOY_CHECK(chosen != nullptr, "no allowed trip clears a subset of the stacks (a single grasp always should)");
+    BUSBOY_CHECK(chosen != nullptr,
+                 "no allowed trip clears a subset of the stacks (a single grasp always should)");
     choice_[mask] = chosen;
     return value_[mask] = result;
   }
@@ -110,8 +115,9 @@ std::optional<std::vector<std::size_t>> executionOrder(const std::vector<TripCan
   for (const std::size_t t : trips) remaining |= all[t].takes;
   std::vector<std::size_t> order;
   while (!trips.empty()) {
-    const auto ready = std::find_if(trips.begin(), trips.end(),
-                                    [&](std::size_t t) { return (all[t].blocked_by & remaining) == 0; });
+    const auto ready = std::find_if(trips.begin(), trips.end(), [&](std::size_t t) {
+      return (all[t].blocked_by & remaining) == 0;
+    });
     if (ready == trips.end()) return std::nullopt;
     order.push_back(*ready);
     remaining &= ~all[*ready].takes;
@@ -159,8 +165,10 @@ Vec2 centroid(const TableState& state, StackSet set) {
 
 // Re-solves windows of nearby trips exactly and keeps every improvement that can still be
 // ordered against the blockers.
-std::vector<std::size_t> improveByWindows(const TableState& state, const std::vector<TripCandidate>& all,
-                                          std::vector<std::size_t> trips, const PlannerOptions& options) {
+std::vector<std::size_t> improveByWindows(const TableState& state,
+                                          const std::vector<TripCandidate>& all,
+                                          std::vector<std::size_t> trips,
+                                          const PlannerOptions& options) {
   for (int pass = 0; pass < options.improvement_passes; ++pass) {
     bool improved = false;
     const std::vector<std::size_t> seeds = trips;
@@ -172,7 +180,8 @@ std::vector<std::size_t> improveByWindows(const TableState& state, const std::ve
         if (t != seed) others.push_back(t);
       }
       std::stable_sort(others.begin(), others.end(), [&](std::size_t a, std::size_t b) {
-        return distance(centroid(state, all[a].takes), centre) < distance(centroid(state, all[b].takes), centre);
+        return distance(centroid(state, all[a].takes), centre) <
+               distance(centroid(state, all[b].takes), centre);
       });
       StackSet window = all[seed].takes;
       std::vector<std::size_t> members{seed};
@@ -204,7 +213,8 @@ double shareBound(const std::vector<TripCandidate>& all, std::size_t stacks) {
   for (std::size_t k = 0; k < stacks; ++k) {
     double cheapest = std::numeric_limits<double>::infinity();
     for (const TripCandidate& c : all) {
-      if (c.takes & stackBit(k)) cheapest = std::min(cheapest, c.expected_seconds / stackCount(c.takes));
+      if (c.takes & stackBit(k))
+        cheapest = std::min(cheapest, c.expected_seconds / stackCount(c.takes));
     }
     bound += cheapest;
   }
@@ -221,13 +231,14 @@ double Plan::gapToBound() const {
 Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate>& candidates,
                         const PlannerOptions& options) {
   if (options.exact_stack_limit < 0 || options.exact_stack_limit > kMaxExactStacks ||
-      options.window_stacks < 1 || options.window_stacks > kMaxExactStacks || options.improvement_passes < 0) {
-    throw std::invalid_argument("planner options: exact_stack_limit must be 0 to " + std::to_string(kMaxExactStacks) +
-                                ", window_stacks 1 to " + std::to_string(kMaxExactStacks) +
-                                " and improvement_passes not negative (got " +
-                                std::to_string(options.exact_stack_limit) + ", " +
-                                std::to_string(options.window_stacks) + ", " +
-                                std::to_string(options.improvement_passes) + ")");
+      options.window_stacks < 1 || options.window_stacks > kMaxExactStacks ||
+      options.improvement_passes < 0) {
+    throw std::invalid_argument(
+        "planner options: exact_stack_limit must be 0 to " + std::to_string(kMaxExactStacks) +
+        ", window_stacks 1 to " + std::to_string(kMaxExactStacks) +
+        " and improvement_passes not negative (got " + std::to_string(options.exact_stack_limit) +
+        ", " + std::to_string(options.window_stacks) + ", " +
+        std::to_string(options.improvement_passes) + ")");
   }
   const std::size_t n = state.stacks().size();
   Plan plan;
@@ -270,14 +281,17 @@ Plan planClearing(const TableState& state, const PlanningModel& model, const Act
 
 Optimum findOptimum(const TableState& state, const PlanningModel& model, const ActionCost& cost,
                     const PlannerOptions& options) {
-  if (state.empty()) return Optimum{planClearing(state, model, cost, options), planClearing(state, model, cost, options)};
+  if (state.empty())
+    return Optimum{planClearing(state, model, cost, options),
+                   planClearing(state, model, cost, options)};
   PlannerOptions fastest = options;
   fastest.objective = PlanObjective::ExpectedTime;
   PlannerOptions fewest = options;
   fewest.objective = PlanObjective::FewestTrips;
   fewest.candidates.build_only_when_cheaper = false;
-  return Optimum{planFromCandidates(state, tripCandidates(state, model, cost, fastest.candidates), fastest),
-                 planFromCandidates(state, tripCandidates(state, model, cost, fewest.candidates), fewest)};
+  return Optimum{
+      planFromCandidates(state, tripCandidates(state, model, cost, fastest.candidates), fastest),
+      planFromCandidates(state, tripCandidates(state, model, cost, fewest.candidates), fewest)};
 }
 
 }  // namespace busboy

@@ -20,7 +20,8 @@ class ConsolidatePolicy final : public Policy {
   std::string_view name() const override { return "consolidate"; }
   // With choices excluded: the cheapest of the first trips left, each followed by the best plan
   // of what it leaves (over the kExcludedAlternatives cheapest first trips).
-  std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const override;
+  std::optional<Decision> propose(const TableState& observed, Rng& rng,
+                                  const Exclusions& excluded) const override;
   // The whole remaining plan from `observed`, as decide() would execute it step by step.
   std::optional<Plan> plan(const TableState& observed) const override {
     return planClearing(observed, model_, cost_, options_);

@@ -63,8 +63,10 @@ void applyNominalStack(TableState& state, const StackMove& stack) {
 
 GraspTake whatTheGraspTakes(const TableState& state, const Action& action) {
   GraspTake take{state, {}};
-  if (const auto* pg = std::get_if<PullGrasp>(&action)) applyNominalPull(take.before_grasp, pg->pull);
-  if (const auto* sg = std::get_if<StackGrasp>(&action)) applyNominalStack(take.before_grasp, sg->stack);
+  if (const auto* pg = std::get_if<PullGrasp>(&action))
+    applyNominalPull(take.before_grasp, pg->pull);
+  if (const auto* sg = std::get_if<StackGrasp>(&action))
+    applyNominalStack(take.before_grasp, sg->stack);
   if (const auto* p = std::get_if<Pull>(&action)) applyNominalPull(take.before_grasp, *p);
   if (const auto* s = std::get_if<StackMove>(&action)) applyNominalStack(take.before_grasp, *s);
   if (const Grasp* g = finalGrasp(action)) {

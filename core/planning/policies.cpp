@@ -22,7 +22,8 @@ constexpr std::array<std::string_view, 4> kPolicyNames{"random", "pull", "stack"
 double randomRimAngle(Rng& rng) { return rng.uniform(0.0, 2.0 * std::numbers::pi); }
 
 ItemLocation wholeUnit(const TableState& state, std::size_t stack, const PlanningModel& model) {
-  return {stack, lowestGraspableLevel(state.stack(stack), model.cell.tableware, model.cell.gripper)};
+  return {stack,
+          lowestGraspableLevel(state.stack(stack), model.cell.tableware, model.cell.gripper)};
 }
 
 // The stack-grasp's second half: grasp the stack that now holds `moved_id`, as a whole.
@@ -35,7 +36,8 @@ Grasp graspOfResult(const TableState& before, const StackMove& move, Rng& rng,
 
 // The stacks whose choice (`choice(k)`) is not excluded, in order: all of them when nothing is.
 template <typename Choice>
-std::vector<std::size_t> openStacks(const TableState& observed, const Exclusions& excluded, Choice&& choice) {
+std::vector<std::size_t> openStacks(const TableState& observed, const Exclusions& excluded,
+                                    Choice&& choice) {
   std::vector<std::size_t> open;
   open.reserve(observed.stacks().size());
   for (std::size_t k = 0; k < observed.stacks().size(); ++k) {
@@ -60,7 +62,8 @@ bool Exclusions::excludes(const Action& action) const {
 
 Decision Policy::decide(const TableState& observed, Rng& rng) const {
   std::optional<Decision> decision = propose(observed, rng, Exclusions{});
-  BUSBOY_CHECK(decision.has_value(), "policy '" + std::string(name()) + "' has no action for a table with items");
+  BUSBOY_CHECK(decision.has_value(),
+               "policy '" + std::string(name()) + "' has no action for a table with items");
   return std::move(*decision);
 }
 
@@ -74,13 +77,16 @@ std::unique_ptr<Policy> makePolicy(std::string_view name, const PlanningModel& m
   if (name == "random") return std::make_unique<RandomPolicy>(model);
   if (name == "pull") return std::make_unique<PullPolicy>(model);
   if (name == "stack") return std::make_unique<StackPolicy>(model);
-  if (name == "consolidate") return std::make_unique<ConsolidatePolicy>(model, cost ? *cost : trip_count);
+  if (name == "consolidate")
+    return std::make_unique<ConsolidatePolicy>(model, cost ? *cost : trip_count);
   throw std::invalid_argument("unknown policy \"" + std::string(name) +
                               "\" (expected random, pull, stack or consolidate)");
 }
 
-std::optional<Decision> singleGraspOfRandomStack(const TableState& observed, Rng& rng, const PlanningModel& model,
-                                                 std::string_view policy, const Exclusions& excluded) {
+std::optional<Decision> singleGraspOfRandomStack(const TableState& observed, Rng& rng,
+                                                 const PlanningModel& model,
+                                                 std::string_view policy,
+                                                 const Exclusions& excluded) {
   const std::vector<std::size_t> open = openStacks(observed, excluded, [&](std::size_t k) {
     return Action{makeSingleGrasp(observed, wholeUnit(observed, k, model), 0.0, model)};
   });
@@ -89,13 +95,14 @@ std::optional<Decision> singleGraspOfRandomStack(const TableState& observed, Rng
   const ItemLocation unit = wholeUnit(observed, stack, model);
   const std::size_t count = observed.stack(stack).size() - unit.level;
   Grasp grasp = makeSingleGrasp(observed, unit, randomRimAngle(rng), model);
-  std::string reason = std::string(policy) + ": nothing to combine; single grasp of \"" +
-                       grasp.targets[0] + "\"";
+  std::string reason =
+      std::string(policy) + ": nothing to combine; single grasp of \"" + grasp.targets[0] + "\"";
   if (count > 1) reason += " with the " + std::to_string(count - 1) + " item(s) on it";
   return Decision{std::move(grasp), std::move(reason), nullptr};
 }
 
-std::optional<Decision> RandomPolicy::propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const {
+std::optional<Decision> RandomPolicy::propose(const TableState& observed, Rng& rng,
+                                              const Exclusions& excluded) const {
   requireItems(observed);
   // Uniform over the items that can be picked up alone: the top of every stack.
   const auto topOf = [&](std::size_t k) { return ItemLocation{k, observed.stack(k).size() - 1}; };
@@ -111,7 +118,8 @@ std::optional<Decision> RandomPolicy::propose(const TableState& observed, Rng& r
   return Decision{std::move(grasp), std::move(reason), nullptr};
 }
 
-std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const {
+std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng,
+                                            const Exclusions& excluded) const {
   requireItems(observed);
   const std::size_t n = observed.stacks().size();
   // 1. A multi-object grasp possible right away.
@@ -122,7 +130,8 @@ std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng
       const ItemLocation a{i, 0};
       const ItemLocation b{j, 0};
       if (!checkMultiGrasp(observed, a, b, model_)) continue;
-      if (!excluded.empty() && excluded.excludes(Action{makeMultiGrasp(observed, a, b, model_)})) continue;
+      if (!excluded.empty() && excluded.excludes(Action{makeMultiGrasp(observed, a, b, model_)}))
+        continue;
       const double lateral = multiGraspGeometry(observed, a, b, model_).lateral_distance;
       if (lateral < best_lateral) {
         best_lateral = lateral;
@@ -133,7 +142,8 @@ std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng
   if (best_pair) {
     Grasp grasp = makeMultiGrasp(observed, best_pair->first, best_pair->second, model_);
     std::string reason = "pull: \"" + grasp.targets[0] + "\" and \"" + grasp.targets[1] +
-                         "\" can be grasped together now (" + formatMetres(best_lateral) + " apart)";
+                         "\" can be grasped together now (" + formatMetres(best_lateral) +
+                         " apart)";
     return Decision{std::move(grasp), std::move(reason), nullptr};
   }
   // 2. A pull that brings two stacks together for a multi-object grasp; the shortest drag.
@@ -144,7 +154,8 @@ std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng
       if (i == j) continue;
       Result<Pull> planned = planPull(observed, i, j, model_);
       if (!planned) continue;
-      if (!excluded.empty() && excluded.excludes(Action{PullGrasp{*planned.value, Grasp{}}})) continue;
+      if (!excluded.empty() && excluded.excludes(Action{PullGrasp{*planned.value, Grasp{}}}))
+        continue;
       const double travel = norm(planned.value->displacement);
       if (travel < best_travel) {
         best_travel = travel;
@@ -165,7 +176,8 @@ std::optional<Decision> PullPolicy::propose(const TableState& observed, Rng& rng
   return singleGraspOfRandomStack(observed, rng, model_, name(), excluded);
 }
 
-std::optional<Decision> StackPolicy::propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const {
+std::optional<Decision> StackPolicy::propose(const TableState& observed, Rng& rng,
+                                             const Exclusions& excluded) const {
   requireItems(observed);
   const std::size_t n = observed.stacks().size();
   const auto closest_stack = [&](auto&& eligible_source, auto&& eligible_target,
@@ -178,8 +190,10 @@ std::optional<Decision> StackPolicy::propose(const TableState& observed, Rng& rn
         if (i == j || !eligible_target(observed.stack(j))) continue;
         Result<StackMove> planned = planStack(observed, {i, 0}, j, rim_angle, model_);
         if (!planned) continue;
-        if (!excluded.empty() && excluded.excludes(Action{StackGrasp{*planned.value, Grasp{}}})) continue;
-        const double d = distance(observed.stack(i).bottom().centre(), observed.stack(j).top().centre());
+        if (!excluded.empty() && excluded.excludes(Action{StackGrasp{*planned.value, Grasp{}}}))
+          continue;
+        const double d =
+            distance(observed.stack(i).bottom().centre(), observed.stack(j).top().centre());
         if (d < best) {
           best = d;
           chosen = std::move(planned.value);
@@ -202,8 +216,8 @@ std::optional<Decision> StackPolicy::propose(const TableState& observed, Rng& rn
   const auto any = [](const Stack&) { return true; };
   if (auto move = closest_stack(any, any, rim_angle)) {
     Grasp grasp = graspOfResult(observed, *move, rng, model_);
-    std::string reason = "stack: \"" + move->moved + "\" onto \"" + move->onto +
-                         "\", then grasp the stack";
+    std::string reason =
+        "stack: \"" + move->moved + "\" onto \"" + move->onto + "\", then grasp the stack";
     return Decision{StackGrasp{std::move(*move), std::move(grasp)}, std::move(reason), nullptr};
   }
   // 3. Nothing can be stacked.

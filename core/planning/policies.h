@@ -20,7 +20,8 @@ class RandomPolicy final : public Policy {
  public:
   explicit RandomPolicy(const PlanningModel& model) : model_(model) {}
   std::string_view name() const override { return "random"; }
-  std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const override;
+  std::optional<Decision> propose(const TableState& observed, Rng& rng,
+                                  const Exclusions& excluded) const override;
 
  private:
   const PlanningModel& model_;
@@ -30,7 +31,8 @@ class PullPolicy final : public Policy {
  public:
   explicit PullPolicy(const PlanningModel& model) : model_(model) {}
   std::string_view name() const override { return "pull"; }
-  std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const override;
+  std::optional<Decision> propose(const TableState& observed, Rng& rng,
+                                  const Exclusions& excluded) const override;
 
  private:
   const PlanningModel& model_;
@@ -40,7 +42,8 @@ class StackPolicy final : public Policy {
  public:
   explicit StackPolicy(const PlanningModel& model) : model_(model) {}
   std::string_view name() const override { return "stack"; }
-  std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const override;
+  std::optional<Decision> propose(const TableState& observed, Rng& rng,
+                                  const Exclusions& excluded) const override;
 
  private:
   const PlanningModel& model_;
@@ -48,7 +51,9 @@ class StackPolicy final : public Policy {
 
 // The fallback of every policy: a single-object grasp of a random stack, taking as much of it
 // as the jaws can clamp; of the stacks whose grasp is not excluded (nullopt when none is).
-std::optional<Decision> singleGraspOfRandomStack(const TableState& observed, Rng& rng, const PlanningModel& model,
-                                                 std::string_view policy, const Exclusions& excluded = {});
+std::optional<Decision> singleGraspOfRandomStack(const TableState& observed, Rng& rng,
+                                                 const PlanningModel& model,
+                                                 std::string_view policy,
+                                                 const Exclusions& excluded = {});
 
 }  // namespace busboy

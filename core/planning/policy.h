@@ -53,7 +53,8 @@ class Policy {
   // `observed` must not be empty (std::invalid_argument otherwise). Each decision makes
   // progress: the paper's policies always end in a grasp; consolidate may also stack one stack
   // onto another (fewer stacks on the table) to grasp the result later.
-  virtual std::optional<Decision> propose(const TableState& observed, Rng& rng, const Exclusions& excluded) const = 0;
+  virtual std::optional<Decision> propose(const TableState& observed, Rng& rng,
+                                          const Exclusions& excluded) const = 0;
   // The whole remaining plan from `observed`, for a policy that has one (consolidate).
   virtual std::optional<Plan> plan(const TableState& /*observed*/) const { return std::nullopt; }
 

@@ -60,38 +60,43 @@ double travelUntilGap(const Stack& a, const Stack& b, Vec2 path, double stop_gap
 
 }  // namespace
 
-Result<void> checkGraspUnit(const TableState& state, ItemLocation unit, const PlanningModel& model) {
+Result<void> checkGraspUnit(const TableState& state, ItemLocation unit,
+                            const PlanningModel& model) {
   const Stack& s = state.stack(unit.stack);
   const double spread = lipSpread(s, unit.level, model.cell.tableware);
   if (spread > model.rules.jaw_height + 1e-12) {
-    return Result<void>::refused("\"" + state.item(unit).id + "\" and what is above it have a lip spread of " +
-                       formatMetres(spread) + ", beyond the jaw height " + formatMetres(model.rules.jaw_height));
+    return Result<void>::refused(
+        "\"" + state.item(unit).id + "\" and what is above it have a lip spread of " +
+        formatMetres(spread) + ", beyond the jaw height " + formatMetres(model.rules.jaw_height));
   }
   return Result<void>::success();
 }
 
 Result<void> checkMultiGrasp(const TableState& state, ItemLocation a, ItemLocation b,
-                        const PlanningModel& model) {
+                             const PlanningModel& model) {
   const std::string ida = state.item(a).id;
   const std::string idb = state.item(b).id;
-  if (a.stack == b.stack) return Result<void>::refused("\"" + ida + "\" and \"" + idb + "\" are in one stack");
+  if (a.stack == b.stack)
+    return Result<void>::refused("\"" + ida + "\" and \"" + idb + "\" are in one stack");
   if (Result<void> v = checkGraspUnit(state, a, model); !v) return v;
   if (Result<void> v = checkGraspUnit(state, b, model); !v) return v;
   const double dz = std::abs(unitGraspHeight(state, a, model) - unitGraspHeight(state, b, model));
   if (dz > model.rules.multi_grasp_height_threshold + 1e-12) {
-    return Result<void>::refused("grasp heights of \"" + ida + "\" and \"" + idb + "\" differ by " + formatMetres(dz) +
-                       ", more than " + formatMetres(model.rules.multi_grasp_height_threshold));
+    return Result<void>::refused("grasp heights of \"" + ida + "\" and \"" + idb + "\" differ by " +
+                                 formatMetres(dz) + ", more than " +
+                                 formatMetres(model.rules.multi_grasp_height_threshold));
   }
   const double lateral = multiGraspGeometry(state, a, b, model).lateral_distance;
   if (!(lateral < model.rules.grasp_opening)) {
-    return Result<void>::refused("grasp points of \"" + ida + "\" and \"" + idb + "\" are " + formatMetres(lateral) +
-                       " apart, not below the opening " + formatMetres(model.rules.grasp_opening));
+    return Result<void>::refused("grasp points of \"" + ida + "\" and \"" + idb + "\" are " +
+                                 formatMetres(lateral) + " apart, not below the opening " +
+                                 formatMetres(model.rules.grasp_opening));
   }
   return Result<void>::success();
 }
 
 Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::size_t toward_stack,
-                       const PlanningModel& model) {
+                      const PlanningModel& model) {
   using Planned = Result<Pull>;
   const TablewareDimensions& dims = model.cell.tableware;
   const RuleParameters& rules = model.rules;
@@ -108,7 +113,7 @@ Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::siz
   const double dz = std::abs(unitGraspHeight(state, ua, model) - unitGraspHeight(state, ub, model));
   if (dz > rules.multi_grasp_height_threshold + 1e-12) {
     return Planned::refused("no multi-object grasp can follow: grasp heights of \"" + ida +
-                           "\" and \"" + idb + "\" differ by " + formatMetres(dz));
+                            "\" and \"" + idb + "\" differ by " + formatMetres(dz));
   }
   const bool dishes = isDish(a.bottom().kind) && isDish(b.bottom().kind);
   const bool utensils = !isDish(a.bottom().kind) && !isDish(b.bottom().kind);
@@ -153,14 +158,14 @@ Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::siz
   const double free = clearance(state, corridor, {moved_stack, toward_stack}, dims, &blocker);
   if (!(free > rules.corridor_clearance)) {
     return Planned::refused("\"" + blocker + "\" lies in the corridor from \"" + ida + "\" to \"" +
-                           idb + "\" (" + formatMetres(std::max(free, 0.0)) + " from it)");
+                            idb + "\" (" + formatMetres(std::max(free, 0.0)) + " from it)");
   }
   TableState after = state;
   after.moveStack(moved_stack, displacement);
   const double lateral = multiGraspGeometry(after, ua, ub, model).lateral_distance;
   if (!(lateral < rules.grasp_opening)) {
     return Planned::refused("after the pull \"" + ida + "\" and \"" + idb + "\" would still be " +
-                           formatMetres(lateral) + " apart");
+                            formatMetres(lateral) + " apart");
   }
   Pull pull;
   pull.moved = ida;
@@ -188,27 +193,29 @@ Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::siz
 }
 
 Result<StackMove> planStack(const TableState& state, ItemLocation moved, std::size_t onto_stack,
-                             double rim_angle, const PlanningModel& model) {
+                            double rim_angle, const PlanningModel& model) {
   using Planned = Result<StackMove>;
   const TablewareDimensions& dims = model.cell.tableware;
-  if (moved.stack == onto_stack) return Planned::refused("an item cannot be stacked onto its own stack");
+  if (moved.stack == onto_stack)
+    return Planned::refused("an item cannot be stacked onto its own stack");
   if (Result<void> v = checkGraspUnit(state, moved, model); !v) return Planned::refused(v.reason);
   const Item& lowest = state.item(moved);
   const Item& target = state.stack(onto_stack).top();
   const double ra = stackingRadius(lowest, dims);
   const double rb = stackingRadius(target, dims);
   if (ra > rb) {
-    return Planned::refused("a " + std::string(toString(lowest.kind)) + " (radius " + formatMetres(ra) +
-                           ") cannot go onto a " + std::string(toString(target.kind)) +
-                           " (radius " + formatMetres(rb) + ")");
+    return Planned::refused("a " + std::string(toString(lowest.kind)) + " (radius " +
+                            formatMetres(ra) + ") cannot go onto a " +
+                            std::string(toString(target.kind)) + " (radius " + formatMetres(rb) +
+                            ")");
   }
   const Stack merged = stackedResult(state, moved, onto_stack);
   const std::size_t moved_level = state.stack(onto_stack).size();
   const double spread = lipSpread(merged, 0, dims);
   if (spread > model.rules.jaw_height + 1e-12) {
     return Planned::refused("stacking \"" + lowest.id + "\" onto \"" + target.id +
-                           "\" gives a lip spread of " + formatMetres(spread) + ", beyond the jaw height " +
-                           formatMetres(model.rules.jaw_height));
+                            "\" gives a lip spread of " + formatMetres(spread) +
+                            ", beyond the jaw height " + formatMetres(model.rules.jaw_height));
   }
   std::vector<Footprint> prints;
   for (std::size_t level = moved_level; level < merged.items.size(); ++level) {
@@ -227,7 +234,7 @@ Result<StackMove> planStack(const TableState& state, ItemLocation moved, std::si
   const double free = clearance(without, prints, {onto_after->stack}, dims, &blocker);
   if (free < -1e-9) {
     return Planned::refused("\"" + lowest.id + "\" on \"" + target.id + "\" would overlap \"" +
-                           blocker + "\"");
+                            blocker + "\"");
   }
   StackMove move;
   move.moved = lowest.id;

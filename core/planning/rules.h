@@ -24,13 +24,13 @@ namespace busboy {
 
 Result<void> checkGraspUnit(const TableState& state, ItemLocation unit, const PlanningModel& model);
 Result<void> checkMultiGrasp(const TableState& state, ItemLocation a, ItemLocation b,
-                        const PlanningModel& model);
+                             const PlanningModel& model);
 // Drag the whole stack `moved_stack` until it rests pull_end_gap from `toward_stack`.
 Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::size_t toward_stack,
-                       const PlanningModel& model);
+                      const PlanningModel& model);
 // Lift `moved` (and what is above it), grasped at rim_angle, onto the top of `onto_stack`.
 Result<StackMove> planStack(const TableState& state, ItemLocation moved, std::size_t onto_stack,
-                             double rim_angle, const PlanningModel& model);
+                            double rim_angle, const PlanningModel& model);
 
 // Whether a whole action, compound ones included, obeys the rules in `state`: the same
 // primitive the planner would produce (poses within 1e-6 m and rad), and for pull-grasp and

@@ -35,7 +35,7 @@ double rimAngleOf(const TableState& state, ItemLocation unit, const Vec3& point)
 Result<void> graspAllowed(const Grasp& grasp, const TableState& state, const PlanningModel& model) {
   if (grasp.targets.empty() || grasp.targets.size() > 2) {
     return Result<void>::refused("a grasp takes one or two targets, not " +
-                       std::to_string(grasp.targets.size()));
+                                 std::to_string(grasp.targets.size()));
   }
   std::vector<ItemLocation> units;
   for (const std::string& id : grasp.targets) {
@@ -48,14 +48,15 @@ Result<void> graspAllowed(const Grasp& grasp, const TableState& state, const Pla
     const GraspPose expected =
         singleGraspPose(state, units[0], rimAngleOf(state, units[0], grasp.pose.point), model);
     if (!nearlyEqual(expected, grasp.pose)) {
-      return Result<void>::refused("grasp of \"" + grasp.targets[0] + "\" is not at a grasp candidate");
+      return Result<void>::refused("grasp of \"" + grasp.targets[0] +
+                                   "\" is not at a grasp candidate");
     }
     return Result<void>::success();
   }
   if (Result<void> v = checkMultiGrasp(state, units[0], units[1], model); !v) return v;
   if (!nearlyEqual(multiGraspPose(state, units[0], units[1], model), grasp.pose)) {
-    return Result<void>::refused("multi-grasp of \"" + grasp.targets[0] + "\" and \"" + grasp.targets[1] +
-                       "\" is not centred between their grasp points");
+    return Result<void>::refused("multi-grasp of \"" + grasp.targets[0] + "\" and \"" +
+                                 grasp.targets[1] + "\" is not centred between their grasp points");
   }
   return Result<void>::success();
 }
@@ -63,31 +64,40 @@ Result<void> graspAllowed(const Grasp& grasp, const TableState& state, const Pla
 Result<void> pullAllowed(const Pull& pull, const TableState& state, const PlanningModel& model) {
   const auto a = state.locate(pull.moved);
   const auto b = state.locate(pull.toward);
-  if (!a || !b) return Result<void>::refused("pull: \"" + (a ? pull.toward : pull.moved) + "\" is not on the table");
-  if (a->level != 0 || b->level != 0) return Result<void>::refused("pull: both items must stand on the table");
+  if (!a || !b)
+    return Result<void>::refused("pull: \"" + (a ? pull.toward : pull.moved) +
+                                 "\" is not on the table");
+  if (a->level != 0 || b->level != 0)
+    return Result<void>::refused("pull: both items must stand on the table");
   const Result<Pull> planned = planPull(state, a->stack, b->stack, model);
   if (!planned) return Result<void>::refused(planned.reason);
   const Pull& p = *planned.value;
   if (!nearlyEqual(Vec3{p.displacement.x, p.displacement.y, 0.0},
                    Vec3{pull.displacement.x, pull.displacement.y, 0.0}) ||
       !nearlyEqual(p.start, pull.start) || !nearlyEqual(p.end, pull.end)) {
-    return Result<void>::refused("pull of \"" + pull.moved + "\" does not end where the rule allows");
+    return Result<void>::refused("pull of \"" + pull.moved +
+                                 "\" does not end where the rule allows");
   }
   return Result<void>::success();
 }
 
-Result<void> stackAllowed(const StackMove& move, const TableState& state, const PlanningModel& model) {
+Result<void> stackAllowed(const StackMove& move, const TableState& state,
+                          const PlanningModel& model) {
   const auto a = state.locate(move.moved);
   const auto b = state.locate(move.onto);
-  if (!a || !b) return Result<void>::refused("stack: \"" + (a ? move.onto : move.moved) + "\" is not on the table");
+  if (!a || !b)
+    return Result<void>::refused("stack: \"" + (a ? move.onto : move.moved) +
+                                 "\" is not on the table");
   if (b->level + 1 != state.stack(b->stack).size()) {
     return Result<void>::refused("stack: \"" + move.onto + "\" is not the top of its stack");
   }
   const Result<StackMove> planned =
       planStack(state, *a, b->stack, rimAngleOf(state, *a, move.pick.point), model);
   if (!planned) return Result<void>::refused(planned.reason);
-  if (!nearlyEqual(planned.value->pick, move.pick) || !nearlyEqual(planned.value->place, move.place)) {
-    return Result<void>::refused("stack of \"" + move.moved + "\" is not picked or placed where planned");
+  if (!nearlyEqual(planned.value->pick, move.pick) ||
+      !nearlyEqual(planned.value->place, move.place)) {
+    return Result<void>::refused("stack of \"" + move.moved +
+                                 "\" is not picked or placed where planned");
   }
   return Result<void>::success();
 }
@@ -105,7 +115,9 @@ Result<void> isAllowed(const Action& action, const TableState& state, const Plan
     const auto& t = pg->grasp.targets;
     const bool same = t.size() == 2 && ((t[0] == pg->pull.moved && t[1] == pg->pull.toward) ||
                                         (t[1] == pg->pull.moved && t[0] == pg->pull.toward));
-    if (!same) return Result<void>::refused("pull-grasp: the grasp must take the two stacks pulled together");
+    if (!same)
+      return Result<void>::refused(
+          "pull-grasp: the grasp must take the two stacks pulled together");
     return Result<void>::success();
   }
   const auto& sg = std::get<StackGrasp>(action);
@@ -116,9 +128,11 @@ Result<void> isAllowed(const Action& action, const TableState& state, const Plan
   bool takes_it = false;
   for (const std::string& id : sg.grasp.targets) {
     const auto loc = after.locate(id);
-    takes_it = takes_it || (loc && moved && loc->stack == moved->stack && loc->level <= moved->level);
+    takes_it =
+        takes_it || (loc && moved && loc->stack == moved->stack && loc->level <= moved->level);
   }
-  if (!takes_it) return Result<void>::refused("stack-grasp: the grasp must take the stack just built");
+  if (!takes_it)
+    return Result<void>::refused("stack-grasp: the grasp must take the stack just built");
   return Result<void>::success();
 }
 

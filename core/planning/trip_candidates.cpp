@@ -38,8 +38,14 @@ class CandidateBuilder {
   ~CandidateBuilder() = default;
   CandidateBuilder(const TableState& state, const PlanningModel& model, const ActionCost& cost,
                    const CandidateOptions& options)
-      : state_(state), model_(model), cost_(cost), options_(options),
-        n_(state.stacks().size()), best_angle_(n_, 0.0), single_seconds_(n_, 0.0), whole_(n_, false),
+      : state_(state),
+        model_(model),
+        cost_(cost),
+        options_(options),
+        n_(state.stacks().size()),
+        best_angle_(n_, 0.0),
+        single_seconds_(n_, 0.0),
+        whole_(n_, false),
         ranked_(n_) {}
 
   std::vector<TripCandidate> build() {
@@ -81,12 +87,17 @@ class CandidateBuilder {
     const auto e = estimate(final, after);
     if (!e) return std::nullopt;
     const int items = static_cast<int>(whatTheGraspTakes(after, final).lifted.size());
-    return TripCandidate{{Action{build}, std::move(final)}, {built, *e}, built.expected_seconds + e->expected_seconds,
-                         takes, blocked_by, items};
+    return TripCandidate{{Action{build}, std::move(final)},
+                         {built, *e},
+                         built.expected_seconds + e->expected_seconds,
+                         takes,
+                         blocked_by,
+                         items};
   }
 
   // The cheapest of several ways (rim angles) of one trip, as one candidate.
-  std::optional<TripCandidate> cheapest(std::vector<Action> ways, StackSet takes, StackSet blocked_by) const {
+  std::optional<TripCandidate> cheapest(std::vector<Action> ways, StackSet takes,
+                                        StackSet blocked_by) const {
     std::optional<TripCandidate> best;
     for (Action& a : ways) {
       auto c = evaluate(std::move(a), takes, blocked_by);
@@ -107,12 +118,15 @@ class CandidateBuilder {
     const bool dish = isDish(state_.item(u).kind);
     const int angles = dish ? std::max(1, options_.rim_angles) : 1;
     std::vector<Action> ways;
-    for (int a = 0; a < angles; ++a) ways.push_back(makeSingleGrasp(state_, u, rimAngle(a, angles), model_));
+    for (int a = 0; a < angles; ++a)
+      ways.push_back(makeSingleGrasp(state_, u, rimAngle(a, angles), model_));
     std::optional<TripCandidate> best = cheapest(std::move(ways), stackBit(k), 0);
     if (!best) {
-      throw std::runtime_error("the cell cannot grasp \"" + state_.item(u).id + "\" at any rim point");
+      throw std::runtime_error("the cell cannot grasp \"" + state_.item(u).id +
+                               "\" at any rim point");
     }
-    const Vec2 at = planar(std::get<Grasp>(best->actions.front()).pose.point) - state_.item(u).centre();
+    const Vec2 at =
+        planar(std::get<Grasp>(best->actions.front()).pose.point) - state_.item(u).centre();
     best_angle_[k] = dish ? std::atan2(at.y, at.x) : 0.0;
     single_seconds_[k] = best->expected_seconds;
     // A stack that is not whole-graspable leaves its lower part behind: still a trip.
@@ -130,7 +144,8 @@ class CandidateBuilder {
       }
       const Vec2 c = state_.stack(i).bottom().centre();
       std::stable_sort(others.begin(), others.end(), [&](std::size_t a, std::size_t b) {
-        return distance(c, state_.stack(a).bottom().centre()) < distance(c, state_.stack(b).bottom().centre());
+        return distance(c, state_.stack(a).bottom().centre()) <
+               distance(c, state_.stack(b).bottom().centre());
       });
       for (std::size_t r = 0; r < std::min(keep, others.size()); ++r) near[i][others[r]] = true;
       ranked_[i] = std::move(others);
@@ -161,7 +176,8 @@ class CandidateBuilder {
 
   void addMulti(std::size_t i, std::size_t j) {
     if (!checkMultiGrasp(state_, unit(i), unit(j), model_)) return;
-    add(evaluate(Action{makeMultiGrasp(state_, unit(i), unit(j), model_)}, stackBit(i) | stackBit(j), 0));
+    add(evaluate(Action{makeMultiGrasp(state_, unit(i), unit(j), model_)},
+                 stackBit(i) | stackBit(j), 0));
   }
 
   void addPullGrasp(std::size_t i, std::size_t j) {
@@ -177,7 +193,8 @@ class CandidateBuilder {
     const TableState after = applyNominal(state_, Action{*pull.value});
     Grasp grasp = makeMultiGrasp(after, requireLocation(after, pull.value->moved),
                                  requireLocation(after, pull.value->toward), model_);
-    add(evaluate(Action{PullGrasp{std::move(*pull.value), std::move(grasp)}}, stackBit(i) | stackBit(j), blocked));
+    add(evaluate(Action{PullGrasp{std::move(*pull.value), std::move(grasp)}},
+                 stackBit(i) | stackBit(j), blocked));
   }
 
   // i onto j, then a grasp of the result alone, and with each neighbour of j it can take along.
@@ -185,7 +202,9 @@ class CandidateBuilder {
   // (the wrist turns less between place and grasp) saved 0.1% of the time on Tier 1 for twice
   // the planning time.
   void addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j) {
-    const auto plan = [&](const TableState& s) { return planStack(s, {0, 0}, 1, best_angle_[i], model_); };
+    const auto plan = [&](const TableState& s) {
+      return planStack(s, {0, 0}, 1, best_angle_[i], model_);
+    };
     Result<StackMove> move = planStack(state_, unit(i), j, best_angle_[i], model_);
     StackSet blocked = 0;
     if (!move) {
@@ -197,8 +216,9 @@ class CandidateBuilder {
     const StackSet takes = stackBit(i) | stackBit(j);
     const TableState after = applyNominal(state_, Action{*move.value});
     const ItemLocation result{requireLocation(after, move.value->moved).stack, 0};
-    add(evaluate(Action{StackGrasp{*move.value, makeSingleGrasp(after, result, best_angle_[j], model_)}},
-                 takes, blocked));
+    add(evaluate(
+        Action{StackGrasp{*move.value, makeSingleGrasp(after, result, best_angle_[j], model_)}},
+        takes, blocked));
     for (std::size_t k = 0; k < n_; ++k) {
       if (k == i || k == j || !near_j[k] || !whole_[k]) continue;
       const ItemLocation other = requireLocation(after, state_.stack(k).bottom().id);
@@ -216,10 +236,14 @@ class CandidateBuilder {
   void addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build, StackSet blocked,
                       const std::vector<bool>& near_j) {
     const auto built = estimate(Action{build}, state_);
-    if (!built || (options_.build_only_when_cheaper && !(built->expected_seconds < single_seconds_[i]))) return;
+    if (!built ||
+        (options_.build_only_when_cheaper && !(built->expected_seconds < single_seconds_[i])))
+      return;
     const TableState after = applyNominal(state_, Action{build});
     const ItemLocation unit_after{requireLocation(after, build.moved).stack, 0};
-    const auto locate = [&](std::size_t k) { return requireLocation(after, state_.stack(k).bottom().id); };
+    const auto locate = [&](std::size_t k) {
+      return requireLocation(after, state_.stack(k).bottom().id);
+    };
     const StackSet takes = stackBit(i) | stackBit(j);
     int partners = 0;
     for (const std::size_t k : ranked_[j]) {
@@ -227,19 +251,22 @@ class CandidateBuilder {
       if (k == i || !whole_[k]) continue;
       ++partners;
       const ItemLocation third = locate(k);
-      if (Result<StackMove> onto = planStack(after, third, unit_after.stack, best_angle_[k], model_)) {
+      if (Result<StackMove> onto =
+              planStack(after, third, unit_after.stack, best_angle_[k], model_)) {
         const TableState after_onto = applyNominal(after, Action{*onto.value});
         const ItemLocation result{requireLocation(after_onto, onto.value->moved).stack, 0};
-        add(evaluateBuilt(build, *built, after,
-                          StackGrasp{*onto.value, makeSingleGrasp(after_onto, result, best_angle_[j], model_)},
-                          takes | stackBit(k), blocked));
+        add(evaluateBuilt(
+            build, *built, after,
+            StackGrasp{*onto.value, makeSingleGrasp(after_onto, result, best_angle_[j], model_)},
+            takes | stackBit(k), blocked));
         for (std::size_t l = 0; l < n_; ++l) {
           if (l == i || l == j || l == k || !near_j[l] || !whole_[l]) continue;
           const ItemLocation fourth = requireLocation(after_onto, state_.stack(l).bottom().id);
           if (!checkMultiGrasp(after_onto, result, fourth, model_)) continue;
-          add(evaluateBuilt(build, *built, after,
-                            StackGrasp{*onto.value, makeMultiGrasp(after_onto, result, fourth, model_)},
-                            takes | stackBit(k) | stackBit(l), blocked));
+          add(evaluateBuilt(
+              build, *built, after,
+              StackGrasp{*onto.value, makeMultiGrasp(after_onto, result, fourth, model_)},
+              takes | stackBit(k) | stackBit(l), blocked));
         }
       }
       for (const auto& [from, to] : {std::pair{unit_after, third}, std::pair{third, unit_after}}) {

@@ -40,9 +40,9 @@ struct TripCandidate {
   std::vector<Action> actions;
   std::vector<ActionEstimate> estimates;
   double expected_seconds = 0.0;  // the sum of the estimates' expected seconds
-  StackSet takes = 0;       // the stacks the trip lifts into the bin
-  StackSet blocked_by = 0;  // stacks whose presence makes the rules refuse it
-  int items = 0;            // items it lifts
+  StackSet takes = 0;             // the stacks the trip lifts into the bin
+  StackSet blocked_by = 0;        // stacks whose presence makes the rules refuse it
+  int items = 0;                  // items it lifts
 };
 
 struct CandidateOptions {

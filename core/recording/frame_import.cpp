@@ -65,13 +65,15 @@ CameraIntrinsics readRealsenseIntrinsics(const fs::path& file) {
   k.fx = number(j, file, "fx");
   k.fy = number(j, file, "fy");
   if (k.width < 16 || k.height < 16 || !(k.fx > 0.0) || !(k.fy > 0.0)) {
-    throw RecordingError(file.string() + ": width, height, fx and fy must be positive (got " + std::to_string(k.width) +
-                         "x" + std::to_string(k.height) + ", fx " + std::to_string(k.fx) + ")");
+    throw RecordingError(file.string() + ": width, height, fx and fy must be positive (got " +
+                         std::to_string(k.width) + "x" + std::to_string(k.height) + ", fx " +
+                         std::to_string(k.fx) + ")");
   }
   return k;
 }
 
-FrameImportResult importFrames(const fs::path& source, const fs::path& out, const FrameImportOptions& options) {
+FrameImportResult importFrames(const fs::path& source, const fs::path& out,
+                               const FrameImportOptions& options) {
   if (!fs::is_directory(source)) throw RecordingError(source.string() + ": not a folder");
   if (!(options.depth_scale > 0.0)) throw RecordingError("the depth scale must be positive");
   if (!(options.fps > 0.0)) throw RecordingError("the frame rate must be positive");
@@ -80,13 +82,15 @@ FrameImportResult importFrames(const fs::path& source, const fs::path& out, cons
   const std::vector<Named> depth = streamFiles(source, "Depth");
   if (colour.empty() || depth.empty()) {
     throw RecordingError(source.string() + ": no pairs of *_Color*.png and *_Depth*.png files (" +
-                         std::to_string(colour.size()) + " colour, " + std::to_string(depth.size()) + " depth)");
+                         std::to_string(colour.size()) + " colour, " +
+                         std::to_string(depth.size()) + " depth)");
   }
   FrameImportResult result;
   const std::size_t pairs = std::min(colour.size(), depth.size());
   if (colour.size() != depth.size()) {
-    result.warnings.push_back(std::to_string(colour.size()) + " colour and " + std::to_string(depth.size()) +
-                              " depth files: the last " + std::to_string(std::max(colour.size(), depth.size()) - pairs) +
+    result.warnings.push_back(std::to_string(colour.size()) + " colour and " +
+                              std::to_string(depth.size()) + " depth files: the last " +
+                              std::to_string(std::max(colour.size(), depth.size()) - pairs) +
                               " have no partner and are left out");
   }
   RecordingWriter writer(out);
@@ -98,18 +102,21 @@ FrameImportResult importFrames(const fs::path& source, const fs::path& out, cons
     const cv::Mat d = cv::imread(depth[i].file.string(), cv::IMREAD_UNCHANGED);
     if (d.empty()) throw RecordingError(depth[i].file.string() + ": not an image");
     if (d.type() != CV_16UC1) {
-      throw RecordingError(depth[i].file.string() + ": depth must be a 16-bit single-channel PNG (a colourised " +
+      throw RecordingError(depth[i].file.string() +
+                           ": depth must be a 16-bit single-channel PNG (a colourised " +
                            "depth image has lost its values)");
     }
     if (d.cols != bgr.cols || d.rows != bgr.rows) {
-      throw RecordingError(depth[i].file.string() + ": depth " + std::to_string(d.cols) + "x" + std::to_string(d.rows) +
-                           " is not aligned to the colour's " + std::to_string(bgr.cols) + "x" +
-                           std::to_string(bgr.rows) + ": export it with depth aligned to colour");
+      throw RecordingError(depth[i].file.string() + ": depth " + std::to_string(d.cols) + "x" +
+                           std::to_string(d.rows) + " is not aligned to the colour's " +
+                           std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
+                           ": export it with depth aligned to colour");
     }
     if (bgr.cols != k.width || bgr.rows != k.height) {
-      throw RecordingError(options.intrinsics.string() + ": intrinsics of " + std::to_string(k.width) + "x" +
-                           std::to_string(k.height) + ", but " + colour[i].file.filename().string() + " is " +
-                           std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows));
+      throw RecordingError(options.intrinsics.string() + ": intrinsics of " +
+                           std::to_string(k.width) + "x" + std::to_string(k.height) + ", but " +
+                           colour[i].file.filename().string() + " is " + std::to_string(bgr.cols) +
+                           "x" + std::to_string(bgr.rows));
     }
     RgbdFrame f;
     f.intrinsics = k;
@@ -123,11 +130,12 @@ FrameImportResult importFrames(const fs::path& source, const fs::path& out, cons
       const std::uint16_t* row = d.ptr<std::uint16_t>(r);
       for (int c = 0; c < d.cols; ++c) {
         const double mm = std::round(row[c] * to_mm);
-        f.depth_mm[static_cast<std::size_t>(r) * static_cast<std::size_t>(d.cols) + static_cast<std::size_t>(c)] =
-            static_cast<std::uint16_t>(std::min(mm, 65535.0));
+        f.depth_mm[static_cast<std::size_t>(r) * static_cast<std::size_t>(d.cols) +
+                   static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(std::min(mm, 65535.0));
       }
     }
-    const double t_ms = colour[i].ms ? *colour[i].ms - first_ms : 1000.0 * static_cast<double>(i) / options.fps;
+    const double t_ms =
+        colour[i].ms ? *colour[i].ms - first_ms : 1000.0 * static_cast<double>(i) / options.fps;
     f.captured_at = epoch + std::chrono::microseconds(static_cast<std::int64_t>(t_ms * 1000.0) + 1);
     writer.add(f);
     ++result.frames;

@@ -38,7 +38,7 @@ CameraIntrinsics readRealsenseIntrinsics(const std::filesystem::path& file);
 // Reads `source` and writes the recording `out` (a new or empty folder). Throws RecordingError
 // (or FrameError) naming the file and what is wrong: no pairs, an image that does not read, a
 // depth image not 16-bit or not the colour's size, intrinsics not of the images' size.
-FrameImportResult importFrames(const std::filesystem::path& source, const std::filesystem::path& out,
-                               const FrameImportOptions& options);
+FrameImportResult importFrames(const std::filesystem::path& source,
+                               const std::filesystem::path& out, const FrameImportOptions& options);
 
 }  // namespace busboy

@@ -4,8 +4,10 @@
 
 namespace busboy {
 
-RecordedCamera::RecordedCamera(const std::filesystem::path& dir, bool loop) : index_(readRecording(dir)), loop_(loop) {
-  if (index_.frames.empty()) throw RecordingError(dir.string() + ": the recording has no frames to play");
+RecordedCamera::RecordedCamera(const std::filesystem::path& dir, bool loop)
+    : index_(readRecording(dir)), loop_(loop) {
+  if (index_.frames.empty())
+    throw RecordingError(dir.string() + ": the recording has no frames to play");
   intrinsics_ = readFrame(index_.folderOf(0)).intrinsics;
 }
 
@@ -15,8 +17,9 @@ DeviceResult RecordedCamera::capture(RgbdFrame& frame, std::chrono::milliseconds
     const std::lock_guard lock(mutex_);
     if (next_ >= index_.frames.size()) {
       if (!loop_) {
-        return DeviceResult::failed(DeviceStatus::Timeout, "the recording has no more frames (" +
-                                                               std::to_string(index_.frames.size()) + " played)");
+        return DeviceResult::failed(DeviceStatus::Timeout,
+                                    "the recording has no more frames (" +
+                                        std::to_string(index_.frames.size()) + " played)");
       }
       next_ = 0;
     }
@@ -27,7 +30,8 @@ DeviceResult RecordedCamera::capture(RgbdFrame& frame, std::chrono::milliseconds
   } catch (const std::exception& e) {
     const std::lock_guard lock(mutex_);
     status_ = DeviceStatus::Fault;
-    return DeviceResult::failed(DeviceStatus::Fault, "recorded frame " + std::to_string(i) + ": " + e.what());
+    return DeviceResult::failed(DeviceStatus::Fault,
+                                "recorded frame " + std::to_string(i) + ": " + e.what());
   }
   frame.captured_at = std::chrono::steady_clock::now();
   ++played_;
@@ -56,7 +60,8 @@ DeviceResult RecordingCamera::capture(RgbdFrame& frame, std::chrono::millisecond
   try {
     writer_.add(frame);
   } catch (const std::exception& e) {
-    return DeviceResult::failed(DeviceStatus::Fault, std::string("recording the frame: ") + e.what());
+    return DeviceResult::failed(DeviceStatus::Fault,
+                                std::string("recording the frame: ") + e.what());
   }
   return r;
 }

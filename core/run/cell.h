@@ -59,8 +59,9 @@ class Cell {
   virtual Perception perceive() = 0;
   // Carries out `decided`, planned in `observed`, under `control`; `on_step` after every motion
   // step, `on_hold` when the action starts and ends waiting out a pause.
-  virtual CellActionResult execute(const Action& decided, const TableState& observed, ExecutionControl& control,
-                                   const StepCallback& on_step, const HoldCallback& on_hold) = 0;
+  virtual CellActionResult execute(const Action& decided, const TableState& observed,
+                                   ExecutionControl& control, const StepCallback& on_step,
+                                   const HoldCallback& on_hold) = 0;
   // Items on the table as the cell knows them now.
   virtual int itemsOnTable() const = 0;
 };

@@ -16,9 +16,13 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 ClearingRun::ClearingRun(Cell& cell, const Policy& policy, RunSettings settings)
-    : cell_(cell), policy_(policy), settings_(settings), rng_(mixSeed(settings.seed, "policy")),
+    : cell_(cell),
+      policy_(policy),
+      settings_(settings),
+      rng_(mixSeed(settings.seed, "policy")),
       mode_(settings.mode) {
-  BUSBOY_CHECK(settings.actions_per_item > 0 && settings.min_actions > 0, "a run needs a positive action limit");
+  BUSBOY_CHECK(settings.actions_per_item > 0 && settings.min_actions > 0,
+               "a run needs a positive action limit");
 }
 
 void ClearingRun::addObserver(RunObserver& observer) {
@@ -115,21 +119,25 @@ std::optional<ClearingRun::Offer> ClearingRun::decide(const TableState& observed
     exclusions_ = Exclusions{};
     decision = policy_.propose(observed, rng_, exclusions_);
   }
-  BUSBOY_CHECK(decision.has_value(), "policy '" + std::string(policy_.name()) + "' has no action for a table with items");
+  BUSBOY_CHECK(decision.has_value(),
+               "policy '" + std::string(policy_.name()) + "' has no action for a table with items");
   if (settings_.rules) {
     const Result<void> allowed = isAllowed(decision->action, observed, *settings_.rules);
-    BUSBOY_CHECK(allowed.ok(), "policy '" + std::string(policy_.name()) + "' proposed a forbidden action: " +
-                                   describe(decision->action) + ": " + allowed.reason);
+    BUSBOY_CHECK(allowed.ok(), "policy '" + std::string(policy_.name()) +
+                                   "' proposed a forbidden action: " + describe(decision->action) +
+                                   ": " + allowed.reason);
   }
   Offer offer{std::move(*decision), std::nullopt};
   if (settings_.predictor) {
-    if (const Result<ActionEstimate> e = settings_.predictor->estimate(offer.decision.action, observed)) {
+    if (const Result<ActionEstimate> e =
+            settings_.predictor->estimate(offer.decision.action, observed)) {
       offer.predicted_s = e->seconds;
     }
   }
   if (settings_.publish) {
     if (!offer.decision.plan) {
-      if (std::optional<Plan> plan = policy_.plan(observed)) offer.decision.plan = std::make_shared<const Plan>(std::move(*plan));
+      if (std::optional<Plan> plan = policy_.plan(observed))
+        offer.decision.plan = std::make_shared<const Plan>(std::move(*plan));
     }
     std::lock_guard lock(mutex_);
     snapshot_.offered = offer.decision;
@@ -164,9 +172,10 @@ RunMetrics ClearingRun::finish(RunState final_state, std::string why) {
   metrics_.finish(cell_.itemsOnTable());
   metrics_.elapsed_s = secondsSince(started_);
   if (metrics_.left_on_table > 0 && final_state == RunState::Done) {
-    log(LogLevel::Warning, "run " + std::to_string(settings_.seed) + " (" + metrics_.policy + "): " +
-                               std::to_string(metrics_.left_on_table) + " item(s) left after " +
-                               std::to_string(metrics_.actions) + " actions");
+    log(LogLevel::Warning, "run " + std::to_string(settings_.seed) + " (" + metrics_.policy +
+                               "): " + std::to_string(metrics_.left_on_table) +
+                               " item(s) left after " + std::to_string(metrics_.actions) +
+                               " actions");
   }
   {
     std::lock_guard lock(mutex_);
@@ -183,27 +192,33 @@ RunMetrics ClearingRun::run() {
   metrics_.policy = std::string(policy_.name());
   metrics_.seed = settings_.seed;
   metrics_.items = cell_.itemsOnTable();
-  const int max_actions = std::max(settings_.min_actions, settings_.actions_per_item * metrics_.items);
+  const int max_actions =
+      std::max(settings_.min_actions, settings_.actions_per_item * metrics_.items);
   if (abortRequested()) return finish(RunState::Aborted, "aborted before it started");
   transition(RunState::Perceiving, "started");
   for (;;) {
     // Perceiving
     Perception seen = cell_.perceive();
     if (!seen.sighting) {
-      const std::string where = " (perceiving before action " + std::to_string(metrics_.actions + 1) + ")";
-      if (!faulted(seen.fault->describe() + where)) return finish(RunState::Aborted, "ended on a fault");
+      const std::string where =
+          " (perceiving before action " + std::to_string(metrics_.actions + 1) + ")";
+      if (!faulted(seen.fault->describe() + where))
+        return finish(RunState::Aborted, "ended on a fault");
       continue;
     }
     for (RunObserver* o : observers_) o->perceived(*seen.sighting);
     // Batch runs keep no snapshot: the state moves out of the sighting instead of being copied.
-    const TableState observed = settings_.publish ? seen.sighting->table : std::move(seen.sighting->table);
+    const TableState observed =
+        settings_.publish ? seen.sighting->table : std::move(seen.sighting->table);
     if (settings_.publish) {
       std::lock_guard lock(mutex_);
       snapshot_.sighting = std::make_shared<const Sighting>(std::move(*seen.sighting));
     }
     if (observed.empty()) return finish(RunState::Done, "the table is clear");
-    if (metrics_.actions >= max_actions) return finish(RunState::Done, "the action limit is reached");
-    if (!checkpoint(RunState::Deciding, "deciding")) return finish(RunState::Aborted, "aborted by the operator");
+    if (metrics_.actions >= max_actions)
+      return finish(RunState::Done, "the action limit is reached");
+    if (!checkpoint(RunState::Deciding, "deciding"))
+      return finish(RunState::Aborted, "aborted by the operator");
 
     // Deciding, and awaiting the operator where the mode asks for it
     std::optional<Offer> offer;
@@ -221,7 +236,9 @@ RunMetrics ClearingRun::run() {
       const std::optional<Go> go = awaitOperator();
       if (!go) return finish(RunState::Aborted, "aborted by the operator");
       if (*go != Go::Skip) {
-        how = *go == Go::Stepped ? DecidedBy::Stepped : mode() == RunMode::Auto ? DecidedBy::Auto : DecidedBy::Approved;
+        how = *go == Go::Stepped        ? DecidedBy::Stepped
+              : mode() == RunMode::Auto ? DecidedBy::Auto
+                                        : DecidedBy::Approved;
         break;
       }
       metrics_.skipped.push_back(SkippedAction{metrics_.actions, offer->decision});
@@ -234,7 +251,8 @@ RunMetrics ClearingRun::run() {
       log(LogLevel::Info, "skipped: " + describe(offer->decision.action));
       transition(RunState::Deciding, "skipped by the operator");
     }
-    if (!checkpoint(RunState::Executing, "executing")) return finish(RunState::Aborted, "aborted by the operator");
+    if (!checkpoint(RunState::Executing, "executing"))
+      return finish(RunState::Aborted, "aborted by the operator");
 
     // Executing
     const int index = metrics_.actions;
@@ -260,7 +278,8 @@ RunMetrics ClearingRun::run() {
         transition(RunState::Executing, "resumed");
       }
     };
-    CellActionResult done = cell_.execute(offer->decision.action, observed, control_, on_step, on_hold);
+    CellActionResult done =
+        cell_.execute(offer->decision.action, observed, control_, on_step, on_hold);
     metrics_.add(done.effects, done.seconds);
     // The record, built once: kept (states included) when recorded, else shown to observers only.
     std::optional<ActionRecord> record;
@@ -289,14 +308,17 @@ RunMetrics ClearingRun::run() {
     for (RunObserver* o : observers_) o->actionEnded(*record, metrics_);
     exclusions_ = Exclusions{};
     const ExecutionStatus status = done.execution.status;
-    if (status == ExecutionStatus::Cancelled) return finish(RunState::Aborted, "aborted during action " + std::to_string(index + 1));
+    if (status == ExecutionStatus::Cancelled)
+      return finish(RunState::Aborted, "aborted during action " + std::to_string(index + 1));
     if (status == ExecutionStatus::Aborted || status == ExecutionStatus::TimedOut) {
-      const std::string message = (done.execution.fault ? done.execution.fault->describe() : done.execution.message) +
-                                  " (action " + std::to_string(index + 1) + ", step '" + done.execution.step + "')";
+      const std::string message =
+          (done.execution.fault ? done.execution.fault->describe() : done.execution.message) +
+          " (action " + std::to_string(index + 1) + ", step '" + done.execution.step + "')";
       if (!faulted(message)) return finish(RunState::Aborted, "ended on a fault");
       continue;
     }
-    if (status == ExecutionStatus::Failed) log(LogLevel::Warning, "action " + std::to_string(index + 1) + ": " + done.execution.message);
+    if (status == ExecutionStatus::Failed)
+      log(LogLevel::Warning, "action " + std::to_string(index + 1) + ": " + done.execution.message);
     if (abortRequested()) return finish(RunState::Aborted, "aborted by the operator");
     transition(RunState::Perceiving, "perceiving");
   }

@@ -109,7 +109,8 @@ class ClearingRun {
   RunSnapshot snapshot() const;
   // Waits (at most `timeout`) until `done` holds of the snapshot; whether it does. `done` runs
   // under the run's lock: it must not call the run.
-  bool waitUntil(const std::function<bool(const RunSnapshot&)>& done, std::chrono::milliseconds timeout) const;
+  bool waitUntil(const std::function<bool(const RunSnapshot&)>& done,
+                 std::chrono::milliseconds timeout) const;
 
  private:
   enum class Go { None, Stepped, Approved, Skip };

@@ -10,7 +10,9 @@ Result<void> ClearingRun::refuse(const char* control, const std::string& why) co
 
 Result<void> ClearingRun::next() {
   std::lock_guard lock(mutex_);
-  if (Result<void> ok = controlAllowed(RunControl::Next, machine_.state(), mode_, pause_requested_); !ok) return ok;
+  if (Result<void> ok = controlAllowed(RunControl::Next, machine_.state(), mode_, pause_requested_);
+      !ok)
+    return ok;
   go_ = Go::Stepped;
   changed_.notify_all();
   return Result<void>::success();
@@ -18,7 +20,10 @@ Result<void> ClearingRun::next() {
 
 Result<void> ClearingRun::approve() {
   std::lock_guard lock(mutex_);
-  if (Result<void> ok = controlAllowed(RunControl::Approve, machine_.state(), mode_, pause_requested_); !ok) return ok;
+  if (Result<void> ok =
+          controlAllowed(RunControl::Approve, machine_.state(), mode_, pause_requested_);
+      !ok)
+    return ok;
   go_ = Go::Approved;
   changed_.notify_all();
   return Result<void>::success();
@@ -26,7 +31,9 @@ Result<void> ClearingRun::approve() {
 
 Result<void> ClearingRun::skip() {
   std::lock_guard lock(mutex_);
-  if (Result<void> ok = controlAllowed(RunControl::Skip, machine_.state(), mode_, pause_requested_); !ok) return ok;
+  if (Result<void> ok = controlAllowed(RunControl::Skip, machine_.state(), mode_, pause_requested_);
+      !ok)
+    return ok;
   go_ = Go::Skip;
   changed_.notify_all();
   return Result<void>::success();
@@ -34,17 +41,24 @@ Result<void> ClearingRun::skip() {
 
 Result<void> ClearingRun::pause() {
   std::lock_guard lock(mutex_);
-  if (Result<void> ok = controlAllowed(RunControl::Pause, machine_.state(), mode_, pause_requested_); !ok) return ok;
+  if (Result<void> ok =
+          controlAllowed(RunControl::Pause, machine_.state(), mode_, pause_requested_);
+      !ok)
+    return ok;
   pause_requested_ = true;
   resume_requested_ = false;
-  if (machine_.state() == RunState::Executing) control_.pause();  // the arm decelerates and holds now
+  if (machine_.state() == RunState::Executing)
+    control_.pause();  // the arm decelerates and holds now
   changed_.notify_all();
   return Result<void>::success();
 }
 
 Result<void> ClearingRun::resume() {
   std::lock_guard lock(mutex_);
-  if (Result<void> ok = controlAllowed(RunControl::Resume, machine_.state(), mode_, pause_requested_); !ok) return ok;
+  if (Result<void> ok =
+          controlAllowed(RunControl::Resume, machine_.state(), mode_, pause_requested_);
+      !ok)
+    return ok;
   pause_requested_ = false;
   resume_requested_ = true;
   control_.resume();
@@ -54,7 +68,10 @@ Result<void> ClearingRun::resume() {
 
 Result<void> ClearingRun::abort() {
   std::lock_guard lock(mutex_);
-  if (Result<void> ok = controlAllowed(RunControl::Abort, machine_.state(), mode_, pause_requested_); !ok) return ok;
+  if (Result<void> ok =
+          controlAllowed(RunControl::Abort, machine_.state(), mode_, pause_requested_);
+      !ok)
+    return ok;
   abort_requested_ = true;
   control_.abort();  // the command in progress is cancelled within one control period
   changed_.notify_all();
@@ -63,7 +80,10 @@ Result<void> ClearingRun::abort() {
 
 Result<void> ClearingRun::acknowledge() {
   std::lock_guard lock(mutex_);
-  if (Result<void> ok = controlAllowed(RunControl::Acknowledge, machine_.state(), mode_, pause_requested_); !ok) return ok;
+  if (Result<void> ok =
+          controlAllowed(RunControl::Acknowledge, machine_.state(), mode_, pause_requested_);
+      !ok)
+    return ok;
   ack_requested_ = true;
   changed_.notify_all();
   return Result<void>::success();
@@ -71,7 +91,8 @@ Result<void> ClearingRun::acknowledge() {
 
 Result<void> ClearingRun::setMode(RunMode mode) {
   std::lock_guard lock(mutex_);
-  if (isFinal(machine_.state())) return refuse("mode", "the run is " + std::string(toString(machine_.state())));
+  if (isFinal(machine_.state()))
+    return refuse("mode", "the run is " + std::string(toString(machine_.state())));
   mode_ = mode;
   changed_.notify_all();
   return Result<void>::success();
@@ -101,7 +122,8 @@ RunSnapshot ClearingRun::snapshotLocked() const {
   s.pause_pending = pause_requested_;
   // Live elapsed time: started_ is written before the first transition, which this lock orders.
   if (s.state != RunState::Idle && !isFinal(s.state)) {
-    s.metrics.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    s.metrics.elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   }
   return s;
 }
@@ -111,7 +133,8 @@ RunSnapshot ClearingRun::snapshot() const {
   return snapshotLocked();
 }
 
-bool ClearingRun::waitUntil(const std::function<bool(const RunSnapshot&)>& done, std::chrono::milliseconds timeout) const {
+bool ClearingRun::waitUntil(const std::function<bool(const RunSnapshot&)>& done,
+                            std::chrono::milliseconds timeout) const {
   std::unique_lock lock(mutex_);
   return changed_.wait_for(lock, timeout, [&] { return done(snapshotLocked()); });
 }

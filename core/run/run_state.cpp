@@ -66,7 +66,8 @@ Result<void> controlAllowed(RunControl control, RunState state, RunMode mode, bo
       return Result<void>::success();
     }
     case RunControl::Pause:
-      if (state != S::Perceiving && state != S::Deciding && state != S::AwaitingOperator && state != S::Executing) {
+      if (state != S::Perceiving && state != S::Deciding && state != S::AwaitingOperator &&
+          state != S::Executing) {
         return no(is);
       }
       if (pause_pending) return no("a pause is already on its way");
@@ -90,12 +91,14 @@ bool isLegalTransition(RunState from, RunState to) {
   if (to == S::Aborted) return true;  // the operator may end any run that is not over
   switch (from) {
     case S::Idle: return to == S::Perceiving;
-    case S::Perceiving: return to == S::Deciding || to == S::Done || to == S::Paused || to == S::Faulted;
+    case S::Perceiving:
+      return to == S::Deciding || to == S::Done || to == S::Paused || to == S::Faulted;
     case S::Deciding: return to == S::AwaitingOperator || to == S::Executing || to == S::Paused;
     case S::AwaitingOperator: return to == S::Executing || to == S::Deciding || to == S::Paused;
     case S::Executing: return to == S::Perceiving || to == S::Paused || to == S::Faulted;
     case S::Paused:
-      return to == S::Perceiving || to == S::Deciding || to == S::AwaitingOperator || to == S::Executing;
+      return to == S::Perceiving || to == S::Deciding || to == S::AwaitingOperator ||
+             to == S::Executing;
     case S::Faulted: return to == S::Paused;
     case S::Done:
     case S::Aborted: return false;
@@ -104,8 +107,9 @@ bool isLegalTransition(RunState from, RunState to) {
 }
 
 RunTransition RunStateMachine::to(RunState next, std::string why) {
-  BUSBOY_CHECK(isLegalTransition(state_, next), "illegal run transition from " + std::string(toString(state_)) +
-                                                    " to " + std::string(toString(next)) + " (" + why + ")");
+  BUSBOY_CHECK(isLegalTransition(state_, next), "illegal run transition from " +
+                                                    std::string(toString(state_)) + " to " +
+                                                    std::string(toString(next)) + " (" + why + ")");
   RunTransition t{state_, next, std::chrono::steady_clock::now(), std::move(why)};
   state_ = next;
   return t;

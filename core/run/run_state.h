@@ -17,10 +17,21 @@
 
 namespace busboy {
 
-enum class RunState { Idle, Perceiving, Deciding, AwaitingOperator, Executing, Paused, Faulted, Done, Aborted };
-inline constexpr RunState kAllRunStates[] = {RunState::Idle,     RunState::Perceiving, RunState::Deciding,
-                                             RunState::AwaitingOperator, RunState::Executing, RunState::Paused,
-                                             RunState::Faulted,  RunState::Done,       RunState::Aborted};
+enum class RunState {
+  Idle,
+  Perceiving,
+  Deciding,
+  AwaitingOperator,
+  Executing,
+  Paused,
+  Faulted,
+  Done,
+  Aborted
+};
+inline constexpr RunState kAllRunStates[] = {
+    RunState::Idle,      RunState::Perceiving, RunState::Deciding, RunState::AwaitingOperator,
+    RunState::Executing, RunState::Paused,     RunState::Faulted,  RunState::Done,
+    RunState::Aborted};
 
 // How actions are let through: Step waits for Next before each action, Approve shows each and
 // waits for Approve or Skip, Auto goes on by itself.
@@ -36,9 +47,9 @@ bool isFinal(RunState state);
 
 // What the operator can do to a run.
 enum class RunControl { Next, Approve, Skip, Pause, Resume, Abort, Acknowledge };
-inline constexpr RunControl kAllRunControls[] = {RunControl::Next,  RunControl::Approve, RunControl::Skip,
-                                                 RunControl::Pause, RunControl::Resume,  RunControl::Abort,
-                                                 RunControl::Acknowledge};
+inline constexpr RunControl kAllRunControls[] = {
+    RunControl::Next,   RunControl::Approve, RunControl::Skip,       RunControl::Pause,
+    RunControl::Resume, RunControl::Abort,   RunControl::Acknowledge};
 std::string_view toString(RunControl control);  // "next", "approve", ...
 // Whether `control` fits a run in `state` and `mode` (`pause_pending`: a pause was asked for and
 // not yet taken); refused with the control and the reason, e.g. "next: the run is paused". The

@@ -14,12 +14,15 @@ Perception TablePerceiver::perceive() {
   }
   std::shared_ptr<Detection> detection;
   try {
-    detection = std::make_shared<Detection>(detectItems(*frame, settings_.cell, settings_.detector));
+    detection =
+        std::make_shared<Detection>(detectItems(*frame, settings_.cell, settings_.detector));
   } catch (const FrameError& e) {
-    return Perception{std::nullopt, DeviceFault{"camera", DeviceStatus::Fault, std::string("bad frame: ") + e.what()}};
+    return Perception{std::nullopt, DeviceFault{"camera", DeviceStatus::Fault,
+                                                std::string("bad frame: ") + e.what()}};
   }
   auto tracked = std::make_shared<TrackResult>(
-      trackItems(expected_ ? *expected_ : TableState(settings_.cell.table), detection->state, settings_.tracker));
+      trackItems(expected_ ? *expected_ : TableState(settings_.cell.table), detection->state,
+                 settings_.tracker));
   ++counts_.frames;
   counts_.unexplained += static_cast<int>(detection->unexplained.size());
   counts_.appeared += expected_ ? static_cast<int>(tracked->appeared.size()) : 0;

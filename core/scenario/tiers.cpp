@@ -203,9 +203,9 @@ TableState generateScene(const TierSpec& spec, std::uint64_t seed, const CellPar
       return TableState(cell.table, std::move(*stacks), cell.tableware);
     }
   }
-  throw std::invalid_argument("cannot place " + std::to_string(spec.cups + spec.bowls + spec.utensils) +
-                              " items on the table without overlap after " +
-                              std::to_string(kSceneRestarts) + " attempts");
+  throw std::invalid_argument(
+      "cannot place " + std::to_string(spec.cups + spec.bowls + spec.utensils) +
+      " items on the table without overlap after " + std::to_string(kSceneRestarts) + " attempts");
 }
 
 }  // namespace busboy

@@ -19,11 +19,13 @@ Calibration calibrateActionOverhead(const std::vector<EvaluationRow>& rows) {
     if (const auto paper = paperRow(row.tier, "random")) points.push_back({&row, paper->time_s});
   }
   if (points.empty()) {
-    throw std::invalid_argument("calibration needs Random's rows on at least one of the paper's tiers");
+    throw std::invalid_argument(
+        "calibration needs Random's rows on at least one of the paper's tiers");
   }
   const auto worst = [&](double s) {
     double w = 0.0;
-    for (const Point& p : points) w = std::max(w, std::abs((p.row->time_s + s * p.row->actions) / p.paper - 1.0));
+    for (const Point& p : points)
+      w = std::max(w, std::abs((p.row->time_s + s * p.row->actions) / p.paper - 1.0));
     return w;
   };
   // The largest error is convex and piecewise linear in s: a ternary search finds its minimum.

@@ -20,8 +20,8 @@ struct CalibratedTier {
 };
 
 struct Calibration {
-  double overhead_s = 0.0;     // per action
-  double worst_error = 0.0;    // largest |relative_error|
+  double overhead_s = 0.0;   // per action
+  double worst_error = 0.0;  // largest |relative_error|
   std::vector<CalibratedTier> tiers;
 };
 

@@ -7,8 +7,8 @@
 
 namespace busboy {
 
-RunMetrics runEpisode(Cell& cell, const Policy& policy, const PlanningModel& rules, std::uint64_t seed,
-                      const EpisodeOptions& options) {
+RunMetrics runEpisode(Cell& cell, const Policy& policy, const PlanningModel& rules,
+                      std::uint64_t seed, const EpisodeOptions& options) {
   RunSettings settings;
   settings.mode = RunMode::Auto;
   settings.seed = seed;
@@ -20,12 +20,14 @@ RunMetrics runEpisode(Cell& cell, const Policy& policy, const PlanningModel& rul
   settings.faults = FaultHandling::EndRun;
   ClearingRun run(cell, policy, settings);
   RunMetrics metrics = run.run();
-  if (metrics.fault) throw std::runtime_error("episode " + std::to_string(seed) + ": " + *metrics.fault);
+  if (metrics.fault)
+    throw std::runtime_error("episode " + std::to_string(seed) + ": " + *metrics.fault);
   return metrics;
 }
 
-RunMetrics runEpisode(const TableState& scene, const Policy& policy, const OutcomeSimulator& simulator,
-                      const TimeModel& time_model, std::uint64_t seed, const EpisodeOptions& options) {
+RunMetrics runEpisode(const TableState& scene, const Policy& policy,
+                      const OutcomeSimulator& simulator, const TimeModel& time_model,
+                      std::uint64_t seed, const EpisodeOptions& options) {
   SimulatedCellOptions cell_options;
   cell_options.time_model = &time_model;
   cell_options.record_world = options.record_actions;

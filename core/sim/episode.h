@@ -28,10 +28,11 @@ struct EpisodeOptions {
 // The episode on `cell`, in Auto mode with no operator. `rules` are what the decisions are
 // checked against (with options.check_rules). Throws std::runtime_error with the fault's message
 // when a device faults (there is no one to acknowledge it).
-RunMetrics runEpisode(Cell& cell, const Policy& policy, const PlanningModel& rules, std::uint64_t seed,
-                      const EpisodeOptions& options = {});
+RunMetrics runEpisode(Cell& cell, const Policy& policy, const PlanningModel& rules,
+                      std::uint64_t seed, const EpisodeOptions& options = {});
 // The same on the simulated cell that sees the truth, with the action times from a time model.
-RunMetrics runEpisode(const TableState& scene, const Policy& policy, const OutcomeSimulator& simulator,
-                      const TimeModel& time_model, std::uint64_t seed, const EpisodeOptions& options = {});
+RunMetrics runEpisode(const TableState& scene, const Policy& policy,
+                      const OutcomeSimulator& simulator, const TimeModel& time_model,
+                      std::uint64_t seed, const EpisodeOptions& options = {});
 
 }  // namespace busboy

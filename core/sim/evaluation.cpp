@@ -19,7 +19,9 @@ std::uint64_t tierSceneSeed(Tier tier, std::uint64_t seed, int index) {
   return mixSeed(mixSeed(seed, toString(tier)), static_cast<std::uint64_t>(index));
 }
 
-std::uint64_t repeatedSceneSeed(std::uint64_t seed, int index) { return mixSeed(seed, static_cast<std::uint64_t>(index)); }
+std::uint64_t repeatedSceneSeed(std::uint64_t seed, int index) {
+  return mixSeed(seed, static_cast<std::uint64_t>(index));
+}
 
 SceneSet generateTierScenes(Tier tier, int count, std::uint64_t seed, const CellParameters& cell) {
   SceneSet set;
@@ -49,7 +51,8 @@ Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationS
   EvaluationSettings with_cost = settings;
   if (!with_cost.cost) with_cost.cost = &cost;
   const bool record_world = settings.episode.record_actions && settings.keep_record_states;
-  const CellFactory cells = [&](const TableState& scene, std::uint64_t seed, const OutcomeSimulator& simulator) {
+  const CellFactory cells = [&](const TableState& scene, std::uint64_t seed,
+                                const OutcomeSimulator& simulator) {
     SimulatedCellOptions options;
     options.time_model = &time_model;
     options.record_world = record_world;
@@ -58,23 +61,25 @@ Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationS
   return evaluateEpisodes(sets, with_cost, model, cells, progress);
 }
 
-std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
-                                    const EvaluationSettings& settings, const PlanningModel& model,
-                                    const TimeModel& time_model,
-                                    const std::function<void(const EvaluationProgress&)>& progress) {
+std::vector<EvaluationRow> evaluate(
+    const std::vector<SceneSet>& sets, const EvaluationSettings& settings,
+    const PlanningModel& model, const TimeModel& time_model,
+    const std::function<void(const EvaluationProgress&)>& progress) {
   return evaluateEpisodes(sets, settings, model, time_model, progress).rows;
 }
 
-std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
-                                    const EvaluationSettings& settings, const PlanningModel& model,
-                                    const CellFactory& cells,
-                                    const std::function<void(const EvaluationProgress&)>& progress) {
+std::vector<EvaluationRow> evaluate(
+    const std::vector<SceneSet>& sets, const EvaluationSettings& settings,
+    const PlanningModel& model, const CellFactory& cells,
+    const std::function<void(const EvaluationProgress&)>& progress) {
   return evaluateEpisodes(sets, settings, model, cells, progress).rows;
 }
 
-CellFactory deviceCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads) {
-  return [motion = std::move(motion), overheads](const TableState& scene, std::uint64_t seed,
-                                                 const OutcomeSimulator& simulator) -> std::unique_ptr<Cell> {
+CellFactory deviceCells(std::shared_ptr<const CellMotion> motion,
+                        const KinematicTimeModel::Parameters& overheads) {
+  return [motion = std::move(motion), overheads](
+             const TableState& scene, std::uint64_t seed,
+             const OutcomeSimulator& simulator) -> std::unique_ptr<Cell> {
     SimulatedCellOptions options;
     options.motion = motion;
     options.overheads = overheads;
@@ -87,7 +92,8 @@ Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationS
                             const PlanningModel& model, const CellFactory& cells,
                             const std::function<void(const EvaluationProgress&)>& progress) {
   std::vector<std::unique_ptr<Policy>> policies;
-  for (const std::string& name : settings.policies) policies.push_back(makePolicy(name, model, settings.cost));
+  for (const std::string& name : settings.policies)
+    policies.push_back(makePolicy(name, model, settings.cost));
   const OutcomeSimulator simulator(model, settings.noise);
 
   struct Task {
@@ -97,7 +103,8 @@ Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationS
   };
   std::vector<Task> tasks;
   for (std::size_t s = 0; s < sets.size(); ++s) {
-    BUSBOY_CHECK(sets[s].scenes.size() == sets[s].seeds.size(), "a scene set needs one seed per scene");
+    BUSBOY_CHECK(sets[s].scenes.size() == sets[s].seeds.size(),
+                 "a scene set needs one seed per scene");
     for (std::size_t i = 0; i < sets[s].scenes.size(); ++i) {
       for (std::size_t p = 0; p < policies.size(); ++p) tasks.push_back({s, i, p});
     }
@@ -113,7 +120,8 @@ Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationS
       try {
         const Task& task = tasks[t];
         const std::uint64_t seed = sets[task.set].seeds[task.scene];
-        const std::unique_ptr<Cell> cell = cells(sets[task.set].scenes[task.scene], seed, simulator);
+        const std::unique_ptr<Cell> cell =
+            cells(sets[task.set].scenes[task.scene], seed, simulator);
         results[t] = runEpisode(*cell, *policies[task.policy], model, seed, settings.episode);
         if (!settings.keep_record_states) {
           for (ActionRecord& r : results[t].records) {
@@ -136,7 +144,8 @@ Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationS
       if (progress) progress(EvaluationProgress{done, tasks.size()});
     }
   };
-  const int thread_count = std::clamp(settings.threads, 1, std::max(1, static_cast<int>(tasks.size())));
+  const int thread_count =
+      std::clamp(settings.threads, 1, std::max(1, static_cast<int>(tasks.size())));
   {
     std::vector<std::jthread> threads;
     for (int i = 1; i < thread_count; ++i) threads.emplace_back(worker);
@@ -149,8 +158,10 @@ Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationS
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     // Tasks run policy after policy on each scene, and the optimum sits on the scene's first.
     const std::optional<Optimum>& optimum = optima[t - tasks[t].policy];
-    EpisodeResult episode{tasks[t].set, tasks[t].scene, tasks[t].policy, sets[tasks[t].set].seeds[tasks[t].scene],
-                          std::move(results[t]), std::nullopt, std::nullopt};
+    EpisodeResult episode{tasks[t].set,          tasks[t].scene,
+                          tasks[t].policy,       sets[tasks[t].set].seeds[tasks[t].scene],
+                          std::move(results[t]), std::nullopt,
+                          std::nullopt};
     if (optimum) {
       episode.optimal_time_s = optimum->fastest.expected_seconds;
       episode.optimal_trips = optimum->fewest_trips.trips;

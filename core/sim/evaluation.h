@@ -22,7 +22,7 @@
 namespace busboy {
 
 struct SceneSet {
-  std::string label;                // the tier name, or the scene file's name
+  std::string label;  // the tier name, or the scene file's name
   std::vector<TableState> scenes;
   std::vector<std::uint64_t> seeds;  // one per scene: the episode seed of every policy on it
 };
@@ -55,17 +55,18 @@ struct EvaluationSettings {
 
 struct EvaluationRow {
   std::string tier;
-  double bin_delay_s = 0.0;  // the time model's delay each way to the bin (a label, set by the caller)
+  double bin_delay_s =
+      0.0;  // the time model's delay each way to the bin (a label, set by the caller)
   std::string policy;
   int scenes = 0;
-  double time_s = 0.0;      // mean time to clear (or to stop) per scene, seconds
-  double opt = 0.0;         // mean objects per trip
-  int failures = 0;         // total items that did not reach the bin
+  double time_s = 0.0;               // mean time to clear (or to stop) per scene, seconds
+  double opt = 0.0;                  // mean objects per trip
+  int failures = 0;                  // total items that did not reach the bin
   std::optional<double> time_ratio;  // Random's mean time / this policy's (when Random ran)
   std::optional<double> opt_ratio;   // this policy's mean OpT / Random's
-  double cleared = 0.0;     // fraction of scenes cleared completely
-  double trips = 0.0;       // mean trips to the bin
-  double actions = 0.0;     // mean actions
+  double cleared = 0.0;              // fraction of scenes cleared completely
+  double trips = 0.0;                // mean trips to the bin
+  double actions = 0.0;              // mean actions
   // The scenes' optimum under the same rules and cost (exact up to the planner's exact stack
   // limit, else the anytime planner's best): mean least expected time (s), mean fewest trips,
   // and this policy's mean time relative to it (time_s / optimal_time_s - 1).
@@ -105,26 +106,27 @@ struct EvaluationProgress {
 
 // Makes the cell of one episode, on `scene` with the episode's seed (called from the worker
 // threads; each episode gets its own cell, which holds the world and the devices).
-using CellFactory =
-    std::function<std::unique_ptr<Cell>(const TableState& scene, std::uint64_t seed, const OutcomeSimulator& simulator)>;
+using CellFactory = std::function<std::unique_ptr<Cell>(const TableState& scene, std::uint64_t seed,
+                                                        const OutcomeSimulator& simulator)>;
 
 // Cells whose actions the simulated arm and gripper execute, seeing the truth; each action takes
 // what the devices' clock says plus `overheads` (sensing, planning, bin delays).
-CellFactory deviceCells(std::shared_ptr<const CellMotion> motion, const KinematicTimeModel::Parameters& overheads);
+CellFactory deviceCells(std::shared_ptr<const CellMotion> motion,
+                        const KinematicTimeModel::Parameters& overheads);
 
 // Every episode a clearing run (run/clearing_run.h) in Auto mode on a cell of `cells`.
-std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
-                                    const EvaluationSettings& settings, const PlanningModel& model,
-                                    const CellFactory& cells,
-                                    const std::function<void(const EvaluationProgress&)>& progress = {});
+std::vector<EvaluationRow> evaluate(
+    const std::vector<SceneSet>& sets, const EvaluationSettings& settings,
+    const PlanningModel& model, const CellFactory& cells,
+    const std::function<void(const EvaluationProgress&)>& progress = {});
 
 // The same on the simulated cell that sees the truth and times actions with `time_model`.
 // Rows in scene-set order, policies in the order given. `progress` is called from worker
 // threads, serialised, after each episode.
-std::vector<EvaluationRow> evaluate(const std::vector<SceneSet>& sets,
-                                    const EvaluationSettings& settings, const PlanningModel& model,
-                                    const TimeModel& time_model,
-                                    const std::function<void(const EvaluationProgress&)>& progress = {});
+std::vector<EvaluationRow> evaluate(
+    const std::vector<SceneSet>& sets, const EvaluationSettings& settings,
+    const PlanningModel& model, const TimeModel& time_model,
+    const std::function<void(const EvaluationProgress&)>& progress = {});
 
 // evaluate(), keeping every episode besides the rows.
 Evaluation evaluateEpisodes(const std::vector<SceneSet>& sets, const EvaluationSettings& settings,

@@ -15,7 +15,9 @@ KinematicTimeModel::KinematicTimeModel(std::shared_ptr<const CellMotion> motion,
 
 Result<double> KinematicTimeModel::seconds(const Action& action, const TableState& before) const {
   const Result<MotionPlan> plan = motion_->expand(action, before);
-  if (!plan) return Result<double>::refused("the arm cannot execute " + describe(action) + ": " + plan.reason);
+  if (!plan)
+    return Result<double>::refused("the arm cannot execute " + describe(action) + ": " +
+                                   plan.reason);
   return Result<double>::success(p_.actionSeconds(plan->duration, plan->bin_trips));
 }
 

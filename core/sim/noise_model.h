@@ -34,9 +34,7 @@ struct NoiseModel {
   // bin in Tier 2.
   double carry_along = 0.8;
 
-  static NoiseModel off() {
-    return NoiseModel{0.0, 0.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 0.0};
-  }
+  static NoiseModel off() { return NoiseModel{0.0, 0.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 0.0}; }
   bool isOff() const {
     return stack_placement_sigma == 0.0 && pull_end_sigma == 0.0 && pull_rotation_sigma == 0.0 &&
            grasp_failure_base == 0.0 && grasp_failure_spread == 0.0 && drop_share == 0.0 &&

@@ -25,7 +25,8 @@ void append(std::vector<std::string>& to, const std::vector<std::string>& from) 
 // The lowest level at or above `level` whose lips the jaws can all clamp.
 std::size_t reachLevel(const Stack& stack, std::size_t level, const PlanningModel& model) {
   std::size_t k = level;
-  while (k + 1 < stack.size() && lipSpread(stack, k, model.cell.tableware) > model.rules.jaw_height + 1e-12) {
+  while (k + 1 < stack.size() &&
+         lipSpread(stack, k, model.cell.tableware) > model.rules.jaw_height + 1e-12) {
     ++k;
   }
   return k;
@@ -62,8 +63,9 @@ OutcomeSimulator::OutcomeSimulator(const PlanningModel& model, const NoiseModel&
 
 double OutcomeSimulator::graspFailureProbability(const Stack& stack, std::size_t level) const {
   const double ratio = lipSpread(stack, level, model_.cell.tableware) / model_.rules.jaw_height;
-  const double p = noise_.grasp_failure_base +
-                   noise_.grasp_failure_spread * std::pow(std::max(ratio, 0.0), noise_.grasp_failure_exponent);
+  const double p =
+      noise_.grasp_failure_base +
+      noise_.grasp_failure_spread * std::pow(std::max(ratio, 0.0), noise_.grasp_failure_exponent);
   return std::clamp(p, 0.0, 1.0);
 }
 
@@ -105,7 +107,8 @@ void OutcomeSimulator::grasp(const Grasp& g, StepOutcome& out, Rng& rng) const {
   // The plan assumed the two units within reach of one closing; after a noisy pull they may not
   // be. The jaws then close on the unit nearer the grasp centre only.
   if (units.size() == 2) {
-    const double lateral = multiGraspGeometry(out.state, units[0], units[1], model_).lateral_distance;
+    const double lateral =
+        multiGraspGeometry(out.state, units[0], units[1], model_).lateral_distance;
     if (!(lateral < model_.rules.grasp_opening)) {
       const Vec2 centre = planar(g.pose.point);
       const std::size_t far = distance(unitCentre(out.state, units[0]), centre) >
@@ -125,7 +128,8 @@ void OutcomeSimulator::grasp(const Grasp& g, StepOutcome& out, Rng& rng) const {
     std::size_t k = reachLevel(stack, units[u].level, model_);
     while (k > 0 && rng.bernoulli(noise_.carry_along)) {
       --k;
-      out.events.push_back("grasp: \"" + stack.items[k].id + "\" came along with the item above it");
+      out.events.push_back("grasp: \"" + stack.items[k].id +
+                           "\" came along with the item above it");
     }
     if (k > units[u].level) {
       // Only what neither the jaws nor the carry-along took stays behind.
@@ -141,7 +145,8 @@ void OutcomeSimulator::grasp(const Grasp& g, StepOutcome& out, Rng& rng) const {
       if (rng.bernoulli(noise_.drop_share)) {
         append(out.dropped, ids);
         lift_ids.push_back(stack.items[k].id);  // leaves the table, but not into the bin
-        out.events.push_back("grasp: \"" + stack.items[k].id + "\" fell off the workspace in transit");
+        out.events.push_back("grasp: \"" + stack.items[k].id +
+                             "\" fell off the workspace in transit");
       } else {
         append(out.left_behind, ids);
         out.events.push_back("grasp: \"" + stack.items[k].id + "\" slipped from the jaws");
@@ -157,7 +162,8 @@ void OutcomeSimulator::grasp(const Grasp& g, StepOutcome& out, Rng& rng) const {
     const std::vector<std::string> ids = idsFrom(out.state.stack(loc.stack), loc.level);
     if (rng.bernoulli(noise_.drop_share)) {
       append(out.dropped, ids);
-      out.events.push_back("multi-grasp: \"" + lift_ids[which] + "\" slipped out and fell off the workspace");
+      out.events.push_back("multi-grasp: \"" + lift_ids[which] +
+                           "\" slipped out and fell off the workspace");
     } else {
       append(out.left_behind, ids);
       out.events.push_back("multi-grasp: \"" + lift_ids[which] + "\" slipped out before the lift");
@@ -212,7 +218,8 @@ void OutcomeSimulator::stack(const StackMove& s, StepOutcome& out, Rng& rng) con
   const ItemLocation requested = requireLocation(out.state, s.moved);
   const ItemLocation onto = requireLocation(out.state, s.onto);
   if (requested.stack == onto.stack) {
-    throw std::invalid_argument("stack: \"" + s.moved + "\" is already in the stack of \"" + s.onto + "\"");
+    throw std::invalid_argument("stack: \"" + s.moved + "\" is already in the stack of \"" +
+                                s.onto + "\"");
   }
   const Stack& source = out.state.stack(requested.stack);
   const std::size_t k = reachLevel(source, requested.level, model_);
@@ -235,37 +242,42 @@ void OutcomeSimulator::stack(const StackMove& s, StepOutcome& out, Rng& rng) con
     const std::string target_id = target.id;
     out.state.takeFrom(moved);
     const ItemLocation at = requireLocation(out.state, target_id);
-    std::vector<Item> placed(merged.items.begin() + static_cast<std::ptrdiff_t>(keep), merged.items.end());
+    std::vector<Item> placed(merged.items.begin() + static_cast<std::ptrdiff_t>(keep),
+                             merged.items.end());
     for (const Item& it : placed) out.moved.push_back(it.id);
     out.state.placeOnTop(at.stack, std::move(placed));
     return;
   }
   // A miss: the unit lands upright on the table beside the target, or falls off it.
-  Stack group{std::vector<Item>(source.items.begin() + static_cast<std::ptrdiff_t>(k), source.items.end())};
+  Stack group{
+      std::vector<Item>(source.items.begin() + static_cast<std::ptrdiff_t>(k), source.items.end())};
   const Vec2 target_centre = target.centre();
-  const double reach = stackOuterRadius(out.state.stack(onto.stack), dims) +
-                       (isDish(lowest.kind) ? dishDimensions(lowest, dims).rim_radius
-                                            : 0.5 * dims.utensil.length);
+  const double reach =
+      stackOuterRadius(out.state.stack(onto.stack), dims) +
+      (isDish(lowest.kind) ? dishDimensions(lowest, dims).rim_radius : 0.5 * dims.utensil.length);
   TableState without = out.state;
   without.takeFrom(moved);
   const double heading = norm(error) > 0.0 ? std::atan2(error.y, error.x) : 0.0;
   for (const double extra : {0.003, 0.02, 0.05}) {
     for (int step = 0; step < 12; ++step) {
-      const double offset = (step % 2 == 0 ? 1.0 : -1.0) * ((step + 1) / 2) * (std::numbers::pi / 6.0);
+      const double offset =
+          (step % 2 == 0 ? 1.0 : -1.0) * ((step + 1) / 2) * (std::numbers::pi / 6.0);
       const Vec2 spot = target_centre + (reach + extra) * direction(heading + offset);
       const Stack landed = translated(group, spot - lowest.centre());
       if (placeable(without, landed, static_cast<std::size_t>(-1), dims)) {
         without.addStack(landed.items);
         out.state = std::move(without);
         append(out.moved, idsFrom(landed, 0));
-        out.events.push_back("stack: \"" + lowest.id + "\" missed \"" + target.id + "\" and landed beside it");
+        out.events.push_back("stack: \"" + lowest.id + "\" missed \"" + target.id +
+                             "\" and landed beside it");
         return;
       }
     }
   }
   out.state = std::move(without);
   append(out.dropped, idsFrom(group, 0));
-  out.events.push_back("stack: \"" + lowest.id + "\" missed \"" + target.id + "\" and fell off the workspace");
+  out.events.push_back("stack: \"" + lowest.id + "\" missed \"" + target.id +
+                       "\" and fell off the workspace");
 }
 
 }  // namespace busboy

@@ -13,7 +13,7 @@ struct PaperRow {
   std::string_view policy;  // "random", "stack", "pull"
   double time_s;
   double opt;
-  int failures;             // over the 3 trials
+  int failures;  // over the 3 trials
 };
 
 std::span<const PaperRow> paperTableOne();

@@ -26,7 +26,9 @@ std::string markdownTable(const std::vector<EvaluationRow>& rows, bool with_pape
   std::string out =
       "| Tier | Policy | Scenes | Time (s) | Objects per Trip | Failures | Time Ratio | OpT Ratio | "
       "Cleared |";
-  const bool with_optimum = std::any_of(rows.begin(), rows.end(), [](const EvaluationRow& r) { return r.optimal_time_s.has_value(); });
+  const bool with_optimum = std::any_of(rows.begin(), rows.end(), [](const EvaluationRow& r) {
+    return r.optimal_time_s.has_value();
+  });
   if (with_optimum) out += " Opt. Time (s) | Opt. Gap | Opt. Trips |";
   if (with_paper) out += " Paper Time (s) | Paper OpT |";
   out += "\n|---|---|---:|---:|---:|---:|---:|---:|---:|";
@@ -42,10 +44,11 @@ std::string markdownTable(const std::vector<EvaluationRow>& rows, bool with_pape
            (baseline ? "-" : ratio(row.opt_ratio, 2)) + " | " +
            formatFixed(100.0 * row.cleared, 0) + "% |";
     if (with_optimum) {
-      out += row.optimal_time_s ? " " + formatFixed(*row.optimal_time_s, 1) + " | " +
-                                      formatFixed(100.0 * row.optimum_gap.value_or(0.0), 1) + "% | " +
-                                      formatFixed(row.optimal_trips.value_or(0.0), 2) + " |"
-                                : std::string(" | | |");
+      out += row.optimal_time_s
+                 ? " " + formatFixed(*row.optimal_time_s, 1) + " | " +
+                       formatFixed(100.0 * row.optimum_gap.value_or(0.0), 1) + "% | " +
+                       formatFixed(row.optimal_trips.value_or(0.0), 2) + " |"
+                 : std::string(" | | |");
     }
     if (with_paper) {
       const auto paper = paperRow(row.tier, row.policy);
@@ -71,7 +74,8 @@ nlohmann::json noiseJson(const NoiseModel& n) {
           {"carry_along", n.carry_along}};
 }
 
-nlohmann::json evaluationJson(const nlohmann::json& config, const std::vector<EvaluationRow>& rows) {
+nlohmann::json evaluationJson(const nlohmann::json& config,
+                              const std::vector<EvaluationRow>& rows) {
   nlohmann::json out;
   out["config"] = config;
   out["rows"] = nlohmann::json::array();
@@ -89,7 +93,9 @@ nlohmann::json evaluationJson(const nlohmann::json& config, const std::vector<Ev
     r["cleared"] = row.cleared;
     r["trips"] = row.trips;
     r["actions"] = row.actions;
-    const auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+    const auto optional = [](const std::optional<double>& v) {
+      return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+    };
     r["optimal_time_s"] = optional(row.optimal_time_s);
     r["optimal_trips"] = optional(row.optimal_trips);
     r["optimum_gap"] = optional(row.optimum_gap);
@@ -102,9 +108,9 @@ std::string evaluationCsv(const std::vector<EvaluationRow>& rows) {
   std::string out =
       "tier,bin_delay_s,policy,scenes,time_s,opt,failures,time_ratio,opt_ratio,cleared,trips,actions\n";
   for (const EvaluationRow& row : rows) {
-    out += csvField(row.tier) + "," + formatFixed(row.bin_delay_s, 1) + "," + csvField(row.policy) + "," + std::to_string(row.scenes) + "," +
-           formatFixed(row.time_s, 3) + "," + formatFixed(row.opt, 4) + "," +
-           std::to_string(row.failures) + "," +
+    out += csvField(row.tier) + "," + formatFixed(row.bin_delay_s, 1) + "," + csvField(row.policy) +
+           "," + std::to_string(row.scenes) + "," + formatFixed(row.time_s, 3) + "," +
+           formatFixed(row.opt, 4) + "," + std::to_string(row.failures) + "," +
            (row.time_ratio ? formatFixed(*row.time_ratio, 4) : std::string()) + "," +
            (row.opt_ratio ? formatFixed(*row.opt_ratio, 4) : std::string()) + "," +
            formatFixed(row.cleared, 4) + "," + formatFixed(row.trips, 3) + "," +

@@ -7,24 +7,31 @@
 
 namespace busboy {
 
-SimulatedCell::SimulatedCell(const TableState& scene, const OutcomeSimulator& simulator, std::uint64_t seed,
-                             SimulatedCellOptions options)
-    : simulator_(simulator), options_(std::move(options)), outcome_rng_(mixSeed(seed, "outcome")), truth_(scene) {
+SimulatedCell::SimulatedCell(const TableState& scene, const OutcomeSimulator& simulator,
+                             std::uint64_t seed, SimulatedCellOptions options)
+    : simulator_(simulator),
+      options_(std::move(options)),
+      outcome_rng_(mixSeed(seed, "outcome")),
+      truth_(scene) {
   if (!options_.motion && !options_.time_model) {
     throw std::invalid_argument("a simulated cell needs a motion model (devices) or a time model");
   }
   if ((options_.devices_arm == nullptr) != (options_.devices_gripper == nullptr)) {
-    throw std::invalid_argument("a simulated cell takes other devices as an arm and a gripper together");
+    throw std::invalid_argument(
+        "a simulated cell takes other devices as an arm and a gripper together");
   }
   if (options_.devices_arm && !options_.motion) {
-    throw std::invalid_argument("a simulated cell with other devices needs the motion model they execute");
+    throw std::invalid_argument(
+        "a simulated cell with other devices needs the motion model they execute");
   }
   if (options_.devices_arm) {
-    executor_ = std::make_unique<ActionExecutor>(*options_.motion, *options_.devices_arm, *options_.devices_gripper);
+    executor_ = std::make_unique<ActionExecutor>(*options_.motion, *options_.devices_arm,
+                                                 *options_.devices_gripper);
   } else if (options_.motion) {
     const CellMotion& m = *options_.motion;
     clock_ = std::make_shared<SimulatedClock>(options_.real_time_factor);
-    arm_ = std::make_unique<SimulatedArm>(m.robot(), m.home(), clock_, m.limits(), m.checkpointSpacing());
+    arm_ = std::make_unique<SimulatedArm>(m.robot(), m.home(), clock_, m.limits(),
+                                          m.checkpointSpacing());
     gripper_ = std::make_unique<SimulatedGripper>(m.gripper().stroke, m.gripper().settle_s, clock_);
     (void)gripper_->activate();
     executor_ = std::make_unique<ActionExecutor>(m, *arm_, *gripper_);
@@ -68,7 +75,8 @@ Perception SimulatedCell::perceive() {
   to_truth_.clear();
   if (seen.sighting) {
     const std::lock_guard lock(truth_mutex_);
-    for (const ItemMatch& m : matchItems(truth_, seen.sighting->table)) to_truth_[m.detected_id] = m.true_id;
+    for (const ItemMatch& m : matchItems(truth_, seen.sighting->table))
+      to_truth_[m.detected_id] = m.true_id;
   }
   return seen;
 }
@@ -98,8 +106,9 @@ ActionEffects SimulatedCell::applyToWorld(const Action* grounded, const Action& 
   return effects;
 }
 
-CellActionResult SimulatedCell::execute(const Action& decided, const TableState& observed, ExecutionControl& control,
-                                        const StepCallback& on_step, const HoldCallback& on_hold) {
+CellActionResult SimulatedCell::execute(const Action& decided, const TableState& observed,
+                                        ExecutionControl& control, const StepCallback& on_step,
+                                        const HoldCallback& on_hold) {
   CellActionResult result;
   std::optional<Action> renamed;
   if (perceiver_) renamed = ground(decided);
@@ -110,8 +119,9 @@ CellActionResult SimulatedCell::execute(const Action& decided, const TableState&
     const auto wall = std::chrono::steady_clock::now();
     const double start = clock_ ? clock_->now() : 0.0;
     result.execution = executor_->execute(decided, observed, &control, on_step, on_hold);
-    const double took = clock_ ? clock_->now() - start
-                               : std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+    const double took =
+        clock_ ? clock_->now() - start
+               : std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     result.seconds = options_.overheads.actionSeconds(took, result.execution.bin_trips);
   } else {
     const Result<double> seconds = options_.time_model->seconds(decided, observed);

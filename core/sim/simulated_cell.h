@@ -60,11 +60,14 @@ class SimulatedCell final : public Cell {
 
   std::string_view name() const override;
   Arm* arm() override { return options_.devices_arm ? options_.devices_arm : arm_.get(); }
-  Gripper* gripper() override { return options_.devices_gripper ? options_.devices_gripper : gripper_.get(); }
+  Gripper* gripper() override {
+    return options_.devices_gripper ? options_.devices_gripper : gripper_.get();
+  }
   Camera* camera() override { return options_.camera.get(); }
   Perception perceive() override;
-  CellActionResult execute(const Action& decided, const TableState& observed, ExecutionControl& control,
-                           const StepCallback& on_step, const HoldCallback& on_hold) override;
+  CellActionResult execute(const Action& decided, const TableState& observed,
+                           ExecutionControl& control, const StepCallback& on_step,
+                           const HoldCallback& on_hold) override;
   int itemsOnTable() const override;
 
   // The true table state (a copy: safe from any thread).

@@ -30,7 +30,8 @@ SafetyMode safetyModeOf(DeviceStatus fault) {
 }  // namespace
 
 SimulatedClock::SimulatedClock(double real_time_factor) : factor_(real_time_factor) {
-  BUSBOY_CHECK(real_time_factor >= 0.0, "the simulated clock's real-time factor must not be negative");
+  BUSBOY_CHECK(real_time_factor >= 0.0,
+               "the simulated clock's real-time factor must not be negative");
 }
 
 void SimulatedClock::advance(double seconds) {
@@ -38,9 +39,13 @@ void SimulatedClock::advance(double seconds) {
   if (factor_ > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds * factor_));
 }
 
-SimulatedArm::SimulatedArm(RobotModel model, const JointVector& start, std::shared_ptr<SimulatedClock> clock,
-                           MotionLimits limits, double checkpoint_spacing)
-    : model_(std::move(model)), clock_(std::move(clock)), limits_(limits), spacing_(checkpoint_spacing),
+SimulatedArm::SimulatedArm(RobotModel model, const JointVector& start,
+                           std::shared_ptr<SimulatedClock> clock, MotionLimits limits,
+                           double checkpoint_spacing)
+    : model_(std::move(model)),
+      clock_(std::move(clock)),
+      limits_(limits),
+      spacing_(checkpoint_spacing),
       joints_(start) {
   BUSBOY_CHECK(clock_ != nullptr, "a simulated arm needs a clock");
 }
@@ -56,8 +61,8 @@ ArmState SimulatedArm::state() const {
   s.status = struck ? fault_.status : DeviceStatus::Ok;
   s.safety_mode = struck ? safetyModeOf(fault_.status) : SafetyMode::Normal;
   s.robot_mode = struck && fault_.status == DeviceStatus::ConnectionLost ? RobotMode::Disconnected
-                 : moving_                                              ? RobotMode::Running
-                                                                        : RobotMode::Idle;
+                 : moving_                                               ? RobotMode::Running
+                                                                         : RobotMode::Idle;
   s.stamp = DeviceClock::now();
   return s;
 }
@@ -68,7 +73,8 @@ JointVector SimulatedArm::currentJoints() const {
 }
 
 DeviceResult SimulatedArm::refusal() const {
-  return DeviceResult::failed(fault_.status, "the arm is in " + std::string(toString(fault_.status)));
+  return DeviceResult::failed(fault_.status,
+                              "the arm is in " + std::string(toString(fault_.status)));
 }
 
 template <typename Move>
@@ -106,14 +112,16 @@ DeviceResult SimulatedArm::follow(const Move& move, std::stop_token stop) {
     if (strikes) {
       fault_.at.reset();
       moving_ = false;
-      return DeviceResult::failed(fault_.status, std::string(toString(fault_.status)) + " during the move at " +
+      return DeviceResult::failed(fault_.status, std::string(toString(fault_.status)) +
+                                                     " during the move at " +
                                                      formatFixed(clock_->now(), 3) + " s");
     }
   }
   return finish(DeviceResult::ok());
 }
 
-DeviceResult SimulatedArm::moveJoints(const JointVector& target, double acceleration, double speed, std::stop_token stop) {
+DeviceResult SimulatedArm::moveJoints(const JointVector& target, double acceleration, double speed,
+                                      std::stop_token stop) {
   {
     const std::lock_guard lock(mutex_);
     if (fault_.status != DeviceStatus::Ok && !fault_.at) return refusal();
@@ -122,7 +130,8 @@ DeviceResult SimulatedArm::moveJoints(const JointVector& target, double accelera
     return DeviceResult::failed(DeviceStatus::InvalidCommand, "movej: target " + *violation);
   }
   if (!(acceleration > 0.0) || !(speed > 0.0)) {
-    return DeviceResult::failed(DeviceStatus::InvalidCommand, "movej needs a positive acceleration and speed");
+    return DeviceResult::failed(DeviceStatus::InvalidCommand,
+                                "movej needs a positive acceleration and speed");
   }
   MotionLimits limits = limits_;
   limits.joint_acceleration = acceleration;
@@ -131,19 +140,21 @@ DeviceResult SimulatedArm::moveJoints(const JointVector& target, double accelera
   return follow(move, std::move(stop));
 }
 
-DeviceResult SimulatedArm::moveLinear(const Eigen::Isometry3d& target, double acceleration, double speed,
-                                      std::stop_token stop) {
+DeviceResult SimulatedArm::moveLinear(const Eigen::Isometry3d& target, double acceleration,
+                                      double speed, std::stop_token stop) {
   {
     const std::lock_guard lock(mutex_);
     if (fault_.status != DeviceStatus::Ok && !fault_.at) return refusal();
   }
   if (!(acceleration > 0.0) || !(speed > 0.0)) {
-    return DeviceResult::failed(DeviceStatus::InvalidCommand, "movel needs a positive acceleration and speed");
+    return DeviceResult::failed(DeviceStatus::InvalidCommand,
+                                "movel needs a positive acceleration and speed");
   }
   MotionLimits limits = limits_;
   limits.linear_acceleration = acceleration;
   limits.linear_speed = speed;
-  const Result<LinearMove> move = LinearMove::plan(model_, currentJoints(), target, limits, spacing_);
+  const Result<LinearMove> move =
+      LinearMove::plan(model_, currentJoints(), target, limits, spacing_);
   if (!move) return DeviceResult::failed(DeviceStatus::InvalidCommand, "movel: " + move.reason);
   return follow(*move, std::move(stop));
 }
@@ -173,7 +184,8 @@ DeviceResult SimulatedArm::resetFault() {
 }
 
 void SimulatedArm::injectFault(DeviceStatus status, double after_s) {
-  BUSBOY_CHECK(status != DeviceStatus::Ok && after_s >= 0.0, "inject a fault status, after a time >= 0");
+  BUSBOY_CHECK(status != DeviceStatus::Ok && after_s >= 0.0,
+               "inject a fault status, after a time >= 0");
   const std::lock_guard lock(mutex_);
   fault_.status = status;
   fault_.at = after_s > 0.0 ? std::optional<double>(clock_->now() + after_s) : std::nullopt;
@@ -185,7 +197,8 @@ void SimulatedArm::releaseEmergencyStop() {
   estop_pressed_ = false;
 }
 
-SimulatedGripper::SimulatedGripper(double stroke, double settle_s, std::shared_ptr<SimulatedClock> clock)
+SimulatedGripper::SimulatedGripper(double stroke, double settle_s,
+                                   std::shared_ptr<SimulatedClock> clock)
     : stroke_(stroke), settle_(settle_s), clock_(std::move(clock)), width_(stroke) {
   BUSBOY_CHECK(clock_ != nullptr, "a simulated gripper needs a clock");
 }
@@ -197,21 +210,25 @@ DeviceResult SimulatedGripper::activate() {
   return DeviceResult::ok();
 }
 
-DeviceResult SimulatedGripper::moveTo(double width, double speed, double force, FingerWait wait, std::stop_token stop) {
+DeviceResult SimulatedGripper::moveTo(double width, double speed, double force, FingerWait wait,
+                                      std::stop_token stop) {
   const unsigned stops_at_start = stops_.load();
   double from;
   {
     const std::lock_guard lock(mutex_);
     if (!fault_.empty()) return DeviceResult::failed(DeviceStatus::Fault, fault_);
-    if (!active_) return DeviceResult::failed(DeviceStatus::NotReady, "the gripper is not activated");
+    if (!active_)
+      return DeviceResult::failed(DeviceStatus::NotReady, "the gripper is not activated");
     from = width_;
   }
   if (!(width >= 0.0 && width <= stroke_ + 1e-9)) {
-    return DeviceResult::failed(DeviceStatus::InvalidCommand,
-                                "width " + formatMetres(width) + " outside 0 to " + formatMetres(stroke_));
+    return DeviceResult::failed(
+        DeviceStatus::InvalidCommand,
+        "width " + formatMetres(width) + " outside 0 to " + formatMetres(stroke_));
   }
   if (!(speed > 0.0) || !(force > 0.0)) {
-    return DeviceResult::failed(DeviceStatus::InvalidCommand, "the gripper needs a positive speed and force");
+    return DeviceResult::failed(DeviceStatus::InvalidCommand,
+                                "the gripper needs a positive speed and force");
   }
   // Closing, or holding at the width already reached (a grasp as wide as the stroke).
   const bool closing = width <= from + 1e-9;
@@ -246,7 +263,9 @@ GripperState SimulatedGripper::state() const {
   s.width = width_;
   s.object = object_;
   s.active = active_;
-  s.status = !fault_.empty() ? DeviceStatus::Fault : active_ ? DeviceStatus::Ok : DeviceStatus::NotReady;
+  s.status = !fault_.empty() ? DeviceStatus::Fault
+             : active_       ? DeviceStatus::Ok
+                             : DeviceStatus::NotReady;
   s.fault = fault_;
   s.stamp = DeviceClock::now();
   return s;

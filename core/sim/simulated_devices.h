@@ -49,7 +49,8 @@ class SimulatedArm final : public Arm {
                MotionLimits limits = {}, double checkpoint_spacing = 0.005);
 
   ArmState state() const override;
-  DeviceResult moveJoints(const JointVector& target, double acceleration, double speed, std::stop_token stop) override;
+  DeviceResult moveJoints(const JointVector& target, double acceleration, double speed,
+                          std::stop_token stop) override;
   DeviceResult moveLinear(const Eigen::Isometry3d& target, double acceleration, double speed,
                           std::stop_token stop) override;
   DeviceResult stop() override;
@@ -90,7 +91,8 @@ class SimulatedGripper final : public Gripper {
   SimulatedGripper(double stroke, double settle_s, std::shared_ptr<SimulatedClock> clock);
 
   DeviceResult activate() override;
-  DeviceResult moveTo(double width, double speed, double force, FingerWait wait, std::stop_token stop) override;
+  DeviceResult moveTo(double width, double speed, double force, FingerWait wait,
+                      std::stop_token stop) override;
   GripperState state() const override;
   DeviceResult stop() override;
   DeviceResult resetFault() override;

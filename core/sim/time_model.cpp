@@ -3,7 +3,8 @@
 namespace busboy {
 
 double SimpleTimeModel::graspSeconds(const Grasp& grasp) const {
-  return p_.grasp_s + (grasp.targets.size() > 1 ? p_.multi_grasp_extra_s : 0.0) + p_.bin_round_trip_s;
+  return p_.grasp_s + (grasp.targets.size() > 1 ? p_.multi_grasp_extra_s : 0.0) +
+         p_.bin_round_trip_s;
 }
 
 Result<double> SimpleTimeModel::seconds(const Action& action, const TableState& /*before*/) const {
@@ -18,7 +19,8 @@ Result<double> SimpleTimeModel::seconds(const Action& action, const TableState& 
     t += p_.pull_s + norm(pg->pull.displacement) / p_.pull_speed + graspSeconds(pg->grasp);
   } else if (const auto* sg = std::get_if<StackGrasp>(&action)) {
     const StackMove& move = sg->stack;
-    t += p_.stack_s + distance(planar(move.pick.point), planar(move.place)) / p_.table_travel_speed +
+    t += p_.stack_s +
+         distance(planar(move.pick.point), planar(move.place)) / p_.table_travel_speed +
          graspSeconds(sg->grasp);
   }
   return Result<double>::success(t);

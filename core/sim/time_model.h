@@ -31,14 +31,14 @@ class TimeModel {
 class SimpleTimeModel final : public TimeModel {
  public:
   struct Parameters {
-    double sense_and_plan_s = 1.5;   // capture, perceive and decide, once per action
-    double grasp_s = 2.5;            // approach above, descend, close, lift
+    double sense_and_plan_s = 1.5;     // capture, perceive and decide, once per action
+    double grasp_s = 2.5;              // approach above, descend, close, lift
     double multi_grasp_extra_s = 0.5;  // aligning the jaws between two units
-    double bin_round_trip_s = 6.0;   // to the bin, release, back above the table
-    double pull_s = 2.0;             // descend into the dish or around the utensil, lift after
-    double pull_speed = 0.10;        // m/s while dragging
-    double stack_s = 8.0;            // grasp, lift, carry, place, release
-    double table_travel_speed = 0.5;  // m/s between places on the table
+    double bin_round_trip_s = 6.0;     // to the bin, release, back above the table
+    double pull_s = 2.0;               // descend into the dish or around the utensil, lift after
+    double pull_speed = 0.10;          // m/s while dragging
+    double stack_s = 8.0;              // grasp, lift, carry, place, release
+    double table_travel_speed = 0.5;   // m/s between places on the table
   };
 
   SimpleTimeModel() = default;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <numbers>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "planning/grasp_candidates.h"
@@ -22,10 +22,11 @@ std::string exactText(double value) {
 
 }  // namespace
 
-TimeModelCost::TimeModelCost(const TimeModel& time, const PlanningModel& model, const NoiseModel& noise,
-                             double drop_penalty_s)
+TimeModelCost::TimeModelCost(const TimeModel& time, const PlanningModel& model,
+                             const NoiseModel& noise, double drop_penalty_s)
     : time_(time), model_(model), outcomes_(model, noise), drop_penalty_s_(drop_penalty_s) {
-  if (!(drop_penalty_s >= 0.0)) throw std::invalid_argument("TimeModelCost: the drop penalty must not be negative");
+  if (!(drop_penalty_s >= 0.0))
+    throw std::invalid_argument("TimeModelCost: the drop penalty must not be negative");
 }
 
 double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit) const {
@@ -41,8 +42,10 @@ double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit
   // The first rim point of four that the arm reaches; no single grasp at all charges nothing
   // here (the planner then has no single trip for the unit either and says so).
   double seconds = 0.0;
-  for (const double angle : {0.0, 0.5 * std::numbers::pi, std::numbers::pi, 1.5 * std::numbers::pi}) {
-    const Result<double> t = time_.seconds(Action{makeSingleGrasp(state, unit, angle, model_)}, state);
+  for (const double angle :
+       {0.0, 0.5 * std::numbers::pi, std::numbers::pi, 1.5 * std::numbers::pi}) {
+    const Result<double> t =
+        time_.seconds(Action{makeSingleGrasp(state, unit, angle, model_)}, state);
     if (!t) continue;  // out of reach at this rim point
     seconds = *t;
     break;
@@ -52,7 +55,8 @@ double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit
   return seconds;
 }
 
-Result<ActionEstimate> TimeModelCost::estimate(const Action& action, const TableState& before) const {
+Result<ActionEstimate> TimeModelCost::estimate(const Action& action,
+                                               const TableState& before) const {
   const Result<double> nominal = time_.seconds(action, before);
   if (!nominal) return Result<ActionEstimate>::refused(nominal.reason);
   ActionEstimate e;

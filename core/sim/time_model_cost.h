@@ -13,8 +13,9 @@
 //    the first of four rim points the arm reaches).
 // A drop is charged the same recovery although the items are lost, so losing items never
 // looks cheaper than carrying them, plus drop_penalty_s per unit dropped (drop_share of the
-// failures): what a lost item is worth in seconds, 0 by default (time alone). A pull's end noise (4 mm) is far inside the gripper's
-// opening and is not charged. With NoiseModel::off() expected_seconds equals seconds.
+// failures): what a lost item is worth in seconds, 0 by default (time alone). A pull's end noise (4
+// mm) is far inside the gripper's opening and is not charged. With NoiseModel::off()
+// expected_seconds equals seconds.
 #pragma once
 
 #include <mutex>

@@ -9,9 +9,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A reply line is short; anything longer without a '\n' is not the dashboard server talking.
-constexpr std::size_t kMaxLine = 4096;
-
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.pop_back();
   return s;
@@ -21,11 +18,13 @@ NetResult notConnected() { return {NetStatus::Closed, "dashboard: not connected"
 
 }  // namespace
 
-DashboardClient::DashboardClient(std::chrono::milliseconds reply_timeout) : reply_timeout_(reply_timeout) {}
+DashboardClient::DashboardClient(std::chrono::milliseconds reply_timeout)
+    : reply_timeout_(reply_timeout) {}
 
 DashboardClient::~DashboardClient() { disconnect(); }
 
-NetResult DashboardClient::connect(const std::string& host, std::uint16_t port, std::chrono::milliseconds timeout) {
+NetResult DashboardClient::connect(const std::string& host, std::uint16_t port,
+                                   std::chrono::milliseconds timeout) {
   std::lock_guard lock(mutex_);
   connection_.close();
   buffer_.clear();
@@ -78,14 +77,17 @@ NetResult DashboardClient::readLine(std::string& line, std::chrono::milliseconds
       buffer_.erase(0, end + 1);
       return {};
     }
-    if (buffer_.size() > kMaxLine) {
+    if (buffer_.size() > kDashboardMaxLine) {
       const std::string peer = connection_.peer();
       connection_.close();
-      return {NetStatus::Error, peer + ": a dashboard line longer than " + std::to_string(kMaxLine) + " bytes"};
+      return {NetStatus::Error, peer + ": a dashboard line longer than " +
+                                    std::to_string(kDashboardMaxLine) + " bytes"};
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
     if (left.count() <= 0) {
-      return {NetStatus::Timeout, connection_.peer() + ": no dashboard reply within " + std::to_string(timeout.count()) + " ms"};
+      return {NetStatus::Timeout, connection_.peer() + ": no dashboard reply within " +
+                                      std::to_string(timeout.count()) + " ms"};
     }
     std::vector<std::uint8_t> got;
     const NetResult r = connection_.receiveSome(got, 1024, left);
@@ -107,8 +109,9 @@ NetResult DashboardClient::exchange(const std::string& request_line, std::string
   const std::string command = trimmed(request_line.substr(0, request_line.find('\n')));
   // First the late replies to requests that timed out, then this one's, all within its timeout.
   for (;;) {
-    const auto left = std::max(std::chrono::milliseconds(0),
-                               std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()));
+    const auto left =
+        std::max(std::chrono::milliseconds(0),
+                 std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()));
     std::string line;
     if (NetResult r = readLine(line, left); !r.ok()) {
       if (r.status == NetStatus::Timeout) {
@@ -162,56 +165,73 @@ DashboardResult<T> DashboardClient::query(DashboardCommand command, Parse parse)
 
 DashboardAction DashboardClient::powerOn() { return action({DashboardCommand::PowerOn, {}}); }
 DashboardAction DashboardClient::powerOff() { return action({DashboardCommand::PowerOff, {}}); }
-DashboardAction DashboardClient::brakeRelease() { return action({DashboardCommand::BrakeRelease, {}}); }
+DashboardAction DashboardClient::brakeRelease() {
+  return action({DashboardCommand::BrakeRelease, {}});
+}
 DashboardAction DashboardClient::play() { return action({DashboardCommand::Play, {}}); }
 DashboardAction DashboardClient::pause() { return action({DashboardCommand::Pause, {}}); }
 DashboardAction DashboardClient::stop() { return action({DashboardCommand::Stop, {}}); }
-DashboardAction DashboardClient::load(const std::string& program) { return action({DashboardCommand::Load, program}); }
-DashboardAction DashboardClient::unlockProtectiveStop() { return action({DashboardCommand::UnlockProtectiveStop, {}}); }
-DashboardAction DashboardClient::closeSafetyPopup() { return action({DashboardCommand::CloseSafetyPopup, {}}); }
+DashboardAction DashboardClient::load(const std::string& program) {
+  return action({DashboardCommand::Load, program});
+}
+DashboardAction DashboardClient::unlockProtectiveStop() {
+  return action({DashboardCommand::UnlockProtectiveStop, {}});
+}
+DashboardAction DashboardClient::closeSafetyPopup() {
+  return action({DashboardCommand::CloseSafetyPopup, {}});
+}
 DashboardAction DashboardClient::closePopup() { return action({DashboardCommand::ClosePopup, {}}); }
 DashboardAction DashboardClient::quit() { return action({DashboardCommand::Quit, {}}); }
 
 DashboardResult<UrRobotMode> DashboardClient::robotMode() {
-  return query<UrRobotMode>(DashboardCommand::RobotMode, [](const std::string& r) { return parseRobotModeReply(r); });
+  return query<UrRobotMode>(DashboardCommand::RobotMode,
+                            [](const std::string& r) { return parseRobotModeReply(r); });
 }
 
 DashboardResult<UrSafetyMode> DashboardClient::safetyMode() {
-  return query<UrSafetyMode>(DashboardCommand::SafetyMode, [](const std::string& r) { return parseSafetyModeReply(r); });
+  return query<UrSafetyMode>(DashboardCommand::SafetyMode,
+                             [](const std::string& r) { return parseSafetyModeReply(r); });
 }
 
 DashboardResult<UrSafetyMode> DashboardClient::safetyStatus() {
-  return query<UrSafetyMode>(DashboardCommand::SafetyStatus, [](const std::string& r) { return parseSafetyStatusReply(r); });
+  return query<UrSafetyMode>(DashboardCommand::SafetyStatus,
+                             [](const std::string& r) { return parseSafetyStatusReply(r); });
 }
 
 DashboardResult<DashboardProgramState> DashboardClient::programState() {
-  return query<DashboardProgramState>(DashboardCommand::ProgramState,
-                                      [](const std::string& r) { return parseProgramStateReply(r); });
+  return query<DashboardProgramState>(DashboardCommand::ProgramState, [](const std::string& r) {
+    return parseProgramStateReply(r);
+  });
 }
 
 DashboardResult<bool> DashboardClient::running() {
-  return query<bool>(DashboardCommand::Running, [](const std::string& r) { return parseRunningReply(r); });
+  return query<bool>(DashboardCommand::Running,
+                     [](const std::string& r) { return parseRunningReply(r); });
 }
 
 DashboardResult<bool> DashboardClient::isInRemoteControl() {
-  return query<bool>(DashboardCommand::IsInRemoteControl, [](const std::string& r) { return parseRemoteControlReply(r); });
+  return query<bool>(DashboardCommand::IsInRemoteControl,
+                     [](const std::string& r) { return parseRemoteControlReply(r); });
 }
 
 DashboardResult<PolyscopeVersion> DashboardClient::polyscopeVersion() {
-  return query<PolyscopeVersion>(DashboardCommand::PolyscopeVersion,
-                                 [](const std::string& r) { return parsePolyscopeVersionReply(r); });
+  return query<PolyscopeVersion>(DashboardCommand::PolyscopeVersion, [](const std::string& r) {
+    return parsePolyscopeVersionReply(r);
+  });
 }
 
 DashboardResult<std::optional<std::string>> DashboardClient::loadedProgram() {
-  return query<std::optional<std::string>>(DashboardCommand::GetLoadedProgram,
-                                           [](const std::string& r) { return parseLoadedProgramReply(r); });
+  return query<std::optional<std::string>>(
+      DashboardCommand::GetLoadedProgram,
+      [](const std::string& r) { return parseLoadedProgramReply(r); });
 }
 
 DashboardResult<std::string> DashboardClient::send(const std::string& line) {
   std::string request = line;
   if (request.empty() || request.back() != '\n') request += '\n';
   if (request.find('\n') != request.size() - 1) {
-    throw std::invalid_argument("dashboard: the raw line '" + line + "' holds a line break; send one command per call");
+    throw std::invalid_argument("dashboard: the raw line '" + line +
+                                "' holds a line break; send one command per call");
   }
   std::lock_guard lock(mutex_);
   DashboardResult<std::string> out;

@@ -49,7 +49,8 @@ struct DashboardAction : DashboardResult<DashboardActionReply> {
 
 class DashboardClient {
  public:
-  explicit DashboardClient(std::chrono::milliseconds reply_timeout = std::chrono::milliseconds(2000));
+  explicit DashboardClient(
+      std::chrono::milliseconds reply_timeout = std::chrono::milliseconds(2000));
   DashboardClient(const DashboardClient&) = delete;
   DashboardClient& operator=(const DashboardClient&) = delete;
   DashboardClient(DashboardClient&&) = delete;
@@ -109,8 +110,8 @@ class DashboardClient {
 
   mutable std::mutex mutex_;
   TcpConnection connection_;
-  std::string buffer_;           // bytes received after the last whole line
-  int owed_ = 0;                 // replies to timed-out requests still to come, to discard
+  std::string buffer_;  // bytes received after the last whole line
+  int owed_ = 0;        // replies to timed-out requests still to come, to discard
   std::chrono::milliseconds reply_timeout_;
 };
 

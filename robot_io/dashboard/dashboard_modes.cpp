@@ -77,15 +77,9 @@ auto numberIn(const Table& table, std::int32_t number)
 
 }  // namespace
 
-std::string_view dashboardName(UrRobotMode mode) {
-  return nameIn(kRobotModes, mode);
-}
-std::string_view dashboardName(UrSafetyMode mode) {
-  return nameIn(kSafetyModes, mode);
-}
-std::string_view dashboardName(UrProgramState state) {
-  return nameIn(kProgramStates, state);
-}
+std::string_view dashboardName(UrRobotMode mode) { return nameIn(kRobotModes, mode); }
+std::string_view dashboardName(UrSafetyMode mode) { return nameIn(kSafetyModes, mode); }
+std::string_view dashboardName(UrProgramState state) { return nameIn(kProgramStates, state); }
 
 std::optional<UrRobotMode> robotModeFromDashboardName(std::string_view name) {
   return valueIn(kRobotModes, name);

@@ -117,36 +117,24 @@ void requireKind(const CommandSpec& s, ReplyKind kind, const char* what) {
   }
 }
 
-std::string line(std::string_view text) {
-  return std::string(text) + '\n';
-}
+std::string line(std::string_view text) { return std::string(text) + '\n'; }
 
 }  // namespace
 
 std::string_view toString(DashboardOutcome outcome) {
   switch (outcome) {
-    case DashboardOutcome::Done:
-      return "done";
-    case DashboardOutcome::Failed:
-      return "failed";
-    case DashboardOutcome::FileNotFound:
-      return "file not found";
-    case DashboardOutcome::LoadError:
-      return "error while loading";
-    case DashboardOutcome::TooSoonAfterStop:
-      return "too soon after the protective stop";
-    case DashboardOutcome::NotInRemoteControl:
-      return "not in remote control";
+    case DashboardOutcome::Done: return "done";
+    case DashboardOutcome::Failed: return "failed";
+    case DashboardOutcome::FileNotFound: return "file not found";
+    case DashboardOutcome::LoadError: return "error while loading";
+    case DashboardOutcome::TooSoonAfterStop: return "too soon after the protective stop";
+    case DashboardOutcome::NotInRemoteControl: return "not in remote control";
   }
   return "?";
 }
 
-std::string_view commandText(DashboardCommand command) {
-  return spec(command).text;
-}
-bool isAction(DashboardCommand command) {
-  return spec(command).kind == ReplyKind::Action;
-}
+std::string_view commandText(DashboardCommand command) { return spec(command).text; }
+bool isAction(DashboardCommand command) { return spec(command).kind == ReplyKind::Action; }
 
 bool supportedOn(DashboardCommand command, const PolyscopeVersion& version) {
   if (version.major >= 10) return false;
@@ -310,8 +298,7 @@ std::string formatReply(const DashboardRequest& request, const DashboardView& vi
   };
   if (s.kind != ReplyKind::Action && outcome != DashboardOutcome::Done) refuse();
   switch (s.kind) {
-    case ReplyKind::Action:
-      break;
+    case ReplyKind::Action: break;
     case ReplyKind::RobotMode:
       return line("Robotmode: " + std::string(dashboardName(view.robot_mode)));
     case ReplyKind::SafetyMode:
@@ -329,13 +316,11 @@ std::string formatReply(const DashboardRequest& request, const DashboardView& vi
     case ReplyKind::Running:
       return line(std::string("Program running: ") +
                   (view.program_state == UrProgramState::Playing ? "true" : "false"));
-    case ReplyKind::RemoteControl:
-      return line(view.remote_control ? "true" : "false");
+    case ReplyKind::RemoteControl: return line(view.remote_control ? "true" : "false");
     case ReplyKind::LoadedProgram:
       return line(view.loaded_program.empty() ? std::string(kNoProgram)
                                               : "Loaded program: " + view.loaded_program);
-    case ReplyKind::Version:
-      return line(view.polyscope_version);
+    case ReplyKind::Version: return line(view.polyscope_version);
   }
   switch (outcome) {
     case DashboardOutcome::Done:
@@ -353,8 +338,7 @@ std::string formatReply(const DashboardRequest& request, const DashboardView& vi
     case DashboardOutcome::TooSoonAfterStop:
       if (request.command != DashboardCommand::UnlockProtectiveStop) refuse();
       return line(kTooSoon);
-    case DashboardOutcome::NotInRemoteControl:
-      return line(kLocalMode);
+    case DashboardOutcome::NotInRemoteControl: return line(kLocalMode);
   }
   refuse();
   return {};

@@ -10,6 +10,7 @@
 // without its terminator and right-trim it as URCL does.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,6 +19,10 @@
 #include "dashboard/dashboard_modes.h"
 
 namespace busboy {
+
+// The longest dashboard line either end accepts, in bytes: no command or reply is near it, so a
+// peer sending more without a '\n' is not speaking the protocol.
+inline constexpr std::size_t kDashboardMaxLine = 4096;
 
 enum class DashboardCommand {
   PowerOn,               // "power on"

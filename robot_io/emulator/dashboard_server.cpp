@@ -10,15 +10,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-// No dashboard command is longer; a client sending more without a '\n' is not speaking it.
-constexpr std::size_t kMaxLine = 4096;
-
 }  // namespace
 
 DashboardServer::DashboardServer(Options options, DashboardCallbacks callbacks)
     : options_(std::move(options)),
       callbacks_(std::move(callbacks)),
-      loop_(options_.port, options_.address, [this](TcpConnection& client) { serve(client); }, kDashboardSessions) {}
+      loop_(
+          options_.port, options_.address, [this](TcpConnection& client) { serve(client); },
+          kDashboardSessions) {}
 
 bool DashboardServer::waitLatency() {
   const auto until = Clock::now() + std::chrono::milliseconds(latency_ms_.load());
@@ -35,7 +34,8 @@ std::string DashboardServer::answer(std::string_view line, bool& close_after) {
     if (callbacks_.extra) {
       if (std::optional<std::string> reply = callbacks_.extra(line)) {
         // One reply is one line with a single '\n', whatever the callback wrote.
-        while (!reply->empty() && (reply->back() == '\n' || reply->back() == '\r')) reply->pop_back();
+        while (!reply->empty() && (reply->back() == '\n' || reply->back() == '\r'))
+          reply->pop_back();
         return *reply + '\n';
       }
     }
@@ -47,7 +47,8 @@ std::string DashboardServer::answer(std::string_view line, bool& close_after) {
     close_after = true;
     return formatReply(*request, view);
   }
-  const DashboardOutcome outcome = callbacks_.act ? callbacks_.act(*request) : DashboardOutcome::Done;
+  const DashboardOutcome outcome =
+      callbacks_.act ? callbacks_.act(*request) : DashboardOutcome::Done;
   return formatReply(*request, view, outcome);
 }
 
@@ -71,7 +72,7 @@ void DashboardServer::serve(TcpConnection& client) {
       ++answered_;
       if (close_after) return;
     }
-    if (buffer.size() > kMaxLine) return;
+    if (buffer.size() > kDashboardMaxLine) return;
   }
 }
 

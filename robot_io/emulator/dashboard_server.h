@@ -11,8 +11,8 @@
 // Loopback unless told otherwise; port 0 takes a free one.
 //
 // Threading: a thread of its own accepts, one per client answers; the callbacks run on those,
-// possibly at once, and must be thread-safe and not block. addedLatency() and dropClient() are safe from any thread. A callback that throws ends
-// that client's session, never the emulator.
+// possibly at once, and must be thread-safe and not block. addedLatency() and dropClient() are safe
+// from any thread. A callback that throws ends that client's session, never the emulator.
 #pragma once
 
 #include <atomic>

@@ -13,8 +13,9 @@ namespace busboy {
 namespace {
 
 const std::set<std::string>& knownFunctions() {
-  static const std::set<std::string> names{"movej", "movel", "stopj", "stopl", "write_output_integer_register",
-                                           "set_tcp", "sleep", "textmsg", "sync"};
+  static const std::set<std::string> names{
+      "movej",   "movel", "stopj",   "stopl", "write_output_integer_register",
+      "set_tcp", "sleep", "textmsg", "sync"};
   return names;
 }
 
@@ -22,7 +23,8 @@ Eigen::Isometry3d poseFromList(const std::vector<double>& p) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
   const Eigen::Vector3d rv(p[3], p[4], p[5]);
-  if (rv.norm() > 1e-12) pose.linear() = Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix();
+  if (rv.norm() > 1e-12)
+    pose.linear() = Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix();
   return pose;
 }
 
@@ -78,8 +80,10 @@ UrParameters perturbedCalibration(const UrParameters& nominal) {
 
 EmulatedController::EmulatedController(EmulatedControllerOptions options)
     : options_(std::move(options)), robot_(emulatedRobot(options_)) {
-  if (!(options_.time_scale > 0.0)) throw std::invalid_argument("the emulator's time scale must be positive");
-  if (!(options_.control_period > 0.0)) throw std::invalid_argument("the emulator's control period must be positive");
+  if (!(options_.time_scale > 0.0))
+    throw std::invalid_argument("the emulator's time scale must be positive");
+  if (!(options_.control_period > 0.0))
+    throw std::invalid_argument("the emulator's control period must be positive");
   motion_clock_ = std::make_shared<SimulatedClock>(1.0 / options_.time_scale);
   arm_ = std::make_unique<SimulatedArm>(robot_, homeJoints(options_.arm), motion_clock_);
   tcp_ = robot_.flangeToTool();
@@ -104,7 +108,8 @@ EmulatedController::~EmulatedController() {
 }
 
 double EmulatedController::now() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() * options_.time_scale;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() *
+         options_.time_scale;
 }
 
 ControllerSnapshot EmulatedController::snapshot() const {
@@ -119,7 +124,8 @@ void EmulatedController::servo(std::stop_token stop) {
   while (!stop.stop_requested()) {
     next += period;
     std::this_thread::sleep_until(next);
-    if (std::chrono::steady_clock::now() > next + 20 * period) next = std::chrono::steady_clock::now();
+    if (std::chrono::steady_clock::now() > next + 20 * period)
+      next = std::chrono::steady_clock::now();
     // The arm is read under the lock, as the program's register writes read it (call()): a
     // sample can then never pair a move's "reached" register with joints read before it ended.
     const std::lock_guard lock(mutex_);
@@ -135,7 +141,8 @@ void EmulatedController::servo(std::stop_token stop) {
     snapshot_.tcp_in_base = flangePose(robot_, arm.joints) * tcp_;
     snapshot_.speed_slider = arm.speed_fraction;
     const UrSafetyMode safety = urSafety(arm.safety_mode);
-    if (safety == UrSafetyMode::ProtectiveStop && snapshot_.safety_mode != UrSafetyMode::ProtectiveStop) {
+    if (safety == UrSafetyMode::ProtectiveStop &&
+        snapshot_.safety_mode != UrSafetyMode::ProtectiveStop) {
       protective_since_ = t;
     }
     snapshot_.safety_mode = estop_pressed_ ? UrSafetyMode::RobotEmergencyStop : safety;
@@ -194,7 +201,8 @@ void EmulatedController::runProgram(const std::string& text) {
     snapshot_.program_running = true;
     message("PROGRAM_XXX_STARTED", program.name);
   }
-  program_ = std::jthread([this, program = std::move(program)](std::stop_token stop) { execute(program, stop); });
+  program_ = std::jthread(
+      [this, program = std::move(program)](std::stop_token stop) { execute(program, stop); });
 }
 
 void EmulatedController::execute(const ScriptProgram& program, std::stop_token stop) {
@@ -217,7 +225,8 @@ bool EmulatedController::readyToMove(std::string& why) const {
     why = "the robot is " + std::string(dashboardName(snapshot_.robot_mode)) + ", not RUNNING";
     return false;
   }
-  if (snapshot_.safety_mode != UrSafetyMode::Normal && snapshot_.safety_mode != UrSafetyMode::Reduced) {
+  if (snapshot_.safety_mode != UrSafetyMode::Normal &&
+      snapshot_.safety_mode != UrSafetyMode::Reduced) {
     why = "the robot is in " + std::string(dashboardName(snapshot_.safety_mode));
     return false;
   }
@@ -230,14 +239,16 @@ bool EmulatedController::call(const ScriptCall& c, std::stop_token stop) {
     return v && v->kind == ScriptValue::Kind::Number ? v->number : fallback;
   };
   const auto fail = [&](const std::string& why) {
-    runtimeException(program_name_, "line " + std::to_string(c.line) + ": " + c.function + ": " + why);
+    runtimeException(program_name_,
+                     "line " + std::to_string(c.line) + ": " + c.function + ": " + why);
     return false;
   };
   if (c.function == "write_output_integer_register") {
     const int reg = static_cast<int>(number(0, "address", -1));
     if (reg < 0 || reg > 47) return fail("register " + std::to_string(reg) + " outside 0 to 47");
     const std::lock_guard lock(mutex_);
-    snapshot_.int_registers[static_cast<std::size_t>(reg)] = static_cast<std::int32_t>(number(1, "value", 0));
+    snapshot_.int_registers[static_cast<std::size_t>(reg)] =
+        static_cast<std::int32_t>(number(1, "value", 0));
     // A real controller writes the register in the control cycle the move ended in, whose sample
     // holds the final joints: so does this one, rather than the servo's last, older reading.
     // (Under load the servo's reading lagged, and the driver saw a move "reached" 1 mrad short.)
@@ -260,7 +271,9 @@ bool EmulatedController::call(const ScriptCall& c, std::stop_token stop) {
   if (c.function == "textmsg") {
     const ScriptValue* v = c.argument(0, "s1");
     const std::lock_guard lock(mutex_);
-    message("TEXTMSG", v && v->kind == ScriptValue::Kind::String ? v->text : std::to_string(v ? v->number : 0.0));
+    message("TEXTMSG", v && v->kind == ScriptValue::Kind::String
+                           ? v->text
+                           : std::to_string(v ? v->number : 0.0));
     return true;
   }
   if (c.function == "sleep" || c.function == "sync") {
@@ -274,7 +287,8 @@ bool EmulatedController::call(const ScriptCall& c, std::stop_token stop) {
   }
   // movej and movel
   const ScriptValue* target = c.argument(0, "q");
-  if (!target || (target->kind != ScriptValue::Kind::List && target->kind != ScriptValue::Kind::Pose)) {
+  if (!target ||
+      (target->kind != ScriptValue::Kind::List && target->kind != ScriptValue::Kind::Pose)) {
     return fail("needs joint positions [...] or a pose p[...]");
   }
   if (target->kind == ScriptValue::Kind::List && target->list.size() != kArmJoints) {
@@ -309,10 +323,12 @@ bool EmulatedController::call(const ScriptCall& c, std::stop_token stop) {
   {
     const std::lock_guard lock(mutex_);
     snapshot_.target_q = joint_move ? q : snapshot_.target_q;
-    if (stop_move_ > 0 && --stop_move_ == 0) arm_->injectFault(DeviceStatus::ProtectiveStop, stop_after_s_);
+    if (stop_move_ > 0 && --stop_move_ == 0)
+      arm_->injectFault(DeviceStatus::ProtectiveStop, stop_after_s_);
   }
   ++moves_started_;
-  const DeviceResult r = joint_move ? arm_->moveJoints(q, a, v, stop) : arm_->moveLinear(*tool, a, v, stop);
+  const DeviceResult r =
+      joint_move ? arm_->moveJoints(q, a, v, stop) : arm_->moveLinear(*tool, a, v, stop);
   if (r) return true;
   if (r.status == DeviceStatus::InvalidCommand) return fail(r.message);
   return false;  // stopped or faulted: the safety mode says which

@@ -124,8 +124,8 @@ class EmulatedController {
   mutable std::mutex mutex_;
   ControllerSnapshot snapshot_;
   Eigen::Isometry3d tcp_ = Eigen::Isometry3d::Identity();  // flange to the active TCP
-  std::optional<double> powering_at_;     // when power on completes
-  std::optional<double> releasing_at_;    // when the brake release completes
+  std::optional<double> powering_at_;                      // when power on completes
+  std::optional<double> releasing_at_;                     // when the brake release completes
   std::optional<double> protective_since_;
   bool estop_pressed_ = false;
   std::string program_name_;

@@ -9,7 +9,8 @@ RobotModeData EmulatedController::modeData() const {
   m.timestamp = static_cast<std::uint64_t>(snapshot_.time * 1e6);
   m.real_robot_connected = options_.real_robot;
   m.real_robot_enabled = snapshot_.robot_mode == UrRobotMode::Running;
-  m.robot_power_on = snapshot_.robot_mode == UrRobotMode::Idle || snapshot_.robot_mode == UrRobotMode::Running;
+  m.robot_power_on =
+      snapshot_.robot_mode == UrRobotMode::Idle || snapshot_.robot_mode == UrRobotMode::Running;
   m.emergency_stopped = estop_pressed_;
   m.protective_stopped = snapshot_.safety_mode == UrSafetyMode::ProtectiveStop;
   m.program_running = snapshot_.program_running;
@@ -88,14 +89,16 @@ DashboardOutcome EmulatedController::dashboardAction(const DashboardRequest& req
     }
     case DashboardCommand::BrakeRelease: {
       const std::lock_guard lock(mutex_);
-      if (!estop_pressed_ && snapshot_.robot_mode == UrRobotMode::Idle) releasing_at_ = t + kEmulatedBrakeReleaseSeconds;
+      if (!estop_pressed_ && snapshot_.robot_mode == UrRobotMode::Idle)
+        releasing_at_ = t + kEmulatedBrakeReleaseSeconds;
       return DashboardOutcome::Done;
     }
     case DashboardCommand::UnlockProtectiveStop: {
       {
         const std::lock_guard lock(mutex_);
         if (snapshot_.safety_mode != UrSafetyMode::ProtectiveStop) return DashboardOutcome::Done;
-        if (protective_since_ && t - *protective_since_ < kProtectiveStopUnlockDelay) return DashboardOutcome::TooSoonAfterStop;
+        if (protective_since_ && t - *protective_since_ < kProtectiveStopUnlockDelay)
+          return DashboardOutcome::TooSoonAfterStop;
       }
       (void)arm_->resetFault();
       return DashboardOutcome::Done;
@@ -109,10 +112,8 @@ DashboardOutcome EmulatedController::dashboardAction(const DashboardRequest& req
     case DashboardCommand::Play:
     case DashboardCommand::Pause:
       return DashboardOutcome::Failed;  // no .urp program: busboy sends its own
-    case DashboardCommand::Load:
-      return DashboardOutcome::FileNotFound;
-    default:
-      return DashboardOutcome::Done;  // popups, restart safety, shutdown: nothing to do here
+    case DashboardCommand::Load: return DashboardOutcome::FileNotFound;
+    default: return DashboardOutcome::Done;  // popups, restart safety, shutdown: nothing to do here
   }
 }
 
@@ -129,7 +130,8 @@ void EmulatedController::emergencyStop() {
   const std::lock_guard lock(mutex_);
   estop_pressed_ = true;
   releasing_at_.reset();
-  if (snapshot_.robot_mode == UrRobotMode::Running) snapshot_.robot_mode = UrRobotMode::Idle;  // brakes on
+  if (snapshot_.robot_mode == UrRobotMode::Running)
+    snapshot_.robot_mode = UrRobotMode::Idle;  // brakes on
 }
 
 void EmulatedController::releaseEmergencyStop() {

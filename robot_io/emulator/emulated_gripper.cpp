@@ -56,7 +56,7 @@ GripperObjectStatus EmulatedGripper::objectAt(double t) const {
 RobotiqActivation EmulatedGripper::activationAt(double t) const {
   if (!request_.activate || !activation_start_) return RobotiqActivation::Reset;
   return t - *activation_start_ >= kActivationTime ? RobotiqActivation::Active
-                                                  : RobotiqActivation::Activating;
+                                                   : RobotiqActivation::Activating;
 }
 
 void EmulatedGripper::holdAt(double t) {
@@ -79,7 +79,8 @@ void EmulatedGripper::startMotion(double t) {
     const bool empty = empty_grasps_ > 0;
     if (empty) --empty_grasps_;
     m.to = std::min<double>(target, kClosedCount);
-    m.outcome = item && !empty ? GripperObjectStatus::StoppedClosing : GripperObjectStatus::AtPosition;
+    m.outcome =
+        item && !empty ? GripperObjectStatus::StoppedClosing : GripperObjectStatus::AtPosition;
   } else {
     m.to = std::max<double>(target, kOpenCount);
     m.outcome = GripperObjectStatus::AtPosition;
@@ -119,8 +120,8 @@ void EmulatedGripper::request(const RobotiqActionRequest& r) {
     motion_accepted_ = false;
     return;
   }
-  const bool changed = previous.position != r.position || previous.speed != r.speed ||
-                       previous.force != r.force;
+  const bool changed =
+      previous.position != r.position || previous.speed != r.speed || previous.force != r.force;
   if (motion_accepted_ && !changed) return;  // the same request again: nothing new to do
   fault_ = 0;
   motion_accepted_ = true;

@@ -64,8 +64,8 @@ class EmulatedGripper {
 
  private:
   struct Motion {
-    double from = 0;  // counts
-    double to = 0;    // counts: where the fingers stop
+    double from = 0;   // counts
+    double to = 0;     // counts: where the fingers stop
     double start = 0;  // simulated s
     double rate = 0;   // counts per simulated s
     GripperObjectStatus outcome = GripperObjectStatus::AtPosition;
@@ -84,7 +84,7 @@ class EmulatedGripper {
   std::optional<double> activation_start_;  // simulated s of rACT 0 -> 1
   bool motion_accepted_ = false;            // the current rGTO 1 request has been acted on
   std::optional<Motion> motion_;
-  double position_ = kOpenCount;  // counts, while no motion runs
+  double position_ = kOpenCount;                                  // counts, while no motion runs
   GripperObjectStatus object_ = GripperObjectStatus::AtPosition;  // while no motion runs
   std::uint8_t fault_ = 0;
   int empty_grasps_ = 0;

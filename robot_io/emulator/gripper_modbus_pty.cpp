@@ -19,8 +19,8 @@ constexpr int kIdleMs = 20;    // wait when nothing is gathered: how soon the de
 constexpr std::size_t kMaxFrame = 256;  // the RTU maximum; more is noise
 
 [[noreturn]] void failed(const char* call) {
-  throw std::runtime_error(std::string("GripperModbusPty: ") + call + " failed: " +
-                           std::strerror(errno));
+  throw std::runtime_error(std::string("GripperModbusPty: ") + call +
+                           " failed: " + std::strerror(errno));
 }
 
 // The length a request of this function needs, once enough of it is there to tell.

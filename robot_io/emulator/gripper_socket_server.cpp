@@ -12,12 +12,13 @@ namespace {
 using namespace std::chrono_literals;
 
 // A URCap line is a few words; anything this long without a line break is not a request.
-constexpr std::size_t kMaxLine = 1024;
+constexpr std::size_t kMaxRequestLine = 1024;
 
 }  // namespace
 
 GripperSocketServer::GripperSocketServer(EmulatedGripper& gripper, Options options)
-    : gripper_(gripper), loop_(options.port, options.address, [this](TcpConnection& client) { serve(client); }) {}
+    : gripper_(gripper),
+      loop_(options.port, options.address, [this](TcpConnection& client) { serve(client); }) {}
 
 void GripperSocketServer::serve(TcpConnection& client) {
   std::vector<std::uint8_t> buffer;
@@ -32,14 +33,16 @@ void GripperSocketServer::serve(TcpConnection& client) {
       const std::string reply = answer(line);
       if (!reply.empty()) {
         // The sleep is cut into short steps so the destructor is never kept waiting long.
-        const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(latency_ms_.load());
-        while (!loop_.sessionOver() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(2ms);
+        const auto until =
+            std::chrono::steady_clock::now() + std::chrono::milliseconds(latency_ms_.load());
+        while (!loop_.sessionOver() && std::chrono::steady_clock::now() < until)
+          std::this_thread::sleep_for(2ms);
         ++answered_;  // before the send: a client that got the reply sees it counted
         if (!client.sendText(reply, 1000ms).ok()) return;
       }
       end = std::find(buffer.begin(), buffer.end(), '\n');
     }
-    if (buffer.size() > kMaxLine) {
+    if (buffer.size() > kMaxRequestLine) {
       ++bad_;
       buffer.clear();
     }

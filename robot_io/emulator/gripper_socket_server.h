@@ -30,7 +30,8 @@ class GripperSocketServer {
   // Binds at once (std::runtime_error naming the address when it cannot); `gripper` must
   // outlive the server.
   GripperSocketServer(EmulatedGripper& gripper, Options options);
-  explicit GripperSocketServer(EmulatedGripper& gripper) : GripperSocketServer(gripper, Options{}) {}
+  explicit GripperSocketServer(EmulatedGripper& gripper)
+      : GripperSocketServer(gripper, Options{}) {}
   GripperSocketServer(const GripperSocketServer&) = delete;
   GripperSocketServer& operator=(const GripperSocketServer&) = delete;
   GripperSocketServer(GripperSocketServer&&) = delete;
@@ -41,7 +42,7 @@ class GripperSocketServer {
   // A slow network: every reply waits this long first (0 for none).
   void addedLatency(std::chrono::milliseconds latency) { latency_ms_ = latency.count(); }
   std::uint64_t linesAnswered() const { return answered_.load(); }
-  std::uint64_t badLines() const { return bad_.load(); }      // unanswered: not a request
+  std::uint64_t badLines() const { return bad_.load(); }  // unanswered: not a request
   std::uint64_t clientsServed() const { return loop_.clientsServed(); }
 
  private:

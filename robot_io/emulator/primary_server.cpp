@@ -15,7 +15,8 @@ constexpr std::size_t kMaxProgram = 1 << 20;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -30,7 +31,8 @@ bool opensBlock(std::string_view line, bool top_level) {
   if (code.empty() || code.back() != ':') return false;
   const std::string_view word = firstWord(code);
   if (top_level) return word == "def" || word == "sec";
-  return word == "def" || word == "sec" || word == "thread" || word == "if" || word == "while" || word == "for";
+  return word == "def" || word == "sec" || word == "thread" || word == "if" || word == "while" ||
+         word == "for";
 }
 
 }  // namespace
@@ -44,7 +46,8 @@ std::vector<std::string> UrScriptSplitter::feed(std::string_view text) {
         line_.clear();
         program_.clear();
         depth_ = 0;
-        throw ProtocolError("URScript: more than " + std::to_string(kMaxProgram) + " bytes without a complete program");
+        throw ProtocolError("URScript: more than " + std::to_string(kMaxProgram) +
+                            " bytes without a complete program");
       }
       continue;
     }
@@ -84,7 +87,8 @@ void PrimaryServer::serve(TcpConnection& client) {
   };
   std::deque<Outgoing> out;  // FIFO: packages leave in the order they were made
   const auto queue = [&](Bytes package) {
-    out.push_back({Clock::now() + std::chrono::milliseconds(latency_ms_.load()), std::move(package)});
+    out.push_back(
+        {Clock::now() + std::chrono::milliseconds(latency_ms_.load()), std::move(package)});
   };
   UrScriptSplitter splitter;
   queue(serializeVersion(options_.version));
@@ -97,12 +101,14 @@ void PrimaryServer::serve(TcpConnection& client) {
     // Wait for the client's text at most until the next package is due.
     Clock::time_point wake = std::min(next_state, Clock::now() + 20ms);
     if (!out.empty()) wake = std::min(wake, out.front().due);
-    const auto wait = std::max(0ms, std::chrono::duration_cast<std::chrono::milliseconds>(wake - Clock::now()));
+    const auto wait =
+        std::max(0ms, std::chrono::duration_cast<std::chrono::milliseconds>(wake - Clock::now()));
     std::vector<std::uint8_t> got;
     const NetResult r = client.receiveSome(got, 4096, wait);
     if (r.status == NetStatus::Closed || r.status == NetStatus::Error) return;
     if (!got.empty()) {
-      for (std::string& p : splitter.feed(std::string_view(reinterpret_cast<const char*>(got.data()), got.size()))) {
+      for (std::string& p :
+           splitter.feed(std::string_view(reinterpret_cast<const char*>(got.data()), got.size()))) {
         ++programs_;
         if (program_) program_(std::move(p));
       }

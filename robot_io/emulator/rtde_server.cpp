@@ -42,8 +42,10 @@ void RtdeServer::serve(TcpConnection& client) {
   const auto reply = [&](const Bytes& b) { return client.sendAll(b, 1000ms).ok(); };
   while (!loop_.sessionOver()) {
     // Wait for the client at most until the next data package is due.
-    const auto wait = streaming ? std::max(0ms, std::chrono::duration_cast<std::chrono::milliseconds>(next_send - Clock::now()))
-                                : 20ms;
+    const auto wait = streaming
+                          ? std::max(0ms, std::chrono::duration_cast<std::chrono::milliseconds>(
+                                              next_send - Clock::now()))
+                          : 20ms;
     Bytes got;
     const NetResult r = client.receiveSome(got, 4096, wait);
     if (r.status == NetStatus::Closed || r.status == NetStatus::Error) return;
@@ -54,7 +56,9 @@ void RtdeServer::serve(TcpConnection& client) {
         bool ok = true;
         switch (type) {
           case RtdePackageType::RequestProtocolVersion:
-            ok = reply(RtdeRequestProtocolVersionReply{RtdeRequestProtocolVersion::parse(*p).version == 2}.serialize());
+            ok = reply(
+                RtdeRequestProtocolVersionReply{RtdeRequestProtocolVersion::parse(*p).version == 2}
+                    .serialize());
             break;
           case RtdePackageType::GetUrControlVersion:
             RtdeGetUrControlVersion::parse(*p);
@@ -65,7 +69,8 @@ void RtdeServer::serve(TcpConnection& client) {
             RtdeSetupOutputsReply answer;
             answer.types = slotsFor(setup.names, true);
             answer.recipe_id = 1;
-            if (setup.frequency > options_.max_frequency || !answer.accepted()) answer.recipe_id = 0;
+            if (setup.frequency > options_.max_frequency || !answer.accepted())
+              answer.recipe_id = 0;
             if (answer.recipe_id == 1) {
               output = answer.recipeFor(setup.names);
               frequency = setup.frequency;
@@ -100,22 +105,27 @@ void RtdeServer::serve(TcpConnection& client) {
           case RtdePackageType::DataPackage: {
             const auto recipe = input_recipes.find(p->size() > 3 ? (*p)[3] : 0);
             if (recipe == input_recipes.end()) {
-              ok = reply(RtdeTextMessage{"data package for an input recipe that was not set up", "busboy-ursim",
-                                         RtdeTextLevel::Error}.serialize());
+              ok = reply(RtdeTextMessage{"data package for an input recipe that was not set up",
+                                         "busboy-ursim", RtdeTextLevel::Error}
+                             .serialize());
             } else if (inputs_) {
               inputs_(RtdeDataPackage::parse(*p, recipe->second));
             }
             break;
           }
           default:
-            ok = reply(RtdeTextMessage{"package " + rtdeTypeName((*p)[2]) + " is not for the controller", "busboy-ursim",
-                                       RtdeTextLevel::Error}.serialize());
+            ok = reply(
+                RtdeTextMessage{"package " + rtdeTypeName((*p)[2]) + " is not for the controller",
+                                "busboy-ursim", RtdeTextLevel::Error}
+                    .serialize());
         }
         if (!ok) return;
       }
     } catch (const ProtocolError& e) {
       // What a controller does with garbage: says so and hangs up.
-      reply(RtdeTextMessage{std::string(e.what()).substr(0, 255), "busboy-ursim", RtdeTextLevel::Exception}.serialize());
+      reply(RtdeTextMessage{std::string(e.what()).substr(0, 255), "busboy-ursim",
+                            RtdeTextLevel::Exception}
+                .serialize());
       return;
     }
     if (streaming && Clock::now() >= next_send) {
@@ -130,7 +140,8 @@ void RtdeServer::serve(TcpConnection& client) {
       }
       if (!reply(out.serialize())) return;
       ++sent_;
-      next_send += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / frequency));
+      next_send += std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(1.0 / frequency));
       if (next_send < Clock::now() - 1s) next_send = Clock::now();  // fell far behind: no burst
     }
   }

@@ -24,7 +24,8 @@ bool isName(const std::string& s) {
 // Reads one call's arguments from `text` at `pos`, after its '('.
 class ArgumentReader {
  public:
-  ArgumentReader(const std::string& text, std::size_t pos, int line) : text_(text), pos_(pos), line_(line) {}
+  ArgumentReader(const std::string& text, std::size_t pos, int line)
+      : text_(text), pos_(pos), line_(line) {}
 
   std::vector<ScriptArgument> read() {
     std::vector<ScriptArgument> out;
@@ -68,7 +69,9 @@ class ArgumentReader {
   std::string readWord() {
     skipSpace();
     const std::size_t b = pos_;
-    while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_')) ++pos_;
+    while (pos_ < text_.size() &&
+           (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_'))
+      ++pos_;
     return text_.substr(b, pos_ - b);
   }
   double readNumber() {
@@ -79,7 +82,8 @@ class ArgumentReader {
     double v = 0.0;
     const auto r = std::from_chars(b, e, v);
     if (r.ec != std::errc() || r.ptr == b) {
-      fail("expected a number at column " + std::to_string(pos_ + 1) + " ('" + text_.substr(pos_, 12) + "')");
+      fail("expected a number at column " + std::to_string(pos_ + 1) + " ('" +
+           text_.substr(pos_, 12) + "')");
     }
     pos_ = static_cast<std::size_t>(r.ptr - text_.data());
     return v;
@@ -116,7 +120,8 @@ class ArgumentReader {
       ++pos_;
       v.kind = ScriptValue::Kind::Pose;
       v.list = readList();
-      if (v.list.size() != 6) fail("a pose has 6 numbers, this one " + std::to_string(v.list.size()));
+      if (v.list.size() != 6)
+        fail("a pose has 6 numbers, this one " + std::to_string(v.list.size()));
     } else if (peek() == '"') {
       const std::size_t end = text_.find('"', pos_ + 1);
       if (end == std::string::npos) fail("a string is not closed");
@@ -137,12 +142,14 @@ class ArgumentReader {
 ScriptCall parseCall(const std::string& statement, int line) {
   const std::size_t open = statement.find('(');
   if (open == std::string::npos || statement.back() != ')') {
-    throw ScriptError(line, "'" + statement + "' is not a call this controller runs (only calls, one per line)");
+    throw ScriptError(
+        line, "'" + statement + "' is not a call this controller runs (only calls, one per line)");
   }
   ScriptCall call;
   call.function = trim(statement.substr(0, open));
   call.line = line;
-  if (!isName(call.function)) throw ScriptError(line, "'" + call.function + "' is not a function name");
+  if (!isName(call.function))
+    throw ScriptError(line, "'" + call.function + "' is not a function name");
   call.arguments = ArgumentReader(statement, open + 1, line).read();
   return call;
 }
@@ -165,13 +172,15 @@ ScriptProgram parseScript(const std::string& text) {
   while (std::getline(in, raw)) {
     ++line;
     std::string s = trim(raw);
-    if (const std::size_t hash = s.find('#'); hash != std::string::npos) s = trim(s.substr(0, hash));
+    if (const std::size_t hash = s.find('#'); hash != std::string::npos)
+      s = trim(s.substr(0, hash));
     if (s.empty()) continue;
     if (ended) throw ScriptError(line, "text after the program's end: '" + s + "'");
     if (!in_def && program.calls.empty() && s.rfind("def ", 0) == 0) {
       const std::string head = trim(s.substr(4));
       const std::size_t paren = head.find("():");
-      if (paren == std::string::npos || paren + 3 != head.size() || !isName(head.substr(0, paren))) {
+      if (paren == std::string::npos || paren + 3 != head.size() ||
+          !isName(head.substr(0, paren))) {
         throw ScriptError(line, "expected 'def <name>():', got '" + s + "'");
       }
       program.name = head.substr(0, paren);

@@ -24,7 +24,12 @@ std::array<double, 6> vector6(const JointVector& v) {
 std::array<double, 6> poseVector(const Eigen::Isometry3d& pose) {
   const Eigen::AngleAxisd r(pose.rotation());
   const Eigen::Vector3d rv = r.axis() * r.angle();
-  return {pose.translation().x(), pose.translation().y(), pose.translation().z(), rv.x(), rv.y(), rv.z()};
+  return {pose.translation().x(),
+          pose.translation().y(),
+          pose.translation().z(),
+          rv.x(),
+          rv.y(),
+          rv.z()};
 }
 
 RtdeValue output(const ControllerSnapshot& s, const std::string& name) {
@@ -34,7 +39,8 @@ RtdeValue output(const ControllerSnapshot& s, const std::string& name) {
   if (name == "target_q") return vector6(s.target_q);
   if (name == "actual_TCP_pose" || name == "target_TCP_pose") return poseVector(s.tcp_in_base);
   if (name == "robot_mode") return static_cast<std::int32_t>(s.robot_mode);
-  if (name == "safety_mode" || name == "safety_status") return static_cast<std::int32_t>(s.safety_mode);
+  if (name == "safety_mode" || name == "safety_status")
+    return static_cast<std::int32_t>(s.safety_mode);
   if (name == "runtime_state") return s.runtime_state;
   if (name == "speed_scaling") return s.robot_mode == UrRobotMode::Running ? 1.0 : 0.0;
   if (name == "target_speed_fraction") return s.speed_slider;
@@ -70,7 +76,8 @@ constexpr const char* kHelp =
 
 Ursim::Ursim(UrsimOptions options) : options_(std::move(options)) {
   controller_ = std::make_unique<EmulatedController>(options_.controller);
-  gripper_ = std::make_unique<EmulatedGripper>(EmulatedGripper::Options{options_.controller.time_scale});
+  gripper_ =
+      std::make_unique<EmulatedGripper>(EmulatedGripper::Options{options_.controller.time_scale});
   const bool e_series = options_.controller.arm == "ur5e";
   const RtdeGetUrControlVersionReply version = e_series ? RtdeGetUrControlVersionReply{5, 12, 2, 0}
                                                         : RtdeGetUrControlVersionReply{3, 15, 8, 0};
@@ -101,8 +108,8 @@ Ursim::Ursim(UrsimOptions options) : options_(std::move(options)) {
   v.build = static_cast<std::int32_t>(version.build);
   v.build_date = "busboy-ursim";
   const auto run = [this](std::string program) { controller_->runProgram(program); };
-  primary_ = std::make_unique<PrimaryServer>(PrimaryServer::Options{options_.ports.primary, options_.address, v},
-                                             snapshot, run);
+  primary_ = std::make_unique<PrimaryServer>(
+      PrimaryServer::Options{options_.ports.primary, options_.address, v}, snapshot, run);
   // The controller's messages go to the secondary interface, which busboy's driver reads.
   secondary_ = std::make_unique<PrimaryServer>(
       PrimaryServer::Options{options_.ports.secondary, options_.address, v},
@@ -114,14 +121,16 @@ Ursim::Ursim(UrsimOptions options) : options_(std::move(options)) {
       run);
   dashboard_ = std::make_unique<DashboardServer>(
       DashboardServer::Options{options_.ports.dashboard, options_.address},
-      DashboardCallbacks{[this] { return controller_->dashboardView(); },
-                         [this](const DashboardRequest& r) { return controller_->dashboardAction(r); },
-                         [this](std::string_view line) { return command(line); }});
+      DashboardCallbacks{
+          [this] { return controller_->dashboardView(); },
+          [this](const DashboardRequest& r) { return controller_->dashboardAction(r); },
+          [this](std::string_view line) { return command(line); }});
   gripper_socket_ = std::make_unique<GripperSocketServer>(
       *gripper_, GripperSocketServer::Options{options_.ports.gripper, options_.address});
   if (options_.modbus_pty) modbus_ = std::make_unique<GripperModbusPty>(*gripper_);
   if (options_.faults.protective_stop_move > 0) {
-    controller_->protectiveStopDuringMove(options_.faults.protective_stop_move, options_.faults.protective_stop_after);
+    controller_->protectiveStopDuringMove(options_.faults.protective_stop_move,
+                                          options_.faults.protective_stop_after);
   }
   setLatency(options_.faults.latency);
   scheduler_ = std::jthread([this](std::stop_token stop) { schedule(stop); });
@@ -146,9 +155,10 @@ std::string Ursim::modbusPath() const { return modbus_ ? modbus_->slavePath() : 
 
 std::string Ursim::describe() const {
   const UrPorts p = ports();
-  std::string s = "RTDE " + options_.address + ":" + std::to_string(p.rtde) + ", primary " + std::to_string(p.primary) +
-                  ", secondary " + std::to_string(p.secondary) + ", dashboard " + std::to_string(p.dashboard) +
-                  ", gripper " + std::to_string(p.gripper);
+  std::string s = "RTDE " + options_.address + ":" + std::to_string(p.rtde) + ", primary " +
+                  std::to_string(p.primary) + ", secondary " + std::to_string(p.secondary) +
+                  ", dashboard " + std::to_string(p.dashboard) + ", gripper " +
+                  std::to_string(p.gripper);
   if (modbus_) s += ", Modbus RTU on " + modbus_->slavePath();
   return s;
 }
@@ -173,7 +183,9 @@ void Ursim::schedule(std::stop_token stop) {
   if (f.protective_stop_at) timed.emplace_back(*f.protective_stop_at, "busboy protective_stop");
   if (f.emergency_stop_at) timed.emplace_back(*f.emergency_stop_at, "busboy emergency_stop");
   if (f.drop_connection_at) timed.emplace_back(*f.drop_connection_at, "busboy drop_connection");
-  if (f.gripper_fault_at) timed.emplace_back(*f.gripper_fault_at, "busboy gripper_fault " + std::to_string(f.gripper_fault));
+  if (f.gripper_fault_at)
+    timed.emplace_back(*f.gripper_fault_at,
+                       "busboy gripper_fault " + std::to_string(f.gripper_fault));
   while (!stop.stop_requested() && !timed.empty()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     const double now = controller_->snapshot().time;
@@ -201,7 +213,8 @@ std::optional<std::string> Ursim::command(std::string_view line) {
     const int n = static_cast<int>(numberAfter(in).value_or(1));
     const double after = numberAfter(in).value_or(0.3);
     controller_->protectiveStopDuringMove(n, after);
-    reply = "protective stop during move " + std::to_string(n) + " from now, " + std::to_string(after) + " s into it";
+    reply = "protective stop during move " + std::to_string(n) + " from now, " +
+            std::to_string(after) + " s into it";
   } else if (verb == "emergency_stop") {
     controller_->emergencyStop();
     reply = "emergency stop pressed";

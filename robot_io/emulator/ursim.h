@@ -36,7 +36,7 @@ struct UrsimFaults {
   std::optional<double> emergency_stop_at;
   std::optional<double> drop_connection_at;  // RTDE and the primary interfaces close
   std::optional<double> gripper_fault_at;
-  std::uint8_t gripper_fault = 0x0E;  // over-current
+  std::uint8_t gripper_fault = 0x0E;     // over-current
   std::chrono::milliseconds latency{0};  // added before every reply and state package
 };
 

@@ -8,8 +8,11 @@
 
 namespace busboy {
 
-ClientLoop::ClientLoop(std::uint16_t port, const std::string& address, Serve serve, int max_sessions)
-    : listener_(port, address), serve_(std::move(serve)), max_sessions_(std::max(1, max_sessions)),
+ClientLoop::ClientLoop(std::uint16_t port, const std::string& address, Serve serve,
+                       int max_sessions)
+    : listener_(port, address),
+      serve_(std::move(serve)),
+      max_sessions_(std::max(1, max_sessions)),
       thread_([this] { run(); }) {}
 
 ClientLoop::~ClientLoop() {
@@ -50,11 +53,12 @@ void ClientLoop::run() {
       continue;
     }
     auto done = std::make_shared<std::atomic<bool>>(false);
-    sessions_.push_back(Session{std::thread([this, done, c = std::make_shared<TcpConnection>(std::move(*client))] {
-                                  session(*c);
-                                  *done = true;
-                                }),
-                                done});
+    sessions_.push_back(
+        Session{std::thread([this, done, c = std::make_shared<TcpConnection>(std::move(*client))] {
+                  session(*c);
+                  *done = true;
+                }),
+                done});
   }
   for (Session& s : sessions_) s.thread.join();
 }

@@ -52,7 +52,10 @@ std::string_view toString(NetStatus status) {
   return "?";
 }
 
-TcpConnection::TcpConnection(TcpConnection&& other) noexcept : fd_(other.fd_), peer_(std::move(other.peer_)) { other.fd_ = -1; }
+TcpConnection::TcpConnection(TcpConnection&& other) noexcept
+    : fd_(other.fd_), peer_(std::move(other.peer_)) {
+  other.fd_ = -1;
+}
 
 TcpConnection& TcpConnection::operator=(TcpConnection&& other) noexcept {
   if (this != &other) {
@@ -71,11 +74,14 @@ void TcpConnection::close() {
   fd_ = -1;
 }
 
-Connected TcpConnection::connect(const std::string& host, std::uint16_t port, std::chrono::milliseconds timeout) {
+Connected TcpConnection::connect(const std::string& host, std::uint16_t port,
+                                 std::chrono::milliseconds timeout) {
   const sockaddr_in a = addressOf(host, port);
   const std::string peer = host + ":" + std::to_string(port);
   const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (fd < 0) return {TcpConnection{}, NetResult{NetStatus::Error, peer + ": cannot make a socket: " + reason()}};
+  if (fd < 0)
+    return {TcpConnection{},
+            NetResult{NetStatus::Error, peer + ": cannot make a socket: " + reason()}};
   setNonBlocking(fd);
   const int one = 1;
   ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
@@ -85,18 +91,23 @@ Connected TcpConnection::connect(const std::string& host, std::uint16_t port, st
     return {TcpConnection{}, NetResult{s, peer + ": cannot connect: " + reason()}};
   }
   const int ready = waitFor(fd, POLLOUT, timeout);
-  if (ready == 0) return {TcpConnection{}, NetResult{NetStatus::Timeout, peer + ": no answer within " + std::to_string(timeout.count()) + " ms"}};
+  if (ready == 0)
+    return {TcpConnection{},
+            NetResult{NetStatus::Timeout,
+                      peer + ": no answer within " + std::to_string(timeout.count()) + " ms"}};
   int error = 0;
   socklen_t len = sizeof error;
   ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &len);
   if (ready < 0 || error != 0) {
     const NetStatus s = error == ECONNREFUSED ? NetStatus::Refused : NetStatus::Error;
-    return {TcpConnection{}, NetResult{s, peer + ": cannot connect: " + std::strerror(error != 0 ? error : errno)}};
+    return {TcpConnection{},
+            NetResult{s, peer + ": cannot connect: " + std::strerror(error != 0 ? error : errno)}};
   }
   return {std::move(c), NetResult{}};
 }
 
-NetResult TcpConnection::sendAll(std::span<const std::uint8_t> bytes, std::chrono::milliseconds timeout) {
+NetResult TcpConnection::sendAll(std::span<const std::uint8_t> bytes,
+                                 std::chrono::milliseconds timeout) {
   if (fd_ < 0) return {NetStatus::Closed, "not connected"};
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::size_t sent = 0;
@@ -107,26 +118,32 @@ NetResult TcpConnection::sendAll(std::span<const std::uint8_t> bytes, std::chron
       continue;
     }
     if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
-      const NetStatus s = errno == EPIPE || errno == ECONNRESET ? NetStatus::Closed : NetStatus::Error;
+      const NetStatus s =
+          errno == EPIPE || errno == ECONNRESET ? NetStatus::Closed : NetStatus::Error;
       return {s, peer_ + ": cannot send: " + reason()};
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0 || waitFor(fd_, POLLOUT, left) == 0) {
-      return {NetStatus::Timeout, peer_ + ": could not send within " + std::to_string(timeout.count()) + " ms"};
+      return {NetStatus::Timeout,
+              peer_ + ": could not send within " + std::to_string(timeout.count()) + " ms"};
     }
   }
   return {};
 }
 
 NetResult TcpConnection::sendText(const std::string& text, std::chrono::milliseconds timeout) {
-  return sendAll(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), timeout);
+  return sendAll(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()),
+                 timeout);
 }
 
 NetResult TcpConnection::receiveSome(std::vector<std::uint8_t>& into, std::size_t max_bytes,
                                      std::chrono::milliseconds timeout) {
   if (fd_ < 0) return {NetStatus::Closed, "not connected"};
   const int ready = waitFor(fd_, POLLIN, timeout);
-  if (ready == 0) return {NetStatus::Timeout, peer_ + ": nothing received within " + std::to_string(timeout.count()) + " ms"};
+  if (ready == 0)
+    return {NetStatus::Timeout,
+            peer_ + ": nothing received within " + std::to_string(timeout.count()) + " ms"};
   if (ready < 0) return {NetStatus::Error, peer_ + ": " + reason()};
   const std::size_t at = into.size();
   into.resize(at + max_bytes);
@@ -134,8 +151,10 @@ NetResult TcpConnection::receiveSome(std::vector<std::uint8_t>& into, std::size_
   into.resize(at + (n > 0 ? static_cast<std::size_t>(n) : 0));
   if (n == 0) return {NetStatus::Closed, peer_ + ": the peer closed the connection"};
   if (n < 0) {
-    if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return {NetStatus::Timeout, peer_ + ": nothing received"};
-    return {errno == ECONNRESET ? NetStatus::Closed : NetStatus::Error, peer_ + ": cannot receive: " + reason()};
+    if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)
+      return {NetStatus::Timeout, peer_ + ": nothing received"};
+    return {errno == ECONNRESET ? NetStatus::Closed : NetStatus::Error,
+            peer_ + ": cannot receive: " + reason()};
   }
   return {};
 }
@@ -166,7 +185,8 @@ std::optional<TcpConnection> TcpListener::accept(std::chrono::milliseconds timeo
   if (waitFor(fd_, POLLIN, timeout) <= 0) return std::nullopt;
   sockaddr_in peer{};
   socklen_t len = sizeof peer;
-  const int fd = ::accept4(fd_, reinterpret_cast<sockaddr*>(&peer), &len, SOCK_CLOEXEC | SOCK_NONBLOCK);
+  const int fd =
+      ::accept4(fd_, reinterpret_cast<sockaddr*>(&peer), &len, SOCK_CLOEXEC | SOCK_NONBLOCK);
   if (fd < 0) return std::nullopt;
   const int one = 1;
   ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);

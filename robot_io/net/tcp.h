@@ -39,7 +39,8 @@ class TcpConnection {
 
   // `host`: a dotted IPv4 address ("127.0.0.1", "192.168.1.10"); throws std::invalid_argument
   // naming it otherwise. Nagle is off: the protocols send small packages that must go at once.
-  static Connected connect(const std::string& host, std::uint16_t port, std::chrono::milliseconds timeout);
+  static Connected connect(const std::string& host, std::uint16_t port,
+                           std::chrono::milliseconds timeout);
 
   bool isOpen() const { return fd_ >= 0; }
   // Sends every byte, or says why not within `timeout`.
@@ -47,7 +48,8 @@ class TcpConnection {
   NetResult sendText(const std::string& text, std::chrono::milliseconds timeout);
   // Appends what arrives (at most `max_bytes`) to `into`; Timeout when nothing came in time,
   // Closed when the peer closed.
-  NetResult receiveSome(std::vector<std::uint8_t>& into, std::size_t max_bytes, std::chrono::milliseconds timeout);
+  NetResult receiveSome(std::vector<std::uint8_t>& into, std::size_t max_bytes,
+                        std::chrono::milliseconds timeout);
   void close();
   const std::string& peer() const { return peer_; }
 

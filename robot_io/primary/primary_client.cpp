@@ -11,8 +11,6 @@ using namespace std::chrono_literals;
 
 // Key messages nobody takes must not grow without end; the oldest go first.
 constexpr std::size_t kMaxKeyMessages = 1000;
-constexpr std::uint8_t kVersionMessage = 3;
-constexpr std::uint8_t kKeyMessage = 7;
 
 }  // namespace
 
@@ -20,7 +18,8 @@ PrimaryClient::PrimaryClient(std::chrono::milliseconds watchdog) : watchdog_(wat
 
 PrimaryClient::~PrimaryClient() { disconnect(); }
 
-NetResult PrimaryClient::connect(const std::string& host, std::uint16_t port, std::chrono::milliseconds timeout) {
+NetResult PrimaryClient::connect(const std::string& host, std::uint16_t port,
+                                 std::chrono::milliseconds timeout) {
   disconnect();
   auto [connection, result] = TcpConnection::connect(host, port, timeout);
   if (!result.ok()) return result;
@@ -83,11 +82,11 @@ void PrimaryClient::take(const Bytes& package) {
     if (s.kinematics) kinematics_ = Timed<KinematicsInfo>{*s.kinematics, now};
   } else if (type == kPrimaryRobotMessage) {
     const std::uint8_t message = robotMessageType(package);
-    if (message == kVersionMessage) {
+    if (message == kPrimaryVersionMessage) {
       VersionMessage v = parseVersion(package);
       std::lock_guard lock(mutex_);
       version_ = std::move(v);
-    } else if (message == kKeyMessage) {
+    } else if (message == kPrimaryKeyMessage) {
       KeyMessage k = parseKey(package);
       std::lock_guard lock(mutex_);
       if (keys_.size() >= kMaxKeyMessages) keys_.erase(keys_.begin());
@@ -101,7 +100,8 @@ void PrimaryClient::receiveLoop() {
   Clock::time_point last = Clock::now();
   while (!stopping_ && !lost_) {
     Bytes got;
-    const NetResult r = connection_.receiveSome(got, 8192, std::min(watchdog_, std::chrono::milliseconds(50)));
+    const NetResult r =
+        connection_.receiveSome(got, 8192, std::min(watchdog_, std::chrono::milliseconds(50)));
     if (r.status == NetStatus::Closed || r.status == NetStatus::Error) {
       markLost(r.message);
       return;
@@ -127,8 +127,8 @@ void PrimaryClient::receiveLoop() {
       }
     }
     if (Clock::now() - last > watchdog_) {
-      markLost(connection_.peer() + ": no primary interface package for " + std::to_string(watchdog_.count()) +
-               " ms (the controller sends its state at 10 Hz)");
+      markLost(connection_.peer() + ": no primary interface package for " +
+               std::to_string(watchdog_.count()) + " ms (the controller sends its state at 10 Hz)");
       return;
     }
   }

@@ -6,7 +6,6 @@ namespace busboy {
 namespace {
 
 constexpr std::uint8_t kModeData = 0, kJointData = 1, kKinematicsInfo = 5;
-constexpr std::uint8_t kVersionMessage = 3, kKeyMessage = 7;
 
 void f32(ByteWriter& w, float v) { w.u32(std::bit_cast<std::uint32_t>(v)); }
 float f32(ByteReader& r, const char* field) { return std::bit_cast<float>(r.u32(field)); }
@@ -38,15 +37,17 @@ std::array<double, 6> six(ByteReader& r, const char* field) {
 ByteReader open(const Bytes& package, std::uint8_t type, const char* what) {
   ByteReader r(package, what);
   const std::uint32_t size = r.u32("size");
-  if (size != package.size()) r.fail("size field " + std::to_string(size) + " but " + std::to_string(package.size()) + " bytes");
+  if (size != package.size())
+    r.fail("size field " + std::to_string(size) + " but " + std::to_string(package.size()) +
+           " bytes");
   const std::uint8_t t = r.u8("type");
   if (t != type) r.fail("type " + std::to_string(t) + ", expected " + std::to_string(type));
   return r;
 }
 
 // Opens a ROBOT_MESSAGE that must be of message type `type`, reading its timestamp and source.
-ByteReader openMessage(const Bytes& package, std::uint8_t type, const char* what, std::uint64_t& timestamp,
-                       std::int8_t& source) {
+ByteReader openMessage(const Bytes& package, std::uint8_t type, const char* what,
+                       std::uint64_t& timestamp, std::int8_t& source) {
   ByteReader r = open(package, kPrimaryRobotMessage, what);
   timestamp = r.u64("timestamp");
   source = static_cast<std::int8_t>(r.u8("source"));
@@ -64,14 +65,16 @@ void messageHeader(ByteWriter& w, std::uint64_t timestamp, std::int8_t source, s
 
 }  // namespace
 
-Bytes serializeRobotState(const RobotModeData* mode, const JointData* joints, const KinematicsInfo* kinematics) {
+Bytes serializeRobotState(const RobotModeData* mode, const JointData* joints,
+                          const KinematicsInfo* kinematics) {
   ByteWriter w;
   const std::size_t package = begin(w, kPrimaryRobotState);
   if (mode) {
     const std::size_t sub = begin(w, kModeData);
     w.u64(mode->timestamp);
-    for (bool b : {mode->real_robot_connected, mode->real_robot_enabled, mode->robot_power_on, mode->emergency_stopped,
-                   mode->protective_stopped, mode->program_running, mode->program_paused}) {
+    for (bool b : {mode->real_robot_connected, mode->real_robot_enabled, mode->robot_power_on,
+                   mode->emergency_stopped, mode->protective_stopped, mode->program_running,
+                   mode->program_paused}) {
       w.u8(b ? 1 : 0);
     }
     w.u8(static_cast<std::uint8_t>(mode->robot_mode));
@@ -118,17 +121,20 @@ RobotState parseRobotState(const Bytes& package) {
     const std::uint32_t size = r.u32("sub-package size");
     const std::uint8_t subtype = r.u8("sub-package type");
     if (size < 5 || start + size > package.size()) {
-      r.fail("sub-package " + std::to_string(subtype) + " of size " + std::to_string(size) + " does not fit");
+      r.fail("sub-package " + std::to_string(subtype) + " of size " + std::to_string(size) +
+             " does not fit");
     }
-    const Bytes body(package.begin() + static_cast<std::ptrdiff_t>(start), package.begin() + static_cast<std::ptrdiff_t>(start + size));
+    const Bytes body(package.begin() + static_cast<std::ptrdiff_t>(start),
+                     package.begin() + static_cast<std::ptrdiff_t>(start + size));
     ByteReader s(body, "primary sub-package " + std::to_string(subtype));
     s.u32("size");
     s.u8("type");
     if (subtype == kModeData) {
       RobotModeData m;
       m.timestamp = s.u64("timestamp");
-      bool* flags[] = {&m.real_robot_connected, &m.real_robot_enabled, &m.robot_power_on, &m.emergency_stopped,
-                       &m.protective_stopped, &m.program_running, &m.program_paused};
+      bool* flags[] = {&m.real_robot_connected, &m.real_robot_enabled, &m.robot_power_on,
+                       &m.emergency_stopped,    &m.protective_stopped, &m.program_running,
+                       &m.program_paused};
       for (bool* f : flags) *f = s.u8("flag") != 0;
       m.robot_mode = static_cast<std::int8_t>(s.u8("robot_mode"));
       m.control_mode = s.u8("control_mode");
@@ -180,7 +186,7 @@ std::uint8_t robotMessageType(const Bytes& package) {
 Bytes serializeVersion(const VersionMessage& m) {
   ByteWriter w;
   const std::size_t package = begin(w, kPrimaryRobotMessage);
-  messageHeader(w, m.timestamp, m.source, kVersionMessage);
+  messageHeader(w, m.timestamp, m.source, kPrimaryVersionMessage);
   w.u8(static_cast<std::uint8_t>(m.project.size()));
   w.text(m.project);
   w.u8(m.major);
@@ -194,7 +200,8 @@ Bytes serializeVersion(const VersionMessage& m) {
 
 VersionMessage parseVersion(const Bytes& package) {
   VersionMessage m;
-  ByteReader r = openMessage(package, kVersionMessage, "primary version message", m.timestamp, m.source);
+  ByteReader r = openMessage(package, kPrimaryVersionMessage, "primary version message",
+                             m.timestamp, m.source);
   m.project = r.text(r.u8("project name length"), "project name");
   m.major = r.u8("major");
   m.minor = r.u8("minor");
@@ -207,7 +214,7 @@ VersionMessage parseVersion(const Bytes& package) {
 Bytes serializeKey(const KeyMessage& m) {
   ByteWriter w;
   const std::size_t package = begin(w, kPrimaryRobotMessage);
-  messageHeader(w, m.timestamp, m.source, kKeyMessage);
+  messageHeader(w, m.timestamp, m.source, kPrimaryKeyMessage);
   w.i32(m.code);
   w.i32(m.argument);
   w.u8(static_cast<std::uint8_t>(m.title.size()));
@@ -219,7 +226,8 @@ Bytes serializeKey(const KeyMessage& m) {
 
 KeyMessage parseKey(const Bytes& package) {
   KeyMessage m;
-  ByteReader r = openMessage(package, kKeyMessage, "primary key message", m.timestamp, m.source);
+  ByteReader r =
+      openMessage(package, kPrimaryKeyMessage, "primary key message", m.timestamp, m.source);
   m.code = r.i32("code");
   m.argument = r.i32("argument");
   m.title = r.text(r.u8("title length"), "title");
@@ -232,8 +240,9 @@ std::optional<Bytes> PrimaryStream::next() {
   ByteReader r(buffer_, "primary stream");
   const std::uint32_t size = r.u32("size");
   if (size < 5 || size > max_size_) {
-    throw ProtocolError("primary stream: a package of " + std::to_string(size) + " bytes (accepted: 5 to " +
-                        std::to_string(max_size_) + "); the stream is out of step");
+    throw ProtocolError("primary stream: a package of " + std::to_string(size) +
+                        " bytes (accepted: 5 to " + std::to_string(max_size_) +
+                        "); the stream is out of step");
   }
   if (buffer_.size() < size) return std::nullopt;
   Bytes package(buffer_.begin(), buffer_.begin() + size);

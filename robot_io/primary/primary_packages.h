@@ -3,8 +3,8 @@
 // key messages. Layouts per ur-robotiq-protocols.md section 4.1 (G-PRIM, URCL primary parser):
 //
 //   package      int32 size (the whole package, these 5 bytes included), uint8 type
-//   ROBOT_STATE  (16) a sequence of sub-packages: uint32 size (incl. its 5 header bytes), uint8 subtype
-//   ROBOT_MESSAGE (20) uint64 timestamp, int8 source, uint8 message type, body
+//   ROBOT_STATE  (16) a sequence of sub-packages: uint32 size (incl. its 5 header bytes), uint8
+//   subtype ROBOT_MESSAGE (20) uint64 timestamp, int8 source, uint8 message type, body
 //
 // All numbers big-endian. Parsing throws ProtocolError naming the package, field and offset;
 // sub-packages and messages of kinds busboy does not read are skipped by their size.
@@ -22,6 +22,9 @@ namespace busboy {
 
 inline constexpr std::uint8_t kPrimaryRobotState = 16;
 inline constexpr std::uint8_t kPrimaryRobotMessage = 20;
+// Message types of a ROBOT_MESSAGE that busboy reads.
+inline constexpr std::uint8_t kPrimaryVersionMessage = 3;
+inline constexpr std::uint8_t kPrimaryKeyMessage = 7;
 
 // Sub-package 0 (47 bytes since 3.5).
 struct RobotModeData {
@@ -43,11 +46,11 @@ struct RobotModeData {
 
 // Sub-package 1: per joint, base to wrist 3.
 struct JointState {
-  double q_actual = 0.0;   // rad
-  double q_target = 0.0;   // rad
-  double qd_actual = 0.0;  // rad/s
-  float current = 0.0f;    // A
-  float voltage = 0.0f;    // V
+  double q_actual = 0.0;           // rad
+  double q_target = 0.0;           // rad
+  double qd_actual = 0.0;          // rad/s
+  float current = 0.0f;            // A
+  float voltage = 0.0f;            // V
   float motor_temperature = 0.0f;  // deg C
   float micro_temperature = 0.0f;  // deg C
   std::uint8_t joint_mode = 0;
@@ -97,7 +100,8 @@ struct KeyMessage {
 };
 
 // Whole packages, header included.
-Bytes serializeRobotState(const RobotModeData* mode, const JointData* joints, const KinematicsInfo* kinematics);
+Bytes serializeRobotState(const RobotModeData* mode, const JointData* joints,
+                          const KinematicsInfo* kinematics);
 RobotState parseRobotState(const Bytes& package);
 Bytes serializeVersion(const VersionMessage& m);
 Bytes serializeKey(const KeyMessage& m);

@@ -19,7 +19,8 @@ class RealsenseCamera final : public Camera {
     config.enable_stream(RS2_STREAM_DEPTH, o.width, o.height, RS2_FORMAT_Z16, o.fps);
     const rs2::pipeline_profile profile = pipeline_.start(config);
     depth_scale_ = profile.get_device().first<rs2::depth_sensor>().get_depth_scale();
-    const rs2_intrinsics k = profile.get_stream(RS2_STREAM_COLOR).as<rs2::video_stream_profile>().get_intrinsics();
+    const rs2_intrinsics k =
+        profile.get_stream(RS2_STREAM_COLOR).as<rs2::video_stream_profile>().get_intrinsics();
     intrinsics_ = CameraIntrinsics{k.width, k.height, k.fx, k.fy, k.ppx, k.ppy};
   }
   RealsenseCamera(const RealsenseCamera&) = delete;
@@ -40,14 +41,19 @@ class RealsenseCamera final : public Camera {
     const std::lock_guard lock(mutex_);
     try {
       rs2::frameset frames;
-      if (!pipeline_.try_wait_for_frames(&frames, static_cast<unsigned>(std::max<long long>(1, timeout.count())))) {
-        return DeviceResult::failed(DeviceStatus::Timeout, "the RealSense gave no frame within " + std::to_string(timeout.count()) + " ms");
+      if (!pipeline_.try_wait_for_frames(
+              &frames, static_cast<unsigned>(std::max<long long>(1, timeout.count())))) {
+        return DeviceResult::failed(
+            DeviceStatus::Timeout,
+            "the RealSense gave no frame within " + std::to_string(timeout.count()) + " ms");
       }
       const DeviceClock::time_point at = DeviceClock::now();
       frames = align_.process(frames);
       const rs2::video_frame colour = frames.get_color_frame();
       const rs2::depth_frame depth = frames.get_depth_frame();
-      if (!colour || !depth) return DeviceResult::failed(DeviceStatus::Fault, "the RealSense frame set lacks colour or depth");
+      if (!colour || !depth)
+        return DeviceResult::failed(DeviceStatus::Fault,
+                                    "the RealSense frame set lacks colour or depth");
       RealsenseImages images;
       images.colour = static_cast<const std::uint8_t*>(colour.get_data());
       images.colour_stride = static_cast<std::size_t>(colour.get_stride_in_bytes());
@@ -60,7 +66,9 @@ class RealsenseCamera final : public Camera {
       return DeviceResult::ok();
     } catch (const rs2::error& e) {
       status_ = DeviceStatus::ConnectionLost;
-      return DeviceResult::failed(DeviceStatus::ConnectionLost, std::string("RealSense: ") + e.what() + " (in " + e.get_failed_function() + ")");
+      return DeviceResult::failed(
+          DeviceStatus::ConnectionLost,
+          std::string("RealSense: ") + e.what() + " (in " + e.get_failed_function() + ")");
     } catch (const std::invalid_argument& e) {
       return DeviceResult::failed(DeviceStatus::Fault, e.what());
     }
@@ -80,14 +88,17 @@ class RealsenseCamera final : public Camera {
     try {
       rs2::config config;
       if (!options_.serial.empty()) config.enable_device(options_.serial);
-      config.enable_stream(RS2_STREAM_COLOR, options_.width, options_.height, RS2_FORMAT_RGB8, options_.fps);
-      config.enable_stream(RS2_STREAM_DEPTH, options_.width, options_.height, RS2_FORMAT_Z16, options_.fps);
+      config.enable_stream(RS2_STREAM_COLOR, options_.width, options_.height, RS2_FORMAT_RGB8,
+                           options_.fps);
+      config.enable_stream(RS2_STREAM_DEPTH, options_.width, options_.height, RS2_FORMAT_Z16,
+                           options_.fps);
       pipeline_.start(config);
       status_ = DeviceStatus::Ok;
       return DeviceResult::ok();
     } catch (const rs2::error& e) {
       status_ = DeviceStatus::NotConnected;
-      return DeviceResult::failed(DeviceStatus::NotConnected, std::string("RealSense: ") + e.what());
+      return DeviceResult::failed(DeviceStatus::NotConnected,
+                                  std::string("RealSense: ") + e.what());
     }
   }
 
@@ -113,8 +124,9 @@ Result<std::shared_ptr<Camera>> openRealsenseCamera(const RealsenseOptions& opti
     }
     return Result<std::shared_ptr<Camera>>::success(std::make_shared<RealsenseCamera>(options));
   } catch (const rs2::error& e) {
-    return Result<std::shared_ptr<Camera>>::refused(std::string("RealSense") +
-                                                    (options.serial.empty() ? "" : " " + options.serial) + ": " + e.what());
+    return Result<std::shared_ptr<Camera>>::refused(
+        std::string("RealSense") + (options.serial.empty() ? "" : " " + options.serial) + ": " +
+        e.what());
   }
 }
 

@@ -21,7 +21,7 @@ struct RealsenseImages {
   std::size_t colour_stride = 0;
   const std::uint16_t* depth = nullptr;  // Z16 aligned to colour, rows of depth_stride bytes
   std::size_t depth_stride = 0;
-  double depth_scale = 0.001;            // m per depth unit (the D455's default is 1 mm)
+  double depth_scale = 0.001;  // m per depth unit (the D455's default is 1 mm)
 };
 
 // Throws std::invalid_argument naming what is wrong: a missing image, a stride shorter than a

@@ -104,17 +104,17 @@ DeviceResult RobotiqGripper::pollUntil(Done done, std::chrono::milliseconds time
     // Any fault now refers to this request (a reset cleared the old ones; 0x05 and 0x07 refuse
     // the request just sent), so even the minor ones end the wait.
     if (s.fault != 0) {
-      return DeviceResult::failed(DeviceStatus::Fault, where() + ": " + what + ": fault " +
-                                                           describeRobotiqFault(s.fault));
+      return DeviceResult::failed(
+          DeviceStatus::Fault, where() + ": " + what + ": fault " + describeRobotiqFault(s.fault));
     }
     if (done(s)) return DeviceResult::ok();
     if (Clock::now() >= deadline) {
-      return DeviceResult::failed(
-          DeviceStatus::Timeout,
-          where() + ": " + what + " did not finish within " + std::to_string(timeout.count()) +
-              " ms (STA " + std::to_string(static_cast<int>(s.activation)) + ", OBJ " +
-              std::to_string(objectStatusCode(s.object)) + ", POS " +
-              std::to_string(s.position) + ")");
+      return DeviceResult::failed(DeviceStatus::Timeout,
+                                  where() + ": " + what + " did not finish within " +
+                                      std::to_string(timeout.count()) + " ms (STA " +
+                                      std::to_string(static_cast<int>(s.activation)) + ", OBJ " +
+                                      std::to_string(objectStatusCode(s.object)) + ", POS " +
+                                      std::to_string(s.position) + ")");
     }
     std::this_thread::sleep_for(options_.poll_period);
   }
@@ -144,9 +144,10 @@ DeviceResult RobotiqGripper::activate() {
   RobotiqActionRequest on;
   on.activate = true;
   if (DeviceResult r = send(on); !r) return r;
-  const auto left = std::max(std::chrono::milliseconds(0),
-                             options_.activation_timeout -
-                                 std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - started));
+  const auto left =
+      std::max(std::chrono::milliseconds(0),
+               options_.activation_timeout -
+                   std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - started));
   return pollUntil(
       [](const RobotiqStatus& st) {
         return st.activated && st.activation == RobotiqActivation::Active;
@@ -174,9 +175,9 @@ DeviceResult RobotiqGripper::stop() {
   return send(hold);
 }
 
-DeviceResult RobotiqGripper::moveToCount(std::uint8_t count, std::uint8_t speed,
-                                         std::uint8_t force, FingerWait wait,
-                                         std::stop_token stop, std::uint64_t generation) {
+DeviceResult RobotiqGripper::moveToCount(std::uint8_t count, std::uint8_t speed, std::uint8_t force,
+                                         FingerWait wait, std::stop_token stop,
+                                         std::uint64_t generation) {
   RobotiqActionRequest go;
   go.activate = true;
   go.go_to = true;
@@ -219,7 +220,8 @@ DeviceResult RobotiqGripper::moveTo(double width, double speed, double force, Fi
   double target = width;
   // Closing, or holding at the opening already reached (a multi-object grasp as wide as the
   // stroke: the fingers touch both items at once), as the cell's plans mean it.
-  if (wait == FingerWait::UntilStopped && width > kGraspMinWidth && width <= cal.widthAt(s.position) + 1e-9) {
+  if (wait == FingerWait::UntilStopped && width > kGraspMinWidth &&
+      width <= cal.widthAt(s.position) + 1e-9) {
     // Never more than half the width: a thin wall is still closed on short of fully shut.
     target = width - std::min(options_.squeeze, width / 2.0);
   }

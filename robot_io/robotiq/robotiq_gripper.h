@@ -93,7 +93,7 @@ class RobotiqGripper final : public Gripper {
   RobotiqCalibration calibration_;
   mutable std::optional<RobotiqStatus> newest_;  // the newest status read
   mutable DeviceClock::time_point newest_stamp_{};
-  RobotiqActionRequest last_request_;  // what stop() holds with
+  RobotiqActionRequest last_request_;              // what stop() holds with
   std::atomic<std::uint64_t> stop_generation_{0};  // counts stop() calls
 };
 

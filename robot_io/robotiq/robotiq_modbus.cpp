@@ -21,29 +21,20 @@ std::string hex8(std::uint8_t v) {
 
 std::string functionName(std::uint8_t function) {
   switch (function) {
-    case 0x03:
-      return "read holding registers";
-    case 0x04:
-      return "read input registers";
-    case 0x10:
-      return "write multiple registers";
-    default:
-      return "function " + hex8(function);
+    case 0x03: return "read holding registers";
+    case 0x04: return "read input registers";
+    case 0x10: return "write multiple registers";
+    default: return "function " + hex8(function);
   }
 }
 
 std::string exceptionName(std::uint8_t code) {
   switch (code) {
-    case 0x01:
-      return "illegal function";
-    case 0x02:
-      return "illegal data address";
-    case 0x03:
-      return "illegal data value";
-    case 0x04:
-      return "server device failure";
-    default:
-      return "exception code " + hex8(code);
+    case 0x01: return "illegal function";
+    case 0x02: return "illegal data address";
+    case 0x03: return "illegal data value";
+    case 0x04: return "server device failure";
+    default: return "exception code " + hex8(code);
   }
 }
 
@@ -96,22 +87,14 @@ void checkReply(std::span<const std::uint8_t> frame, const std::string& what, st
   }
 }
 
-std::uint8_t bit(bool b, int at) {
-  return static_cast<std::uint8_t>((b ? 1 : 0) << at);
-}
+std::uint8_t bit(bool b, int at) { return static_cast<std::uint8_t>((b ? 1 : 0) << at); }
 std::uint16_t reg(std::uint8_t high, std::uint8_t low) {
   return static_cast<std::uint16_t>((high << 8) | low);
 }
-std::uint8_t high(std::uint16_t r) {
-  return static_cast<std::uint8_t>(r >> 8);
-}
-std::uint8_t low(std::uint16_t r) {
-  return static_cast<std::uint8_t>(r & 0xFF);
-}
+std::uint8_t high(std::uint16_t r) { return static_cast<std::uint8_t>(r >> 8); }
+std::uint8_t low(std::uint16_t r) { return static_cast<std::uint8_t>(r & 0xFF); }
 
-bool isRead(std::uint8_t function) {
-  return function == 0x03 || function == 0x04;
-}
+bool isRead(std::uint8_t function) { return function == 0x03 || function == 0x04; }
 
 }  // namespace
 

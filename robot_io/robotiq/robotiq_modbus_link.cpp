@@ -16,9 +16,9 @@ RobotiqModbusLinkOpened RobotiqModbusLink::open(const std::string& device,
   const std::string where = "Robotiq Modbus RTU " + device + ": ";
   modbus_t* context = modbus_new_rtu(device.c_str(), options.baud, 'N', 8, 1);
   if (context == nullptr) {
-    return {DeviceResult::failed(DeviceStatus::NotConnected,
-                                 where + "cannot set up the line at " +
-                                     std::to_string(options.baud) + " bit/s: " + errorText(errno)),
+    return {DeviceResult::failed(DeviceStatus::NotConnected, where + "cannot set up the line at " +
+                                                                 std::to_string(options.baud) +
+                                                                 " bit/s: " + errorText(errno)),
             nullptr};
   }
   const auto timeout_us = options.response_timeout.count() * 1000;
@@ -63,7 +63,8 @@ DeviceResult RobotiqModbusLink::failure(const std::string& what) {
   } else if (error > MODBUS_ENOBASE) {
     status = DeviceStatus::Fault;  // an exception reply, a bad CRC or a reply of another shape
   }
-  return DeviceResult::failed(status, "Robotiq " + describe() + ": " + what + ": " + errorText(error));
+  return DeviceResult::failed(status,
+                              "Robotiq " + describe() + ": " + what + ": " + errorText(error));
 }
 
 DeviceResult RobotiqModbusLink::write(const RobotiqActionRequest& request) {

@@ -76,10 +76,8 @@ bool isWritable(RobotiqVariable variable) {
     case RobotiqVariable::Sta:
     case RobotiqVariable::Pre:
     case RobotiqVariable::Obj:
-    case RobotiqVariable::Flt:
-      return false;
-    default:
-      return true;
+    case RobotiqVariable::Flt: return false;
+    default: return true;
   }
 }
 
@@ -88,18 +86,14 @@ int maxValue(RobotiqVariable variable) {
     case RobotiqVariable::Act:
     case RobotiqVariable::Gto:
     case RobotiqVariable::Atr:
-    case RobotiqVariable::Ard:
-      return 1;
+    case RobotiqVariable::Ard: return 1;
     case RobotiqVariable::Sta:
-    case RobotiqVariable::Obj:
-      return 3;
-    case RobotiqVariable::Flt:
-      return 15;
+    case RobotiqVariable::Obj: return 3;
+    case RobotiqVariable::Flt: return 15;
     case RobotiqVariable::Pos:
     case RobotiqVariable::Spe:
     case RobotiqVariable::For:
-    case RobotiqVariable::Pre:
-      return 255;
+    case RobotiqVariable::Pre: return 255;
   }
   return 0;
 }

@@ -10,15 +10,11 @@ using Clock = std::chrono::steady_clock;
 
 DeviceStatus deviceStatusOf(NetStatus status, bool connecting) {
   switch (status) {
-    case NetStatus::Ok:
-      return DeviceStatus::Ok;
-    case NetStatus::Timeout:
-      return connecting ? DeviceStatus::NotConnected : DeviceStatus::Timeout;
-    case NetStatus::Refused:
-      return DeviceStatus::NotConnected;
+    case NetStatus::Ok: return DeviceStatus::Ok;
+    case NetStatus::Timeout: return connecting ? DeviceStatus::NotConnected : DeviceStatus::Timeout;
+    case NetStatus::Refused: return DeviceStatus::NotConnected;
     case NetStatus::Closed:
-    case NetStatus::Error:
-      break;
+    case NetStatus::Error: break;
   }
   return connecting ? DeviceStatus::NotConnected : DeviceStatus::ConnectionLost;
 }
@@ -69,13 +65,13 @@ DeviceResult RobotiqSocketLink::ensureConnected() {
   return DeviceResult::ok();
 }
 
-DeviceResult RobotiqSocketLink::transact(const std::string& line, bool is_set,
-                                         std::string& reply) {
+DeviceResult RobotiqSocketLink::transact(const std::string& line, bool is_set, std::string& reply) {
   if (DeviceResult r = ensureConnected(); !r) return r;
   const auto deadline = Clock::now() + options_.timeout;
   const NetResult sent = connection_.sendText(line, options_.timeout);
   if (!sent.ok()) {
-    return fail(deviceStatusOf(sent.status, false), "sending " + quoted(line) + ": " + sent.message);
+    return fail(deviceStatusOf(sent.status, false),
+                "sending " + quoted(line) + ": " + sent.message);
   }
   // Bounded by the deadline: each wait is the time left, and no wait is shorter than 1 ms.
   while (true) {
@@ -96,7 +92,8 @@ DeviceResult RobotiqSocketLink::transact(const std::string& line, bool is_set,
         return DeviceResult::ok();
       }
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
     if (left.count() <= 0) {
       return fail(DeviceStatus::Timeout, "no reply to " + quoted(line) + " within " +
                                              std::to_string(options_.timeout.count()) + " ms");

@@ -32,10 +32,13 @@ std::optional<Bytes> RtdeClient::await(RtdePackageType type, NetResult& failed) 
         messages_.push_back(RtdeTextMessage::parse(*p));
       }
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
     if (left.count() <= 0) {
-      failed = failure(NetStatus::Timeout, connection_.peer() + ": no " + rtdeTypeName(static_cast<std::uint8_t>(type)) +
-                                               " reply within " + std::to_string(options_.timeout.count()) + " ms");
+      failed =
+          failure(NetStatus::Timeout,
+                  connection_.peer() + ": no " + rtdeTypeName(static_cast<std::uint8_t>(type)) +
+                      " reply within " + std::to_string(options_.timeout.count()) + " ms");
       return std::nullopt;
     }
     Bytes got;
@@ -58,8 +61,10 @@ NetResult RtdeClient::request(const Bytes& package, RtdePackageType reply, Bytes
 }
 
 NetResult RtdeClient::connect() {
-  if (options_.outputs.empty()) throw std::invalid_argument("RTDE client: no output fields asked for");
-  auto [connection, result] = TcpConnection::connect(options_.host, options_.port, options_.timeout);
+  if (options_.outputs.empty())
+    throw std::invalid_argument("RTDE client: no output fields asked for");
+  auto [connection, result] =
+      TcpConnection::connect(options_.host, options_.port, options_.timeout);
   if (!result.ok()) return result;
   connection_ = std::move(connection);
   reader_->reset();
@@ -76,26 +81,42 @@ NetResult RtdeClient::connect() {
 NetResult RtdeClient::handshake() {
   try {
     Bytes got;
-    if (NetResult r = request(RtdeRequestProtocolVersion{2}.serialize(), RtdePackageType::RequestProtocolVersion, got); !r.ok()) return r;
+    if (NetResult r = request(RtdeRequestProtocolVersion{2}.serialize(),
+                              RtdePackageType::RequestProtocolVersion, got);
+        !r.ok())
+      return r;
     if (!RtdeRequestProtocolVersionReply::parse(got).accepted) {
-      return failure(NetStatus::Error, connection_.peer() + ": the controller refused RTDE protocol version 2");
+      return failure(NetStatus::Error,
+                     connection_.peer() + ": the controller refused RTDE protocol version 2");
     }
-    if (NetResult r = request(RtdeGetUrControlVersion{}.serialize(), RtdePackageType::GetUrControlVersion, got); !r.ok()) return r;
+    if (NetResult r = request(RtdeGetUrControlVersion{}.serialize(),
+                              RtdePackageType::GetUrControlVersion, got);
+        !r.ok())
+      return r;
     version_ = RtdeGetUrControlVersionReply::parse(got);
     const double rate = version_.major < 5 ? 125.0 : 500.0;
     frequency_ = options_.frequency > 0.0 ? options_.frequency : rate;
     if (frequency_ > rate) {
-      return failure(NetStatus::Error, connection_.peer() + ": " + std::to_string(frequency_) + " Hz asked for, the controller runs at " +
+      return failure(NetStatus::Error, connection_.peer() + ": " + std::to_string(frequency_) +
+                                           " Hz asked for, the controller runs at " +
                                            std::to_string(rate) + " Hz");
     }
-    if (NetResult r = request(RtdeSetupOutputs{frequency_, options_.outputs}.serialize(), RtdePackageType::SetupOutputs, got); !r.ok()) return r;
+    if (NetResult r = request(RtdeSetupOutputs{frequency_, options_.outputs}.serialize(),
+                              RtdePackageType::SetupOutputs, got);
+        !r.ok())
+      return r;
     output_ = RtdeSetupOutputsReply::parse(got).recipeFor(options_.outputs);
     if (!options_.inputs.empty()) {
-      if (NetResult r = request(RtdeSetupInputs{options_.inputs}.serialize(), RtdePackageType::SetupInputs, got); !r.ok()) return r;
+      if (NetResult r = request(RtdeSetupInputs{options_.inputs}.serialize(),
+                                RtdePackageType::SetupInputs, got);
+          !r.ok())
+        return r;
       input_ = RtdeSetupInputsReply::parse(got).recipeFor(options_.inputs);
     }
-    if (NetResult r = request(RtdeStart{}.serialize(), RtdePackageType::Start, got); !r.ok()) return r;
-    if (!RtdeStartReply::parse(got).accepted) return failure(NetStatus::Error, connection_.peer() + ": the controller refused to start");
+    if (NetResult r = request(RtdeStart{}.serialize(), RtdePackageType::Start, got); !r.ok())
+      return r;
+    if (!RtdeStartReply::parse(got).accepted)
+      return failure(NetStatus::Error, connection_.peer() + ": the controller refused to start");
   } catch (const ProtocolError& e) {
     return failure(NetStatus::Error, connection_.peer() + ": " + e.what());
   }
@@ -128,8 +149,9 @@ std::string RtdeClient::lostReason() const {
 
 void RtdeClient::receiveLoop() {
   const auto period = std::chrono::duration<double>(1.0 / frequency_);
-  const auto patience = std::max(std::chrono::duration_cast<std::chrono::milliseconds>(period * options_.watchdog_periods),
-                                 options_.watchdog_floor);
+  const auto patience = std::max(
+      std::chrono::duration_cast<std::chrono::milliseconds>(period * options_.watchdog_periods),
+      options_.watchdog_floor);
   Clock::time_point last = Clock::now();
   while (!stopping_ && !lost_) {
     Bytes got;
@@ -157,8 +179,8 @@ void RtdeClient::receiveLoop() {
       return;
     }
     if (Clock::now() - last > patience) {
-      markLost(connection_.peer() + ": no RTDE data for " + std::to_string(patience.count()) + " ms (at least " +
-               std::to_string(options_.watchdog_periods) + " periods)");
+      markLost(connection_.peer() + ": no RTDE data for " + std::to_string(patience.count()) +
+               " ms (at least " + std::to_string(options_.watchdog_periods) + " periods)");
       return;
     }
   }
@@ -171,7 +193,8 @@ std::optional<RtdeClient::Received> RtdeClient::latest() const {
 
 NetResult RtdeClient::send(const RtdeDataPackage& inputs) {
   if (!input_ || inputs.recipe().id() != input_->id()) {
-    return failure(NetStatus::Error, "RTDE client: an input package of another recipe than the one set up");
+    return failure(NetStatus::Error,
+                   "RTDE client: an input package of another recipe than the one set up");
   }
   if (lost_) return failure(NetStatus::Closed, lostReason());
   std::lock_guard lock(send_mutex_);

@@ -30,7 +30,7 @@ struct RtdeClientOptions {
   std::uint16_t port = 30004;
   double frequency = 0.0;  // Hz; 0: the controller's rate
   std::vector<std::string> outputs;
-  std::vector<std::string> inputs;  // empty: no input recipe
+  std::vector<std::string> inputs;          // empty: no input recipe
   std::chrono::milliseconds timeout{1000};  // for each reply of the handshake
   // The watchdog: lost after this many periods without data, but never sooner than the floor (a
   // loaded 2-core machine can miss a few 2 ms periods without anything being wrong).

@@ -93,9 +93,7 @@ RtdeGetUrControlVersionReply RtdeGetUrControlVersionReply::parse(
   return p;
 }
 
-Bytes RtdeStart::serialize() const {
-  return empty(PT::Start, kStart);
-}
+Bytes RtdeStart::serialize() const { return empty(PT::Start, kStart); }
 
 RtdeStart RtdeStart::parse(std::span<const std::uint8_t> bytes) {
   parseEmpty(bytes, PT::Start, kStart);
@@ -110,9 +108,7 @@ RtdeStartReply RtdeStartReply::parse(std::span<const std::uint8_t> bytes) {
   return {parseAccepted(bytes, PT::Start, kStartReply)};
 }
 
-Bytes RtdePause::serialize() const {
-  return empty(PT::Pause, kPause);
-}
+Bytes RtdePause::serialize() const { return empty(PT::Pause, kPause); }
 
 RtdePause RtdePause::parse(std::span<const std::uint8_t> bytes) {
   parseEmpty(bytes, PT::Pause, kPause);

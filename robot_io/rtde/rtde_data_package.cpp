@@ -22,20 +22,13 @@ RtdeValue readValue(ByteReader& r, RtdeFieldType type, const char* field) {
       if (b > 1) r.fail(std::string(field) + ": BOOL is " + std::to_string(b) + ", not 0 or 1");
       return b == 1;
     }
-    case RtdeFieldType::UInt8:
-      return r.u8(field);
-    case RtdeFieldType::Int32:
-      return r.i32(field);
-    case RtdeFieldType::UInt32:
-      return r.u32(field);
-    case RtdeFieldType::UInt64:
-      return r.u64(field);
-    case RtdeFieldType::Double:
-      return r.f64(field);
-    case RtdeFieldType::Vector3d:
-      return readDoubles<3>(r, field);
-    case RtdeFieldType::Vector6d:
-      return readDoubles<6>(r, field);
+    case RtdeFieldType::UInt8: return r.u8(field);
+    case RtdeFieldType::Int32: return r.i32(field);
+    case RtdeFieldType::UInt32: return r.u32(field);
+    case RtdeFieldType::UInt64: return r.u64(field);
+    case RtdeFieldType::Double: return r.f64(field);
+    case RtdeFieldType::Vector3d: return readDoubles<3>(r, field);
+    case RtdeFieldType::Vector6d: return readDoubles<6>(r, field);
     case RtdeFieldType::Vector6Int32: {
       std::array<std::int32_t, 6> a{};
       for (auto& v : a) v = r.i32(field);

@@ -140,26 +140,16 @@ void checkName(const std::string& name) {
 
 std::string_view rtdeTypeString(RtdeFieldType type) {
   switch (type) {
-    case T::Bool:
-      return "BOOL";
-    case T::UInt8:
-      return "UINT8";
-    case T::Int32:
-      return "INT32";
-    case T::UInt32:
-      return "UINT32";
-    case T::UInt64:
-      return "UINT64";
-    case T::Double:
-      return "DOUBLE";
-    case T::Vector3d:
-      return "VECTOR3D";
-    case T::Vector6d:
-      return "VECTOR6D";
-    case T::Vector6Int32:
-      return "VECTOR6INT32";
-    case T::Vector6UInt32:
-      return "VECTOR6UINT32";
+    case T::Bool: return "BOOL";
+    case T::UInt8: return "UINT8";
+    case T::Int32: return "INT32";
+    case T::UInt32: return "UINT32";
+    case T::UInt64: return "UINT64";
+    case T::Double: return "DOUBLE";
+    case T::Vector3d: return "VECTOR3D";
+    case T::Vector6d: return "VECTOR6D";
+    case T::Vector6Int32: return "VECTOR6INT32";
+    case T::Vector6UInt32: return "VECTOR6UINT32";
   }
   throw std::logic_error("rtdeTypeString: no such RtdeFieldType");
 }
@@ -175,54 +165,36 @@ std::optional<RtdeFieldType> rtdeTypeFromString(std::string_view s) {
 std::size_t rtdeTypeSize(RtdeFieldType type) {
   switch (type) {
     case T::Bool:
-    case T::UInt8:
-      return 1;
+    case T::UInt8: return 1;
     case T::Int32:
-    case T::UInt32:
-      return 4;
+    case T::UInt32: return 4;
     case T::UInt64:
-    case T::Double:
-      return 8;
-    case T::Vector3d:
-      return 24;
-    case T::Vector6d:
-      return 48;
+    case T::Double: return 8;
+    case T::Vector3d: return 24;
+    case T::Vector6d: return 48;
     case T::Vector6Int32:
-    case T::Vector6UInt32:
-      return 24;
+    case T::Vector6UInt32: return 24;
   }
   throw std::logic_error("rtdeTypeSize: no such RtdeFieldType");
 }
 
 RtdeValue rtdeDefaultValue(RtdeFieldType type) {
   switch (type) {
-    case T::Bool:
-      return false;
-    case T::UInt8:
-      return std::uint8_t{0};
-    case T::Int32:
-      return std::int32_t{0};
-    case T::UInt32:
-      return std::uint32_t{0};
-    case T::UInt64:
-      return std::uint64_t{0};
-    case T::Double:
-      return 0.0;
-    case T::Vector3d:
-      return std::array<double, 3>{};
-    case T::Vector6d:
-      return std::array<double, 6>{};
-    case T::Vector6Int32:
-      return std::array<std::int32_t, 6>{};
-    case T::Vector6UInt32:
-      return std::array<std::uint32_t, 6>{};
+    case T::Bool: return false;
+    case T::UInt8: return std::uint8_t{0};
+    case T::Int32: return std::int32_t{0};
+    case T::UInt32: return std::uint32_t{0};
+    case T::UInt64: return std::uint64_t{0};
+    case T::Double: return 0.0;
+    case T::Vector3d: return std::array<double, 3>{};
+    case T::Vector6d: return std::array<double, 6>{};
+    case T::Vector6Int32: return std::array<std::int32_t, 6>{};
+    case T::Vector6UInt32: return std::array<std::uint32_t, 6>{};
   }
   throw std::logic_error("rtdeDefaultValue: no such RtdeFieldType");
 }
 
-RtdeFieldType rtdeValueType(const RtdeValue& v) {
-  return static_cast<RtdeFieldType>(v.index());
-}
+RtdeFieldType rtdeValueType(const RtdeValue& v) { return static_cast<RtdeFieldType>(v.index()); }
 
 std::optional<RtdeFieldType> rtdeOutputFieldType(std::string_view name) {
   if (auto t = lookup(kOutputs, name)) return t;

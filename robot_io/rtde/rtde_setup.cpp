@@ -116,12 +116,9 @@ RtdeSetupInputs RtdeSetupInputs::parse(std::span<const std::uint8_t> bytes) {
 
 std::string_view RtdeSetupSlot::text() const {
   switch (status) {
-    case Status::Ok:
-      return rtdeTypeString(type);
-    case Status::NotFound:
-      return "NOT_FOUND";
-    case Status::InUse:
-      return "IN_USE";
+    case Status::Ok: return rtdeTypeString(type);
+    case Status::NotFound: return "NOT_FOUND";
+    case Status::InUse: return "IN_USE";
   }
   return "?";
 }

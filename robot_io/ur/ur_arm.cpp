@@ -116,14 +116,18 @@ double largestJointStep(const JointVector& a, const JointVector& b) {
 
 // Move ids differ from any a previous session left in the registers.
 std::int32_t firstMoveId() {
-  const auto s = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch());
+  const auto s = std::chrono::duration_cast<std::chrono::seconds>(
+      std::chrono::system_clock::now().time_since_epoch());
   return static_cast<std::int32_t>((s.count() % 1000000) * 1000 + 1);
 }
 
 }  // namespace
 
 UrArm::UrArm(UrConnection& connection, RobotModel model, UrArmOptions options)
-    : connection_(connection), model_(std::move(model)), options_(options), next_id_(firstMoveId()) {
+    : connection_(connection),
+      model_(std::move(model)),
+      options_(options),
+      next_id_(firstMoveId()) {
   (void)setSpeedFraction(options_.speed_fraction);
 }
 
@@ -145,7 +149,7 @@ ArmState UrArm::state() const {
   s.speed_fraction = sample->slider;
   s.moving = moving_.load();
   const DeviceStatus safety = statusOf(sample->safety);
-  s.status = safety != DeviceStatus::Ok              ? safety
+  s.status = safety != DeviceStatus::Ok            ? safety
              : sample->robot != RobotMode::Running ? DeviceStatus::NotReady
                                                    : DeviceStatus::Ok;
   return s;
@@ -155,16 +159,20 @@ DeviceResult UrArm::ready() const {
   const ArmState s = state();
   if (s.status == DeviceStatus::Ok) return DeviceResult::ok();
   if (s.status == DeviceStatus::ConnectionLost) {
-    return DeviceResult::failed(s.status, "the link to the controller is lost: " + connection_.lostReason());
+    return DeviceResult::failed(s.status,
+                                "the link to the controller is lost: " + connection_.lostReason());
   }
   if (s.status == DeviceStatus::NotReady) {
-    return DeviceResult::failed(s.status, "the robot is " + std::string(toString(s.robot_mode)) + ", not running");
+    return DeviceResult::failed(
+        s.status, "the robot is " + std::string(toString(s.robot_mode)) + ", not running");
   }
   return DeviceResult::failed(s.status, "the robot is in " + std::string(toString(s.safety_mode)));
 }
 
-DeviceResult UrArm::moveJoints(const JointVector& target, double acceleration, double speed, std::stop_token stop) {
-  if (auto why = model_.limitViolation(target)) return DeviceResult::failed(DeviceStatus::InvalidCommand, *why);
+DeviceResult UrArm::moveJoints(const JointVector& target, double acceleration, double speed,
+                               std::stop_token stop) {
+  if (auto why = model_.limitViolation(target))
+    return DeviceResult::failed(DeviceStatus::InvalidCommand, *why);
   if (DeviceResult r = ready(); !r) return r;
   const std::int32_t id = next_id_++;
   std::string program;
@@ -177,7 +185,8 @@ DeviceResult UrArm::moveJoints(const JointVector& target, double acceleration, d
   return run(program, id, &target, nullptr, way / speed + speed / acceleration, stop);
 }
 
-DeviceResult UrArm::moveLinear(const Eigen::Isometry3d& target, double acceleration, double speed, std::stop_token stop) {
+DeviceResult UrArm::moveLinear(const Eigen::Isometry3d& target, double acceleration, double speed,
+                               std::stop_token stop) {
   if (DeviceResult r = ready(); !r) return r;
   const std::int32_t id = next_id_++;
   // URScript takes the pose in the base frame, of the TCP the program sets.
@@ -201,7 +210,8 @@ DeviceResult UrArm::run(const std::string& program, std::int32_t id, const Joint
                         const Eigen::Isometry3d* pose, double expected_s, std::stop_token stop) {
   const unsigned stops_at_start = stops_.load();
   const std::optional<Sample> before = sampleOf(connection_);
-  if (!before) return DeviceResult::failed(DeviceStatus::NotConnected, "no RTDE data from the controller yet");
+  if (!before)
+    return DeviceResult::failed(DeviceStatus::NotConnected, "no RTDE data from the controller yet");
   (void)connection_.takeMessages();
   moving_ = true;
   struct Moving {
@@ -215,21 +225,25 @@ DeviceResult UrArm::run(const std::string& program, std::int32_t id, const Joint
   }
   // Generous: the slider may be low, the controller busy; a move never hangs for good.
   const double fraction = std::max(0.01, fraction_.load());
-  const auto deadline = sent + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(3.0 * expected_s / fraction + 5.0));
+  const auto deadline =
+      sent + std::chrono::duration_cast<Clock::duration>(
+                 std::chrono::duration<double>(3.0 * expected_s / fraction + 5.0));
   bool started = false, moved = false;
   std::optional<Clock::time_point> ended_at;
   for (;;) {
     std::this_thread::sleep_for(kPoll);
-    if (stop.stop_requested() || stops_.load() != stops_at_start) return halt("the move stopped on request");
+    if (stop.stop_requested() || stops_.load() != stops_at_start)
+      return halt("the move stopped on request");
     if (connection_.lost()) {
-      return DeviceResult::failed(DeviceStatus::ConnectionLost, "the link to the controller was lost during the move: " +
-                                                                    connection_.lostReason());
+      return DeviceResult::failed(
+          DeviceStatus::ConnectionLost,
+          "the link to the controller was lost during the move: " + connection_.lostReason());
     }
     const std::optional<Sample> s = sampleOf(connection_);
     if (!s || s->at <= sent) continue;  // nothing newer than the program yet
     if (const DeviceStatus safety = statusOf(s->safety); safety != DeviceStatus::Ok) {
-      return DeviceResult::failed(safety, std::string(dashboardName(s->ur_safety)) + " during the move");
+      return DeviceResult::failed(safety,
+                                  std::string(dashboardName(s->ur_safety)) + " during the move");
     }
     if (!moved && largestJointStep(s->q, before->q) > 1e-6) {
       moved = true;
@@ -238,15 +252,17 @@ DeviceResult UrArm::run(const std::string& program, std::int32_t id, const Joint
     if (s->started == id) started = true;
     if (s->reached == id) {
       if (joints && largestJointStep(s->q, *joints) > options_.joint_tolerance) {
-        return DeviceResult::failed(DeviceStatus::Fault, "the controller ended the move " +
-                                                             formatFixed(largestJointStep(s->q, *joints), 4) +
-                                                             " rad from its target");
+        return DeviceResult::failed(DeviceStatus::Fault,
+                                    "the controller ended the move " +
+                                        formatFixed(largestJointStep(s->q, *joints), 4) +
+                                        " rad from its target");
       }
       if (pose) {
         const double off = (toolPose(model_, s->q).translation() - pose->translation()).norm();
         if (off > options_.position_tolerance) {
-          return DeviceResult::failed(DeviceStatus::Fault,
-                                      "the controller ended the move " + formatMetres(off) + " from its target");
+          return DeviceResult::failed(
+              DeviceStatus::Fault,
+              "the controller ended the move " + formatMetres(off) + " from its target");
         }
       }
       return DeviceResult::ok();
@@ -254,31 +270,36 @@ DeviceResult UrArm::run(const std::string& program, std::int32_t id, const Joint
     if (started && s->runtime_state == 1) {
       if (!ended_at) ended_at = Clock::now();
       if (Clock::now() - *ended_at > kEndGrace) {
-        return DeviceResult::failed(DeviceStatus::Fault,
-                                    "the program was stopped on the controller (the pendant or the dashboard) "
-                                    "before the arm reached the target");
+        return DeviceResult::failed(
+            DeviceStatus::Fault,
+            "the program was stopped on the controller (the pendant or the dashboard) "
+            "before the arm reached the target");
       }
     }
     if (!started && Clock::now() - sent > options_.start_timeout) {
       for (const KeyMessage& m : connection_.takeMessages()) {
         if (m.title == "RUNTIME_EXCEPTION" || m.title.find("EXCEPTION") != std::string::npos ||
             m.title.find("ERROR") != std::string::npos) {
-          return DeviceResult::failed(DeviceStatus::InvalidCommand, "the controller refused the move: " + m.text);
+          return DeviceResult::failed(DeviceStatus::InvalidCommand,
+                                      "the controller refused the move: " + m.text);
         }
       }
-      return DeviceResult::failed(DeviceStatus::Timeout, "the controller did not start the move within " +
-                                                             std::to_string(options_.start_timeout.count()) + " ms");
+      return DeviceResult::failed(DeviceStatus::Timeout,
+                                  "the controller did not start the move within " +
+                                      std::to_string(options_.start_timeout.count()) + " ms");
     }
     if (Clock::now() > deadline) {
       (void)halt("");
-      return DeviceResult::failed(DeviceStatus::Timeout, "the move did not end in the time it should take");
+      return DeviceResult::failed(DeviceStatus::Timeout,
+                                  "the move did not end in the time it should take");
     }
   }
 }
 
 DeviceResult UrArm::stop() {
   ++stops_;
-  if (!connection_.connected()) return DeviceResult::failed(DeviceStatus::NotConnected, "not connected");
+  if (!connection_.connected())
+    return DeviceResult::failed(DeviceStatus::NotConnected, "not connected");
   if (NetResult r = connection_.sendScript(stopProgram(options_.stop_deceleration)); !r.ok()) {
     return DeviceResult::failed(DeviceStatus::ConnectionLost, "sending stopj: " + r.message);
   }
@@ -287,13 +308,15 @@ DeviceResult UrArm::stop() {
 
 DeviceResult UrArm::setSpeedFraction(double fraction) {
   if (!(fraction > 0.0 && fraction <= 1.0)) {
-    return DeviceResult::failed(DeviceStatus::InvalidCommand, "speed fraction " + std::to_string(fraction) +
-                                                                  " outside (0, 1]");
+    return DeviceResult::failed(DeviceStatus::InvalidCommand,
+                                "speed fraction " + std::to_string(fraction) + " outside (0, 1]");
   }
   fraction_ = fraction;
-  if (!connection_.connected()) return DeviceResult::failed(DeviceStatus::NotConnected, "not connected");
+  if (!connection_.connected())
+    return DeviceResult::failed(DeviceStatus::NotConnected, "not connected");
   if (NetResult r = connection_.setSpeedSlider(fraction); !r.ok()) {
-    return DeviceResult::failed(DeviceStatus::ConnectionLost, "setting the speed slider: " + r.message);
+    return DeviceResult::failed(DeviceStatus::ConnectionLost,
+                                "setting the speed slider: " + r.message);
   }
   return DeviceResult::ok();
 }
@@ -308,7 +331,8 @@ DeviceResult UrArm::resetFault() {
   }
   const ArmState s = state();
   if (s.safety_mode == SafetyMode::EmergencyStop) {
-    return DeviceResult::failed(DeviceStatus::EmergencyStop, "release the emergency stop button first");
+    return DeviceResult::failed(DeviceStatus::EmergencyStop,
+                                "release the emergency stop button first");
   }
   if (s.safety_mode == SafetyMode::ProtectiveStop || s.safety_mode == SafetyMode::SafeguardStop) {
     if (DeviceResult r = connection_.unlockProtectiveStop(); !r) return r;

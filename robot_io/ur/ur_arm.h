@@ -25,11 +25,12 @@
 namespace busboy {
 
 struct UrArmOptions {
-  double stop_deceleration = 1.4;       // rad/s^2, stopj's (the planned movej acceleration)
-  double joint_tolerance = 1e-3;        // rad: the arm is at a movej's target
-  double position_tolerance = 1e-3;     // m: the tool is at a movel's target
+  double stop_deceleration = 1.4;    // rad/s^2, stopj's (the planned movej acceleration)
+  double joint_tolerance = 1e-3;     // rad: the arm is at a movej's target
+  double position_tolerance = 1e-3;  // m: the tool is at a movel's target
   std::chrono::milliseconds start_timeout{1500};  // the program must start within this
-  double speed_fraction = 1.0;          // the slider to set at the start; the station lowers it on a real robot
+  double speed_fraction =
+      1.0;  // the slider to set at the start; the station lowers it on a real robot
 };
 
 class UrArm final : public Arm {
@@ -38,7 +39,8 @@ class UrArm final : public Arm {
   UrArm(UrConnection& connection, RobotModel model, UrArmOptions options = {});
 
   ArmState state() const override;
-  DeviceResult moveJoints(const JointVector& target, double acceleration, double speed, std::stop_token stop) override;
+  DeviceResult moveJoints(const JointVector& target, double acceleration, double speed,
+                          std::stop_token stop) override;
   DeviceResult moveLinear(const Eigen::Isometry3d& target, double acceleration, double speed,
                           std::stop_token stop) override;
   DeviceResult stop() override;

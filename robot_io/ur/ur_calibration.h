@@ -17,8 +17,8 @@
 namespace busboy {
 
 struct CalibrationReport {
-  double largest_d_offset = 0.0;   // m, |d - nominal d| over the joints
-  double largest_a_offset = 0.0;   // m
+  double largest_d_offset = 0.0;      // m, |d - nominal d| over the joints
+  double largest_a_offset = 0.0;      // m
   double largest_alpha_offset = 0.0;  // rad
   double largest_theta_offset = 0.0;  // rad
   // How far the nominal model puts the tool from where the calibrated robot has it, over a
@@ -26,7 +26,7 @@ struct CalibrationReport {
   double tool_error_mean = 0.0;
   double tool_error_max = 0.0;
   bool twists_kept_nominal = false;  // the calibration's alpha or theta could not be used
-  std::string summary;             // one line for the log
+  std::string summary;               // one line for the log
 };
 
 // `nominal` with the calibration's d and a (and its alpha where within 1 mrad of the nominal).

@@ -21,10 +21,18 @@ NetResult failed(NetStatus status, std::string why) { return NetResult{status, s
 }  // namespace
 
 const std::vector<std::string>& urArmOutputs() {
-  static const std::vector<std::string> names{
-      "timestamp",         "actual_q",      "actual_qd",     "actual_TCP_pose",      "target_q",
-      "robot_mode",        "safety_mode",   "runtime_state", "speed_scaling",        "target_speed_fraction",
-      reg(kMoveStartedRegister), reg(kMoveReachedRegister)};
+  static const std::vector<std::string> names{"timestamp",
+                                              "actual_q",
+                                              "actual_qd",
+                                              "actual_TCP_pose",
+                                              "target_q",
+                                              "robot_mode",
+                                              "safety_mode",
+                                              "runtime_state",
+                                              "speed_scaling",
+                                              "target_speed_fraction",
+                                              reg(kMoveStartedRegister),
+                                              reg(kMoveReachedRegister)};
   return names;
 }
 
@@ -61,21 +69,27 @@ NetResult UrConnection::connectAll() {
   rtde.timeout = options_.timeout;
   rtde.watchdog_floor = options_.watchdog_floor;
   rtde_ = std::make_unique<RtdeClient>(rtde);
-  if (NetResult r = rtde_->connect(); !r.ok()) return failed(r.status, "RTDE (" + std::to_string(rtde.port) + "): " + r.message);
+  if (NetResult r = rtde_->connect(); !r.ok())
+    return failed(r.status, "RTDE (" + std::to_string(rtde.port) + "): " + r.message);
   secondary_ = std::make_unique<PrimaryClient>();
-  if (NetResult r = secondary_->connect(host, options_.ports.secondary, options_.timeout); !r.ok()) {
-    return failed(r.status, "secondary interface (" + std::to_string(options_.ports.secondary) + "): " + r.message);
+  if (NetResult r = secondary_->connect(host, options_.ports.secondary, options_.timeout);
+      !r.ok()) {
+    return failed(r.status, "secondary interface (" + std::to_string(options_.ports.secondary) +
+                                "): " + r.message);
   }
   dashboard_ = std::make_unique<DashboardClient>(options_.timeout);
-  if (NetResult r = dashboard_->connect(host, options_.ports.dashboard, options_.timeout); !r.ok()) {
-    return failed(r.status, "dashboard server (" + std::to_string(options_.ports.dashboard) + "): " + r.message);
+  if (NetResult r = dashboard_->connect(host, options_.ports.dashboard, options_.timeout);
+      !r.ok()) {
+    return failed(r.status, "dashboard server (" + std::to_string(options_.ports.dashboard) +
+                                "): " + r.message);
   }
   // The robot state (with the calibration) comes at 10 Hz, RTDE's data at the controller's rate.
   const auto until = Clock::now() + options_.timeout;
   while (!secondary_->kinematics() || !secondary_->robotMode() || !rtde_->latest()) {
     if (Clock::now() > until) {
-      return failed(NetStatus::Timeout, "the controller sent no robot state with its calibration within " +
-                                            std::to_string(options_.timeout.count()) + " ms");
+      return failed(NetStatus::Timeout,
+                    "the controller sent no robot state with its calibration within " +
+                        std::to_string(options_.timeout.count()) + " ms");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -147,10 +161,13 @@ std::vector<KeyMessage> UrConnection::takeMessages() {
   if (!connected()) return {};
   std::vector<KeyMessage> messages = secondary_->takeKeyMessages();
   for (const KeyMessage& m : messages) {
-    const bool error = m.title.find("EXCEPTION") != std::string::npos || m.title.find("ERROR") != std::string::npos;
-    log(error ? LogLevel::Warning : LogLevel::Debug, "controller: " + m.title + (m.text.empty() ? "" : ": " + m.text));
+    const bool error = m.title.find("EXCEPTION") != std::string::npos ||
+                       m.title.find("ERROR") != std::string::npos;
+    log(error ? LogLevel::Warning : LogLevel::Debug,
+        "controller: " + m.title + (m.text.empty() ? "" : ": " + m.text));
   }
-  for (const RtdeTextMessage& m : rtde_->takeMessages()) log(LogLevel::Info, "controller (RTDE): " + m.message);
+  for (const RtdeTextMessage& m : rtde_->takeMessages())
+    log(LogLevel::Info, "controller (RTDE): " + m.message);
   return messages;
 }
 
@@ -179,43 +196,50 @@ std::string UrConnection::controllerVersion() const {
   const std::shared_lock links(links_);
   if (!rtde_) return {};
   const RtdeGetUrControlVersionReply& v = rtde_->controllerVersion();
-  return std::to_string(v.major) + "." + std::to_string(v.minor) + "." + std::to_string(v.bugfix) + "." +
-         std::to_string(v.build);
+  return std::to_string(v.major) + "." + std::to_string(v.minor) + "." + std::to_string(v.bugfix) +
+         "." + std::to_string(v.build);
 }
 
 DeviceResult UrConnection::bringUp(std::chrono::milliseconds timeout) {
   const std::shared_lock links(links_);
-  if (!connected()) return DeviceResult::failed(DeviceStatus::NotConnected, "not connected to the controller");
+  if (!connected())
+    return DeviceResult::failed(DeviceStatus::NotConnected, "not connected to the controller");
   const auto until = Clock::now() + timeout;
   bool powered = false, released = false;
   for (;;) {
     const DashboardResult<UrRobotMode> mode = dashboard_->robotMode();
-    if (!mode.ok()) return DeviceResult::failed(DeviceStatus::ConnectionLost, "dashboard: " + mode.net.message);
+    if (!mode.ok())
+      return DeviceResult::failed(DeviceStatus::ConnectionLost, "dashboard: " + mode.net.message);
     // Running once RTDE's data says so too: the arm driver reads its state from there.
     const auto latest = rtde_->latest();
-    const bool streaming_running =
-        latest && latest->package.getInt32("robot_mode") == static_cast<std::int32_t>(UrRobotMode::Running);
+    const bool streaming_running = latest && latest->package.getInt32("robot_mode") ==
+                                                 static_cast<std::int32_t>(UrRobotMode::Running);
     const DashboardResult<UrSafetyMode> safety = dashboard_->safetyMode();
-    if (safety.ok() && (*safety.value == UrSafetyMode::RobotEmergencyStop || *safety.value == UrSafetyMode::SystemEmergencyStop)) {
-      return DeviceResult::failed(DeviceStatus::EmergencyStop, "an emergency stop is pressed: release it first");
+    if (safety.ok() && (*safety.value == UrSafetyMode::RobotEmergencyStop ||
+                        *safety.value == UrSafetyMode::SystemEmergencyStop)) {
+      return DeviceResult::failed(DeviceStatus::EmergencyStop,
+                                  "an emergency stop is pressed: release it first");
     }
     if (*mode.value == UrRobotMode::Running && streaming_running) return DeviceResult::ok();
     if (*mode.value == UrRobotMode::PowerOff && !powered) {
       log(LogLevel::Info, "arm: powering on");
       if (DashboardAction a = dashboard_->powerOn(); !a.done()) {
-        return DeviceResult::failed(DeviceStatus::NotReady, "power on refused: " + a.reply + a.net.message);
+        return DeviceResult::failed(DeviceStatus::NotReady,
+                                    "power on refused: " + a.reply + a.net.message);
       }
       powered = true;
     } else if (*mode.value == UrRobotMode::Idle && !released) {
       log(LogLevel::Info, "arm: releasing the brakes");
       if (DashboardAction a = dashboard_->brakeRelease(); !a.done()) {
-        return DeviceResult::failed(DeviceStatus::NotReady, "brake release refused: " + a.reply + a.net.message);
+        return DeviceResult::failed(DeviceStatus::NotReady,
+                                    "brake release refused: " + a.reply + a.net.message);
       }
       released = true;
     }
     if (Clock::now() > until) {
-      return DeviceResult::failed(DeviceStatus::Timeout, "the robot did not come to RUNNING (it is " +
-                                                             std::string(dashboardName(*mode.value)) + ")");
+      return DeviceResult::failed(DeviceStatus::Timeout,
+                                  "the robot did not come to RUNNING (it is " +
+                                      std::string(dashboardName(*mode.value)) + ")");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -223,15 +247,19 @@ DeviceResult UrConnection::bringUp(std::chrono::milliseconds timeout) {
 
 DeviceResult UrConnection::unlockProtectiveStop() {
   const std::shared_lock links(links_);
-  if (!connected()) return DeviceResult::failed(DeviceStatus::NotConnected, "not connected to the controller");
+  if (!connected())
+    return DeviceResult::failed(DeviceStatus::NotConnected, "not connected to the controller");
   (void)dashboard_->closeSafetyPopup();
   const DashboardAction a = dashboard_->unlockProtectiveStop();
-  if (!a.ok()) return DeviceResult::failed(DeviceStatus::ConnectionLost, "dashboard: " + a.net.message);
+  if (!a.ok())
+    return DeviceResult::failed(DeviceStatus::ConnectionLost, "dashboard: " + a.net.message);
   if (a.value->outcome == DashboardOutcome::TooSoonAfterStop) {
-    return DeviceResult::failed(DeviceStatus::ProtectiveStop,
-                                "the controller unlocks a protective stop only 5 s after it: acknowledge again in a moment");
+    return DeviceResult::failed(
+        DeviceStatus::ProtectiveStop,
+        "the controller unlocks a protective stop only 5 s after it: acknowledge again in a moment");
   }
-  if (!a.done()) return DeviceResult::failed(DeviceStatus::ProtectiveStop, "unlock refused: " + a.reply);
+  if (!a.done())
+    return DeviceResult::failed(DeviceStatus::ProtectiveStop, "unlock refused: " + a.reply);
   log(LogLevel::Info, "arm: protective stop unlocked on the operator's acknowledgement");
   return DeviceResult::ok();
 }

@@ -36,11 +36,12 @@ struct MoveProfile {
 std::string movejProgram(std::int32_t id, const JointVector& q, const MoveProfile& profile);
 // Linear in tool space to `tool_pose` (the tool centre point in the robot's base frame, m; the
 // rotation sent as an axis-angle vector, rad).
-std::string movelProgram(std::int32_t id, const Eigen::Isometry3d& tool_pose, const MoveProfile& profile);
+std::string movelProgram(std::int32_t id, const Eigen::Isometry3d& tool_pose,
+                         const MoveProfile& profile);
 // The same with the TCP set first (`flange_to_tcp`, the tool centre point in the flange frame),
 // so the move does not depend on the TCP of the robot's installation.
-std::string movelProgram(std::int32_t id, const Eigen::Isometry3d& tool_pose, const MoveProfile& profile,
-                         const Eigen::Isometry3d& flange_to_tcp);
+std::string movelProgram(std::int32_t id, const Eigen::Isometry3d& tool_pose,
+                         const MoveProfile& profile, const Eigen::Isometry3d& flange_to_tcp);
 // Decelerates the joints at `deceleration` rad/s^2 (the planned one), ending whatever runs.
 std::string stopProgram(double deceleration);
 

@@ -36,7 +36,8 @@ inline std::string startUpMessage(const std::optional<std::string>& cell_file) {
 
 // A file whose camera has a negative focal length, and the message that names it.
 inline std::string badCellFile() {
-  return writeCellFile("bad-cell.json", [](nlohmann::json& doc) { doc["camera"]["intrinsics"]["fx"] = -3; });
+  return writeCellFile("bad-cell.json",
+                       [](nlohmann::json& doc) { doc["camera"]["intrinsics"]["fx"] = -3; });
 }
 inline std::string badCellMessage(const std::string& path) {
   return path + ": camera.intrinsics.fx: -3 must be positive";

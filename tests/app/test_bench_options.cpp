@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "bad_line.h"
 #include "perception_bench/bench_options.h"
 
 namespace busboy {
@@ -9,10 +10,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct BadLine {
-  std::vector<std::string> args;
-  std::string message;
-};
+using test::BadLine;
 
 TEST(BenchOptions, DefaultsRunEveryTier) {
   const BenchParse parsed = parseBenchOptions({});
@@ -27,8 +25,9 @@ TEST(BenchOptions, DefaultsRunEveryTier) {
 }
 
 TEST(BenchOptions, ReadsEveryOption) {
-  const BenchParse parsed = parseBenchOptions({"--tiers", "0-cups,2", "--scenes", "4", "--seed", "9", "--noise", "off",
-                                               "--failures", "bad", "--json", "p.json", "--no-progress"});
+  const BenchParse parsed =
+      parseBenchOptions({"--tiers", "0-cups,2", "--scenes", "4", "--seed", "9", "--noise", "off",
+                         "--failures", "bad", "--json", "p.json", "--no-progress"});
   ASSERT_EQ(parsed.error, "");
   const BenchOptions& o = parsed.options;
   EXPECT_EQ(o.tiers, (std::vector<Tier>{Tier::Cups0, Tier::Two}));
@@ -48,8 +47,8 @@ TEST(BenchOptions, TheD455sArtifactsAndVariedCutleryAreOnUnlessSwitchedOff) {
   EXPECT_TRUE(defaults.varied_utensils);
   EXPECT_TRUE(defaults.without.empty());
   EXPECT_FALSE(defaults.cell_file);
-  const BenchParse parsed =
-      parseBenchOptions({"--artifacts", "on", "--without", "metal,thin", "--utensils", "plain", "--cell", "c.json"});
+  const BenchParse parsed = parseBenchOptions(
+      {"--artifacts", "on", "--without", "metal,thin", "--utensils", "plain", "--cell", "c.json"});
   ASSERT_EQ(parsed.error, "");
   EXPECT_EQ(parsed.options.without, (std::vector<std::string>{"metal", "thin"}));
   EXPECT_FALSE(parsed.options.varied_utensils);
@@ -61,15 +60,19 @@ TEST(BenchOptions, TheD455sArtifactsAndVariedCutleryAreOnUnlessSwitchedOff) {
 
 class BenchOptionsRejects : public ::testing::TestWithParam<BadLine> {};
 
-TEST_P(BenchOptionsRejects, WithTheMessage) { EXPECT_EQ(parseBenchOptions(GetParam().args).error, GetParam().message); }
+TEST_P(BenchOptionsRejects, WithTheMessage) {
+  EXPECT_EQ(parseBenchOptions(GetParam().args).error, GetParam().message);
+}
 
 INSTANTIATE_TEST_SUITE_P(
     BadInput, BenchOptionsRejects,
     ::testing::Values(
-        BadLine{{"--scenes", "many"}, "--scenes: expected a whole number of at least 1, got 'many'"},
+        BadLine{{"--scenes", "many"},
+                "--scenes: expected a whole number of at least 1, got 'many'"},
         BadLine{{"--seed", "-1"}, "--seed: expected a non-negative whole number, got '-1'"},
         BadLine{{"--noise", "maybe"}, "--noise: expected on or off, got 'maybe'"},
-        BadLine{{"--tiers", "9"}, "--tiers: unknown tier '9' (expected all or 0-cups, 0-bowls, 0-utensils, 1, 2)"},
+        BadLine{{"--tiers", "9"},
+                "--tiers: unknown tier '9' (expected all or 0-cups, 0-bowls, 0-utensils, 1, 2)"},
         BadLine{{"--fast"}, "unknown argument '--fast' (see --help)"},
         BadLine{{"scenes"}, "unknown argument 'scenes' (see --help)"},
         BadLine{{"--failures"}, "--failures needs a value (see --help)"},

@@ -41,8 +41,8 @@ Parsed parse(const std::vector<std::string>& args, bool with_positional = false)
 }
 
 TEST(CommandLine, VersionIsAskedForLikeHelpAndWinsOverProblems) {
-  for (const std::vector<std::string>& args :
-       std::vector<std::vector<std::string>>{{"--version"}, {"--fast", "--version"}, {"--scenes", "0", "--version"}}) {
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"--version"}, {"--fast", "--version"}, {"--scenes", "0", "--version"}}) {
     const Parsed parsed = parse(args);
     EXPECT_EQ(parsed.error, "") << args.front();
     EXPECT_TRUE(parsed.tool.version) << args.front();
@@ -63,8 +63,8 @@ TEST(CommandLine, AbsentOptionsKeepTheirDefaults) {
 }
 
 TEST(CommandLine, ReadsFlagsValuesAndRepeatableOptions) {
-  const Parsed parsed =
-      parse({"--quiet", "--scenes", "7", "--no-progress", "--json", "out.json", "--mesh-path", "a", "--mesh-path", "b"});
+  const Parsed parsed = parse({"--quiet", "--scenes", "7", "--no-progress", "--json", "out.json",
+                               "--mesh-path", "a", "--mesh-path", "b"});
   ASSERT_EQ(parsed.error, "");
   EXPECT_TRUE(parsed.tool.quiet);
   EXPECT_FALSE(parsed.tool.progress);
@@ -106,13 +106,17 @@ TEST(CommandLine, NamesAnOptionWithoutItsValue) {
 }
 
 TEST(CommandLine, NamesTheOptionAndTheValueItCannotRead) {
-  EXPECT_EQ(parse({"--scenes", "0"}).error, "--scenes: expected a whole number of at least 1, got '0'");
-  EXPECT_EQ(parse({"--scenes=many"}).error, "--scenes: expected a whole number of at least 1, got 'many'");
+  EXPECT_EQ(parse({"--scenes", "0"}).error,
+            "--scenes: expected a whole number of at least 1, got '0'");
+  EXPECT_EQ(parse({"--scenes=many"}).error,
+            "--scenes: expected a whole number of at least 1, got 'many'");
 }
 
 TEST(CommandLine, RefusesAnOptionGivenTwice) {
-  EXPECT_EQ(parse({"--scenes", "3", "--scenes", "5"}).error, "--scenes: given more than once ('3', then '5')");
-  EXPECT_EQ(parse({"--json", "a", "--json=b"}).error, "--json: given more than once ('a', then 'b')");
+  EXPECT_EQ(parse({"--scenes", "3", "--scenes", "5"}).error,
+            "--scenes: given more than once ('3', then '5')");
+  EXPECT_EQ(parse({"--json", "a", "--json=b"}).error,
+            "--json: given more than once ('a', then 'b')");
   EXPECT_EQ(parse({"--quiet", "--quiet"}).error, "--quiet: given more than once");
 }
 
@@ -133,8 +137,13 @@ TEST(CommandLine, ReportsAnUnknownArgumentBeforeAnyValue) {
 }
 
 TEST(CommandLine, HelpWinsOverEveryProblem) {
-  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"-h"}, {"--help"}, {"--fast", "--help"}, {"--scenes", "0", "-h"}, {"-h", "--scenes"}, {"-h", "-h"}}) {
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"-h"},
+                                             {"--help"},
+                                             {"--fast", "--help"},
+                                             {"--scenes", "0", "-h"},
+                                             {"-h", "--scenes"},
+                                             {"-h", "-h"}}) {
     const Parsed parsed = parse(args);
     EXPECT_EQ(parsed.error, "") << args.back();
     EXPECT_TRUE(parsed.tool.help) << args.back();

@@ -1,22 +1,22 @@
-// busboy-detect's command line: the frame folder and the outputs, and the message for each bad line.
+// busboy-detect's command line: the frame folder and the outputs, and the message for each bad
+// line.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "detect/detect_options.h"
+#include "bad_line.h"
 #include "cell_file_lines.h"
+#include "detect/detect_options.h"
 
 namespace busboy {
 namespace {
 
 using ::testing::HasSubstr;
 
-struct BadLine {
-  std::vector<std::string> args;
-  std::string message;
-};
+using test::BadLine;
 
 TEST(DetectOptions, ReadsTheFrameAndTheOutputs) {
-  const DetectParse parsed = parseDetectOptions({"frames/a", "--json", "a.json", "--annotate", "a.png"});
+  const DetectParse parsed =
+      parseDetectOptions({"frames/a", "--json", "a.json", "--annotate", "a.png"});
   ASSERT_EQ(parsed.error, "");
   EXPECT_EQ(parsed.options.frame, "frames/a");
   EXPECT_EQ(parsed.options.json, "a.json");
@@ -33,12 +33,15 @@ TEST(DetectOptions, HelpNeedsNoFrame) {
   EXPECT_EQ(parsed.error, "");
   EXPECT_TRUE(parsed.options.help);
   EXPECT_THAT(detectHelpText(), HasSubstr("Usage: busboy-detect FRAME_DIR"));
-  for (const char* option : {"--json", "--annotate", "--help"}) EXPECT_THAT(detectHelpText(), HasSubstr(option));
+  for (const char* option : {"--json", "--annotate", "--help"})
+    EXPECT_THAT(detectHelpText(), HasSubstr(option));
 }
 
 class DetectOptionsRejects : public ::testing::TestWithParam<BadLine> {};
 
-TEST_P(DetectOptionsRejects, WithTheMessage) { EXPECT_EQ(parseDetectOptions(GetParam().args).error, GetParam().message); }
+TEST_P(DetectOptionsRejects, WithTheMessage) {
+  EXPECT_EQ(parseDetectOptions(GetParam().args).error, GetParam().message);
+}
 
 INSTANTIATE_TEST_SUITE_P(
     BadInput, DetectOptionsRejects,
@@ -47,7 +50,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadLine{{"frame", "--fast"}, "unknown argument '--fast' (see --help)"},
                       BadLine{{"frame", "other"}, "unknown argument 'other' (see --help)"},
                       BadLine{{"frame", "--json"}, "--json needs a value (see --help)"},
-                      BadLine{{"frame", "--json", "a", "--json", "b"}, "--json: given more than once ('a', then 'b')"}));
+                      BadLine{{"frame", "--json", "a", "--json", "b"},
+                              "--json: given more than once ('a', then 'b')"}));
 
 TEST(DetectOptions, ReadsTheCellFileAtStartUp) {
   const std::string good = test::writeCellFile("detect-cell.json", [](nlohmann::json& doc) {
@@ -56,7 +60,8 @@ TEST(DetectOptions, ReadsTheCellFileAtStartUp) {
   const DetectParse parsed = parseDetectOptions({"frame", "--cell", good});
   ASSERT_EQ(parsed.error, "");
   EXPECT_EQ(parsed.options.cell_file, good);
-  EXPECT_EQ(cli::loadToolCell(parsed.options.cell_file).file.cell.tableware.cups[0].rim_radius, 0.05);
+  EXPECT_EQ(cli::loadToolCell(parsed.options.cell_file).file.cell.tableware.cups[0].rim_radius,
+            0.05);
   const std::string bad = test::badCellFile();
   EXPECT_EQ(test::startUpMessage(parseDetectOptions({"frame", "--cell", bad}).options.cell_file),
             test::badCellMessage(bad));

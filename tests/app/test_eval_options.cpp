@@ -1,8 +1,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "eval/eval_options.h"
 #include "cell_file_lines.h"
+#include "eval/eval_options.h"
 
 namespace busboy {
 namespace {
@@ -20,10 +20,9 @@ TEST(EvalOptions, DefaultsRunEveryTierWithThePaperPolicies) {
 }
 
 TEST(EvalOptions, ParsesEveryOption) {
-  const EvalParse parsed =
-      parseEvalOptions({"--tiers", "0-cups,2", "--policies", "stack,random", "--scenes", "7",
-                        "--seed", "99", "--noise", "off", "--threads", "3", "--json", "a.json",
-                        "--csv", "a.csv", "--no-progress"});
+  const EvalParse parsed = parseEvalOptions(
+      {"--tiers", "0-cups,2", "--policies", "stack,random", "--scenes", "7", "--seed", "99",
+       "--noise", "off", "--threads", "3", "--json", "a.json", "--csv", "a.csv", "--no-progress"});
   ASSERT_TRUE(parsed.error.empty()) << parsed.error;
   const EvalOptions& o = parsed.options;
   EXPECT_EQ(o.tiers, (std::vector<Tier>{Tier::Cups0, Tier::Two}));
@@ -38,8 +37,9 @@ TEST(EvalOptions, ParsesEveryOption) {
 }
 
 TEST(EvalOptions, ParsesTheKinematicOptions) {
-  const EvalParse parsed = parseEvalOptions({"--bin-delay", "0,3,5", "--arm", "ur5e", "--urdf", "cell.urdf",
-                                             "--mesh-path", "a", "--mesh-path", "b", "--paper", "--calibrate"});
+  const EvalParse parsed =
+      parseEvalOptions({"--bin-delay", "0,3,5", "--arm", "ur5e", "--urdf", "cell.urdf",
+                        "--mesh-path", "a", "--mesh-path", "b", "--paper", "--calibrate"});
   ASSERT_TRUE(parsed.error.empty()) << parsed.error;
   const EvalOptions& o = parsed.options;
   EXPECT_EQ(o.time_model, "kinematic");
@@ -85,8 +85,8 @@ TEST(EvalOptions, AShardHoldsEveryNthScene) {
 }
 
 TEST(EvalOptions, MergeTakesTheFilesAfterIt) {
-  const EvalParse parsed =
-      parseEvalOptions({"--merge", "a.json", "b.sqlite", "c.json", "--json", "all.json", "--db", "all.sqlite", "--partial"});
+  const EvalParse parsed = parseEvalOptions({"--merge", "a.json", "b.sqlite", "c.json", "--json",
+                                             "all.json", "--db", "all.sqlite", "--partial"});
   ASSERT_TRUE(parsed.error.empty()) << parsed.error;
   const EvalOptions& o = parsed.options;
   EXPECT_EQ(o.merge_inputs, (std::vector<std::string>{"a.json", "b.sqlite", "c.json"}));
@@ -94,10 +94,13 @@ TEST(EvalOptions, MergeTakesTheFilesAfterIt) {
   EXPECT_EQ(o.db_file, "all.sqlite");
   EXPECT_TRUE(o.partial);
   // Options may come first; a file after another option is no input of the merge.
-  EXPECT_EQ(parseEvalOptions({"--paper", "--merge", "a.json"}).options.merge_inputs, (std::vector<std::string>{"a.json"}));
-  EXPECT_EQ(parseEvalOptions({"--merge", "a.json", "--paper", "b.json"}).error, "unknown argument 'b.json' (see --help)");
+  EXPECT_EQ(parseEvalOptions({"--paper", "--merge", "a.json"}).options.merge_inputs,
+            (std::vector<std::string>{"a.json"}));
+  EXPECT_EQ(parseEvalOptions({"--merge", "a.json", "--paper", "b.json"}).error,
+            "unknown argument 'b.json' (see --help)");
   // After "--" even --merge is a plain argument.
-  EXPECT_EQ(parseEvalOptions({"--", "--merge", "a.json"}).error, "unknown argument '--merge' (see --help)");
+  EXPECT_EQ(parseEvalOptions({"--", "--merge", "a.json"}).error,
+            "unknown argument '--merge' (see --help)");
 }
 
 struct BadArguments {
@@ -114,51 +117,60 @@ TEST_P(EvalOptionsRejects, WithAMessageNamingTheProblem) {
 
 INSTANTIATE_TEST_SUITE_P(
     BadInput, EvalOptionsRejects,
-    ::testing::Values(BadArguments{{"--tiers", "3"}, "unknown tier '3'"},
-                      BadArguments{{"--policies", "greedy"}, "unknown policy 'greedy'"},
-                      BadArguments{{"--policies", "stack,stack"}, "'stack' is listed twice"},
-                      BadArguments{{"--scenes", "0"}, "--scenes: expected a whole number"},
-                      BadArguments{{"--scenes", "12x"}, "got '12x'"},
-                      BadArguments{{"--seed", "-1"}, "--seed: expected"},
-                      BadArguments{{"--noise", "maybe"}, "expected on or off, got 'maybe'"},
-                      BadArguments{{"--threads", "0"}, "--threads"},
-                      BadArguments{{"--scenes"}, "--scenes needs a value"},
-                      BadArguments{{"--frobnicate"}, "unknown argument '--frobnicate'"},
-                      BadArguments{{"--scene", "a.json", "--tiers", "1"}, "exclude each other"},
-                      BadArguments{{"--bin-delay", "-3"}, "--bin-delay: expected seconds"},
-                      BadArguments{{"--time-model", "fast"}, "expected kinematic or simple, got 'fast'"},
-                      BadArguments{{"--devices", "robot"}, "--devices: expected direct or twin, got 'robot'"},
-                      BadArguments{{"--devices", "twin", "--time-model", "simple"}, "--devices twin needs"},
-                      BadArguments{{"--arm", "ur10"}, "--arm: expected ur5 or ur5e, got 'ur10'"},
-                      BadArguments{{"--drop-penalty", "-1"}, "--drop-penalty: expected seconds from 0 to 3600, got '-1'"},
-                      BadArguments{{"--perception", "yes"}, "--perception: expected on or off, got 'yes'"},
-                      BadArguments{{"--perception", "on"}, "--perception on needs --devices twin"},
-                      BadArguments{{"--calibrate", "--time-model", "simple"}, "--calibrate needs"},
-                      BadArguments{{"--calibrate", "--scene", "a.json"}, "--calibrate runs on the paper's tiers"},
-                      BadArguments{{"--tiers", "1,banquet"}, "--tiers banquet needs --time-model simple"},
-                      BadArguments{{"--shard", "1"}, "--shard: expected K/N with whole numbers 1 <= K <= N, got '1'"},
-                      BadArguments{{"--shard", "1/0"}, "got '1/0'"},
-                      BadArguments{{"--shard", "-1/3"}, "got '-1/3'"},
-                      BadArguments{{"--shard", "1/3/5"}, "got '1/3/5'"},
-                      BadArguments{{"--shard"}, "--shard needs a value"},
-                      BadArguments{{"--calibrate", "--shard", "1/2"}, "--calibrate runs every scene, not a --shard"},
-                      BadArguments{{"--calibrate", "--db", "a.sqlite"}, "--calibrate writes no episodes, so no --db"},
-                      BadArguments{{"--merge", "a.json", "--scenes", "3"}, "--scenes does not go with --merge"},
-                      BadArguments{{"--merge", "a.json", "--shard", "1/2"}, "--shard does not go with --merge"},
-                      BadArguments{{"--merge", "a.json", "--merge", "b.json"}, "--merge: given more than once"},
-                      BadArguments{{"--partial"}, "--partial needs --merge"}));
+    ::testing::Values(
+        BadArguments{{"--tiers", "3"}, "unknown tier '3'"},
+        BadArguments{{"--policies", "greedy"}, "unknown policy 'greedy'"},
+        BadArguments{{"--policies", "stack,stack"}, "'stack' is listed twice"},
+        BadArguments{{"--scenes", "0"}, "--scenes: expected a whole number"},
+        BadArguments{{"--scenes", "12x"}, "got '12x'"},
+        BadArguments{{"--seed", "-1"}, "--seed: expected"},
+        BadArguments{{"--noise", "maybe"}, "expected on or off, got 'maybe'"},
+        BadArguments{{"--threads", "0"}, "--threads"},
+        BadArguments{{"--scenes"}, "--scenes needs a value"},
+        BadArguments{{"--frobnicate"}, "unknown argument '--frobnicate'"},
+        BadArguments{{"--scene", "a.json", "--tiers", "1"}, "exclude each other"},
+        BadArguments{{"--bin-delay", "-3"}, "--bin-delay: expected seconds"},
+        BadArguments{{"--time-model", "fast"}, "expected kinematic or simple, got 'fast'"},
+        BadArguments{{"--devices", "robot"}, "--devices: expected direct or twin, got 'robot'"},
+        BadArguments{{"--devices", "twin", "--time-model", "simple"}, "--devices twin needs"},
+        BadArguments{{"--arm", "ur10"}, "--arm: expected ur5 or ur5e, got 'ur10'"},
+        BadArguments{{"--drop-penalty", "-1"},
+                     "--drop-penalty: expected seconds from 0 to 3600, got '-1'"},
+        BadArguments{{"--perception", "yes"}, "--perception: expected on or off, got 'yes'"},
+        BadArguments{{"--perception", "on"}, "--perception on needs --devices twin"},
+        BadArguments{{"--calibrate", "--time-model", "simple"}, "--calibrate needs"},
+        BadArguments{{"--calibrate", "--scene", "a.json"}, "--calibrate runs on the paper's tiers"},
+        BadArguments{{"--tiers", "1,banquet"}, "--tiers banquet needs --time-model simple"},
+        BadArguments{{"--shard", "1"},
+                     "--shard: expected K/N with whole numbers 1 <= K <= N, got '1'"},
+        BadArguments{{"--shard", "1/0"}, "got '1/0'"},
+        BadArguments{{"--shard", "-1/3"}, "got '-1/3'"},
+        BadArguments{{"--shard", "1/3/5"}, "got '1/3/5'"},
+        BadArguments{{"--shard"}, "--shard needs a value"},
+        BadArguments{{"--calibrate", "--shard", "1/2"},
+                     "--calibrate runs every scene, not a --shard"},
+        BadArguments{{"--calibrate", "--db", "a.sqlite"},
+                     "--calibrate writes no episodes, so no --db"},
+        BadArguments{{"--merge", "a.json", "--scenes", "3"}, "--scenes does not go with --merge"},
+        BadArguments{{"--merge", "a.json", "--shard", "1/2"}, "--shard does not go with --merge"},
+        BadArguments{{"--merge", "a.json", "--merge", "b.json"}, "--merge: given more than once"},
+        BadArguments{{"--partial"}, "--partial needs --merge"}));
 
 TEST(EvalOptions, WordsABadShardInFull) {
-  EXPECT_EQ(parseEvalOptions({"--shard", "0/3"}).error, "--shard: expected K/N with whole numbers 1 <= K <= N, got '0/3'");
-  EXPECT_EQ(parseEvalOptions({"--shard", "3/2"}).error, "--shard: expected K/N with whole numbers 1 <= K <= N, got '3/2'");
-  EXPECT_EQ(parseEvalOptions({"--shard", "a/b"}).error, "--shard: expected K/N with whole numbers 1 <= K <= N, got 'a/b'");
+  EXPECT_EQ(parseEvalOptions({"--shard", "0/3"}).error,
+            "--shard: expected K/N with whole numbers 1 <= K <= N, got '0/3'");
+  EXPECT_EQ(parseEvalOptions({"--shard", "3/2"}).error,
+            "--shard: expected K/N with whole numbers 1 <= K <= N, got '3/2'");
+  EXPECT_EQ(parseEvalOptions({"--shard", "a/b"}).error,
+            "--shard: expected K/N with whole numbers 1 <= K <= N, got 'a/b'");
   EXPECT_EQ(parseEvalOptions({"--merge"}).error, "--merge needs the files to merge (see --help)");
   EXPECT_EQ(parseEvalOptions({"--merge", "a.json", "--tiers", "1"}).error,
             "--tiers does not go with --merge (the files hold their configuration)");
 }
 
 TEST(EvalOptions, RefusesAnOptionGivenTwiceButRepeatsMeshPaths) {
-  EXPECT_EQ(parseEvalOptions({"--scenes", "3", "--scenes", "5"}).error, "--scenes: given more than once ('3', then '5')");
+  EXPECT_EQ(parseEvalOptions({"--scenes", "3", "--scenes", "5"}).error,
+            "--scenes: given more than once ('3', then '5')");
   EXPECT_EQ(parseEvalOptions({"--paper", "--paper"}).error, "--paper: given more than once");
   EXPECT_EQ(parseEvalOptions({"--mesh-path", "a", "--mesh-path", "b"}).error, "");
 }
@@ -173,19 +185,23 @@ TEST(EvalOptions, WordsEachProblemInFull) {
   EXPECT_EQ(parseEvalOptions({"--fast"}).error, "unknown argument '--fast' (see --help)");
   EXPECT_EQ(parseEvalOptions({"table.json"}).error, "unknown argument 'table.json' (see --help)");
   EXPECT_EQ(parseEvalOptions({"--scenes"}).error, "--scenes needs a value (see --help)");
-  EXPECT_EQ(parseEvalOptions({"--bin-delay", "0,soon"}).error, "--bin-delay: expected seconds from 0 to 3600, got 'soon'");
+  EXPECT_EQ(parseEvalOptions({"--bin-delay", "0,soon"}).error,
+            "--bin-delay: expected seconds from 0 to 3600, got 'soon'");
   EXPECT_EQ(parseEvalOptions({"--policies", "greedy"}).error,
             "--policies: unknown policy 'greedy' (expected random, pull, stack or consolidate)");
-  EXPECT_EQ(parseEvalOptions({"--seed", "-1"}).error, "--seed: expected a non-negative whole number, got '-1'");
-  EXPECT_EQ(parseEvalOptions({"--no-progress=yes"}).error, "--no-progress: takes no value, got 'yes'");
+  EXPECT_EQ(parseEvalOptions({"--seed", "-1"}).error,
+            "--seed: expected a non-negative whole number, got '-1'");
+  EXPECT_EQ(parseEvalOptions({"--no-progress=yes"}).error,
+            "--no-progress: takes no value, got 'yes'");
 }
 
 TEST(EvalOptions, HelpListsEveryOption) {
   const std::string help = evalHelpText();
-  for (const char* option : {"--tiers", "--scene", "--policies", "--scenes", "--seed", "--noise",
-                             "--threads", "--json", "--csv", "--help", "--time-model", "--bin-delay",
-                             "--arm", "--urdf", "--mesh-path", "--paper", "--calibrate", "--devices",
-                             "--perception", "--drop-penalty", "--shard", "--db", "--merge", "--partial"}) {
+  for (const char* option :
+       {"--tiers",      "--scene",        "--policies",  "--scenes", "--seed",       "--noise",
+        "--threads",    "--json",         "--csv",       "--help",   "--time-model", "--bin-delay",
+        "--arm",        "--urdf",         "--mesh-path", "--paper",  "--calibrate",  "--devices",
+        "--perception", "--drop-penalty", "--shard",     "--db",     "--merge",      "--partial"}) {
     EXPECT_THAT(help, HasSubstr(option));
   }
 }
@@ -199,7 +215,8 @@ TEST(EvalOptions, ReadsTheCellFileAtStartUp) {
   EXPECT_EQ(parsed.options.cell_file, good);
   EXPECT_EQ(cli::loadToolCell(parsed.options.cell_file).file.cell.robot_base, (Vec2{0.0, -0.44}));
   const std::string bad = test::badCellFile();
-  EXPECT_EQ(test::startUpMessage(parseEvalOptions({"--cell", bad}).options.cell_file), test::badCellMessage(bad));
+  EXPECT_EQ(test::startUpMessage(parseEvalOptions({"--cell", bad}).options.cell_file),
+            test::badCellMessage(bad));
   EXPECT_EQ(parseEvalOptions({"--cell", good, "--arm", "ur5e"}).error,
             "--arm and --cell: the cell file names the arm (robot.arm); give one of them");
   EXPECT_EQ(parseEvalOptions({"--merge", "a.json", "--cell", good}).error,

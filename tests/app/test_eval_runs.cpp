@@ -16,12 +16,15 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/temp_dir.h"
+#include "../support/text_file.h"
 #include "model/scene_file.h"
 #include "run_log.h"
 #include "scenario/tiers.h"
 
 namespace busboy {
 namespace {
+
+using busboy::test::readText;
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
@@ -36,16 +39,7 @@ struct Ran {
   std::string err;
 };
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-Json readJson(const fs::path& file) {
-  return Json::parse(readText(file));
-}
+Json readJson(const fs::path& file) { return Json::parse(readText(file)); }
 
 class EvalRuns : public ::testing::Test {
  protected:

@@ -7,8 +7,8 @@ namespace busboy {
 namespace {
 
 TEST(FramesOptions, ReadsImport) {
-  const FramesParse p = parseFramesOptions({"import", "export", "--out", "rec", "--intrinsics", "k.json",
-                                            "--depth-scale", "0.0001", "--fps", "15"});
+  const FramesParse p = parseFramesOptions({"import", "export", "--out", "rec", "--intrinsics",
+                                            "k.json", "--depth-scale", "0.0001", "--fps", "15"});
   ASSERT_EQ(p.error, "");
   EXPECT_EQ(p.options.command, "import");
   EXPECT_EQ(p.options.source, "export");
@@ -34,10 +34,14 @@ TEST(FramesOptions, VersionIsAskedForWithOrWithoutACommand) {
 
 TEST(FramesOptions, BadLinesSayWhatIsWrong) {
   EXPECT_EQ(parseFramesOptions({}).error, "a command is required: import or info (see --help)");
-  EXPECT_EQ(parseFramesOptions({"export"}).error, "unknown command 'export': import or info (see --help)");
-  EXPECT_EQ(parseFramesOptions({"import", "src", "--intrinsics", "k.json"}).error, "--out is required (see --help)");
-  EXPECT_EQ(parseFramesOptions({"import", "src", "--out", "r"}).error, "--intrinsics is required (see --help)");
-  EXPECT_NE(parseFramesOptions({"import", "src", "--out", "r", "--intrinsics", "k", "--fps", "0"}).error.find("--fps"),
+  EXPECT_EQ(parseFramesOptions({"export"}).error,
+            "unknown command 'export': import or info (see --help)");
+  EXPECT_EQ(parseFramesOptions({"import", "src", "--intrinsics", "k.json"}).error,
+            "--out is required (see --help)");
+  EXPECT_EQ(parseFramesOptions({"import", "src", "--out", "r"}).error,
+            "--intrinsics is required (see --help)");
+  EXPECT_NE(parseFramesOptions({"import", "src", "--out", "r", "--intrinsics", "k", "--fps", "0"})
+                .error.find("--fps"),
             std::string::npos);
   EXPECT_NE(parseFramesOptions({"info", "r", "--out", "x"}).error.find("--out"), std::string::npos);
   EXPECT_TRUE(parseFramesOptions({"--help"}).options.help);

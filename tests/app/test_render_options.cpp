@@ -1,22 +1,23 @@
 // busboy-render's command line: every option read, and the message for each bad line.
 #include <gtest/gtest.h>
 
-#include "render/render_options.h"
+#include "bad_line.h"
 #include "cell_file_lines.h"
+#include "render/render_options.h"
 
 namespace busboy {
 namespace {
 
-struct BadLine {
-  std::vector<std::string> args;
-  std::string message;
-};
+using test::BadLine;
 
 TEST(RenderOptions, ReadsEveryOption) {
   const RenderParse parsed = parseRenderOptions(
-      {"--tier", "1", "--seed", "3", "--view", "overview", "--out", "o.png", "--joints", "0,-1.5,1.5,0,1.57,0",
-       "--gripper", "0.05", "--noise", "off", "--arm", "ur5e", "--urdf", "c.urdf", "--mesh-path", "m", "--size",
-       "640x360", "--show-plan", "stack", "--bench", "5"});
+      {"--tier",    "1",       "--seed",      "3",           "--view",
+       "overview",  "--out",   "o.png",       "--joints",    "0,-1.5,1.5,0,1.57,0",
+       "--gripper", "0.05",    "--noise",     "off",         "--arm",
+       "ur5e",      "--urdf",  "c.urdf",      "--mesh-path", "m",
+       "--size",    "640x360", "--show-plan", "stack",       "--bench",
+       "5"});
   ASSERT_EQ(parsed.error, "");
   const RenderOptions& o = parsed.options;
   EXPECT_EQ(o.tier, Tier::One);
@@ -40,22 +41,33 @@ TEST(RenderOptions, ReadsEveryOption) {
 
 class RenderOptionsRejects : public ::testing::TestWithParam<BadLine> {};
 
-TEST_P(RenderOptionsRejects, WithTheMessage) { EXPECT_EQ(parseRenderOptions(GetParam().args).error, GetParam().message); }
+TEST_P(RenderOptionsRejects, WithTheMessage) {
+  EXPECT_EQ(parseRenderOptions(GetParam().args).error, GetParam().message);
+}
 
 INSTANTIATE_TEST_SUITE_P(
     BadInput, RenderOptionsRejects,
     ::testing::Values(
         BadLine{{"--tier", "1"}, "--out is required (see --help)"},
-        BadLine{{"--view", "side", "--out", "x"}, "--view: expected camera or overview, got 'side'"},
-        BadLine{{"--joints", "1,2,3", "--out", "x"}, "--joints: expected six angles in radians, got '1,2,3'"},
-        BadLine{{"--joints", "1,2,3,4,5,6,7", "--out", "x"}, "--joints: expected six angles in radians, got '1,2,3,4,5,6,7'"},
-        BadLine{{"--tier", "3", "--out", "x"}, "--tier: unknown tier '3' (expected 0-cups, 0-bowls, 0-utensils, 1 or 2)"},
-        BadLine{{"--gripper", "0.1", "--out", "x"}, "--gripper: expected an opening from 0 to 0.085 m, got '0.1'"},
-        BadLine{{"--size", "640", "--out", "x"}, "--size: expected WxH between 16 and 8192, got '640'"},
-        BadLine{{"--size", "8x8", "--out", "x"}, "--size: expected WxH between 16 and 8192, got '8x8'"},
-        BadLine{{"--show-plan", "consolidate", "--out", "x"}, "--show-plan: expected random, pull or stack, got 'consolidate'"},
+        BadLine{{"--view", "side", "--out", "x"},
+                "--view: expected camera or overview, got 'side'"},
+        BadLine{{"--joints", "1,2,3", "--out", "x"},
+                "--joints: expected six angles in radians, got '1,2,3'"},
+        BadLine{{"--joints", "1,2,3,4,5,6,7", "--out", "x"},
+                "--joints: expected six angles in radians, got '1,2,3,4,5,6,7'"},
+        BadLine{{"--tier", "3", "--out", "x"},
+                "--tier: unknown tier '3' (expected 0-cups, 0-bowls, 0-utensils, 1 or 2)"},
+        BadLine{{"--gripper", "0.1", "--out", "x"},
+                "--gripper: expected an opening from 0 to 0.085 m, got '0.1'"},
+        BadLine{{"--size", "640", "--out", "x"},
+                "--size: expected WxH between 16 and 8192, got '640'"},
+        BadLine{{"--size", "8x8", "--out", "x"},
+                "--size: expected WxH between 16 and 8192, got '8x8'"},
+        BadLine{{"--show-plan", "consolidate", "--out", "x"},
+                "--show-plan: expected random, pull or stack, got 'consolidate'"},
         BadLine{{"--bench", "0"}, "--bench: expected a number of frames, got '0'"},
-        BadLine{{"--seed", "x", "--out", "o"}, "--seed: expected a non-negative whole number, got 'x'"},
+        BadLine{{"--seed", "x", "--out", "o"},
+                "--seed: expected a non-negative whole number, got 'x'"},
         BadLine{{"--out"}, "--out needs a value (see --help)"},
         BadLine{{"--out", "a", "--out", "b"}, "--out: given more than once ('a', then 'b')"},
         BadLine{{"--fast", "x", "--out", "o"}, "unknown argument '--fast' (see --help)"}));
@@ -82,7 +94,8 @@ TEST(RenderOptions, ReadsTheCellFileAtStartUp) {
   EXPECT_EQ(test::startUpMessage(with_bad.options.cell_file), test::badCellMessage(bad));
   EXPECT_EQ(parseRenderOptions({"--cell", good, "--arm", "ur5", "--out", "x"}).error,
             "--arm and --cell: the cell file names the arm (robot.arm); give one of them");
-  EXPECT_EQ(parseRenderOptions({"--out", "x", "--cell"}).error, "--cell needs a value (see --help)");
+  EXPECT_EQ(parseRenderOptions({"--out", "x", "--cell"}).error,
+            "--cell needs a value (see --help)");
   EXPECT_NE(renderHelpText().find("--cell FILE"), std::string::npos);
   std::filesystem::remove(good);
   std::filesystem::remove(bad);
@@ -92,7 +105,8 @@ TEST(RenderOptions, ReadsTheCellFileAtStartUp) {
 // model's at every joint angle.
 TEST(RenderOptions, TheCellFilePlacesTheArm) {
   const std::string path = test::writeCellFile("placed-cell.json", [](nlohmann::json& doc) {
-    doc["robot"]["base_in_table"] = {{"translation", {0.03, -0.46, 0.01}}, {"quaternion", {0.9998, 0.0, 0.0, 0.0199987}}};
+    doc["robot"]["base_in_table"] = {{"translation", {0.03, -0.46, 0.01}},
+                                     {"quaternion", {0.9998, 0.0, 0.0, 0.0199987}}};
     doc["robot"]["tcp_offset"] = 0.18;
   });
   const cli::ToolCell cell = cli::loadToolCell(path);

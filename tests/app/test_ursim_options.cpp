@@ -2,8 +2,8 @@
 // and the message for each bad line.
 #include <gtest/gtest.h>
 
-#include "ursim/ursim_options.h"
 #include "cell_file_lines.h"
+#include "ursim/ursim_options.h"
 
 namespace busboy {
 namespace {
@@ -31,11 +31,33 @@ TEST(UrsimOptions, VersionIsAskedFor) {
 }
 
 TEST(UrsimOptions, ReadsEveryOption) {
-  const UrsimParse parsed = parseUrsimOptions(
-      {"--bind", "10.0.0.5", "--rtde-port", "40004", "--dashboard-port", "0", "--arm", "ur5e", "--time-scale", "4",
-       "--powered", "--nominal-calibration", "--modbus-pty", "--duration", "30", "--ports-file", "p.json",
-       "--protective-stop-move", "3", "--emergency-stop-at", "12.5", "--drop-connection-at", "20",
-       "--gripper-fault-at", "8", "--latency", "40"});
+  const UrsimParse parsed = parseUrsimOptions({"--bind",
+                                               "10.0.0.5",
+                                               "--rtde-port",
+                                               "40004",
+                                               "--dashboard-port",
+                                               "0",
+                                               "--arm",
+                                               "ur5e",
+                                               "--time-scale",
+                                               "4",
+                                               "--powered",
+                                               "--nominal-calibration",
+                                               "--modbus-pty",
+                                               "--duration",
+                                               "30",
+                                               "--ports-file",
+                                               "p.json",
+                                               "--protective-stop-move",
+                                               "3",
+                                               "--emergency-stop-at",
+                                               "12.5",
+                                               "--drop-connection-at",
+                                               "20",
+                                               "--gripper-fault-at",
+                                               "8",
+                                               "--latency",
+                                               "40"});
   ASSERT_EQ(parsed.error, "");
   const UrsimOptions& e = parsed.options.emulator;
   EXPECT_EQ(e.address, "10.0.0.5");
@@ -65,7 +87,8 @@ TEST(UrsimOptions, FreePortsTakesAFreeOneForEach) {
 TEST(UrsimOptions, BadLinesSayWhatIsWrong) {
   EXPECT_EQ(parseUrsimOptions({"--bind", "localhost"}).error,
             "--bind: expected a dotted IPv4 address such as 127.0.0.1, got 'localhost'");
-  EXPECT_NE(parseUrsimOptions({"--rtde-port", "70000"}).error.find("--rtde-port"), std::string::npos);
+  EXPECT_NE(parseUrsimOptions({"--rtde-port", "70000"}).error.find("--rtde-port"),
+            std::string::npos);
   EXPECT_NE(parseUrsimOptions({"--arm", "ur10"}).error.find("ur10"), std::string::npos);
   EXPECT_NE(parseUrsimOptions({"--time-scale", "0"}).error.find("--time-scale"), std::string::npos);
   EXPECT_EQ(parseUrsimOptions({"--fast"}).error, "unknown argument '--fast' (see --help)");
@@ -73,13 +96,15 @@ TEST(UrsimOptions, BadLinesSayWhatIsWrong) {
 }
 
 TEST(UrsimOptions, ReadsTheCellFileAtStartUp) {
-  const std::string good = test::writeCellFile("ursim-cell.json", [](nlohmann::json& doc) { doc["robot"]["arm"] = "ur5e"; });
+  const std::string good = test::writeCellFile(
+      "ursim-cell.json", [](nlohmann::json& doc) { doc["robot"]["arm"] = "ur5e"; });
   const UrsimParse parsed = parseUrsimOptions({"--cell", good});
   ASSERT_EQ(parsed.error, "");
   EXPECT_EQ(parsed.options.cell_file, good);
   EXPECT_EQ(cli::loadToolCell(parsed.options.cell_file).file.arm, "ur5e");
   const std::string bad = test::badCellFile();
-  EXPECT_EQ(test::startUpMessage(parseUrsimOptions({"--cell", bad}).options.cell_file), test::badCellMessage(bad));
+  EXPECT_EQ(test::startUpMessage(parseUrsimOptions({"--cell", bad}).options.cell_file),
+            test::badCellMessage(bad));
   EXPECT_EQ(parseUrsimOptions({"--cell", good, "--arm", "ur5"}).error,
             "--arm and --cell: the cell file names the arm (robot.arm); give one of them");
   EXPECT_NE(ursimHelpText().find("--cell FILE"), std::string::npos);

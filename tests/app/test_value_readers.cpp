@@ -21,7 +21,8 @@ std::string problem(const Reader<T>& read, const std::string& text) {
 TEST(ValueReaders, JoinAlternativesAsAMessageListsThem) {
   EXPECT_EQ(alternatives(std::vector<std::string>{"on"}), "on");
   EXPECT_EQ(alternatives(std::vector<std::string>{"ur5", "ur5e"}), "ur5 or ur5e");
-  EXPECT_EQ(alternatives(std::vector<std::string>{"random", "pull", "stack"}), "random, pull or stack");
+  EXPECT_EQ(alternatives(std::vector<std::string>{"random", "pull", "stack"}),
+            "random, pull or stack");
   EXPECT_EQ(expected("on or off", "maybe"), "expected on or off, got 'maybe'");
 }
 
@@ -32,7 +33,8 @@ TEST(ValueReaders, CountIsAPlainDecimalWholeNumber) {
   EXPECT_EQ(problem(count(1), "12x"), "expected a whole number of at least 1, got '12x'");
   EXPECT_EQ(problem(count(1), "0x10"), "expected a whole number of at least 1, got '0x10'");
   EXPECT_EQ(problem(count(1), ""), "expected a whole number of at least 1, got ''");
-  EXPECT_EQ(problem(count(1), "99999999999"), "expected a whole number of at least 1, got '99999999999'");
+  EXPECT_EQ(problem(count(1), "99999999999"),
+            "expected a whole number of at least 1, got '99999999999'");
 }
 
 TEST(ValueReaders, WholeNumberKeepsToItsRangeAndWording) {
@@ -76,18 +78,23 @@ TEST(ValueReaders, OnOffAndOneOf) {
 
 TEST(ValueReaders, TiersAreAllOrNamed) {
   EXPECT_EQ(tiers()("all").value, (std::vector<Tier>(allTiers().begin(), allTiers().end())));
-  EXPECT_EQ(tiers()("0-cups,2,banquet").value, (std::vector<Tier>{Tier::Cups0, Tier::Two, Tier::Banquet}));
-  EXPECT_EQ(problem(tiers(), "1,7"), "unknown tier '7' (expected all or 0-cups, 0-bowls, 0-utensils, 1, 2)");
-  EXPECT_EQ(problem(tiers(), "1,"), "unknown tier '' (expected all or 0-cups, 0-bowls, 0-utensils, 1, 2)");
+  EXPECT_EQ(tiers()("0-cups,2,banquet").value,
+            (std::vector<Tier>{Tier::Cups0, Tier::Two, Tier::Banquet}));
+  EXPECT_EQ(problem(tiers(), "1,7"),
+            "unknown tier '7' (expected all or 0-cups, 0-bowls, 0-utensils, 1, 2)");
+  EXPECT_EQ(problem(tiers(), "1,"),
+            "unknown tier '' (expected all or 0-cups, 0-bowls, 0-utensils, 1, 2)");
   EXPECT_EQ(tier()("0-bowls").value, Tier::Bowls0);
-  EXPECT_EQ(problem(tier(), "3"), "unknown tier '3' (expected 0-cups, 0-bowls, 0-utensils, 1 or 2)");
+  EXPECT_EQ(problem(tier(), "3"),
+            "unknown tier '3' (expected 0-cups, 0-bowls, 0-utensils, 1 or 2)");
 }
 
 TEST(ValueReaders, DistinctNamesAreKnownAndListedOnce) {
   constexpr std::array<std::string_view, 3> kPolicies{"random", "pull", "stack"};
   const Reader<std::vector<std::string>> policies = distinctNames("policy", kPolicies);
   EXPECT_EQ(policies("stack,random").value, (std::vector<std::string>{"stack", "random"}));
-  EXPECT_EQ(problem(policies, "greedy"), "unknown policy 'greedy' (expected random, pull or stack)");
+  EXPECT_EQ(problem(policies, "greedy"),
+            "unknown policy 'greedy' (expected random, pull or stack)");
   EXPECT_EQ(problem(policies, "pull,pull"), "'pull' is listed twice");
 }
 

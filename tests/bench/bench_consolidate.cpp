@@ -1,7 +1,7 @@
 // Planning time of the consolidate policy per decision: the first decision of a scene, the
-// largest plan of its episode, and the mean over whole episodes (targets: at most 50 ms on Tier 1 with the kinematic time model,
-// at most 1 s on the 60-item banquet with the simple one, whose table the arm cannot reach).
-// Run: build/bin/bench_consolidate
+// largest plan of its episode, and the mean over whole episodes (targets: at most 50 ms on Tier 1
+// with the kinematic time model, at most 1 s on the 60-item banquet with the simple one, whose
+// table the arm cannot reach). Run: build/bin/bench_consolidate
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -17,7 +17,8 @@
 namespace busboy {
 namespace {
 
-void decisions(benchmark::State& state, const std::vector<TableState>& scenes, const TimeModel& time) {
+void decisions(benchmark::State& state, const std::vector<TableState>& scenes,
+               const TimeModel& time) {
   const PlanningModel& model = defaultPlanningModel();
   const TimeModelCost cost(time, model, NoiseModel{});
   const ConsolidatePolicy policy(model, cost);
@@ -34,8 +35,9 @@ void decisions(benchmark::State& state, const std::vector<TableState>& scenes, c
 // Google Benchmark prints with an "s" suffix).
 void BM_ConsolidateEpisodeTier1(benchmark::State& state) {
   const PlanningModel& model = defaultPlanningModel();
-  const KinematicTimeModel time(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
-                                KinematicTimeModel::Parameters{});
+  const KinematicTimeModel time(
+      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
+      KinematicTimeModel::Parameters{});
   const TimeModelCost cost(time, model, NoiseModel{});
   const ConsolidatePolicy policy(model, cost);
   const OutcomeSimulator simulator(model, NoiseModel{});
@@ -47,7 +49,8 @@ void BM_ConsolidateEpisodeTier1(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % scenes.scenes.size();
-    const RunMetrics r = runEpisode(scenes.scenes[k], policy, simulator, time, scenes.seeds[k], options);
+    const RunMetrics r =
+        runEpisode(scenes.scenes[k], policy, simulator, time, scenes.seeds[k], options);
     decisions += r.actions;
   }
   state.counters["ms_per_decision"] = benchmark::Counter(
@@ -55,8 +58,9 @@ void BM_ConsolidateEpisodeTier1(benchmark::State& state) {
 }
 
 void BM_ConsolidateDecisionTier1(benchmark::State& state) {
-  const KinematicTimeModel time(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
-                                KinematicTimeModel::Parameters{});
+  const KinematicTimeModel time(
+      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
+      KinematicTimeModel::Parameters{});
   decisions(state, generateTierScenes(Tier::One, 16, 1).scenes, time);
 }
 
@@ -64,13 +68,15 @@ void BM_ConsolidateDecisionTier1(benchmark::State& state) {
 void BM_ConsolidateDecisionTier1FarBin(benchmark::State& state) {
   KinematicTimeModel::Parameters far;
   far.bin_delay_s = 5.0;
-  const KinematicTimeModel time(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()), far);
+  const KinematicTimeModel time(
+      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()), far);
   decisions(state, generateTierScenes(Tier::One, 16, 1).scenes, time);
 }
 
 void BM_ConsolidateDecisionTier2(benchmark::State& state) {
-  const KinematicTimeModel time(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
-                                KinematicTimeModel::Parameters{});
+  const KinematicTimeModel time(
+      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
+      KinematicTimeModel::Parameters{});
   decisions(state, generateTierScenes(Tier::Two, 16, 1).scenes, time);
 }
 
@@ -80,11 +86,26 @@ void BM_ConsolidateDecisionBanquet(benchmark::State& state) {
   decisions(state, scenes, SimpleTimeModel{});
 }
 
-BENCHMARK(BM_ConsolidateDecisionTier1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_ConsolidateEpisodeTier1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_ConsolidateDecisionTier1FarBin)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_ConsolidateDecisionTier2)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_ConsolidateDecisionBanquet)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ConsolidateDecisionTier1)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_ConsolidateEpisodeTier1)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_ConsolidateDecisionTier1FarBin)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_ConsolidateDecisionTier2)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_ConsolidateDecisionBanquet)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace busboy

@@ -23,8 +23,9 @@ void episodes(benchmark::State& state, Tier tier, const char* policy_name, bool 
   const auto policy = makePolicy(policy_name, model);
   const OutcomeSimulator simulator(model, noise ? NoiseModel{} : NoiseModel::off());
   const SimpleTimeModel simple;
-  const KinematicTimeModel kinematics(std::make_shared<const CellMotion>(defaultCellRobot(), model.cell),
-                                      KinematicTimeModel::Parameters{});
+  const KinematicTimeModel kinematics(
+      std::make_shared<const CellMotion>(defaultCellRobot(), model.cell),
+      KinematicTimeModel::Parameters{});
   const TimeModel& time_model = kinematic ? static_cast<const TimeModel&>(kinematics) : simple;
   EpisodeOptions options;
   options.record_actions = false;
@@ -32,7 +33,8 @@ void episodes(benchmark::State& state, Tier tier, const char* policy_name, bool 
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % scenes.scenes.size();
-    RunMetrics r = runEpisode(scenes.scenes[k], *policy, simulator, time_model, scenes.seeds[k], options);
+    RunMetrics r =
+        runEpisode(scenes.scenes[k], *policy, simulator, time_model, scenes.seeds[k], options);
     benchmark::DoNotOptimize(r.trips);
   }
   state.counters["episodes_per_s"] =
@@ -40,8 +42,12 @@ void episodes(benchmark::State& state, Tier tier, const char* policy_name, bool 
 }
 
 void BM_Tier2StackEpisode(benchmark::State& s) { episodes(s, Tier::Two, "stack", true, true); }
-void BM_Tier2StackEpisodeNoRuleCheck(benchmark::State& s) { episodes(s, Tier::Two, "stack", true, false); }
-void BM_Tier2StackEpisodeSimpleTime(benchmark::State& s) { episodes(s, Tier::Two, "stack", true, true, false); }
+void BM_Tier2StackEpisodeNoRuleCheck(benchmark::State& s) {
+  episodes(s, Tier::Two, "stack", true, false);
+}
+void BM_Tier2StackEpisodeSimpleTime(benchmark::State& s) {
+  episodes(s, Tier::Two, "stack", true, true, false);
+}
 void BM_Tier2PullEpisode(benchmark::State& s) { episodes(s, Tier::Two, "pull", true, true); }
 void BM_Tier2RandomEpisode(benchmark::State& s) { episodes(s, Tier::Two, "random", true, true); }
 void BM_Tier1StackEpisode(benchmark::State& s) { episodes(s, Tier::One, "stack", true, true); }

@@ -70,7 +70,8 @@ void BM_GuiTimerLatencyDuringAutoRun(benchmark::State& state) {
     tick.start(10);
     loop.exec();
     tick.stop();
-    fps.push_back(1000.0 * static_cast<double>(window.twinView()->framesDrawn() - frames0) / static_cast<double>(run_clock.elapsed()));
+    fps.push_back(1000.0 * static_cast<double>(window.twinView()->framesDrawn() - frames0) /
+                  static_cast<double>(run_clock.elapsed()));
   }
   state.counters["late_p50_ms"] = percentile(late_ms, 0.50);
   state.counters["late_p99_ms"] = percentile(late_ms, 0.99);
@@ -79,9 +80,21 @@ void BM_GuiTimerLatencyDuringAutoRun(benchmark::State& state) {
   state.counters["twin_fps"] = fps.empty() ? 0.0 : percentile(fps, 0.5);
 }
 // The argument is the pace in percent: 100 is the arm in real time, as an operator sees it.
-BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)->Arg(0)->Iterations(20)->Unit(benchmark::kSecond)->UseRealTime();
-BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)->Arg(25)->Iterations(2)->Unit(benchmark::kSecond)->UseRealTime();
-BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)->Arg(100)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)
+    ->Arg(0)
+    ->Iterations(20)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)
+    ->Arg(25)
+    ->Iterations(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(BM_GuiTimerLatencyDuringAutoRun)
+    ->Arg(100)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace busboy

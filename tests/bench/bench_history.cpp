@@ -103,8 +103,8 @@ const std::filesystem::path& database() {
     QElapsedTimer clock;
     clock.start();
     writeHistory(p, g_runs);
-    std::fprintf(stderr, "bench_history: %d runs x %d actions written in %lld ms\n", g_runs, kActionsPerRun,
-                 static_cast<long long>(clock.elapsed()));
+    std::fprintf(stderr, "bench_history: %d runs x %d actions written in %lld ms\n", g_runs,
+                 kActionsPerRun, static_cast<long long>(clock.elapsed()));
     return p;
   }();
   return path;
@@ -138,7 +138,8 @@ BENCHMARK(BM_ReadRuns)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ChartData(benchmark::State& state) {
   const std::vector<RunSummary> runs = RunHistory(database()).readRuns();
-  for (auto _ : state) benchmark::DoNotOptimize(chartData(runs, applyFilter(runs, HistoryFilter{})));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(chartData(runs, applyFilter(runs, HistoryFilter{})));
 }
 BENCHMARK(BM_ChartData)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -156,7 +157,8 @@ void BM_OpenDock(benchmark::State& state) {
     panel->setDatabase(path);
     waitLoaded(*panel);
     render(*panel);
-    if (panel->browser().rowCount() != static_cast<std::size_t>(g_runs)) state.SkipWithError("not every run was read");
+    if (panel->browser().rowCount() != static_cast<std::size_t>(g_runs))
+      state.SkipWithError("not every run was read");
   }
 }
 BENCHMARK(BM_OpenDock)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
@@ -177,9 +179,13 @@ void BM_FilterRedraw(benchmark::State& state) {
     QElapsedTimer clock;
     clock.start();
     switch (step++ % 4) {
-      case 0: bar->policyBox()->setCurrentIndex(bar->policyBox()->findData(QString("consolidate"))); break;
+      case 0:
+        bar->policyBox()->setCurrentIndex(bar->policyBox()->findData(QString("consolidate")));
+        break;
       case 1: bar->tierBox()->setCurrentIndex(bar->tierBox()->findData(4)); break;
-      case 2: bar->sourceBox()->setCurrentIndex(bar->sourceBox()->findData(QString("batch"))); break;
+      case 2:
+        bar->sourceBox()->setCurrentIndex(bar->sourceBox()->findData(QString("batch")));
+        break;
       default: bar->clear(); break;  // every run again: the largest redraw
     }
     render(panel);
@@ -187,7 +193,8 @@ void BM_FilterRedraw(benchmark::State& state) {
     shown += panel.browser().rowCount();
   }
   state.counters["worst_ms"] = worst_ms;
-  state.counters["shown_runs"] = benchmark::Counter(static_cast<double>(shown), benchmark::Counter::kAvgIterations);
+  state.counters["shown_runs"] =
+      benchmark::Counter(static_cast<double>(shown), benchmark::Counter::kAvgIterations);
   state.counters["dots_drawn"] = panel.charts()->dotsDrawn(HistoryChartViews::Chart::DaysTime);
 }
 BENCHMARK(BM_FilterRedraw)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(40);

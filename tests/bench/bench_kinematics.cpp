@@ -52,8 +52,9 @@ void BM_ForwardKinematics(benchmark::State& state) {
 // timed, with the checkpoint spacing the time model uses (state.range(0) in mm).
 void BM_ExpandStackGrasp(benchmark::State& state) {
   const double spacing = static_cast<double>(state.range(0)) / 1000.0;
-  const auto motion = std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell(), MotionLimits{},
-                                                         GripperTiming{}, MotionClearances{}, spacing);
+  const auto motion =
+      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell(), MotionLimits{},
+                                         GripperTiming{}, MotionClearances{}, spacing);
   const auto policy = makePolicy("stack");
   std::vector<std::pair<TableState, Action>> cases;
   for (std::uint64_t seed = 1; seed <= 32; ++seed) {

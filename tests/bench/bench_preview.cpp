@@ -16,13 +16,15 @@ namespace busboy {
 namespace {
 
 void previewAll(benchmark::State& state, Tier tier) {
-  const KinematicTimeModel time_model(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
-                                      KinematicTimeModel::Parameters{});
+  const KinematicTimeModel time_model(
+      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
+      KinematicTimeModel::Parameters{});
   std::vector<TableState> tables;
   for (std::uint64_t seed = 1; seed <= 16; ++seed) tables.push_back(generateScene(tier, seed));
   std::size_t i = 0;
   for (auto _ : state) {
-    auto rows = previewPolicies(tables[i++ % tables.size()], policyNames(), time_model, defaultPlanningModel(), 1);
+    auto rows = previewPolicies(tables[i++ % tables.size()], policyNames(), time_model,
+                                defaultPlanningModel(), 1);
     benchmark::DoNotOptimize(rows);
   }
 }

@@ -1,7 +1,8 @@
 // The UR driver against busboy's emulator on loopback, in real time:
 //  - command to motion: from sending a move's program to the first RTDE sample in which the arm
 //    moved (the URScript parse, the program start, the controller's period and the stream);
-//  - an e-Series controller's 500 Hz stream held for a while (60 s by default; BUSBOY_STREAM_SECONDS to change): the
+//  - an e-Series controller's 500 Hz stream held for a while (60 s by default;
+//  BUSBOY_STREAM_SECONDS to change): the
 //    packages received against those sent, and the gaps between the controller's timestamps
 //    (a dropped package shows as a gap of two periods or more).
 // Run it while the console runs to see that the client keeps up: build/bin/bench_ursim
@@ -58,7 +59,10 @@ void BM_CommandToMotionLatency(benchmark::State& state) {
   state.counters["median_ms"] = 1000.0 * latencies[latencies.size() / 2];
   state.counters["worst_ms"] = 1000.0 * latencies.back();
 }
-BENCHMARK(BM_CommandToMotionLatency)->UseManualTime()->Iterations(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CommandToMotionLatency)
+    ->UseManualTime()
+    ->Iterations(50)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Rtde500HzStream(benchmark::State& state) {
   const char* env = std::getenv("BUSBOY_STREAM_SECONDS");

@@ -42,7 +42,8 @@ TEST(CameraOverlay, DrawsRimsBoxesGraspPointsAndLabelsWhereTheCameraSeesThem) {
   EXPECT_EQ(count(o, OverlayShape::Type::Label, OverlayRole::Cup), 1u);
   // The cup's circle is centred on its rim's centre as the camera projects it.
   const double lip = lipHeights(d.state.stacks()[0], defaultCell().tableware)[0];
-  const Eigen::Vector2d expected = *projectToPixel(frame.intrinsics, frame.camera_to_table, Eigen::Vector3d(0.10, 0.05, lip));
+  const Eigen::Vector2d expected =
+      *projectToPixel(frame.intrinsics, frame.camera_to_table, Eigen::Vector3d(0.10, 0.05, lip));
   for (const OverlayShape& s : o.shapes) {
     if (s.type != OverlayShape::Type::Circle) continue;
     EXPECT_NEAR((s.points[0] - expected).norm(), 0.0, 1e-9);
@@ -85,7 +86,8 @@ TEST(CameraOverlay, TheActionOnOfferShowsJawsArrowAndTarget) {
   bool labelled = false;
   for (const OverlayShape& s : o.shapes) labelled = labelled || s.text == "grasp det-1 + det-2";
   EXPECT_TRUE(labelled);
-  const Action stack = StackMove{"det-1", "det-2", GraspPose{{0.10, 0.05, 0.03}, 0.0}, {-0.15, -0.10, 0.05}, 0.0};
+  const Action stack =
+      StackMove{"det-1", "det-2", GraspPose{{0.10, 0.05, 0.03}, 0.0}, {-0.15, -0.10, 0.05}, 0.0};
   const CameraOverlay s = cameraOverlay(frame, d, nullptr, &stack, defaultCell().tableware);
   EXPECT_EQ(count(s, OverlayShape::Type::Arrow, OverlayRole::Offered), 1u);
   EXPECT_EQ(count(s, OverlayShape::Type::Circle, OverlayRole::Offered), 1u);  // the stack's target
@@ -93,8 +95,10 @@ TEST(CameraOverlay, TheActionOnOfferShowsJawsArrowAndTarget) {
 
 TEST(CameraOverlay, MarksUnexplainedBlobs) {
   Detection d;
-  d.unexplained.push_back(UnexplainedBlob{Eigen::Vector2d(0.2, 0.1), 0.03, 0.002, "blob at (0.200, 0.100)"});
-  const CameraOverlay o = cameraOverlay(overheadFrame(), d, nullptr, nullptr, defaultCell().tableware);
+  d.unexplained.push_back(
+      UnexplainedBlob{Eigen::Vector2d(0.2, 0.1), 0.03, 0.002, "blob at (0.200, 0.100)"});
+  const CameraOverlay o =
+      cameraOverlay(overheadFrame(), d, nullptr, nullptr, defaultCell().tableware);
   EXPECT_EQ(count(o, OverlayShape::Type::Circle, OverlayRole::Unexplained), 1u);
   EXPECT_EQ(count(o, OverlayShape::Type::Label, OverlayRole::Unexplained), 1u);
   EXPECT_TRUE(o.items.empty());

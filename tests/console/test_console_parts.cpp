@@ -17,7 +17,8 @@ TEST(OrbitView, TheCameraPresetSeesTheTableAsTheD455Does) {
   const CameraIntrinsics k;
   // A point on the table projects where the real overhead camera puts it (up to the tiny tilt
   // that keeps the up vector defined), image up being +y.
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.3, 0.2, 0.0), Eigen::Vector3d(-0.3, -0.25, 0.05)}) {
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.3, 0.2, 0.0),
+                                   Eigen::Vector3d(-0.3, -0.25, 0.05)}) {
     const Eigen::Vector2d want = *projectToPixel(k, overheadCameraPose(), p);
     const Eigen::Vector2d got = *v.project(p, k.width, k.height);
     EXPECT_NEAR(got.x() - k.width / 2.0, want.x() - k.cx, 8.0) << p.transpose();
@@ -43,7 +44,8 @@ TEST(OrbitView, OrbitPanAndZoomMoveTheEyeAsTheMouseSays) {
   const Eigen::Vector2d after = *v.project(target, 800, 600);
   EXPECT_NEAR(after.x() - before.x(), 50.0, 1.0);  // the scene follows the mouse
   EXPECT_NEAR(after.y() - before.y(), 0.0, 1.0);
-  EXPECT_FALSE(v.project(v.eye() + (v.eye() - v.target()), 800, 600).has_value());  // behind the eye
+  EXPECT_FALSE(
+      v.project(v.eye() + (v.eye() - v.target()), 800, 600).has_value());  // behind the eye
   EXPECT_EQ(parseViewPreset("side"), ViewPreset::Side);
   EXPECT_FALSE(parseViewPreset("top").has_value());
 }
@@ -55,7 +57,8 @@ TEST(LogBook, FiltersBySeverityAndTextAndForgetsTheOldestPastItsCapacity) {
   book.add({"10:00:02.000", LogLevel::Error, "arm: protective stop"});
   EXPECT_EQ(book.filter(LogLevel::Warning, "").size(), 2u);
   EXPECT_EQ(book.filter(LogLevel::Debug, "CAMERA").size(), 1u);
-  EXPECT_EQ(book.text(book.filter(LogLevel::Error, "")), "10:00:02.000  ERROR  arm: protective stop\n");
+  EXPECT_EQ(book.text(book.filter(LogLevel::Error, "")),
+            "10:00:02.000  ERROR  arm: protective stop\n");
   book.add({"10:00:03.000", LogLevel::Info, "resumed"});
   EXPECT_EQ(book.size(), 3u);
   EXPECT_EQ(book.dropped(), 1u);
@@ -81,7 +84,8 @@ TEST(DeviceReport, ShowsEachDeviceAndRaisesAProtectiveStop) {
   const DeviceReport stopped = reportDevices(&arm, &gripper, nullptr);
   EXPECT_EQ(stopped.arm.health, DeviceHealth::Fault);
   EXPECT_EQ(stopped.safety_mode.health, DeviceHealth::Fault);
-  EXPECT_NE(stopped.safety_mode.text.find("protective"), std::string::npos) << stopped.safety_mode.text;
+  EXPECT_NE(stopped.safety_mode.text.find("protective"), std::string::npos)
+      << stopped.safety_mode.text;
 }
 
 }  // namespace

@@ -18,14 +18,16 @@ namespace busboy {
 namespace {
 
 const KinematicTimeModel& timeModel() {
-  static const KinematicTimeModel model(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
-                                        KinematicTimeModel::Parameters{});
+  static const KinematicTimeModel model(
+      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
+      KinematicTimeModel::Parameters{});
   return model;
 }
 
 TEST(PolicyPreview, EveryPolicySideBySideAsAnEpisodeWouldGo) {
   const TableState table = generateScene(Tier::Two, 3);
-  const std::vector<PolicyPreview> rows = previewPolicies(table, policyNames(), timeModel(), defaultPlanningModel(), 7);
+  const std::vector<PolicyPreview> rows =
+      previewPolicies(table, policyNames(), timeModel(), defaultPlanningModel(), 7);
   ASSERT_EQ(rows.size(), policyNames().size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i].policy, policyNames()[i]);
@@ -44,7 +46,8 @@ TEST(PolicyPreview, EveryPolicySideBySideAsAnEpisodeWouldGo) {
 
 TEST(PolicyPreview, AnEmptyTableHasNothingToDo) {
   const std::vector<std::string_view> names{"random", "stack"};
-  const auto rows = previewPolicies(TableState(TableSize{}), names, timeModel(), defaultPlanningModel(), 1);
+  const auto rows =
+      previewPolicies(TableState(TableSize{}), names, timeModel(), defaultPlanningModel(), 1);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_TRUE(rows[0].cleared);
   EXPECT_EQ(rows[0].actions, 0);
@@ -54,7 +57,8 @@ TEST(PolicyPreview, AnEmptyTableHasNothingToDo) {
 TEST(PolicyPreview, AnUnknownPolicyIsNamed) {
   const std::vector<std::string_view> names{"greedy"};
   try {
-    (void)previewPolicies(generateScene(Tier::One, 1), names, timeModel(), defaultPlanningModel(), 1);
+    (void)previewPolicies(generateScene(Tier::One, 1), names, timeModel(), defaultPlanningModel(),
+                          1);
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("unknown policy \"greedy\""));

@@ -23,8 +23,8 @@ RunSnapshot snapshotIn(RunState state, RunMode mode) {
 TEST(RunPresenter, BeforeAnyRunOnlyStartIsEnabled) {
   const RunPresentation p = present(std::nullopt);
   EXPECT_TRUE(p.buttons.start);
-  EXPECT_FALSE(p.buttons.next || p.buttons.approve || p.buttons.skip || p.buttons.pause_resume || p.buttons.abort ||
-               p.buttons.acknowledge);
+  EXPECT_FALSE(p.buttons.next || p.buttons.approve || p.buttons.skip || p.buttons.pause_resume ||
+               p.buttons.abort || p.buttons.acknowledge);
   EXPECT_THAT(p.state_line, HasSubstr("press Start"));
   EXPECT_FALSE(p.banner.has_value());
 }
@@ -41,7 +41,8 @@ TEST(RunPresenter, ButtonsFollowWhatTheRunAccepts) {
       EXPECT_EQ(p.buttons.approve, ok(RunControl::Approve)) << what;
       EXPECT_EQ(p.buttons.skip, ok(RunControl::Skip)) << what;
       EXPECT_EQ(p.buttons.pause_resume, ok(RunControl::Pause) || ok(RunControl::Resume)) << what;
-      EXPECT_EQ(p.buttons.pause_resume_label, state == RunState::Paused ? "Resume" : "Pause") << what;
+      EXPECT_EQ(p.buttons.pause_resume_label, state == RunState::Paused ? "Resume" : "Pause")
+          << what;
       EXPECT_EQ(p.buttons.abort, ok(RunControl::Abort)) << what;
       EXPECT_EQ(p.buttons.acknowledge, state == RunState::Faulted) << what;
       EXPECT_EQ(p.buttons.start, isFinal(state)) << what;
@@ -109,7 +110,8 @@ TEST(RunPresenter, MetricsAndTimeline) {
   const TableState scene = generateScene(Tier::One, 2);
   ActionRecord done;
   done.index = 0;
-  done.decision = Decision{makeSingleGrasp(scene, {0, 0}, 0.0, defaultPlanningModel()), "r", nullptr};
+  done.decision =
+      Decision{makeSingleGrasp(scene, {0, 0}, 0.0, defaultPlanningModel()), "r", nullptr};
   done.how = DecidedBy::Stepped;
   done.predicted_s = 9.0;
   done.measured_s = 9.5;
@@ -119,7 +121,8 @@ TEST(RunPresenter, MetricsAndTimeline) {
   empty.execution.empty_grasp = true;
   s.metrics.records = {done, empty};
   const RunPresentation p = present(s);
-  EXPECT_EQ(p.metrics_line, "elapsed 1:02, 2 actions, 2 trips, 3 binned, OpT 1.50, 0 dropped, 9 left");
+  EXPECT_EQ(p.metrics_line,
+            "elapsed 1:02, 2 actions, 2 trips, 3 binned, OpT 1.50, 0 dropped, 9 left");
   ASSERT_EQ(p.timeline.size(), 2u);
   EXPECT_EQ(p.timeline[0].number, 1);
   EXPECT_EQ(p.timeline[0].decided_by, "stepped");

@@ -39,7 +39,8 @@ void writeRun(Logged& l, const TableState& scene) {
   f.perceived = serializeScene(scene);
   l.log.recordFrame(l.id, f);
   ActionRecord r;
-  r.decision = Decision{Grasp{{scene.stack(0).bottom().id}, GraspPose{{0.1, 0.0, 0.08}, 0.5}}, "nearest first", nullptr};
+  r.decision = Decision{Grasp{{scene.stack(0).bottom().id}, GraspPose{{0.1, 0.0, 0.08}, 0.5}},
+                        "nearest first", nullptr};
   r.predicted_s = 11.0;
   r.measured_s = 12.0;
   r.how = DecidedBy::Approved;
@@ -81,8 +82,8 @@ TEST(RunReplay, EachStepHasItsActionTableAndFrameAndSaysWhatItLacks) {
   EXPECT_EQ(skipped.logged->decided_by, "skipped");
 
   const RunPresentation p = presentReplay(record, 0);
-  EXPECT_FALSE(p.buttons.start || p.buttons.next || p.buttons.approve || p.buttons.skip || p.buttons.pause_resume ||
-               p.buttons.abort || p.buttons.acknowledge);
+  EXPECT_FALSE(p.buttons.start || p.buttons.next || p.buttons.approve || p.buttons.skip ||
+               p.buttons.pause_resume || p.buttons.abort || p.buttons.acknowledge);
   ASSERT_TRUE(p.banner.has_value());
   EXPECT_THAT(*p.banner, HasSubstr("Replaying run 1 (stack, Tier 1, seed 4"));
   EXPECT_THAT(*p.banner, HasSubstr("nothing is sent to any device"));

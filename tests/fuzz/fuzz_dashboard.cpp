@@ -42,7 +42,8 @@ void parseReply(DashboardCommand command, std::string_view line) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  const auto command = static_cast<DashboardCommand>(data[0] % (static_cast<int>(DashboardCommand::Quit) + 1));
+  const auto command =
+      static_cast<DashboardCommand>(data[0] % (static_cast<int>(DashboardCommand::Quit) + 1));
   const std::string_view line(reinterpret_cast<const char*>(data + 1), size - 1);
   try {
     parseWelcome(line);
@@ -53,7 +54,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const ProtocolError&) {
   }
   // As the emulator's DashboardServer answers a line.
-  if (const auto request = parseRequest(line)) (void)formatReply(*request, DashboardView{});
-  else (void)unknownCommandReply(line);
+  if (const auto request = parseRequest(line))
+    (void)formatReply(*request, DashboardView{});
+  else
+    (void)unknownCommandReply(line);
   return 0;
 }

@@ -18,8 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   busboy::fuzz::writeFile(dir / "depth.png", parts[2]);
   try {
     const busboy::RgbdFrame frame = busboy::readFrame(dir);
-    const std::size_t pixels =
-        static_cast<std::size_t>(frame.intrinsics.width) * static_cast<std::size_t>(frame.intrinsics.height);
+    const std::size_t pixels = static_cast<std::size_t>(frame.intrinsics.width) *
+                               static_cast<std::size_t>(frame.intrinsics.height);
     if (frame.color.size() != 3 * pixels || frame.depth_mm.size() != pixels) std::abort();
   } catch (const busboy::FrameError&) {
   }

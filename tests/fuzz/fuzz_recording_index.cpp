@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fs::create_directories(d / "frame-000001");
     return d;
   }();
-  busboy::fuzz::writeFile(dir / "recording.json", std::string_view(reinterpret_cast<const char*>(data), size));
+  busboy::fuzz::writeFile(dir / "recording.json",
+                          std::string_view(reinterpret_cast<const char*>(data), size));
   try {
     const busboy::RecordingIndex index = busboy::readRecording(dir);
     double last = 0.0;

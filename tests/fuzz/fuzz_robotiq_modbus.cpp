@@ -20,8 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     frame[frame.size() - 2] = static_cast<std::uint8_t>(crc & 0xFF);
     frame[frame.size() - 1] = static_cast<std::uint8_t>(crc >> 8);
   }
-  const ModbusFunction function =
-      (settings & 2) != 0 ? ModbusFunction::ReadHoldingRegisters : ModbusFunction::ReadInputRegisters;
+  const ModbusFunction function = (settings & 2) != 0 ? ModbusFunction::ReadHoldingRegisters
+                                                      : ModbusFunction::ReadInputRegisters;
   const auto count = static_cast<std::uint16_t>(1 + ((settings >> 2) & 3) % 3);
   try {
     decodeActionRequestReply(frame);
@@ -33,7 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const ModbusRequest request = decodeRequest(frame);
-    if (request.function == ModbusFunction::WriteMultipleRegisters && request.values.size() == kRobotiqRegisterCount) {
+    if (request.function == ModbusFunction::WriteMultipleRegisters &&
+        request.values.size() == kRobotiqRegisterCount) {
       (void)decodeActionRegisters({request.values[0], request.values[1], request.values[2]});
     }
   } catch (const ProtocolError&) {  // ModbusRequestRefused too

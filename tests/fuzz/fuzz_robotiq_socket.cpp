@@ -14,7 +14,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace busboy;
   if (size == 0) return 0;
-  const auto variable = static_cast<RobotiqVariable>(data[0] % (static_cast<int>(RobotiqVariable::Flt) + 1));
+  const auto variable =
+      static_cast<RobotiqVariable>(data[0] % (static_cast<int>(RobotiqVariable::Flt) + 1));
   const std::string_view reply(reinterpret_cast<const char*>(data + 1), size - 1);
   try {
     const int value = parseGetReply(variable, reply);

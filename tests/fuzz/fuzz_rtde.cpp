@@ -21,19 +21,22 @@ namespace {
 
 using namespace busboy;
 
-void parseOne(const Bytes& p, RtdeProtocol protocol, RtdeRecipePtr& output, const RtdeRecipePtr& input) {
+void parseOne(const Bytes& p, RtdeProtocol protocol, RtdeRecipePtr& output,
+              const RtdeRecipePtr& input) {
   switch (static_cast<RtdePackageType>(p[2])) {
     case RtdePackageType::RequestProtocolVersion:
-      if (p.size() == 4) (void)RtdeRequestProtocolVersionReply::parse(p);
-      else (void)RtdeRequestProtocolVersion::parse(p);
+      if (p.size() == 4)
+        (void)RtdeRequestProtocolVersionReply::parse(p);
+      else
+        (void)RtdeRequestProtocolVersion::parse(p);
       break;
     case RtdePackageType::GetUrControlVersion:
-      if (p.size() == 3) (void)RtdeGetUrControlVersion::parse(p);
-      else (void)RtdeGetUrControlVersionReply::parse(p);
+      if (p.size() == 3)
+        (void)RtdeGetUrControlVersion::parse(p);
+      else
+        (void)RtdeGetUrControlVersionReply::parse(p);
       break;
-    case RtdePackageType::TextMessage:
-      (void)RtdeTextMessage::parse(p, protocol);
-      break;
+    case RtdePackageType::TextMessage: (void)RtdeTextMessage::parse(p, protocol); break;
     case RtdePackageType::SetupOutputs:
       try {
         output = RtdeSetupOutputsReply::parse(p, protocol).recipeFor(urArmOutputs());
@@ -59,15 +62,18 @@ void parseOne(const Bytes& p, RtdeProtocol protocol, RtdeRecipePtr& output, cons
       }
       break;
     case RtdePackageType::Start:
-      if (p.size() == 3) (void)RtdeStart::parse(p);
-      else (void)RtdeStartReply::parse(p);
+      if (p.size() == 3)
+        (void)RtdeStart::parse(p);
+      else
+        (void)RtdeStartReply::parse(p);
       break;
     case RtdePackageType::Pause:
-      if (p.size() == 3) (void)RtdePause::parse(p);
-      else (void)RtdePauseReply::parse(p);
+      if (p.size() == 3)
+        (void)RtdePause::parse(p);
+      else
+        (void)RtdePauseReply::parse(p);
       break;
-    default:
-      break;  // the client ignores packages of other types
+    default: break;  // the client ignores packages of other types
   }
 }
 
@@ -78,7 +84,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const RtdeProtocol protocol = (data[0] & 1) != 0 ? RtdeProtocol::V1 : RtdeProtocol::V2;
   const std::span<const std::uint8_t> stream(data + 1, size - 1);
   RtdeRecipePtr output = std::make_shared<const RtdeRecipe>(RtdeRecipe::outputs(1, urArmOutputs()));
-  const RtdeRecipePtr input = std::make_shared<const RtdeRecipe>(RtdeRecipe::inputs(1, urArmInputs()));
+  const RtdeRecipePtr input =
+      std::make_shared<const RtdeRecipe>(RtdeRecipe::inputs(1, urArmInputs()));
   RtdeStreamReader reader;
   const std::size_t half = stream.size() / 2;
   try {

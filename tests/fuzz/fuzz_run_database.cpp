@@ -27,7 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   namespace fs = std::filesystem;
   const fs::path& dir = busboy::fuzz::scratchDir("rundb");
   const fs::path file = dir / "runs.sqlite";
-  for (const char* suffix : {"-wal", "-shm", "-journal"}) fs::remove(dir / ("runs.sqlite" + std::string(suffix)));
+  for (const char* suffix : {"-wal", "-shm", "-journal"})
+    fs::remove(dir / ("runs.sqlite" + std::string(suffix)));
   busboy::fuzz::writeFile(file, std::string_view(reinterpret_cast<const char*>(data), size));
   try {
     const busboy::RunDatabase db(file);

@@ -15,6 +15,7 @@
 #include <iterator>
 #include <string>
 
+#include "../support/version1_run_log.h"
 #include "dashboard/dashboard_protocol.h"
 #include "model/cell_file.h"
 #include "model/scene_file.h"
@@ -31,7 +32,6 @@
 #include "run_log.h"
 #include "scenario/tiers.h"
 #include "ur/ur_connection.h"
-#include "../support/version1_run_log.h"
 
 namespace {
 
@@ -61,7 +61,8 @@ void fileSeeds() {
   seed("fuzz_scene_file", "tier1-seed3.json", serializeScene(generateScene(Tier::One, 3)));
   seed("fuzz_scene_file", "tier2-seed1.json", serializeScene(generateScene(Tier::Two, 1)));
   seed("fuzz_scene_file", "catalogue-tier2-seed2.json",
-       serializeScene(generateScene(Tier::Two, 2, catalogue.cell), nlohmann::json::object(), catalogue.cell.tableware));
+       serializeScene(generateScene(Tier::Two, 2, catalogue.cell), nlohmann::json::object(),
+                      catalogue.cell.tableware));
   seed("fuzz_cell_file", "default-cell.json", cellFileToJson(defaultCellFile()).dump(2));
 }
 
@@ -72,7 +73,8 @@ void rtdeSeeds() {
   for (const auto& f : outputs->fields()) oreply.types.push_back(RtdeSetupSlot::of(f.type));
   RtdeSetupInputsReply ireply;
   ireply.recipe_id = 2;
-  for (const auto& n : urArmInputs()) ireply.types.push_back(RtdeSetupSlot::of(*rtdeInputFieldType(n)));
+  for (const auto& n : urArmInputs())
+    ireply.types.push_back(RtdeSetupSlot::of(*rtdeInputFieldType(n)));
   RtdeDataPackage data(outputs);
   data.set("timestamp", 12.5);
   data.set("actual_q", std::array<double, 6>{0.1, -1.2, 1.3, -1.6, -1.5, 0.0});
@@ -84,20 +86,26 @@ void rtdeSeeds() {
   const std::string v2 = std::string(1, '\0');
   const std::string handshake = str(RtdeRequestProtocolVersionReply{true}.serialize()) +
                                 str(RtdeGetUrControlVersionReply{5, 19, 0, 1210631}.serialize()) +
-                                str(oreply.serialize()) + str(ireply.serialize()) + str(RtdeStartReply{true}.serialize());
+                                str(oreply.serialize()) + str(ireply.serialize()) +
+                                str(RtdeStartReply{true}.serialize());
   seed("fuzz_rtde", "handshake", v2 + handshake);
-  seed("fuzz_rtde", "stream", v2 + handshake + str(data.serialize()) + str(text.serialize()) + str(data.serialize()));
+  seed("fuzz_rtde", "stream",
+       v2 + handshake + str(data.serialize()) + str(text.serialize()) + str(data.serialize()));
   seed("fuzz_rtde", "data", v2 + str(data.serialize()));
   seed("fuzz_rtde", "text", v2 + str(text.serialize()));
-  seed("fuzz_rtde", "refused-setup", v2 + str(RtdeSetupOutputsReply{{0, {RtdeSetupSlot::notFound()}}}.serialize()));
+  seed("fuzz_rtde", "refused-setup",
+       v2 + str(RtdeSetupOutputsReply{{0, {RtdeSetupSlot::notFound()}}}.serialize()));
   seed("fuzz_rtde", "client-packages",
-       v2 + str(RtdeRequestProtocolVersion{2}.serialize()) + str(RtdeGetUrControlVersion{}.serialize()) +
-           str(RtdeSetupOutputs{500.0, urArmOutputs()}.serialize()) + str(RtdeSetupInputs{urArmInputs()}.serialize()) +
-           str(RtdeStart{}.serialize()) + str(in.serialize()) + str(RtdePause{}.serialize()));
+       v2 + str(RtdeRequestProtocolVersion{2}.serialize()) +
+           str(RtdeGetUrControlVersion{}.serialize()) +
+           str(RtdeSetupOutputs{500.0, urArmOutputs()}.serialize()) +
+           str(RtdeSetupInputs{urArmInputs()}.serialize()) + str(RtdeStart{}.serialize()) +
+           str(in.serialize()) + str(RtdePause{}.serialize()));
   const std::string v1 = std::string(1, '\1');
   RtdeSetupOutputsReply oreply1 = oreply;
-  seed("fuzz_rtde", "protocol1", v1 + str(oreply1.serialize(RtdeProtocol::V1)) + str(data.serialize(RtdeProtocol::V1)) +
-                                     str(RtdeTextMessage{"old", "", RtdeTextLevel::Info}.serialize(RtdeProtocol::V1)));
+  seed("fuzz_rtde", "protocol1",
+       v1 + str(oreply1.serialize(RtdeProtocol::V1)) + str(data.serialize(RtdeProtocol::V1)) +
+           str(RtdeTextMessage{"old", "", RtdeTextLevel::Info}.serialize(RtdeProtocol::V1)));
 }
 
 void primarySeeds() {
@@ -122,24 +130,32 @@ void primarySeeds() {
   seed("fuzz_primary", "state", state);
   seed("fuzz_primary", "version", str(serializeVersion(version)));
   seed("fuzz_primary", "key", str(serializeKey(key)));
-  seed("fuzz_primary", "stream", str(serializeVersion(version)) + state + str(serializeKey(key)) + state);
+  seed("fuzz_primary", "stream",
+       str(serializeVersion(version)) + state + str(serializeKey(key)) + state);
 }
 
 void dashboardSeeds() {
   seed("fuzz_dashboard", "welcome", std::string(1, '\0') + std::string(kDashboardWelcome));
-  const DashboardView view{UrRobotMode::Running, UrSafetyMode::ProtectiveStop, UrProgramState::Playing,
-                           "/programs/busboy.urp", true, "URSoftware 5.19.0.1210631 (Oct 23 2024)"};
+  const DashboardView view{UrRobotMode::Running,
+                           UrSafetyMode::ProtectiveStop,
+                           UrProgramState::Playing,
+                           "/programs/busboy.urp",
+                           true,
+                           "URSoftware 5.19.0.1210631 (Oct 23 2024)"};
   for (int c = 0; c <= static_cast<int>(DashboardCommand::Quit); ++c) {
     const auto command = static_cast<DashboardCommand>(c);
-    DashboardRequest request{command, command == DashboardCommand::Load ? "/programs/busboy.urp" : ""};
+    DashboardRequest request{command,
+                             command == DashboardCommand::Load ? "/programs/busboy.urp" : ""};
     for (int o = 0; o <= static_cast<int>(DashboardOutcome::NotInRemoteControl); ++o) {
       try {
         const std::string reply = formatReply(request, view, static_cast<DashboardOutcome>(o));
-        seed("fuzz_dashboard", "reply-" + std::to_string(c) + "-" + std::to_string(o), std::string(1, static_cast<char>(c)) + reply);
+        seed("fuzz_dashboard", "reply-" + std::to_string(c) + "-" + std::to_string(o),
+             std::string(1, static_cast<char>(c)) + reply);
       } catch (const std::invalid_argument&) {
       }
     }
-    seed("fuzz_dashboard", "request-" + std::to_string(c), std::string(1, static_cast<char>(c)) + formatRequest(request));
+    seed("fuzz_dashboard", "request-" + std::to_string(c),
+         std::string(1, static_cast<char>(c)) + formatRequest(request));
   }
 }
 
@@ -147,25 +163,38 @@ void robotiqSeeds() {
   for (int v = 0; v <= static_cast<int>(RobotiqVariable::Flt); ++v) {
     const auto variable = static_cast<RobotiqVariable>(v);
     const std::string id(1, static_cast<char>(v));
-    seed("fuzz_robotiq_socket", "get-reply-" + std::to_string(v), id + formatGetReply(variable, maxValue(variable)));
+    seed("fuzz_robotiq_socket", "get-reply-" + std::to_string(v),
+         id + formatGetReply(variable, maxValue(variable)));
     seed("fuzz_robotiq_socket", "get-" + std::to_string(v), id + formatGet(variable));
   }
   seed("fuzz_robotiq_socket", "ack", std::string(1, '\0') + std::string(kRobotiqAck));
-  const RobotiqSetting set[] = {{RobotiqVariable::Pos, 128}, {RobotiqVariable::Spe, 255}, {RobotiqVariable::For, 150},
+  const RobotiqSetting set[] = {{RobotiqVariable::Pos, 128},
+                                {RobotiqVariable::Spe, 255},
+                                {RobotiqVariable::For, 150},
                                 {RobotiqVariable::Gto, 1}};
   seed("fuzz_robotiq_socket", "set", std::string(1, '\0') + formatSet(set));
 
   // Settings byte: bit 1 function 0x03, bits 2-3: count - 1.
-  const RobotiqStatus status{true, true, RobotiqActivation::Active, GripperObjectStatus::StoppedClosing, 0, 128, 127, 20};
+  const RobotiqStatus status{
+      true, true, RobotiqActivation::Active, GripperObjectStatus::StoppedClosing, 0, 128, 127, 20};
   const RobotiqRegisters regs = encodeStatusRegisters(status);
-  seed("fuzz_robotiq_modbus", "write-reply", std::string(1, '\0') + str(encodeWriteReply(kRobotiqSlaveId, kRobotiqActionRegister, 3)));
-  seed("fuzz_robotiq_modbus", "read-reply-3", std::string(1, '\x08') + str(encodeReadReply(kRobotiqSlaveId, ModbusFunction::ReadInputRegisters, regs)));
+  seed("fuzz_robotiq_modbus", "write-reply",
+       std::string(1, '\0') + str(encodeWriteReply(kRobotiqSlaveId, kRobotiqActionRegister, 3)));
+  seed("fuzz_robotiq_modbus", "read-reply-3",
+       std::string(1, '\x08') +
+           str(encodeReadReply(kRobotiqSlaveId, ModbusFunction::ReadInputRegisters, regs)));
   seed("fuzz_robotiq_modbus", "read-reply-1-fn3",
-       std::string(1, '\x02') + str(encodeReadReply(kRobotiqSlaveId, ModbusFunction::ReadHoldingRegisters, std::span(regs).first(1))));
-  seed("fuzz_robotiq_modbus", "exception", std::string(1, '\0') + str(encodeExceptionReply(kRobotiqSlaveId, 0x04, ModbusException::IllegalDataAddress)));
+       std::string(1, '\x02') +
+           str(encodeReadReply(kRobotiqSlaveId, ModbusFunction::ReadHoldingRegisters,
+                               std::span(regs).first(1))));
+  seed("fuzz_robotiq_modbus", "exception",
+       std::string(1, '\0') +
+           str(encodeExceptionReply(kRobotiqSlaveId, 0x04, ModbusException::IllegalDataAddress)));
   const RobotiqActionRequest action{true, true, false, false, 200, 255, 100};
-  seed("fuzz_robotiq_modbus", "write-request", std::string(1, '\0') + str(encodeActionRequestFrame(action)));
-  seed("fuzz_robotiq_modbus", "read-request", std::string(1, '\0') + str(encodeStatusRequestFrame()));
+  seed("fuzz_robotiq_modbus", "write-request",
+       std::string(1, '\0') + str(encodeActionRequestFrame(action)));
+  seed("fuzz_robotiq_modbus", "read-request",
+       std::string(1, '\0') + str(encodeStatusRequestFrame()));
 }
 
 RgbdFrame smallFrame(std::uint8_t shade) {
@@ -173,7 +202,8 @@ RgbdFrame smallFrame(std::uint8_t shade) {
   f.intrinsics = CameraIntrinsics{8, 6, 7.5, 7.5, 3.5, 2.5};
   f.camera_to_table = overheadCameraPose();
   f.color.resize(8 * 6 * 3);
-  for (std::size_t i = 0; i < f.color.size(); ++i) f.color[i] = static_cast<std::uint8_t>(shade + 5 * i);
+  for (std::size_t i = 0; i < f.color.size(); ++i)
+    f.color[i] = static_cast<std::uint8_t>(shade + 5 * i);
   f.depth_mm.assign(8 * 6, 830);
   f.depth_mm[3] = 0;
   return f;
@@ -183,12 +213,14 @@ void frameAndRecordingSeeds(const fs::path& tmp) {
   const fs::path frame = tmp / "frame";
   writeFrame(frame, smallFrame(10));
   seed("fuzz_frame_folder", "frame",
-       part(readAll(frame / "camera.json")) + part(readAll(frame / "color.png")) + readAll(frame / "depth.png"));
+       part(readAll(frame / "camera.json")) + part(readAll(frame / "color.png")) +
+           readAll(frame / "depth.png"));
   {
     RecordingWriter writer(tmp / "recording");
     for (int i = 0; i < 2; ++i) {
       RgbdFrame f = smallFrame(static_cast<std::uint8_t>(40 * i));
-      f.captured_at = std::chrono::steady_clock::time_point{} + std::chrono::milliseconds(1000 + 33 * i);
+      f.captured_at =
+          std::chrono::steady_clock::time_point{} + std::chrono::milliseconds(1000 + 33 * i);
       writer.add(f);
     }
   }
@@ -219,7 +251,8 @@ void databaseSeeds(const fs::path& tmp) {
     frame.perceived = serializeScene(scene);
     log.recordFrame(run, frame);
     log.recordAction(run, r, 0, JointVector{0, -1.5, 1.5, -1.5, -1.5, 0}, 0.0);
-    log.recordSkip(run, SkippedAction{1, Decision{Grasp{{"cup-9"}, GraspPose{}}, "skipped", nullptr}});
+    log.recordSkip(run,
+                   SkippedAction{1, Decision{Grasp{{"cup-9"}, GraspPose{}}, "skipped", nullptr}});
     log.recordEvent(run, RunEventKind::Pause, 3.5, "paused by the operator");
     RunMetrics m;
     m.actions = 1;
@@ -247,7 +280,8 @@ void databaseSeeds(const fs::path& tmp) {
     db.setDatabaseName(QString::fromStdString(live.string()));
     db.open();
     QSqlQuery q(db);
-    for (const char* sql : {"PRAGMA journal_mode=DELETE", "PRAGMA page_size=512", "VACUUM"}) q.exec(sql);
+    for (const char* sql : {"PRAGMA journal_mode=DELETE", "PRAGMA page_size=512", "VACUUM"})
+      q.exec(sql);
     db.close();
   }
   QSqlDatabase::removeDatabase("shrink");
@@ -264,7 +298,8 @@ int main(int argc, char** argv) {
   }
   QCoreApplication app(argc, argv);
   g_corpus = argv[1];
-  const fs::path tmp = fs::temp_directory_path() / ("busboy-fuzz-seeds-" + std::to_string(::getpid()));
+  const fs::path tmp =
+      fs::temp_directory_path() / ("busboy-fuzz-seeds-" + std::to_string(::getpid()));
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   fileSeeds();

@@ -23,8 +23,9 @@ namespace busboy::fuzz {
 inline const std::filesystem::path& scratchDir(const char* name) {
   static const std::filesystem::path dir = [name] {
     const char* tmp = std::getenv("TMPDIR");
-    std::filesystem::path d = std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
-                              ("busboy-fuzz-" + std::string(name) + "-" + std::to_string(::getpid()));
+    std::filesystem::path d =
+        std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
+        ("busboy-fuzz-" + std::string(name) + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
     static const struct Remover {
@@ -45,13 +46,15 @@ inline void writeFile(const std::filesystem::path& file, std::string_view bytes)
   if (!out) std::abort();  // the scratch folder must take the input, else nothing is tested
 }
 
-inline std::vector<std::string_view> splitParts(const std::uint8_t* data, std::size_t size, std::size_t parts) {
+inline std::vector<std::string_view> splitParts(const std::uint8_t* data, std::size_t size,
+                                                std::size_t parts) {
   std::vector<std::string_view> out;
   std::string_view rest(reinterpret_cast<const char*>(data), size);
   for (std::size_t i = 0; i + 1 < parts; ++i) {
     std::size_t n = 0;
     for (std::size_t b = 0; b < 4; ++b) {
-      n |= static_cast<std::size_t>(b < rest.size() ? static_cast<unsigned char>(rest[b]) : 0) << (8 * b);
+      n |= static_cast<std::size_t>(b < rest.size() ? static_cast<unsigned char>(rest[b]) : 0)
+           << (8 * b);
     }
     rest.remove_prefix(std::min<std::size_t>(4, rest.size()));
     n = std::min(n, rest.size());

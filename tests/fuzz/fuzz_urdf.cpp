@@ -17,7 +17,8 @@ const std::vector<fs::path>& meshPath() {
   static const std::vector<fs::path> path = [] {
     const fs::path stubs = busboy::fuzz::scratchDir("urdf") / "meshes-root";
     for (const char* arm : {"ur5", "ur5e"}) {
-      for (const char* part : {"base", "shoulder", "upperarm", "forearm", "wrist1", "wrist2", "wrist3"}) {
+      for (const char* part :
+           {"base", "shoulder", "upperarm", "forearm", "wrist1", "wrist2", "wrist3"}) {
         const fs::path dir = stubs / "meshes" / arm / "visual";
         fs::create_directories(dir);
         busboy::fuzz::writeFile(dir / (std::string(part) + ".dae"), "");

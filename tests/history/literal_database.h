@@ -42,7 +42,8 @@ class LiteralDatabase {
         " source, tier, table_label, time_s, opt, trips, binned, failures, actions, dropped, left_on_table, cleared,"
         " elapsed_s) VALUES (?, ?, ?, ?, ?, 'auto', '7', '{}', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 0, 0, 0, 1, 1.5)");
     q.addBindValue(QString::fromStdString(r.started_at));
-    q.addBindValue(r.status == "running" ? QVariant() : QVariant(QString::fromStdString(r.started_at)));
+    q.addBindValue(r.status == "running" ? QVariant()
+                                         : QVariant(QString::fromStdString(r.started_at)));
     q.addBindValue(QString::fromStdString(r.status));
     q.addBindValue(QString::fromStdString(r.policy));
     q.addBindValue(QString::fromStdString(r.parameters));
@@ -82,7 +83,8 @@ class LiteralDatabase {
 
   void addEvent(std::int64_t run, int seq, const std::string& kind) {
     QSqlQuery q = db_.query();
-    q.prepare("INSERT INTO events (run_id, seq, at, run_s, kind, text) VALUES (?, ?, '2024-05-01T10:00:01Z', 1.0, ?, 'x')");
+    q.prepare(
+        "INSERT INTO events (run_id, seq, at, run_s, kind, text) VALUES (?, ?, '2024-05-01T10:00:01Z', 1.0, ?, 'x')");
     q.addBindValue(static_cast<qlonglong>(run));
     q.addBindValue(seq);
     q.addBindValue(QString::fromStdString(kind));

@@ -16,13 +16,14 @@
 namespace busboy {
 namespace {
 
-using ::testing::DoubleNear;
-using ::testing::ElementsAre;
 using test::LiteralDatabase;
 using test::RunRow;
 using test::TempDir;
+using ::testing::DoubleNear;
+using ::testing::ElementsAre;
 
-RunRow run(const std::string& policy, std::optional<int> tier, double time_s, double opt, const std::string& started) {
+RunRow run(const std::string& policy, std::optional<int> tier, double time_s, double opt,
+           const std::string& started) {
   RunRow r;
   r.policy = policy;
   r.tier = tier;
@@ -58,7 +59,9 @@ class HistoryChartsTest : public ::testing::Test {
     runs_ = RunHistory(dir_.path() / "runs.sqlite").readRuns();
   }
 
-  HistoryCharts charts(const HistoryFilter& filter = {}) const { return chartData(runs_, applyFilter(runs_, filter)); }
+  HistoryCharts charts(const HistoryFilter& filter = {}) const {
+    return chartData(runs_, applyFilter(runs_, filter));
+  }
 
   TempDir dir_;
   std::vector<std::int64_t> ids_;
@@ -168,7 +171,8 @@ TEST(HistoryChartsThinning, SmallSetsAreDrawnWholeLargeOnesKeepEachSlicesExtreme
 }
 
 TEST(HistoryChartsHover, TheNearestDrawnPointWithinReachIsNamed) {
-  const std::vector<RunPoint> points = {{7, 0, 10.0, 1.0}, {8, 1000, 20.0, 2.0}, {9, 2000, 30.0, 3.0}};
+  const std::vector<RunPoint> points = {
+      {7, 0, 10.0, 1.0}, {8, 1000, 20.0, 2.0}, {9, 2000, 30.0, 3.0}};
   const std::vector<std::size_t> drawn = {0, 2};
   // 10 ms and 0.1 s per pixel: (990 ms, 20 s) is 1 px from run 8, but run 8 is not drawn.
   EXPECT_FALSE(nearestPoint(points, drawn, ChartMetric::Time, 990, 20.0, 10.0, 0.1, 8.0));

@@ -16,10 +16,10 @@
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::LiteralDatabase;
 using test::RunRow;
 using test::TempDir;
+using ::testing::HasSubstr;
 
 TEST(HistoryCsv, FieldsAreQuotedOnlyWhenTheyMustBe) {
   EXPECT_EQ(csvField("plain"), "plain");
@@ -65,16 +65,24 @@ TEST(HistoryCsv, TheFilteredRunsWithAHeaderRow) {
   writeRunsCsv(out, runs, rows);
   const std::string csv = out.str();
   std::vector<std::string> lines;
-  for (std::size_t b0 = 0, e = 0; (e = csv.find("\r\n", b0)) != std::string::npos; b0 = e + 2) lines.push_back(csv.substr(b0, e - b0));
+  for (std::size_t b0 = 0, e = 0; (e = csv.find("\r\n", b0)) != std::string::npos; b0 = e + 2)
+    lines.push_back(csv.substr(b0, e - b0));
   ASSERT_EQ(lines.size(), 3u);  // header and two runs; every line ends in CRLF
   EXPECT_EQ(csv.substr(csv.size() - 2), "\r\n");
-  EXPECT_EQ(lines[0],
-            "id,started_at,ended_at,status,policy,mode,seed,tier,scene_index,table_label,cell,simulated,source,"
-            "time_s,opt,elapsed_s,actions,trips,binned,dropped,left_on_table,failures,cleared,fault,grasp,"
-            "multi-grasp,pull,stack,pull-grasp,stack-grasp,skipped");
-  EXPECT_THAT(lines[1], HasSubstr(",interrupted,consolidate,auto,7,,,\"Tier 2, seed 1\",simulated cell (twin),1,live,,,1.5,"));
-  EXPECT_THAT(lines[2], HasSubstr("1,2024-05-01T10:00:00.000Z,2024-05-01T10:00:00.000Z,done,random,auto,7,2,,"
-                                  "\"Tier 2, seed \"\"3\"\"\",simulated cell (twin),1,live,0.1,0.6666666666666666,1.5,"));
+  EXPECT_EQ(
+      lines[0],
+      "id,started_at,ended_at,status,policy,mode,seed,tier,scene_index,table_label,cell,simulated,source,"
+      "time_s,opt,elapsed_s,actions,trips,binned,dropped,left_on_table,failures,cleared,fault,grasp,"
+      "multi-grasp,pull,stack,pull-grasp,stack-grasp,skipped");
+  EXPECT_THAT(
+      lines[1],
+      HasSubstr(
+          ",interrupted,consolidate,auto,7,,,\"Tier 2, seed 1\",simulated cell (twin),1,live,,,1.5,"));
+  EXPECT_THAT(
+      lines[2],
+      HasSubstr(
+          "1,2024-05-01T10:00:00.000Z,2024-05-01T10:00:00.000Z,done,random,auto,7,2,,"
+          "\"Tier 2, seed \"\"3\"\"\",simulated cell (twin),1,live,0.1,0.6666666666666666,1.5,"));
   EXPECT_THAT(lines[2], HasSubstr(",0,0,0,0,0,1,1"));  // grasp .. stack-grasp, skipped
 }
 

@@ -13,10 +13,10 @@
 namespace busboy {
 namespace {
 
-using ::testing::ElementsAre;
 using test::LiteralDatabase;
 using test::RunRow;
 using test::TempDir;
+using ::testing::ElementsAre;
 
 // Six runs that differ in one thing each from a baseline (random, Tier 2, simulated, live, done,
 // 2024-05-01).

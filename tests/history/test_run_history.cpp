@@ -19,11 +19,11 @@
 namespace busboy {
 namespace {
 
-using ::testing::ElementsAre;
-using ::testing::HasSubstr;
 using test::LiteralDatabase;
 using test::RunRow;
 using test::TempDir;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 TEST(RunHistory, ReadsEveryRunNewestFirstWithItsActionsPerPrimitive) {
@@ -98,7 +98,9 @@ TEST(RunHistory, LooksWithoutMarkingARunningRunInterrupted) {
     ASSERT_EQ(history.readRuns().size(), 1u);
     EXPECT_EQ(history.readRuns()[0].status, "running");
   }
-  EXPECT_EQ(db.count("SELECT COUNT(*) FROM runs WHERE status = 'running' AND id = " + std::to_string(id)), 1);
+  EXPECT_EQ(
+      db.count("SELECT COUNT(*) FROM runs WHERE status = 'running' AND id = " + std::to_string(id)),
+      1);
 }
 
 TEST(RunHistory, AVersionOneFileIsUpgradedAndItsTimelineStartsAddUp) {
@@ -109,26 +111,27 @@ TEST(RunHistory, AVersionOneFileIsUpgradedAndItsTimelineStartsAddUp) {
     old.setDatabaseName(QString::fromStdString(path.string()));
     ASSERT_TRUE(old.open());
     QSqlQuery q(old);
-    for (const char* sql : {
-             "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)",
-             "INSERT INTO meta VALUES ('schema_version', '1')",
-             "CREATE TABLE runs (id INTEGER PRIMARY KEY AUTOINCREMENT, started_at TEXT NOT NULL, ended_at TEXT,"
-             " status TEXT NOT NULL, policy TEXT NOT NULL, parameters TEXT NOT NULL, mode TEXT NOT NULL,"
-             " seed TEXT NOT NULL, scene TEXT NOT NULL, cell TEXT NOT NULL, time_s REAL, actions INTEGER,"
-             " trips INTEGER, binned INTEGER, dropped INTEGER, left_on_table INTEGER, failures INTEGER, opt REAL,"
-             " cleared INTEGER, fault TEXT)",
-             "CREATE TABLE actions (run_id INTEGER NOT NULL REFERENCES runs(id), row INTEGER NOT NULL,"
-             " action_index INTEGER NOT NULL, action TEXT NOT NULL, kind TEXT NOT NULL, reason TEXT NOT NULL,"
-             " predicted_s REAL, measured_s REAL NOT NULL, outcome TEXT NOT NULL, decided_by TEXT NOT NULL,"
-             " PRIMARY KEY (run_id, row))",
-             "INSERT INTO runs (started_at, ended_at, status, policy, parameters, mode, seed, scene, cell, time_s,"
-             " actions, trips, binned, dropped, left_on_table, failures, opt, cleared) VALUES"
-             " ('2023-12-31T23:59:59.999Z', '2024-01-01T00:01:00Z', 'done', 'pull', '{}', 'auto', '3', '{}', 'sim',"
-             " 7.5, 2, 2, 3, 0, 0, 0, 1.5, 1)",
-             "INSERT INTO actions VALUES (1, 0, 0, 'grasp cup-1', 'grasp', 'r', NULL, 2.5, 'succeeded', 'auto')",
-             "INSERT INTO actions VALUES (1, 1, 1, 'grasp cup-2', 'grasp', 'r', NULL, 0.0, 'skipped', 'skipped')",
-             "INSERT INTO actions VALUES (1, 2, 1, 'pull-grasp', 'pull-grasp', 'r', NULL, 5.0, 'succeeded', 'approved')",
-         }) {
+    for (
+        const char* sql : {
+            "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)",
+            "INSERT INTO meta VALUES ('schema_version', '1')",
+            "CREATE TABLE runs (id INTEGER PRIMARY KEY AUTOINCREMENT, started_at TEXT NOT NULL, ended_at TEXT,"
+            " status TEXT NOT NULL, policy TEXT NOT NULL, parameters TEXT NOT NULL, mode TEXT NOT NULL,"
+            " seed TEXT NOT NULL, scene TEXT NOT NULL, cell TEXT NOT NULL, time_s REAL, actions INTEGER,"
+            " trips INTEGER, binned INTEGER, dropped INTEGER, left_on_table INTEGER, failures INTEGER, opt REAL,"
+            " cleared INTEGER, fault TEXT)",
+            "CREATE TABLE actions (run_id INTEGER NOT NULL REFERENCES runs(id), row INTEGER NOT NULL,"
+            " action_index INTEGER NOT NULL, action TEXT NOT NULL, kind TEXT NOT NULL, reason TEXT NOT NULL,"
+            " predicted_s REAL, measured_s REAL NOT NULL, outcome TEXT NOT NULL, decided_by TEXT NOT NULL,"
+            " PRIMARY KEY (run_id, row))",
+            "INSERT INTO runs (started_at, ended_at, status, policy, parameters, mode, seed, scene, cell, time_s,"
+            " actions, trips, binned, dropped, left_on_table, failures, opt, cleared) VALUES"
+            " ('2023-12-31T23:59:59.999Z', '2024-01-01T00:01:00Z', 'done', 'pull', '{}', 'auto', '3', '{}', 'sim',"
+            " 7.5, 2, 2, 3, 0, 0, 0, 1.5, 1)",
+            "INSERT INTO actions VALUES (1, 0, 0, 'grasp cup-1', 'grasp', 'r', NULL, 2.5, 'succeeded', 'auto')",
+            "INSERT INTO actions VALUES (1, 1, 1, 'grasp cup-2', 'grasp', 'r', NULL, 0.0, 'skipped', 'skipped')",
+            "INSERT INTO actions VALUES (1, 2, 1, 'pull-grasp', 'pull-grasp', 'r', NULL, 5.0, 'succeeded', 'approved')",
+        }) {
       ASSERT_TRUE(q.exec(sql)) << sql;
     }
     old.close();
@@ -231,7 +234,8 @@ TEST(RunHistory, DeletesRunsWithTheirRowsAndFrameFolders) {
     db.addEvent(run, 0, "pause");
     for (int seq = 0; seq < 2; ++seq) {
       char folder[64];
-      std::snprintf(folder, sizeof folder, "runs.frames/run-%06lld/frame-%03d", static_cast<long long>(run), seq);
+      std::snprintf(folder, sizeof folder, "runs.frames/run-%06lld/frame-%03d",
+                    static_cast<long long>(run), seq);
       db.addFrame(run, seq, folder);
       fs::create_directories(dir.path() / folder);
       std::ofstream(dir.path() / folder / "colour.png") << "png";

@@ -42,8 +42,8 @@ int count(const std::string& text, const std::string& what) {
   return n;
 }
 
-std::int64_t addRun(RunLog& log, const std::string& policy, Tier tier, double time_s, double opt, int failures,
-                    RunSource source = RunSource::Live) {
+std::int64_t addRun(RunLog& log, const std::string& policy, Tier tier, double time_s, double opt,
+                    int failures, RunSource source = RunSource::Live) {
   RunStart s;
   s.policy = policy;
   s.tier = static_cast<int>(tier);
@@ -63,7 +63,8 @@ std::int64_t addRun(RunLog& log, const std::string& policy, Tier tier, double ti
 
 TEST(RunReport, TableOneHasTheRatiosAgainstRandomOnTheSameTier) {
   std::vector<RunSummary> runs(4);
-  const auto set = [](RunSummary& r, const char* policy, int tier, double t, double opt, int failures) {
+  const auto set = [](RunSummary& r, const char* policy, int tier, double t, double opt,
+                      int failures) {
     r.policy = policy;
     r.tier = tier;
     r.time_s = t;
@@ -94,8 +95,10 @@ TEST(RunReport, ASelectionAsHtmlNamesEveryRunAndAsPdfHasItsPages) {
   std::vector<std::int64_t> ids;
   {
     RunLog log(db);
-    for (int i = 0; i < 6; ++i) ids.push_back(addRun(log, "random", Tier::Two, 90.0 + i, 1.2, 0, RunSource::Batch));
-    for (int i = 0; i < 6; ++i) ids.push_back(addRun(log, "consolidate", Tier::Two, 50.0 + i, 4.0, i == 2 ? 1 : 0));
+    for (int i = 0; i < 6; ++i)
+      ids.push_back(addRun(log, "random", Tier::Two, 90.0 + i, 1.2, 0, RunSource::Batch));
+    for (int i = 0; i < 6; ++i)
+      ids.push_back(addRun(log, "consolidate", Tier::Two, 50.0 + i, 4.0, i == 2 ? 1 : 0));
   }
   const RunHistory history(db);
   const std::vector<RunSummary> runs = history.readRuns();
@@ -104,7 +107,8 @@ TEST(RunReport, ASelectionAsHtmlNamesEveryRunAndAsPdfHasItsPages) {
   EXPECT_EQ(report.images.size(), 4u);
   writeHtml(report, dir.path() / "history.html");
   const std::string html = slurp(dir.path() / "history.html");
-  for (const std::int64_t id : ids) EXPECT_THAT(html, HasSubstr("<td>run " + std::to_string(id) + "</td>"));
+  for (const std::int64_t id : ids)
+    EXPECT_THAT(html, HasSubstr("<td>run " + std::to_string(id) + "</td>"));
   EXPECT_THAT(html, HasSubstr("<th>Time Ratio</th>"));
   EXPECT_THAT(html, HasSubstr("<td>1.76</td>"));  // Random's 92.5 s over consolidate's 52.5 s
   EXPECT_EQ(count(html, "src=\"data:image/png;base64,"), 4);
@@ -149,7 +153,8 @@ TEST(RunReport, OneRunShowsItsTimelineEventsAndTheFramesOfItsFailures) {
       if (i == 1) r.effects.dropped = {"cup-3"};
       recorder.actionEnded(r, RunMetrics{});
     }
-    recorder.transitioned(RunTransition{RunState::Executing, RunState::Faulted, {}, "gripper: fault"});
+    recorder.transitioned(
+        RunTransition{RunState::Executing, RunState::Faulted, {}, "gripper: fault"});
     recorder.finish();
     RunMetrics m;
     m.time_s = 20.0;

@@ -22,7 +22,8 @@ class FakePeer {
   using Script = std::function<void(TcpConnection&, const std::atomic<bool>& stop)>;
   explicit FakePeer(Script script)
       : thread_([this, s = std::move(script)] {
-          if (std::optional<TcpConnection> c = listener_.accept(std::chrono::seconds(5))) s(*c, stop_);
+          if (std::optional<TcpConnection> c = listener_.accept(std::chrono::seconds(5)))
+            s(*c, stop_);
         }) {}
   FakePeer(const FakePeer&) = delete;
   FakePeer& operator=(const FakePeer&) = delete;

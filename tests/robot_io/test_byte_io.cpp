@@ -31,7 +31,9 @@ TEST(ByteIo, AShortPackageNamesItsField) {
     r.u32("major");
     FAIL();
   } catch (const ProtocolError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("RTDE controller version: major: needs 4 bytes, 1 left (at byte 3 of 4)"));
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr(
+                    "RTDE controller version: major: needs 4 bytes, 1 left (at byte 3 of 4)"));
   }
   ByteReader longer(b, "x");
   longer.u16("size");

@@ -21,14 +21,14 @@
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::FakePeer;
 using test::holdOpen;
+using ::testing::HasSubstr;
 using namespace std::chrono_literals;
 
 // The emulator's side: a view the test sets, the outcome the next action gets, what was asked.
-struct Cell {
-  Cell() : server({0, "127.0.0.1", std::string(kDashboardWelcome)}, callbacks()) {}
+struct DashboardRig {
+  DashboardRig() : server({0, "127.0.0.1", std::string(kDashboardWelcome)}, callbacks()) {}
   DashboardCallbacks callbacks() {
     DashboardCallbacks c;
     c.view = [this] {
@@ -60,7 +60,7 @@ struct Cell {
 };
 
 TEST(DashboardClient, ConnectsAndAnswersEveryQuery) {
-  Cell cell;
+  DashboardRig cell;
   cell.set([](DashboardView& v) {
     v.robot_mode = UrRobotMode::Running;
     v.safety_mode = UrSafetyMode::Reduced;
@@ -94,14 +94,15 @@ TEST(DashboardClient, ConnectsAndAnswersEveryQuery) {
   ASSERT_TRUE(loaded.ok()) << loaded.net.message;
   EXPECT_EQ(*loaded.value, std::optional<std::string>("/programs/busboy.urp"));
   // The server counts a reply once it is sent, which may be just after the client read it.
-  for (int i = 0; i < 100 && cell.server.requestsAnswered() < 8; ++i) std::this_thread::sleep_for(10ms);
+  for (int i = 0; i < 100 && cell.server.requestsAnswered() < 8; ++i)
+    std::this_thread::sleep_for(10ms);
   EXPECT_EQ(cell.server.requestsAnswered(), 8u);
   std::lock_guard lock(cell.mutex);
   EXPECT_TRUE(cell.acted.empty()) << "queries are answered from the view, never acted on";
 }
 
 TEST(DashboardClient, ActionsReportTheirOutcome) {
-  Cell cell;
+  DashboardRig cell;
   DashboardClient client;
   ASSERT_TRUE(client.connect("127.0.0.1", cell.server.port()).ok());
   EXPECT_TRUE(client.powerOn().done());
@@ -156,7 +157,7 @@ TEST(DashboardClient, ActionsReportTheirOutcome) {
 }
 
 TEST(DashboardClient, LoadWithoutAProgramIsRefusedBeforeSending) {
-  Cell cell;
+  DashboardRig cell;
   DashboardClient client;
   ASSERT_TRUE(client.connect("127.0.0.1", cell.server.port()).ok());
   EXPECT_THROW(client.load(""), std::invalid_argument);
@@ -165,7 +166,7 @@ TEST(DashboardClient, LoadWithoutAProgramIsRefusedBeforeSending) {
 }
 
 TEST(DashboardServer, ExtraCommandsGoToTheOwnerAndUnknownOnesAreSaidSo) {
-  Cell cell;
+  DashboardRig cell;
   DashboardClient client;
   ASSERT_TRUE(client.connect("127.0.0.1", cell.server.port()).ok());
   const auto injected = client.send("busboy protective_stop");
@@ -180,7 +181,7 @@ TEST(DashboardServer, ExtraCommandsGoToTheOwnerAndUnknownOnesAreSaidSo) {
 }
 
 TEST(DashboardServer, QuitClosesAndTheNextClientIsServed) {
-  Cell cell;
+  DashboardRig cell;
   DashboardClient client;
   ASSERT_TRUE(client.connect("127.0.0.1", cell.server.port()).ok());
   const auto bye = client.quit();
@@ -200,7 +201,7 @@ TEST(DashboardServer, QuitClosesAndTheNextClientIsServed) {
 }
 
 TEST(DashboardClient, AReplySlowerThanTheTimeoutIsATimeoutAndIsNotTakenForTheNext) {
-  Cell cell;
+  DashboardRig cell;
   cell.set([](DashboardView& v) { v.robot_mode = UrRobotMode::Idle; });
   DashboardClient client(100ms);
   ASSERT_TRUE(client.connect("127.0.0.1", cell.server.port()).ok());
@@ -256,7 +257,7 @@ TEST(DashboardClient, AGarbledReplyIsAnErrorResultNamingIt) {
 }
 
 TEST(DashboardClient, ADroppedConnectionIsClosedAndNothingIsRetried) {
-  Cell cell;
+  DashboardRig cell;
   DashboardClient client;
   ASSERT_TRUE(client.connect("127.0.0.1", cell.server.port()).ok());
   ASSERT_TRUE(client.robotMode().ok());
@@ -284,7 +285,7 @@ TEST(DashboardClient, NobodyListeningIsRefused) {
 }
 
 TEST(DashboardClient, CallsFromSeveralThreadsEachGetTheirOwnReply) {
-  Cell cell;
+  DashboardRig cell;
   cell.set([](DashboardView& v) { v.robot_mode = UrRobotMode::Running; });
   DashboardClient client;
   ASSERT_TRUE(client.connect("127.0.0.1", cell.server.port()).ok());
@@ -307,7 +308,7 @@ TEST(DashboardClient, CallsFromSeveralThreadsEachGetTheirOwnReply) {
 
 TEST(DashboardServer, ServesSeveralClientsAtOnce) {
   // The console stays connected while an operator's terminal injects a fault.
-  Cell cell;
+  DashboardRig cell;
   DashboardClient console, terminal;
   ASSERT_TRUE(console.connect("127.0.0.1", cell.server.port(), 2s).ok());
   ASSERT_TRUE(terminal.connect("127.0.0.1", cell.server.port(), 2s).ok());

@@ -52,9 +52,10 @@ RobotiqStatus settled(const EmulatedGripper& g) {
 void activate(EmulatedGripper& g) {
   g.request(RobotiqActionRequest{});
   g.request(activation());
-  ASSERT_EQ(waitFor(g, [](const RobotiqStatus& s) { return s.activation == RobotiqActivation::Active; })
-                .activation,
-            RobotiqActivation::Active);
+  ASSERT_EQ(
+      waitFor(g, [](const RobotiqStatus& s) { return s.activation == RobotiqActivation::Active; })
+          .activation,
+      RobotiqActivation::Active);
 }
 
 TEST(EmulatedGripper, StartsResetAndOpen) {

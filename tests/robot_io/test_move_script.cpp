@@ -13,7 +13,8 @@ namespace {
 using ::testing::HasSubstr;
 
 TEST(MoveScript, AMovejProgramSaysWhenItStartsAndWhenItArrives) {
-  const std::string s = movejProgram(17, JointVector{0.5, -1.95, -0.9, -1.85, 1.5707963267948966, -1.05}, {1.4, 1.05});
+  const std::string s = movejProgram(
+      17, JointVector{0.5, -1.95, -0.9, -1.85, 1.5707963267948966, -1.05}, {1.4, 1.05});
   EXPECT_EQ(s,
             "def busboy_move_17():\n"
             "  write_output_integer_register(24, 17)\n"
@@ -27,7 +28,8 @@ TEST(MoveScript, AMovelProgramSendsThePoseAsAnAxisAngleVector) {
   pose.translation() = Eigen::Vector3d(0.1, -0.42, 0.3);
   pose.linear() = Eigen::AngleAxisd(3.141592653589793, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const std::string s = movelProgram(3, pose, {1.2, 0.25});
-  EXPECT_THAT(s, HasSubstr("  movel(p[0.1, -0.42, 0.3, 3.141592653589793, 0, 0], a=1.2, v=0.25)\n"));
+  EXPECT_THAT(s,
+              HasSubstr("  movel(p[0.1, -0.42, 0.3, 3.141592653589793, 0, 0], a=1.2, v=0.25)\n"));
   EXPECT_THAT(s, HasSubstr("write_output_integer_register(25, 3)"));
   EXPECT_EQ(stopProgram(2.0), "def busboy_stop():\n  stopj(2)\nend\n");
 }

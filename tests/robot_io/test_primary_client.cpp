@@ -25,11 +25,11 @@
 namespace busboy {
 namespace {
 
-using ::testing::ElementsAre;
-using ::testing::HasSubstr;
 using test::eventually;
 using test::FakePeer;
 using test::holdOpen;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
 using namespace std::chrono_literals;
 
 RobotModeData someMode() {
@@ -76,16 +76,18 @@ KeyMessage key(const std::string& title, const std::string& text) {
 // The emulator's side: the state it reports, key messages waiting to go, programs received.
 struct Controller {
   explicit Controller(PrimaryServer::Options options = {0})
-      : server(std::move(options),
-               [this] {
-                 std::lock_guard lock(mutex);
-                 PrimarySnapshot s{someMode(), someJoints(), someKinematics(), std::exchange(outbox, {})};
-                 return s;
-               },
-               [this](std::string p) {
-                 std::lock_guard lock(mutex);
-                 programs.push_back(std::move(p));
-               }) {}
+      : server(
+            std::move(options),
+            [this] {
+              std::lock_guard lock(mutex);
+              PrimarySnapshot s{someMode(), someJoints(), someKinematics(),
+                                std::exchange(outbox, {})};
+              return s;
+            },
+            [this](std::string p) {
+              std::lock_guard lock(mutex);
+              programs.push_back(std::move(p));
+            }) {}
   void post(KeyMessage m) {
     std::lock_guard lock(mutex);
     outbox.push_back(std::move(m));
@@ -107,7 +109,9 @@ TEST(PrimaryClient, ReceivesTheVersionAndTheStateValues) {
   PrimaryClient client;
   const NetResult r = client.connect("127.0.0.1", robot.server.port());
   ASSERT_TRUE(r.ok()) << r.message;
-  ASSERT_TRUE(eventually([&] { return client.version() && client.robotMode() && client.joints() && client.kinematics(); }));
+  ASSERT_TRUE(eventually([&] {
+    return client.version() && client.robotMode() && client.joints() && client.kinematics();
+  }));
   EXPECT_EQ(*client.version(), o.version);
   EXPECT_EQ(client.robotMode()->value, someMode());
   EXPECT_EQ(client.joints()->value, someJoints());
@@ -134,7 +138,8 @@ TEST(PrimaryClient, KeyMessagesAreDeliveredOnceInOrder) {
   EXPECT_EQ(got[1].text, "busboy_move_7");
   // Three more periods: nothing is sent twice.
   const std::uint64_t states = robot.server.statesSent();
-  ASSERT_TRUE(eventually([&] { return robot.server.statesSent() >= states + 3 && client.packagesReceived() >= 4; }));
+  ASSERT_TRUE(eventually(
+      [&] { return robot.server.statesSent() >= states + 3 && client.packagesReceived() >= 4; }));
   std::this_thread::sleep_for(50ms);
   EXPECT_TRUE(client.takeKeyMessages().empty());
 }
@@ -164,13 +169,15 @@ TEST(PrimaryServer, AProgramSplitAcrossSeveralWritesArrivesWhole) {
   Controller robot;
   auto [c, r] = TcpConnection::connect("127.0.0.1", robot.server.port(), 1000ms);
   ASSERT_TRUE(r.ok()) << r.message;
-  const std::vector<std::string> pieces = {"def busboy_st", "op():\n  sto", "pj(2)\nen", "d\nsocket_cl", "ose()", "\n"};
+  const std::vector<std::string> pieces = {"def busboy_st", "op():\n  sto", "pj(2)\nen",
+                                           "d\nsocket_cl",  "ose()",        "\n"};
   for (const std::string& p : pieces) {
     ASSERT_TRUE(c.sendText(p, 1000ms).ok());
     std::this_thread::sleep_for(30ms);  // separate TCP segments, each read on its own
   }
   ASSERT_TRUE(eventually([&] { return robot.received().size() >= 2; }));
-  EXPECT_THAT(robot.received(), ElementsAre("def busboy_stop():\n  stopj(2)\nend\n", "socket_close()\n"));
+  EXPECT_THAT(robot.received(),
+              ElementsAre("def busboy_stop():\n  stopj(2)\nend\n", "socket_close()\n"));
 }
 
 TEST(PrimaryScriptSplitter, CountsNestedBlocksAndSkipsBlankLines) {

@@ -18,7 +18,8 @@ Bytes withText(Bytes b, const std::string& text) {
 
 // URCL's test vector of a 5.24 controller (ur-robotiq-protocols.md 4.1).
 Bytes urclVersion() {
-  Bytes b = withText({0x00, 0x00, 0x00, 0x37, 0x14, 0, 0, 0, 0, 0, 0, 0, 0, 0xFE, 0x03, 0x09}, "URControl");
+  Bytes b = withText({0x00, 0x00, 0x00, 0x37, 0x14, 0, 0, 0, 0, 0, 0, 0, 0, 0xFE, 0x03, 0x09},
+                     "URControl");
   b.insert(b.end(), {0x05, 0x18, 0, 0, 0, 0, 0, 0, 0, 0});
   return withText(b, "04-10-2025, 00:25:33");
 }
@@ -45,7 +46,8 @@ TEST(PrimaryPackages, RobotStateSubPackagesRoundTripAndOthersAreSkipped) {
   mode.target_speed_fraction = 0.3;
   mode.speed_scaling = 1.0;
   JointData joints{};
-  for (std::size_t i = 0; i < 6; ++i) joints[i] = JointState{0.1 * double(i), 0.2, -0.5, 1.5f, 48.0f, 30.0f, 35.0f, 253};
+  for (std::size_t i = 0; i < 6; ++i)
+    joints[i] = JointState{0.1 * double(i), 0.2, -0.5, 1.5f, 48.0f, 30.0f, 35.0f, 253};
   KinematicsInfo k;
   k.checksum = {1, 2, 3, 4, 5, 6};
   k.dh_a = {0, -0.42500012, -0.39225, 0, 0, 0};

@@ -30,7 +30,8 @@ TEST(RealsenseFrames, RowsArePackedPastTheirStrideAndDepthBecomesMillimetres) {
 TEST(RealsenseFrames, ADepthScaleOfATenthOfAMillimetreIsRoundedToMillimetres) {
   const std::array<std::uint8_t, 12> colour{};
   const std::array<std::uint16_t, 4> depth{8304, 8305, 0, 12};
-  const RgbdFrame f = frameFromRealsense({colour.data(), 6, depth.data(), 4, 0.0001}, twoByTwo(), Eigen::Isometry3d::Identity());
+  const RgbdFrame f = frameFromRealsense({colour.data(), 6, depth.data(), 4, 0.0001}, twoByTwo(),
+                                         Eigen::Isometry3d::Identity());
   EXPECT_EQ(f.depth_mm, (std::vector<std::uint16_t>{830, 831, 0, 1}));
 }
 
@@ -45,12 +46,18 @@ TEST(RealsenseFrames, BadImagesAreRefusedSayingWhat) {
     }
     return std::string("accepted");
   };
-  EXPECT_EQ(message({nullptr, 6, depth.data(), 4, 0.001}), "realsense frame: the colour or the depth image is missing");
-  EXPECT_EQ(message({colour.data(), 5, depth.data(), 4, 0.001}), "realsense frame: colour rows of 5 bytes, 6 needed for RGB8 at width 2");
-  EXPECT_EQ(message({colour.data(), 6, depth.data(), 3, 0.001}), "realsense frame: depth rows of 3 bytes, 4 needed for Z16 at width 2");
-  EXPECT_EQ(message({colour.data(), 6, depth.data(), 4, 0.0}), "realsense frame: the depth scale must be positive");
+  EXPECT_EQ(message({nullptr, 6, depth.data(), 4, 0.001}),
+            "realsense frame: the colour or the depth image is missing");
+  EXPECT_EQ(message({colour.data(), 5, depth.data(), 4, 0.001}),
+            "realsense frame: colour rows of 5 bytes, 6 needed for RGB8 at width 2");
+  EXPECT_EQ(message({colour.data(), 6, depth.data(), 3, 0.001}),
+            "realsense frame: depth rows of 3 bytes, 4 needed for Z16 at width 2");
+  EXPECT_EQ(message({colour.data(), 6, depth.data(), 4, 0.0}),
+            "realsense frame: the depth scale must be positive");
   const std::array<std::uint16_t, 4> far{1, 1, 1, 60000};
-  EXPECT_NE(message({colour.data(), 6, far.data(), 4, 0.01}).find("beyond what millimetres in 16 bits hold"), std::string::npos);
+  EXPECT_NE(message({colour.data(), 6, far.data(), 4, 0.01})
+                .find("beyond what millimetres in 16 bits hold"),
+            std::string::npos);
 }
 
 TEST(RealsenseCamera, ThisBuildSaysWhetherItHasLibrealsense) {
@@ -62,7 +69,8 @@ TEST(RealsenseCamera, ThisBuildSaysWhetherItHasLibrealsense) {
     }
   } else {
     ASSERT_FALSE(camera);
-    EXPECT_NE(camera.reason.find("built without librealsense2"), std::string::npos) << camera.reason;
+    EXPECT_NE(camera.reason.find("built without librealsense2"), std::string::npos)
+        << camera.reason;
   }
 }
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "robotiq/robotiq_calibration.h"
 #include "refusal.h"
+#include "robotiq/robotiq_calibration.h"
 
 namespace busboy {
 namespace {
@@ -63,11 +63,13 @@ TEST(RobotiqCalibration, FromMeasuredStatus) {
               HasSubstr("Robotiq calibration: closed end (count 189): fingers"));
   auto inactive = at(13);
   inactive.activation = RobotiqActivation::Reset;
-  EXPECT_THAT(test::refusalOf<std::invalid_argument>([&] { RobotiqCalibration::fromStatus(inactive, at(228)); }),
+  EXPECT_THAT(test::refusalOf<std::invalid_argument>(
+                  [&] { RobotiqCalibration::fromStatus(inactive, at(228)); }),
               HasSubstr("Robotiq calibration: open end (count 13): gripper reset, not active"));
   auto fault = at(228);
   fault.fault = 0x0E;
-  EXPECT_THAT(test::refusalOf<std::invalid_argument>([&] { RobotiqCalibration::fromStatus(at(13), fault); }),
+  EXPECT_THAT(test::refusalOf<std::invalid_argument>(
+                  [&] { RobotiqCalibration::fromStatus(at(13), fault); }),
               HasSubstr("closed end (count 228): fault 0x0E over-current"));
 }
 
@@ -82,22 +84,29 @@ TEST(RobotiqCalibration, BadEndsAreRefused) {
             "Robotiq calibration: closed count 120 is only 117 counts from the open count 3 (at "
             "least 150): the "
             "fingers met something or did not close");
-  EXPECT_THAT(test::refusalOf<std::invalid_argument>([] { RobotiqCalibration(230, 3); }), HasSubstr("open count 230 is above 50"));
+  EXPECT_THAT(test::refusalOf<std::invalid_argument>([] { RobotiqCalibration(230, 3); }),
+              HasSubstr("open count 230 is above 50"));
   EXPECT_EQ(test::refusalOf<std::invalid_argument>([] { RobotiqCalibration(3, 230, 0.0); }),
             "Robotiq calibration: stroke 0 m is not in (0, 0.15] m");
   EXPECT_EQ(test::refusalOf<std::invalid_argument>([] { RobotiqCalibration(3, 230, 85.0); }),
             "Robotiq calibration: stroke 85 m is not in (0, 0.15] m");
-  EXPECT_THAT(test::refusalOf<std::invalid_argument>([] { RobotiqCalibration(3, 230, std::nan("")); }), HasSubstr("stroke nan m"));
+  EXPECT_THAT(
+      test::refusalOf<std::invalid_argument>([] { RobotiqCalibration(3, 230, std::nan("")); }),
+      HasSubstr("stroke nan m"));
 }
 
 TEST(RobotiqCalibration, BadInputsAreRefused) {
   const auto c = RobotiqCalibration::nominal();
-  EXPECT_EQ(test::refusalOf<std::invalid_argument>([&] { c.countFor(0.09); }), "Robotiq opening 0.09 m is not in [0, 0.085] m");
+  EXPECT_EQ(test::refusalOf<std::invalid_argument>([&] { c.countFor(0.09); }),
+            "Robotiq opening 0.09 m is not in [0, 0.085] m");
   EXPECT_EQ(test::refusalOf<std::invalid_argument>([&] { c.countFor(-0.001); }),
             "Robotiq opening -0.001 m is not in [0, 0.085] m");
-  EXPECT_THAT(test::refusalOf<std::invalid_argument>([&] { c.countFor(std::nan("")); }), HasSubstr("Robotiq opening nan m"));
-  EXPECT_EQ(test::refusalOf<std::invalid_argument>([&] { c.widthAt(256); }), "Robotiq position count 256 is not 0..255");
-  EXPECT_EQ(test::refusalOf<std::invalid_argument>([&] { c.widthAt(-1); }), "Robotiq position count -1 is not 0..255");
+  EXPECT_THAT(test::refusalOf<std::invalid_argument>([&] { c.countFor(std::nan("")); }),
+              HasSubstr("Robotiq opening nan m"));
+  EXPECT_EQ(test::refusalOf<std::invalid_argument>([&] { c.widthAt(256); }),
+            "Robotiq position count 256 is not 0..255");
+  EXPECT_EQ(test::refusalOf<std::invalid_argument>([&] { c.widthAt(-1); }),
+            "Robotiq position count -1 is not 0..255");
 }
 
 TEST(RobotiqCalibration, SpeedAndForceCounts) {
@@ -111,8 +120,10 @@ TEST(RobotiqCalibration, SpeedAndForceCounts) {
             "Robotiq speed 0.25 m/s is not in [0.02, 0.15] m/s");
   EXPECT_EQ(test::refusalOf<std::invalid_argument>([] { robotiqSpeedCount(0.0); }),
             "Robotiq speed 0 m/s is not in [0.02, 0.15] m/s");
-  EXPECT_EQ(test::refusalOf<std::invalid_argument>([] { robotiqForceCount(300.0); }), "Robotiq force 300 N is not in [20, 235] N");
-  EXPECT_THAT(test::refusalOf<std::invalid_argument>([] { robotiqForceCount(std::nan("")); }), HasSubstr("Robotiq force nan N"));
+  EXPECT_EQ(test::refusalOf<std::invalid_argument>([] { robotiqForceCount(300.0); }),
+            "Robotiq force 300 N is not in [20, 235] N");
+  EXPECT_THAT(test::refusalOf<std::invalid_argument>([] { robotiqForceCount(std::nan("")); }),
+              HasSubstr("Robotiq force nan N"));
 }
 
 }  // namespace

@@ -167,9 +167,8 @@ TEST_F(RobotiqGripperSocket, ReturnComesBackWhileTheFingersMove) {
 TEST_F(RobotiqGripperSocket, StopFromAnotherThreadCancelsTheMove) {
   startActive(1.0);
   DeviceResult moved;
-  std::thread mover([&] {
-    moved = gripper->moveTo(0.0, kSlowest, kForce, FingerWait::UntilStopped, {});
-  });
+  std::thread mover(
+      [&] { moved = gripper->moveTo(0.0, kSlowest, kForce, FingerWait::UntilStopped, {}); });
   const bool moving = seenMoving();
   const DeviceResult stopped = gripper->stop();
   mover.join();
@@ -220,7 +219,8 @@ TEST_F(RobotiqGripperSocket, InjectedFaultIsReportedAndResetClearsIt) {
   GripperState s = gripper->state();
   EXPECT_EQ(s.status, DeviceStatus::Fault);
   EXPECT_THAT(s.fault, HasSubstr("over-current"));
-  const DeviceResult refused = gripper->moveTo(0.03, kFastest, kForce, FingerWait::UntilStopped, {});
+  const DeviceResult refused =
+      gripper->moveTo(0.03, kFastest, kForce, FingerWait::UntilStopped, {});
   EXPECT_EQ(refused.status, DeviceStatus::Fault);
   EXPECT_THAT(refused.message, HasSubstr("0x0E"));
   const DeviceResult reset = gripper->resetFault();
@@ -291,7 +291,8 @@ TEST(RobotiqGripper, AGripperThatNeverActivatesTimesOutNamingItselfAndStaysNotRe
   EXPECT_THAT(r.message, HasSubstr("200 ms"));
   // Nothing changed: the gripper is not active and refuses to move.
   EXPECT_FALSE(gripper.state().active);
-  EXPECT_EQ(gripper.moveTo(0.03, kFastest, kForce, FingerWait::UntilStopped, {}).status, DeviceStatus::NotReady);
+  EXPECT_EQ(gripper.moveTo(0.03, kFastest, kForce, FingerWait::UntilStopped, {}).status,
+            DeviceStatus::NotReady);
 }
 
 TEST(RobotiqSocketServer, BadLinesGetNoAnswerAndAreCounted) {

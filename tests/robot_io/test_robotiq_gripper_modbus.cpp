@@ -125,10 +125,12 @@ TEST(GripperModbusPty, AnswersExceptionsAndStaysSilentOnBadFrames) {
   const std::uint16_t crc = crc16Modbus(std::span(wrong).first(6));
   wrong[6] = static_cast<std::uint8_t>(crc & 0xFF);
   wrong[7] = static_cast<std::uint8_t>(crc >> 8);
-  EXPECT_EQ(line.exchange(wrong), encodeExceptionReply(9, 0x04, ModbusException::IllegalDataAddress));
+  EXPECT_EQ(line.exchange(wrong),
+            encodeExceptionReply(9, 0x04, ModbusException::IllegalDataAddress));
   // A bad CRC and another slave: silence.
   EXPECT_TRUE(line.exchange({0x09, 0x04, 0x07, 0xD0, 0x00, 0x01, 0x30, 0x0E}).empty());
-  EXPECT_TRUE(line.exchange(encodeStatusRequestFrame(1, ModbusFunction::ReadInputRegisters, 7)).empty());
+  EXPECT_TRUE(
+      line.exchange(encodeStatusRequestFrame(1, ModbusFunction::ReadInputRegisters, 7)).empty());
   EXPECT_EQ(pty.framesIgnored(), 2u);
   EXPECT_EQ(pty.exceptionsSent(), 1u);
 }

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "robotiq/robotiq_modbus.h"
 #include "refusal.h"
+#include "robotiq/robotiq_modbus.h"
 
 namespace busboy {
 namespace {
@@ -162,7 +162,8 @@ TEST(RobotiqModbus, BadRepliesAreRefusedWithTheirCause) {
   const auto c2 = crc16Modbus(two);
   two.push_back(static_cast<std::uint8_t>(c2 & 0xFF));
   two.push_back(static_cast<std::uint8_t>(c2 >> 8));
-  EXPECT_THAT(test::refusalOf([&] { decodeStatusReply(two, 2); }), HasSubstr("byte count 6, expected 4"));
+  EXPECT_THAT(test::refusalOf([&] { decodeStatusReply(two, 2); }),
+              HasSubstr("byte count 6, expected 4"));
 }
 
 TEST(RobotiqModbus, ServerDecodesRequests) {
@@ -199,7 +200,8 @@ TEST(RobotiqModbus, ServerRefusesBadRequests) {
   const auto crc = crc16Modbus(bad);
   bad.push_back(static_cast<std::uint8_t>(crc & 0xFF));
   bad.push_back(static_cast<std::uint8_t>(crc >> 8));
-  EXPECT_THAT(test::refusalOf([&] { decodeRequest(bad); }), HasSubstr("byte count 8, 6 bytes follow"));
+  EXPECT_THAT(test::refusalOf([&] { decodeRequest(bad); }),
+              HasSubstr("byte count 8, 6 bytes follow"));
   // A function the gripper lacks: answered with an exception, so the error carries what to send.
   Bytes coils = frame("09 01 00 00 00 08");
   const auto c = crc16Modbus(coils);

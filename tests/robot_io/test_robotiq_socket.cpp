@@ -6,8 +6,8 @@
 
 #include <stdexcept>
 
-#include "robotiq/robotiq_socket.h"
 #include "refusal.h"
+#include "robotiq/robotiq_socket.h"
 
 namespace busboy {
 namespace {
@@ -56,7 +56,8 @@ TEST(RobotiqSocket, AckIsExactlyAck) {
               HasSubstr("Robotiq socket 'SET POS 128 GTO 1': expected 'ack', got 'nack'"));
   EXPECT_THAT(test::refusalOf([] { parseAck("SET ACT 1\n", "ACK"); }),
               HasSubstr("expected 'ack', got 'ACK'"));
-  EXPECT_THAT(test::refusalOf([] { parseAck("SET ACT 1\n", ""); }), HasSubstr("expected 'ack', got ''"));
+  EXPECT_THAT(test::refusalOf([] { parseAck("SET ACT 1\n", ""); }),
+              HasSubstr("expected 'ack', got ''"));
   EXPECT_EQ(kRobotiqAck, "ack");  // what the emulator sends, without a line break
 }
 
@@ -79,7 +80,8 @@ TEST(RobotiqSocket, BadGetRepliesNameRequestAndReply) {
               HasSubstr("value '12a' is not a number"));
   EXPECT_THAT(test::refusalOf([] { parseGetReply(V::Pos, "POS 300"); }),
               HasSubstr("value 300 is not 0..255"));
-  EXPECT_THAT(test::refusalOf([] { parseGetReply(V::Sta, "STA 4"); }), HasSubstr("value 4 is not 0..3"));
+  EXPECT_THAT(test::refusalOf([] { parseGetReply(V::Sta, "STA 4"); }),
+              HasSubstr("value 4 is not 0..3"));
   EXPECT_THAT(test::refusalOf([] { parseGetReply(V::Pos, "POS 1 2"); }),
               HasSubstr("expected 'POS <value>'"));
   EXPECT_THAT(test::refusalOf([] { parseGetReply(V::Pos, "POS -1"); }),
@@ -104,7 +106,8 @@ TEST(RobotiqSocket, ServerRefusesBadRequests) {
               HasSubstr("unknown variable 'XYZ'"));
   EXPECT_THAT(test::refusalOf([] { parseSocketRequest("SET POS\n"); }),
               HasSubstr("SET takes pairs of variable and value"));
-  EXPECT_THAT(test::refusalOf([] { parseSocketRequest("SET OBJ 1\n"); }), HasSubstr("OBJ is read only"));
+  EXPECT_THAT(test::refusalOf([] { parseSocketRequest("SET OBJ 1\n"); }),
+              HasSubstr("OBJ is read only"));
   EXPECT_THAT(test::refusalOf([] { parseSocketRequest("SET POS x\n"); }),
               HasSubstr("POS value 'x' is not a number"));
   EXPECT_THAT(test::refusalOf([] { parseSocketRequest("SET ACT 2\n"); }),

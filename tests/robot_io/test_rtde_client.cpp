@@ -11,29 +11,32 @@
 #include <gtest/gtest.h>
 
 #include "emulator/rtde_server.h"
-#include "rtde/rtde_setup.h"
-#include "rtde/rtde_stream_reader.h"
 #include "fake_peer.h"
 #include "rtde/rtde_control.h"
+#include "rtde/rtde_setup.h"
+#include "rtde/rtde_stream_reader.h"
 #include "waits.h"
 
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::eventually;
+using ::testing::HasSubstr;
 using namespace std::chrono_literals;
 
 struct Controller {
   explicit Controller(RtdeGetUrControlVersionReply version = {5, 12, 2, 0})
-      : server({0, "127.0.0.1", version, version.major < 5 ? 125.0 : 500.0},
-               [this](const std::string& name) -> RtdeValue {
-                 if (name == "timestamp") return 0.002 * static_cast<double>(ticks++);
-                 if (name == "robot_mode") return std::int32_t{7};
-                 if (name == "actual_q") return std::array<double, 6>{0.1, -1.2, 1.3, -1.6, -1.57, 0.25};
-                 return std::int32_t{0};
-               },
-               [this](const RtdeDataPackage& in) { slider = in.getDouble("speed_slider_fraction"); }) {}
+      : server(
+            {0, "127.0.0.1", version, version.major < 5 ? 125.0 : 500.0},
+            [this](const std::string& name) -> RtdeValue {
+              if (name == "timestamp") return 0.002 * static_cast<double>(ticks++);
+              if (name == "robot_mode") return std::int32_t{7};
+              if (name == "actual_q")
+                return std::array<double, 6>{0.1, -1.2, 1.3, -1.6, -1.57, 0.25};
+              return std::int32_t{0};
+            },
+            [this](const RtdeDataPackage& in) { slider = in.getDouble("speed_slider_fraction"); }) {
+  }
   std::atomic<int> ticks{0};
   std::atomic<double> slider{1.0};
   RtdeServer server;
@@ -115,19 +118,25 @@ TEST(RtdeClient, ASilentControllerTripsTheWatchdog) {
       reader.feed(got);
       while (std::optional<Bytes> p = reader.next()) {
         switch (static_cast<RtdePackageType>((*p)[2])) {
-          case RtdePackageType::RequestProtocolVersion: c->sendAll(RtdeRequestProtocolVersionReply{true}.serialize(), 1000ms); break;
-          case RtdePackageType::GetUrControlVersion: c->sendAll(RtdeGetUrControlVersionReply{5, 12, 2, 0}.serialize(), 1000ms); break;
+          case RtdePackageType::RequestProtocolVersion:
+            c->sendAll(RtdeRequestProtocolVersionReply{true}.serialize(), 1000ms);
+            break;
+          case RtdePackageType::GetUrControlVersion:
+            c->sendAll(RtdeGetUrControlVersionReply{5, 12, 2, 0}.serialize(), 1000ms);
+            break;
           case RtdePackageType::SetupOutputs: {
             RtdeSetupOutputsReply reply;
             reply.recipe_id = 1;
-            for (const std::string& n : RtdeSetupOutputs::parse(*p).names) reply.types.push_back(RtdeSetupSlot::of(*rtdeOutputFieldType(n)));
+            for (const std::string& n : RtdeSetupOutputs::parse(*p).names)
+              reply.types.push_back(RtdeSetupSlot::of(*rtdeOutputFieldType(n)));
             c->sendAll(reply.serialize(), 1000ms);
             break;
           }
           case RtdePackageType::SetupInputs: {
             RtdeSetupInputsReply reply;
             reply.recipe_id = 1;
-            for (const std::string& n : RtdeSetupInputs::parse(*p).names) reply.types.push_back(RtdeSetupSlot::of(*rtdeInputFieldType(n)));
+            for (const std::string& n : RtdeSetupInputs::parse(*p).names)
+              reply.types.push_back(RtdeSetupSlot::of(*rtdeInputFieldType(n)));
             c->sendAll(reply.serialize(), 1000ms);
             break;
           }

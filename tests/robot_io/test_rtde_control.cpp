@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "rtde/rtde_control.h"
 #include "refusal.h"
+#include "rtde/rtde_control.h"
 
 namespace busboy {
 namespace {

@@ -7,8 +7,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "rtde/rtde_data_package.h"
 #include "refusal.h"
+#include "rtde/rtde_data_package.h"
 
 namespace busboy {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <string_view>
 
-#include "rtde/rtde_setup.h"
 #include "refusal.h"
+#include "rtde/rtde_setup.h"
 
 namespace busboy {
 namespace {

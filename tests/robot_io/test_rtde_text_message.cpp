@@ -5,8 +5,8 @@
 
 #include <string_view>
 
-#include "rtde/rtde_text_message.h"
 #include "refusal.h"
+#include "rtde/rtde_text_message.h"
 
 namespace busboy {
 namespace {

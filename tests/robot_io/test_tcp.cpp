@@ -21,11 +21,13 @@ TEST(Tcp, BytesGoBothWaysOnLoopback) {
   const std::vector<std::uint8_t> request = {0x00, 0x05, 0x56, 0x00, 0x02};
   ASSERT_TRUE(client.sendAll(request, 1000ms).ok());
   std::vector<std::uint8_t> got;
-  for (int i = 0; i < 20 && got.size() < request.size(); ++i) ASSERT_TRUE(server->receiveSome(got, 64, 1000ms).ok());
+  for (int i = 0; i < 20 && got.size() < request.size(); ++i)
+    ASSERT_TRUE(server->receiveSome(got, 64, 1000ms).ok());
   EXPECT_EQ(got, request);
   ASSERT_TRUE(server->sendText("Powering on\n", 1000ms).ok());
   std::vector<std::uint8_t> reply;
-  for (int i = 0; i < 20 && reply.size() < 12; ++i) ASSERT_TRUE(client.receiveSome(reply, 64, 1000ms).ok());
+  for (int i = 0; i < 20 && reply.size() < 12; ++i)
+    ASSERT_TRUE(client.receiveSome(reply, 64, 1000ms).ok());
   EXPECT_EQ(std::string(reply.begin(), reply.end()), "Powering on\n");
 }
 

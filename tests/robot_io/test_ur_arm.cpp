@@ -13,9 +13,9 @@
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::UrRig;
 using test::within10s;
+using ::testing::HasSubstr;
 
 JointVector nudged(JointVector q, double by) {
   q[0] += by;
@@ -187,7 +187,8 @@ TEST(UrArm, AProgramTheControllerCannotRunGetsARuntimeException) {
     return false;
   }));
   bool named = false;
-  for (const KeyMessage& m : got) named = named || m.text.find("name 'explode' is not defined") != std::string::npos;
+  for (const KeyMessage& m : got)
+    named = named || m.text.find("name 'explode' is not defined") != std::string::npos;
   EXPECT_TRUE(named);
 }
 
@@ -211,7 +212,8 @@ TEST(UrCalibration, AnImplausibleCalibrationIsRefusedByName) {
 TEST(UrCalibration, TheReportSaysHowFarTheNominalModelIsOff) {
   EmulatedController controller;
   const RobotModel calibrated = calibratedModel(defaultCellRobot(), controller.kinematics());
-  const CalibrationReport r = compareCalibration(defaultCellRobot(), calibrated, controller.kinematics());
+  const CalibrationReport r =
+      compareCalibration(defaultCellRobot(), calibrated, controller.kinematics());
   EXPECT_NEAR(r.largest_a_offset, 0.00085, 1e-9);
   EXPECT_NEAR(r.largest_d_offset, 0.00042, 1e-9);
   EXPECT_GT(r.tool_error_mean, 1e-4);

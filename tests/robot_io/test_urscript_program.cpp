@@ -11,11 +11,12 @@
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::refusalOf;
+using ::testing::HasSubstr;
 
 TEST(UrScriptProgram, ParsesBusboysMovejProgram) {
-  const ScriptProgram p = parseScript(movejProgram(7, {0.1, -1.2, 1.3, -1.6, -1.57, 0.25}, {1.4, 1.05}));
+  const ScriptProgram p =
+      parseScript(movejProgram(7, {0.1, -1.2, 1.3, -1.6, -1.57, 0.25}, {1.4, 1.05}));
   EXPECT_EQ(p.name, "busboy_move_7");
   ASSERT_EQ(p.calls.size(), 3u);
   EXPECT_EQ(p.calls[0].function, "write_output_integer_register");
@@ -54,7 +55,8 @@ TEST(UrScriptProgram, AOneLinerIsASecondaryProgram) {
 }
 
 TEST(UrScriptProgram, StringsCommentsAndBlankLines) {
-  const ScriptProgram p = parseScript("def hello():\n\n  # a comment\n  textmsg(\"hi there\")  # why not\nend\n");
+  const ScriptProgram p =
+      parseScript("def hello():\n\n  # a comment\n  textmsg(\"hi there\")  # why not\nend\n");
   ASSERT_EQ(p.calls.size(), 1u);
   EXPECT_EQ(p.calls[0].argument(0, "s")->text, "hi there");
 }
@@ -62,17 +64,22 @@ TEST(UrScriptProgram, StringsCommentsAndBlankLines) {
 TEST(UrScriptProgram, RefusesWhatItCannotCompileWithTheLine) {
   EXPECT_THAT(refusalOf<ScriptError>([] { (void)parseScript("def p():\n  x = 3\nend\n"); }),
               HasSubstr("line 2: 'x = 3' is not a call"));
-  EXPECT_THAT(refusalOf<ScriptError>([] { (void)parseScript("def p():\n  movej([1, 2,], a=1)\nend\n"); }),
-              HasSubstr("line 2: expected a number"));
-  EXPECT_THAT(refusalOf<ScriptError>([] { (void)parseScript("def p():\n  movej([0,0,0,0,0,0])\n"); }),
-              HasSubstr("the program 'p' has no 'end'"));
-  EXPECT_THAT(refusalOf<ScriptError>([] { (void)parseScript("def p():\n  movel(p[1, 2, 3])\nend\n"); }),
-              HasSubstr("line 2: a pose has 6 numbers, this one 3"));
+  EXPECT_THAT(
+      refusalOf<ScriptError>([] { (void)parseScript("def p():\n  movej([1, 2,], a=1)\nend\n"); }),
+      HasSubstr("line 2: expected a number"));
+  EXPECT_THAT(
+      refusalOf<ScriptError>([] { (void)parseScript("def p():\n  movej([0,0,0,0,0,0])\n"); }),
+      HasSubstr("the program 'p' has no 'end'"));
+  EXPECT_THAT(
+      refusalOf<ScriptError>([] { (void)parseScript("def p():\n  movel(p[1, 2, 3])\nend\n"); }),
+      HasSubstr("line 2: a pose has 6 numbers, this one 3"));
   EXPECT_THAT(refusalOf<ScriptError>([] { (void)parseScript("def p():\nend\nstopj(1)\n"); }),
               HasSubstr("line 3: text after the program's end"));
-  EXPECT_THAT(refusalOf<ScriptError>([] { (void)parseScript("\n \n"); }), HasSubstr("the program is empty"));
-  EXPECT_THAT(refusalOf<ScriptError>([] { (void)parseScript("def p():\n  sleep(1) extra\nend\n"); }),
-              HasSubstr("line 2: 'sleep(1) extra' is not a call"));
+  EXPECT_THAT(refusalOf<ScriptError>([] { (void)parseScript("\n \n"); }),
+              HasSubstr("the program is empty"));
+  EXPECT_THAT(
+      refusalOf<ScriptError>([] { (void)parseScript("def p():\n  sleep(1) extra\nend\n"); }),
+      HasSubstr("line 2: 'sleep(1) extra' is not a call"));
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ struct UrRig {
     const NetResult r = connection.connect();
     EXPECT_TRUE(r.ok()) << r.message;
     if (!r.ok()) return;
-    model = std::make_unique<RobotModel>(calibratedModel(defaultCellRobot(), *connection.kinematics()));
+    model =
+        std::make_unique<RobotModel>(calibratedModel(defaultCellRobot(), *connection.kinematics()));
     arm = std::make_unique<UrArm>(connection, *model);
     const DeviceResult up = connection.bringUp(std::chrono::seconds(10));
     EXPECT_TRUE(up) << up.message;

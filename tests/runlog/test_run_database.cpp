@@ -31,7 +31,8 @@ void execOn(const fs::path& file, const std::vector<std::string>& statements) {
     db.setDatabaseName(QString::fromStdString(file.string()));
     ASSERT_TRUE(db.open());
     QSqlQuery q(db);
-    for (const std::string& sql : statements) ASSERT_TRUE(q.exec(QString::fromStdString(sql))) << sql;
+    for (const std::string& sql : statements)
+      ASSERT_TRUE(q.exec(QString::fromStdString(sql))) << sql;
     db.close();
   }
   QSqlDatabase::removeDatabase("literal");
@@ -41,12 +42,14 @@ void execOn(const fs::path& file, const std::vector<std::string>& statements) {
 // and one left running by a console that died.
 void writeVersion1(const fs::path& file) {
   std::vector<std::string> statements(test::kVersion1RunLog.begin(), test::kVersion1RunLog.end());
-  statements.insert(statements.end(), {
-      "INSERT INTO runs (id, started_at, status, policy, parameters, mode, seed, scene, cell) VALUES"
-      " (2, '2026-12-01T10:00:00.000Z', 'running', 'random', '{}', 'step', '8', '{}', 'simulated cell (twin)')",
-      "INSERT INTO actions VALUES (1, 1, 1, 'stack-grasp ...', 'stack-grasp', 'pairs', NULL, 31.0, 'succeeded',"
-      " 'auto')",
-  });
+  statements.insert(
+      statements.end(),
+      {
+          "INSERT INTO runs (id, started_at, status, policy, parameters, mode, seed, scene, cell) VALUES"
+          " (2, '2026-12-01T10:00:00.000Z', 'running', 'random', '{}', 'step', '8', '{}', 'simulated cell (twin)')",
+          "INSERT INTO actions VALUES (1, 1, 1, 'stack-grasp ...', 'stack-grasp', 'pairs', NULL, 31.0, 'succeeded',"
+          " 'auto')",
+      });
   execOn(file, statements);
 }
 
@@ -99,7 +102,8 @@ TEST(RunDatabase, ANewerFileIsRefusedNamingTheVersionsThisBuildReads) {
     FAIL() << "opened a version 3 file";
   } catch (const RunLogError& e) {
     EXPECT_THAT(e.what(), HasSubstr(file.string()));
-    EXPECT_THAT(e.what(), HasSubstr("schema version 3, newer than this busboy, which reads versions 1 to 2"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("schema version 3, newer than this busboy, which reads versions 1 to 2"));
   }
   // Refused means untouched.
   execOn(file, {"UPDATE meta SET value = value WHERE key = 'schema_version'"});
@@ -180,9 +184,10 @@ TEST(RunDatabase, AnActionKeepsItsActionJointsFrameAndStart) {
   const std::int64_t id = log.beginRun(RunStart{});
   ActionRecord r;
   r.index = 0;
-  r.decision = Decision{PullGrasp{Pull{"cup-1", "cup-2", {0.1, 0.2, 0.03}, 0.5, {0.15, 0.2, 0.03}, 0.5, {0.05, 0.0}},
-                                  Grasp{{"cup-1", "cup-2"}, GraspPose{{0.12, 0.2, 0.08}, 1.25}}},
-                        "pair", nullptr};
+  r.decision = Decision{
+      PullGrasp{Pull{"cup-1", "cup-2", {0.1, 0.2, 0.03}, 0.5, {0.15, 0.2, 0.03}, 0.5, {0.05, 0.0}},
+                Grasp{{"cup-1", "cup-2"}, GraspPose{{0.12, 0.2, 0.08}, 1.25}}},
+      "pair", nullptr};
   r.measured_s = 12.5;
   r.effects.binned = {"cup-1", "cup-2"};
   log.recordAction(id, r, 4, JointVector{0.1, -1.2, 1.3, -1.6, -1.57, 0.25}, 40.0);

@@ -11,12 +11,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/temp_dir.h"
 #include "execution/cell_motion.h"
 #include "kinematics/urdf_robot.h"
 #include "model/scene_file.h"
 #include "run/clearing_run.h"
 #include "scenario/tiers.h"
-#include "../support/temp_dir.h"
 #include "sim/simulated_cell.h"
 
 namespace busboy {
@@ -171,7 +171,8 @@ TEST(RunLog, AnotherSchemaVersionIsRefusedWithBothVersionsNamed) {
 TEST(RunLog, AFileThatIsNoDatabaseIsRefusedWithItsName) {
   const TempDir dir;
   const fs::path file = dir.path() / "not-a-database.sqlite";
-  std::ofstream(file) << "this is a text file, not SQLite, and long enough to have a header of sorts\n";
+  std::ofstream(file)
+      << "this is a text file, not SQLite, and long enough to have a header of sorts\n";
   try {
     RunLog log(file);
     FAIL() << "opened a text file";
@@ -184,7 +185,9 @@ TEST(RunLog, AFileThatIsNoDatabaseIsRefusedWithItsName) {
 class LogWriter final : public RunObserver {
  public:
   LogWriter(RunLog& log, std::int64_t run) : log_(log), run_(run) {}
-  void actionEnded(const ActionRecord& record, const RunMetrics&) override { log_.recordAction(run_, record); }
+  void actionEnded(const ActionRecord& record, const RunMetrics&) override {
+    log_.recordAction(run_, record);
+  }
 
  private:
   RunLog& log_;

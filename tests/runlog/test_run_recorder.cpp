@@ -36,7 +36,8 @@ Sighting sightingOf(const TableState& table, std::uint8_t shade) {
   s.frame = smallFrame(shade);
   auto d = std::make_shared<Detection>();
   d->state = table;
-  for (const Item& it : table.allItems()) d->items.push_back(DetectedItem{it, 0.9, 0.8, 0.045, 0.0, std::nullopt});
+  for (const Item& it : table.allItems())
+    d->items.push_back(DetectedItem{it, 0.9, 0.8, 0.045, 0.0, std::nullopt});
   s.detection = d;
   return s;
 }
@@ -56,7 +57,8 @@ TEST(RunRecorder, FramesActionsAndEventsAreLoggedAsTheRunGoes) {
   FrameStore store(file);
   const std::int64_t id = log.beginRun(RunStart{});
   std::vector<std::string> errors;
-  RunRecorder recorder(log, id, &store, nullptr, [&](const std::string& e) { errors.push_back(e); });
+  RunRecorder recorder(log, id, &store, nullptr,
+                       [&](const std::string& e) { errors.push_back(e); });
   const TableState scene = generateScene(Tier::One, 2);
   const std::string first = scene.stack(0).bottom().id;
 
@@ -68,7 +70,8 @@ TEST(RunRecorder, FramesActionsAndEventsAreLoggedAsTheRunGoes) {
   recorder.transitioned(RunTransition{RunState::Paused, RunState::Perceiving, {}, "resume"});
   recorder.perceived(sightingOf(scene, 90));
   recorder.actionEnded(recordOf(1, first, 15.0), RunMetrics{});
-  recorder.transitioned(RunTransition{RunState::Executing, RunState::Faulted, {}, "arm: protective stop"});
+  recorder.transitioned(
+      RunTransition{RunState::Executing, RunState::Faulted, {}, "arm: protective stop"});
   recorder.transitioned(RunTransition{RunState::Faulted, RunState::Paused, {}, "acknowledged"});
   recorder.transitioned(RunTransition{RunState::Paused, RunState::Aborted, {}, "operator"});
   recorder.finish();
@@ -98,7 +101,8 @@ TEST(RunRecorder, FramesActionsAndEventsAreLoggedAsTheRunGoes) {
 
   std::vector<std::string> kinds;
   for (const LoggedEvent& e : log.events(id)) kinds.push_back(e.kind);
-  EXPECT_EQ(kinds, (std::vector<std::string>{"skip", "pause", "resume", "fault", "acknowledge", "abort"}));
+  EXPECT_EQ(kinds,
+            (std::vector<std::string>{"skip", "pause", "resume", "fault", "acknowledge", "abort"}));
   EXPECT_THAT(log.events(id)[3].text, ::testing::HasSubstr("arm: protective stop"));
 
   FrameStore::removeRun(file, id);
@@ -116,7 +120,8 @@ TEST(RunRecorder, AFrameThatCannotBeWrittenIsReportedAndTheRunGoesOn) {
   FrameStore store(file);
   const std::int64_t id = log.beginRun(RunStart{});
   std::vector<std::string> errors;
-  RunRecorder recorder(log, id, &store, nullptr, [&](const std::string& e) { errors.push_back(e); });
+  RunRecorder recorder(log, id, &store, nullptr,
+                       [&](const std::string& e) { errors.push_back(e); });
   recorder.perceived(sightingOf(generateScene(Tier::Cups0, 1), 10));
   recorder.actionEnded(recordOf(0, "cup-1", 5.0), RunMetrics{});
   recorder.finish();

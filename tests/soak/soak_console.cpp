@@ -61,12 +61,14 @@ long residentKib() {
   return -1;
 }
 
-SoakConsole::SoakConsole(std::function<std::unique_ptr<Station>()> make_station, const std::filesystem::path& dir, Ursim* ursim)
+SoakConsole::SoakConsole(std::function<std::unique_ptr<Station>()> make_station,
+                         const std::filesystem::path& dir, Ursim* ursim)
     : db_(dir / "runs.sqlite"), ursim_(ursim) {
   engine_ = std::make_unique<RunEngine>(EngineOptions{std::move(make_station), db_});
   QObject::connect(engine_.get(), &RunEngine::runStarted, [this] { ++started_; });
   QObject::connect(engine_.get(), &RunEngine::runEnded, [this] { ++ended_; });
-  window_ = std::make_unique<MainWindow>(*engine_, WindowOptions{QString::fromStdString((dir / "busboy.ini").string()), true, {}});
+  window_ = std::make_unique<MainWindow>(
+      *engine_, WindowOptions{QString::fromStdString((dir / "busboy.ini").string()), true, {}});
   window_->show();
 }
 
@@ -95,14 +97,17 @@ std::string SoakConsole::inject(Fault fault) {
     case Fault::CorruptFrame: {
       auto* camera = dynamic_cast<TwinCamera*>(cell->camera());
       if (!camera) return "the run's camera is not the twin's";
-      if (fault == Fault::CameraTimeout) camera->injectFault(DeviceStatus::Timeout);
-      else camera->corruptNextFrames(1);
+      if (fault == Fault::CameraTimeout)
+        camera->injectFault(DeviceStatus::Timeout);
+      else
+        camera->corruptNextFrames(1);
       return {};
     }
     default: break;
   }
   if (ursim_) {
-    if (fault == Fault::ProtectiveStop) return ursim_->command("busboy protective_stop_move 1 0.1") ? "" : "ursim refused";
+    if (fault == Fault::ProtectiveStop)
+      return ursim_->command("busboy protective_stop_move 1 0.1") ? "" : "ursim refused";
     if (fault == Fault::DroppedConnection) {
       ursim_->dropConnections();
       return {};
@@ -117,7 +122,9 @@ std::string SoakConsole::inject(Fault fault) {
   }
   auto* arm = dynamic_cast<SimulatedArm*>(cell->arm());
   if (!arm) return "the run's arm is not simulated";
-  arm->injectFault(fault == Fault::ProtectiveStop ? DeviceStatus::ProtectiveStop : DeviceStatus::ConnectionLost, 0.1);
+  arm->injectFault(
+      fault == Fault::ProtectiveStop ? DeviceStatus::ProtectiveStop : DeviceStatus::ConnectionLost,
+      0.1);
   return {};
 }
 
@@ -125,7 +132,9 @@ bool SoakConsole::acknowledgeAndResume() {
   FaultBanner* banner = window_->banner();
   bool paused = false;
   for (int attempt = 0; attempt < 30 && !paused; ++attempt) {
-    if (!waitFor([&] { return banner->acknowledgeButton()->isEnabled(); }, std::chrono::seconds(30))) return false;
+    if (!waitFor([&] { return banner->acknowledgeButton()->isEnabled(); },
+                 std::chrono::seconds(30)))
+      return false;
     banner->acknowledgeButton()->click();
     paused = waitFor([&] { return state() == RunState::Paused; }, std::chrono::seconds(2));
   }

@@ -16,9 +16,17 @@
 namespace busboy::soak {
 
 // The faults a soak injects, one kind after another.
-enum class Fault { None, ProtectiveStop, DroppedConnection, CameraTimeout, CorruptFrame, GripperFault };
-inline constexpr Fault kFaultCycle[] = {Fault::ProtectiveStop, Fault::DroppedConnection, Fault::CameraTimeout,
-                                        Fault::CorruptFrame, Fault::GripperFault};
+enum class Fault {
+  None,
+  ProtectiveStop,
+  DroppedConnection,
+  CameraTimeout,
+  CorruptFrame,
+  GripperFault
+};
+inline constexpr Fault kFaultCycle[] = {Fault::ProtectiveStop, Fault::DroppedConnection,
+                                        Fault::CameraTimeout, Fault::CorruptFrame,
+                                        Fault::GripperFault};
 const char* toString(Fault fault);
 // What the banner must say of the fault (lower case, a part of the message).
 const char* expectedWords(Fault fault);
@@ -34,7 +42,8 @@ class SoakConsole {
   // `ursim`: the emulated controller behind the station, for the faults it injects (protective
   // stop, dropped connection, gripper fault); null for the simulated cell, whose own devices
   // are faulted instead.
-  SoakConsole(std::function<std::unique_ptr<Station>()> make_station, const std::filesystem::path& dir, Ursim* ursim);
+  SoakConsole(std::function<std::unique_ptr<Station>()> make_station,
+              const std::filesystem::path& dir, Ursim* ursim);
   ~SoakConsole();
   SoakConsole(const SoakConsole&) = delete;
   SoakConsole& operator=(const SoakConsole&) = delete;

@@ -31,7 +31,8 @@ int endedActions(const std::filesystem::path& file) {
 
 }  // namespace
 
-KillFigures soakKills(const std::filesystem::path& console, const std::filesystem::path& dir, int runs, unsigned seed) {
+KillFigures soakKills(const std::filesystem::path& console, const std::filesystem::path& dir,
+                      int runs, unsigned seed) {
   KillFigures f;
   std::mt19937 rng(seed);
   // A Tier 1 run at pace 0.25 takes about 20 s: the kill falls anywhere from start-up to its end.
@@ -43,14 +44,16 @@ KillFigures soakKills(const std::filesystem::path& console, const std::filesyste
     QProcess process;
     process.setProcessChannelMode(QProcess::MergedChannels);
     process.start(QString::fromStdString(console.string()),
-                  {"--offscreen", "--policy", "consolidate", "--tier", "1", "--seed", QString::number(i + 1), "--mode", "auto", "--run",
-                   "--quit-when-done", "--pace", "0.25", "--db", QString::fromStdString(file.string())});
+                  {"--offscreen", "--policy", "consolidate", "--tier", "1", "--seed",
+                   QString::number(i + 1), "--mode", "auto", "--run", "--quit-when-done", "--pace",
+                   "0.25", "--db", QString::fromStdString(file.string())});
     if (!process.waitForStarted(10000)) {
       f.problems.push_back(at + "the console did not start");
       continue;
     }
     ++f.runs;
-    const auto kill_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(kill_after_ms(rng));
+    const auto kill_at =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(kill_after_ms(rng));
     int seen = 0;
     while (std::chrono::steady_clock::now() < kill_at && process.state() == QProcess::Running) {
       seen = std::max(seen, endedActions(file));
@@ -69,7 +72,8 @@ KillFigures soakKills(const std::filesystem::path& console, const std::filesyste
     try {
       RunLog after(file);
       QSqlQuery check = after.database().query();
-      if (!check.exec("PRAGMA integrity_check") || !check.next() || check.value(0).toString() != "ok") {
+      if (!check.exec("PRAGMA integrity_check") || !check.next() ||
+          check.value(0).toString() != "ok") {
         f.problems.push_back(at + "integrity_check failed");
         continue;
       }
@@ -80,7 +84,8 @@ KillFigures soakKills(const std::filesystem::path& console, const std::filesyste
       f.actions_seen += std::max(seen, 0);
       f.actions_kept += std::min(static_cast<int>(actions.size()), std::max(seen, 0));
       if (static_cast<int>(actions.size()) < seen) {
-        f.problems.push_back(at + std::to_string(seen) + " actions had ended, " + std::to_string(actions.size()) + " kept");
+        f.problems.push_back(at + std::to_string(seen) + " actions had ended, " +
+                             std::to_string(actions.size()) + " kept");
       }
       for (const LoggedAction& a : actions) {
         if (a.outcome.empty()) f.problems.push_back(at + "an action with no outcome");
@@ -92,8 +97,8 @@ KillFigures soakKills(const std::filesystem::path& console, const std::filesyste
         f.problems.push_back(at + "the killed run is '" + run->status + "'");
       }
       if (run->status != "interrupted" && run->actions != static_cast<int>(actions.size())) {
-        f.problems.push_back(at + "the ended run counts " + std::to_string(run->actions) + " actions, " +
-                             std::to_string(actions.size()) + " are kept");
+        f.problems.push_back(at + "the ended run counts " + std::to_string(run->actions) +
+                             " actions, " + std::to_string(actions.size()) + " are kept");
       }
     } catch (const std::exception& e) {
       f.problems.push_back(at + "the database does not open: " + e.what());

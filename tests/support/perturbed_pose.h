@@ -13,7 +13,8 @@ inline Eigen::Isometry3d perturbed(const Eigen::Isometry3d& pose, const Eigen::V
   Eigen::Isometry3d out = pose;
   out.translation() += offset;
   const Eigen::Vector3d tilt = tilt_deg * M_PI / 180.0;
-  out.linear() = (Eigen::AngleAxisd(tilt.x(), Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(tilt.y(), Eigen::Vector3d::UnitY()) *
+  out.linear() = (Eigen::AngleAxisd(tilt.x(), Eigen::Vector3d::UnitX()) *
+                  Eigen::AngleAxisd(tilt.y(), Eigen::Vector3d::UnitY()) *
                   Eigen::AngleAxisd(tilt.z(), Eigen::Vector3d::UnitZ()))
                      .toRotationMatrix() *
                  pose.linear();

@@ -147,7 +147,8 @@ TEST(MeshLibrary, LoadsAFileOnce) {
 
 TEST(CellSceneFiles, ATablewareFolderWithoutTheForkIsAnErrorNamingIt) {
   const test::TempDir dir;
-  for (const char* name : {"spoon.obj", "fork_flat.obj", "fork_neck.obj", "spoon_flat.obj", "spoon_neck.obj"}) {
+  for (const char* name :
+       {"spoon.obj", "fork_flat.obj", "fork_neck.obj", "spoon_flat.obj", "spoon_neck.obj"}) {
     fs::copy_file(resourceDirectory() / "meshes" / "tableware" / name, dir.path() / name);
   }
   try {

@@ -36,16 +36,18 @@ class CharucoCalibrationTest : public test::TwinTest {
   void TearDown() override { scene().setTableDecal(nullptr); }
 
   // Calibrates from `frame`, checks it against `truth`, and logs the error under `name`.
-  PoseError calibrateAndCompare(const RgbdFrame& frame, const Eigen::Isometry3d& truth, const std::string& name) {
+  PoseError calibrateAndCompare(const RgbdFrame& frame, const Eigen::Isometry3d& truth,
+                                const std::string& name) {
     const auto calibration = calibrateCamera(frame, board_);
     EXPECT_TRUE(calibration.ok()) << name << ": " << calibration.reason;
     if (!calibration.ok()) return {1e9, 1e9};
     const PoseError error = errorOf(calibration->camera_to_table, truth);
     RecordProperty(name + "_error_mm", std::to_string(error.position_mm));
     RecordProperty(name + "_error_deg", std::to_string(error.angle_deg));
-    std::printf("[ charuco  ] %-22s position error %.3f mm, angle error %.4f deg, RMS %.3f px, %d corners\n",
-                name.c_str(), error.position_mm, error.angle_deg, calibration->rms_reprojection_px,
-                calibration->corners_used);
+    std::printf(
+        "[ charuco  ] %-22s position error %.3f mm, angle error %.4f deg, RMS %.3f px, %d corners\n",
+        name.c_str(), error.position_mm, error.angle_deg, calibration->rms_reprojection_px,
+        calibration->corners_used);
     EXPECT_EQ(calibration->corners_used, board_.cornerCount()) << name;
     return error;
   }
@@ -70,7 +72,8 @@ TEST_F(CharucoCalibrationTest, TheBoardShowsBlackAndWhiteWhereItLies) {
   EXPECT_LT(test::lumaAt(frame, test::nearest(b.x()), test::nearest(b.y())), 20.0);
   EXPECT_GT(test::lumaAt(frame, test::nearest(w.x()), test::nearest(w.y())), 235.0);
   // It lies on the table: depth as the table's, 0.5 mm nearer.
-  EXPECT_NEAR(test::depthAt(frame, test::nearest(b.x()), test::nearest(b.y())), test::kCameraHeightMm, 1.0);
+  EXPECT_NEAR(test::depthAt(frame, test::nearest(b.x()), test::nearest(b.y())),
+              test::kCameraHeightMm, 1.0);
 }
 
 TEST_F(CharucoCalibrationTest, NoiselessFramesGiveThePoseWithinAMillimetreAndATenthOfADegree) {
@@ -98,7 +101,8 @@ TEST_F(CharucoCalibrationTest, WithTheD455sNoiseTheErrorIsReported) {
   PoseError worst;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const RgbdFrame frame = shoot(TableState(defaultCell().table), seed);
-    const PoseError error = calibrateAndCompare(frame, camera().pose(), "noisy_overhead_" + std::to_string(seed));
+    const PoseError error =
+        calibrateAndCompare(frame, camera().pose(), "noisy_overhead_" + std::to_string(seed));
     worst.position_mm = std::max(worst.position_mm, error.position_mm);
     worst.angle_deg = std::max(worst.angle_deg, error.angle_deg);
   }
@@ -113,7 +117,8 @@ TEST_F(CharucoCalibrationTest, RefusesAFrameWithoutTheBoard) {
   const RgbdFrame frame = shoot(TableState(defaultCell().table));
   const auto calibration = calibrateCamera(frame, board_);
   ASSERT_FALSE(calibration.ok());
-  EXPECT_NE(calibration.reason.find("the board is not seen"), std::string::npos) << calibration.reason;
+  EXPECT_NE(calibration.reason.find("the board is not seen"), std::string::npos)
+      << calibration.reason;
 }
 
 }  // namespace

@@ -53,7 +53,8 @@ TEST(D455Artifacts, DisparityComesInSubpixelStepsSoDepthIsQuantisedFarAway) {
   Synthetic s;
   StereoViews views = s.views(3.0);
   for (int u = 0; u < s.k.width; ++u) {
-    for (int v = 0; v < s.k.height; ++v) views.depth_z[s.at(u, v)] = static_cast<float>(2.5 + 0.001 * (u + v * s.k.width) / 10.0);
+    for (int v = 0; v < s.k.height; ++v)
+      views.depth_z[s.at(u, v)] = static_cast<float>(2.5 + 0.001 * (u + v * s.k.width) / 10.0);
   }
   const std::vector<std::uint16_t> mm = applyD455Artifacts(a, views, 0.0, 1);
   const double fb = s.k.fx * a.baseline;
@@ -104,8 +105,8 @@ TEST(D455Artifacts, MetalNarrowerThanTheMatchingWindowGivesNoReading) {
   Synthetic s;
   StereoViews views = s.views(0.83);
   for (int v = 10; v < 70; ++v) {
-    for (const int u : {20, 21}) views.metal[s.at(u, v)] = 1;    // a 2-px tine
-    for (int u = 50; u < 58; ++u) views.metal[s.at(u, v)] = 1;   // an 8-px handle
+    for (const int u : {20, 21}) views.metal[s.at(u, v)] = 1;   // a 2-px tine
+    for (int u = 50; u < 58; ++u) views.metal[s.at(u, v)] = 1;  // an 8-px handle
   }
   const std::vector<std::uint16_t> mm = applyD455Artifacts(a, views, 0.0, 1);
   for (int v = 10; v < 70; ++v) {
@@ -121,7 +122,10 @@ TEST(D455Artifacts, DarkAndSteepSurfacesLoseReadings) {
   dark.dark_dropout = 0.5;
   std::fill(s.colour.begin(), s.colour.end(), 30);
   std::vector<std::uint16_t> mm = applyD455Artifacts(dark, s.views(0.83), 0.0, 3);
-  const auto lost = [&] { return static_cast<double>(std::count(mm.begin(), mm.end(), 0)) / static_cast<double>(mm.size()); };
+  const auto lost = [&] {
+    return static_cast<double>(std::count(mm.begin(), mm.end(), 0)) /
+           static_cast<double>(mm.size());
+  };
   EXPECT_NEAR(lost(), 0.5, 0.12);
   // A plane turned 80 degrees from the view: past steep_start, mostly lost.
   D455Artifacts steep = none();
@@ -216,12 +220,13 @@ TEST_F(RenderedArtifactsTest, TheDetectorFindsEveryItemThroughAllTheArtifactsAnd
   }());
   camera().setNoise(CameraNoise{true});
   scene().setUtensilShapeSeed(11);
-  const TableState table = test::tableWith({{test::bowl("b1", -0.2, 0.1), test::fork("f1", -0.2, 0.1, 0.4)},
-                                            {test::cup("c1", 0.15, -0.12)},
-                                            {test::bowl("b2", 0.2, 0.12), test::cup("c2", 0.2, 0.12)},
-                                            {test::fork("f2", -0.05, -0.15, 1.2)},
-                                            {test::spoon("s1", 0.05, 0.1, -0.3)},
-                                            {test::spoon("s2", -0.28, -0.16, 0.1)}});
+  const TableState table =
+      test::tableWith({{test::bowl("b1", -0.2, 0.1), test::fork("f1", -0.2, 0.1, 0.4)},
+                       {test::cup("c1", 0.15, -0.12)},
+                       {test::bowl("b2", 0.2, 0.12), test::cup("c2", 0.2, 0.12)},
+                       {test::fork("f2", -0.05, -0.15, 1.2)},
+                       {test::spoon("s1", 0.05, 0.1, -0.3)},
+                       {test::spoon("s2", -0.28, -0.16, 0.1)}});
   const Detection d = detectItems(shoot(table, 5));
   const DetectionScore s = scoreDetection(table, d.state);
   EXPECT_EQ(s.matched, s.true_items);
@@ -243,7 +248,8 @@ TEST_F(RenderedArtifactsTest, AUtensilWhoseDepthIsMostlyGoneIsFoundFromColour) {
   a.enabled = true;
   a.metal_dropout = 0.9;
   camera().setArtifacts(a);
-  const TableState table = test::tableWith({{test::fork("f", -0.1, 0.05, 0.7)}, {test::spoon("s", 0.12, -0.08, 2.0)}});
+  const TableState table =
+      test::tableWith({{test::fork("f", -0.1, 0.05, 0.7)}, {test::spoon("s", 0.12, -0.08, 2.0)}});
   const RgbdFrame f = shoot(table, 4);
   const Detection d = detectItems(f);
   const DetectionScore s = scoreDetection(table, d.state);
@@ -262,7 +268,8 @@ TEST(UtensilShapes, ShapesVaryBySeedAndItemAndSeedZeroKeepsThePlainMesh) {
     EXPECT_GE(s.length, kShortestUtensil);
     EXPECT_LE(s.length, kLongestUtensil);
     meshes.insert(s.mesh);
-    EXPECT_EQ(s.mesh, utensilShape("spoon", "spoon-" + std::to_string(i), 3).mesh) << "the same item keeps its shape";
+    EXPECT_EQ(s.mesh, utensilShape("spoon", "spoon-" + std::to_string(i), 3).mesh)
+        << "the same item keeps its shape";
   }
   EXPECT_EQ(meshes, (std::set<std::string>{"spoon", "spoon_flat", "spoon_neck"}));
 }

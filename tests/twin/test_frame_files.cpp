@@ -198,7 +198,9 @@ TEST_F(BadFrame, AWidthThatIsNoWholeNumberOfPixels) {
       "\x31\x49\x44\x41\x54\x08\x1d\x1d\x63\xe4\xe2\x17\xe1\xc7\x06\x18",
       56);
   std::ofstream(folder() / "camera.json", std::ios::binary) << json + after;
-  EXPECT_THAT(readError(), HasSubstr("camera.json: width: 8.888888888888889e+23 is not a whole number of pixels"));
+  EXPECT_THAT(
+      readError(),
+      HasSubstr("camera.json: width: 8.888888888888889e+23 is not a whole number of pixels"));
   editCamera([](nlohmann::json& cam) {
     cam["width"] = 32;
     cam["height"] = 24.5;
@@ -254,12 +256,15 @@ TEST_F(BadFrame, AColourPngDeclaringAHugeImageIsRefusedBeforeDecoding) {
       "\x4e\x44\xae\x42\x60\x82",
       174);
   std::ofstream(folder() / "color.png", std::ios::binary) << png;
-  EXPECT_THAT(readError(), HasSubstr("color.png: 32000 x 32000 does not match camera.json's 32 x 24"));
+  EXPECT_THAT(readError(),
+              HasSubstr("color.png: 32000 x 32000 does not match camera.json's 32 x 24"));
   editCamera([](nlohmann::json& cam) {
     cam["width"] = 32000;
     cam["height"] = 32000;
   });
-  EXPECT_THAT(readError(), HasSubstr("camera.json: 32000 x 32000 is more than the 4096 x 4096 pixels busboy reads"));
+  EXPECT_THAT(
+      readError(),
+      HasSubstr("camera.json: 32000 x 32000 is more than the 4096 x 4096 pixels busboy reads"));
 }
 
 TEST_F(BadFrame, AllZeroDepth) {

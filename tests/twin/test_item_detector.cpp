@@ -43,7 +43,9 @@ std::string names(const Stack& s) {
 std::string stackAt(const Detection& d, double x, double y) {
   const Stack* best = nullptr;
   for (const Stack& s : d.state.stacks()) {
-    if (!best || distance(s.bottom().centre(), Vec2{x, y}) < distance(best->bottom().centre(), Vec2{x, y})) best = &s;
+    if (!best ||
+        distance(s.bottom().centre(), Vec2{x, y}) < distance(best->bottom().centre(), Vec2{x, y}))
+      best = &s;
   }
   return best && distance(best->bottom().centre(), Vec2{x, y}) < 0.01 ? names(*best) : "nothing";
 }
@@ -80,11 +82,13 @@ TEST_F(ItemDetectorTest, FindsEveryKindWhereItIsEvenAtTheCorners) {
 }
 
 TEST_F(ItemDetectorTest, TellsNestedStacksFromTheirRimHeights) {
-  const TableState truth = test::tableWith(
-      {{test::bowl("bowl-1", -0.2, 0.1), test::bowl("bowl-2", -0.2, 0.1), test::bowl("bowl-3", -0.2, 0.1)},
-       {test::bowl("bowl-4", 0.15, 0.12), test::cup("cup-1", 0.15, 0.12)},
-       {test::cup("cup-2", 0.1, -0.15), test::cup("cup-3", 0.1, -0.15)},
-       {test::bowl("bowl-5", -0.2, -0.16), test::bowl("bowl-6", -0.2, -0.16), test::cup("cup-4", -0.2, -0.16)}});
+  const TableState truth =
+      test::tableWith({{test::bowl("bowl-1", -0.2, 0.1), test::bowl("bowl-2", -0.2, 0.1),
+                        test::bowl("bowl-3", -0.2, 0.1)},
+                       {test::bowl("bowl-4", 0.15, 0.12), test::cup("cup-1", 0.15, 0.12)},
+                       {test::cup("cup-2", 0.1, -0.15), test::cup("cup-3", 0.1, -0.15)},
+                       {test::bowl("bowl-5", -0.2, -0.16), test::bowl("bowl-6", -0.2, -0.16),
+                        test::cup("cup-4", -0.2, -0.16)}});
   const Detection d = detectItems(shoot(truth, 4));
   EXPECT_EQ(stackAt(d, -0.2, 0.1), "bowl+bowl+bowl");
   EXPECT_EQ(stackAt(d, 0.15, 0.12), "bowl+cup");
@@ -94,16 +98,19 @@ TEST_F(ItemDetectorTest, TellsNestedStacksFromTheirRimHeights) {
 }
 
 TEST_F(ItemDetectorTest, FindsUtensilsLyingInDishes) {
-  const TableState truth = test::tableWith(
-      {{test::bowl("bowl-1", -0.15, 0.1), test::fork("fork-1", -0.15, 0.1, 0.3), test::spoon("spoon-1", -0.15, 0.1, 1.9)},
-       {test::cup("cup-1", 0.18, 0.1), test::spoon("spoon-2", 0.18, 0.1, 2.6)},
-       {test::bowl("bowl-2", 0.0, -0.15), test::cup("cup-2", 0.0, -0.15), test::fork("fork-2", 0.0, -0.15, 1.0)}});
+  const TableState truth =
+      test::tableWith({{test::bowl("bowl-1", -0.15, 0.1), test::fork("fork-1", -0.15, 0.1, 0.3),
+                        test::spoon("spoon-1", -0.15, 0.1, 1.9)},
+                       {test::cup("cup-1", 0.18, 0.1), test::spoon("spoon-2", 0.18, 0.1, 2.6)},
+                       {test::bowl("bowl-2", 0.0, -0.15), test::cup("cup-2", 0.0, -0.15),
+                        test::fork("fork-2", 0.0, -0.15, 1.0)}});
   const Detection d = detectItems(shoot(truth, 5));
   // Kinds and order bottom to top.
   const auto kinds = [&](double x, double y) {
     std::string s = stackAt(d, x, y);
     for (const char* v : {"fork", "spoon"}) {
-      for (auto at = s.find(v); at != std::string::npos; at = s.find(v)) s.replace(at, std::string(v).size(), "utensil");
+      for (auto at = s.find(v); at != std::string::npos; at = s.find(v))
+        s.replace(at, std::string(v).size(), "utensil");
     }
     return s;
   };
@@ -118,7 +125,8 @@ TEST_F(ItemDetectorTest, FindsUtensilsLyingInDishes) {
     if (it.item.kind != Kind::Utensil) continue;
     double best = std::numbers::pi;
     for (const Item& t : truth.allItems()) {
-      if (t.kind == Kind::Utensil && distance(t.centre(), it.item.centre()) < 0.005) best = std::min(best, axisError(t.theta, it.item.theta));
+      if (t.kind == Kind::Utensil && distance(t.centre(), it.item.centre()) < 0.005)
+        best = std::min(best, axisError(t.theta, it.item.theta));
     }
     EXPECT_LT(best, 3.0 * std::numbers::pi / 180.0) << it.item.id;
   }
@@ -127,9 +135,10 @@ TEST_F(ItemDetectorTest, FindsUtensilsLyingInDishes) {
 TEST_F(ItemDetectorTest, CrossedUtensilsAreAStackAndParallelOnesTwoItems) {
   // Two forks crossing at one centre lie one on the other; two spoons side by side after a pull
   // (5 mm apart) are two.
-  const TableState truth = test::tableWith({{test::fork("fork-1", -0.1, 0.05, 0.2), test::fork("fork-2", -0.1, 0.05, 1.7)},
-                                            {test::spoon("spoon-1", 0.15, -0.1, 1.2)},
-                                            {test::spoon("spoon-2", 0.15 - 0.023 * std::sin(1.2), -0.1 + 0.023 * std::cos(1.2), 1.2)}});
+  const TableState truth = test::tableWith(
+      {{test::fork("fork-1", -0.1, 0.05, 0.2), test::fork("fork-2", -0.1, 0.05, 1.7)},
+       {test::spoon("spoon-1", 0.15, -0.1, 1.2)},
+       {test::spoon("spoon-2", 0.15 - 0.023 * std::sin(1.2), -0.1 + 0.023 * std::cos(1.2), 1.2)}});
   const Detection d = detectItems(shoot(truth, 6));
   EXPECT_EQ(stackAt(d, -0.1, 0.05), "fork+fork");
   expectMatches(truth, d);
@@ -144,7 +153,9 @@ TEST_F(ItemDetectorTest, ReportsWhatItCannotExplain) {
       const Eigen::Vector2d px = test::predictedPixel(frame, Eigen::Vector3d(x, y, 0.04));
       const int u = test::nearest(px.x());
       const int v = test::nearest(px.y());
-      if (test::inside(frame, u, v)) frame.depth_mm[test::pixelIndex(frame, u, v)] = static_cast<std::uint16_t>(test::kCameraHeightMm - 40.0);
+      if (test::inside(frame, u, v))
+        frame.depth_mm[test::pixelIndex(frame, u, v)] =
+            static_cast<std::uint16_t>(test::kCameraHeightMm - 40.0);
     }
   }
   const Detection d = detectItems(frame);
@@ -163,7 +174,8 @@ TEST_F(ItemDetectorTest, ReportsWhatItCannotExplain) {
 }
 
 TEST_F(ItemDetectorTest, DetectsWhatTheCameraDeviceCaptures) {
-  const TableState truth = test::tableWith({{test::bowl("bowl-1", 0.1, 0.1), test::cup("cup-1", 0.1, 0.1)}});
+  const TableState truth =
+      test::tableWith({{test::bowl("bowl-1", 0.1, 0.1), test::cup("cup-1", 0.1, 0.1)}});
   TwinCamera device(scene(), camera(), 12);
   device.setTruth(truth);
   RgbdFrame frame;
@@ -179,8 +191,9 @@ TEST_F(ItemDetectorTest, AnEmptyTableHasNothing) {
 }
 
 TEST_F(ItemDetectorTest, TheDetectedStateRoundTripsThroughASceneFile) {
-  const TableState truth = test::tableWith({{test::bowl("bowl-1", -0.1, 0.0), test::fork("fork-1", -0.1, 0.0, 0.5)},
-                                            {test::cup("cup-1", 0.2, 0.1)}});
+  const TableState truth =
+      test::tableWith({{test::bowl("bowl-1", -0.1, 0.0), test::fork("fork-1", -0.1, 0.0, 0.5)},
+                       {test::cup("cup-1", 0.2, 0.1)}});
   Detection d = detectItems(shoot(truth, 8));
   nameByKind(d);
   const SceneDocument back = parseScene(serializeScene(d.state), "detected");
@@ -190,12 +203,15 @@ TEST_F(ItemDetectorTest, TheDetectedStateRoundTripsThroughASceneFile) {
   EXPECT_TRUE(back.state.locate("cup-1").has_value());
 }
 
-// Tracking between actions: what the last action was planned to do is where each item is looked for.
+// Tracking between actions: what the last action was planned to do is where each item is looked
+// for.
 TEST_F(ItemDetectorTest, KeepsIdsAcrossAPullAndAStack) {
   const PlanningModel& model = defaultPlanningModel();
-  TableState truth = test::tableWith({{test::bowl("bowl-1", -0.15, 0.05)}, {test::bowl("bowl-2", 0.12, 0.08)},
+  TableState truth = test::tableWith({{test::bowl("bowl-1", -0.15, 0.05)},
+                                      {test::bowl("bowl-2", 0.12, 0.08)},
                                       {test::cup("cup-1", 0.1, -0.17)}});
-  const TrackResult first = trackItems(TableState(defaultCell().table), detectItems(shoot(truth, 9)).state);
+  const TrackResult first =
+      trackItems(TableState(defaultCell().table), detectItems(shoot(truth, 9)).state);
   ASSERT_EQ(first.appeared.size(), 3u);
   TableState seen = first.state;
   const auto id_near = [&](const TableState& s, double x, double y) {
@@ -209,13 +225,17 @@ TEST_F(ItemDetectorTest, KeepsIdsAcrossAPullAndAStack) {
   const std::string cup = id_near(seen, 0.1, -0.17);
 
   // Pull the left bowl to the right one, in perceived and in true terms alike.
-  const auto stack_of = [](const TableState& s, const std::string& id) { return s.locate(id)->stack; };
+  const auto stack_of = [](const TableState& s, const std::string& id) {
+    return s.locate(id)->stack;
+  };
   const Result<Pull> pull = planPull(seen, stack_of(seen, left), stack_of(seen, right), model);
   ASSERT_TRUE(pull) << pull.reason;
-  const Result<Pull> true_pull = planPull(truth, stack_of(truth, "bowl-1"), stack_of(truth, "bowl-2"), model);
+  const Result<Pull> true_pull =
+      planPull(truth, stack_of(truth, "bowl-1"), stack_of(truth, "bowl-2"), model);
   ASSERT_TRUE(true_pull);
   truth = applyNominal(truth, *true_pull.value);
-  const TrackResult after_pull = trackItems(applyNominal(seen, *pull.value), detectItems(shoot(truth, 10)).state);
+  const TrackResult after_pull =
+      trackItems(applyNominal(seen, *pull.value), detectItems(shoot(truth, 10)).state);
   EXPECT_TRUE(after_pull.appeared.empty());
   EXPECT_TRUE(after_pull.vanished.empty());
   EXPECT_TRUE(after_pull.moved.empty());  // it is where the pull was planned to leave it
@@ -224,12 +244,15 @@ TEST_F(ItemDetectorTest, KeepsIdsAcrossAPullAndAStack) {
   seen = after_pull.state;
 
   // Stack the cup into the pulled bowl: it keeps its id and stands in it.
-  const Result<StackMove> stack = planStack(seen, *seen.locate(cup), stack_of(seen, left), 0.0, model);
+  const Result<StackMove> stack =
+      planStack(seen, *seen.locate(cup), stack_of(seen, left), 0.0, model);
   ASSERT_TRUE(stack) << stack.reason;
-  const Result<StackMove> true_stack = planStack(truth, *truth.locate("cup-1"), stack_of(truth, "bowl-1"), 0.0, model);
+  const Result<StackMove> true_stack =
+      planStack(truth, *truth.locate("cup-1"), stack_of(truth, "bowl-1"), 0.0, model);
   ASSERT_TRUE(true_stack);
   truth = applyNominal(truth, *true_stack.value);
-  const TrackResult after_stack = trackItems(applyNominal(seen, *stack.value), detectItems(shoot(truth, 11)).state);
+  const TrackResult after_stack =
+      trackItems(applyNominal(seen, *stack.value), detectItems(shoot(truth, 11)).state);
   EXPECT_TRUE(after_stack.appeared.empty());
   EXPECT_TRUE(after_stack.vanished.empty());
   const auto at = after_stack.state.locate(cup);

@@ -21,12 +21,17 @@ class PerceivingCellTest : public ::testing::Test {
   static void TearDownTestSuite() { rig_.reset(); }
 
   // The cell with a fresh twin camera on the suite's rig; actions timed (or on the devices).
-  static std::unique_ptr<SimulatedCell> cell(const TableState& scene, std::uint64_t seed, bool devices = false) {
+  static std::unique_ptr<SimulatedCell> cell(const TableState& scene, std::uint64_t seed,
+                                             bool devices = false) {
     static const SimpleTimeModel time;
-    static const auto motion = std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell());
+    static const auto motion =
+        std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell());
     std::shared_ptr<TwinCamera> camera = rig_->camera(mixSeed(seed, "observer"));
     SimulatedCellOptions o;
-    if (devices) o.motion = motion; else o.time_model = &time;
+    if (devices)
+      o.motion = motion;
+    else
+      o.time_model = &time;
     o.camera = camera;
     o.show = [camera](const TableState& t) { camera->setTruth(t); };
     return std::make_unique<SimulatedCell>(scene, simulator(), seed, std::move(o));
@@ -90,7 +95,8 @@ TEST_F(PerceivingCellTest, ADecisionAboutSomethingNotThereClosesOnNothing) {
   ASSERT_TRUE(again.sighting.has_value());
   const auto at = again.sighting->table.locate(real_id);
   ASSERT_TRUE(at.has_value()) << real_id;
-  const Grasp real = makeSingleGrasp(again.sighting->table, {at->stack, 0}, 0.0, defaultPlanningModel());
+  const Grasp real =
+      makeSingleGrasp(again.sighting->table, {at->stack, 0}, 0.0, defaultPlanningModel());
   const CellActionResult taken = c->execute(real, again.sighting->table, control, {}, {});
   EXPECT_TRUE(taken.execution.succeeded()) << taken.execution.message;
   EXPECT_EQ(taken.effects.binned.size(), 1u);

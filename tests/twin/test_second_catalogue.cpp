@@ -18,7 +18,8 @@ namespace busboy {
 namespace {
 
 const CellParameters& secondCatalogue() {
-  static const CellParameters cell = readCellFile(resourceDirectory() / "cells" / "two-cups-and-a-plate.json").cell;
+  static const CellParameters cell =
+      readCellFile(resourceDirectory() / "cells" / "two-cups-and-a-plate.json").cell;
   return cell;
 }
 
@@ -32,7 +33,9 @@ Item dish(const std::string& id, Kind kind, int model, double x, double y) {
 std::string modelsAt(const Detection& d, double x, double y, const TablewareDimensions& dims) {
   const Stack* best = nullptr;
   for (const Stack& s : d.state.stacks()) {
-    if (!best || distance(s.bottom().centre(), Vec2{x, y}) < distance(best->bottom().centre(), Vec2{x, y})) best = &s;
+    if (!best ||
+        distance(s.bottom().centre(), Vec2{x, y}) < distance(best->bottom().centre(), Vec2{x, y}))
+      best = &s;
   }
   if (!best || distance(best->bottom().centre(), Vec2{x, y}) > 0.01) return "nothing";
   std::string out;
@@ -51,16 +54,18 @@ CameraRigOptions withArtifacts() {
 TEST(SecondCatalogueDetection, TellsEveryModelAloneAndNested) {
   const CellParameters& cell = secondCatalogue();
   CameraRig rig(withArtifacts(), cell);
-  const TableState truth(cell.table,
-                         {Stack{{dish("cup-1", Kind::Cup, 0, -0.25, 0.17)}},
-                          Stack{{dish("cup-2", Kind::Cup, 1, -0.08, 0.2)}},
-                          Stack{{dish("cup-3", Kind::Cup, 0, 0.1, 0.18), dish("cup-4", Kind::Cup, 1, 0.1, 0.18)}},
-                          Stack{{dish("bowl-1", Kind::Bowl, 1, -0.22, -0.1)}},
-                          Stack{{dish("bowl-2", Kind::Bowl, 1, 0.02, -0.12), dish("bowl-3", Kind::Bowl, 1, 0.02, -0.12)}},
-                          Stack{{dish("bowl-4", Kind::Bowl, 1, 0.25, -0.1), dish("bowl-5", Kind::Bowl, 0, 0.25, -0.1),
-                                 dish("cup-5", Kind::Cup, 1, 0.25, -0.1)}},
-                          Stack{{dish("bowl-6", Kind::Bowl, 0, 0.28, 0.17)}}},
-                         cell.tableware);
+  const TableState truth(
+      cell.table,
+      {Stack{{dish("cup-1", Kind::Cup, 0, -0.25, 0.17)}},
+       Stack{{dish("cup-2", Kind::Cup, 1, -0.08, 0.2)}},
+       Stack{{dish("cup-3", Kind::Cup, 0, 0.1, 0.18), dish("cup-4", Kind::Cup, 1, 0.1, 0.18)}},
+       Stack{{dish("bowl-1", Kind::Bowl, 1, -0.22, -0.1)}},
+       Stack{{dish("bowl-2", Kind::Bowl, 1, 0.02, -0.12),
+              dish("bowl-3", Kind::Bowl, 1, 0.02, -0.12)}},
+       Stack{{dish("bowl-4", Kind::Bowl, 1, 0.25, -0.1), dish("bowl-5", Kind::Bowl, 0, 0.25, -0.1),
+              dish("cup-5", Kind::Cup, 1, 0.25, -0.1)}},
+       Stack{{dish("bowl-6", Kind::Bowl, 0, 0.28, 0.17)}}},
+      cell.tableware);
   Rng rng(5);
   const Detection d = detectItems(rig.shoot(truth, rng), cell);
   const DetectionScore s = scoreDetection(truth, d.state);

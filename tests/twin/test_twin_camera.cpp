@@ -26,13 +26,16 @@ TEST_F(TwinCameraTest, CapturesTheTruthItWasGiven) {
   EXPECT_LE(frame.captured_at, std::chrono::steady_clock::now());
   // The cup's floor is seen at the image centre, the bare table beside it.
   const Eigen::Vector2d centre = test::predictedPixel(frame, Eigen::Vector3d(0.0, 0.0, 0.0));
-  EXPECT_NEAR(test::depthAt(frame, test::nearest(centre.x()), test::nearest(centre.y())), 825.0, 3.0);
+  EXPECT_NEAR(test::depthAt(frame, test::nearest(centre.x()), test::nearest(centre.y())), 825.0,
+              3.0);
   const Eigen::Vector2d beside = test::predictedPixel(frame, Eigen::Vector3d(0.2, 0.0, 0.0));
-  EXPECT_NEAR(test::depthAt(frame, test::nearest(beside.x()), test::nearest(beside.y())), 830.0, 3.0);
+  EXPECT_NEAR(test::depthAt(frame, test::nearest(beside.x()), test::nearest(beside.y())), 830.0,
+              3.0);
   // An emptied table shows no cup.
   device.setTruth(test::tableWith({}));
   ASSERT_TRUE(device.capture(frame, std::chrono::milliseconds(2000)));
-  EXPECT_NEAR(test::depthAt(frame, test::nearest(centre.x()), test::nearest(centre.y())), 830.0, 3.0);
+  EXPECT_NEAR(test::depthAt(frame, test::nearest(centre.x()), test::nearest(centre.y())), 830.0,
+              3.0);
 }
 
 TEST_F(TwinCameraTest, AnInjectedFaultFailsEveryCaptureUntilReset) {
@@ -44,7 +47,8 @@ TEST_F(TwinCameraTest, AnInjectedFaultFailsEveryCaptureUntilReset) {
   EXPECT_EQ(r.message, "no frame within 250 ms");
   EXPECT_EQ(device.status(), DeviceStatus::Timeout);
   device.injectFault(DeviceStatus::ConnectionLost);
-  EXPECT_EQ(device.capture(frame, std::chrono::milliseconds(250)).status, DeviceStatus::ConnectionLost);
+  EXPECT_EQ(device.capture(frame, std::chrono::milliseconds(250)).status,
+            DeviceStatus::ConnectionLost);
   ASSERT_TRUE(device.resetFault());
   EXPECT_TRUE(device.capture(frame, std::chrono::milliseconds(250)));
 }
@@ -55,13 +59,15 @@ TEST_F(TwinCameraTest, ACorruptedFrameIsDeliveredAndTheDetectorRefusesItThenFram
   device.corruptNextFrames(1);
   RgbdFrame frame;
   ASSERT_TRUE(device.capture(frame, std::chrono::milliseconds(250)));  // the transfer "succeeded"
-  const std::size_t pixels = static_cast<std::size_t>(frame.intrinsics.width) * static_cast<std::size_t>(frame.intrinsics.height);
+  const std::size_t pixels = static_cast<std::size_t>(frame.intrinsics.width) *
+                             static_cast<std::size_t>(frame.intrinsics.height);
   EXPECT_EQ(frame.depth_mm.size(), pixels / 2);
   try {
     (void)detectItems(frame, defaultCell());
     FAIL() << "a frame cut short was detected";
   } catch (const FrameError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("the depth image has " + std::to_string(pixels / 2) + " pixels"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("the depth image has " + std::to_string(pixels / 2) +
+                                               " pixels"));
   }
   ASSERT_TRUE(device.capture(frame, std::chrono::milliseconds(250)));
   EXPECT_EQ(frame.depth_mm.size(), pixels);

@@ -55,9 +55,7 @@ inline std::size_t pixelIndex(const RgbdFrame& f, int u, int v) {
   return static_cast<std::size_t>(v) * static_cast<std::size_t>(f.intrinsics.width) +
          static_cast<std::size_t>(u);
 }
-inline double depthAt(const RgbdFrame& f, int u, int v) {
-  return f.depth_mm[pixelIndex(f, u, v)];
-}
+inline double depthAt(const RgbdFrame& f, int u, int v) { return f.depth_mm[pixelIndex(f, u, v)]; }
 // Rec. 601 luma of a pixel, 0-255.
 inline double lumaAt(const RgbdFrame& f, int u, int v) {
   const std::size_t i = 3 * pixelIndex(f, u, v);
@@ -73,9 +71,7 @@ inline Eigen::Vector2d predictedPixel(const RgbdFrame& f, const Eigen::Vector3d&
   if (!p) ADD_FAILURE() << "point behind the camera";
   return p.value_or(Eigen::Vector2d::Zero());
 }
-inline int nearest(double x) {
-  return static_cast<int>(std::lround(x));
-}
+inline int nearest(double x) { return static_cast<int>(std::lround(x)); }
 
 // Where the ray through the centre of pixel (u, v) crosses the plane z = height (table frame).
 inline Eigen::Vector3d rayAtHeight(const RgbdFrame& f, double u, double v, double height) {

@@ -19,8 +19,10 @@ struct Console {
       : Console(dir, stationPaced(pace), reset_layout) {}
   Console(const QTemporaryDir& dir, SimulatedStationOptions station, bool reset_layout = false) {
     db = dir.filePath("runs.sqlite").toStdString();
-    engine = std::make_unique<RunEngine>(EngineOptions{[station] { return std::make_unique<SimulatedStation>(station); }, db});
-    window = std::make_unique<MainWindow>(*engine, WindowOptions{dir.filePath("busboy.ini"), reset_layout, {}});
+    engine = std::make_unique<RunEngine>(
+        EngineOptions{[station] { return std::make_unique<SimulatedStation>(station); }, db});
+    window = std::make_unique<MainWindow>(
+        *engine, WindowOptions{dir.filePath("busboy.ini"), reset_layout, {}});
     window->show();
   }
   Console(const Console&) = delete;
@@ -46,7 +48,9 @@ struct Console {
     const std::optional<RunSnapshot> s = engine->snapshot();
     return s ? s->metrics.actions : 0;
   }
-  bool awaiting(int actions_done) const { return state() == RunState::AwaitingOperator && actions() == actions_done; }
+  bool awaiting(int actions_done) const {
+    return state() == RunState::AwaitingOperator && actions() == actions_done;
+  }
 
   std::filesystem::path db;
   std::unique_ptr<RunEngine> engine;

@@ -30,9 +30,13 @@ class BoardlessStation final : public Station {
   std::string name() const override { return inner_.name() + ", no board"; }
   bool simulated() const override { return true; }
   const PlanningModel& model() const override { return inner_.model(); }
-  std::unique_ptr<RunSession> open(const RunRequest& request) override { return inner_.open(request); }
+  std::unique_ptr<RunSession> open(const RunRequest& request) override {
+    return inner_.open(request);
+  }
   std::optional<Sighting> look(const TableState& scene) override { return inner_.look(scene); }
-  std::shared_ptr<const TimeModel> timeModel(double bin_delay_s) const override { return inner_.timeModel(bin_delay_s); }
+  std::shared_ptr<const TimeModel> timeModel(double bin_delay_s) const override {
+    return inner_.timeModel(bin_delay_s);
+  }
   CharucoBoardSpec calibrationBoard() const override { return inner_.calibrationBoard(); }
   Result<RgbdFrame> boardFrame() override {
     const std::optional<Sighting> seen = inner_.look(TableState(model().cell.table));
@@ -57,7 +61,8 @@ class CalibrationDockTest : public QObject {
     QVERIFY(dock_widget != nullptr);
     bool in_view_menu = false;
     for (QAction* menu : c.window->menuBar()->actions()) {
-      if (menu->menu() && menu->menu()->actions().contains(dock_widget->toggleViewAction())) in_view_menu = true;
+      if (menu->menu() && menu->menu()->actions().contains(dock_widget->toggleViewAction()))
+        in_view_menu = true;
     }
     QVERIFY(in_view_menu);
     CalibrationDock* dock = c.window->calibrationDock();
@@ -71,10 +76,13 @@ class CalibrationDockTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!dock->busy(), kWaitMs);
     const CellCalibration& calibration = *dock->calibration();
     QVERIFY2(calibration.cameraAccepted(), qPrintable(dock->cameraStatusText()));
-    QVERIFY2(dock->cameraStatusText().startsWith("Camera: Accepted: RMS "), qPrintable(dock->cameraStatusText()));
-    QVERIFY2(dock->cameraStatusText().contains("48 of 48 corners"), qPrintable(dock->cameraStatusText()));
+    QVERIFY2(dock->cameraStatusText().startsWith("Camera: Accepted: RMS "),
+             qPrintable(dock->cameraStatusText()));
+    QVERIFY2(dock->cameraStatusText().contains("48 of 48 corners"),
+             qPrintable(dock->cameraStatusText()));
     QVERIFY2(dock->cameraPoseText().startsWith("Camera at ("), qPrintable(dock->cameraPoseText()));
-    QVERIFY2(dock->cameraPoseText().contains("from the cell's"), qPrintable(dock->cameraPoseText()));
+    QVERIFY2(dock->cameraPoseText().contains("from the cell's"),
+             qPrintable(dock->cameraPoseText()));
     QVERIFY(dock->showsBoardImage());
     const Eigen::Isometry3d camera = (**calibration.camera()).camera_to_table;
     const double camera_mm = millimetresBetween(camera, overheadCameraPose());
@@ -95,14 +103,18 @@ class CalibrationDockTest : public QObject {
       }
       QTRY_VERIFY_WITH_TIMEOUT(!dock->busy(), kWaitMs);
       QVERIFY2(dock->pointStatusText(i).startsWith("TCP ("), qPrintable(dock->pointStatusText(i)));
-      if (i < 2) QVERIFY2(dock->baseStatusText().startsWith("Base: Record at least 3"), qPrintable(dock->baseStatusText()));
+      if (i < 2)
+        QVERIFY2(dock->baseStatusText().startsWith("Base: Record at least 3"),
+                 qPrintable(dock->baseStatusText()));
     }
     QVERIFY2(calibration.baseAccepted(), qPrintable(dock->baseStatusText()));
     QVERIFY2(dock->baseStatusText().contains("over 4 points"), qPrintable(dock->baseStatusText()));
-    for (int i = 0; i < 4; ++i) QVERIFY2(dock->pointStatusText(i).contains("residual"), qPrintable(dock->pointStatusText(i)));
+    for (int i = 0; i < 4; ++i)
+      QVERIFY2(dock->pointStatusText(i).contains("residual"), qPrintable(dock->pointStatusText(i)));
     const Eigen::Isometry3d base = (**calibration.fit()).base_to_table;
     const double base_mm = millimetresBetween(base, defaultCellRobot().baseInTable());
-    std::printf("base: %.4f mm, %.5f deg from the true base; %s\n", base_mm, degreesBetween(base, defaultCellRobot().baseInTable()),
+    std::printf("base: %.4f mm, %.5f deg from the true base; %s\n", base_mm,
+                degreesBetween(base, defaultCellRobot().baseInTable()),
                 qPrintable(dock->baseStatusText()));
     QVERIFY2(base_mm < 1.0, qPrintable(QString::number(base_mm)));
 
@@ -125,10 +137,12 @@ class CalibrationDockTest : public QObject {
     c.window->generateTable(Tier::Cups0, 2);
     QVERIFY(c.window->startRun().ok());
     QTRY_VERIFY_WITH_TIMEOUT(c.awaiting(0), kWaitMs);
-    QTRY_VERIFY_WITH_TIMEOUT(!dock->boardButton()->isEnabled() && !dock->pointButton(0)->isEnabled(), kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !dock->boardButton()->isEnabled() && !dock->pointButton(0)->isEnabled(), kWaitMs);
     QVERIFY2(dock->activityText().contains("A run is going on"), qPrintable(dock->activityText()));
     // Asked anyway (no button): refused by the engine, the station untouched.
-    QVERIFY(c.engine->useStation([](Station&) {}).reason.find("a run is going on") != std::string::npos);
+    QVERIFY(c.engine->useStation([](Station&) {}).reason.find("a run is going on") !=
+            std::string::npos);
     QVERIFY(c.window->control(RunControl::Abort).ok());
     QTRY_VERIFY_WITH_TIMEOUT(dock->boardButton()->isEnabled(), kWaitMs);
     QCOMPARE(dock->activityText(), QString("Ready."));
@@ -144,12 +158,15 @@ class CalibrationDockTest : public QObject {
     dock->takeBoardFrame();
     QTRY_VERIFY_WITH_TIMEOUT(!dock->busy(), kWaitMs);
     QVERIFY(!dock->calibration()->cameraAccepted());
-    QVERIFY2(dock->cameraStatusText().startsWith("Camera: Refused: "), qPrintable(dock->cameraStatusText()));
-    QVERIFY2(dock->cameraStatusText().contains("the board is not seen"), qPrintable(dock->cameraStatusText()));
+    QVERIFY2(dock->cameraStatusText().startsWith("Camera: Refused: "),
+             qPrintable(dock->cameraStatusText()));
+    QVERIFY2(dock->cameraStatusText().contains("the board is not seen"),
+             qPrintable(dock->cameraStatusText()));
     QVERIFY(dock->cameraPoseText().isEmpty());
     QVERIFY(!dock->saveButton()->isEnabled());
     QVERIFY2(!dock->saveTo(dir.filePath("cell.json")), qPrintable(dock->saveStatusText()));
-    QVERIFY2(dock->saveStatusText().contains("nothing to save"), qPrintable(dock->saveStatusText()));
+    QVERIFY2(dock->saveStatusText().contains("nothing to save"),
+             qPrintable(dock->saveStatusText()));
     window.close();
   }
 };

@@ -32,8 +32,9 @@ TEST(ConsoleCrash, KilledMidRunTheNextStartMarksItInterruptedAndKeepsItsActions)
   QProcess console;
   console.setProcessChannelMode(QProcess::MergedChannels);
   // The arm in real time: each action takes seconds, so the kill lands inside one.
-  console.start(BUSBOY_CONSOLE_EXE, {"--offscreen", "--policy", "consolidate", "--tier", "2", "--seed", "3", "--mode",
-                                     "auto", "--run", "--quit-when-done", "--db", QString::fromStdString(file.string())});
+  console.start(BUSBOY_CONSOLE_EXE, {"--offscreen", "--policy", "consolidate", "--tier", "2",
+                                     "--seed", "3", "--mode", "auto", "--run", "--quit-when-done",
+                                     "--db", QString::fromStdString(file.string())});
   ASSERT_TRUE(console.waitForStarted(10000));
   int before = 0;
   {

@@ -36,7 +36,9 @@ class CountingStation final : public Station {
     ++calls_;
     return inner_->look(scene);
   }
-  std::shared_ptr<const TimeModel> timeModel(double bin_delay_s) const override { return inner_->timeModel(bin_delay_s); }
+  std::shared_ptr<const TimeModel> timeModel(double bin_delay_s) const override {
+    return inner_->timeModel(bin_delay_s);
+  }
 
  private:
   std::unique_ptr<SimulatedStation> inner_;
@@ -53,7 +55,8 @@ class ConsoleReplayTest : public QObject {
     QTemporaryDir dir;
     std::atomic<int> calls{0};
     const std::filesystem::path db = dir.filePath("runs.sqlite").toStdString();
-    RunEngine engine(EngineOptions{[&calls] { return std::make_unique<CountingStation>(calls); }, db});
+    RunEngine engine(
+        EngineOptions{[&calls] { return std::make_unique<CountingStation>(calls); }, db});
     MainWindow window(engine, WindowOptions{dir.filePath("busboy.ini"), false, {}});
     window.show();
     window.generateTable(Tier::One, 3);
@@ -82,7 +85,9 @@ class ConsoleReplayTest : public QObject {
     QVERIFY(!window.planPanel()->startButton()->isEnabled());
     QVERIFY(!window.action("generateAction")->isEnabled());
 
-    const auto shownFrame = [&] { return window.cameraView()->sighting() ? window.cameraView()->sighting()->frame : nullptr; };
+    const auto shownFrame = [&] {
+      return window.cameraView()->sighting() ? window.cameraView()->sighting()->frame : nullptr;
+    };
     const auto storedFrame = [&](std::size_t action) {
       const int seq = actions.at(action).frame.value();
       return readFrame(FrameStore::locate(db, frames.at(static_cast<std::size_t>(seq)).folder));
@@ -90,7 +95,8 @@ class ConsoleReplayTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!window.replay()->frameLoading() && shownFrame(), kWaitMs);
     QVERIFY(shownFrame()->color == storedFrame(0).color);
     QVERIFY(shownFrame()->depth_mm == storedFrame(0).depth_mm);
-    QVERIFY(window.planPanel()->offeredText().contains(QString::fromStdString(actions[0].action).left(20)));
+    QVERIFY(window.planPanel()->offeredText().contains(
+        QString::fromStdString(actions[0].action).left(20)));
 
     // Forward by the button, back by the timeline.
     QTest::mouseClick(window.replayBar()->nextButton(), Qt::LeftButton);
@@ -98,7 +104,8 @@ class ConsoleReplayTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!window.replay()->frameLoading() && shownFrame(), kWaitMs);
     QVERIFY(shownFrame()->color == storedFrame(1).color);
     QVERIFY(shownFrame()->color != storedFrame(0).color);
-    QVERIFY(window.replayBar()->stepText().startsWith(QString("action 2 of %1").arg(actions.size())));
+    QVERIFY(
+        window.replayBar()->stepText().startsWith(QString("action 2 of %1").arg(actions.size())));
     window.replayBar()->timeline()->setValue(0);
     QCOMPARE(window.replay()->step(), 0);
     QVERIFY(!window.replayBar()->previousButton()->isEnabled());
@@ -108,7 +115,8 @@ class ConsoleReplayTest : public QObject {
     QSignalSpy rerun(window.replay(), &ReplayController::perceptionRerun);
     QTest::mouseClick(window.replayBar()->rerunButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(rerun.count() == 1, kWaitMs);
-    QVERIFY2(window.replayBar()->notes().contains("no differences"), qPrintable(window.replayBar()->notes()));
+    QVERIFY2(window.replayBar()->notes().contains("no differences"),
+             qPrintable(window.replayBar()->notes()));
 
     // Nothing reached the station or the arm while replaying.
     QCOMPARE(calls.load(), calls_before);
@@ -135,7 +143,8 @@ class ConsoleReplayTest : public QObject {
     const std::int64_t live = c.engine->lastRunId();
     QProcess eval;
     eval.setProcessChannelMode(QProcess::MergedChannels);
-    eval.start(BUSBOY_EVAL_EXE, {"--tiers", "2", "--scenes", "20", "--db", QString::fromStdString(c.db.string())});
+    eval.start(BUSBOY_EVAL_EXE,
+               {"--tiers", "2", "--scenes", "20", "--db", QString::fromStdString(c.db.string())});
     QVERIFY(eval.waitForFinished(kWaitMs));
     QVERIFY2(eval.exitCode() == 0, eval.readAll().constData());
 
@@ -148,11 +157,13 @@ class ConsoleReplayTest : public QObject {
     int batch = 0;
     for (const RunSummary& r : b.runs()) batch += r.source == "batch" ? 1 : 0;
     QCOMPARE(batch, 60);
-    QVERIFY(b.find(live) && b.find(live)->source == "live" && b.find(live)->table_label == "Tier 2, seed 3");
+    QVERIFY(b.find(live) && b.find(live)->source == "live" &&
+            b.find(live)->table_label == "Tier 2, seed 3");
     // The charts: four policies on Tier 2, each batch policy over its 20 runs.
     const PerPolicyChart& per_policy = b.charts().per_policy;
     QCOMPARE(static_cast<int>(per_policy.policies.size()), 4);
-    QVERIFY(per_policy.find("Tier 2", "stack") && per_policy.find("Tier 2", "stack")->time_s.count == 20);
+    QVERIFY(per_policy.find("Tier 2", "stack") &&
+            per_policy.find("Tier 2", "stack")->time_s.count == 20);
     QVERIFY(per_policy.find("Tier 2", "consolidate")->time_s.count == 1);
 
     // Compare the live run with a batch run of the same scene seed.
@@ -170,7 +181,8 @@ class ConsoleReplayTest : public QObject {
     std::ifstream in(all.toStdString());
     std::stringstream html;
     html << in.rdbuf();
-    for (const RunSummary& r : b.runs()) QVERIFY(html.str().find("<td>run " + std::to_string(r.id) + "</td>") != std::string::npos);
+    for (const RunSummary& r : b.runs())
+      QVERIFY(html.str().find("<td>run " + std::to_string(r.id) + "</td>") != std::string::npos);
     QVERIFY(QFileInfo(dir.filePath("history.pdf")).size() > 1000);
     history->selectRuns({live});
     QVERIFY(c.window->writeReport(dir.filePath("run.html")));

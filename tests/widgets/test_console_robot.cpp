@@ -22,8 +22,10 @@ struct RobotConsole {
     RobotStationOptions station;
     station.connection.ports = sim.ports();
     db = dir.filePath("runs.sqlite").toStdString();
-    engine = std::make_unique<RunEngine>(EngineOptions{[station] { return std::make_unique<RobotStation>(station); }, db});
-    window = std::make_unique<MainWindow>(*engine, WindowOptions{dir.filePath("busboy.ini"), false, {}});
+    engine = std::make_unique<RunEngine>(
+        EngineOptions{[station] { return std::make_unique<RobotStation>(station); }, db});
+    window =
+        std::make_unique<MainWindow>(*engine, WindowOptions{dir.filePath("busboy.ini"), false, {}});
     window->show();
   }
   RobotConsole(const RobotConsole&) = delete;
@@ -79,14 +81,16 @@ class ConsoleRobotTest : public QObject {
       QVERIFY2(ended.count() == 1, qPrintable("the run faulted: " + c.window->banner()->text()));
       through = *c.engine->lastResult();
       QVERIFY(c.window->indicators()->text().contains("running", Qt::CaseInsensitive));
-      QVERIFY(c.sim.controller().movesStarted() > 4 * through.actions);  // every action was moves on the controller
+      QVERIFY(c.sim.controller().movesStarted() >
+              4 * through.actions);  // every action was moves on the controller
     }
     QVERIFY2(through.cleared, through.fault ? through.fault->c_str() : "not cleared");
     QTemporaryDir other;
     test::Console simulated(other);
     QSignalSpy ended(simulated.engine.get(), &RunEngine::runEnded);
     simulated.window->generateTable(Tier::One, 1);
-    simulated.window->planPanel()->setChoice(PolicyChoice{"pull", 0.0, 60.0, 1, RunMode::Auto, 1.0});
+    simulated.window->planPanel()->setChoice(
+        PolicyChoice{"pull", 0.0, 60.0, 1, RunMode::Auto, 1.0});
     QVERIFY(simulated.window->startRun().ok());
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
     const RunMetrics expected = *simulated.engine->lastResult();
@@ -102,7 +106,8 @@ class ConsoleRobotTest : public QObject {
     c.start("pull");
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == RunState::Faulted, 3 * kWaitMs);
     QTRY_VERIFY_WITH_TIMEOUT(c.window->banner()->isVisible(), kWaitMs);
-    QVERIFY2(c.window->banner()->text().contains("protective", Qt::CaseInsensitive), qPrintable(c.window->banner()->text()));
+    QVERIFY2(c.window->banner()->text().contains("protective", Qt::CaseInsensitive),
+             qPrintable(c.window->banner()->text()));
     QTRY_VERIFY_WITH_TIMEOUT(c.window->indicators()->text().contains("protective stop"), kWaitMs);
     QTest::qWait(1000);  // past the controller's 5 s (simulated): still nothing unlocks by itself
     QVERIFY(c.state() == RunState::Faulted);
@@ -110,7 +115,8 @@ class ConsoleRobotTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(c.window->banner()->acknowledgeButton()->isEnabled(), kWaitMs);
     QTest::mouseClick(c.window->banner()->acknowledgeButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == RunState::Paused, kWaitMs);
-    QVERIFY(c.sim.controller().snapshot().safety_mode == UrSafetyMode::Normal);  // the unlock was sent
+    QVERIFY(c.sim.controller().snapshot().safety_mode ==
+            UrSafetyMode::Normal);  // the unlock was sent
     QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
     QTRY_VERIFY_WITH_TIMEOUT(c.window->planPanel()->pauseButton()->isEnabled(), kWaitMs);
     QTest::mouseClick(c.window->planPanel()->pauseButton(), Qt::LeftButton);  // Resume
@@ -133,9 +139,11 @@ class ConsoleRobotTest : public QObject {
       const RunDatabase db(c.db);
       const std::vector<LoggedRun> runs = readRuns(db);
       QCOMPARE(runs.size(), std::size_t{1});
-      QTRY_COMPARE_WITH_TIMEOUT(readActions(db, runs.front().id).size(), at_fault.records.size(), kWaitMs);
+      QTRY_COMPARE_WITH_TIMEOUT(readActions(db, runs.front().id).size(), at_fault.records.size(),
+                                kWaitMs);
       bool logged = false;
-      for (const LoggedEvent& e : readEvents(db, runs.front().id)) logged = logged || e.text.find("connection lost") != std::string::npos;
+      for (const LoggedEvent& e : readEvents(db, runs.front().id))
+        logged = logged || e.text.find("connection lost") != std::string::npos;
       QVERIFY(logged);
     }
     QTRY_VERIFY_WITH_TIMEOUT(c.window->banner()->acknowledgeButton()->isEnabled(), kWaitMs);

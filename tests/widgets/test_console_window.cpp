@@ -4,14 +4,14 @@
 // screenshot.
 #include <QFile>
 #include <QProcess>
-#include <QStatusBar>
 #include <QSignalSpy>
+#include <QStatusBar>
 
 #include "console_fixture.h"
-#include "log_panel.h"
-#include "recording/recording.h"
 #include "kinematics/urdf_robot.h"
+#include "log_panel.h"
 #include "model/scene_file.h"
+#include "recording/recording.h"
 #include "run_log.h"
 #include "sim/evaluation.h"
 #include "sim/simulated_cell.h"
@@ -30,7 +30,8 @@ class ConsoleWindowTest : public QObject {
     QVERIFY(c.window->startRun().ok());
   }
   // A key works once the window shows its action enabled, as an operator would see it.
-  static void press(Console& c, const char* action, Qt::Key key, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+  static void press(Console& c, const char* action, Qt::Key key,
+                    Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
     QTRY_VERIFY_WITH_TIMEOUT(c.window->action(action)->isEnabled(), kWaitMs);
     QTest::keyClick(c.window.get(), key, modifiers);
   }
@@ -68,7 +69,8 @@ class ConsoleWindowTest : public QObject {
     const RunLog log(c.db);
     const std::vector<LoggedAction> rows = log.actions(id);
     QCOMPARE(rows.size(), std::size_t{3});
-    for (const LoggedAction& a : rows) QCOMPARE(QString::fromStdString(a.decided_by), QString("stepped"));
+    for (const LoggedAction& a : rows)
+      QCOMPARE(QString::fromStdString(a.decided_by), QString("stepped"));
     QCOMPARE(QString::fromStdString(log.runs().front().status), QString("aborted"));
     QCOMPARE(log.runs().front().actions, 3);
   }
@@ -83,7 +85,8 @@ class ConsoleWindowTest : public QObject {
     const Action skipped = c.engine->snapshot()->offered->action;
     press(c, "skipAction", Qt::Key_S);
     // Another action is on offer, the skipped one counted.
-    QTRY_VERIFY_WITH_TIMEOUT(c.awaiting(0) && !(c.engine->snapshot()->offered->action == skipped), kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(c.awaiting(0) && !(c.engine->snapshot()->offered->action == skipped),
+                             kWaitMs);
     QCOMPARE(c.engine->snapshot()->metrics.skipped.size(), std::size_t{1});
     QTRY_VERIFY_WITH_TIMEOUT(c.window->planPanel()->approveButton()->isEnabled(), kWaitMs);
     QTest::mouseClick(c.window->planPanel()->approveButton(), Qt::LeftButton);
@@ -107,19 +110,22 @@ class ConsoleWindowTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(c.awaiting(0), kWaitMs);
     QTRY_VERIFY_WITH_TIMEOUT(c.window->planPanel()->nextButton()->isEnabled(), kWaitMs);
     QTest::mouseClick(c.window->planPanel()->nextButton(), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(c.state() == RunState::Executing && c.engine->snapshot()->step, kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(c.state() == RunState::Executing && c.engine->snapshot()->step,
+                             kWaitMs);
     press(c, "pauseAction", Qt::Key_P);
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == RunState::Paused, kWaitMs);
     c.window->refresh();
     QCOMPARE(c.window->planPanel()->pauseButton()->text(), QString("Resume"));
-    QTRY_VERIFY_WITH_TIMEOUT(c.engine->devices().arm_state && !c.engine->devices().arm_state->moving, kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        c.engine->devices().arm_state && !c.engine->devices().arm_state->moving, kWaitMs);
     QTest::qWait(300);
     QVERIFY(c.state() == RunState::Paused);  // it holds until resumed
-    QCOMPARE(c.actions(), 0);               // the first action has not ended
+    QCOMPARE(c.actions(), 0);                // the first action has not ended
     QTRY_VERIFY_WITH_TIMEOUT(c.window->planPanel()->pauseButton()->isEnabled(), kWaitMs);
     QTest::mouseClick(c.window->planPanel()->pauseButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(c.awaiting(1), kWaitMs);
-    QVERIFY(c.engine->snapshot()->metrics.records.front().execution.status == ExecutionStatus::Succeeded);
+    QVERIFY(c.engine->snapshot()->metrics.records.front().execution.status ==
+            ExecutionStatus::Succeeded);
     abortAndWait(c);
   }
 
@@ -146,7 +152,8 @@ class ConsoleWindowTest : public QObject {
     const RunMetrics console = *c.engine->lastResult();
     QVERIFY(console.cleared);
 
-    // busboy-eval --tiers 1 --scenes 1 --seed 3 --policies consolidate --devices twin --perception on
+    // busboy-eval --tiers 1 --scenes 1 --seed 3 --policies consolidate --devices twin --perception
+    // on
     const PlanningModel& model = defaultPlanningModel();
     auto motion = std::make_shared<const CellMotion>(loadCellRobot().model, model.cell);
     const KinematicTimeModel time(motion, KinematicTimeModel::Parameters{});
@@ -155,8 +162,9 @@ class ConsoleWindowTest : public QObject {
     settings.optimum = false;
     const TimeModelCost cost(time, model, settings.noise, 60.0);
     settings.cost = &cost;
-    const std::vector<EvaluationRow> rows = evaluate({generateTierScenes(Tier::One, 1, 3)}, settings, model,
-                                                     perceivingTwinCells(motion, KinematicTimeModel::Parameters{}));
+    const std::vector<EvaluationRow> rows =
+        evaluate({generateTierScenes(Tier::One, 1, 3)}, settings, model,
+                 perceivingTwinCells(motion, KinematicTimeModel::Parameters{}));
     QCOMPARE(rows.size(), std::size_t{1});
     QCOMPARE(console.time_s, rows[0].time_s);
     QCOMPARE(static_cast<double>(console.trips), rows[0].trips);
@@ -179,7 +187,8 @@ class ConsoleWindowTest : public QObject {
     QTest::mouseClick(c.window->planPanel()->nextButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == RunState::Faulted, kWaitMs);
     QTRY_VERIFY_WITH_TIMEOUT(c.window->banner()->isVisible(), kWaitMs);
-    QVERIFY2(c.window->banner()->text().contains("protective", Qt::CaseInsensitive), qPrintable(c.window->banner()->text()));
+    QVERIFY2(c.window->banner()->text().contains("protective", Qt::CaseInsensitive),
+             qPrintable(c.window->banner()->text()));
     QTRY_VERIFY_WITH_TIMEOUT(c.window->indicators()->text().contains("protective stop"), kWaitMs);
     QTest::qWait(300);
     QVERIFY(c.state() == RunState::Faulted);  // nothing goes on, nothing unlocks by itself
@@ -221,7 +230,8 @@ class ConsoleWindowTest : public QObject {
     Console c(dir);
     c.window->generateTable(Tier::One, 3);
     CameraCanvas* canvas = c.window->cameraView()->canvas();
-    QTRY_VERIFY_WITH_TIMEOUT(!canvas->image().isNull() && !canvas->overlay().items.empty(), kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!canvas->image().isNull() && !canvas->overlay().items.empty(),
+                             kWaitMs);
     QCOMPARE(canvas->overlay().items.size(), std::size_t{12});
     // The frame's pixels are in the widget: away from the overlays, the grab shows the image.
     const QImage grab = canvas->grab().toImage();
@@ -231,21 +241,30 @@ class ConsoleWindowTest : public QObject {
     for (int v = 40; v < image.height(); v += 97) {
       for (int u = 40; u < image.width(); u += 89) {
         const QPointF w = canvas->toWidget(Eigen::Vector2d(u, v));
-        const QPoint at(static_cast<int>(w.x() * grab.devicePixelRatio()), static_cast<int>(w.y() * grab.devicePixelRatio()));
+        const QPoint at(static_cast<int>(w.x() * grab.devicePixelRatio()),
+                        static_cast<int>(w.y() * grab.devicePixelRatio()));
         if (!grab.rect().contains(at)) continue;
         ++sampled;
         const QColor a = grab.pixelColor(at);
         const QColor b = image.pixelColor(u, v);
-        matched += std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()) < 40 ? 1 : 0;
+        matched += std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) +
+                               std::abs(a.blue() - b.blue()) <
+                           40
+                       ? 1
+                       : 0;
       }
     }
     QVERIFY(sampled > 50);
-    QVERIFY2(matched > sampled * 8 / 10, qPrintable(QString("%1 of %2 pixels match").arg(matched).arg(sampled)));
+    QVERIFY2(matched > sampled * 8 / 10,
+             qPrintable(QString("%1 of %2 pixels match").arg(matched).arg(sampled)));
     const OverlayItem& item = canvas->overlay().items.front();
     const QString hover = canvas->hoverText(canvas->toWidget(item.pixel));
-    QVERIFY2(hover.startsWith(QString::fromStdString(item.id) + " (" + QString::fromStdString(item.kind) + ") at ("), qPrintable(hover));
+    QVERIFY2(hover.startsWith(QString::fromStdString(item.id) + " (" +
+                              QString::fromStdString(item.kind) + ") at ("),
+             qPrintable(hover));
     c.window->cameraView()->setShowDepth(true);
-    QVERIFY(canvas->image().pixelColor(image.width() / 2, image.height() / 2) != image.pixelColor(image.width() / 2, image.height() / 2));
+    QVERIFY(canvas->image().pixelColor(image.width() / 2, image.height() / 2) !=
+            image.pixelColor(image.width() / 2, image.height() / 2));
   }
 
   void twinViewIsNotBlankAndFollowsTheArm() {
@@ -283,10 +302,12 @@ class ConsoleWindowTest : public QObject {
       QVERIFY(recorded.cleared);
     }
     std::vector<std::filesystem::path> runs;
-    for (const auto& entry : std::filesystem::directory_iterator(recordings)) runs.push_back(entry.path());
+    for (const auto& entry : std::filesystem::directory_iterator(recordings))
+      runs.push_back(entry.path());
     QCOMPARE(runs.size(), std::size_t{1});
     const RecordingIndex index = readRecording(runs.front());
-    QVERIFY2(index.frames.size() > static_cast<std::size_t>(recorded.actions), "a frame for every decision");
+    QVERIFY2(index.frames.size() > static_cast<std::size_t>(recorded.actions),
+             "a frame for every decision");
 
     // The same table, policy and seed, seen through the recording instead of the twin's camera.
     QTemporaryDir again;
@@ -333,7 +354,8 @@ class ConsoleWindowTest : public QObject {
     LogPanel panel;
     std::vector<LogEntry> entries;
     for (int i = 0; i < 25000; ++i) {
-      entries.push_back(LogEntry{"12:00:00.000", i % 100 == 0 ? LogLevel::Warning : LogLevel::Info, "message " + std::to_string(i)});
+      entries.push_back(LogEntry{"12:00:00.000", i % 100 == 0 ? LogLevel::Warning : LogLevel::Info,
+                                 "message " + std::to_string(i)});
     }
     panel.add(std::move(entries));
     QCOMPARE(panel.book().size(), std::size_t{20000});
@@ -358,12 +380,15 @@ class ConsoleWindowTest : public QObject {
     env.insert("XDG_CONFIG_HOME", dir.filePath("config"));
     busboy.setProcessEnvironment(env);
     const QString shot = dir.filePath("shot.png");
-    busboy.start(BUSBOY_CONSOLE_EXE, {"--offscreen", "--policy", "stack", "--tier", "0-cups", "--seed", "2", "--mode", "auto",
-                                      "--pace", "0", "--run", "--quit-when-done", "--screenshot", shot, "--db", dir.filePath("r.sqlite")});
+    busboy.start(BUSBOY_CONSOLE_EXE,
+                 {"--offscreen", "--policy", "stack", "--tier", "0-cups", "--seed", "2", "--mode",
+                  "auto", "--pace", "0", "--run", "--quit-when-done", "--screenshot", shot, "--db",
+                  dir.filePath("r.sqlite")});
     QVERIFY(busboy.waitForFinished(kWaitMs));
     const QString out = busboy.readAllStandardOutput();
     QCOMPARE(busboy.exitCode(), 0);
-    QVERIFY2(out.contains("busboy: run done: stack on Tier 0-cups, seed 2") && out.contains("OpT"), qPrintable(out));
+    QVERIFY2(out.contains("busboy: run done: stack on Tier 0-cups, seed 2") && out.contains("OpT"),
+             qPrintable(out));
     const QImage image(shot);
     QVERIFY(!image.isNull());
     QVERIFY(image.width() >= 800);

@@ -63,7 +63,8 @@ class HistoryDockTest : public QObject {
 
  private:
   // A panel on `path`, shown and read; its dialogs answered by the test.
-  static std::unique_ptr<HistoryPanel> open(const std::filesystem::path& path, bool confirm = true) {
+  static std::unique_ptr<HistoryPanel> open(const std::filesystem::path& path,
+                                            bool confirm = true) {
     auto panel = std::make_unique<HistoryPanel>();
     panel->resize(1500, 600);
     HistoryDialogs dialogs;
@@ -148,9 +149,10 @@ class HistoryDockTest : public QObject {
     QCOMPARE(seriesCount(*panel, Chart::DaysTime), 4);
     QCOMPARE(charts->dotsDrawn(Chart::DaysTime), 3);
     QCOMPARE(charts->dotsDrawn(Chart::DaysOpT), 3);
-    const auto* dots = qobject_cast<QtCharts::QXYSeries*>(charts->view(Chart::DaysTime)->chart()->series().at(0));
+    const auto* dots =
+        qobject_cast<QtCharts::QXYSeries*>(charts->view(Chart::DaysTime)->chart()->series().at(0));
     QVERIFY(dots != nullptr);
-    QCOMPARE(dots->count(), 2);  // consolidate's two runs
+    QCOMPARE(dots->count(), 2);       // consolidate's two runs
     QCOMPARE(dots->at(0).y(), 80.0);  // by start time
     QCOMPARE(dots->at(1).y(), 60.0);
 
@@ -158,7 +160,8 @@ class HistoryDockTest : public QObject {
     QApplication::processEvents();
     const std::optional<QPoint> at = charts->dotPosition(Chart::DaysTime, runs.random);
     QVERIFY(at.has_value());
-    QMouseEvent move(QEvent::MouseMove, QPointF(*at + QPoint(2, 1)), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, QPointF(*at + QPoint(2, 1)), Qt::NoButton, Qt::NoButton,
+                     Qt::NoModifier);
     QApplication::sendEvent(charts->view(Chart::DaysTime)->viewport(), &move);
     QVERIFY2(panel->statusLine()->text().startsWith(QString("run %1: random").arg(runs.random)),
              qPrintable(panel->statusLine()->text()));
@@ -227,7 +230,8 @@ class HistoryDockTest : public QObject {
     const QList<QByteArray> lines = csv.readAll().split('\n');
     QCOMPARE(lines.size(), 5);  // header, three runs, and after the last CRLF nothing
     QVERIFY(lines[0].startsWith("id,started_at,"));
-    QVERIFY(lines[1].startsWith(QByteArray::number(static_cast<qlonglong>(runs.interrupted)) + ","));
+    QVERIFY(
+        lines[1].startsWith(QByteArray::number(static_cast<qlonglong>(runs.interrupted)) + ","));
     QVERIFY(lines[3].contains(",consolidate,"));
     QVERIFY(lines[4].isEmpty());
     QVERIFY(panel->statusLine()->text().contains("3 runs written"));
@@ -263,7 +267,9 @@ class HistoryDockTest : public QObject {
     QCOMPARE(panel->model()->rowCount(), 3);
     LiteralDatabase db(runs.path);
     QCOMPARE(db.count("SELECT COUNT(*) FROM runs"), 3);
-    QCOMPARE(db.count("SELECT COUNT(*) FROM actions WHERE run_id = " + std::to_string(runs.consolidate)), 0);
+    QCOMPARE(
+        db.count("SELECT COUNT(*) FROM actions WHERE run_id = " + std::to_string(runs.consolidate)),
+        0);
     QCOMPARE(db.count("SELECT COUNT(*) FROM events"), 0);
   }
 
@@ -289,7 +295,8 @@ class HistoryDockTest : public QObject {
     QVERIFY(c.window->historyPanel() != nullptr);
     bool in_view_menu = false;
     for (QAction* menu : c.window->menuBar()->actions()) {
-      if (menu->menu() && menu->menu()->actions().contains(dock->toggleViewAction())) in_view_menu = true;
+      if (menu->menu() && menu->menu()->actions().contains(dock->toggleViewAction()))
+        in_view_menu = true;
     }
     QVERIFY(in_view_menu);
     QCOMPARE(c.window->historyPanel()->database(), c.db);

@@ -22,8 +22,8 @@ Eigen::Isometry3d randomPose(Rng& rng) {
 }
 
 // Points on the table and the base positions that a robot at `base_to_table` reports for them.
-std::vector<PointPair> pairsFor(const Eigen::Isometry3d& base_to_table, const std::vector<Eigen::Vector3d>& table,
-                                Rng& rng, double sigma) {
+std::vector<PointPair> pairsFor(const Eigen::Isometry3d& base_to_table,
+                                const std::vector<Eigen::Vector3d>& table, Rng& rng, double sigma) {
   std::vector<PointPair> pairs;
   for (const Eigen::Vector3d& t : table) {
     const Eigen::Vector3d noise(rng.normal(0, sigma), rng.normal(0, sigma), rng.normal(0, sigma));
@@ -36,7 +36,8 @@ std::vector<PointPair> pairsFor(const Eigen::Isometry3d& base_to_table, const st
 std::vector<Eigen::Vector3d> tablePoints(Rng& rng, int n) {
   std::vector<Eigen::Vector3d> points{{-0.3, -0.25, 0.0}, {0.3, -0.25, 0.02}, {0.0, 0.25, 0.05}};
   points.resize(static_cast<std::size_t>(std::min(n, 3)));
-  for (int i = 3; i < n; ++i) points.emplace_back(rng.uniform(-0.35, 0.35), rng.uniform(-0.28, 0.28), rng.uniform(0, 0.1));
+  for (int i = 3; i < n; ++i)
+    points.emplace_back(rng.uniform(-0.35, 0.35), rng.uniform(-0.28, 0.28), rng.uniform(0, 0.1));
   return points;
 }
 
@@ -47,7 +48,8 @@ TEST(RobotTableFit, ExactOnNoiselessPointsFromRandomPoses) {
     const int n = 3 + trial % 6;
     const auto fit = fitRobotToTable(pairsFor(truth, tablePoints(rng, n), rng, 0.0));
     ASSERT_TRUE(fit.ok()) << fit.reason;
-    EXPECT_LT((fit->base_to_table.matrix() - truth.matrix()).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
+    EXPECT_LT((fit->base_to_table.matrix() - truth.matrix()).cwiseAbs().maxCoeff(), 1e-9)
+        << "trial " << trial;
     EXPECT_LT(fit->worst_residual_m, 1e-9);
     EXPECT_EQ(fit->residuals_m.size(), static_cast<std::size_t>(n));
   }
@@ -95,7 +97,8 @@ TEST(RobotTableFit, NoiseGivesTheExpectedResidual) {
 
 TEST(RobotTableFit, RefusesFewerThanThreePoints) {
   Rng rng(3);
-  const auto fit = fitRobotToTable(pairsFor(Eigen::Isometry3d::Identity(), tablePoints(rng, 2), rng, 0.0));
+  const auto fit =
+      fitRobotToTable(pairsFor(Eigen::Isometry3d::Identity(), tablePoints(rng, 2), rng, 0.0));
   ASSERT_FALSE(fit.ok());
   EXPECT_NE(fit.reason.find("2 point pairs, at least 3"), std::string::npos) << fit.reason;
 }
@@ -106,7 +109,8 @@ TEST(RobotTableFit, RefusesCollinearPoints) {
   Rng rng(4);
   const auto fit = fitRobotToTable(pairsFor(randomPose(rng), line, rng, 0.0));
   ASSERT_FALSE(fit.ok());
-  EXPECT_NE(fit.reason.find("5 points in the table frame are collinear"), std::string::npos) << fit.reason;
+  EXPECT_NE(fit.reason.find("5 points in the table frame are collinear"), std::string::npos)
+      << fit.reason;
   EXPECT_NE(fit.reason.find("0.0000 m from their common line"), std::string::npos) << fit.reason;
 }
 

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "design_motion.h"
 #include "kinematics/urdf_robot.h"
 #include "planning/grasp_candidates.h"
 #include "planning/policy.h"
@@ -33,7 +34,8 @@ class RecordingArm final : public Arm {
     q_ = target;
     return DeviceResult::ok();
   }
-  DeviceResult moveLinear(const Eigen::Isometry3d& target, double, double, std::stop_token) override {
+  DeviceResult moveLinear(const Eigen::Isometry3d& target, double, double,
+                          std::stop_token) override {
     log.push_back("movel");
     if (fail()) return DeviceResult::failed(DeviceStatus::ProtectiveStop, "collision detected");
     targets.push_back(target.translation());
@@ -63,7 +65,8 @@ class RecordingGripper final : public Gripper {
     widths.push_back(w);
     waited.push_back(wait == FingerWait::UntilStopped);
     forces.push_back(force);
-    object_ = w < width_ && holds_what_it_closes_on ? GripperObjectStatus::StoppedClosing : GripperObjectStatus::AtPosition;
+    object_ = w < width_ && holds_what_it_closes_on ? GripperObjectStatus::StoppedClosing
+                                                    : GripperObjectStatus::AtPosition;
     width_ = w;
     return DeviceResult::ok();
   }
@@ -92,11 +95,6 @@ class RecordingGripper final : public Gripper {
   GripperObjectStatus object_ = GripperObjectStatus::AtPosition;
 };
 
-const CellMotion& motion() {
-  static const CellMotion m(defaultCellRobot(), defaultCell());
-  return m;
-}
-
 TableState oneCup() {
   Item cup{"cup-1", Kind::Cup, UtensilVariant::None, 0.10, 0.05, 0.0};
   return TableState(TableSize{}, {Stack{{cup}}});
@@ -105,9 +103,9 @@ TableState oneCup() {
 TEST(ActionExecutor, SendsEveryStepOfAGraspInOrder) {
   const TableState state = oneCup();
   const Grasp grasp = makeSingleGrasp(state, {0, 0}, 0.3, defaultPlanningModel());
-  RecordingArm arm(motion().robot(), motion().home());
+  RecordingArm arm(test::designMotion().robot(), test::designMotion().home());
   RecordingGripper gripper;
-  ActionExecutor executor(motion(), arm, gripper);
+  ActionExecutor executor(test::designMotion(), arm, gripper);
   const ExecutionResult report = executor.execute(grasp, state);
   ASSERT_TRUE(report.succeeded()) << report.message;
   EXPECT_EQ(report.steps, 6);
@@ -116,26 +114,32 @@ TEST(ActionExecutor, SendsEveryStepOfAGraspInOrder) {
   EXPECT_EQ(arm.log, (std::vector<std::string>{"movej", "movel", "movel", "movej"}));
   // Descend to the grasp point, then lift above it.
   ASSERT_EQ(arm.targets.size(), 2u);
-  EXPECT_NEAR((arm.targets[0] - Eigen::Vector3d(grasp.pose.point.x, grasp.pose.point.y, grasp.pose.point.z)).norm(), 0.0, 1e-9);
-  EXPECT_NEAR(arm.targets[1].z() - arm.targets[0].z(), motion().clearances().approach_height, 1e-9);
+  EXPECT_NEAR(
+      (arm.targets[0] - Eigen::Vector3d(grasp.pose.point.x, grasp.pose.point.y, grasp.pose.point.z))
+          .norm(),
+      0.0, 1e-9);
+  EXPECT_NEAR(arm.targets[1].z() - arm.targets[0].z(),
+              test::designMotion().clearances().approach_height, 1e-9);
   // Close on the cup's two walls, then open fully over the bin; both wait for the fingers.
   ASSERT_EQ(gripper.widths.size(), 2u);
   EXPECT_NEAR(gripper.widths[0], 0.006, 1e-9);
   EXPECT_NEAR(gripper.widths[1], 0.085, 1e-9);
   EXPECT_EQ(gripper.waited, (std::vector<bool>{true, true}));
-  EXPECT_EQ(gripper.forces, (std::vector<double>{motion().gripper().force, motion().gripper().force}));
+  EXPECT_EQ(gripper.forces, (std::vector<double>{test::designMotion().gripper().force,
+                                                 test::designMotion().gripper().force}));
 }
 
 TEST(ActionExecutor, SetsTheFingersForAPullWithoutWaiting) {
   // Two cups 0.3 m apart with nothing between: the pull policy drags one to the other.
-  const TableState scene(TableSize{}, {Stack{{Item{"cup-1", Kind::Cup, UtensilVariant::None, -0.15, 0.0, 0.0}}},
-                                       Stack{{Item{"cup-2", Kind::Cup, UtensilVariant::None, 0.15, 0.0, 0.0}}}});
+  const TableState scene(TableSize{},
+                         {Stack{{Item{"cup-1", Kind::Cup, UtensilVariant::None, -0.15, 0.0, 0.0}}},
+                          Stack{{Item{"cup-2", Kind::Cup, UtensilVariant::None, 0.15, 0.0, 0.0}}}});
   Rng rng(1);
   const Decision d = makePolicy("pull")->decide(scene, rng);
   ASSERT_TRUE(std::holds_alternative<PullGrasp>(d.action)) << describe(d.action);
-  RecordingArm arm(motion().robot(), motion().home());
+  RecordingArm arm(test::designMotion().robot(), test::designMotion().home());
   RecordingGripper gripper;
-  ActionExecutor executor(motion(), arm, gripper);
+  ActionExecutor executor(test::designMotion(), arm, gripper);
   const ExecutionResult report = executor.execute(d.action, scene);
   ASSERT_TRUE(report.succeeded()) << report.message;
   // Closed for the internal pull on the way there; opened for the grasp on the way there.
@@ -169,10 +173,10 @@ TEST(ActionExecutor, RefusesATargetOutsideTheWorkspaceBeforeMoving) {
 TEST(ActionExecutor, StopsAtADeviceFaultAndNamesTheStep) {
   const TableState state = oneCup();
   const Grasp grasp = makeSingleGrasp(state, {0, 0}, 0.3, defaultPlanningModel());
-  RecordingArm arm(motion().robot(), motion().home());
+  RecordingArm arm(test::designMotion().robot(), test::designMotion().home());
   arm.fail_at = 1;  // the descent
   RecordingGripper gripper;
-  ActionExecutor executor(motion(), arm, gripper);
+  ActionExecutor executor(test::designMotion(), arm, gripper);
   const ExecutionResult report = executor.execute(grasp, state);
   EXPECT_EQ(report.status, ExecutionStatus::Aborted);
   ASSERT_TRUE(report.fault.has_value());
@@ -192,10 +196,10 @@ TEST(ActionExecutor, StopsAtADeviceFaultAndNamesTheStep) {
 TEST(ActionExecutor, AnEmptyGraspFailsAtOnceAndGoesBackUp) {
   const TableState state = oneCup();
   const Grasp grasp = makeSingleGrasp(state, {0, 0}, 0.3, defaultPlanningModel());
-  RecordingArm arm(motion().robot(), motion().home());
+  RecordingArm arm(test::designMotion().robot(), test::designMotion().home());
   RecordingGripper gripper;
   gripper.holds_what_it_closes_on = false;
-  ActionExecutor executor(motion(), arm, gripper);
+  ActionExecutor executor(test::designMotion(), arm, gripper);
   const ExecutionResult report = executor.execute(grasp, state);
   EXPECT_EQ(report.status, ExecutionStatus::Failed);
   EXPECT_TRUE(report.empty_grasp);
@@ -205,32 +209,35 @@ TEST(ActionExecutor, AnEmptyGraspFailsAtOnceAndGoesBackUp) {
   // approach, descend, then back up above the cup with the fingers open: never to the bin.
   EXPECT_EQ(arm.log, (std::vector<std::string>{"movej", "movel", "movel"}));
   ASSERT_EQ(arm.targets.size(), 2u);
-  EXPECT_NEAR(arm.targets[1].z() - arm.targets[0].z(), motion().clearances().approach_height, 1e-9);
-  EXPECT_NEAR(gripper.widths.back(), motion().gripper().stroke, 1e-12);
+  EXPECT_NEAR(arm.targets[1].z() - arm.targets[0].z(),
+              test::designMotion().clearances().approach_height, 1e-9);
+  EXPECT_NEAR(gripper.widths.back(), test::designMotion().gripper().stroke, 1e-12);
 }
 
 TEST(ActionExecutor, CallsBackAfterEveryStep) {
   const TableState state = oneCup();
   const Grasp grasp = makeSingleGrasp(state, {0, 0}, 0.3, defaultPlanningModel());
-  RecordingArm arm(motion().robot(), motion().home());
+  RecordingArm arm(test::designMotion().robot(), test::designMotion().home());
   RecordingGripper gripper;
-  ActionExecutor executor(motion(), arm, gripper);
+  ActionExecutor executor(test::designMotion(), arm, gripper);
   std::vector<std::string> labels;
-  const ExecutionResult report = executor.execute(grasp, state, nullptr, [&](const StepProgress& p) {
-    EXPECT_EQ(p.index, static_cast<int>(labels.size()));
-    EXPECT_EQ(p.count, 6);
-    labels.push_back(p.step->label);
-  });
+  const ExecutionResult report =
+      executor.execute(grasp, state, nullptr, [&](const StepProgress& p) {
+        EXPECT_EQ(p.index, static_cast<int>(labels.size()));
+        EXPECT_EQ(p.count, 6);
+        labels.push_back(p.step->label);
+      });
   ASSERT_TRUE(report.succeeded()) << report.message;
-  EXPECT_EQ(labels, (std::vector<std::string>{"approach", "descend", "close", "lift", "to bin", "release"}));
+  EXPECT_EQ(labels, (std::vector<std::string>{"approach", "descend", "close", "lift", "to bin",
+                                              "release"}));
 }
 
 TEST(ActionExecutor, AnAbortBeforeTheFirstCommandSendsNothing) {
   const TableState state = oneCup();
   const Grasp grasp = makeSingleGrasp(state, {0, 0}, 0.3, defaultPlanningModel());
-  RecordingArm arm(motion().robot(), motion().home());
+  RecordingArm arm(test::designMotion().robot(), test::designMotion().home());
   RecordingGripper gripper;
-  ActionExecutor executor(motion(), arm, gripper);
+  ActionExecutor executor(test::designMotion(), arm, gripper);
   ExecutionControl control;
   control.abort();
   const ExecutionResult report = executor.execute(grasp, state, &control);

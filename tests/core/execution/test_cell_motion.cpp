@@ -13,8 +13,9 @@
 #include <variant>
 #include <vector>
 
-#include "execution/cell_motion.h"
 #include "../kinematics/kinematics_test_support.h"
+#include "design_motion.h"
+#include "execution/cell_motion.h"
 #include "planning/grasp_candidates.h"
 #include "planning/nominal_outcome.h"
 #include "planning/policy.h"
@@ -50,11 +51,6 @@ double sumOfSteps(const MotionPlan& plan) {
   return sum;
 }
 
-const CellMotion& cellMotion() {
-  static const CellMotion motion(defaultCellRobot(), defaultCell());
-  return motion;
-}
-
 // The checks every feasible plan must pass: durations add up, it ends at home, each arm step
 // stays in the home branch.
 void expectWellFormed(const MotionPlan& plan, const CellMotion& motion, const std::string& what) {
@@ -65,18 +61,25 @@ void expectWellFormed(const MotionPlan& plan, const CellMotion& motion, const st
   for (const MotionStep& s : plan.steps) {
     EXPECT_GE(s.duration, 0.0) << what << " " << s.label;
     EXPECT_TRUE(motion.robot().withinLimits(s.end)) << what << " " << s.label;
-    if (const auto* j = std::get_if<JointMove>(&s.motion)) { EXPECT_NEAR(j->duration(), s.duration, 1e-12); }
-    if (const auto* l = std::get_if<LinearMove>(&s.motion)) { EXPECT_NEAR(l->duration(), s.duration, 1e-12); }
-    if (const auto* g = std::get_if<GripperStroke>(&s.motion)) { EXPECT_NEAR(g->duration, s.duration, 1e-12); }
+    if (const auto* j = std::get_if<JointMove>(&s.motion)) {
+      EXPECT_NEAR(j->duration(), s.duration, 1e-12);
+    }
+    if (const auto* l = std::get_if<LinearMove>(&s.motion)) {
+      EXPECT_NEAR(l->duration(), s.duration, 1e-12);
+    }
+    if (const auto* g = std::get_if<GripperStroke>(&s.motion)) {
+      EXPECT_NEAR(g->duration, s.duration, 1e-12);
+    }
   }
 }
 
 TEST(CellMotion, SingleGraspSteps) {
-  const CellMotion& motion = cellMotion();
+  const CellMotion& motion = test::designMotion();
   const TableState state = oneItem(cupAt(0.1, 0.05));
   const Grasp grasp = makeSingleGrasp(state, ItemLocation{0, 0}, 0.5, defaultPlanningModel());
   const MotionPlan plan = feasible(motion.expand(Action{grasp}, state));
-  EXPECT_THAT(labels(plan), ElementsAre("approach", "descend", "close", "lift", "to bin", "release"));
+  EXPECT_THAT(labels(plan),
+              ElementsAre("approach", "descend", "close", "lift", "to bin", "release"));
   expectWellFormed(plan, motion, "single grasp");
   EXPECT_EQ(plan.bin_trips, 1);
   ASSERT_EQ(plan.steps.size(), 6u);
@@ -91,7 +94,8 @@ TEST(CellMotion, SingleGraspSteps) {
   // The tool is 0.10 above the grasp point after the approach and at it after the descent.
   const Vec3& p = grasp.pose.point;
   const RobotModel& robot = motion.robot();
-  const Eigen::Isometry3d above = topDownToolPose(Eigen::Vector3d(p.x, p.y, p.z + 0.10), grasp.pose.theta);
+  const Eigen::Isometry3d above =
+      topDownToolPose(Eigen::Vector3d(p.x, p.y, p.z + 0.10), grasp.pose.theta);
   const Eigen::Isometry3d at = topDownToolPose(Eigen::Vector3d(p.x, p.y, p.z), grasp.pose.theta);
   EXPECT_LT(test::positionDistance(toolPose(robot, plan.steps[0].end), above), 1e-9);
   EXPECT_LT(test::positionDistance(toolPose(robot, plan.steps[1].end), at), 1e-9);
@@ -102,7 +106,8 @@ TEST(CellMotion, SingleGraspSteps) {
   EXPECT_NEAR(plan.steps[1].duration, 0.1 / 0.25 + 0.25 / 1.2, 1e-9);
   EXPECT_NEAR(plan.steps[3].duration, 0.1 / 0.25 + 0.25 / 1.2, 1e-9);
   // The arm stays in the home configuration throughout.
-  for (const MotionStep& s : plan.steps) EXPECT_EQ(branchOf(robot, s.end), motion.branch()) << s.label;
+  for (const MotionStep& s : plan.steps)
+    EXPECT_EQ(branchOf(robot, s.end), motion.branch()) << s.label;
 
   // The fingers close from the full stroke onto the cup's two walls, and open again at the bin.
   const auto& close = std::get<GripperStroke>(plan.steps[2].motion);
@@ -120,25 +125,26 @@ TEST(CellMotion, SingleGraspSteps) {
 }
 
 TEST(CellMotion, UtensilGraspIsFeasible) {
-  const TableState state = oneItem(Item{"fork-1", Kind::Utensil, UtensilVariant::Fork, -0.3, 0.25, 0.4});
+  const TableState state =
+      oneItem(Item{"fork-1", Kind::Utensil, UtensilVariant::Fork, -0.3, 0.25, 0.4});
   const Grasp grasp = makeSingleGrasp(state, ItemLocation{0, 0}, 0.0, defaultPlanningModel());
   EXPECT_NEAR(grasp.pose.point.z, 0.015, 1e-12);
-  const MotionPlan plan = feasible(cellMotion().expand(Action{grasp}, state));
-  expectWellFormed(plan, cellMotion(), "utensil grasp");
+  const MotionPlan plan = feasible(test::designMotion().expand(Action{grasp}, state));
+  expectWellFormed(plan, test::designMotion(), "utensil grasp");
   EXPECT_EQ(plan.bin_trips, 1);
 }
 
 TEST(CellMotion, UnreachableGraspIsInfeasibleWithTheStepNamed) {
   const TableState state = oneItem(cupAt(0.1, 0.05));
   const Grasp far{{"cup-1"}, GraspPose{{2.0, 0.0, 0.075}, 0.0}};
-  const Result<MotionPlan> plan = cellMotion().expand(Action{far}, state);
+  const Result<MotionPlan> plan = test::designMotion().expand(Action{far}, state);
   EXPECT_FALSE(plan.ok());
   EXPECT_THAT(plan.reason, StartsWith("approach"));
   EXPECT_THAT(plan.reason, HasSubstr("unreachable"));
 }
 
 TEST(CellMotion, StackGraspFromTheStackPolicy) {
-  const CellMotion& motion = cellMotion();
+  const CellMotion& motion = test::designMotion();
   const auto policy = makePolicy("stack");
   bool found = false;
   for (std::uint64_t seed = 1; seed <= 20 && !found; ++seed) {
@@ -150,8 +156,9 @@ TEST(CellMotion, StackGraspFromTheStackPolicy) {
     const MotionPlan plan = feasible(motion.expand(decision.action, scene));
     expectWellFormed(plan, motion, describe(decision.action));
     EXPECT_EQ(plan.bin_trips, 1);
-    EXPECT_THAT(labels(plan), ElementsAre("approach", "descend", "close", "lift", "carry", "place", "release",
-                                          "retreat", "approach", "descend", "close", "lift", "to bin", "release"));
+    EXPECT_THAT(labels(plan), ElementsAre("approach", "descend", "close", "lift", "carry", "place",
+                                          "release", "retreat", "approach", "descend", "close",
+                                          "lift", "to bin", "release"));
   }
   EXPECT_TRUE(found) << "no stack-grasp decision on 20 Tier-1 scenes";
 }
@@ -166,7 +173,8 @@ std::optional<std::pair<T, TableState>> findDecision(std::string_view policy_nam
     Rng rng(seed);
     for (int step = 0; step < 40 && !state.empty(); ++step) {
       const Decision decision = policy->decide(state, rng);
-      if (const auto* a = std::get_if<T>(&decision.action)) return std::pair<T, TableState>{*a, state};
+      if (const auto* a = std::get_if<T>(&decision.action))
+        return std::pair<T, TableState>{*a, state};
       state = applyNominal(state, decision.action);
     }
   }
@@ -177,44 +185,50 @@ TEST(CellMotion, PullAloneReturnsHomeWithoutABinTrip) {
   const auto found = findDecision<PullGrasp>("pull", Tier::One);
   ASSERT_TRUE(found.has_value()) << "no pull-grasp decision";
   const auto& [pull_grasp, scene] = *found;
-  const MotionPlan plan = feasible(cellMotion().expand(Action{pull_grasp.pull}, scene));
+  const MotionPlan plan = feasible(test::designMotion().expand(Action{pull_grasp.pull}, scene));
   // The fingers close for the internal pull while the arm travels: a step of no time.
-  EXPECT_THAT(labels(plan), ElementsAre("set fingers", "approach", "descend", "drag", "lift", "set fingers", "home"));
+  EXPECT_THAT(labels(plan), ElementsAre("set fingers", "approach", "descend", "drag", "lift",
+                                        "set fingers", "home"));
   EXPECT_EQ(plan.steps[0].duration, 0.0);
-  expectWellFormed(plan, cellMotion(), describe(Action{pull_grasp.pull}));
+  expectWellFormed(plan, test::designMotion(), describe(Action{pull_grasp.pull}));
   EXPECT_EQ(plan.bin_trips, 0);
   // The drag ends at the pull's end point.
   const Vec3& end = pull_grasp.pull.end;
-  EXPECT_LT((toolPose(cellMotion().robot(), plan.steps[3].end).translation() - Eigen::Vector3d(end.x, end.y, end.z)).norm(),
+  EXPECT_LT((toolPose(test::designMotion().robot(), plan.steps[3].end).translation() -
+             Eigen::Vector3d(end.x, end.y, end.z))
+                .norm(),
             1e-9);
   // Pulled and then grasped: the pull's steps, then a grasp's.
-  const MotionPlan both = feasible(cellMotion().expand(Action{pull_grasp}, scene));
-  expectWellFormed(both, cellMotion(), describe(Action{pull_grasp}));
-  EXPECT_THAT(labels(both), ElementsAre("set fingers", "approach", "descend", "drag", "lift", "set fingers",
-                                        "approach", "descend", "close", "lift", "to bin", "release"));
+  const MotionPlan both = feasible(test::designMotion().expand(Action{pull_grasp}, scene));
+  expectWellFormed(both, test::designMotion(), describe(Action{pull_grasp}));
+  EXPECT_THAT(labels(both),
+              ElementsAre("set fingers", "approach", "descend", "drag", "lift", "set fingers",
+                          "approach", "descend", "close", "lift", "to bin", "release"));
   EXPECT_EQ(both.bin_trips, 1);
 
   // The time model adds no bin delay to an action without a trip to the bin.
   KinematicTimeModel::Parameters p;
   p.bin_delay_s = 5.0;
-  const KinematicTimeModel model(std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()), p);
-  const MotionPlan coarse = feasible(cellMotion().expand(Action{pull_grasp.pull}, scene));
-  EXPECT_NEAR(*model.seconds(Action{pull_grasp.pull}, scene), p.sensing_s + p.planning_s + coarse.duration, 1e-9);
+  const KinematicTimeModel model(
+      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()), p);
+  const MotionPlan coarse = feasible(test::designMotion().expand(Action{pull_grasp.pull}, scene));
+  EXPECT_NEAR(*model.seconds(Action{pull_grasp.pull}, scene),
+              p.sensing_s + p.planning_s + coarse.duration, 1e-9);
 }
 
 TEST(CellMotion, StackAloneReturnsHomeWithoutABinTrip) {
   const auto found = findDecision<StackGrasp>("stack", Tier::One);
   ASSERT_TRUE(found.has_value()) << "no stack-grasp decision";
   const auto& [stack_grasp, scene] = *found;
-  const MotionPlan plan = feasible(cellMotion().expand(Action{stack_grasp.stack}, scene));
-  EXPECT_THAT(labels(plan), ElementsAre("approach", "descend", "close", "lift", "carry", "place", "release",
-                                        "retreat", "home"));
-  expectWellFormed(plan, cellMotion(), describe(Action{stack_grasp.stack}));
+  const MotionPlan plan = feasible(test::designMotion().expand(Action{stack_grasp.stack}, scene));
+  EXPECT_THAT(labels(plan), ElementsAre("approach", "descend", "close", "lift", "carry", "place",
+                                        "release", "retreat", "home"));
+  expectWellFormed(plan, test::designMotion(), describe(Action{stack_grasp.stack}));
   EXPECT_EQ(plan.bin_trips, 0);
 }
 
 TEST(CellMotion, EveryDecisionOfEveryPolicyIsFeasible) {
-  const CellMotion& motion = cellMotion();
+  const CellMotion& motion = test::designMotion();
   int expanded = 0;
   std::array<int, std::variant_size_v<Action>> kinds{};
   for (const Tier tier : allTiers()) {
@@ -226,8 +240,9 @@ TEST(CellMotion, EveryDecisionOfEveryPolicyIsFeasible) {
         for (int step = 0; step < 40 && !state.empty(); ++step) {
           const Decision decision = policy->decide(state, rng);
           const MotionPlan plan = feasible(motion.expand(decision.action, state));
-          const std::string what = std::string(toString(tier)) + " " + std::string(name) + " seed " +
-                                   std::to_string(seed) + ": " + describe(decision.action);
+          const std::string what = std::string(toString(tier)) + " " + std::string(name) +
+                                   " seed " + std::to_string(seed) + ": " +
+                                   describe(decision.action);
           expectWellFormed(plan, motion, what);
           // Every decision ends in a trip, but consolidate's stacks that build a unit for later.
           EXPECT_EQ(plan.bin_trips, finalGrasp(decision.action) ? 1 : 0) << what;
@@ -264,7 +279,8 @@ TEST(KinematicTimeModel, SecondsAreOverheadsPlusMotionPlusBinDelays) {
   ASSERT_EQ(plan.bin_trips, 1);
   EXPECT_EQ(no_delay.name(), "kinematic");
   EXPECT_NEAR(*no_delay.seconds(action, state), p.sensing_s + p.planning_s + plan.duration, 1e-9);
-  EXPECT_NEAR(*delayed.seconds(action, state), p.sensing_s + p.planning_s + plan.duration + 2 * 5.0 * 1, 1e-9);
+  EXPECT_NEAR(*delayed.seconds(action, state),
+              p.sensing_s + p.planning_s + plan.duration + 2 * 5.0 * 1, 1e-9);
   EXPECT_NEAR(*delayed.seconds(action, state) - *no_delay.seconds(action, state), 10.0, 1e-9);
 }
 
@@ -280,7 +296,8 @@ TEST(KinematicTimeModel, TierTwoDecisionCountsItsBinTrips) {
   p.bin_delay_s = 5.0;
   const KinematicTimeModel model(motion, p);
   const MotionPlan plan = feasible(motion->expand(decision.action, scene));
-  EXPECT_NEAR(*model.seconds(decision.action, scene), 1.0 + 2.0 + plan.duration + 10.0 * plan.bin_trips, 1e-9);
+  EXPECT_NEAR(*model.seconds(decision.action, scene),
+              1.0 + 2.0 + plan.duration + 10.0 * plan.bin_trips, 1e-9);
 }
 
 TEST(KinematicTimeModel, RejectsBadParametersAndUnexecutableActions) {
@@ -288,7 +305,8 @@ TEST(KinematicTimeModel, RejectsBadParametersAndUnexecutableActions) {
   KinematicTimeModel::Parameters bad;
   bad.bin_delay_s = -1.0;
   EXPECT_THROW(KinematicTimeModel(motion, bad), std::invalid_argument);
-  EXPECT_THROW(KinematicTimeModel(nullptr, KinematicTimeModel::Parameters{}), std::invalid_argument);
+  EXPECT_THROW(KinematicTimeModel(nullptr, KinematicTimeModel::Parameters{}),
+               std::invalid_argument);
   const KinematicTimeModel model(motion, KinematicTimeModel::Parameters{});
   const TableState state = oneItem(cupAt(0.1, 0.05));
   const Grasp far{{"cup-1"}, GraspPose{{2.0, 0.0, 0.075}, 0.0}};

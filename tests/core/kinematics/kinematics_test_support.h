@@ -28,7 +28,8 @@ inline double positionDistance(const Eigen::Isometry3d& a, const Eigen::Isometry
 // Largest absolute difference of two joint vectors, each joint compared modulo 2 pi.
 inline double jointDistanceModTurn(const JointVector& a, const JointVector& b) {
   double worst = 0.0;
-  for (std::size_t i = 0; i < kArmJoints; ++i) worst = std::max(worst, std::abs(wrapAngle(a[i] - b[i])));
+  for (std::size_t i = 0; i < kArmJoints; ++i)
+    worst = std::max(worst, std::abs(wrapAngle(a[i] - b[i])));
   return worst;
 }
 

@@ -22,14 +22,17 @@ constexpr double kTight = 1e-12;
 // UR5 DH, written out once more so the tests do not trust ur5Parameters() blindly.
 constexpr double d1 = 0.089159, a2 = -0.425, a3 = -0.39225, d4 = 0.10915, d5 = 0.09465, d6 = 0.0823;
 
-void expectPosition(const Eigen::Isometry3d& pose, double x, double y, double z, double tol = kTight) {
+void expectPosition(const Eigen::Isometry3d& pose, double x, double y, double z,
+                    double tol = kTight) {
   EXPECT_NEAR(pose.translation().x(), x, tol);
   EXPECT_NEAR(pose.translation().y(), y, tol);
   EXPECT_NEAR(pose.translation().z(), z, tol);
 }
 
 void expectRotation(const Eigen::Isometry3d& pose, const Eigen::Matrix3d& expected) {
-  EXPECT_TRUE(pose.linear().isApprox(expected, 1e-12)) << "got\n" << pose.linear() << "\nwant\n" << expected;
+  EXPECT_TRUE(pose.linear().isApprox(expected, 1e-12)) << "got\n"
+                                                       << pose.linear() << "\nwant\n"
+                                                       << expected;
   EXPECT_LT((pose.linear() - expected).cwiseAbs().maxCoeff(), 1e-12);
 }
 
@@ -85,11 +88,11 @@ TEST(ForwardKinematics, ZeroPoseIntermediateFrames) {
   KinematicsData data;
   forwardKinematics(ur5AtOrigin(), data, JointVector{});
   expectPosition(data.frames[0], 0, 0, 0);
-  expectPosition(data.frames[1], 0, 0, d1);  // shoulder
-  expectPosition(data.frames[2], a2, 0, d1);  // elbow
-  expectPosition(data.frames[3], a2 + a3, 0, d1);  // wrist 1
-  expectPosition(data.frames[4], a2 + a3, -d4, d1);  // wrist 2
-  expectPosition(data.frames[5], a2 + a3, -d4, d1 - d5);  // wrist 3
+  expectPosition(data.frames[1], 0, 0, d1);                    // shoulder
+  expectPosition(data.frames[2], a2, 0, d1);                   // elbow
+  expectPosition(data.frames[3], a2 + a3, 0, d1);              // wrist 1
+  expectPosition(data.frames[4], a2 + a3, -d4, d1);            // wrist 2
+  expectPosition(data.frames[5], a2 + a3, -d4, d1 - d5);       // wrist 3
   expectPosition(data.frames[6], a2 + a3, -d4 - d6, d1 - d5);  // flange
   // Rx(pi/2), then Rx(pi) after joint 4, Rx(pi/2) again after joint 5.
   expectRotation(data.frames[1], matrixFromColumns({1, 0, 0}, {0, 0, 1}, {0, -1, 0}));
@@ -146,7 +149,8 @@ TEST(ForwardKinematics, WristThreeSpinsTheFlangeAboutItsOwnAxis) {
   const Eigen::Isometry3d a = flangePose(model, q);
   const Eigen::Isometry3d b = flangePose(model, spun);
   EXPECT_LT(test::positionDistance(a, b), kTight);
-  const Eigen::Matrix3d expected = a.linear() * Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d expected =
+      a.linear() * Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   EXPECT_LT(test::rotationDistance(b.linear(), expected), 1e-12);
 }
 
@@ -200,7 +204,8 @@ TEST(ForwardKinematics, FillsEveryFrameOfTheWorkspace) {
     forwardKinematics(model, data, q);
     EXPECT_TRUE(data.frames[0].isApprox(model.baseInTable(), 1e-15));
     for (std::size_t i = 0; i < kArmJoints; ++i) {
-      const Eigen::Isometry3d expected = data.frames[i] * dhTransform(q[i], p.d[i], p.a[i], p.alpha[i]);
+      const Eigen::Isometry3d expected =
+          data.frames[i] * dhTransform(q[i], p.d[i], p.a[i], p.alpha[i]);
       EXPECT_TRUE(data.frames[i + 1].isApprox(expected, 1e-12)) << "frame " << i + 1;
       const Eigen::Matrix3d r = data.frames[i + 1].linear();
       EXPECT_TRUE((r.transpose() * r).isIdentity(1e-12));
@@ -216,7 +221,8 @@ TEST(TopDownToolPose, PointsDownWithJawsAlongTheta) {
     const Eigen::Isometry3d pose = topDownToolPose(Eigen::Vector3d(0.1, -0.2, 0.05), theta);
     expectPosition(pose, 0.1, -0.2, 0.05);
     EXPECT_LT((pose.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), kTight);
-    EXPECT_LT((pose.linear().col(0) - Eigen::Vector3d(std::cos(theta), std::sin(theta), 0)).norm(), kTight);
+    EXPECT_LT((pose.linear().col(0) - Eigen::Vector3d(std::cos(theta), std::sin(theta), 0)).norm(),
+              kTight);
     EXPECT_NEAR(pose.linear().determinant(), 1.0, kTight);
     EXPECT_TRUE((pose.linear().transpose() * pose.linear()).isIdentity(kTight));
   }
@@ -228,7 +234,8 @@ TEST(RobotModel, WithinLimits) {
   EXPECT_TRUE(model.withinLimits(JointVector{2 * kPi, -2 * kPi, 0, 0, 0, 0}));
   EXPECT_FALSE(model.withinLimits(JointVector{0, 0, 2 * kPi + 1e-9, 0, 0, 0}));
   EXPECT_FALSE(model.withinLimits(JointVector{0, 0, 0, 0, 0, -7.0}));
-  EXPECT_FALSE(model.withinLimits(JointVector{0, std::numeric_limits<double>::quiet_NaN(), 0, 0, 0, 0}));
+  EXPECT_FALSE(
+      model.withinLimits(JointVector{0, std::numeric_limits<double>::quiet_NaN(), 0, 0, 0, 0}));
 }
 
 }  // namespace

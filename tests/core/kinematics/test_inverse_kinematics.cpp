@@ -16,10 +16,10 @@
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::jointDistance;
 using test::jointDistanceModTurn;
 using test::kPi;
+using ::testing::HasSubstr;
 
 std::string show(const JointVector& q) {
   std::ostringstream os;
@@ -70,7 +70,8 @@ TEST(InverseKinematics, RoundTripOverRandomJointVectors) {
 
 TEST(InverseKinematics, GenericPoseHasAllEightBranches) {
   const RobotModel model = defaultCellRobot();
-  const IkResult ik = inverseKinematics(model, toolPose(model, JointVector{0.4, -1.2, 1.3, -1.6, -1.4, 0.5}));
+  const IkResult ik =
+      inverseKinematics(model, toolPose(model, JointVector{0.4, -1.2, 1.3, -1.6, -1.4, 0.5}));
   ASSERT_EQ(ik.solutions.size(), 8u);
   std::set<std::tuple<int, int, int>> seen;
   for (const IkBranch& b : ik.branches) {
@@ -84,9 +85,10 @@ TEST(InverseKinematics, GenericPoseHasAllEightBranches) {
 // solutions are fewer or coincide, but each still reproduces the pose to the documented check.
 TEST(InverseKinematics, SingularConfigurationsStillReproduceThePose) {
   const RobotModel model = defaultCellRobot();
-  for (const JointVector& q : {JointVector{0.4, -1.2, 1.3, -1.6, 0.0, 0.5}, JointVector{0.4, -1.2, 1.3, -1.6, kPi, 0.5},
-                               JointVector{0.4, -1.2, 0.0, -1.6, -1.4, 0.5}, JointVector{0.4, -1.2, kPi, -1.6, -1.4, 0.5},
-                               JointVector{0, -kPi / 2, 0, -kPi / 2, 0, 0}, JointVector{}}) {
+  for (const JointVector& q :
+       {JointVector{0.4, -1.2, 1.3, -1.6, 0.0, 0.5}, JointVector{0.4, -1.2, 1.3, -1.6, kPi, 0.5},
+        JointVector{0.4, -1.2, 0.0, -1.6, -1.4, 0.5}, JointVector{0.4, -1.2, kPi, -1.6, -1.4, 0.5},
+        JointVector{0, -kPi / 2, 0, -kPi / 2, 0, 0}, JointVector{}}) {
     const Eigen::Isometry3d target = toolPose(model, q);
     const IkResult ik = inverseKinematics(model, target);
     ASSERT_TRUE(ik.reachable()) << show(q) << ": " << ik.reason;
@@ -95,7 +97,8 @@ TEST(InverseKinematics, SingularConfigurationsStillReproduceThePose) {
     for (const JointVector& s : ik.solutions) {
       const Eigen::Isometry3d pose = toolPose(model, s);
       EXPECT_LT(test::positionDistance(pose, target), 1e-7) << show(q) << " -> " << show(s);
-      EXPECT_LT(test::rotationDistance(pose.linear(), target.linear()), 1e-7) << show(q) << " -> " << show(s);
+      EXPECT_LT(test::rotationDistance(pose.linear(), target.linear()), 1e-7)
+          << show(q) << " -> " << show(s);
     }
   }
   // With q5 = 0 joints 4 and 6 turn about one axis: theta6 = 0 is kept, so a q6 != 0 is not
@@ -108,7 +111,8 @@ TEST(InverseKinematics, SingularConfigurationsStillReproduceThePose) {
     if (std::abs(std::sin(s[4])) > 1e-12) continue;  // the other shoulder is not singular
     ++singular;
     EXPECT_DOUBLE_EQ(s[5], 0.0) << show(s);
-    EXPECT_NEAR(wrapAngle(s[1] + s[2] + s[3] + s[5]), wrapAngle(-1.2 + 1.3 - 1.6 + 0.5), 1e-6) << show(s);
+    EXPECT_NEAR(wrapAngle(s[1] + s[2] + s[3] + s[5]), wrapAngle(-1.2 + 1.3 - 1.6 + 0.5), 1e-6)
+        << show(s);
   }
   EXPECT_GT(singular, 0);
 }
@@ -186,9 +190,11 @@ TEST(InverseKinematics, BranchOfAndSolutionInBranchAgree) {
     const auto branch = branchOf(model, q);
     ASSERT_TRUE(branch.has_value()) << show(q);
     // The branch of q is the one whose solution equals q modulo a turn.
-    const auto index = std::find(ik.branches.begin(), ik.branches.end(), *branch) - ik.branches.begin();
+    const auto index =
+        std::find(ik.branches.begin(), ik.branches.end(), *branch) - ik.branches.begin();
     ASSERT_LT(static_cast<std::size_t>(index), ik.solutions.size());
-    EXPECT_LT(jointDistanceModTurn(ik.solutions[static_cast<std::size_t>(index)], q), 1e-6) << show(q);
+    EXPECT_LT(jointDistanceModTurn(ik.solutions[static_cast<std::size_t>(index)], q), 1e-6)
+        << show(q);
     const auto in_branch = solutionInBranch(model, ik, *branch, q);
     ASSERT_TRUE(in_branch.has_value());
     EXPECT_LT(jointDistance(*in_branch, q), 1e-7) << show(q) << " -> " << show(*in_branch);
@@ -221,7 +227,8 @@ TEST(InverseKinematics, SolutionInBranchPicksTheTurnNearestCurrent) {
   IkResult only_one = ik;
   only_one.solutions.resize(1);
   only_one.branches.resize(1);
-  const IkBranch other{-only_one.branches[0].shoulder, only_one.branches[0].wrist, only_one.branches[0].elbow};
+  const IkBranch other{-only_one.branches[0].shoulder, only_one.branches[0].wrist,
+                       only_one.branches[0].elbow};
   EXPECT_FALSE(solutionInBranch(model, only_one, other, q).has_value());
 }
 
@@ -246,7 +253,8 @@ TEST(InverseKinematics, EverySolutionBreakingALimitIsReported) {
   p.lower[1] = 0.5;  // shoulder lift only in [0.5, 0.6]
   p.upper[1] = 0.6;
   const RobotModel model(p, Eigen::Isometry3d::Identity(), 0.16);
-  const IkResult ik = inverseKinematics(model, toolPose(test::ur5AtOrigin(), JointVector{0.4, -1.2, 1.3, -1.6, -1.4, 0.5}));
+  const IkResult ik = inverseKinematics(
+      model, toolPose(test::ur5AtOrigin(), JointVector{0.4, -1.2, 1.3, -1.6, -1.4, 0.5}));
   EXPECT_FALSE(ik.reachable());
   EXPECT_TRUE(ik.branches.empty());
   EXPECT_THAT(ik.reason, HasSubstr("unreachable"));
@@ -255,11 +263,13 @@ TEST(InverseKinematics, EverySolutionBreakingALimitIsReported) {
 
 TEST(InverseKinematics, UnreachablePosesSayWhy) {
   const RobotModel model = defaultCellRobot();
-  const IkResult far = inverseKinematics(model, topDownToolPose(Eigen::Vector3d(2.0, 0.0, 0.1), 0.0));
+  const IkResult far =
+      inverseKinematics(model, topDownToolPose(Eigen::Vector3d(2.0, 0.0, 0.1), 0.0));
   EXPECT_FALSE(far.reachable());
   EXPECT_THAT(far.reason, HasSubstr("unreachable"));
   EXPECT_THAT(far.reason, HasSubstr("reach"));
-  const IkResult axis = inverseKinematics(model, topDownToolPose(Eigen::Vector3d(0.0, -0.42, 0.3), 0.0));
+  const IkResult axis =
+      inverseKinematics(model, topDownToolPose(Eigen::Vector3d(0.0, -0.42, 0.3), 0.0));
   EXPECT_FALSE(axis.reachable());
   EXPECT_THAT(axis.reason, HasSubstr("unreachable"));
   EXPECT_THAT(axis.reason, HasSubstr("base axis"));

@@ -17,8 +17,8 @@
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::kPi;
+using ::testing::HasSubstr;
 
 TEST(Trapezoid, CruisingDurationMatchesTheClosedForm) {
   const Trapezoid t(1.0, 1.4, 1.05);  // v^2 / a = 0.7875 <= 1.0: reaches v
@@ -120,7 +120,8 @@ TEST(JointMove, LeadingAxisSetsTheDurationAndAllJointsArriveTogether) {
       if (to[i] == from[i]) {
         EXPECT_DOUBLE_EQ(q[i], from[i]);
       } else {
-        EXPECT_NEAR((q[i] - from[i]) / (to[i] - from[i]), lead, 1e-12) << "joint " << i << " at " << t;
+        EXPECT_NEAR((q[i] - from[i]) / (to[i] - from[i]), lead, 1e-12)
+            << "joint " << i << " at " << t;
       }
     }
   }
@@ -132,10 +133,12 @@ TEST(JointMove, JointSpeedLimitCapsTheMoveSpeed) {
   const RobotModel slow(p, Eigen::Isometry3d::Identity(), 0.16);
   const JointVector from{};
   const JointVector to{0, 2.0, 0, 0, 0, 0};
-  EXPECT_NEAR(JointMove(slow, from, to, MotionLimits{}).duration(), Trapezoid(2.0, 1.4, 0.5).duration(), 1e-12);
+  EXPECT_NEAR(JointMove(slow, from, to, MotionLimits{}).duration(),
+              Trapezoid(2.0, 1.4, 0.5).duration(), 1e-12);
   MotionLimits fast;
   fast.joint_speed = 3.0;  // above the UR5's pi rad/s
-  EXPECT_NEAR(JointMove(defaultCellRobot(), from, to, fast).duration(), Trapezoid(2.0, 1.4, kPi).duration(), 1e-12);
+  EXPECT_NEAR(JointMove(defaultCellRobot(), from, to, fast).duration(),
+              Trapezoid(2.0, 1.4, kPi).duration(), 1e-12);
 }
 
 TEST(JointMove, StandingStillTakesNoTime) {
@@ -226,7 +229,8 @@ TEST(LinearMove, PureRotationIsPacedLikeAJointMove) {
   EXPECT_NEAR(move->duration(), Trapezoid(turn, 1.4, 1.05).duration(), 1e-9);
   EXPECT_LT(move->length(), 1e-12);
   const Eigen::Isometry3d half = move->poseAt(move->duration() / 2);
-  EXPECT_NEAR(test::rotationDistance(half.linear(), topDownToolPose(p, 0.0).linear()), turn / 2, 1e-9);
+  EXPECT_NEAR(test::rotationDistance(half.linear(), topDownToolPose(p, 0.0).linear()), turn / 2,
+              1e-9);
   EXPECT_LT((half.translation() - p).norm(), 1e-9);
   // Only the last wrist joint turns.
   EXPECT_NEAR(std::abs(wrapAngle(move->to()[5] - from[5])), turn, 1e-6);
@@ -247,28 +251,30 @@ TEST(LinearMove, QuarterTurnInPlaceIsNotASingularity) {
       for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(move->to()[i], from[i], 1e-6) << i;
     }
     const Eigen::Vector3d q = p + Eigen::Vector3d(0.01, 0.0, 0.0);
-    EXPECT_TRUE(LinearMove::plan(model, from, topDownToolPose(q, turn), MotionLimits{}).ok()) << turn;
+    EXPECT_TRUE(LinearMove::plan(model, from, topDownToolPose(q, turn), MotionLimits{}).ok())
+        << turn;
   }
 }
 
 TEST(LinearMove, UnreachableLineSaysWhy) {
   const RobotModel model = defaultCellRobot();
   const JointVector from = topDownStart(model, Eigen::Vector3d(0.1, 0.0, 0.2));
-  const auto move = LinearMove::plan(model, from, topDownToolPose(Eigen::Vector3d(2.0, 0.0, 0.2), 0.0),
-                                     MotionLimits{});
+  const auto move = LinearMove::plan(
+      model, from, topDownToolPose(Eigen::Vector3d(2.0, 0.0, 0.2), 0.0), MotionLimits{});
   EXPECT_FALSE(move.ok());
   EXPECT_FALSE(move.reason.empty());
   EXPECT_THAT(move.reason, HasSubstr("unreachable"));
   // Without a reason to fill it still refuses.
-  EXPECT_FALSE(LinearMove::plan(model, from, topDownToolPose(Eigen::Vector3d(2.0, 0.0, 0.2), 0.0), MotionLimits{})
+  EXPECT_FALSE(LinearMove::plan(model, from, topDownToolPose(Eigen::Vector3d(2.0, 0.0, 0.2), 0.0),
+                                MotionLimits{})
                    .ok());
 }
 
 TEST(LinearMove, LineThroughTheBaseAxisIsRefused) {
   const RobotModel model = defaultCellRobot();
   const JointVector from = topDownStart(model, Eigen::Vector3d(-0.2, -0.42, 0.2));
-  const auto move = LinearMove::plan(model, from, topDownToolPose(Eigen::Vector3d(0.2, -0.42, 0.2), 0.0),
-                                     MotionLimits{});
+  const auto move = LinearMove::plan(
+      model, from, topDownToolPose(Eigen::Vector3d(0.2, -0.42, 0.2), 0.0), MotionLimits{});
   EXPECT_FALSE(move.ok());
   EXPECT_FALSE(move.reason.empty());
 }

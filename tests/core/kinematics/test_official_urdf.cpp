@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "../../support/text_file.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/urdf_robot.h"
 #include "kinematics_test_support.h"
@@ -25,34 +26,26 @@
 namespace busboy {
 namespace {
 
+using busboy::test::readText;
+using busboy::test::writeText;
+
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using test::kPi;
+using ::testing::HasSubstr;
 
 const fs::path kData = fs::path(__FILE__).parent_path() / "data";
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream out(path);
-  out << text;
-}
 
 class OfficialUrdf : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("busboy_official_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    dir_ = fs::temp_directory_path() /
+           ("busboy_official_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     // The meshes the fixtures name, as a ur_description package folder in the search path.
     for (const char* arm : {"ur5", "ur5e"}) {
-      for (const char* mesh : {"base", "shoulder", "upperarm", "forearm", "wrist1", "wrist2", "wrist3"}) {
+      for (const char* mesh :
+           {"base", "shoulder", "upperarm", "forearm", "wrist1", "wrist2", "wrist3"}) {
         writeText(packageMesh(arm, mesh), "<?xml version=\"1.0\"?>\n<COLLADA/>\n");
       }
     }
@@ -64,7 +57,9 @@ class OfficialUrdf : public ::testing::Test {
   fs::path packageMesh(const std::string& arm, const std::string& mesh) const {
     return dir_ / "ur_description" / "meshes" / arm / "visual" / (mesh + ".dae");
   }
-  UrdfRobot load(const std::string& arm) const { return loadUrdfRobot(kData / (arm + "_official.urdf"), {dir_}); }
+  UrdfRobot load(const std::string& arm) const {
+    return loadUrdfRobot(kData / (arm + "_official.urdf"), {dir_});
+  }
 
   // The UR5 fixture with each `from` replaced by its `to` (each must occur exactly once), written
   // to a temporary file; loading it must throw a UrdfError naming the file and every `parts`.
@@ -74,7 +69,8 @@ class OfficialUrdf : public ::testing::Test {
     for (const auto& [from, to] : replacements) {
       const auto at = text.find(from);
       ASSERT_NE(at, std::string::npos) << "test setup: '" << from << "' is not in the fixture";
-      ASSERT_EQ(text.find(from, at + 1), std::string::npos) << "test setup: '" << from << "' is there twice";
+      ASSERT_EQ(text.find(from, at + 1), std::string::npos)
+          << "test setup: '" << from << "' is there twice";
       text.replace(at, from.size(), to);
     }
     const fs::path file = dir_ / "robot.urdf";
@@ -104,7 +100,7 @@ double worstDisagreement(const UrdfRobot& robot, unsigned seed) {
   Rng rng(seed);
   double worst = 0.0;
   const std::vector<std::string> axis_links{"shoulder_link", "upper_arm_link", "forearm_link",
-                                            "wrist_1_link", "wrist_2_link", "wrist_3_link"};
+                                            "wrist_1_link",  "wrist_2_link",   "wrist_3_link"};
   for (int n = 0; n < 1000; ++n) {
     const JointVector q = test::randomJoints(rng, -2 * kPi, 2 * kPi);
     const auto poses = linkPoses(robot, armJointValues(q));
@@ -165,7 +161,9 @@ TEST_F(OfficialUrdf, DerivedModelIsTheProjectsUr5) {
   for (int n = 0; n < 200; ++n) {
     const JointVector q = test::randomJoints(rng, -2 * kPi, 2 * kPi);
     EXPECT_LT(test::positionDistance(toolPose(robot.model, q), toolPose(reference, q)), 1e-9);
-    EXPECT_LT(test::rotationDistance(toolPose(robot.model, q).linear(), toolPose(reference, q).linear()), 1e-9);
+    EXPECT_LT(
+        test::rotationDistance(toolPose(robot.model, q).linear(), toolPose(reference, q).linear()),
+        1e-9);
   }
 }
 
@@ -200,8 +198,9 @@ TEST_F(OfficialUrdf, VisualsHangOnTheUrdfsOwnLinks) {
       EXPECT_TRUE(v.origin.translation().isApprox(Eigen::Vector3d(0, 0, 0.13585), 1e-12));
     }
   }
-  const std::set<std::string> expected{"base_link_inertia", "shoulder_link", "upper_arm_link", "forearm_link",
-                                       "wrist_1_link",      "wrist_2_link",  "wrist_3_link"};
+  const std::set<std::string> expected{"base_link_inertia", "shoulder_link", "upper_arm_link",
+                                       "forearm_link",      "wrist_1_link",  "wrist_2_link",
+                                       "wrist_3_link"};
   EXPECT_EQ(links, expected);
 }
 
@@ -212,11 +211,14 @@ TEST_F(OfficialUrdf, PlacedOnAPedestalTheBaseFollows) {
   xyz.precision(17);
   const Eigen::Vector3d rpy = mount.linear().eulerAngles(2, 1, 0);  // yaw, pitch, roll
   xyz << "<origin xyz=\"" << mount.translation().x() << " " << mount.translation().y() << " "
-      << mount.translation().z() << "\" rpy=\"" << rpy[2] << " " << rpy[1] << " " << rpy[0] << "\"/>";
+      << mount.translation().z() << "\" rpy=\"" << rpy[2] << " " << rpy[1] << " " << rpy[0]
+      << "\"/>";
   std::string text = readText(kData / "ur5_official.urdf");
-  const std::string from = "<parent link=\"world\"/>\n    <child link=\"base_link\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>";
+  const std::string from =
+      "<parent link=\"world\"/>\n    <child link=\"base_link\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>";
   ASSERT_NE(text.find(from), std::string::npos);
-  text.replace(text.find(from), from.size(), "<parent link=\"world\"/>\n    <child link=\"base_link\"/>\n    " + xyz.str());
+  text.replace(text.find(from), from.size(),
+               "<parent link=\"world\"/>\n    <child link=\"base_link\"/>\n    " + xyz.str());
   writeText(dir_ / "pedestal.urdf", text);
   const UrdfRobot robot = loadUrdfRobot(dir_ / "pedestal.urdf", {dir_});
   expectPublishedDh(robot.model.parameters(), ur5Parameters());
@@ -226,12 +228,15 @@ TEST_F(OfficialUrdf, PlacedOnAPedestalTheBaseFollows) {
 }
 
 TEST_F(OfficialUrdf, TcpBelowTool0IsTheToolOffset) {
-  expectRejected({{"<link name=\"tool0\"/>", "<link name=\"tool0\"/>\n  <link name=\"tcp\"/>\n  <joint name=\"tool0-tcp\" type=\"fixed\"><parent link=\"tool0\"/><child link=\"tcp\"/><origin xyz=\"0.01 0 0.2\" rpy=\"0 0 0\"/></joint>"}},
-                 {"link 'tcp'", "z axis"});
+  expectRejected(
+      {{"<link name=\"tool0\"/>",
+        "<link name=\"tool0\"/>\n  <link name=\"tcp\"/>\n  <joint name=\"tool0-tcp\" type=\"fixed\"><parent link=\"tool0\"/><child link=\"tcp\"/><origin xyz=\"0.01 0 0.2\" rpy=\"0 0 0\"/></joint>"}},
+      {"link 'tcp'", "z axis"});
   std::string text = readText(kData / "ur5_official.urdf");
-  text.replace(text.find("<link name=\"tool0\"/>"), 20,
-               "<link name=\"tool0\"/>\n  <link name=\"tcp\"/>\n  <joint name=\"tool0-tcp\" type=\"fixed\"><parent link=\"tool0\"/>"
-               "<child link=\"tcp\"/><origin xyz=\"0 0 0.2\" rpy=\"0 0 0\"/></joint>");
+  text.replace(
+      text.find("<link name=\"tool0\"/>"), 20,
+      "<link name=\"tool0\"/>\n  <link name=\"tcp\"/>\n  <joint name=\"tool0-tcp\" type=\"fixed\"><parent link=\"tool0\"/>"
+      "<child link=\"tcp\"/><origin xyz=\"0 0 0.2\" rpy=\"0 0 0\"/></joint>");
   writeText(dir_ / "tcp.urdf", text);
   EXPECT_NEAR(loadUrdfRobot(dir_ / "tcp.urdf", {dir_}).model.toolOffset(), 0.2, 1e-12);
 }
@@ -242,7 +247,8 @@ TEST_F(OfficialUrdf, MissingMeshPackageIsNamed) {
     ADD_FAILURE() << "accepted";
   } catch (const UrdfError& e) {
     EXPECT_THAT(e.what(), HasSubstr("package://ur_description/meshes/ur5/visual/"));
-    EXPECT_THAT(e.what(), HasSubstr((dir_ / "elsewhere/ur_description/meshes/ur5/visual/").string()));
+    EXPECT_THAT(e.what(),
+                HasSubstr((dir_ / "elsewhere/ur_description/meshes/ur5/visual/").string()));
   }
 }
 
@@ -252,25 +258,30 @@ TEST_F(OfficialUrdf, UrdfInsideItsPackageFindsThePackagesMeshes) {
   writeText(file, readText(kData / "ur5_official.urdf"));
   const UrdfRobot robot = loadUrdfRobot(file, {});
   ASSERT_FALSE(robot.visuals.empty());
-  for (const LinkVisual& v : robot.visuals) EXPECT_EQ(v.mesh.parent_path(), packageMesh("ur5", "base").parent_path());
+  for (const LinkVisual& v : robot.visuals)
+    EXPECT_EQ(v.mesh.parent_path(), packageMesh("ur5", "base").parent_path());
 }
 
 TEST_F(OfficialUrdf, FiveJointArmIsRefused) {
-  expectRejected({{"<joint name=\"wrist_3_joint\" type=\"revolute\">", "<joint name=\"wrist_3_weld\" type=\"fixed\">"}},
+  expectRejected({{"<joint name=\"wrist_3_joint\" type=\"revolute\">",
+                   "<joint name=\"wrist_3_weld\" type=\"fixed\">"}},
                  {"joint 'wrist_3_joint' is missing", "a UR's arm joints are"});
 }
 
 TEST_F(OfficialUrdf, PrismaticJointIsRefused) {
-  expectRejected({{"<joint name=\"elbow_joint\" type=\"revolute\">", "<joint name=\"elbow_joint\" type=\"prismatic\">"}},
+  expectRejected({{"<joint name=\"elbow_joint\" type=\"revolute\">",
+                   "<joint name=\"elbow_joint\" type=\"prismatic\">"}},
                  {"joint 'elbow_joint'", "must be revolute", "not prismatic"});
 }
 
 TEST_F(OfficialUrdf, OtherJointNamesAreRefused) {
-  expectRejected({{"name=\"shoulder_pan_joint\"", "name=\"joint_1\""}}, {"joint 'shoulder_pan_joint' is missing"});
+  expectRejected({{"name=\"shoulder_pan_joint\"", "name=\"joint_1\""}},
+                 {"joint 'shoulder_pan_joint' is missing"});
 }
 
 TEST_F(OfficialUrdf, ExtraMovingJointOnTheChainIsRefused) {
-  expectRejected({{"<joint name=\"wrist_3-flange\" type=\"fixed\">", "<joint name=\"tool_changer\" type=\"continuous\">"}},
+  expectRejected({{"<joint name=\"wrist_3-flange\" type=\"fixed\">",
+                   "<joint name=\"tool_changer\" type=\"continuous\">"}},
                  {"joint 'tool_changer'", "continuous joint on the chain from 'world' to 'tool0'"});
 }
 
@@ -283,13 +294,15 @@ TEST_F(OfficialUrdf, JointOnABranchIsRefused) {
 TEST_F(OfficialUrdf, OffsetElbowIsNotAUr) {
   // The forearm 1 cm out of the arm's plane: no UR's zero pose.
   expectRejected({{"<origin xyz=\"-0.39225 0 0.10915\"", "<origin xyz=\"-0.39225 0.01 0.10915\""}},
-                 {"not of the UR form", "the zero of joint 'elbow_joint'", "origins of 'elbow_joint' and 'wrist_1_joint'"});
+                 {"not of the UR form", "the zero of joint 'elbow_joint'",
+                  "origins of 'elbow_joint' and 'wrist_1_joint'"});
 }
 
 TEST_F(OfficialUrdf, SkewWristIsNotAUr) {
-  expectRejected({{"<origin xyz=\"0 -0.09465 -1.941303950897609e-11\" rpy=\"1.570796327 0 0\"/>",
-                   "<origin xyz=\"0.02 -0.09465 0\" rpy=\"1.570796327 0 0\"/>"}},
-                 {"not of the UR form", "the axes of 'wrist_1_joint' and 'wrist_2_joint' pass 0.02 m apart"});
+  expectRejected(
+      {{"<origin xyz=\"0 -0.09465 -1.941303950897609e-11\" rpy=\"1.570796327 0 0\"/>",
+        "<origin xyz=\"0.02 -0.09465 0\" rpy=\"1.570796327 0 0\"/>"}},
+      {"not of the UR form", "the axes of 'wrist_1_joint' and 'wrist_2_joint' pass 0.02 m apart"});
 }
 
 TEST_F(OfficialUrdf, TiltedToolFrameIsRefused) {
@@ -301,7 +314,6 @@ TEST_F(OfficialUrdf, TiltedToolFrameIsRefused) {
                    "<origin xyz=\"0 0.01 0\" rpy=\"1.5707963267948966 0 1.5707963267948966\"/>"}},
                  {"link 'tool0': its origin lies 0.01 m off the axis of 'wrist_3_joint'"});
 }
-
 
 TEST_F(OfficialUrdf, StandsInTheCellAsTheCellsArm) {
   // --urdf of the tools: a robot-only description stands where the cell's arm does, among the
@@ -319,7 +331,8 @@ TEST_F(OfficialUrdf, StandsInTheCellAsTheCellsArm) {
       EXPECT_EQ(v.mesh.extension(), ".dae") << v.link;
     }
   }
-  for (const char* link : {"table", "bin", "camera_link", "gripper_base", "left_finger", "base_link_inertia", "wrist_3_link"}) {
+  for (const char* link : {"table", "bin", "camera_link", "gripper_base", "left_finger",
+                           "base_link_inertia", "wrist_3_link"}) {
     EXPECT_TRUE(visual_links.count(link)) << link;
   }
   Rng rng(11);
@@ -327,11 +340,13 @@ TEST_F(OfficialUrdf, StandsInTheCellAsTheCellsArm) {
     const JointVector q = test::randomJoints(rng, -2 * kPi, 2 * kPi);
     const auto poses = linkPoses(robot, armJointValues(q));
     EXPECT_LT(test::positionDistance(poses.at("tcp"), toolPose(reference, q)), 1e-9);
-    EXPECT_LT(test::rotationDistance(poses.at("tcp").linear(), toolPose(reference, q).linear()), 1e-9);
+    EXPECT_LT(test::rotationDistance(poses.at("tcp").linear(), toolPose(reference, q).linear()),
+              1e-9);
     EXPECT_LT(test::positionDistance(poses.at("tool0"), flangePose(robot.model, q)), 1e-9);
   }
   // The project's own cell is untouched.
-  EXPECT_EQ(loadCellRobot("ur5").joints.size(), loadUrdfRobot(cellUrdfPath("ur5"), {resourceDirectory()}).joints.size());
+  EXPECT_EQ(loadCellRobot("ur5").joints.size(),
+            loadUrdfRobot(cellUrdfPath("ur5"), {resourceDirectory()}).joints.size());
 }
 
 }  // namespace

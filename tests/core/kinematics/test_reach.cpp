@@ -15,8 +15,8 @@
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::kPi;
+using ::testing::HasSubstr;
 
 struct GridMiss {
   int count = 0;
@@ -24,7 +24,8 @@ struct GridMiss {
 };
 
 // Every point of a 1 cm grid over the table (edges included) at tool height z and jaw angle theta.
-GridMiss missesOnTableGrid(const RobotModel& model, const CellMotion& motion, double z, double theta) {
+GridMiss missesOnTableGrid(const RobotModel& model, const CellMotion& motion, double z,
+                           double theta) {
   const TableSize& table = defaultCell().table;
   const int nx = static_cast<int>(std::lround(table.x / 0.01));
   const int ny = static_cast<int>(std::lround(table.y / 0.01));
@@ -68,7 +69,8 @@ TEST_P(TableReach, EveryGridPointTopDownInTheHomeBranch) {
 // Grasp heights (utensil 0.015, bowl 0.045, cup 0.075, the highest stack 0.115), the approach
 // heights 0.10 above them, and the table itself.
 INSTANTIATE_TEST_SUITE_P(GraspAndApproachHeights, TableReach,
-                         ::testing::Values(0.0, 0.015, 0.045, 0.075, 0.115, 0.145, 0.175, 0.2, 0.215));
+                         ::testing::Values(0.0, 0.015, 0.045, 0.075, 0.115, 0.145, 0.175, 0.2,
+                                           0.215));
 
 // The alternative arm: the UR5e of its cell URDF (base at y = -0.44 for its longer d4).
 TEST(Reach, Ur5eCellReachesTheWholeTableToo) {
@@ -144,8 +146,9 @@ TEST(Reach, FarAwayIsUnreachable) {
 TEST(Reach, WithinD4OfTheBaseAxisIsUnreachableTopDown) {
   const RobotModel model = defaultCellRobot();
   // Right above the base, and 5 cm off its axis: the wrist would have to be within d4 = 0.109.
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.0, -0.42, 0.2), Eigen::Vector3d(0.05, -0.42, 0.1),
-                                   Eigen::Vector3d(0.0, -0.33, 0.05)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0.0, -0.42, 0.2), Eigen::Vector3d(0.05, -0.42, 0.1),
+        Eigen::Vector3d(0.0, -0.33, 0.05)}) {
     const IkResult ik = inverseKinematics(model, topDownToolPose(p, 0.3));
     EXPECT_FALSE(ik.reachable()) << p.transpose();
     EXPECT_THAT(ik.reason, HasSubstr("unreachable"));

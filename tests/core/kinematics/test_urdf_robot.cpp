@@ -14,28 +14,19 @@
 #include <utility>
 #include <vector>
 
+#include "../../support/text_file.h"
 #include "kinematics/urdf_robot.h"
 #include "kinematics_test_support.h"
 
 namespace busboy {
 namespace {
 
+using busboy::test::readText;
+using busboy::test::writeText;
+
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using test::kPi;
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream out(path);
-  out << text;
-}
+using ::testing::HasSubstr;
 
 // The real URDF text with each `from` replaced by its `to` (each `from` must occur exactly once).
 std::string edited(const std::vector<std::pair<std::string, std::string>>& replacements) {
@@ -113,9 +104,10 @@ TEST(UrdfRobot, VisualsNameExistingMeshes) {
     EXPECT_TRUE(fs::is_regular_file(v.mesh)) << v.link << ": " << v.mesh;
     EXPECT_EQ(v.mesh.extension(), ".obj");
   }
-  const std::set<std::string> expected{"table", "floor", "bin", "camera_link", "base_link", "shoulder_link",
-                                       "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link",
-                                       "wrist_3_link", "gripper_base", "left_finger", "right_finger"};
+  const std::set<std::string> expected{
+      "table",         "floor",          "bin",          "camera_link",  "base_link",
+      "shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link",
+      "wrist_3_link",  "gripper_base",   "left_finger",  "right_finger"};
   EXPECT_EQ(links, expected);
   for (const LinkVisual& v : robot.visuals) {
     if (v.link == "base_link") {
@@ -135,7 +127,9 @@ TEST(UrdfRobot, Ur5eUrdfGivesTheUr5eParameters) {
   // The UR5e's longer d4 (0.133) needs its base further back than the UR5's: at y = -0.44.
   EXPECT_LT((robot.model.baseInTable().translation() - Eigen::Vector3d(0, -0.44, 0)).norm(), 1e-12);
   for (const LinkVisual& v : robot.visuals) {
-    if (v.link == "forearm_link") { EXPECT_EQ(v.mesh.parent_path().filename(), "ur5e"); }
+    if (v.link == "forearm_link") {
+      EXPECT_EQ(v.mesh.parent_path().filename(), "ur5e");
+    }
   }
 }
 
@@ -169,28 +163,32 @@ TEST_F(UrdfFiles, MalformedXmlIsRejected) {
 }
 
 TEST_F(UrdfFiles, MissingElbowJointIsNamed) {
-  expectRejected(edited("name=\"elbow_joint\"", "name=\"elbow_joint_renamed\""), {"elbow_joint", "missing"});
+  expectRejected(edited("name=\"elbow_joint\"", "name=\"elbow_joint_renamed\""),
+                 {"elbow_joint", "missing"});
 }
 
 TEST_F(UrdfFiles, MissingMeshNamesTheLinkAndThePath) {
-  expectRejected(edited("package://busboy/meshes/ur5/wrist_2_link.obj", "package://busboy/meshes/ur5/no_such_mesh.obj"),
+  expectRejected(edited("package://busboy/meshes/ur5/wrist_2_link.obj",
+                        "package://busboy/meshes/ur5/no_such_mesh.obj"),
                  {"wrist_2_link", "meshes/ur5/no_such_mesh.obj"});
 }
 
 TEST_F(UrdfFiles, JointOriginNotInDhFormIsRejected) {
-  expectRejected(edited("<origin xyz=\"-0.425 0 0\" rpy=\"0 0 0\"/>", "<origin xyz=\"-0.425 0.01 0\" rpy=\"0 0 0\"/>"),
+  expectRejected(edited("<origin xyz=\"-0.425 0 0\" rpy=\"0 0 0\"/>",
+                        "<origin xyz=\"-0.425 0.01 0\" rpy=\"0 0 0\"/>"),
                  {"elbow_joint", "origin", "not of the UR form"});
 }
 
 TEST_F(UrdfFiles, JointOriginWithYawIsRejected) {
-  expectRejected(edited("<origin xyz=\"-0.39225 0 0\" rpy=\"0 0 0\"/>", "<origin xyz=\"-0.39225 0 0\" rpy=\"0 0 0.2\"/>"),
+  expectRejected(edited("<origin xyz=\"-0.39225 0 0\" rpy=\"0 0 0\"/>",
+                        "<origin xyz=\"-0.39225 0 0\" rpy=\"0 0 0.2\"/>"),
                  {"wrist_1_joint", "not of the UR form"});
 }
 
 TEST_F(UrdfFiles, TiltedAxisIsRejected) {
-  const std::string text = edited(
-      "<origin xyz=\"-0.39225 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>",
-      "<origin xyz=\"-0.39225 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 1 0\"/>");
+  const std::string text =
+      edited("<origin xyz=\"-0.39225 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>",
+             "<origin xyz=\"-0.39225 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 1 0\"/>");
   expectRejected(text, {"wrist_1_joint", "axis"});
 }
 
@@ -259,10 +257,15 @@ TEST_F(UrdfFiles, TextThatIsNotUtf8IsRejectedBeforeParsing) {
 }
 
 TEST_F(UrdfFiles, LimitsAndBasePoseComeFromTheFile) {
-  const std::string limit = "<limit lower=\"-6.283185307179586\" upper=\"6.283185307179586\" velocity=\"3.141592653589793\" effort=\"28\"/>\n  </joint>\n  <link name=\"flange\"/>";
-  const fs::path file = write("robot.urdf", edited({
-      {"<origin xyz=\"0 -0.42 0\" rpy=\"0 0 0\"/>", "<origin xyz=\"0.1 -0.5 0.02\" rpy=\"0 0 1.5707963267948966\"/>"},
-      {limit, "<limit lower=\"-3.0\" upper=\"2.5\" velocity=\"2.0\" effort=\"28\"/>\n  </joint>\n  <link name=\"flange\"/>"}}));
+  const std::string limit =
+      "<limit lower=\"-6.283185307179586\" upper=\"6.283185307179586\" velocity=\"3.141592653589793\" effort=\"28\"/>\n  </joint>\n  <link name=\"flange\"/>";
+  const fs::path file = write(
+      "robot.urdf",
+      edited(
+          {{"<origin xyz=\"0 -0.42 0\" rpy=\"0 0 0\"/>",
+            "<origin xyz=\"0.1 -0.5 0.02\" rpy=\"0 0 1.5707963267948966\"/>"},
+           {limit,
+            "<limit lower=\"-3.0\" upper=\"2.5\" velocity=\"2.0\" effort=\"28\"/>\n  </joint>\n  <link name=\"flange\"/>"}}));
   const UrdfRobot robot = loadUrdfRobot(file, {resourceDirectory()});
   const UrParameters& p = robot.model.parameters();
   EXPECT_DOUBLE_EQ(p.lower[5], -3.0);
@@ -279,7 +282,8 @@ TEST_F(UrdfFiles, LimitsAndBasePoseComeFromTheFile) {
 
 TEST_F(UrdfFiles, RelativeMeshResolvesAgainstTheUrdfFolder) {
   writeText(dir_ / "local/wrist.obj", "# mesh\n");
-  const fs::path file = write("robot.urdf", edited("package://busboy/meshes/ur5/wrist_2_link.obj", "local/wrist.obj"));
+  const fs::path file = write(
+      "robot.urdf", edited("package://busboy/meshes/ur5/wrist_2_link.obj", "local/wrist.obj"));
   const UrdfRobot robot = loadUrdfRobot(file, {resourceDirectory()});
   bool found = false;
   for (const LinkVisual& v : robot.visuals) {
@@ -300,8 +304,8 @@ TEST_F(UrdfFiles, CopiedUrdfLoadsWithTheResourceSearchPath) {
 }
 
 TEST(ResolveMeshPath, PackageAgainstEntryRest) {
-  const fs::path resolved = resolveMeshPath("package://busboy/meshes/ur5/base_link.obj", "/nonexistent",
-                                            {resourceDirectory()});
+  const fs::path resolved = resolveMeshPath("package://busboy/meshes/ur5/base_link.obj",
+                                            "/nonexistent", {resourceDirectory()});
   EXPECT_TRUE(fs::equivalent(resolved, resourceDirectory() / "meshes/ur5/base_link.obj"));
 }
 
@@ -320,8 +324,8 @@ TEST(ResolveMeshPath, PackageAgainstTheParentNeedsAFolderNamedAfterThePackage) {
 
 TEST_F(UrdfFiles, PackageAgainstEntryNameRest) {
   writeText(dir_ / "busboy/meshes/ur5/base_link.obj", "# mesh\n");
-  const fs::path resolved =
-      resolveMeshPath("package://busboy/meshes/ur5/base_link.obj", "/nonexistent", {dir_ / "empty", dir_});
+  const fs::path resolved = resolveMeshPath("package://busboy/meshes/ur5/base_link.obj",
+                                            "/nonexistent", {dir_ / "empty", dir_});
   EXPECT_EQ(resolved, dir_ / "busboy/meshes/ur5/base_link.obj");
 }
 
@@ -329,8 +333,10 @@ TEST_F(UrdfFiles, RelativePathsResolveAgainstTheUrdfFolderFirst) {
   writeText(dir_ / "urdf/meshes/a.obj", "# in the URDF folder\n");
   writeText(dir_ / "extra/meshes/a.obj", "# in a search entry\n");
   writeText(dir_ / "extra/meshes/b.obj", "# only in a search entry\n");
-  EXPECT_EQ(resolveMeshPath("meshes/a.obj", dir_ / "urdf", {dir_ / "extra"}), dir_ / "urdf/meshes/a.obj");
-  EXPECT_EQ(resolveMeshPath("meshes/b.obj", dir_ / "urdf", {dir_ / "extra"}), dir_ / "extra/meshes/b.obj");
+  EXPECT_EQ(resolveMeshPath("meshes/a.obj", dir_ / "urdf", {dir_ / "extra"}),
+            dir_ / "urdf/meshes/a.obj");
+  EXPECT_EQ(resolveMeshPath("meshes/b.obj", dir_ / "urdf", {dir_ / "extra"}),
+            dir_ / "extra/meshes/b.obj");
   const fs::path absolute = dir_ / "extra/meshes/b.obj";
   EXPECT_EQ(resolveMeshPath(absolute.string(), "/nonexistent", {}), absolute);
   EXPECT_EQ(resolveMeshPath("file://" + absolute.string(), "/nonexistent", {}), absolute);

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "model/cell_parameters.h"
 #include "model/table_state.h"
 #include "model/tableware.h"
 
@@ -24,5 +25,8 @@ inline Item makeUtensil(std::string id, double x = 0.0, double y = 0.0, double t
 }
 
 inline Stack makeStack(std::vector<Item> items) { return Stack{std::move(items)}; }
+
+// The design's tableware sizes, which most model tests measure against.
+inline const TablewareDimensions& dims() { return defaultCell().tableware; }
 
 }  // namespace busboy::test

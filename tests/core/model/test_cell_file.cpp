@@ -19,11 +19,11 @@ namespace {
 using nlohmann::json;
 using testing::HasSubstr;
 
-constexpr const char* kSource = "cell.json";
+constexpr const char* kCellSource = "cell.json";
 
 std::string messageOf(const json& doc) {
   try {
-    (void)parseCellFile(doc.dump(), kSource);
+    (void)parseCellFile(doc.dump(), kCellSource);
   } catch (const CellFileError& e) {
     return e.what();
   }
@@ -77,7 +77,8 @@ CellFile calibratedCell() {
   CellFile f = defaultCellFile();
   f.intrinsics = CameraIntrinsics{848, 480, 431.3, 430.9, 425.1, 239.7};
   f.camera_to_table.linear() = (Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()) *
-                                Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())).toRotationMatrix();
+                                Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                                   .toRotationMatrix();
   f.camera_to_table.translation() = Eigen::Vector3d(0.013, -0.021, 0.8315);
   f.base_in_table.linear() = Eigen::AngleAxisd(0.012, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   f.base_in_table.translation() = Eigen::Vector3d(0.004, -0.4391, -0.002);
@@ -87,7 +88,8 @@ CellFile calibratedCell() {
   f.cell.table = TableSize{0.9, 0.6};
   f.cell.bin = BinGeometry{Vec2{0.7, -0.1}, 0.35, 0.25, 0.12};
   f.cell.gripper = GripperDimensions{0.08, 0.04, 0.012};
-  f.cell.tableware.cups = {DishDimensions{0.041, 0.03, 0.1, 0.0025, "mug"}, DishDimensions{0.03, 0.022, 0.06, 0.002, "espresso"}};
+  f.cell.tableware.cups = {DishDimensions{0.041, 0.03, 0.1, 0.0025, "mug"},
+                           DishDimensions{0.03, 0.022, 0.06, 0.002, "espresso"}};
   f.cell.tableware.bowls = {DishDimensions{0.09, 0.055, 0.065, 0.004, "bowl"}};
   f.cell.tableware.nesting = {NestingRise{"espresso", "mug", 0.031}};
   f.cell.tableware.utensil = UtensilDimensions{0.19, 0.02, 0.012, 0.004};
@@ -109,12 +111,12 @@ TEST(CellFile, TheDefaultIsTheDesignsCell) {
   EXPECT_EQ(f.arm, "ur5");
   EXPECT_FALSE(f.camera_reprojection_error_px);
   EXPECT_FALSE(f.base_fit_residual_m);
-  EXPECT_NO_THROW(validateCellFile(f, kSource));
+  EXPECT_NO_THROW(validateCellFile(f, kCellSource));
 }
 
 TEST(CellFile, WritesThenReadsTheSameValues) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("busboy-cell-" + std::to_string(getpid()) + ".json");
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("busboy-cell-" + std::to_string(getpid()) + ".json");
   for (const CellFile& f : {defaultCellFile(), calibratedCell()}) {
     writeCellFile(path, f);
     expectSameCell(readCellFile(path), f);
@@ -131,11 +133,11 @@ TEST(CellFile, WritesThenReadsTheSameValues) {
 }
 
 TEST(CellFile, OptionalFieldsTakeTheDefaults) {
-  expectSameCell(parseCellFile(minimal().dump(), kSource), defaultCellFile());
+  expectSameCell(parseCellFile(minimal().dump(), kCellSource), defaultCellFile());
   json doc = minimal();
   doc["gripper"] = {{"max_opening", 0.08}};
   doc["tableware"] = {{"bowls", {{{"rim_radius", 0.1}}}}};
-  const CellFile f = parseCellFile(doc.dump(), kSource);
+  const CellFile f = parseCellFile(doc.dump(), kCellSource);
   EXPECT_EQ(f.cell.gripper.max_opening, 0.08);
   EXPECT_EQ(f.cell.gripper.jaw_height, defaultCell().gripper.jaw_height);
   EXPECT_EQ(f.cell.tableware.bowls[0].rim_radius, 0.1);
@@ -147,7 +149,7 @@ TEST(CellFile, ThePosesSetTheHeightsThePlannerReads) {
   json doc = minimal();
   doc["camera"]["camera_to_table"]["translation"] = {0.0, 0.0, 0.9};
   doc["robot"]["base_in_table"]["translation"] = {0.01, -0.45, 0.0};
-  const CellFile f = parseCellFile(doc.dump(), kSource);
+  const CellFile f = parseCellFile(doc.dump(), kCellSource);
   EXPECT_EQ(f.cell.camera_height, 0.9);
   EXPECT_EQ(f.cell.robot_base, (Vec2{0.01, -0.45}));
 }
@@ -156,7 +158,7 @@ TEST(CellFile, ReadsAUnitQuaternion) {
   json doc = minimal();
   doc["camera"]["camera_to_table"].erase("rotation");
   doc["camera"]["camera_to_table"]["quaternion"] = {0.0, 1.0, 0.0, 0.0};  // half a turn about x
-  const CellFile f = parseCellFile(doc.dump(), kSource);
+  const CellFile f = parseCellFile(doc.dump(), kCellSource);
   EXPECT_TRUE(f.camera_to_table.linear().isApprox(overheadCameraPose().linear(), 1e-12));
 }
 
@@ -166,7 +168,8 @@ TEST(CellFile, RefusesAnotherFormatAndOtherVersions) {
   EXPECT_EQ(messageOf(doc), "cell.json: format: expected \"busboy-cell\", got \"busboy-scene\"");
   doc = minimal();
   doc["version"] = 3;
-  EXPECT_EQ(messageOf(doc), "cell.json: version: 3 is newer than this build reads (1 to 2); use a newer busboy");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: version: 3 is newer than this build reads (1 to 2); use a newer busboy");
   doc["version"] = 0;
   EXPECT_EQ(messageOf(doc), "cell.json: version: 0 is not a version this build reads (1 to 2)");
   doc["version"] = 1;  // a version 1 file (one cup, one bowl) reads as it did
@@ -178,7 +181,7 @@ TEST(CellFile, RefusesAnotherFormatAndOtherVersions) {
 
 TEST(CellFile, NamesTheFileOfMalformedJson) {
   try {
-    (void)parseCellFile("{\"format\": ", kSource);
+    (void)parseCellFile("{\"format\": ", kCellSource);
     FAIL() << "accepted";
   } catch (const CellFileError& e) {
     EXPECT_THAT(e.what(), HasSubstr("cell.json: malformed JSON at byte"));
@@ -195,7 +198,7 @@ TEST(CellFile, ANumberBeyondADoublesRangeIsMalformedJson) {
       "\"ranslation\": [0, -0.z2, 0], \"rotation\": [\x7f"
       "[1, 0, 0], [0, 1, 0], [0, 0, 1]]}}}\n";
   try {
-    (void)parseCellFile(text, kSource);
+    (void)parseCellFile(text, kCellSource);
     FAIL() << "accepted";
   } catch (const CellFileError& e) {
     EXPECT_THAT(e.what(), HasSubstr("cell.json: malformed JSON: "));
@@ -209,7 +212,8 @@ TEST(CellFile, NamesTheFieldOfAWrongType) {
   EXPECT_EQ(messageOf(doc), "cell.json: camera.intrinsics.fx: expected a number, got \"large\"");
   doc = minimal();
   doc["camera"]["intrinsics"]["width"] = 12.5;
-  EXPECT_EQ(messageOf(doc), "cell.json: camera.intrinsics.width: expected a whole number of pixels, got 12.5");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: camera.intrinsics.width: expected a whole number of pixels, got 12.5");
   doc = minimal();
   doc["bin"] = {{"centre", {0.6}}};
   EXPECT_EQ(messageOf(doc), "cell.json: bin.centre: expected [x, y] in metres, got [0.6]");
@@ -233,7 +237,8 @@ TEST(CellFile, RefusesMissingRequiredAndUnknownFields) {
   EXPECT_THAT(messageOf(doc), HasSubstr("cell.json: robot.base_in_table: missing \"rotation\""));
   doc = minimal();
   doc["gripper"] = {{"max_openning", 0.08}};
-  EXPECT_THAT(messageOf(doc), HasSubstr("cell.json: gripper.max_openning: unknown field (known: max_opening"));
+  EXPECT_THAT(messageOf(doc),
+              HasSubstr("cell.json: gripper.max_openning: unknown field (known: max_opening"));
 }
 
 TEST(CellFile, RefusesSizesThatAreNotPositive) {
@@ -254,16 +259,19 @@ TEST(CellFile, RefusesSizesThatAreNotPositive) {
   EXPECT_EQ(messageOf(doc), "cell.json: robot.calibration.residual_m: -0.001 must not be negative");
   doc = minimal();
   doc["camera"]["intrinsics"]["cx"] = 1280;
-  EXPECT_EQ(messageOf(doc), "cell.json: camera.intrinsics.cx: 1280 is outside the image (0 to 1280)");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: camera.intrinsics.cx: 1280 is outside the image (0 to 1280)");
 }
 
 TEST(CellFile, RefusesDishesThatDoNotTaper) {
   json doc = minimal();
   doc["tableware"] = {{"cups", {{{"base_radius", 0.05}}}}};
-  EXPECT_EQ(messageOf(doc), "cell.json: tableware.cups[0].base_radius: 0.05 must be smaller than the rim_radius "
-                            "0.045 (dishes taper towards the base)");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: tableware.cups[0].base_radius: 0.05 must be smaller than the rim_radius "
+            "0.045 (dishes taper towards the base)");
   doc["tableware"] = {{"bowls", {{{"wall", 0.06}}}}};
-  EXPECT_EQ(messageOf(doc), "cell.json: tableware.bowls[0].wall: 0.06 must be smaller than the base_radius 0.05");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: tableware.bowls[0].wall: 0.06 must be smaller than the base_radius 0.05");
   // A second model has no defaults to fall back on.
   doc["tableware"] = {{"bowls", json::array({{{"name", "soup"}}, {{"name", "cereal"}}})}};
   EXPECT_EQ(messageOf(doc), "cell.json: tableware.bowls[1].rim_radius: missing (a number)");
@@ -271,11 +279,20 @@ TEST(CellFile, RefusesDishesThatDoNotTaper) {
 
 TEST(CellFile, ACatalogueListsSeveralModelsAndTheirNesting) {
   json doc = minimal();
-  const json espresso{{"name", "espresso"}, {"rim_radius", 0.032}, {"base_radius", 0.022}, {"height", 0.06}, {"wall", 0.0025}};
-  const json plate{{"name", "plate"}, {"rim_radius", 0.1}, {"base_radius", 0.07}, {"height", 0.03}, {"wall", 0.003}};
-  doc["tableware"] = {{"cups", json::array({json::object(), espresso})},
-                      {"bowls", json::array({json::object(), plate})},
-                      {"nesting", json::array({{{"above", "espresso"}, {"below", "cup"}, {"rise", 0.035}}})}};
+  const json espresso{{"name", "espresso"},
+                      {"rim_radius", 0.032},
+                      {"base_radius", 0.022},
+                      {"height", 0.06},
+                      {"wall", 0.0025}};
+  const json plate{{"name", "plate"},
+                   {"rim_radius", 0.1},
+                   {"base_radius", 0.07},
+                   {"height", 0.03},
+                   {"wall", 0.003}};
+  doc["tableware"] = {
+      {"cups", json::array({json::object(), espresso})},
+      {"bowls", json::array({json::object(), plate})},
+      {"nesting", json::array({{{"above", "espresso"}, {"below", "cup"}, {"rise", 0.035}}})}};
   const CellFile f = parseCellFile(doc.dump(), "cell.json");
   const TablewareDimensions& w = f.cell.tableware;
   ASSERT_EQ(w.cups.size(), 2u);
@@ -287,62 +304,82 @@ TEST(CellFile, ACatalogueListsSeveralModelsAndTheirNesting) {
 
   json bad = doc;
   bad["tableware"]["cups"][1]["name"] = "bowl";
-  EXPECT_EQ(messageOf(bad), "cell.json: tableware.bowls[0].name: \"bowl\" names two dish models; names are unique");
+  EXPECT_EQ(messageOf(bad),
+            "cell.json: tableware.bowls[0].name: \"bowl\" names two dish models; names are unique");
   bad = doc;
   bad["tableware"]["nesting"][0]["below"] = "saucer";
-  EXPECT_EQ(messageOf(bad), "cell.json: tableware.nesting[0].below: \"saucer\" is not a cup or bowl of the catalogue");
+  EXPECT_EQ(
+      messageOf(bad),
+      "cell.json: tableware.nesting[0].below: \"saucer\" is not a cup or bowl of the catalogue");
   bad = doc;
   bad["tableware"]["nesting"][0]["rise"] = 0.2;
-  EXPECT_EQ(messageOf(bad), "cell.json: tableware.nesting[0].rise: 0.2 must be from 0 to the height of the cup, 0.09");
+  EXPECT_EQ(
+      messageOf(bad),
+      "cell.json: tableware.nesting[0].rise: 0.2 must be from 0 to the height of the cup, 0.09");
   bad = doc;
   bad["tableware"]["cups"] = json::array();
-  EXPECT_EQ(messageOf(bad), "cell.json: tableware.cups: expected a list of one or more models, got []");
+  EXPECT_EQ(messageOf(bad),
+            "cell.json: tableware.cups: expected a list of one or more models, got []");
 }
 
 TEST(CellFile, RefusesRotationsThatAreNotRotations) {
   json doc = minimal();
   doc["camera"]["camera_to_table"]["rotation"] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1.1}};
-  EXPECT_EQ(messageOf(doc), "cell.json: camera.camera_to_table.rotation: [[1,0,0],[0,1,0],[0,0,1.1]] is not a "
-                            "rotation (its rows are not orthonormal: R^T R differs from I by 0.21)");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: camera.camera_to_table.rotation: [[1,0,0],[0,1,0],[0,0,1.1]] is not a "
+            "rotation (its rows are not orthonormal: R^T R differs from I by 0.21)");
   doc["camera"]["camera_to_table"]["rotation"] = {{1, 0, 0}, {0, 1, 0}, {0, 0, -1}};
-  EXPECT_EQ(messageOf(doc), "cell.json: camera.camera_to_table.rotation: [[1,0,0],[0,1,0],[0,0,-1]] is not a "
-                            "rotation (det -1: a reflection)");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: camera.camera_to_table.rotation: [[1,0,0],[0,1,0],[0,0,-1]] is not a "
+            "rotation (det -1: a reflection)");
   doc = minimal();
   doc["robot"]["base_in_table"].erase("rotation");
   doc["robot"]["base_in_table"]["quaternion"] = {1.0, 0.0, 0.0, 0.1};
-  EXPECT_THAT(messageOf(doc), HasSubstr("cell.json: robot.base_in_table.quaternion: [1.0,0.0,0.0,0.1] is not a unit "
-                                        "quaternion (its norm is 1.00499)"));
+  EXPECT_THAT(
+      messageOf(doc),
+      HasSubstr("cell.json: robot.base_in_table.quaternion: [1.0,0.0,0.0,0.1] is not a unit "
+                "quaternion (its norm is 1.00499)"));
   doc["robot"]["base_in_table"]["rotation"] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  EXPECT_EQ(messageOf(doc), "cell.json: robot.base_in_table: give \"rotation\" or \"quaternion\", not both");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: robot.base_in_table: give \"rotation\" or \"quaternion\", not both");
 }
 
 TEST(CellFile, RefusesACameraThatCannotSeeTheTable) {
   json doc = minimal();
-  doc["camera"]["camera_to_table"]["rotation"] = json::array({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}});  // looks up
-  EXPECT_EQ(messageOf(doc), "cell.json: camera.camera_to_table: the table's centre is behind the camera (it looks "
-                            "away from the table): the camera cannot see the table");
+  doc["camera"]["camera_to_table"]["rotation"] =
+      json::array({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}});  // looks up
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: camera.camera_to_table: the table's centre is behind the camera (it looks "
+            "away from the table): the camera cannot see the table");
   doc = minimal();
-  doc["camera"]["camera_to_table"]["translation"] = {2.0, 0.0, 0.83};  // 2 m to the side, looking down
-  EXPECT_EQ(messageOf(doc), "cell.json: camera.camera_to_table: the table's centre projects to pixel (-913, 361), "
-                            "outside the 1280x720 image: the camera cannot see the table");
+  doc["camera"]["camera_to_table"]["translation"] = {2.0, 0.0,
+                                                     0.83};  // 2 m to the side, looking down
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: camera.camera_to_table: the table's centre projects to pixel (-913, 361), "
+            "outside the 1280x720 image: the camera cannot see the table");
   doc = minimal();
   doc["camera"]["camera_to_table"]["translation"] = {0.0, 0.0, -0.83};
-  EXPECT_EQ(messageOf(doc), "cell.json: camera.camera_to_table.translation: [0, 0, -0.83] is not above the table "
-                            "(z must be positive): the camera cannot see the table");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: camera.camera_to_table.translation: [0, 0, -0.83] is not above the table "
+            "(z must be positive): the camera cannot see the table");
 }
 
 TEST(CellFile, RefusesABinOnTheTableAndABaseOnTheTable) {
   json doc = minimal();
   doc["bin"] = {{"centre", {0.45, -0.2}}};
-  EXPECT_EQ(messageOf(doc), "cell.json: bin.centre: [0.45, -0.2] puts the bin's 0.3 x 0.3 m opening over the table; "
-                            "the bin stands beside the table");
+  EXPECT_EQ(
+      messageOf(doc),
+      "cell.json: bin.centre: [0.45, -0.2] puts the bin's 0.3 x 0.3 m opening over the table; "
+      "the bin stands beside the table");
   doc = minimal();
   doc["robot"]["base_in_table"]["translation"] = {0.0, -0.2, 0.0};
-  EXPECT_EQ(messageOf(doc), "cell.json: robot.base_in_table.translation: [0, -0.2, 0] is on the table (|x| < 0.39 "
-                            "and |y| < 0.305); the base stands off the table");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: robot.base_in_table.translation: [0, -0.2, 0] is on the table (|x| < 0.39 "
+            "and |y| < 0.305); the base stands off the table");
   doc = minimal();
   doc["robot"]["arm"] = "ur10";
-  EXPECT_EQ(messageOf(doc), "cell.json: robot.arm: \"ur10\" is not an arm busboy knows (ur5 or ur5e)");
+  EXPECT_EQ(messageOf(doc),
+            "cell.json: robot.arm: \"ur10\" is not an arm busboy knows (ur5 or ur5e)");
 }
 
 TEST(CellFile, TheWriterRefusesAnInvalidCell) {

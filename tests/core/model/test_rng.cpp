@@ -53,8 +53,8 @@ TEST(Rng, CopyContinuesTheSameSequence) {
 
 TEST(Rng, BelowStaysInRange) {
   Rng rng(2024);
-  const std::array<std::uint64_t, 7> bounds{2, 3, 7, 10, 1000, (std::uint64_t{1} << 63) + 1,
-                                            std::numeric_limits<std::uint64_t>::max()};
+  const std::array<std::uint64_t, 7> bounds{
+      2, 3, 7, 10, 1000, (std::uint64_t{1} << 63) + 1, std::numeric_limits<std::uint64_t>::max()};
   for (const std::uint64_t n : bounds) {
     for (int i = 0; i < 2000; ++i) ASSERT_LT(rng.below(n), n) << "n = " << n;
   }

@@ -20,11 +20,14 @@ using nlohmann::json;
 using testing::Contains;
 using testing::HasSubstr;
 
-constexpr const char* kSource = "scenes/under-test.json";
+constexpr const char* kSceneSource = "scenes/under-test.json";
 
 json document(std::vector<json> items) {
-  return {{"format", "busboy-scene"}, {"version", 1}, {"units", "m"},
-          {"table", {{"size", {0.78, 0.61}}}}, {"items", std::move(items)}};
+  return {{"format", "busboy-scene"},
+          {"version", 1},
+          {"units", "m"},
+          {"table", {{"size", {0.78, 0.61}}}},
+          {"items", std::move(items)}};
 }
 json dish(const std::string& id, const std::string& kind, double x, double y, json on = nullptr) {
   return {{"id", id}, {"kind", kind}, {"x", x}, {"y", y}, {"on", std::move(on)}};
@@ -62,7 +65,7 @@ std::string sceneErrorFrom(F&& f) {
 }
 
 std::string errorOf(const std::string& text) {
-  return sceneErrorFrom([&] { (void)parseScene(text, kSource); });
+  return sceneErrorFrom([&] { (void)parseScene(text, kSceneSource); });
 }
 
 // Found by tests/fuzz/fuzz_scene_file (a saved tier-2 scene, mutated): nlohmann::json throws
@@ -182,7 +185,7 @@ TEST(SceneFile, ANumberBeyondADoublesRangeIsMalformedJson) {
 }
 
 TEST(SceneFile, ParsesAFullScene) {
-  const SceneDocument doc = parseScene(fullScene().dump(), kSource);
+  const SceneDocument doc = parseScene(fullScene().dump(), kSceneSource);
   EXPECT_TRUE(doc.warnings.empty()) << doc.warnings.front();
   const TableState& s = doc.state;
   EXPECT_DOUBLE_EQ(s.table().x, 0.8);
@@ -199,7 +202,7 @@ TEST(SceneFile, ParsesAFullScene) {
 }
 
 TEST(SceneFile, RoundTripGivesAnEqualState) {
-  const SceneDocument first = parseScene(fullScene().dump(), kSource);
+  const SceneDocument first = parseScene(fullScene().dump(), kSceneSource);
   const std::string text = serializeScene(first.state, first.extras);
   const SceneDocument second = parseScene(text, "<round trip>");
   EXPECT_EQ(second.state, first.state);
@@ -215,11 +218,11 @@ TEST(SceneFile, RoundTripGivesAnEqualState) {
 }
 
 TEST(SceneFile, StacksFollowOnLinksInAnyItemOrder) {
-  const json doc = document({utensil("fork-1", "fork", 0.1, 0.0, 0.0, "bowl-1"),
-                             dish("cup-3", "cup", -0.2, 0.0, "cup-2"),
-                             dish("cup-2", "cup", -0.2, 0.0, "cup-1"), dish("bowl-1", "bowl", 0.1, 0.0),
-                             dish("cup-1", "cup", -0.2, 0.0)});
-  const TableState s = parseScene(doc.dump(), kSource).state;
+  const json doc =
+      document({utensil("fork-1", "fork", 0.1, 0.0, 0.0, "bowl-1"),
+                dish("cup-3", "cup", -0.2, 0.0, "cup-2"), dish("cup-2", "cup", -0.2, 0.0, "cup-1"),
+                dish("bowl-1", "bowl", 0.1, 0.0), dish("cup-1", "cup", -0.2, 0.0)});
+  const TableState s = parseScene(doc.dump(), kSceneSource).state;
   ASSERT_EQ(s.stacks().size(), 2u);
   EXPECT_EQ(s.locate("bowl-1"), (ItemLocation{0, 0}));
   EXPECT_EQ(s.locate("fork-1"), (ItemLocation{0, 1}));
@@ -233,7 +236,7 @@ TEST(SceneFile, UnknownFieldsAreKeptAndWarnedAbout) {
   doc["operator"] = "ana";
   doc["lighting"] = {{"lux", 300}};
   doc["items"][3]["colour"] = "red";
-  const SceneDocument first = parseScene(doc.dump(), kSource);
+  const SceneDocument first = parseScene(doc.dump(), kSceneSource);
   EXPECT_THAT(first.warnings, Contains(HasSubstr("operator")));
   EXPECT_THAT(first.warnings, Contains(HasSubstr("lighting")));
   EXPECT_THAT(first.warnings, Contains(HasSubstr("items[3].colour")));
@@ -245,7 +248,7 @@ TEST(SceneFile, UnknownFieldsAreKeptAndWarnedAbout) {
   EXPECT_EQ(written["operator"], "ana");
   EXPECT_EQ(written["lighting"]["lux"], 300);
   EXPECT_EQ(written["items"][3]["colour"], "red");
-  const SceneDocument second = parseScene(written.dump(), kSource);
+  const SceneDocument second = parseScene(written.dump(), kSceneSource);
   EXPECT_EQ(second.state, first.state);
   EXPECT_EQ(second.extras, first.extras);
   EXPECT_EQ(second.warnings, first.warnings);
@@ -256,7 +259,7 @@ TEST(SceneFile, MissingVariantThetaUnitsAndTableAreWarnings) {
   json doc = document({entry});
   doc.erase("units");
   doc.erase("table");
-  const SceneDocument parsed = parseScene(doc.dump(), kSource);
+  const SceneDocument parsed = parseScene(doc.dump(), kSceneSource);
   EXPECT_THAT(parsed.warnings, Contains(HasSubstr("items[0].variant")));
   EXPECT_THAT(parsed.warnings, Contains(HasSubstr("items[0].theta")));
   EXPECT_THAT(parsed.warnings, Contains(HasSubstr("units")));
@@ -272,14 +275,14 @@ TEST(SceneFile, MissingVariantThetaUnitsAndTableAreWarnings) {
 TEST(SceneFile, IgnoredDishThetaIsAWarning) {
   json cup = dish("cup-1", "cup", 0.0, 0.0);
   cup["theta"] = 0.7;
-  const SceneDocument parsed = parseScene(document({cup}).dump(), kSource);
+  const SceneDocument parsed = parseScene(document({cup}).dump(), kSceneSource);
   EXPECT_EQ(parsed.state.item({0, 0}).theta, 0.0);
   EXPECT_THAT(parsed.warnings, Contains(HasSubstr("items[0].theta")));
 }
 
 TEST(SceneFile, UtensilAxisIsWrapped) {
   const json doc = document({utensil("spoon-1", "spoon", 0.0, 0.0, -0.5)});
-  const double theta = parseScene(doc.dump(), kSource).state.item({0, 0}).theta;
+  const double theta = parseScene(doc.dump(), kSceneSource).state.item({0, 0}).theta;
   EXPECT_NEAR(theta, 3.141592653589793 - 0.5, 1e-12);
 }
 
@@ -297,7 +300,8 @@ std::vector<RejectCase> rejectCases() {
   const auto add = [&](std::string name, const json& doc, std::vector<std::string> parts) {
     cases.push_back({std::move(name), doc.dump(), std::move(parts)});
   };
-  cases.push_back({"MalformedJson", R"({"format": "busboy-scene", "items": [)", {"malformed JSON"}});
+  cases.push_back(
+      {"MalformedJson", R"({"format": "busboy-scene", "items": [)", {"malformed JSON"}});
   add("NotAnObject", json::array({1, 2}), {"(document)", "array"});
   json doc = document({});
   doc["format"] = "kitchen-scene";
@@ -332,30 +336,36 @@ std::vector<RejectCase> rejectCases() {
   add("MissingId", withItem(item), {"items[0].id", "missing"});
   add("EmptyId", withItem(dish("", "cup", 0.0, 0.0)), {"items[0].id", "empty"});
   add("OnNotAString", withItem(dish("cup-1", "cup", 0.0, 0.0, 5)), {"items[0].on", "5"});
-  add("OutsideTheTable", document({dish("cup-2", "cup", 0.0, 0.0), dish("cup-1", "cup", 0.37, 0.0)}),
+  add("OutsideTheTable",
+      document({dish("cup-2", "cup", 0.0, 0.0), dish("cup-1", "cup", 0.37, 0.0)}),
       {"items[1]", "\"cup-1\"", "outside the table", "0.370"});
   add("OutsideTheTableUtensil", withItem(utensil("fork-1", "fork", 0.0, 0.28, 1.5708)),
       {"items[0]", "\"fork-1\"", "outside the table"});
-  add("OverlapNotStacked", document({dish("cup-1", "cup", 0.0, 0.0), dish("bowl-1", "bowl", 0.1, 0.0)}),
+  add("OverlapNotStacked",
+      document({dish("cup-1", "cup", 0.0, 0.0), dish("bowl-1", "bowl", 0.1, 0.0)}),
       {"\"cup-1\"", "\"bowl-1\"", "overlap", "0.030 m"});
   add("CupOnAUtensil",
-      document({utensil("fork-1", "fork", 0.0, 0.0, 0.0), dish("cup-1", "cup", 0.0, 0.0, "fork-1")}),
+      document(
+          {utensil("fork-1", "fork", 0.0, 0.0, 0.0), dish("cup-1", "cup", 0.0, 0.0, "fork-1")}),
       {"items[1]", "\"cup-1\"", ".on", "unstable", "\"fork-1\""});
-  add("BowlOnACup", document({dish("cup-1", "cup", 0.0, 0.0), dish("bowl-1", "bowl", 0.0, 0.0, "cup-1")}),
+  add("BowlOnACup",
+      document({dish("cup-1", "cup", 0.0, 0.0), dish("bowl-1", "bowl", 0.0, 0.0, "cup-1")}),
       {"items[1]", "\"bowl-1\"", ".on", "unstable", "\"cup-1\""});
   add("CentreBeyondTheRim",
       document({dish("bowl-1", "bowl", 0.0, 0.0), dish("cup-1", "cup", 0.1, 0.0, "bowl-1")}),
       {"items[1]", "\"cup-1\"", "x/y", "\"bowl-1\"", "0.100 m"});
   add("DuplicateId", document({dish("cup-1", "cup", -0.2, 0.0), dish("cup-1", "cup", 0.2, 0.0)}),
       {"items[1].id", "duplicate", "\"cup-1\""});
-  add("OnNamesNoItem", withItem(dish("cup-1", "cup", 0.0, 0.0, "ghost")), {"items[0].on", "\"ghost\""});
+  add("OnNamesNoItem", withItem(dish("cup-1", "cup", 0.0, 0.0, "ghost")),
+      {"items[0].on", "\"ghost\""});
   add("OnLoop", document({dish("a", "cup", 0.0, 0.0, "b"), dish("b", "cup", 0.0, 0.0, "a")}),
       {"items[0].on", "loop", "\"b\"", "a -> b -> a"});
   add("OnLoopOfThree",
       document({dish("a", "cup", 0.0, 0.0, "b"), dish("b", "cup", 0.0, 0.0, "c"),
                 dish("c", "cup", 0.0, 0.0, "a")}),
       {"items[0].on", "loop", "a -> b -> c -> a"});
-  add("OnItself", withItem(dish("a", "cup", 0.0, 0.0, "a")), {"items[0].on", "loop", "\"a\"", "itself"});
+  add("OnItself", withItem(dish("a", "cup", 0.0, 0.0, "a")),
+      {"items[0].on", "loop", "\"a\"", "itself"});
   add("TwoItemsOnOne",
       document({dish("bowl-1", "bowl", 0.0, 0.0), dish("cup-1", "cup", 0.0, 0.0, "bowl-1"),
                 utensil("fork-1", "fork", 0.0, 0.0, 0.0, "bowl-1")}),
@@ -372,7 +382,7 @@ class SceneRejection : public testing::TestWithParam<RejectCase> {};
 
 TEST_P(SceneRejection, ThrowsSceneErrorNamingSourceFieldAndValue) {
   const std::string message = errorOf(GetParam().text);
-  EXPECT_THAT(message, HasSubstr(kSource));
+  EXPECT_THAT(message, HasSubstr(kSceneSource));
   for (const std::string& part : GetParam().parts) EXPECT_THAT(message, HasSubstr(part));
 }
 
@@ -400,7 +410,7 @@ TEST_F(SceneFileOnDisk, SaveThenLoadGivesTheSameSceneAndExtras) {
   json doc = fullScene();
   doc["operator"] = "ana";
   doc["items"][0]["colour"] = "blue";
-  const SceneDocument original = parseScene(doc.dump(), kSource);
+  const SceneDocument original = parseScene(doc.dump(), kSceneSource);
   const std::filesystem::path path = dir_ / "scene.json";
   saveScene(path, original.state, original.extras);
   EXPECT_FALSE(std::filesystem::exists(dir_ / "scene.json.tmp"));

@@ -11,12 +11,12 @@
 namespace busboy {
 namespace {
 
+using test::dims;
+
 using test::makeBowl;
 using test::makeCup;
 using test::makeStack;
 using test::makeUtensil;
-
-const TablewareDimensions& dims() { return defaultCell().tableware; }
 
 // Three stacks: [bowl-1, cup-1, fork-1] at the left, [cup-2] in the middle, [spoon-1] at right.
 TableState sampleState() {
@@ -61,13 +61,14 @@ TEST(TableState, ConstructionChecksStability) {
                InternalError);
   EXPECT_THROW(TableState(TableSize{}, {makeStack({makeUtensil("f"), makeBowl("b")})}),
                InternalError);
-  EXPECT_NO_THROW(TableState(TableSize{}, {makeStack({makeBowl("b"), makeCup("c"),
-                                                      makeUtensil("f"), makeUtensil("s")})}));
+  EXPECT_NO_THROW(TableState(
+      TableSize{}, {makeStack({makeBowl("b"), makeCup("c"), makeUtensil("f"), makeUtensil("s")})}));
 }
 
 TEST(TableState, ConstructionChecksIdsAndItems) {
-  EXPECT_THROW(TableState(TableSize{}, {makeStack({makeCup("x", -0.2)}), makeStack({makeBowl("x")})}),
-               InternalError);
+  EXPECT_THROW(
+      TableState(TableSize{}, {makeStack({makeCup("x", -0.2)}), makeStack({makeBowl("x")})}),
+      InternalError);
   EXPECT_THROW(TableState(TableSize{}, {makeStack({makeCup("x"), makeCup("x")})}), InternalError);
   EXPECT_THROW(TableState(TableSize{}, {makeStack({})}), InternalError);
   EXPECT_THROW(TableState(TableSize{}, {makeStack({makeCup("")})}), InternalError);
@@ -217,20 +218,21 @@ TEST(FindOverlap, ReportsItemsOfDifferentStacks) {
 }
 
 TEST(FindOverlap, IgnoresItemsOfTheSameStackAndTouchingItems) {
-  const TableState nested(TableSize{}, {makeStack({makeBowl("b"), makeCup("c", 0.05, 0.0),
-                                                   makeUtensil("f", 0.05, 0.0, 1.2)})});
+  const TableState nested(
+      TableSize{},
+      {makeStack({makeBowl("b"), makeCup("c", 0.05, 0.0), makeUtensil("f", 0.05, 0.0, 1.2)})});
   EXPECT_EQ(findOverlap(nested, dims()), std::nullopt);
-  const TableState touching(TableSize{},
-                            {makeStack({makeCup("c1", 0.0, 0.0)}), makeStack({makeCup("c2", 0.09, 0.0)}),
-                             makeStack({makeBowl("b", -0.13, 0.0)})});
+  const TableState touching(
+      TableSize{}, {makeStack({makeCup("c1", 0.0, 0.0)}), makeStack({makeCup("c2", 0.09, 0.0)}),
+                    makeStack({makeBowl("b", -0.13, 0.0)})});
   EXPECT_EQ(findOverlap(touching, dims()), std::nullopt);
 }
 
 TEST(FindOverlap, SeesAnUpperItemStickingOutOfItsStack) {
   // A fork lying in a cup reaches 0.085 along x; a cup 0.12 away is clear of the cup, not the fork.
-  const TableState state(TableSize{}, {makeStack({makeCup("c1", 0.0, 0.0),
-                                                  makeUtensil("f", 0.0, 0.0, 0.0)}),
-                                       makeStack({makeCup("c2", 0.12, 0.0)})});
+  const TableState state(TableSize{},
+                         {makeStack({makeCup("c1", 0.0, 0.0), makeUtensil("f", 0.0, 0.0, 0.0)}),
+                          makeStack({makeCup("c2", 0.12, 0.0)})});
   const auto overlap = findOverlap(state, dims());
   ASSERT_TRUE(overlap.has_value());
   EXPECT_EQ(overlap->first, (ItemLocation{0, 1}));

@@ -26,7 +26,8 @@ TEST(DetectionFile, ADetectionRoundTrips) {
   EXPECT_TRUE(back.state == d.state);
   ASSERT_EQ(back.items.size(), d.items.size());
   for (const DetectedItem& b : back.items) {
-    const auto same = std::find_if(d.items.begin(), d.items.end(), [&](const DetectedItem& x) { return x.item.id == b.item.id; });
+    const auto same = std::find_if(d.items.begin(), d.items.end(),
+                                   [&](const DetectedItem& x) { return x.item.id == b.item.id; });
     ASSERT_NE(same, d.items.end());
     EXPECT_EQ(b.item, same->item);
     EXPECT_DOUBLE_EQ(b.confidence, 0.93);
@@ -40,15 +41,19 @@ TEST(DetectionFile, ADetectionRoundTrips) {
 
 TEST(DetectionFile, OverlappingStacksAsSeenAreKept) {
   Detection d;
-  d.state = TableState(TableSize{}, {Stack{{Item{"cup-1", Kind::Cup, UtensilVariant::None, 0.0, 0.0, 0.0}}},
-                                     Stack{{Item{"cup-2", Kind::Cup, UtensilVariant::None, 0.03, 0.0, 0.0}}}});
-  EXPECT_THROW(parseScene(detectionToText(d), "as a scene"), SceneError);  // a scene file may not overlap
+  d.state = TableState(TableSize{},
+                       {Stack{{Item{"cup-1", Kind::Cup, UtensilVariant::None, 0.0, 0.0, 0.0}}},
+                        Stack{{Item{"cup-2", Kind::Cup, UtensilVariant::None, 0.03, 0.0, 0.0}}}});
+  EXPECT_THROW(parseScene(detectionToText(d), "as a scene"),
+               SceneError);  // a scene file may not overlap
   EXPECT_EQ(detectionFromText(detectionToText(d), "frame").state.itemCount(), 2u);
 }
 
 TEST(DetectionFile, ABrokenDetectionNamesItsField) {
   try {
-    detectionFromText(R"({"format": "busboy-scene", "items": [{"id": "x", "kind": "plate", "x": 0, "y": 0}]})", "frame 2");
+    detectionFromText(
+        R"({"format": "busboy-scene", "items": [{"id": "x", "kind": "plate", "x": 0, "y": 0}]})",
+        "frame 2");
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("frame 2: items[0].kind"));

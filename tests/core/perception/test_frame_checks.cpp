@@ -10,7 +10,8 @@ namespace {
 RgbdFrame bareTable() {
   RgbdFrame f;
   f.camera_to_table = overheadCameraPose();
-  const std::size_t pixels = static_cast<std::size_t>(f.intrinsics.width) * static_cast<std::size_t>(f.intrinsics.height);
+  const std::size_t pixels =
+      static_cast<std::size_t>(f.intrinsics.width) * static_cast<std::size_t>(f.intrinsics.height);
   f.depth_mm.assign(pixels, 830);
   f.color.assign(3 * pixels, 200);
   return f;
@@ -40,7 +41,8 @@ TEST(FrameChecks, DepthOfTheWrongSize) {
 TEST(FrameChecks, ColourOfTheWrongSize) {
   RgbdFrame f = bareTable();
   f.color.resize(100);
-  EXPECT_EQ(errorOf(f), "frame: the colour image has 100 bytes, an RGB 1280 x 720 image has 2764800");
+  EXPECT_EQ(errorOf(f),
+            "frame: the colour image has 100 bytes, an RGB 1280 x 720 image has 2764800");
 }
 
 TEST(FrameChecks, NoDepthAtAll) {
@@ -52,7 +54,8 @@ TEST(FrameChecks, NoDepthAtAll) {
 TEST(FrameChecks, IntrinsicsThatDoNotFitTheImage) {
   RgbdFrame f = bareTable();
   f.intrinsics.cx = 2000.0;
-  EXPECT_EQ(errorOf(f), "frame: the principal point (2000.0, 361.0) lies outside the 1280 x 720 image");
+  EXPECT_EQ(errorOf(f),
+            "frame: the principal point (2000.0, 361.0) lies outside the 1280 x 720 image");
   f = bareTable();
   f.intrinsics.fy = 0.0;
   EXPECT_EQ(errorOf(f), "frame: the intrinsics need a positive width, height, fx and fy");
@@ -60,8 +63,11 @@ TEST(FrameChecks, IntrinsicsThatDoNotFitTheImage) {
 
 TEST(FrameChecks, ACameraPoseThatDoesNotLookAtTheTable) {
   RgbdFrame f = bareTable();
-  f.camera_to_table.translation().x() += 2.0;  // the pose is 2 m off: the points fall beside the table
-  EXPECT_EQ(errorOf(f), "frame: the depth sees 0% of the table: is camera_to_table the camera's pose in the table frame?");
+  f.camera_to_table.translation().x() +=
+      2.0;  // the pose is 2 m off: the points fall beside the table
+  EXPECT_EQ(
+      errorOf(f),
+      "frame: the depth sees 0% of the table: is camera_to_table the camera's pose in the table frame?");
 }
 
 }  // namespace

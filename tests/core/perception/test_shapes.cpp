@@ -64,7 +64,8 @@ TEST(UtensilShape, ASpoonHasAWaistWhereAForkIsFullWidth) {
   // The camera's pixels see the tines' material, the height map their outline.
   EXPECT_NEAR(utensilWidthAt(UtensilVariant::Fork, 0.065, WidthKind::Material), 0.011, 1e-12);
   EXPECT_NEAR(utensilWidthAt(UtensilVariant::Fork, 0.065, WidthKind::Outline), 0.0165, 1e-12);
-  EXPECT_EQ(utensilWidthAt(UtensilVariant::Spoon, 0.06, WidthKind::Material), utensilWidthAt(UtensilVariant::Spoon, 0.06));
+  EXPECT_EQ(utensilWidthAt(UtensilVariant::Spoon, 0.06, WidthKind::Material),
+            utensilWidthAt(UtensilVariant::Spoon, 0.06));
 }
 
 DishRing ring(Kind kind, double x, double lip) {
@@ -79,9 +80,10 @@ DishRing ring(Kind kind, double x, double lip) {
 
 TEST(DishStacks, CompositionFollowsFromTheRimHeights) {
   // Three bowls (top lip 0.10), a bowl with a cup (0.06 and 0.095), two cups (0.11).
-  const std::vector<DishStack> stacks = groupDishStacks(
-      {ring(Kind::Bowl, -0.2, 0.101), ring(Kind::Bowl, 0.0, 0.059), ring(Kind::Cup, 0.002, 0.096), ring(Kind::Cup, 0.2, 0.111)},
-      dims());
+  const std::vector<DishStack> stacks =
+      groupDishStacks({ring(Kind::Bowl, -0.2, 0.101), ring(Kind::Bowl, 0.0, 0.059),
+                       ring(Kind::Cup, 0.002, 0.096), ring(Kind::Cup, 0.2, 0.111)},
+                      dims());
   ASSERT_EQ(stacks.size(), 3u);
   const DishModel bowl{Kind::Bowl, 0};
   const DishModel cup{Kind::Cup, 0};
@@ -95,26 +97,30 @@ TEST(DishStacks, CompositionFollowsFromTheRimHeights) {
 
 TEST(DishStacks, TheSurfaceOfACupInABowl) {
   const std::vector<DishModel> stack{{Kind::Bowl, 0}, {Kind::Cup, 0}};
-  EXPECT_NEAR(dishStackSurface(stack, 0.0, dims()), 0.01, 1e-12);    // the cup's floor, on the bowl's
+  EXPECT_NEAR(dishStackSurface(stack, 0.0, dims()), 0.01, 1e-12);  // the cup's floor, on the bowl's
   EXPECT_NEAR(dishStackSurface(stack, 0.044, dims()), 0.095, 1e-12);  // the cup's lip
   EXPECT_NEAR(dishStackSurface(stack, 0.084, dims()), 0.06, 1e-12);   // the bowl's lip
   EXPECT_EQ(dishStackSurface(stack, 0.09, dims()), 0.0);
 }
 
 Item at(const std::string& id, Kind kind, double x, double y, double theta = 0.0) {
-  return Item{id, kind, kind == Kind::Utensil ? UtensilVariant::Fork : UtensilVariant::None, x, y, theta};
+  return Item{id, kind, kind == Kind::Utensil ? UtensilVariant::Fork : UtensilVariant::None,
+              x,  y,    theta};
 }
 
 TEST(DetectionScore, CountsMissesPhantomsKindsAndStacks) {
-  const TableState truth(defaultCell().table, {Stack{{at("bowl-1", Kind::Bowl, 0.0, 0.0), at("cup-1", Kind::Cup, 0.0, 0.0)}},
-                                               Stack{{at("fork-1", Kind::Utensil, 0.2, 0.1, 0.5)}},
-                                               Stack{{at("cup-2", Kind::Cup, -0.2, 0.1)}}});
-  const TableState seen(defaultCell().table, {Stack{{at("a", Kind::Bowl, 0.001, 0.0), at("b", Kind::Bowl, 0.001, 0.0)}},
-                                              Stack{{at("c", Kind::Utensil, 0.2, 0.103, 0.6)}},
-                                              Stack{{at("d", Kind::Cup, 0.1, -0.2)}}});
+  const TableState truth(
+      defaultCell().table,
+      {Stack{{at("bowl-1", Kind::Bowl, 0.0, 0.0), at("cup-1", Kind::Cup, 0.0, 0.0)}},
+       Stack{{at("fork-1", Kind::Utensil, 0.2, 0.1, 0.5)}},
+       Stack{{at("cup-2", Kind::Cup, -0.2, 0.1)}}});
+  const TableState seen(
+      defaultCell().table,
+      {Stack{{at("a", Kind::Bowl, 0.001, 0.0), at("b", Kind::Bowl, 0.001, 0.0)}},
+       Stack{{at("c", Kind::Utensil, 0.2, 0.103, 0.6)}}, Stack{{at("d", Kind::Cup, 0.1, -0.2)}}});
   const DetectionScore s = scoreDetection(truth, seen);
   EXPECT_EQ(s.true_items, 4);
-  EXPECT_EQ(s.matched, 3);  // cup-2 missed, "d" a phantom
+  EXPECT_EQ(s.matched, 3);     // cup-2 missed, "d" a phantom
   EXPECT_EQ(s.kind_right, 2);  // cup-1 seen as a bowl
   EXPECT_EQ(s.true_stacks, 1);
   EXPECT_EQ(s.stacks_right, 0);
@@ -122,7 +128,9 @@ TEST(DetectionScore, CountsMissesPhantomsKindsAndStacks) {
   EXPECT_NEAR(s.precision(), 0.75, 1e-12);
   ASSERT_EQ(s.angle_errors.size(), 1u);
   EXPECT_NEAR(s.angle_errors[0], 0.1, 1e-9);
-  const auto has = [&](const std::string& m) { return std::find(s.mistakes.begin(), s.mistakes.end(), m) != s.mistakes.end(); };
+  const auto has = [&](const std::string& m) {
+    return std::find(s.mistakes.begin(), s.mistakes.end(), m) != s.mistakes.end();
+  };
   EXPECT_TRUE(has("missed cup-2 at (-0.200, 0.100)"));
   EXPECT_TRUE(has("phantom cup at (0.100, -0.200)"));
   EXPECT_TRUE(has("cup-1 seen as a bowl"));

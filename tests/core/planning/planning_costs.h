@@ -13,15 +13,17 @@
 namespace busboy::test {
 
 inline const KinematicTimeModel& kinematicTime() {
-  static const KinematicTimeModel time(std::make_shared<const CellMotion>(defaultCellRobot(), model().cell),
-                                       KinematicTimeModel::Parameters{});
+  static const KinematicTimeModel time(
+      std::make_shared<const CellMotion>(defaultCellRobot(), model().cell),
+      KinematicTimeModel::Parameters{});
   return time;
 }
 // The bin 5 s away each way, as in the paper's appendix.
 inline const KinematicTimeModel& farBinTime() {
   KinematicTimeModel::Parameters p;
   p.bin_delay_s = 5.0;
-  static const KinematicTimeModel time(std::make_shared<const CellMotion>(defaultCellRobot(), model().cell), p);
+  static const KinematicTimeModel time(
+      std::make_shared<const CellMotion>(defaultCellRobot(), model().cell), p);
   return time;
 }
 inline const TimeModelCost& farBinCost() {

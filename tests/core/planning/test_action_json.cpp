@@ -11,10 +11,12 @@ using ::testing::HasSubstr;
 
 const Grasp kGrasp{{"cup-1", "cup-2"}, GraspPose{{0.1, -0.2, 0.0865}, 1.0471975511965976}};
 const Pull kPull{"bowl-1", "bowl-2", {0.3, 0.1, 0.01}, 0.3, {0.25, 0.12, 0.01}, 0.3, {-0.05, 0.02}};
-const StackMove kStack{"fork-1", "bowl-2", GraspPose{{0.0, 0.0, 0.015}, 2.0}, {0.2, 0.1, 0.07}, 0.5};
+const StackMove kStack{
+    "fork-1", "bowl-2", GraspPose{{0.0, 0.0, 0.015}, 2.0}, {0.2, 0.1, 0.07}, 0.5};
 
 TEST(ActionJson, EveryPrimitiveRoundTripsExactly) {
-  const std::vector<Action> actions = {kGrasp, kPull, kStack, PullGrasp{kPull, kGrasp}, StackGrasp{kStack, kGrasp}};
+  const std::vector<Action> actions = {kGrasp, kPull, kStack, PullGrasp{kPull, kGrasp},
+                                       StackGrasp{kStack, kGrasp}};
   for (const Action& a : actions) {
     const nlohmann::json j = actionToJson(a);
     EXPECT_EQ(j["type"], std::string(actionName(a) == "multi-grasp" ? "grasp" : actionName(a)));

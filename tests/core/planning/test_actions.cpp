@@ -29,14 +29,17 @@ class ActionsTest : public ::testing::Test {
   ItemLocation at(const TableState& s, const std::string& id) const { return *s.locate(id); }
 
   Grasp single() const { return makeSingleGrasp(scene, at(scene, "cup-a"), 0.0, model()); }
-  Grasp multi() const { return makeMultiGrasp(scene, at(scene, "cup-c"), at(scene, "cup-d"), model()); }
+  Grasp multi() const {
+    return makeMultiGrasp(scene, at(scene, "cup-c"), at(scene, "cup-d"), model());
+  }
   Pull pull() const {
     Result<Pull> p = planPull(scene, at(scene, "cup-a").stack, at(scene, "cup-b").stack, model());
     EXPECT_TRUE(p) << p.reason;
     return *p.value;
   }
   StackMove stack() const {
-    Result<StackMove> p = planStack(scene, at(scene, "fork-1"), at(scene, "bowl-1").stack, 0.0, model());
+    Result<StackMove> p =
+        planStack(scene, at(scene, "fork-1"), at(scene, "bowl-1").stack, 0.0, model());
     EXPECT_TRUE(p) << p.reason;
     return *p.value;
   }

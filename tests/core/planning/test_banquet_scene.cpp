@@ -19,7 +19,8 @@ TEST(BanquetScene, SixtyValidItemsOnTheBanquetTable) {
     for (const Stack& s : scene.stacks()) {
       EXPECT_LE(s.size(), 3U);
       EXPECT_LE(lipSpread(s, 0, defaultCell().tableware), defaultCell().gripper.jaw_height);
-      for (const Footprint& f : stackFootprints(s, defaultCell().tableware)) EXPECT_GE(tableMargin(f, scene.table()), 0.0);
+      for (const Footprint& f : stackFootprints(s, defaultCell().tableware))
+        EXPECT_GE(tableMargin(f, scene.table()), 0.0);
     }
     EXPECT_EQ(scene, generateBanquet(seed));
     EXPECT_EQ(scene, generateScene(Tier::Banquet, seed));

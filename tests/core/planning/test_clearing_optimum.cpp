@@ -34,19 +34,23 @@ std::vector<Action> everyTrip(const TableState& s, int angles, bool bare_stacks 
   const std::size_t n = s.stacks().size();
   const auto angle = [&](int a) { return 2.0 * std::numbers::pi * a / angles; };
   const auto whole = [&](const TableState& t, std::size_t k) {
-    return ItemLocation{k, lowestGraspableLevel(t.stack(k), model().cell.tableware, model().cell.gripper)};
+    return ItemLocation{
+        k, lowestGraspableLevel(t.stack(k), model().cell.tableware, model().cell.gripper)};
   };
   for (std::size_t k = 0; k < n; ++k) {
-    for (int a = 0; a < angles; ++a) out.push_back(makeSingleGrasp(s, whole(s, k), angle(a), model()));
+    for (int a = 0; a < angles; ++a)
+      out.push_back(makeSingleGrasp(s, whole(s, k), angle(a), model()));
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
-      if (i < j && checkMultiGrasp(s, {i, 0}, {j, 0}, model())) out.push_back(makeMultiGrasp(s, {i, 0}, {j, 0}, model()));
+      if (i < j && checkMultiGrasp(s, {i, 0}, {j, 0}, model()))
+        out.push_back(makeMultiGrasp(s, {i, 0}, {j, 0}, model()));
       if (const Result<Pull> pull = planPull(s, i, j, model())) {
         const TableState after = applyNominal(s, Action{*pull.value});
-        out.push_back(PullGrasp{*pull.value, makeMultiGrasp(after, requireLocation(after, pull.value->moved),
-                                                            requireLocation(after, pull.value->toward), model())});
+        out.push_back(PullGrasp{
+            *pull.value, makeMultiGrasp(after, requireLocation(after, pull.value->moved),
+                                        requireLocation(after, pull.value->toward), model())});
       }
       for (int p = 0; p < angles; ++p) {
         const Result<StackMove> move = planStack(s, {i, 0}, j, angle(p), model());
@@ -92,7 +96,8 @@ double bruteForce(const TableState& s, const ActionCost& cost, int angles, doubl
   for (const Action& a : everyTrip(s, angles, bare_stacks)) {
     EXPECT_TRUE(isAllowed(a, s, model()).ok()) << describe(a);
     const double c = (finalGrasp(a) ? trip_weight : 0.0) + cost.estimate(a, s)->expected_seconds;
-    best = std::min(best, c + bruteForce(applyNominal(s, a), cost, angles, trip_weight, memo, bare_stacks));
+    best = std::min(
+        best, c + bruteForce(applyNominal(s, a), cost, angles, trip_weight, memo, bare_stacks));
   }
   return memo[k] = best;
 }
@@ -102,10 +107,11 @@ std::vector<TableState> tinyScenes() {
   CellParameters cell = defaultCell();
   cell.table = TableSize{0.42, 0.36};
   std::vector<TableState> scenes;
-  const std::vector<TierSpec> specs{{1, 1, 0, 0, 1}, {0, 2, 1, 0, 1}, {2, 1, 0, 1, 2}, {1, 2, 1, 1, 3},
-                                    {0, 1, 3, 0, 1}, {2, 2, 0, 0, 1}};
+  const std::vector<TierSpec> specs{{1, 1, 0, 0, 1}, {0, 2, 1, 0, 1}, {2, 1, 0, 1, 2},
+                                    {1, 2, 1, 1, 3}, {0, 1, 3, 0, 1}, {2, 2, 0, 0, 1}};
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    for (const TierSpec& spec : specs) scenes.push_back(generateScene(spec, mixSeed(seed, scenes.size()), cell));
+    for (const TierSpec& spec : specs)
+      scenes.push_back(generateScene(spec, mixSeed(seed, scenes.size()), cell));
   }
   return scenes;
 }
@@ -248,8 +254,9 @@ TEST(ClearingOptimum, AnEmptyTableHasAnEmptyPlan) {
 // The time model behind the interface: noise off is the time model's seconds; noise on adds the
 // recovery of what may fail, the grasp failure growing with the lip spread.
 TEST(TimeModelCost, ChargesTheRecoveryOfLikelyFailures) {
-  const TableState scene = test::stacks({{test::bowl("bowl-1", 0.1, 0.0), test::cup("cup-1", 0.1, 0.0)},
-                                         {test::bowl("bowl-2", -0.2, 0.1)}});
+  const TableState scene =
+      test::stacks({{test::bowl("bowl-1", 0.1, 0.0), test::cup("cup-1", 0.1, 0.0)},
+                    {test::bowl("bowl-2", -0.2, 0.1)}});
   const Action nested{makeSingleGrasp(scene, {0, 0}, 0.0, model())};
   const Action lone{makeSingleGrasp(scene, {1, 0}, 0.0, model())};
   const ActionEstimate off = *test::kinematicCost(false).estimate(nested, scene);
@@ -258,10 +265,13 @@ TEST(TimeModelCost, ChargesTheRecoveryOfLikelyFailures) {
   EXPECT_EQ(off.failure_probability, 0.0);
   const ActionEstimate on = *test::kinematicCost(true).estimate(nested, scene);
   const NoiseModel noise;
-  const double spread = lipSpread(scene.stack(0), 0, model().cell.tableware) / model().rules.jaw_height;
-  const double p = noise.grasp_failure_base + noise.grasp_failure_spread * std::pow(spread, noise.grasp_failure_exponent);
+  const double spread =
+      lipSpread(scene.stack(0), 0, model().cell.tableware) / model().rules.jaw_height;
+  const double p = noise.grasp_failure_base +
+                   noise.grasp_failure_spread * std::pow(spread, noise.grasp_failure_exponent);
   EXPECT_NEAR(on.failure_probability, p, 1e-12);
-  EXPECT_NEAR(on.expected_seconds, on.seconds * (1.0 + p), 1e-9) << "the recovery is the same grasp again";
+  EXPECT_NEAR(on.expected_seconds, on.seconds * (1.0 + p), 1e-9)
+      << "the recovery is the same grasp again";
   EXPECT_LT(test::kinematicCost(true).estimate(lone, scene)->failure_probability, p);
   EXPECT_EQ(test::kinematicCost(true).name(), "kinematic");
   // A penalty per dropped unit: the drop share of the failures pays it on top.

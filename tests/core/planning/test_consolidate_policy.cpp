@@ -57,14 +57,15 @@ TEST(ConsolidatePolicy, NeverProposesAForbiddenAction) {
       for (int step = 0; step < 40 && !state.empty(); ++step) {
         const Decision d = policy.decide(state, rng);
         const Result<void> v = isAllowed(d.action, state, model());
-        ASSERT_TRUE(v.ok()) << toString(tier) << " seed " << seed << ": " << describe(d.action) << ": "
-                               << v.reason;
+        ASSERT_TRUE(v.ok()) << toString(tier) << " seed " << seed << ": " << describe(d.action)
+                            << ": " << v.reason;
         EXPECT_THAT(d.reason, HasSubstr("consolidate: "));
         const std::size_t stacks_before = state.stacks().size();
         const StepOutcome out = sim.apply(state, d.action, outcome_rng);
         if (!finalGrasp(d.action)) {
           ASSERT_TRUE(std::holds_alternative<StackMove>(d.action)) << describe(d.action);
-          EXPECT_LE(out.state.stacks().size(), stacks_before) << "a bare stack builds, unless it misses";
+          EXPECT_LE(out.state.stacks().size(), stacks_before)
+              << "a bare stack builds, unless it misses";
         }
         state = out.state;
         ++decisions;
@@ -77,7 +78,8 @@ TEST(ConsolidatePolicy, NeverProposesAForbiddenAction) {
 
 // Through the episode runner, which checks every decision against the rules.
 void clearEveryTier(bool noise, bool far_bin) {
-  const TimeModel& time = far_bin ? static_cast<const TimeModel&>(test::farBinTime()) : test::kinematicTime();
+  const TimeModel& time =
+      far_bin ? static_cast<const TimeModel&>(test::farBinTime()) : test::kinematicTime();
   const TimeModelCost cost(time, model(), noise ? NoiseModel{} : NoiseModel::off());
   const ConsolidatePolicy policy(model(), cost);
   const OutcomeSimulator sim(model(), noise ? NoiseModel{} : NoiseModel::off());
@@ -86,7 +88,8 @@ void clearEveryTier(bool noise, bool far_bin) {
       const TableState scene = generateScene(tier, seed);
       const RunMetrics r = runEpisode(scene, policy, sim, time, seed);
       const std::string what = std::string(toString(tier)) + " seed " + std::to_string(seed) +
-                               (noise ? " noise on" : " noise off") + (far_bin ? ", bin 5 s away" : "");
+                               (noise ? " noise on" : " noise off") +
+                               (far_bin ? ", bin 5 s away" : "");
       EXPECT_EQ(r.left_on_table, 0) << what;
       EXPECT_LE(r.trips, r.actions) << what;
       if (noise) continue;
@@ -132,8 +135,8 @@ TEST(ConsolidatePolicy, ACupFarFromABowlIsStackedIntoIt) {
 
 // A fork into one of two bowls side by side, and a grasp of both: three items in one trip.
 TEST(ConsolidatePolicy, AForkIntoABowlBesideAnotherTakesAllThreeAtOnce) {
-  const TableState scene =
-      test::loose({bowl("bowl-1", 0.0, 0.0), bowl("bowl-2", 0.18, 0.0), fork("fork-1", -0.25, 0.18, 0.0)});
+  const TableState scene = test::loose(
+      {bowl("bowl-1", 0.0, 0.0), bowl("bowl-2", 0.18, 0.0), fork("fork-1", -0.25, 0.18, 0.0)});
   const Plan plan = planOf(scene);
   ASSERT_EQ(plan.steps.size(), 1U) << describe(plan.steps[0].action);
   const auto* sg = std::get_if<StackGrasp>(&plan.steps[0].action);
@@ -147,8 +150,8 @@ TEST(ConsolidatePolicy, AForkIntoABowlBesideAnotherTakesAllThreeAtOnce) {
 // With the bin 5 s away a trip costs about 20 s and a bare stack 12.5 s: the cup goes into the
 // bowl first, then the fork onto the cup and the whole stack to the bin, one trip for three.
 TEST(ConsolidatePolicy, BuildsAStackOverTwoActionsWhenTheBinIsFar) {
-  const TableState scene =
-      test::loose({bowl("bowl-1", 0.15, 0.0), cup("cup-1", -0.25, 0.15), fork("fork-1", -0.2, -0.2, 0.5)});
+  const TableState scene = test::loose(
+      {bowl("bowl-1", 0.15, 0.0), cup("cup-1", -0.25, 0.15), fork("fork-1", -0.2, -0.2, 0.5)});
   const Plan near = planOf(scene);
   EXPECT_EQ(near.trips, static_cast<int>(near.steps.size())) << "near the bin every step is a trip";
   const Plan far = planClearing(scene, model(), test::farBinCost());
@@ -227,7 +230,8 @@ TEST(ConsolidatePolicy, EvaluationReportsTheGapToTheOptimum) {
   const nlohmann::json json = evaluationJson(nlohmann::json::object(), rows);
   EXPECT_NEAR(json["rows"][1]["optimum_gap"].get<double>(), 0.0, 1e-9);
   settings.optimum = false;
-  const auto without = evaluate({generateTierScenes(Tier::One, 1, 5)}, settings, model(), test::kinematicTime());
+  const auto without =
+      evaluate({generateTierScenes(Tier::One, 1, 5)}, settings, model(), test::kinematicTime());
   EXPECT_FALSE(without[0].optimal_time_s.has_value());
   EXPECT_THAT(markdownTable(without), ::testing::Not(HasSubstr("Opt. Gap")));
 }

@@ -22,7 +22,9 @@ using test::model;
 constexpr double kPi = std::numbers::pi;
 
 // |sin| of the angle between an undirected axis and a vector: 0 when parallel.
-double misalignment(double axis, Vec2 v) { return std::abs(cross(direction(axis), (1.0 / norm(v)) * v)); }
+double misalignment(double axis, Vec2 v) {
+  return std::abs(cross(direction(axis), (1.0 / norm(v)) * v));
+}
 
 TEST(GraspCandidates, SingleCupGraspLiesOnTheRimClosingAlongTheRadius) {
   const TableState s = loose({cup("cup-1", 0.1, -0.05)});
@@ -102,7 +104,8 @@ TEST(GraspCandidates, MultiGraspPoseIsCentredBetweenTheFacingRimPoints) {
 
 TEST(GraspCandidates, MultiGraspOfUnequalDishesCentresBetweenTheRimsNotTheCentres) {
   // A bowl in a bowl (grasp height 0.065) beside a cup (0.075): within the height threshold.
-  const TableState s = test::stacks({{bowl("b1", 0.0, 0.0), bowl("b2", 0.0, 0.0)}, {cup("c1", 0.16, 0.0)}});
+  const TableState s =
+      test::stacks({{bowl("b1", 0.0, 0.0), bowl("b2", 0.0, 0.0)}, {cup("c1", 0.16, 0.0)}});
   const MultiGraspGeometry geo = multiGraspGeometry(s, {0, 0}, {1, 0}, model());
   EXPECT_NEAR(geo.point_a.x, 0.085, 1e-12);
   EXPECT_NEAR(geo.point_b.x, 0.115, 1e-12);

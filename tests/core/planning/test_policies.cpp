@@ -61,7 +61,7 @@ TEST(Policies, ClearEveryTierWithAllowedDecisionsWhenNoiseIsOff) {
           ++decisions;
           const Result<void> v = isAllowed(d.action, state, model());
           ASSERT_TRUE(v.ok()) << name << " tier " << toString(tier) << " seed " << seed << ": "
-                                 << describe(d.action) << ": " << v.reason;
+                              << describe(d.action) << ": " << v.reason;
           ASSERT_NE(finalGrasp(d.action), nullptr) << describe(d.action);
           EXPECT_FALSE(d.reason.empty());
           const StepOutcome out = sim.apply(state, d.action, outcome_rng);
@@ -103,8 +103,8 @@ TEST(Policies, NeverProposeAForbiddenActionUnderNoise) {
           const Decision d = policy->decide(state, rng);
           ++decisions;
           const Result<void> v = isAllowed(d.action, state, model());
-          ASSERT_TRUE(v.ok()) << name << " tier " << toString(tier) << " seed " << seed
-                                 << " step " << step << ": " << describe(d.action) << ": " << v.reason;
+          ASSERT_TRUE(v.ok()) << name << " tier " << toString(tier) << " seed " << seed << " step "
+                              << step << ": " << describe(d.action) << ": " << v.reason;
           ASSERT_NE(finalGrasp(d.action), nullptr);
           state = sim.apply(state, d.action, outcome_rng).state;
         }
@@ -155,7 +155,8 @@ TEST(StackPolicy, PutsUtensilsIntoBowlsFirstOnTierOne) {
     while (remain(state)) {
       const Decision d = policy->decide(state, rng);
       const auto* sg = std::get_if<StackGrasp>(&d.action);
-      ASSERT_NE(sg, nullptr) << "seed " << seed << " move " << utensil_moves << ": " << describe(d.action);
+      ASSERT_NE(sg, nullptr) << "seed " << seed << " move " << utensil_moves << ": "
+                             << describe(d.action);
       EXPECT_EQ(kindOf(state, sg->stack.moved), Kind::Utensil) << describe(d.action);
       EXPECT_EQ(kindOf(state, sg->stack.onto), Kind::Bowl) << describe(d.action);
       // The grasp takes the bowl with the utensil in it.
@@ -181,8 +182,9 @@ TEST(StackPolicy, StacksAnExistingPairWhenNoUtensilAndBowlRemain) {
 
 // The baseline is stack-agnostic: only the top of a stack, one item per trip.
 TEST(RandomPolicy, GraspsOnlyTheTopOfAStack) {
-  const TableState s = test::stacks({{bowl("bowl-1", 0.1, 0.0), cup("cup-1", 0.1, 0.0), fork("fork-1", 0.1, 0.0, 0.4)},
-                                     {cup("cup-2", -0.2, 0.1)}});
+  const TableState s = test::stacks(
+      {{bowl("bowl-1", 0.1, 0.0), cup("cup-1", 0.1, 0.0), fork("fork-1", 0.1, 0.0, 0.4)},
+       {cup("cup-2", -0.2, 0.1)}});
   const auto policy = makePolicy("random");
   const OutcomeSimulator sim(model(), NoiseModel::off());
   int from_stack = 0;

@@ -161,8 +161,8 @@ TEST(PullRule, RefusesACupTowardABowlByHeight) {
 }
 
 TEST(PullRule, RefusesADishTowardAUtensil) {
-  const TableState s = loose({cup("cup-a", -0.15, 0.0), bowl("bowl-a", -0.1, 0.2),
-                              fork("fork-b", 0.2, 0.0, 0.0)});
+  const TableState s =
+      loose({cup("cup-a", -0.15, 0.0), bowl("bowl-a", -0.1, 0.2), fork("fork-b", 0.2, 0.0, 0.0)});
   for (std::size_t dish : {std::size_t{0}, std::size_t{1}}) {
     const Result<Pull> p = planPull(s, dish, 2, model());
     EXPECT_FALSE(p);
@@ -177,9 +177,7 @@ TEST(PullRule, RefusesADishTowardAUtensil) {
   EXPECT_THAT(p.reason, HasSubstr("utensil"));
 }
 
-TEST(PullRule, RefusesAStackPulledToItself) {
-  EXPECT_FALSE(planPull(pullScene(), 0, 0, model()));
-}
+TEST(PullRule, RefusesAStackPulledToItself) { EXPECT_FALSE(planPull(pullScene(), 0, 0, model())); }
 
 // -------------------------------------------------------------- stack
 
@@ -208,8 +206,8 @@ TEST(StackRule, EqualRadiiAllowed) {
 
 TEST(StackRule, UtensilOntoAnythingAllowed) {
   const Item u = fork("fork-1", -0.2, 0.15, 0.0);
-  for (const Item& target : {cup("cup-1", 0.15, -0.1), bowl("bowl-1", 0.15, -0.1),
-                             fork("fork-2", 0.15, -0.1, 1.0)}) {
+  for (const Item& target :
+       {cup("cup-1", 0.15, -0.1), bowl("bowl-1", 0.15, -0.1), fork("fork-2", 0.15, -0.1, 1.0)}) {
     const Result<StackMove> p = stackOnto(u, target);
     EXPECT_TRUE(p) << target.id << ": " << p.reason;
   }
@@ -223,19 +221,21 @@ TEST(StackRule, CupOntoUtensilRefused) {
 
 TEST(StackRule, RefusesAResultBeyondTheJawHeight) {
   // Three cups: lips 0.09, 0.11, 0.13; a fourth would reach 0.15, a spread of 0.06.
-  const TableState three = test::stacks({{cup("c1", 0.15, 0.0), cup("c2", 0.15, 0.0), cup("c3", 0.15, 0.0)},
-                                         {cup("c4", -0.15, 0.0)}});
+  const TableState three =
+      test::stacks({{cup("c1", 0.15, 0.0), cup("c2", 0.15, 0.0), cup("c3", 0.15, 0.0)},
+                    {cup("c4", -0.15, 0.0)}});
   const Result<StackMove> p = planStack(three, {1, 0}, 0, 0.0, model());
   EXPECT_FALSE(p);
   EXPECT_THAT(p.reason, HasSubstr("0.060"));
   // Bowl in bowl (lips 0.06, 0.08), then a cup on the upper bowl's floor: lip 0.115, spread 0.055.
-  const TableState bowls = test::stacks({{bowl("b1", 0.15, 0.0), bowl("b2", 0.15, 0.0)},
-                                         {cup("c1", -0.15, 0.0)}});
+  const TableState bowls =
+      test::stacks({{bowl("b1", 0.15, 0.0), bowl("b2", 0.15, 0.0)}, {cup("c1", -0.15, 0.0)}});
   const Result<StackMove> q = planStack(bowls, {1, 0}, 0, 0.0, model());
   EXPECT_FALSE(q);
   EXPECT_THAT(q.reason, HasSubstr("0.055"));
   // Two cups are still fine: 0.04.
-  const TableState two = test::stacks({{cup("c1", 0.15, 0.0), cup("c2", 0.15, 0.0)}, {cup("c3", -0.15, 0.0)}});
+  const TableState two =
+      test::stacks({{cup("c1", 0.15, 0.0), cup("c2", 0.15, 0.0)}, {cup("c3", -0.15, 0.0)}});
   EXPECT_TRUE(planStack(two, {1, 0}, 0, 0.0, model()));
 }
 

@@ -16,14 +16,18 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 struct Export {
-  Export() : dir(fs::temp_directory_path() / ("busboy-import-" + std::to_string(::getpid()) + "-" + std::to_string(n++))) {
+  Export()
+      : dir(fs::temp_directory_path() /
+            ("busboy-import-" + std::to_string(::getpid()) + "-" + std::to_string(n++))) {
     fs::remove_all(dir);
     fs::create_directories(dir / "src");
-    std::ofstream(dir / "intrinsics.json") << R"({"width": 32, "height": 24, "ppx": 15.5, "ppy": 11.5, "fx": 30, "fy": 31})";
+    std::ofstream(dir / "intrinsics.json")
+        << R"({"width": 32, "height": 24, "ppx": 15.5, "ppy": 11.5, "fx": 30, "fy": 31})";
   }
   ~Export() { fs::remove_all(dir); }
   // One exported pair, written through the frame format and renamed as rs-convert names them.
-  void pair(const std::string& colour_name, const std::string& depth_name, std::uint16_t depth_value) {
+  void pair(const std::string& colour_name, const std::string& depth_name,
+            std::uint16_t depth_value) {
     RgbdFrame f;
     f.intrinsics = CameraIntrinsics{32, 24, 30.0, 31.0, 15.5, 11.5};
     f.color.assign(32 * 24 * 3, 0);
@@ -96,19 +100,23 @@ TEST(FrameImport, UnpairedFilesAreLeftOutWithAWarning) {
 
 TEST(FrameImport, BadExportsAreRefusedByName) {
   Export e;
-  EXPECT_THAT(e.refusal(e.options()), HasSubstr("no pairs of *_Color*.png and *_Depth*.png files (0 colour, 0 depth)"));
+  EXPECT_THAT(e.refusal(e.options()),
+              HasSubstr("no pairs of *_Color*.png and *_Depth*.png files (0 colour, 0 depth)"));
   e.pair("a_Color.png", "a_Depth.png", 830);
-  std::ofstream(e.dir / "bad.json") << R"({"width": 32, "height": 24, "ppx": 15.5, "fx": 30, "fy": 31})";
+  std::ofstream(e.dir / "bad.json")
+      << R"({"width": 32, "height": 24, "ppx": 15.5, "fx": 30, "fy": 31})";
   FrameImportOptions o = e.options();
   o.intrinsics = e.dir / "bad.json";
   EXPECT_THAT(e.refusal(o), HasSubstr("bad.json: ppy: missing or not a number"));
-  std::ofstream(e.dir / "small.json") << R"({"width": 64, "height": 48, "ppx": 31.5, "ppy": 23.5, "fx": 60, "fy": 60})";
+  std::ofstream(e.dir / "small.json")
+      << R"({"width": 64, "height": 48, "ppx": 31.5, "ppy": 23.5, "fx": 60, "fy": 60})";
   o.intrinsics = e.dir / "small.json";
   EXPECT_THAT(e.refusal(o), HasSubstr("small.json: intrinsics of 64x48, but a_Color.png is 32x24"));
   // A colourised depth image (8-bit RGB) has lost its values.
   fs::remove(e.dir / "src" / "a_Depth.png");
   writeColourPng(e.dir / "src" / "a_Depth.png", 32, 24, std::vector<std::uint8_t>(32 * 24 * 3, 90));
-  EXPECT_THAT(e.refusal(e.options()), HasSubstr("a_Depth.png: depth must be a 16-bit single-channel PNG"));
+  EXPECT_THAT(e.refusal(e.options()),
+              HasSubstr("a_Depth.png: depth must be a 16-bit single-channel PNG"));
 }
 
 }  // namespace

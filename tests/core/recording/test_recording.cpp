@@ -22,7 +22,8 @@ RgbdFrame frameNumber(int n) {
   f.camera_to_table = overheadCameraPose();
   f.color.assign(32 * 24 * 3, static_cast<std::uint8_t>(10 * n));
   f.depth_mm.assign(32 * 24, static_cast<std::uint16_t>(800 + n));
-  f.captured_at = std::chrono::steady_clock::time_point{} + std::chrono::milliseconds(1000 + 250 * n);
+  f.captured_at =
+      std::chrono::steady_clock::time_point{} + std::chrono::milliseconds(1000 + 250 * n);
   return f;
 }
 
@@ -42,8 +43,9 @@ class NumberedCamera final : public Camera {
 };
 
 struct TempDir {
-  TempDir() : path(fs::temp_directory_path() / ("busboy-recording-" + std::to_string(::getpid()) + "-" +
-                                                std::to_string(counter++))) {
+  TempDir()
+      : path(fs::temp_directory_path() /
+             ("busboy-recording-" + std::to_string(::getpid()) + "-" + std::to_string(counter++))) {
     fs::remove_all(path);
   }
   ~TempDir() { fs::remove_all(path); }
@@ -159,16 +161,23 @@ TEST(Recording, ABadIndexIsRefusedWithTheFileTheEntryAndTheField) {
   EXPECT_THAT(refusal(dir.path), HasSubstr("format: not \"busboy-recording\""));
   writeIndex(dir.path, R"({"format": "busboy-recording", "version": 9, "frames": []})");
   EXPECT_THAT(refusal(dir.path), HasSubstr("version 9: this busboy reads version 1 to 1"));
-  writeIndex(dir.path, R"({"format": "busboy-recording", "version": 1, "frames": [{"folder": "frame-000000", "t": 0}]})");
+  writeIndex(
+      dir.path,
+      R"({"format": "busboy-recording", "version": 1, "frames": [{"folder": "frame-000000", "t": 0}]})");
   EXPECT_THAT(refusal(dir.path), HasSubstr("frames[0].folder: 'frame-000000' is missing"));
-  writeIndex(dir.path, R"({"format": "busboy-recording", "version": 1, "frames": [{"folder": "../etc", "t": 0}]})");
-  EXPECT_THAT(refusal(dir.path), HasSubstr("frames[0].folder: '../etc' is not inside the recording"));
+  writeIndex(
+      dir.path,
+      R"({"format": "busboy-recording", "version": 1, "frames": [{"folder": "../etc", "t": 0}]})");
+  EXPECT_THAT(refusal(dir.path),
+              HasSubstr("frames[0].folder: '../etc' is not inside the recording"));
   fs::create_directories(dir.path / "a");
   fs::create_directories(dir.path / "b");
   writeIndex(dir.path, R"({"format": "busboy-recording", "version": 1,
                            "frames": [{"folder": "a", "t": 2.0}, {"folder": "b", "t": 1.0}]})");
-  EXPECT_THAT(refusal(dir.path), HasSubstr("frames[1].t: 1.000000 is before the frame ahead of it"));
-  writeIndex(dir.path, R"({"format": "busboy-recording", "version": 1, "frames": [{"folder": "a"}]})");
+  EXPECT_THAT(refusal(dir.path),
+              HasSubstr("frames[1].t: 1.000000 is before the frame ahead of it"));
+  writeIndex(dir.path,
+             R"({"format": "busboy-recording", "version": 1, "frames": [{"folder": "a"}]})");
   EXPECT_THAT(refusal(dir.path), HasSubstr("frames[0].t: missing or not a number"));
   writeIndex(dir.path, R"({"format": "busboy-recording", "version": 1, "frames": []})");
   EXPECT_EQ(readRecording(dir.path).warnings.size(), 1u);

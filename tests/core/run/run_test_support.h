@@ -27,8 +27,9 @@ inline const OutcomeSimulator& exactWorld() {
 }
 
 // The simulated arm and gripper; `pace` > 0 makes a simulated second take `pace` real seconds.
-inline std::unique_ptr<SimulatedCell> deviceCell(const TableState& scene, std::uint64_t seed, double pace = 0.0,
-                                                  std::shared_ptr<Camera> camera = nullptr) {
+inline std::unique_ptr<SimulatedCell> deviceCell(const TableState& scene, std::uint64_t seed,
+                                                 double pace = 0.0,
+                                                 std::shared_ptr<Camera> camera = nullptr) {
   SimulatedCellOptions o;
   o.motion = cellMotion();
   o.real_time_factor = pace;

@@ -17,18 +17,23 @@
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::reaches;
+using ::testing::HasSubstr;
 
 TableState twoCupsApart() {
-  return TableState(TableSize{}, {Stack{{Item{"cup-1", Kind::Cup, UtensilVariant::None, -0.15, 0.0, 0.0}}},
-                                  Stack{{Item{"cup-2", Kind::Cup, UtensilVariant::None, 0.15, 0.05, 0.0}}}});
+  return TableState(TableSize{},
+                    {Stack{{Item{"cup-1", Kind::Cup, UtensilVariant::None, -0.15, 0.0, 0.0}}},
+                     Stack{{Item{"cup-2", Kind::Cup, UtensilVariant::None, 0.15, 0.05, 0.0}}}});
 }
 
 // Waits until the first action's first step is done and the arm is moving in a later one.
-bool armMovesPastTheFirstStep(const ClearingRun& run, const test::Recorder& recorder, SimulatedCell& cell) {
-  if (!run.waitUntil([&](const RunSnapshot& s) { return s.state == RunState::Executing && recorder.stepCount() >= 1; },
-                     test::kWait)) {
+bool armMovesPastTheFirstStep(const ClearingRun& run, const test::Recorder& recorder,
+                              SimulatedCell& cell) {
+  if (!run.waitUntil(
+          [&](const RunSnapshot& s) {
+            return s.state == RunState::Executing && recorder.stepCount() >= 1;
+          },
+          test::kWait)) {
     return false;
   }
   for (int i = 0; i < 50000; ++i) {
@@ -106,7 +111,8 @@ TEST(ClearingRun, StepModeExecutesOneActionPerNext) {
     EXPECT_THAT(run.approve().reason, HasSubstr("approve: the run is in step mode"));
     EXPECT_THAT(run.acknowledge().reason, HasSubstr("not faulted"));
     ASSERT_TRUE(run.next().ok());
-    ASSERT_TRUE(run.waitUntil([&](const RunSnapshot& now) { return now.metrics.actions == n; }, test::kWait));
+    ASSERT_TRUE(run.waitUntil([&](const RunSnapshot& now) { return now.metrics.actions == n; },
+                              test::kWait));
   }
   ASSERT_TRUE(reaches(run, RunState::AwaitingOperator));
   ASSERT_TRUE(run.abort().ok());
@@ -131,14 +137,19 @@ TEST(ClearingRun, ApproveModeWithASkipOffersAnotherActionAndRecordsTheSkip) {
   const Decision first = *run.snapshot().offered;
   EXPECT_THAT(run.next().reason, HasSubstr("next: the run is in approve mode"));
   ASSERT_TRUE(run.skip().ok());
-  ASSERT_TRUE(run.waitUntil([&](const RunSnapshot& s) {
-    return s.state == RunState::AwaitingOperator && s.metrics.skipped.size() == 1;
-  }, test::kWait));
+  ASSERT_TRUE(run.waitUntil(
+      [&](const RunSnapshot& s) {
+        return s.state == RunState::AwaitingOperator && s.metrics.skipped.size() == 1;
+      },
+      test::kWait));
   const Decision second = *run.snapshot().offered;
   EXPECT_NE(choiceKey(second.action), choiceKey(first.action));
   ASSERT_TRUE(run.approve().ok());
-  ASSERT_TRUE(run.waitUntil([&](const RunSnapshot& s) { return s.state == RunState::AwaitingOperator && s.metrics.actions == 1; },
-                            test::kWait));
+  ASSERT_TRUE(run.waitUntil(
+      [&](const RunSnapshot& s) {
+        return s.state == RunState::AwaitingOperator && s.metrics.actions == 1;
+      },
+      test::kWait));
   ASSERT_TRUE(run.setMode(RunMode::Auto).ok());  // the rest on its own
   engine.join();
   EXPECT_EQ(run.state(), RunState::Done);

@@ -13,11 +13,12 @@
 namespace busboy {
 namespace {
 
-using ::testing::HasSubstr;
 using test::reaches;
+using ::testing::HasSubstr;
 
 TableState oneCup() {
-  return TableState(TableSize{}, {Stack{{Item{"cup-1", Kind::Cup, UtensilVariant::None, 0.10, 0.05, 0.0}}}});
+  return TableState(TableSize{},
+                    {Stack{{Item{"cup-1", Kind::Cup, UtensilVariant::None, 0.10, 0.05, 0.0}}}});
 }
 
 struct FaultCase {
@@ -52,8 +53,11 @@ TEST_P(ArmFaults, LeaveTheRunFaultedUntilAcknowledged) {
   if (c.status == DeviceStatus::EmergencyStop) {
     // Acknowledged while the button is still pressed: the fault stays, and says why.
     ASSERT_TRUE(run.acknowledge().ok());
-    ASSERT_TRUE(run.waitUntil([&](const RunSnapshot& now) { return now.fault && now.fault->find("still pressed") != std::string::npos; },
-                              test::kWait));
+    ASSERT_TRUE(run.waitUntil(
+        [&](const RunSnapshot& now) {
+          return now.fault && now.fault->find("still pressed") != std::string::npos;
+        },
+        test::kWait));
     EXPECT_EQ(run.state(), RunState::Faulted);
     cell->simulatedArm()->releaseEmergencyStop();
   }
@@ -68,10 +72,11 @@ TEST_P(ArmFaults, LeaveTheRunFaultedUntilAcknowledged) {
   EXPECT_EQ(m.actions, 2);
 }
 
-INSTANTIATE_TEST_SUITE_P(Run, ArmFaults,
-                         ::testing::Values(FaultCase{DeviceStatus::ProtectiveStop, "protective stop"},
-                                           FaultCase{DeviceStatus::EmergencyStop, "emergency stop"},
-                                           FaultCase{DeviceStatus::ConnectionLost, "connection lost"}));
+INSTANTIATE_TEST_SUITE_P(
+    Run, ArmFaults,
+    ::testing::Values(FaultCase{DeviceStatus::ProtectiveStop, "protective stop"},
+                      FaultCase{DeviceStatus::EmergencyStop, "emergency stop"},
+                      FaultCase{DeviceStatus::ConnectionLost, "connection lost"}));
 
 TEST(RunFaults, TheFaultNamesTheStepItStruckIn) {
   const auto policy = makePolicy("random");
@@ -109,16 +114,21 @@ class StallingCamera final : public Camera {
  public:
   CameraIntrinsics intrinsics() const override { return {}; }
   DeviceResult capture(RgbdFrame& frame, std::chrono::milliseconds timeout) override {
-    if (stalled_) return DeviceResult::failed(DeviceStatus::Timeout, "no frame within " + std::to_string(timeout.count()) + " ms");
+    if (stalled_)
+      return DeviceResult::failed(DeviceStatus::Timeout,
+                                  "no frame within " + std::to_string(timeout.count()) + " ms");
     frame.intrinsics = {};
     frame.camera_to_table = overheadCameraPose();
-    const std::size_t pixels = static_cast<std::size_t>(frame.intrinsics.width) * frame.intrinsics.height;
+    const std::size_t pixels =
+        static_cast<std::size_t>(frame.intrinsics.width) * frame.intrinsics.height;
     frame.color.assign(3 * pixels, 240);
     frame.depth_mm.assign(pixels, 830);  // the bare table top, 0.83 m below
     frame.captured_at = std::chrono::steady_clock::now();
     return DeviceResult::ok();
   }
-  DeviceStatus status() const override { return stalled_ ? DeviceStatus::Timeout : DeviceStatus::Ok; }
+  DeviceStatus status() const override {
+    return stalled_ ? DeviceStatus::Timeout : DeviceStatus::Ok;
+  }
   DeviceResult resetFault() override {
     stalled_ = false;
     return DeviceResult::ok();

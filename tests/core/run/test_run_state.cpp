@@ -23,13 +23,24 @@ const std::set<std::pair<S, S>>& legal() {
   static const std::set<std::pair<S, S>> table = [] {
     std::set<std::pair<S, S>> t{
         {S::Idle, S::Perceiving},
-        {S::Perceiving, S::Deciding},          {S::Perceiving, S::Done},     {S::Perceiving, S::Paused},
-        {S::Perceiving, S::Faulted},           {S::Deciding, S::AwaitingOperator},
-        {S::Deciding, S::Executing},           {S::Deciding, S::Paused},     {S::AwaitingOperator, S::Executing},
-        {S::AwaitingOperator, S::Deciding},    {S::AwaitingOperator, S::Paused},
-        {S::Executing, S::Perceiving},         {S::Executing, S::Paused},    {S::Executing, S::Faulted},
-        {S::Paused, S::Perceiving},            {S::Paused, S::Deciding},     {S::Paused, S::AwaitingOperator},
-        {S::Paused, S::Executing},             {S::Faulted, S::Paused},
+        {S::Perceiving, S::Deciding},
+        {S::Perceiving, S::Done},
+        {S::Perceiving, S::Paused},
+        {S::Perceiving, S::Faulted},
+        {S::Deciding, S::AwaitingOperator},
+        {S::Deciding, S::Executing},
+        {S::Deciding, S::Paused},
+        {S::AwaitingOperator, S::Executing},
+        {S::AwaitingOperator, S::Deciding},
+        {S::AwaitingOperator, S::Paused},
+        {S::Executing, S::Perceiving},
+        {S::Executing, S::Paused},
+        {S::Executing, S::Faulted},
+        {S::Paused, S::Perceiving},
+        {S::Paused, S::Deciding},
+        {S::Paused, S::AwaitingOperator},
+        {S::Paused, S::Executing},
+        {S::Faulted, S::Paused},
     };
     for (const S s : kAllRunStates) {
       if (s != S::Done && s != S::Aborted) t.insert({s, S::Aborted});
@@ -88,8 +99,8 @@ TEST(RunState, TheMachineTakesEveryLegalTransitionAndStampsIt) {
           (void)m.to(to, "because");
           FAIL() << toString(from) << " -> " << toString(to) << " was allowed";
         } catch (const InternalError& e) {
-          EXPECT_THAT(e.what(), HasSubstr(std::string("from ") + std::string(toString(from)) + " to " +
-                                          std::string(toString(to))));
+          EXPECT_THAT(e.what(), HasSubstr(std::string("from ") + std::string(toString(from)) +
+                                          " to " + std::string(toString(to))));
         }
         EXPECT_EQ(m.state(), from);
       }
@@ -109,11 +120,12 @@ TEST(RunState, ControlsFitTheirStatesAndModes) {
   std::map<RunControl, int> allowed;
   for (const S s : kAllRunStates) {
     for (const RunMode m : {RunMode::Step, RunMode::Approve, RunMode::Auto}) {
-      for (const RunControl c : kAllRunControls) allowed[c] += controlAllowed(c, s, m, false).ok() ? 1 : 0;
+      for (const RunControl c : kAllRunControls)
+        allowed[c] += controlAllowed(c, s, m, false).ok() ? 1 : 0;
     }
   }
-  EXPECT_EQ(allowed[RunControl::Next], 1);         // awaiting, in step mode
-  EXPECT_EQ(allowed[RunControl::Approve], 1);      // awaiting, in approve mode
+  EXPECT_EQ(allowed[RunControl::Next], 1);     // awaiting, in step mode
+  EXPECT_EQ(allowed[RunControl::Approve], 1);  // awaiting, in approve mode
   EXPECT_EQ(allowed[RunControl::Skip], 1);
   EXPECT_EQ(allowed[RunControl::Pause], 4 * 3);    // perceiving, deciding, awaiting, executing
   EXPECT_EQ(allowed[RunControl::Resume], 3);       // paused
@@ -129,11 +141,13 @@ TEST(RunState, ControlsFitTheirStatesAndModes) {
   EXPECT_TRUE(controlAllowed(RunControl::Resume, S::Executing, RunMode::Auto, true).ok());
   EXPECT_EQ(controlAllowed(RunControl::Acknowledge, S::Paused, RunMode::Auto, false).reason,
             "acknowledge: the run is paused, not faulted");
-  EXPECT_EQ(controlAllowed(RunControl::Abort, S::Done, RunMode::Auto, false).reason, "abort: the run is done");
+  EXPECT_EQ(controlAllowed(RunControl::Abort, S::Done, RunMode::Auto, false).reason,
+            "abort: the run is done");
 }
 
 TEST(RunState, ModesReadAndWrite) {
-  for (const RunMode m : {RunMode::Step, RunMode::Approve, RunMode::Auto}) EXPECT_EQ(parseRunMode(toString(m)), m);
+  for (const RunMode m : {RunMode::Step, RunMode::Approve, RunMode::Auto})
+    EXPECT_EQ(parseRunMode(toString(m)), m);
   EXPECT_FALSE(parseRunMode("fast").has_value());
 }
 

@@ -51,7 +51,8 @@ TEST(Calibration, IgnoresOtherPoliciesAndNeedsRandom) {
   EvaluationRow stack = randomRow("1", 50.0, 5.0);
   stack.policy = "stack";
   EXPECT_THROW((void)calibrateActionOverhead({stack}), std::invalid_argument);
-  EXPECT_THROW((void)calibrateActionOverhead({randomRow("file-scene", 50.0, 5.0)}), std::invalid_argument);
+  EXPECT_THROW((void)calibrateActionOverhead({randomRow("file-scene", 50.0, 5.0)}),
+               std::invalid_argument);
 }
 
 // The shipped default is the fit of busboy-eval --calibrate (100 scenes per tier, seed 1, noise
@@ -66,10 +67,12 @@ TEST(Calibration, DefaultOverheadIsTheFitAndMeetsTheTarget) {
   settings.threads = 2;
   KinematicTimeModel::Parameters zero;
   zero.sensing_s = 0.0;
-  const Calibration c = calibrateActionOverhead(evaluate(sets, settings, model, KinematicTimeModel(motion, zero)));
+  const Calibration c =
+      calibrateActionOverhead(evaluate(sets, settings, model, KinematicTimeModel(motion, zero)));
   EXPECT_NEAR(c.overhead_s, KinematicTimeModel::Parameters{}.sensing_s, 0.01);
 
-  const auto rows = evaluate(sets, settings, model, KinematicTimeModel(motion, KinematicTimeModel::Parameters{}));
+  const auto rows =
+      evaluate(sets, settings, model, KinematicTimeModel(motion, KinematicTimeModel::Parameters{}));
   for (const EvaluationRow& row : rows) {
     const auto paper = paperRow(row.tier, "random");
     ASSERT_TRUE(paper) << row.tier;

@@ -132,7 +132,8 @@ TEST(Episode, TheSameSeedGivesTheSameEpisode) {
 class CheatingPolicy final : public Policy {
  public:
   std::string_view name() const override { return "cheat"; }
-  std::optional<Decision> propose(const TableState& observed, Rng&, const Exclusions&) const override {
+  std::optional<Decision> propose(const TableState& observed, Rng&,
+                                  const Exclusions&) const override {
     Grasp g = makeSingleGrasp(observed, {0, 0}, 0.0, model());
     g.pose.point.x += 0.02;
     return Decision{g, "cheat", nullptr};

@@ -65,7 +65,8 @@ TEST(Evaluation, GenerateTierScenesIsSeededPerScene) {
 }
 
 TEST(Evaluation, RowsDoNotDependOnTheThreadCount) {
-  const std::vector<SceneSet> sets{generateTierScenes(Tier::One, 4, 3), generateTierScenes(Tier::Two, 4, 3)};
+  const std::vector<SceneSet> sets{generateTierScenes(Tier::One, 4, 3),
+                                   generateTierScenes(Tier::Two, 4, 3)};
   EvaluationSettings one;
   one.threads = 1;
   EvaluationSettings two = one;
@@ -131,7 +132,8 @@ TEST(Evaluation, StackAndPullBeatRandomOnObjectsPerTrip) {
     EXPECT_GE(row(nominalRows(), tier, "stack").opt, 1.8 * random) << tier;
     EXPECT_GE(row(nominalRows(), tier, "pull").opt, 1.5 * random) << tier;
     EXPECT_GE(*row(nominalRows(), tier, "stack").opt_ratio, 1.8) << tier;
-    EXPECT_GT(*row(nominalRows(), tier, "stack").time_ratio, 1.0) << tier << ": fewer trips, less time";
+    EXPECT_GT(*row(nominalRows(), tier, "stack").time_ratio, 1.0)
+        << tier << ": fewer trips, less time";
   }
 }
 
@@ -139,7 +141,8 @@ TEST(Evaluation, RatiosAreMissingWithoutARandomRow) {
   EvaluationSettings settings;
   settings.policies = {"stack"};
   settings.noise = NoiseModel::off();
-  const auto rows = evaluate({generateTierScenes(Tier::Cups0, 2, 1)}, settings, model(), SimpleTimeModel{});
+  const auto rows =
+      evaluate({generateTierScenes(Tier::Cups0, 2, 1)}, settings, model(), SimpleTimeModel{});
   ASSERT_EQ(rows.size(), 1U);
   EXPECT_FALSE(rows[0].time_ratio);
   EXPECT_FALSE(rows[0].opt_ratio);
@@ -192,10 +195,12 @@ TEST(Report, CsvHasAHeaderAndOneLinePerRow) {
   const auto& rows = nominalRows();
   const std::vector<std::string> csv = lines(evaluationCsv(rows));
   ASSERT_EQ(csv.size(), rows.size() + 1);
-  EXPECT_EQ(csv[0],
-            "tier,bin_delay_s,policy,scenes,time_s,opt,failures,time_ratio,opt_ratio,cleared,trips,actions");
+  EXPECT_EQ(
+      csv[0],
+      "tier,bin_delay_s,policy,scenes,time_s,opt,failures,time_ratio,opt_ratio,cleared,trips,actions");
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    EXPECT_EQ(csv[i + 1].rfind(rows[i].tier + ",0.0," + rows[i].policy + ",20,", 0), 0U) << csv[i + 1];
+    EXPECT_EQ(csv[i + 1].rfind(rows[i].tier + ",0.0," + rows[i].policy + ",20,", 0), 0U)
+        << csv[i + 1];
     EXPECT_EQ(std::count(csv[i + 1].begin(), csv[i + 1].end(), ','), 11);
   }
 }

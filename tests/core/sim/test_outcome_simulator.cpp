@@ -34,14 +34,19 @@ class SimulatorTest : public ::testing::Test {
   ItemLocation at(const TableState& s, const std::string& id) const { return *s.locate(id); }
 
   Grasp single() const { return makeSingleGrasp(scene, at(scene, "cup-a"), 0.4, model()); }
-  Grasp multi() const { return makeMultiGrasp(scene, at(scene, "cup-c"), at(scene, "cup-d"), model()); }
-  Pull pull() const { return *planPull(scene, at(scene, "cup-a").stack, at(scene, "cup-b").stack, model()).value; }
+  Grasp multi() const {
+    return makeMultiGrasp(scene, at(scene, "cup-c"), at(scene, "cup-d"), model());
+  }
+  Pull pull() const {
+    return *planPull(scene, at(scene, "cup-a").stack, at(scene, "cup-b").stack, model()).value;
+  }
   StackMove stack() const {
     return *planStack(scene, at(scene, "fork-1"), at(scene, "bowl-1").stack, 0.0, model()).value;
   }
   PullGrasp pullGrasp() const {
     const TableState after = applyNominal(scene, Action{pull()});
-    return PullGrasp{pull(), makeMultiGrasp(after, at(after, "cup-a"), at(after, "cup-b"), model())};
+    return PullGrasp{pull(),
+                     makeMultiGrasp(after, at(after, "cup-a"), at(after, "cup-b"), model())};
   }
   StackGrasp stackGrasp() const {
     const TableState after = applyNominal(scene, Action{stack()});
@@ -181,7 +186,8 @@ TEST_F(SimulatorTest, AWildStackLandsBesideTheTargetOrDrops) {
       EXPECT_THAT(out.events.front(), HasSubstr("beside"));
       EXPECT_EQ(out.moved, Ids{"cup-1"});
       EXPECT_FALSE(findOverlap(out.state, model().cell.tableware)) << "seed " << seed;
-      for (const Footprint& f : stackFootprints(out.state.stack(c->stack), model().cell.tableware)) {
+      for (const Footprint& f :
+           stackFootprints(out.state.stack(c->stack), model().cell.tableware)) {
         EXPECT_GE(tableMargin(f, out.state.table()), 0.0);
       }
       ++beside;
@@ -220,8 +226,8 @@ TEST_F(SimulatorTest, AGraspOfAnUnknownIdThrows) {
 
 TEST(Simulator, AFourCupStackGraspedFromTheBottomLiftsWhatTheJawsReach) {
   // Lips 0.09 .. 0.15: a spread of 0.06 from the bottom, 0.04 from the second cup.
-  const TableState s = test::stacks({{cup("c1", 0.0, 0.0), cup("c2", 0.0, 0.0), cup("c3", 0.0, 0.0),
-                                      cup("c4", 0.0, 0.0)}});
+  const TableState s = test::stacks(
+      {{cup("c1", 0.0, 0.0), cup("c2", 0.0, 0.0), cup("c3", 0.0, 0.0), cup("c4", 0.0, 0.0)}});
   const Grasp g = makeSingleGrasp(s, {0, 0}, 0.0, model());
   EXPECT_FALSE(isAllowed(Action{g}, s, model()));
   const OutcomeSimulator sim(model(), NoiseModel::off());

@@ -23,7 +23,8 @@ namespace {
 using testing::HasSubstr;
 
 const CellParameters& secondCatalogue() {
-  static const CellParameters cell = readCellFile(resourceDirectory() / "cells" / "two-cups-and-a-plate.json").cell;
+  static const CellParameters cell =
+      readCellFile(resourceDirectory() / "cells" / "two-cups-and-a-plate.json").cell;
   return cell;
 }
 
@@ -33,7 +34,8 @@ TEST(SecondCatalogue, TheFileListsTwoCupsAndAPlate) {
   ASSERT_EQ(w.bowls.size(), 2u);
   EXPECT_EQ(w.cups[1].name, "espresso");
   EXPECT_EQ(w.bowls[1].name, "plate");
-  EXPECT_LT(w.bowls[1].height, 0.045) << "the plate is lower than any lip the design's finder looked for";
+  EXPECT_LT(w.bowls[1].height, 0.045)
+      << "the plate is lower than any lip the design's finder looked for";
 }
 
 TEST(SecondCatalogue, EveryTierGeneratorDrawsEveryModel) {
@@ -77,7 +79,8 @@ TEST(SecondCatalogue, TheSceneFileKeepsEachDishsModel) {
     (void)parseScene(text, "scene.json");
     FAIL() << "no exception";
   } catch (const SceneError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(".model: no cup \"espresso\" in the cell's catalogue (it has cup)"));
+    EXPECT_THAT(e.what(),
+                HasSubstr(".model: no cup \"espresso\" in the cell's catalogue (it has cup)"));
   }
 }
 
@@ -92,11 +95,13 @@ TEST(SecondCatalogue, EveryPolicyClearsEveryTier) {
         const TableState scene = generateScene(tier, seed, model.cell);
         EpisodeOptions options;
         options.record_actions = false;
-        const RunMetrics r = runEpisode(scene, *policy, simulator, time, seed, options);  // rules checked
+        const RunMetrics r =
+            runEpisode(scene, *policy, simulator, time, seed, options);  // rules checked
         EXPECT_TRUE(r.cleared) << name << ", tier " << toString(tier) << ", seed " << seed;
         EXPECT_EQ(r.binned, r.items);
         if (name != "random" && (tier == Tier::Two || tier == Tier::One)) {
-          EXPECT_GT(r.opt, 1.0) << name << " carries more than one item a trip, tier " << toString(tier);
+          EXPECT_GT(r.opt, 1.0) << name << " carries more than one item a trip, tier "
+                                << toString(tier);
         }
       }
     }

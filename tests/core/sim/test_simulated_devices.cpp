@@ -31,12 +31,16 @@ JointVector turnedBase(double by) {
 TEST(SimulatedGripper, MustBeActivatedAndChecksItsCommands) {
   auto clock = std::make_shared<SimulatedClock>();
   SimulatedGripper gripper(0.085, 0.1, clock);
-  EXPECT_EQ(gripper.moveTo(0.01, 0.1, 50.0, FingerWait::UntilStopped, {}).status, DeviceStatus::NotReady);
+  EXPECT_EQ(gripper.moveTo(0.01, 0.1, 50.0, FingerWait::UntilStopped, {}).status,
+            DeviceStatus::NotReady);
   EXPECT_EQ(gripper.state().status, DeviceStatus::NotReady);
   ASSERT_TRUE(gripper.activate());
-  EXPECT_EQ(gripper.moveTo(0.2, 0.1, 50.0, FingerWait::UntilStopped, {}).status, DeviceStatus::InvalidCommand);
-  EXPECT_THAT(gripper.moveTo(-0.01, 0.1, 50.0, FingerWait::UntilStopped, {}).message, HasSubstr("outside 0 to 0.085 m"));
-  EXPECT_EQ(gripper.moveTo(0.01, 0.0, 50.0, FingerWait::UntilStopped, {}).status, DeviceStatus::InvalidCommand);
+  EXPECT_EQ(gripper.moveTo(0.2, 0.1, 50.0, FingerWait::UntilStopped, {}).status,
+            DeviceStatus::InvalidCommand);
+  EXPECT_THAT(gripper.moveTo(-0.01, 0.1, 50.0, FingerWait::UntilStopped, {}).message,
+              HasSubstr("outside 0 to 0.085 m"));
+  EXPECT_EQ(gripper.moveTo(0.01, 0.0, 50.0, FingerWait::UntilStopped, {}).status,
+            DeviceStatus::InvalidCommand);
   ASSERT_TRUE(gripper.moveTo(0.006, 0.1, 50.0, FingerWait::UntilStopped, {}));
   EXPECT_TRUE(gripper.state().holding());
   EXPECT_EQ(gripper.state().object, GripperObjectStatus::StoppedClosing);
@@ -169,7 +173,9 @@ TEST(SimulatedArm, APacedMoveTakesTheSameSimulatedTimeAsAnInstantOne) {
   auto clock = std::make_shared<SimulatedClock>(0.01);
   SimulatedArm arm(defaultCellRobot(), cellMotion()->home(), clock);
   ASSERT_TRUE(arm.moveJoints(turnedBase(0.3), 1.4, 1.05, {}));
-  EXPECT_NEAR(clock->now(), JointMove(defaultCellRobot(), cellMotion()->home(), turnedBase(0.3), MotionLimits{}).duration(),
+  EXPECT_NEAR(clock->now(),
+              JointMove(defaultCellRobot(), cellMotion()->home(), turnedBase(0.3), MotionLimits{})
+                  .duration(),
               1e-9);
   EXPECT_EQ(arm.state().joints, turnedBase(0.3));
 }
@@ -179,7 +185,8 @@ TEST(SimulatedArm, StopEndsTheRunningMoveOnly) {
   SimulatedArm arm(defaultCellRobot(), cellMotion()->home(), clock);
   ASSERT_TRUE(arm.stop());  // nothing moving: the next move is not affected
   std::jthread stopper([&] {
-    for (int i = 0; i < 2000 && !arm.state().moving; ++i) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    for (int i = 0; i < 2000 && !arm.state().moving; ++i)
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
     (void)arm.stop();
   });
   EXPECT_EQ(arm.moveJoints(turnedBase(0.5), 1.4, 1.05, {}).status, DeviceStatus::Cancelled);
