@@ -18,6 +18,14 @@ option(BUSBOY_WERROR "Treat compiler warnings as errors" OFF)
 # The libFuzzer targets (tests/fuzz/) need clang: the preset "fuzz" builds them.
 option(BUSBOY_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 
+# mold links the ~60 programs (most of them test programs linking Qt, OpenSceneGraph and OpenCV)
+# several times faster than GNU ld; it is a Debian package (packaging/debian-packages.txt).
+find_program(BUSBOY_MOLD mold)
+option(BUSBOY_USE_MOLD "Link with mold when it is installed" ON)
+if(BUSBOY_USE_MOLD AND BUSBOY_MOLD)
+  add_link_options(-fuse-ld=mold)
+endif()
+
 # Warnings are set here, once, and every target links this interface target.
 add_library(busboy_warnings INTERFACE)
 target_compile_options(busboy_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

@@ -2,23 +2,26 @@
 # Runs busboy's fuzz targets (tests/fuzz/README.md) one after the other, each over its seed corpus
 # (tests/fuzz/corpus/<target>/, never written to), new inputs going to a scratch folder.
 #
-#   bash tests/fuzz/run.sh [--seconds N | --runs N] [--work DIR] [TARGET...]
+#   bash tests/fuzz/run.sh [--seconds N | --runs N] [--preset P] [--work DIR] [TARGET...]
 #
 #   --seconds N  run each target for N seconds (default 20: the CI's smoke)
 #   --runs N     run each target for N inputs instead (the long runs: --runs 1000000)
+#   --preset P   the build to take the targets from: fuzz (default: libFuzzer's full coverage
+#                instrumentation, for the long runs) or debug (the ASan + UBSan test build, edge
+#                coverage only: CI's smoke, which so needs no build of its own)
 #   --work DIR   scratch folder for new corpus entries, crash inputs and logs
 #                (default: ${TMPDIR:-/tmp}/busboy-fuzz-work); kept between runs so that a
 #                later run goes on from the corpus an earlier one grew
 #   TARGET       fuzz_scene_file, ...; default: every target
 #
-# Configures (preset "fuzz", into build-fuzz/) and builds the targets if needed, under the build
+# Configures (the preset, into build-<preset>/) and builds the targets if needed, under the build
 # lock the project's builds share. Exits 1 when any target reported a crash, a sanitizer error, a
 # leak, a timeout (a hang) or running out of memory; its input is kept in WORK/TARGET/artifacts/.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
-build="$root/build-fuzz"
+preset=fuzz
 work="${TMPDIR:-/tmp}/busboy-fuzz-work"
 # The targets whose input is files write them into a scratch folder per process under $TMPDIR:
 # /dev/shm when there is one (about 4 times the executions per second of a disk).
@@ -40,12 +43,14 @@ declare -A dict=(
 all=(fuzz_scene_file fuzz_cell_file fuzz_urdf fuzz_frame_folder fuzz_recording_index fuzz_rtde fuzz_primary
      fuzz_dashboard fuzz_robotiq_socket fuzz_robotiq_modbus fuzz_run_database)
 
-usage() { sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) limit=(-max_total_time="$2"); shift 2 ;;
     --runs) limit=(-runs="$2"); shift 2 ;;
     --work) work="$2"; shift 2 ;;
+    --preset) preset="$2"; shift 2
+              case "$preset" in fuzz|debug) ;; *) echo "run.sh: --preset is fuzz or debug, not $preset" >&2; exit 2 ;; esac ;;
     -h|--help) usage; exit 0 ;;
     -*) echo "run.sh: unknown option $1" >&2; usage >&2; exit 2 ;;
     *) [ -n "${max_len[$1]:-}" ] || { echo "run.sh: no fuzz target $1 (targets: ${all[*]})" >&2; exit 2; }
@@ -56,12 +61,13 @@ done
 
 command -v clang++ >/dev/null || { echo "run.sh: the fuzz targets need clang++ (clang-14, libclang-rt-14-dev)" >&2; exit 2; }
 cd "$root"
+build="$root/build-$preset"
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  echo "run.sh: configuring (preset fuzz, into build-fuzz/)"
-  cmake --preset fuzz >/dev/null
+  echo "run.sh: configuring (preset $preset, into build-$preset/)"
+  cmake --preset "$preset" >/dev/null
 fi
 echo "run.sh: building the fuzz targets"
-flock /tmp/busboy-build.lock cmake --build --preset fuzz
+flock /tmp/busboy-build.lock cmake --build "$build" --target fuzzers
 
 mkdir -p "$work" "$scratch"
 trap 'rm -rf "$scratch"' EXIT
@@ -77,7 +83,7 @@ for t in "${targets[@]}"; do
   start=$(date +%s)
   status=0
   # One process at a time (no -jobs/-workers): a core stays free on a 2-core machine.
-  TMPDIR="$scratch" LSAN_OPTIONS="suppressions=$here/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}" \
+  TMPDIR="$scratch" LSAN_OPTIONS="suppressions=$root/tests/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}" \
     "$build/tests/fuzz/$t" "${options[@]}" "$work/$t/corpus" "$here/corpus/$t" >"$log" 2>&1 || status=$?
   seconds=$(( $(date +%s) - start ))
   last=$(grep -E '^#[0-9]+' "$log" | tail -n 1 || true)

@@ -1,3 +1,5 @@
+# Threaded code: the preset tsan runs these tests under ThreadSanitizer (ctest label "threads").
+set_property(DIRECTORY PROPERTY LABELS threads)
 # The real devices' protocols against literal bytes, the clients against the emulator on
 # loopback. Each part lists its tests in its own file.
 set(busboy_robot_io_tests test_byte_io.cpp test_tcp.cpp test_move_script.cpp test_primary_packages.cpp

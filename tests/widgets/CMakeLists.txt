@@ -1,3 +1,5 @@
+# Threaded code: the preset tsan runs these tests under ThreadSanitizer (ctest label "threads").
+set_property(DIRECTORY PROPERTY LABELS threads)
 # The console's window, offscreen (QtTest): every test function is its own CTest test.
 add_executable(console_window_tests test_console_window.cpp)
 set_target_properties(console_window_tests PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
