@@ -23,10 +23,11 @@ if [ $fix -eq 1 ]; then
   echo "format.sh: formatted ${#files[@]} files"
   exit 0
 fi
-bad=()
-for f in "${files[@]}"; do
-  "$format" --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-done
+# clang-format names each file that differs in its "code should be clang-formatted" errors; a
+# batch of files per process, as many processes as cores.
+mapfile -t bad < <(printf '%s\0' "${files[@]}" |
+  { xargs -0 -P "$(nproc)" -n 40 "$format" --dry-run --Werror 2>&1 >/dev/null || true; } |
+  sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: code should be clang-formatted.*/\1/p' | sort -u)
 if [ ${#bad[@]} -gt 0 ]; then
   printf 'format.sh: not as clang-format writes it: %s\n' "${bad[@]}" >&2
   echo "format.sh: ${#bad[@]} of ${#files[@]} files differ; 'bash tests/lint/format.sh --fix' rewrites them" >&2

@@ -65,16 +65,17 @@ if [ ${#files[@]} -eq 0 ]; then
   exit 0
 fi
 
-# The batch including each file, then that batch's command from the database.
-batch_of() { grep -rlF --include='unity_*_cxx.cxx' "#include \"$1\"" "$build" 2>/dev/null | head -n 1; }
-command_of() {
-  awk -v want="\"file\": \"$1\"" '
-    /"command":/ { cmd = $0 }
-    index($0, want) { sub(/^ *"command": "/, "", cmd); sub(/",$/, "", cmd); print cmd; exit }' "$db"
-}
-
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# Read once: which batch includes each file (lines "source<TAB>batch"), and each compilation's
+# command (lines "file<TAB>command"), so that checking many files does not walk the tree per file.
+find "$build" -name 'unity_*_cxx.cxx' -exec awk -F'"' '/^#include "/ { print $2 "\t" FILENAME }' {} + \
+  >"$work/batches" 2>/dev/null || true
+awk '/"command":/ { cmd = $0; sub(/^ *"command": "/, "", cmd); sub(/",$/, "", cmd) }
+     /"file":/ { file = $0; sub(/^ *"file": "/, "", file); sub(/"$/, "", file); print file "\t" cmd }' \
+  "$db" >"$work/commands"
+batch_of() { awk -F'\t' -v want="$1" '$1 == want { print $2; exit }' "$work/batches"; }
+command_of() { awk -F'\t' -v want="$1" '$1 == want { print $2; exit }' "$work/commands"; }
 checked=0
 skipped=()
 for f in "${files[@]}"; do

@@ -4,15 +4,13 @@
 // written is named.
 #include "run_report.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <QGuiApplication>
 
 #include "../support/temp_dir.h"
+#include "../support/text_file.h"
 #include "frame_store.h"
 #include "history_filter.h"
 #include "model/camera_frame.h"
@@ -28,13 +26,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readText;
 
 int count(const std::string& text, const std::string& what) {
   int n = 0;
@@ -106,7 +98,7 @@ TEST(RunReport, ASelectionAsHtmlNamesEveryRunAndAsPdfHasItsPages) {
   const Report report = selectionReport(runs, shown, "every run", db);
   EXPECT_EQ(report.images.size(), 4u);
   writeHtml(report, dir.path() / "history.html");
-  const std::string html = slurp(dir.path() / "history.html");
+  const std::string html = readText(dir.path() / "history.html");
   for (const std::int64_t id : ids)
     EXPECT_THAT(html, HasSubstr("<td>run " + std::to_string(id) + "</td>"));
   EXPECT_THAT(html, HasSubstr("<th>Time Ratio</th>"));
@@ -115,7 +107,7 @@ TEST(RunReport, ASelectionAsHtmlNamesEveryRunAndAsPdfHasItsPages) {
   EXPECT_THAT(html, Not(HasSubstr("src=\"time-per-policy.png\"")));  // self-contained
 
   const int pages = writePdf(report, dir.path() / "history.pdf");
-  const std::string pdf = slurp(dir.path() / "history.pdf");
+  const std::string pdf = readText(dir.path() / "history.pdf");
   EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
   EXPECT_GE(pages, 2);  // four charts do not fit on one A4 page
   EXPECT_EQ(count(pdf, "/Type /Page") - count(pdf, "/Type /Pages"), pages);
@@ -164,7 +156,7 @@ TEST(RunReport, OneRunShowsItsTimelineEventsAndTheFramesOfItsFailures) {
   const Report report = runReport(db, id);
   EXPECT_THAT(report.title, HasSubstr("run " + std::to_string(id) + ": stack on Tier 1, seed 4"));
   writeHtml(report, dir.path() / "run.html");
-  const std::string html = slurp(dir.path() / "run.html");
+  const std::string html = readText(dir.path() / "run.html");
   EXPECT_THAT(html, HasSubstr("<h3>Action 2: succeeded</h3>"));  // the one that dropped cup-3
   EXPECT_THAT(html, HasSubstr("cup-3 dropped"));
   EXPECT_THAT(html, Not(HasSubstr("<h3>Action 1:")));

@@ -3,12 +3,11 @@
 // and the timeline move through it, the detector re-runs on the frame, nothing reaches the station
 // or its devices while it is on show; a live run and busboy-eval's batch runs in one History dock
 // with its charts, compare, replay and both reports.
-#include <fstream>
-#include <sstream>
 
 #include <QProcess>
 #include <QSignalSpy>
 
+#include "../support/text_file.h"
 #include "console_fixture.h"
 #include "frame_store.h"
 #include "perception/rgbd_frame.h"
@@ -178,11 +177,9 @@ class ConsoleReplayTest : public QObject {
     QVERIFY(c.window->writeReport(all));
     QTRY_VERIFY_WITH_TIMEOUT(written.count() == 1, kWaitMs);
     QVERIFY2(written.at(0).at(0).toBool(), qPrintable(written.at(0).at(1).toString()));
-    std::ifstream in(all.toStdString());
-    std::stringstream html;
-    html << in.rdbuf();
+    const std::string html = readText(all.toStdString());
     for (const RunSummary& r : b.runs())
-      QVERIFY(html.str().find("<td>run " + std::to_string(r.id) + "</td>") != std::string::npos);
+      QVERIFY(html.find("<td>run " + std::to_string(r.id) + "</td>") != std::string::npos);
     QVERIFY(QFileInfo(dir.filePath("history.pdf")).size() > 1000);
     history->selectRuns({live});
     QVERIFY(c.window->writeReport(dir.filePath("run.html")));
