@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <mutex>
 #include <osg/Geometry>
 
 #include "headless_gl.h"
@@ -58,12 +59,22 @@ osg::ref_ptr<osg::Geode> toGeode(const aiScene* scene, const Assimp::Importer& i
   return geode;
 }
 
+// assimp 5.2's importers share process-wide state: two threads reading meshes at once (the twin
+// view's renderer and the engine's camera rig both build a cell scene when the console starts)
+// race on it, as ThreadSanitizer showed. Every read in the process goes through this lock; a
+// mesh is read once per library and then served from its cache.
+std::mutex& assimpLock() {
+  static std::mutex lock;
+  return lock;
+}
+
 }  // namespace
 
 osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
   if (const auto it = cache_.find(file); it != cache_.end()) return it->second;
   if (!std::filesystem::is_regular_file(file))
     throw TwinError(file.string() + ": mesh file not found");
+  const std::lock_guard lock(assimpLock());
   Assimp::Importer importer;
   configure(importer);
   osg::ref_ptr<osg::Geode> geode =
@@ -75,6 +86,7 @@ osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
 osg::ref_ptr<osg::Geode> MeshLibrary::loadText(const std::string& key, const std::string& text,
                                                const char* extension) {
   if (const auto it = made_.find(key); it != made_.end()) return it->second;
+  const std::lock_guard lock(assimpLock());
   Assimp::Importer importer;
   configure(importer);
   osg::ref_ptr<osg::Geode> geode =

@@ -50,6 +50,7 @@ class MainWindow : public QMainWindow {
 
  public:
   MainWindow(RunEngine& engine, WindowOptions options, QWidget* parent = nullptr);
+  Q_DISABLE_COPY_MOVE(MainWindow)
   ~MainWindow() override;
 
   // Puts a table in front of the cell and looks at it.

@@ -29,6 +29,7 @@ class PreviewPanel : public QWidget {
 
  public:
   explicit PreviewPanel(QWidget* parent = nullptr);
+  Q_DISABLE_COPY_MOVE(PreviewPanel)
   ~PreviewPanel() override;
   void compute(PreviewInput input);
   bool busy() const { return watcher_.isRunning(); }

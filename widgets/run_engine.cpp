@@ -348,7 +348,7 @@ std::optional<std::string> RunEngine::lastError() const {
 
 std::vector<LogEntry> RunEngine::takeMessages() {
   messages_pending_ = false;
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(messages_mutex_);
   return std::exchange(messages_, {});
 }
 
@@ -371,7 +371,7 @@ void RunEngine::addMessage(LogLevel level, std::string text) {
   LogEntry entry{QTime::currentTime().toString("hh:mm:ss.zzz").toStdString(), level,
                  std::move(text)};
   {
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(messages_mutex_);
     messages_.push_back(std::move(entry));
   }
   if (!messages_pending_.exchange(true)) emit messagesAdded();

@@ -117,6 +117,10 @@ class RunEngine : public QObject {
   std::shared_ptr<const Sighting> look_;
   std::optional<RunMetrics> result_;
   std::optional<std::string> error_;
+  // The log's own lock, a leaf: any thread logs, from under any lock of its own (a driver logs
+  // while holding its connection's), so logging must never wait for mutex_, which the GUI
+  // holds while it asks the drivers for their state.
+  mutable std::mutex messages_mutex_;
   std::vector<LogEntry> messages_;
   const PlanningModel* model_ = nullptr;
   std::function<std::shared_ptr<const TimeModel>(double)> time_models_;

@@ -87,6 +87,10 @@ class SimulatedStation final : public Station {
   // Loads the URDF and meshes and makes the camera rig's GL context on the calling thread;
   // throws what those throw.
   explicit SimulatedStation(SimulatedStationOptions options);
+  SimulatedStation(const SimulatedStation&) = delete;
+  SimulatedStation& operator=(const SimulatedStation&) = delete;
+  SimulatedStation(SimulatedStation&&) = delete;
+  SimulatedStation& operator=(SimulatedStation&&) = delete;
   ~SimulatedStation() override;
 
   std::string name() const override;

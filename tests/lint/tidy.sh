@@ -67,41 +67,38 @@ fi
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Read once: which batch includes each file (lines "source<TAB>batch"), and each compilation's
-# command (lines "file<TAB>command"), so that checking many files does not walk the tree per file.
+# Read once: which batch includes each file (lines "source<TAB>batch"). The checked files get a
+# compile database of their own (work/compile_commands.json): each one's entry is its batch's,
+# with the batch's name replaced by the file's. The command stays as the JSON holds it, so
+# quoted defines (-DX=\"...\") reach clang-tidy exactly as they reach the compiler.
 find "$build" -name 'unity_*_cxx.cxx' -exec awk -F'"' '/^#include "/ { print $2 "\t" FILENAME }' {} + \
   >"$work/batches" 2>/dev/null || true
-awk '/"command":/ { cmd = $0; sub(/^ *"command": "/, "", cmd); sub(/",$/, "", cmd) }
-     /"file":/ { file = $0; sub(/^ *"file": "/, "", file); sub(/"$/, "", file); print file "\t" cmd }' \
-  "$db" >"$work/commands"
-batch_of() { awk -F'\t' -v want="$1" '$1 == want { print $2; exit }' "$work/batches"; }
-command_of() { awk -F'\t' -v want="$1" '$1 == want { print $2; exit }' "$work/commands"; }
-checked=0
-skipped=()
+printf '%s\n' "${files[@]}" >"$work/wanted"
+awk -F'\t' -v out="$work/compile_commands.json" -v found="$work/files" '
+  FILENAME == ARGV[1] { wanted[$1] = 1; next }
+  FILENAME == ARGV[2] { if ($1 in wanted) units[$2] = units[$2] "\n" $1; next }
+  /"directory":/ { dir = $0 }
+  /"command":/ { cmd = $0 }
+  /"file":/ {
+    unit = $0; sub(/^ *"file": "/, "", unit); sub(/",?$/, "", unit)
+    list = (unit in units) ? units[unit] : ((unit in wanted) ? "\n" unit : "")
+    n = split(substr(list, 2), srcs, "\n")
+    for (i = 1; i <= n; i++) {
+      if (srcs[i] in done) continue
+      done[srcs[i]] = 1
+      c = cmd; at = index(c, unit)
+      if (at > 0) c = substr(c, 1, at - 1) srcs[i] substr(c, at + length(unit))
+      printf "%s{\n%s\n%s\n  \"file\": \"%s\"\n}", (count++ ? ",\n" : "[\n"), dir, c, srcs[i] >out
+      print srcs[i] >found
+    }
+  }
+  END { if (count) print "\n]" >out }' "$work/wanted" "$work/batches" "$build/compile_commands.json"
+touch "$work/files"
+checked=$(grep -c . "$work/files" || true)
 for f in "${files[@]}"; do
-  unit=$(batch_of "$f")
-  [ -n "$unit" ] || unit="$f"  # a tree built without unity batches names the file itself
-  cmd=$(command_of "$unit")
-  if [ -z "$cmd" ]; then skipped+=("${f#"$root"/}"); continue; fi
-  # The flags without the compiler, its output and the batch: clang-tidy parses the file itself.
-  # The command's quoted defines (\"...\") are unquoted by eval, as the shell of the build would.
-  eval "args=($cmd)"
-  flags=()
-  skip_next=0
-  for a in "${args[@]:1}"; do
-    if [ $skip_next -eq 1 ]; then skip_next=0; continue; fi
-    case "$a" in
-      -o|-c|-MF|-MT|-MQ) skip_next=1 ;;
-      -MD|-MMD|"$unit") ;;
-      *) flags+=("$a") ;;
-    esac
-  done
-  printf '%s\0' "$f" >>"$work/files"
-  printf '%s\n' "${flags[@]}" >"$work/$(printf '%s' "$f" | md5sum | cut -c1-16).flags"
-  checked=$((checked + 1))
+  grep -qxF -- "$f" "$work/files" || echo "tidy.sh: skipped ${f#"$root"/}: no target of $build compiles it" >&2
 done
-for s in "${skipped[@]}"; do echo "tidy.sh: skipped $s: no target of $build compiles it" >&2; done
-[ $checked -gt 0 ] || { echo "tidy.sh: nothing to check in $build"; exit 0; }
+[ "$checked" -gt 0 ] || { echo "tidy.sh: nothing to check in $build"; exit 0; }
 
 echo "tidy.sh: clang-tidy on $checked file(s) with $(nproc) jobs"
 export tidy work root
@@ -109,12 +106,11 @@ export tidy work root
 status=0
 xargs -0 -P "$(nproc)" -I{} bash -c '
   f="$1"
-  mapfile -t flags <"$work/$(printf "%s" "$f" | md5sum | cut -c1-16).flags"
-  out=$("$tidy" --quiet --warnings-as-errors="*" "$f" -- "${flags[@]}" 2>&1) || {
+  out=$("$tidy" --quiet --warnings-as-errors="*" -p "$work" "$f" 2>&1) || {
     printf "%s\n" "$out" | grep -v "warnings generated" >&2
     echo "tidy.sh: findings in ${f#"$root"/}" >&2
     exit 1
-  }' _ {} <"$work/files" || status=1
+  }' _ {} < <(tr '\n' '\0' <"$work/files") || status=1
 if [ $status -ne 0 ]; then
   echo "tidy.sh: clang-tidy found problems (above)" >&2
   exit 1

@@ -132,8 +132,8 @@ TEST(RunReport, OneRunShowsItsTimelineEventsAndTheFramesOfItsFailures) {
       sight.table = scene;
       auto frame = std::make_shared<RgbdFrame>();
       frame->intrinsics = CameraIntrinsics{64, 48, 60.0, 60.0, 31.5, 23.5};
-      frame->color.assign(64 * 48 * 3, static_cast<std::uint8_t>(60 * i));
-      frame->depth_mm.assign(64 * 48, 830);
+      frame->color.assign(std::size_t{64} * 48 * 3, static_cast<std::uint8_t>(60 * i));
+      frame->depth_mm.assign(std::size_t{64} * 48, 830);
       sight.frame = frame;
       sight.detection = std::make_shared<Detection>();
       recorder.perceived(sight);

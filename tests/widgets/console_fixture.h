@@ -17,7 +17,8 @@ namespace busboy::test {
 struct Console {
   explicit Console(const QTemporaryDir& dir, double pace = 0.0, bool reset_layout = false)
       : Console(dir, stationPaced(pace), reset_layout) {}
-  Console(const QTemporaryDir& dir, SimulatedStationOptions station, bool reset_layout = false) {
+  Console(const QTemporaryDir& dir, const SimulatedStationOptions& station,
+          bool reset_layout = false) {
     db = dir.filePath("runs.sqlite").toStdString();
     engine = std::make_unique<RunEngine>(
         EngineOptions{[station] { return std::make_unique<SimulatedStation>(station); }, db});

@@ -84,25 +84,25 @@ class ConsoleReplayTest : public QObject {
     QVERIFY(!window.planPanel()->startButton()->isEnabled());
     QVERIFY(!window.action("generateAction")->isEnabled());
 
-    const auto shownFrame = [&] {
+    const auto shown_frame = [&] {
       return window.cameraView()->sighting() ? window.cameraView()->sighting()->frame : nullptr;
     };
-    const auto storedFrame = [&](std::size_t action) {
+    const auto stored_frame = [&](std::size_t action) {
       const int seq = actions.at(action).frame.value();
       return readFrame(FrameStore::locate(db, frames.at(static_cast<std::size_t>(seq)).folder));
     };
-    QTRY_VERIFY_WITH_TIMEOUT(!window.replay()->frameLoading() && shownFrame(), kWaitMs);
-    QVERIFY(shownFrame()->color == storedFrame(0).color);
-    QVERIFY(shownFrame()->depth_mm == storedFrame(0).depth_mm);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.replay()->frameLoading() && shown_frame(), kWaitMs);
+    QVERIFY(shown_frame()->color == stored_frame(0).color);
+    QVERIFY(shown_frame()->depth_mm == stored_frame(0).depth_mm);
     QVERIFY(window.planPanel()->offeredText().contains(
         QString::fromStdString(actions[0].action).left(20)));
 
     // Forward by the button, back by the timeline.
     QTest::mouseClick(window.replayBar()->nextButton(), Qt::LeftButton);
     QCOMPARE(window.replay()->step(), 1);
-    QTRY_VERIFY_WITH_TIMEOUT(!window.replay()->frameLoading() && shownFrame(), kWaitMs);
-    QVERIFY(shownFrame()->color == storedFrame(1).color);
-    QVERIFY(shownFrame()->color != storedFrame(0).color);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.replay()->frameLoading() && shown_frame(), kWaitMs);
+    QVERIFY(shown_frame()->color == stored_frame(1).color);
+    QVERIFY(shown_frame()->color != stored_frame(0).color);
     QVERIFY(
         window.replayBar()->stepText().startsWith(QString("action 2 of %1").arg(actions.size())));
     window.replayBar()->timeline()->setValue(0);

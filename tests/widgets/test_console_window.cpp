@@ -233,8 +233,13 @@ class ConsoleWindowTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!canvas->image().isNull() && !canvas->overlay().items.empty(),
                              kWaitMs);
     QCOMPARE(canvas->overlay().items.size(), std::size_t{12});
-    // The frame's pixels are in the widget: away from the overlays, the grab shows the image.
+    // The frame's pixels are in the widget: with the overlays cleared for the grab, it shows the
+    // image (the outlines and labels, and the action on offer once the plan is in, cover a share
+    // of any sample grid that depends on how far the run has got).
+    const CameraOverlay shown = canvas->overlay();
+    canvas->setOverlay({});
     const QImage grab = canvas->grab().toImage();
+    canvas->setOverlay(shown);
     const QImage image = canvas->image();
     int matched = 0;
     int sampled = 0;
@@ -353,6 +358,7 @@ class ConsoleWindowTest : public QObject {
   void logPanelKeepsTheNewestEntriesAndFilters() {
     LogPanel panel;
     std::vector<LogEntry> entries;
+    entries.reserve(25000);
     for (int i = 0; i < 25000; ++i) {
       entries.push_back(LogEntry{"12:00:00.000", i % 100 == 0 ? LogLevel::Warning : LogLevel::Info,
                                  "message " + std::to_string(i)});
