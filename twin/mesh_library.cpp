@@ -59,13 +59,18 @@ osg::ref_ptr<osg::Geode> toGeode(const aiScene* scene, const Assimp::Importer& i
   return geode;
 }
 
+// Every assimp read of the process: `read` is the importer's ReadFile or ReadFileFromMemory.
 // assimp 5.2's importers share process-wide state: two threads reading meshes at once (the twin
 // view's renderer and the engine's camera rig both build a cell scene when the console starts)
-// race on it, as ThreadSanitizer showed. Every read in the process goes through this lock; a
-// mesh is read once per library and then served from its cache.
-std::mutex& assimpLock() {
-  static std::mutex lock;
-  return lock;
+// race on it, as ThreadSanitizer showed, so reads take turns; a mesh is read once per library
+// and then served from its cache.
+template <typename Read>
+osg::ref_ptr<osg::Geode> importMesh(const std::string& name, const Read& read) {
+  static std::mutex assimp_lock;
+  const std::lock_guard lock(assimp_lock);
+  Assimp::Importer importer;
+  configure(importer);
+  return toGeode(read(importer), importer, name);
 }
 
 }  // namespace
@@ -74,11 +79,9 @@ osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
   if (const auto it = cache_.find(file); it != cache_.end()) return it->second;
   if (!std::filesystem::is_regular_file(file))
     throw TwinError(file.string() + ": mesh file not found");
-  const std::lock_guard lock(assimpLock());
-  Assimp::Importer importer;
-  configure(importer);
-  osg::ref_ptr<osg::Geode> geode =
-      toGeode(importer.ReadFile(file.string(), kPostProcessing), importer, file.string());
+  osg::ref_ptr<osg::Geode> geode = importMesh(file.string(), [&](Assimp::Importer& importer) {
+    return importer.ReadFile(file.string(), kPostProcessing);
+  });
   cache_[file] = geode;
   return geode;
 }
@@ -86,12 +89,9 @@ osg::ref_ptr<osg::Geode> MeshLibrary::load(const std::filesystem::path& file) {
 osg::ref_ptr<osg::Geode> MeshLibrary::loadText(const std::string& key, const std::string& text,
                                                const char* extension) {
   if (const auto it = made_.find(key); it != made_.end()) return it->second;
-  const std::lock_guard lock(assimpLock());
-  Assimp::Importer importer;
-  configure(importer);
-  osg::ref_ptr<osg::Geode> geode =
-      toGeode(importer.ReadFileFromMemory(text.data(), text.size(), kPostProcessing, extension),
-              importer, key);
+  osg::ref_ptr<osg::Geode> geode = importMesh(key, [&](Assimp::Importer& importer) {
+    return importer.ReadFileFromMemory(text.data(), text.size(), kPostProcessing, extension);
+  });
   made_[key] = geode;
   return geode;
 }
