@@ -38,6 +38,7 @@ busboy_layer(scenario
 
 busboy_layer(kinematics
   SOURCES kinematics/cell_robot.cpp kinematics/dh_from_chain.cpp kinematics/inverse_kinematics.cpp kinematics/moves.cpp kinematics/robot_model.cpp
+          kinematics/ur_closed_form.cpp
           kinematics/trapezoid.cpp kinematics/ur_parameters.cpp kinematics/urdf_robot.cpp
   PUBLIC busboy::model
   PRIVATE urdfdom::urdfdom_model Threads::Threads)

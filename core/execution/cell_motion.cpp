@@ -27,12 +27,12 @@ class Sequencer {
 
   void moveJ(const std::string& label, const Eigen::Isometry3d& target) {
     if (problem_) return;
-    const IkResult ik = inverseKinematics(motion_.robot(), target);
-    const auto next = solutionInBranch(motion_.robot(), ik, motion_.branch(), q_);
+    const auto next = solveInBranch(motion_.robot(), target, motion_.branch(), q_);
     if (!next) {
       const Eigen::Vector3d p = target.translation();
+      const std::string reason = inverseKinematics(motion_.robot(), target).reason;
       return fail(label + ": " +
-                  (ik.reason.empty() ? "unreachable in the arm's configuration" : ik.reason) +
+                  (reason.empty() ? "unreachable in the arm's configuration" : reason) +
                   " (tool at " + formatPoint(p.x(), p.y(), p.z()) + ")");
     }
     moveJTo(label, *next);

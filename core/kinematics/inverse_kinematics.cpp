@@ -6,12 +6,11 @@
 #include <numbers>
 
 #include "common/format.h"
+#include "kinematics/ur_closed_form.h"
 
 namespace busboy {
 namespace {
 
-// acos/asin arguments this far beyond +-1 are rounding, not unreachability.
-constexpr double kDomainSlack = 1e-9;
 // A candidate must reproduce the target this closely to count as a solution.
 constexpr double kVerifyPosition = 1e-7;
 constexpr double kVerifyRotation = 1e-7;
@@ -22,12 +21,6 @@ double wrap(double angle) {
   while (angle > std::numbers::pi) angle -= 2.0 * std::numbers::pi;
   while (angle <= -std::numbers::pi) angle += 2.0 * std::numbers::pi;
   return angle;
-}
-
-std::optional<double> clampedUnit(double value, bool& clamped) {
-  if (!std::isfinite(value) || std::abs(value) > 1.0 + kDomainSlack) return std::nullopt;
-  clamped = clamped || std::abs(value) > 1.0 - 1e-12;
-  return std::clamp(value, -1.0, 1.0);
 }
 
 bool reproduces(const RobotModel& model, const JointVector& q, const Eigen::Isometry3d& target) {
@@ -64,88 +57,69 @@ std::optional<JointVector> intoLimits(const RobotModel& model, const JointVector
   return out;
 }
 
+// The flange in the base frame, for the closed form.
+ur_closed_form::Flange flangeInBase(const RobotModel& model,
+                                    const Eigen::Isometry3d& tool_in_table) {
+  return ur_closed_form::Flange(model.tableInBase() * tool_in_table * model.toolToFlange());
+}
+
+// One branch's joints into `q`, wrapped and moved into the limits (a turn variant nearest
+// `reference` where the wrapped angle is outside them); false when no variant is within the
+// limits or, near an edge of the closed form, when they do not reproduce the target. (An out
+// parameter, not an optional: the copies of an optional were a fifth of a whole solve.)
+bool branchSolution(const RobotModel& model, const ur_closed_form::Shoulder& s,
+                    const ur_closed_form::Wrist& w, const ur_closed_form::Elbow& e,
+                    const Eigen::Isometry3d& tool_in_table, const JointVector& reference,
+                    JointVector& q) {
+  q = {wrap(s.q1), wrap(e.q2), wrap(e.q3), wrap(e.q4), wrap(w.q5), wrap(w.q6)};
+  if (!model.withinLimits(q)) {
+    const auto limited = intoLimits(model, q, reference);
+    if (!limited) return false;
+    q = *limited;
+  }
+  return !w.near_edge || reproduces(model, q, tool_in_table);
+}
+
 }  // namespace
 
 IkResult inverseKinematics(const RobotModel& model, const Eigen::Isometry3d& tool_in_table) {
+  namespace cf = ur_closed_form;
   IkResult result;
-  const UrParameters& p = model.parameters();
-  const double d4 = p.d[3];
-  const double d6 = p.d[5];
-  const double a2 = p.a[1];
-  const double a3 = p.a[2];
-  // The flange in the base frame.
-  const Eigen::Isometry3d t06 =
-      model.baseInTable().inverse() * tool_in_table * model.flangeToTool().inverse();
-  const Eigen::Matrix4d t = t06.matrix();
-  const Eigen::Vector4d p05 = t * Eigen::Vector4d(0.0, 0.0, -d6, 1.0);
-  const double radial = std::hypot(p05.x(), p05.y());
-  if (radial < std::abs(d4)) {
-    result.reason = "unreachable: the wrist would have to be within " + formatMetres(std::abs(d4)) +
-                    " of the base axis (it is " + formatMetres(radial) + " from it)";
+  const cf::Lengths lengths(model.parameters());
+  const cf::Flange flange = flangeInBase(model, tool_in_table);
+  const cf::WristCentre centre = cf::wristCentre(lengths, flange);
+  if (centre.radial < std::abs(lengths.d4) || centre.radial == 0.0) {
+    result.reason = "unreachable: the wrist would have to be within " +
+                    formatMetres(std::abs(lengths.d4)) + " of the base axis (it is " +
+                    formatMetres(centre.radial) + " from it)";
     return result;
   }
-  const double psi = std::atan2(p05.y(), p05.x());
-  const double phi = std::acos(std::clamp(d4 / radial, -1.0, 1.0));
-  const Eigen::Isometry3d t60 = t06.inverse();
-  const Eigen::Vector3d x60 = t60.linear().col(0);
-  const Eigen::Vector3d y60 = t60.linear().col(1);
+  result.solutions.reserve(8);
+  result.branches.reserve(8);
   bool any_wrist = false;
   bool any_elbow = false;
   double worst_reach = 0.0;
   for (const int shoulder : {1, -1}) {
-    const double theta1 = psi + shoulder * phi + std::numbers::pi / 2.0;
-    const double c1 = std::cos(theta1);
-    const double s1 = std::sin(theta1);
-    // The closed form is exact away from the edges of acos's domain and the wrist singularity;
-    // solutions found there are checked against the target by forward kinematics.
-    bool near_edge = false;
-    const auto c5 = clampedUnit((t(0, 3) * s1 - t(1, 3) * c1 - d4) / d6, near_edge);
-    if (!c5) continue;
+    const cf::Shoulder s = cf::shoulder(lengths, flange, centre, shoulder);
+    if (!s.c5) continue;
     any_wrist = true;
+    const cf::Wrist first = cf::wrist(lengths, flange, s, 1);
     for (const int wrist : {1, -1}) {
-      const double theta5 = wrist * std::acos(*c5);
-      const double s5 = std::sin(theta5);
-      // At the wrist singularity (s5 = 0) joints 4 and 6 are aligned: any theta6 works, 0 is kept.
-      const double theta6 = std::abs(s5) < 1e-12 ? 0.0
-                                                 : std::atan2((-x60.y() * s1 + y60.y() * c1) / s5,
-                                                              (x60.x() * s1 - y60.x() * c1) / s5);
-      const Eigen::Isometry3d t01 = model.jointTransform(0, theta1);
-      const Eigen::Isometry3d t45 = model.jointTransform(4, theta5);
-      const Eigen::Isometry3d t56 = model.jointTransform(5, theta6);
-      const Eigen::Isometry3d t14 =
-          t01.inverse(Eigen::Isometry) * t06 * (t45 * t56).inverse(Eigen::Isometry);
-      // Joints 2, 3 and 4 are parallel: in frame 1 the wrist's position is a planar two-link
-      // problem in x and y (z holds the constant offset d4).
-      const double px = t14.translation().x();
-      const double py = t14.translation().y();
-      const double reach = std::hypot(px, py);
-      bool near_elbow_edge = near_edge || std::abs(s5) < 1e-9;
-      const auto c3 =
-          clampedUnit((reach * reach - a2 * a2 - a3 * a3) / (2.0 * a2 * a3), near_elbow_edge);
-      if (!c3) {
-        worst_reach = std::max(worst_reach, reach);
+      const cf::Wrist w = wrist == 1 ? first : cf::flippedWrist(lengths, flange, s, first);
+      if (!w.c3) {
+        worst_reach = std::max(worst_reach, w.reach);
         continue;
       }
       any_elbow = true;
       for (const int elbow : {1, -1}) {
-        const double theta3 = elbow * std::acos(*c3);
-        const double theta2 =
-            std::atan2(py, px) - std::atan2(a3 * std::sin(theta3), a2 + a3 * std::cos(theta3));
-        const Eigen::Isometry3d t12 = model.jointTransform(1, theta2);
-        const Eigen::Isometry3d t23 = model.jointTransform(2, theta3);
-        const Eigen::Isometry3d t34 = (t12 * t23).inverse(Eigen::Isometry) * t14;
-        const double theta4 = std::atan2(t34.linear()(1, 0), t34.linear()(0, 0));
-        JointVector q{wrap(theta1), wrap(theta2), wrap(theta3),
-                      wrap(theta4), wrap(theta5), wrap(theta6)};
-        // Wrapped angles nearest zero; a turn away only where the limits exclude them.
-        const auto limited = model.withinLimits(q) ? std::optional<JointVector>(q)
-                                                   : intoLimits(model, q, JointVector{});
-        if (!limited || (near_elbow_edge && !reproduces(model, *limited, tool_in_table))) continue;
+        JointVector q;
+        if (!branchSolution(model, s, w, cf::elbow(w, elbow), tool_in_table, JointVector{}, q))
+          continue;
         const bool duplicate =
             std::any_of(result.solutions.begin(), result.solutions.end(),
-                        [&](const JointVector& s) { return sameSolution(s, *limited); });
+                        [&](const JointVector& other) { return sameSolution(other, q); });
         if (!duplicate) {
-          result.solutions.push_back(*limited);
+          result.solutions.push_back(q);
           result.branches.push_back(IkBranch{shoulder, wrist, elbow});
         }
       }
@@ -157,12 +131,30 @@ IkResult inverseKinematics(const RobotModel& model, const Eigen::Isometry3d& too
     } else if (!any_elbow) {
       result.reason = "unreachable: out of the arm's reach (shoulder to wrist " +
                       formatMetres(worst_reach) + ", at most " +
-                      formatMetres(std::abs(a2) + std::abs(a3)) + ")";
+                      formatMetres(std::abs(lengths.a2) + std::abs(lengths.a3)) + ")";
     } else {
       result.reason = "unreachable: every solution breaks a joint limit";
     }
   }
   return result;
+}
+
+std::optional<JointVector> solveInBranch(const RobotModel& model,
+                                         const Eigen::Isometry3d& tool_in_table,
+                                         const IkBranch& branch, const JointVector& current) {
+  namespace cf = ur_closed_form;
+  const cf::Lengths lengths(model.parameters());
+  const cf::Flange flange = flangeInBase(model, tool_in_table);
+  const cf::WristCentre centre = cf::wristCentre(lengths, flange);
+  if (centre.radial < std::abs(lengths.d4) || centre.radial == 0.0) return std::nullopt;
+  const cf::Shoulder s = cf::shoulder(lengths, flange, centre, branch.shoulder);
+  if (!s.c5) return std::nullopt;
+  const cf::Wrist w = cf::wrist(lengths, flange, s, branch.wrist);
+  if (!w.c3) return std::nullopt;
+  JointVector q;
+  if (!branchSolution(model, s, w, cf::elbow(w, branch.elbow), tool_in_table, current, q))
+    return std::nullopt;
+  return intoLimits(model, q, current);
 }
 
 std::optional<IkBranch> branchOf(const RobotModel& model, const JointVector& q) {

@@ -56,4 +56,12 @@ std::optional<IkBranch> branchOf(const RobotModel& model, const JointVector& q);
 std::optional<JointVector> solutionInBranch(const RobotModel& model, const IkResult& ik,
                                             const IkBranch& branch, const JointVector& current);
 
+// The same for the pose alone, solving only that branch (about a fifth of the work of
+// inverseKinematics: the planner's moves stay in one branch). Where two branches meet at a
+// singularity it returns their common solution, which inverseKinematics lists once, under the
+// first branch. Use inverseKinematics for why there is none.
+std::optional<JointVector> solveInBranch(const RobotModel& model,
+                                         const Eigen::Isometry3d& tool_in_table,
+                                         const IkBranch& branch, const JointVector& current);
+
 }  // namespace busboy

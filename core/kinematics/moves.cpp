@@ -78,12 +78,14 @@ Result<LinearMove> LinearMove::plan(const RobotModel& model, const JointVector& 
   const std::optional<IkBranch> branch = branchOf(model, from);
   for (std::size_t k = 1; k < n; ++k) {
     const double s = static_cast<double>(k) / static_cast<double>(n - 1);
-    const IkResult ik = inverseKinematics(model, interpolate(start, to, s));
-    const auto next = branch ? solutionInBranch(model, ik, *branch, move.samples_.back())
-                             : nearestSolution(model, ik, move.samples_.back());
+    const Eigen::Isometry3d pose = interpolate(start, to, s);
+    const auto next =
+        branch ? solveInBranch(model, pose, *branch, move.samples_.back())
+               : nearestSolution(model, inverseKinematics(model, pose), move.samples_.back());
     // A jump of more than a quarter turn between neighbouring checkpoints is a singularity.
     if (!next || leadingDistance(*next, move.samples_.back()) > 0.5 * std::numbers::pi) {
-      std::string why = !next ? ik.reason : "the line passes through a singularity";
+      std::string why =
+          !next ? inverseKinematics(model, pose).reason : "the line passes through a singularity";
       if (why.empty()) why = "no joint solution along the line";
       return Result<LinearMove>::refused(std::move(why));
     }

@@ -11,7 +11,9 @@ RobotModel::RobotModel(UrParameters parameters, const Eigen::Isometry3d& base_in
                        double tool_offset)
     : parameters_(std::move(parameters)),
       base_in_table_(base_in_table),
-      flange_to_tool_(Eigen::Translation3d(0.0, 0.0, tool_offset)) {
+      flange_to_tool_(Eigen::Translation3d(0.0, 0.0, tool_offset)),
+      table_in_base_(base_in_table.inverse(Eigen::Isometry)),
+      tool_to_flange_(flange_to_tool_.inverse(Eigen::Isometry)) {
   for (std::size_t i = 0; i < kArmJoints; ++i) {
     cos_alpha_[i] = std::cos(parameters_.alpha[i]);
     sin_alpha_[i] = std::sin(parameters_.alpha[i]);

@@ -32,6 +32,9 @@ class RobotModel {
   const UrParameters& parameters() const { return parameters_; }
   const Eigen::Isometry3d& baseInTable() const { return base_in_table_; }
   const Eigen::Isometry3d& flangeToTool() const { return flange_to_tool_; }
+  // The inverses of the two, kept for the inverse kinematics' every call.
+  const Eigen::Isometry3d& tableInBase() const { return table_in_base_; }
+  const Eigen::Isometry3d& toolToFlange() const { return tool_to_flange_; }
   double toolOffset() const { return flange_to_tool_.translation().z(); }
   bool withinLimits(const JointVector& q) const;
   // Which joint breaks its limits and by what value, for messages; nullopt within the limits.
@@ -43,6 +46,8 @@ class RobotModel {
   UrParameters parameters_;
   Eigen::Isometry3d base_in_table_;
   Eigen::Isometry3d flange_to_tool_;
+  Eigen::Isometry3d table_in_base_;
+  Eigen::Isometry3d tool_to_flange_;
   JointVector cos_alpha_{};
   JointVector sin_alpha_{};
 };

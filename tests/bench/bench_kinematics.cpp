@@ -1,5 +1,5 @@
-// Speed of the kinematic model: one closed-form IK solve, and one primitive expanded into its
-// motion and timed. Run: build/bin/bench_kinematics
+// Speed of the kinematic model: one closed-form IK solve (all eight branches, and one alone), and
+// one primitive expanded into its motion and timed. Run: build/bin/bench_kinematics
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -33,6 +33,19 @@ void BM_InverseKinematics(benchmark::State& state) {
   for (auto _ : state) {
     IkResult r = inverseKinematics(robot, poses[i++ % poses.size()]);
     benchmark::DoNotOptimize(r.solutions.data());
+  }
+}
+
+// One branch alone, as the planner's moves solve it.
+void BM_InverseKinematicsOneBranch(benchmark::State& state) {
+  const RobotModel robot = defaultCellRobot();
+  const auto poses = reachablePoses(robot, 256);
+  const IkBranch branch{1, 1, 1};
+  const JointVector current{};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto q = solveInBranch(robot, poses[i++ % poses.size()], branch, current);
+    benchmark::DoNotOptimize(q);
   }
 }
 
@@ -72,6 +85,7 @@ void BM_ExpandStackGrasp(benchmark::State& state) {
 }
 
 BENCHMARK(BM_InverseKinematics);
+BENCHMARK(BM_InverseKinematicsOneBranch);
 BENCHMARK(BM_ForwardKinematics);
 BENCHMARK(BM_ExpandStackGrasp)->Arg(50)->Arg(5)->Unit(benchmark::kMicrosecond);
 

@@ -64,7 +64,9 @@ KillFigures soakKills(const std::filesystem::path& console, const std::filesyste
       ++f.killed;
       ::kill(static_cast<pid_t>(process.processId()), SIGKILL);
     }
-    if (!process.waitForFinished(10000)) {
+    // (waitForFinished is false for a process that has already ended: the run may have quit by
+    // itself before its kill moment came.)
+    if (process.state() != QProcess::NotRunning && !process.waitForFinished(10000)) {
       f.problems.push_back(at + "the console did not die");
       continue;
     }

@@ -232,6 +232,44 @@ TEST(InverseKinematics, SolutionInBranchPicksTheTurnNearestCurrent) {
   EXPECT_FALSE(solutionInBranch(model, only_one, other, q).has_value());
 }
 
+// Solving one branch alone gives what the full solve gives for that branch, for every branch of
+// random poses, reachable or not.
+TEST(InverseKinematics, SolveInBranchIsTheFullSolvesSolutionOfThatBranch) {
+  const RobotModel model = defaultCellRobot();
+  Rng rng(5);
+  int compared = 0;
+  int unreachable = 0;
+  for (int n = 0; n < 1000; ++n) {
+    const JointVector q = test::randomJoints(rng, -2 * kPi, 2 * kPi);
+    Eigen::Isometry3d target = toolPose(model, q);
+    // Every fourth pose moved out of reach, or into the base's axis, now and then.
+    if (n % 4 == 3) target.translation() *= rng.uniform(0.0, 4.0);
+    const IkResult ik = inverseKinematics(model, target);
+    const JointVector current = test::randomJoints(rng, -2 * kPi, 2 * kPi);
+    for (const int shoulder : {1, -1}) {
+      for (const int wrist : {1, -1}) {
+        for (const int elbow : {1, -1}) {
+          const IkBranch branch{shoulder, wrist, elbow};
+          const auto full = solutionInBranch(model, ik, branch, current);
+          const auto alone = solveInBranch(model, target, branch, current);
+          if (!full) {
+            // (At a singularity the branch could exist alone, listed under an earlier one in the
+            // full solve; random poses are never exactly singular.)
+            EXPECT_FALSE(alone.has_value()) << show(q);
+            ++unreachable;
+            continue;
+          }
+          ASSERT_TRUE(alone.has_value()) << show(q);
+          EXPECT_LT(jointDistance(*alone, *full), 1e-12) << show(*alone) << " vs " << show(*full);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 4000);
+  EXPECT_GT(unreachable, 500);
+}
+
 TEST(InverseKinematics, MovesAJointOneTurnWhenThatIsTheOnlyWayIntoItsLimits) {
   UrParameters p = ur5Parameters();
   p.lower[0] = 0.0;  // joint 1 only in [0, 2 pi]
