@@ -88,7 +88,7 @@ IkResult inverseKinematics(const RobotModel& model, const Eigen::Isometry3d& too
   const cf::Lengths lengths(model.parameters());
   const cf::Flange flange = flangeInBase(model, tool_in_table);
   const cf::WristCentre centre = cf::wristCentre(lengths, flange);
-  if (centre.radial < std::abs(lengths.d4) || centre.radial == 0.0) {
+  if (!centre.reachable) {
     result.reason = "unreachable: the wrist would have to be within " +
                     formatMetres(std::abs(lengths.d4)) + " of the base axis (it is " +
                     formatMetres(centre.radial) + " from it)";
@@ -146,7 +146,7 @@ std::optional<JointVector> solveInBranch(const RobotModel& model,
   const cf::Lengths lengths(model.parameters());
   const cf::Flange flange = flangeInBase(model, tool_in_table);
   const cf::WristCentre centre = cf::wristCentre(lengths, flange);
-  if (centre.radial < std::abs(lengths.d4) || centre.radial == 0.0) return std::nullopt;
+  if (!centre.reachable) return std::nullopt;
   const cf::Shoulder s = cf::shoulder(lengths, flange, centre, branch.shoulder);
   if (!s.c5) return std::nullopt;
   const cf::Wrist w = cf::wrist(lengths, flange, s, branch.wrist);

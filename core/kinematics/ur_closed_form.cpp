@@ -35,7 +35,8 @@ WristCentre wristCentre(const Lengths& l, const Flange& t) {
   const double x = t.p[0] - l.d6 * t.r[0][2];
   const double y = t.p[1] - l.d6 * t.r[1][2];
   w.radial = length(x, y);
-  if (w.radial < std::abs(l.d4) || w.radial == 0.0) return w;
+  w.reachable = w.radial >= std::abs(l.d4) && w.radial > 0.0;
+  if (!w.reachable) return w;
   w.psi = std::atan2(y, x);
   w.cos_psi = x / w.radial;
   w.sin_psi = y / w.radial;

@@ -49,10 +49,11 @@ struct Shoulder {
   bool near_edge = false;    // an argument of acos was clamped to +-1
 };
 
-// The wrist centre's distance from the base's z axis (m) must be at least |d4|; nullopt when
-// it is not. The result is shared by both shoulder signs.
+// The wrist centre's distance from the base's z axis (m) must be at least |d4|. The result is
+// shared by both shoulder signs.
 struct WristCentre {
-  double radial = 0.0;  // m
+  bool reachable = false;  // radial >= |d4| (and not on the axis): the rest is set only then
+  double radial = 0.0;     // m
   double psi = 0.0, phi = 0.0, cos_psi = 1.0, sin_psi = 0.0, cos_phi = 1.0, sin_phi = 0.0;
 };
 WristCentre wristCentre(const Lengths& l, const Flange& t);
