@@ -75,7 +75,7 @@ RunPresentation present(const std::optional<RunSnapshot>& run) {
   if (s.offered && !isFinal(s.state)) {
     p.offered = describe(s.offered->action);
     p.reason = s.offered->reason;
-    if (s.predicted_s) p.predicted = "predicted " + formatFixed(*s.predicted_s, 1) + " s";
+    if (s.predicted_s) p.predicted = "predicted " + formatSeconds(*s.predicted_s);
     if (const std::shared_ptr<const Plan>& plan = s.offered->plan) {
       for (std::size_t i = 0; i < plan->steps.size(); ++i) {
         const PlanStep& step = plan->steps[i];

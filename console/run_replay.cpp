@@ -91,7 +91,7 @@ RunPresentation presentReplay(const ReplayRecord& record, int step) {
   std::string outcome = a.decided_by == "skipped" ? std::string("skipped by the operator")
                                                   : a.outcome + " (" + a.decided_by + ")";
   if (a.predicted_s) outcome = "predicted " + formatFixed(*a.predicted_s, 1) + " s, " + outcome;
-  if (a.decided_by != "skipped") outcome += ", took " + formatFixed(a.measured_s, 1) + " s";
+  if (a.decided_by != "skipped") outcome += ", took " + formatSeconds(a.measured_s);
   for (const std::string& e : a.effects) outcome += "; " + e;
   p.predicted = outcome;
   p.metrics_line = "run " + run.status + ": time " + formatFixed(run.time_s, 1) + " s, " +

@@ -19,8 +19,8 @@
 
 namespace busboy {
 
-// A run as the log holds it, read once.
-struct ReplayRecord {
+// A run as the log holds it, read once. (The NOLINT: as for LoggedRun, run_log.h.)
+struct ReplayRecord {  // NOLINT(bugprone-exception-escape)
   std::filesystem::path database;
   LoggedRun run;
   std::vector<LoggedAction> actions;

@@ -21,9 +21,12 @@ fi
 mapfile -t packages < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "$here/debian-packages.txt" | grep -v '^$')
 say "updating the package lists"
 "${as_root[@]}" apt-get update -qq
+# On a CI machine, which is thrown away after the run, dpkg skips its fsync after each file.
+dpkg_options=()
+if [ "${CI:-}" = "true" ]; then dpkg_options=(-o Dpkg::Options::=--force-unsafe-io); fi
 say "installing ${#packages[@]} packages: ${packages[*]}"
 DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends \
-  "${packages[@]}" >/dev/null
+  "${dpkg_options[@]}" "${packages[@]}" >/dev/null
 
 cd "$root"
 werror=OFF

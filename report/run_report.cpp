@@ -165,7 +165,7 @@ Report runReport(const std::filesystem::path& database, std::int64_t id) {
             row({"Source",
                  s.source + (s.simulated ? ", simulated cell" : ", robot") + " (" + s.cell + ")"}) +
             row({"Mode", s.mode}) + row({"Seed", std::to_string(s.seed)}) +
-            row({"Elapsed", formatFixed(s.elapsed_s, 1) + " s"}) + "</table>\n";
+            row({"Elapsed", formatSeconds(s.elapsed_s)}) + "</table>\n";
   std::vector<RunSummary> one{s};
   r.html += tableOneHtml(tableOne(one, {0}));
   r.images.push_back({"timeline.png", drawTimeline(details.timeline)});

@@ -56,7 +56,10 @@ struct RunStart {
 };
 
 // A run as the log holds it.
-struct LoggedRun {
+// The NOLINTs on the structs with a nlohmann::json member: clang-tidy 14 finds an exception that
+// may escape their implicit members, through nlohmann::json's; busboy declares none of them
+// noexcept, and the check has no place on a plain aggregate.
+struct LoggedRun {  // NOLINT(bugprone-exception-escape)
   std::int64_t id = 0;
   std::string started_at;  // ISO 8601, UTC
   std::string ended_at;    // empty while running
@@ -86,7 +89,7 @@ struct LoggedRun {
   std::string fault;
 };
 
-struct LoggedAction {
+struct LoggedAction {  // NOLINT(bugprone-exception-escape): see LoggedRun
   int row = 0;         // order within the run, skips included
   int index = 0;       // the action index it was offered at
   std::string action;  // describe(action)
@@ -116,7 +119,7 @@ struct LoggedEvent {
 };
 
 // A decision's frame: the images on disk (FrameStore), the rest in the row.
-struct LoggedFrame {
+struct LoggedFrame {        // NOLINT(bugprone-exception-escape): see LoggedRun
   int seq = 0;              // 0, 1, ... within the run
   std::string captured_at;  // ISO 8601, UTC
   std::string folder;       // relative to the database's folder (frameRoot's parent)

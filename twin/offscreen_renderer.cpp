@@ -14,21 +14,25 @@ int positiveSize(int n) {
 }
 }  // namespace
 
-OffscreenRenderer::OffscreenRenderer(int width, int height)
+OffscreenRenderer::OffscreenRenderer(int width, int height, Readback readback)
     : width_(positiveSize(width)),
       height_(positiveSize(height)),
       viewer_(new osgViewer::Viewer),
       color_(new osg::Image),
-      depth_(new osg::Image) {
+      depth_(readback == Readback::ColourAndDepth ? new osg::Image : nullptr) {
   gl_.makeCurrent();
   viewer_->setUpViewerAsEmbeddedInWindow(0, 0, width, height);
   viewer_->setThreadingModel(osgViewer::ViewerBase::SingleThreaded);
   osg::Camera* camera = viewer_->getCamera();
   camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
   color_->allocateImage(width, height, 1, GL_RGB, GL_UNSIGNED_BYTE);
-  depth_->allocateImage(width, height, 1, GL_DEPTH_COMPONENT, GL_FLOAT);
   camera->attach(osg::Camera::COLOR_BUFFER, color_.get());
-  camera->attach(osg::Camera::DEPTH_BUFFER, depth_.get());
+  if (depth_) {
+    depth_->allocateImage(width, height, 1, GL_DEPTH_COMPONENT, GL_FLOAT);
+    camera->attach(osg::Camera::DEPTH_BUFFER, depth_.get());
+  } else {
+    camera->attach(osg::Camera::DEPTH_BUFFER, GL_DEPTH_COMPONENT24);  // depth-tested, not read
+  }
   camera->setViewport(0, 0, width, height);
   camera->setClearColor(osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f));
   camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
@@ -45,8 +49,8 @@ OffscreenRenderer::~OffscreenRenderer() {
   viewer_ = nullptr;
 }
 
-RenderedImage OffscreenRenderer::render(osg::Node* scene, const osg::Matrixd& view,
-                                        const osg::Matrixd& projection, unsigned cull_mask) {
+void OffscreenRenderer::draw(osg::Node* scene, const osg::Matrixd& view,
+                             const osg::Matrixd& projection, unsigned cull_mask) {
   gl_.makeCurrent();
   if (viewer_->getSceneData() != scene) viewer_->setSceneData(scene);
   osg::Camera* camera = viewer_->getCamera();
@@ -54,21 +58,40 @@ RenderedImage OffscreenRenderer::render(osg::Node* scene, const osg::Matrixd& vi
   camera->setProjectionMatrix(projection);
   camera->setCullMask(cull_mask);
   viewer_->frame();
+}
+
+RenderedImage OffscreenRenderer::render(osg::Node* scene, const osg::Matrixd& view,
+                                        const osg::Matrixd& projection, unsigned cull_mask) {
   RenderedImage out;
   out.width = width_;
   out.height = height_;
-  out.color.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
-  out.depth.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
   const std::size_t row_bytes = static_cast<std::size_t>(width_) * 3;
+  out.color.resize(row_bytes * static_cast<std::size_t>(height_));
+  renderColourInto(scene, view, projection, out.color.data(), row_bytes, cull_mask);
+  if (!depth_) return out;
+  out.depth.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
   for (int r = 0; r < height_; ++r) {
     // OpenGL's rows start at the bottom; images start at the top.
-    const int src = height_ - 1 - r;
-    std::memcpy(out.color.data() + static_cast<std::size_t>(r) * row_bytes, color_->data(0, src),
-                row_bytes);
-    const auto* d = reinterpret_cast<const float*>(depth_->data(0, src));
+    const auto* d = reinterpret_cast<const float*>(depth_->data(0, height_ - 1 - r));
     std::copy(d, d + width_, out.depth.begin() + static_cast<std::ptrdiff_t>(r) * width_);
   }
   return out;
+}
+
+void OffscreenRenderer::renderColourInto(osg::Node* scene, const osg::Matrixd& view,
+                                         const osg::Matrixd& projection, std::uint8_t* rgb,
+                                         std::size_t row_stride, unsigned cull_mask) {
+  const std::size_t row_bytes = static_cast<std::size_t>(width_) * 3;
+  if (rgb == nullptr || row_stride < row_bytes) {
+    throw TwinError("renderer: the colour target needs rows of at least " +
+                    std::to_string(row_bytes) + " bytes, got " + std::to_string(row_stride));
+  }
+  draw(scene, view, projection, cull_mask);
+  for (int r = 0; r < height_; ++r) {
+    // OpenGL's rows start at the bottom; images start at the top.
+    std::memcpy(rgb + static_cast<std::size_t>(r) * row_stride, color_->data(0, height_ - 1 - r),
+                row_bytes);
+  }
 }
 
 void OffscreenRenderer::setClearColour(float r, float g, float b) {

@@ -40,8 +40,7 @@ std::size_t daysIndex(HistoryChartViews::Chart c) {
   return c == HistoryChartViews::Chart::DaysTime ? 0 : 1;
 }
 QString figure(ChartMetric m, double v) {
-  return QString::fromStdString(m == ChartMetric::Time ? formatFixed(v, 1) + " s"
-                                                       : formatFixed(v, 2));
+  return QString::fromStdString(m == ChartMetric::Time ? formatSeconds(v) : formatFixed(v, 2));
 }
 
 QString when(std::int64_t ms) {

@@ -15,6 +15,7 @@
 
 #include "common/format.h"
 #include "outcome_colours.h"
+#include "qt_text.h"
 #include "read_only_table.h"
 
 namespace busboy {
@@ -23,8 +24,6 @@ namespace {
 constexpr int kLabelWidth = 70;  // px left of the lanes for "run 12"
 constexpr int kLaneHeight = 26;
 constexpr int kAxisHeight = 18;
-
-QString seconds(double s) { return QString::fromStdString(formatFixed(s, 1) + " s"); }
 
 }  // namespace
 
@@ -75,7 +74,7 @@ void CompareTimelines::paintEvent(QPaintEvent*) {
       // The labels stay inside the widget: the last one ends at the axis' end.
       const double left = std::min(x - 30.0, width() - 62.0);
       painter.drawText(QRectF(left, 0, 60, kAxisHeight - 4), Qt::AlignCenter,
-                       seconds(comparison_.longest_s * t / 10.0));
+                       secondsText(comparison_.longest_s * t / 10.0));
     }
   }
   for (std::size_t r = 0; r < comparison_.runs.size(); ++r) {
@@ -102,7 +101,7 @@ QString CompareTimelines::describeAt(const QPoint& pos) const {
       return tr("run %1, #%2 %3 at %4 for %5: %6\n%7")
           .arg(comparison_.runs[r])
           .arg(a.row + 1)
-          .arg(QString::fromStdString(a.kind), seconds(a.started_s), seconds(a.measured_s),
+          .arg(QString::fromStdString(a.kind), secondsText(a.started_s), secondsText(a.measured_s),
                QString::fromStdString(a.outcome), QString::fromStdString(a.action));
     }
   }
@@ -175,12 +174,10 @@ HistoryCompareDialog::HistoryCompareDialog(RunComparison comparison, QWidget* pa
     t->setRowCount(static_cast<int>(timeline.size()));
     for (int i = 0; i < static_cast<int>(timeline.size()); ++i) {
       const TimelineAction& a = timeline[static_cast<std::size_t>(i)];
-      const QStringList cells = {QString::number(a.row + 1),
-                                 seconds(a.started_s),
-                                 seconds(a.measured_s),
-                                 QString::fromStdString(a.kind),
-                                 QString::fromStdString(a.outcome),
-                                 QString::fromStdString(a.decided_by)};
+      const QStringList cells = {
+          QString::number(a.row + 1),        secondsText(a.started_s),
+          secondsText(a.measured_s),         QString::fromStdString(a.kind),
+          QString::fromStdString(a.outcome), QString::fromStdString(a.decided_by)};
       for (int k = 0; k < cells.size(); ++k) t->setItem(i, k, new QTableWidgetItem(cells[k]));
       t->item(i, 4)->setForeground(outcomeColour(a.outcome));
     }

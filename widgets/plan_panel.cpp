@@ -9,6 +9,7 @@
 
 #include "common/format.h"
 #include "planning/policy.h"
+#include "qt_text.h"
 
 namespace busboy {
 namespace {
@@ -177,7 +178,7 @@ void PlanPanel::apply(const RunPresentation& shown) {
     item->setText(1, QString::fromStdString(row.action));
     item->setToolTip(1, QString::fromStdString(row.action));
     item->setText(2, QString::fromStdString(row.kind));
-    item->setText(3, QString::fromStdString(formatFixed(row.expected_s, 1) + " s"));
+    item->setText(3, secondsText(row.expected_s));
     item->setText(4, QString::number(row.binned));
   }
   summary_->setText(QString::fromStdString(shown.plan_summary));

@@ -7,6 +7,7 @@
 
 #include "common/format.h"
 #include "planning/policy.h"
+#include "qt_text.h"
 #include "read_only_table.h"
 
 namespace busboy {
@@ -64,7 +65,7 @@ void PreviewPanel::finished() {
       const PolicyPreview& r = rows[static_cast<std::size_t>(i)];
       const QStringList cells = {
           QString::fromStdString(r.policy) + (r.policy == chosen_ ? tr(" (chosen)") : QString()),
-          QString::fromStdString(formatFixed(r.time_s, 1) + " s"), QString::number(r.trips),
+          secondsText(r.time_s), QString::number(r.trips),
           QString::fromStdString(formatFixed(r.opt, 2)), r.cleared ? tr("yes") : tr("no")};
       for (int c = 0; c < cells.size(); ++c) table_->setItem(i, c, new QTableWidgetItem(cells[c]));
     }

@@ -34,7 +34,7 @@ class RunEngine::Observer final : public RunObserver {
   void decided(const Decision& d, std::optional<double> predicted_s) override {
     std::string text = "offered: " + describe(d.action);
     if (!d.reason.empty()) text += " (" + d.reason + ")";
-    if (predicted_s) text += ", predicted " + formatFixed(*predicted_s, 1) + " s";
+    if (predicted_s) text += ", predicted " + formatSeconds(*predicted_s);
     engine_.addMessage(LogLevel::Info, text);
     engine_.notifyRunChanged();
   }

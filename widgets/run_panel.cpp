@@ -7,14 +7,10 @@
 
 #include "common/format.h"
 #include "outcome_colours.h"
+#include "qt_text.h"
 #include "read_only_table.h"
 
 namespace busboy {
-namespace {
-
-QString seconds(double s) { return QString::fromStdString(formatFixed(s, 1) + " s"); }
-
-}  // namespace
 
 TimelineStrip::TimelineStrip(QWidget* parent) : QWidget(parent) {
   setMinimumHeight(22);
@@ -86,7 +82,7 @@ RunPanel::RunPanel(QWidget* parent)
 void RunPanel::apply(const RunPresentation& shown) {
   const RunFigures& f = shown.figures;
   const QStringList values = {QString::fromStdString(formatDuration(f.elapsed_s)),
-                              seconds(f.time_s),
+                              secondsText(f.time_s),
                               QString::number(f.actions),
                               QString::number(f.trips),
                               QString::number(f.binned),
@@ -103,8 +99,8 @@ void RunPanel::apply(const RunPresentation& shown) {
     const QStringList cells = {QString::number(r.number),
                                QString::fromStdString(r.kind),
                                QString::fromStdString(r.decided_by),
-                               r.predicted_s ? seconds(*r.predicted_s) : QString("-"),
-                               seconds(r.measured_s),
+                               r.predicted_s ? secondsText(*r.predicted_s) : QString("-"),
+                               secondsText(r.measured_s),
                                QString::fromStdString(r.outcome)};
     for (int c = 0; c < cells.size(); ++c) table_->setItem(i, c, new QTableWidgetItem(cells[c]));
     table_->item(i, 5)->setForeground(outcomeColour(r.outcome));

@@ -1,7 +1,6 @@
 #include "twin_renderer.h"
 
 #include <chrono>
-#include <cstring>
 #include <memory>
 
 #include "cell_scene.h"
@@ -79,7 +78,8 @@ void TwinRenderer::loop() {
       }
       if (!renderer || renderer->width() != r.width || renderer->height() != r.height) {
         renderer.reset();
-        renderer = std::make_unique<OffscreenRenderer>(r.width, r.height);
+        renderer = std::make_unique<OffscreenRenderer>(r.width, r.height,
+                                                       OffscreenRenderer::Readback::Colour);
         renderer->setClearColour(0.16f, 0.17f, 0.2f);
       }
       scene->setArm(r.joints.value_or(*home), r.gripper_width);
@@ -92,15 +92,10 @@ void TwinRenderer::loop() {
         for (const Action& a : r.plan) scene->addPlan(a);
         plan_version = r.plan_version;
       }
-      const RenderedImage shot =
-          renderer->render(scene->root(), toOsgMatrix(r.view.viewMatrix()),
-                           toOsgMatrix(r.view.projectionMatrix(r.width, r.height)));
-      QImage image(shot.width, shot.height, QImage::Format_RGB888);
-      for (int row = 0; row < shot.height; ++row) {
-        std::memcpy(image.scanLine(row),
-                    shot.color.data() + static_cast<std::size_t>(row) * shot.width * 3,
-                    static_cast<std::size_t>(shot.width) * 3);
-      }
+      QImage image(r.width, r.height, QImage::Format_RGB888);
+      renderer->renderColourInto(scene->root(), toOsgMatrix(r.view.viewMatrix()),
+                                 toOsgMatrix(r.view.projectionMatrix(r.width, r.height)),
+                                 image.bits(), static_cast<std::size_t>(image.bytesPerLine()));
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
               .count();

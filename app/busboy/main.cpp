@@ -41,7 +41,7 @@ bool haveDisplay() {
 }
 
 // Calls `then` once the twin has drawn two more frames (the state just reached), or after 5 s.
-void afterTwinCatchesUp(MainWindow& window, std::function<void()> then) {
+void afterTwinCatchesUp(MainWindow& window, const std::function<void()>& then) {
   const std::uint64_t from = window.twinView()->framesDrawn();
   auto* timer = new QTimer(&window);
   QObject::connect(timer, &QTimer::timeout, &window,
@@ -69,7 +69,7 @@ std::string metricsLine(const RunMetrics& m) {
          std::to_string(m.trips) + " trips, " + std::to_string(m.binned) + " of " +
          std::to_string(m.items) + " binned, OpT " + formatFixed(m.opt, 2) + ", " +
          std::to_string(m.failures) + " failures, " + (m.cleared ? "cleared" : "not cleared") +
-         ", elapsed " + formatFixed(m.elapsed_s, 1) + " s";
+         ", elapsed " + formatSeconds(m.elapsed_s);
 }
 
 }  // namespace

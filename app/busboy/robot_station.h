@@ -47,6 +47,10 @@ class RobotStation final : public Station {
   // activates the gripper. Throws std::runtime_error saying what failed (which port, which
   // device), so the console can say it and stay up.
   explicit RobotStation(RobotStationOptions options);
+  RobotStation(const RobotStation&) = delete;
+  RobotStation& operator=(const RobotStation&) = delete;
+  RobotStation(RobotStation&&) = delete;
+  RobotStation& operator=(RobotStation&&) = delete;
   ~RobotStation() override;
 
   std::string name() const override;

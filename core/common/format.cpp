@@ -12,6 +12,8 @@ std::string formatFixed(double value, int decimals) {
 
 std::string formatMetres(double metres) { return formatFixed(metres, 3) + " m"; }
 
+std::string formatSeconds(double seconds) { return formatFixed(seconds, 1) + " s"; }
+
 std::string formatPoint(double x, double y, double z) {
   return "(" + formatFixed(x, 3) + ", " + formatFixed(y, 3) + ", " + formatFixed(z, 3) + ")";
 }

@@ -12,11 +12,6 @@ namespace {
 
 constexpr std::uint8_t kMovingCurrent = 16;  // counts (160 mA, the manual's example of a move)
 
-bool blocksMotion(std::uint8_t fault) {
-  return fault != 0 && fault != static_cast<std::uint8_t>(RobotiqFault::ActionDelayed) &&
-         fault != static_cast<std::uint8_t>(RobotiqFault::ActivationBitNotSet);
-}
-
 // Counts per simulated second at an rSP count: the speed range mapped over the nominal stroke.
 double rateFor(std::uint8_t speed) {
   const double m_per_s =
@@ -114,7 +109,7 @@ void EmulatedGripper::request(const RobotiqActionRequest& r) {
     motion_accepted_ = false;
     return;
   }
-  if (blocksMotion(fault_)) return;  // stopped until a reset
+  if (robotiqFaultBlocksMotion(fault_)) return;  // stopped until a reset
   if (was != RobotiqActivation::Active) {
     fault_ = static_cast<std::uint8_t>(RobotiqFault::ActionDelayed);
     motion_accepted_ = false;

@@ -11,13 +11,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kGraspMinWidth = 0.001;  // m: a close to less is a full close, not a grasp
 
-// 0x05 and 0x07 refuse one request and clear with the next valid one; the others stop the
-// gripper until a reset.
-bool blocksMotion(std::uint8_t fault) {
-  return fault != 0 && fault != static_cast<std::uint8_t>(RobotiqFault::ActionDelayed) &&
-         fault != static_cast<std::uint8_t>(RobotiqFault::ActivationBitNotSet);
-}
-
 }  // namespace
 
 RobotiqGripper::RobotiqGripper(std::unique_ptr<RobotiqLink> link, RobotiqGripperOptions options,
@@ -80,7 +73,7 @@ GripperState RobotiqGripper::state() const {
 
 template <typename Done>
 DeviceResult RobotiqGripper::pollUntil(Done done, std::chrono::milliseconds timeout,
-                                       const char* what, std::stop_token stop,
+                                       const char* what, const std::stop_token& stop,
                                        std::uint64_t generation) {
   const auto deadline = Clock::now() + timeout;
   RobotiqStatus s;
@@ -176,7 +169,7 @@ DeviceResult RobotiqGripper::stop() {
 }
 
 DeviceResult RobotiqGripper::moveToCount(std::uint8_t count, std::uint8_t speed, std::uint8_t force,
-                                         FingerWait wait, std::stop_token stop,
+                                         FingerWait wait, const std::stop_token& stop,
                                          std::uint64_t generation) {
   RobotiqActionRequest go;
   go.activate = true;
@@ -208,7 +201,7 @@ DeviceResult RobotiqGripper::moveTo(double width, double speed, double force, Fi
   }
   RobotiqStatus s;
   if (DeviceResult r = readStatus(s); !r) return r;
-  if (blocksMotion(s.fault)) {
+  if (robotiqFaultBlocksMotion(s.fault)) {
     return DeviceResult::failed(DeviceStatus::Fault,
                                 where() + ": moveTo: fault " + describeRobotiqFault(s.fault));
   }

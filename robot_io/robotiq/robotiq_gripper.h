@@ -82,9 +82,9 @@ class RobotiqGripper final : public Gripper {
   // `generation`, or `stop` requested): then holds the fingers and returns Cancelled.
   template <typename Done>
   DeviceResult pollUntil(Done done, std::chrono::milliseconds timeout, const char* what,
-                         std::stop_token stop, std::uint64_t generation);
+                         const std::stop_token& stop, std::uint64_t generation);
   DeviceResult moveToCount(std::uint8_t count, std::uint8_t speed, std::uint8_t force,
-                           FingerWait wait, std::stop_token stop, std::uint64_t generation);
+                           FingerWait wait, const std::stop_token& stop, std::uint64_t generation);
   std::string where() const;  // "Robotiq gripper (socket 127.0.0.1:63352)"
 
   const std::unique_ptr<RobotiqLink> link_;

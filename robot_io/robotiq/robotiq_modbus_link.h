@@ -12,7 +12,8 @@
 
 #include "robotiq/robotiq_link.h"
 
-struct _modbus;  // libmodbus's context: its header stays out of the driver's users
+// libmodbus's context, by the name libmodbus gives it: its header stays out of the driver's users.
+struct _modbus;  // NOLINT(bugprone-reserved-identifier)
 
 namespace busboy {
 

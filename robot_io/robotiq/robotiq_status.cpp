@@ -15,6 +15,11 @@ std::string_view toString(RobotiqActivation activation) {
   return "?";
 }
 
+bool robotiqFaultBlocksMotion(std::uint8_t code) {
+  return code != 0 && code != static_cast<std::uint8_t>(RobotiqFault::ActionDelayed) &&
+         code != static_cast<std::uint8_t>(RobotiqFault::ActivationBitNotSet);
+}
+
 std::string describeRobotiqFault(std::uint8_t code) {
   const char* text = "reserved fault code";
   switch (static_cast<RobotiqFault>(code)) {

@@ -36,6 +36,9 @@ enum class RobotiqFault : std::uint8_t {
 
 // "0x08 over-temperature"; an unnamed code reads "0x03 reserved fault code".
 std::string describeRobotiqFault(std::uint8_t code);
+// Whether a gFLT code stops the gripper until a reset. 0x05 and 0x07 only refuse one request
+// and clear with the next valid one.
+bool robotiqFaultBlocksMotion(std::uint8_t code);
 
 // OBJ / gOBJ, 0..3; a code above 3 is std::invalid_argument (only two bits carry it).
 GripperObjectStatus objectStatusFromCode(std::uint8_t code);

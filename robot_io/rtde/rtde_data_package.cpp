@@ -5,7 +5,7 @@
 namespace busboy {
 namespace {
 
-constexpr const char* kWhat = "RTDE data package";
+constexpr const char* kDataPackage = "RTDE data package";
 
 template <std::size_t N>
 std::array<double, N> readDoubles(ByteReader& r, const char* field) {
@@ -74,7 +74,7 @@ RtdeDataPackage::RtdeDataPackage(RtdeRecipePtr recipe) : recipe_(std::move(recip
 RtdeDataPackage RtdeDataPackage::parse(std::span<const std::uint8_t> bytes, RtdeRecipePtr recipe,
                                        RtdeProtocol protocol) {
   if (!recipe) throw std::invalid_argument("RTDE data package: no recipe");
-  ByteReader r = openRtdePackage(bytes, RtdePackageType::DataPackage, kWhat);
+  ByteReader r = openRtdePackage(bytes, RtdePackageType::DataPackage, kDataPackage);
   if (protocol == RtdeProtocol::V2) {
     const std::uint8_t id = r.u8("recipe id");
     if (id != recipe->id()) {
@@ -95,7 +95,7 @@ Bytes RtdeDataPackage::serialize(RtdeProtocol protocol) const {
   ByteWriter w = beginRtdePackage(RtdePackageType::DataPackage);
   if (protocol == RtdeProtocol::V2) w.u8(recipe_->id());
   for (const RtdeValue& v : values_) std::visit(Writer{w}, v);
-  return finishRtdePackage(w, kWhat);
+  return finishRtdePackage(w, kDataPackage);
 }
 
 void RtdeDataPackage::set(std::string_view name, const RtdeValue& value) {
@@ -106,13 +106,13 @@ void RtdeDataPackage::set(std::string_view name, const RtdeValue& value) {
 
 std::size_t RtdeDataPackage::indexOf(std::string_view name) const {
   if (const auto i = recipe_->find(name)) return *i;
-  throw ProtocolError(std::string(kWhat) + ": field '" + std::string(name) + "' is not in recipe " +
-                      std::to_string(recipe_->id()));
+  throw ProtocolError(std::string(kDataPackage) + ": field '" + std::string(name) +
+                      "' is not in recipe " + std::to_string(recipe_->id()));
 }
 
 void RtdeDataPackage::wrongType(std::string_view name, const RtdeValue& held,
                                 const RtdeValue& asked) const {
-  throw ProtocolError(std::string(kWhat) + ": field '" + std::string(name) + "' is " +
+  throw ProtocolError(std::string(kDataPackage) + ": field '" + std::string(name) + "' is " +
                       std::string(rtdeTypeString(rtdeValueType(held))) + ", not " +
                       std::string(rtdeTypeString(rtdeValueType(asked))));
 }

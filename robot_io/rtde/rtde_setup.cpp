@@ -8,10 +8,10 @@ namespace {
 
 using PT = RtdePackageType;
 
-constexpr const char* kOutputs = "RTDE setup outputs";
-constexpr const char* kInputs = "RTDE setup inputs";
-constexpr const char* kOutputsReply = "RTDE setup outputs reply";
-constexpr const char* kInputsReply = "RTDE setup inputs reply";
+constexpr const char* kSetupOutputs = "RTDE setup outputs";
+constexpr const char* kSetupInputs = "RTDE setup inputs";
+constexpr const char* kSetupOutputsReply = "RTDE setup outputs reply";
+constexpr const char* kSetupInputsReply = "RTDE setup inputs reply";
 
 void writeNames(ByteWriter& w, const std::vector<std::string>& names, const char* what) {
   if (names.empty()) throw ProtocolError(std::string(what) + ": names: none");
@@ -83,13 +83,13 @@ Bytes writeReply(const RtdeSetupReply& reply, PT type, RtdeProtocol protocol, co
 Bytes RtdeSetupOutputs::serialize(RtdeProtocol protocol) const {
   ByteWriter w = beginRtdePackage(PT::SetupOutputs);
   if (protocol == RtdeProtocol::V2) w.f64(frequency);
-  writeNames(w, names, kOutputs);
-  return finishRtdePackage(w, kOutputs);
+  writeNames(w, names, kSetupOutputs);
+  return finishRtdePackage(w, kSetupOutputs);
 }
 
 RtdeSetupOutputs RtdeSetupOutputs::parse(std::span<const std::uint8_t> bytes,
                                          RtdeProtocol protocol) {
-  ByteReader r = openRtdePackage(bytes, PT::SetupOutputs, kOutputs);
+  ByteReader r = openRtdePackage(bytes, PT::SetupOutputs, kSetupOutputs);
   RtdeSetupOutputs p;
   if (protocol == RtdeProtocol::V2) {
     p.frequency = r.f64("frequency");
@@ -103,12 +103,12 @@ RtdeSetupOutputs RtdeSetupOutputs::parse(std::span<const std::uint8_t> bytes,
 
 Bytes RtdeSetupInputs::serialize() const {
   ByteWriter w = beginRtdePackage(PT::SetupInputs);
-  writeNames(w, names, kInputs);
-  return finishRtdePackage(w, kInputs);
+  writeNames(w, names, kSetupInputs);
+  return finishRtdePackage(w, kSetupInputs);
 }
 
 RtdeSetupInputs RtdeSetupInputs::parse(std::span<const std::uint8_t> bytes) {
-  ByteReader r = openRtdePackage(bytes, PT::SetupInputs, kInputs);
+  ByteReader r = openRtdePackage(bytes, PT::SetupInputs, kSetupInputs);
   RtdeSetupInputs p;
   p.names = readList(r, "names");
   return p;
@@ -153,21 +153,21 @@ RtdeRecipePtr RtdeSetupReply::recipeFor(const std::vector<std::string>& names) c
 }
 
 Bytes RtdeSetupOutputsReply::serialize(RtdeProtocol protocol) const {
-  return writeReply(*this, PT::SetupOutputs, protocol, kOutputsReply);
+  return writeReply(*this, PT::SetupOutputs, protocol, kSetupOutputsReply);
 }
 
 RtdeSetupOutputsReply RtdeSetupOutputsReply::parse(std::span<const std::uint8_t> bytes,
                                                    RtdeProtocol protocol) {
-  return {parseReply(bytes, PT::SetupOutputs, protocol, kOutputsReply)};
+  return {parseReply(bytes, PT::SetupOutputs, protocol, kSetupOutputsReply)};
 }
 
 Bytes RtdeSetupInputsReply::serialize(RtdeProtocol protocol) const {
-  return writeReply(*this, PT::SetupInputs, protocol, kInputsReply);
+  return writeReply(*this, PT::SetupInputs, protocol, kSetupInputsReply);
 }
 
 RtdeSetupInputsReply RtdeSetupInputsReply::parse(std::span<const std::uint8_t> bytes,
                                                  RtdeProtocol protocol) {
-  return {parseReply(bytes, PT::SetupInputs, protocol, kInputsReply)};
+  return {parseReply(bytes, PT::SetupInputs, protocol, kSetupInputsReply)};
 }
 
 }  // namespace busboy

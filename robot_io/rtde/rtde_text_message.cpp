@@ -3,11 +3,11 @@
 namespace busboy {
 namespace {
 
-constexpr const char* kWhat = "RTDE text message";
+constexpr const char* kTextMessage = "RTDE text message";
 
 void writeShortText(ByteWriter& w, const std::string& s, const char* field) {
   if (s.size() > 255) {
-    throw ProtocolError(std::string(kWhat) + ": " + field + ": " + std::to_string(s.size()) +
+    throw ProtocolError(std::string(kTextMessage) + ": " + field + ": " + std::to_string(s.size()) +
                         " bytes, its uint8 length counts at most 255");
   }
   w.u8(static_cast<std::uint8_t>(s.size()));
@@ -30,15 +30,16 @@ Bytes RtdeTextMessage::serialize(RtdeProtocol protocol) const {
     writeShortText(w, source, "source");
     w.u8(static_cast<std::uint8_t>(level));
   } else {
-    if (!source.empty()) throw ProtocolError(std::string(kWhat) + ": source: protocol 1 has none");
+    if (!source.empty())
+      throw ProtocolError(std::string(kTextMessage) + ": source: protocol 1 has none");
     w.u8(static_cast<std::uint8_t>(level));
     w.text(message);
   }
-  return finishRtdePackage(w, kWhat);
+  return finishRtdePackage(w, kTextMessage);
 }
 
 RtdeTextMessage RtdeTextMessage::parse(std::span<const std::uint8_t> bytes, RtdeProtocol protocol) {
-  ByteReader r = openRtdePackage(bytes, RtdePackageType::TextMessage, kWhat);
+  ByteReader r = openRtdePackage(bytes, RtdePackageType::TextMessage, kTextMessage);
   RtdeTextMessage m;
   if (protocol == RtdeProtocol::V2) {
     m.message = r.text(r.u8("message length"), "message");

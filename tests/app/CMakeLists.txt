@@ -152,3 +152,4 @@ add_test(NAME busboy_console.bad_cell_file
                  "-DCOMMAND=$<TARGET_FILE:busboy>;--offscreen;--cell;${data}/blind_camera_cell.json" -DEXPECT_CODE=2
                  "-DEXPECT_OUTPUT=blind_camera_cell.json: camera.camera_to_table: .*the camera cannot see the table"
                  -P ${expect})
+busboy_take_slots()

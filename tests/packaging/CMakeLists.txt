@@ -7,3 +7,4 @@ set_tests_properties(package.installs_into_a_scratch_root_and_runs PROPERTIES TI
 # robot, set file modes (test_security.sh says each).
 add_test(NAME security.no_shell_no_listeners_no_discovery
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_security.sh ${PROJECT_SOURCE_DIR})
+busboy_take_slots()

@@ -74,8 +74,8 @@ KeyMessage key(const std::string& title, const std::string& text) {
 }
 
 // The emulator's side: the state it reports, key messages waiting to go, programs received.
-struct Controller {
-  explicit Controller(PrimaryServer::Options options = {0})
+struct PrimaryController {
+  explicit PrimaryController(PrimaryServer::Options options = {0})
       : server(
             std::move(options),
             [this] {
@@ -105,7 +105,7 @@ struct Controller {
 TEST(PrimaryClient, ReceivesTheVersionAndTheStateValues) {
   PrimaryServer::Options o{0};
   o.version = {0, -2, "URControl", 5, 24, 0, 0, "04-10-2025, 00:25:33"};
-  Controller robot(o);
+  PrimaryController robot(o);
   PrimaryClient client;
   const NetResult r = client.connect("127.0.0.1", robot.server.port());
   ASSERT_TRUE(r.ok()) << r.message;
@@ -122,7 +122,7 @@ TEST(PrimaryClient, ReceivesTheVersionAndTheStateValues) {
 }
 
 TEST(PrimaryClient, KeyMessagesAreDeliveredOnceInOrder) {
-  Controller robot;
+  PrimaryController robot;
   PrimaryClient client;
   ASSERT_TRUE(client.connect("127.0.0.1", robot.server.port()).ok());
   robot.post(key("PROGRAM_XXX_STARTED", "busboy_move_7"));
@@ -145,7 +145,7 @@ TEST(PrimaryClient, KeyMessagesAreDeliveredOnceInOrder) {
 }
 
 TEST(PrimaryClient, ADefProgramAndAOneLinerArriveAsPrograms) {
-  Controller robot;
+  PrimaryController robot;
   PrimaryClient client;
   ASSERT_TRUE(client.connect("127.0.0.1", robot.server.port()).ok());
   const std::string program =
@@ -166,7 +166,7 @@ TEST(PrimaryClient, ADefProgramAndAOneLinerArriveAsPrograms) {
 }
 
 TEST(PrimaryServer, AProgramSplitAcrossSeveralWritesArrivesWhole) {
-  Controller robot;
+  PrimaryController robot;
   auto [c, r] = TcpConnection::connect("127.0.0.1", robot.server.port(), 1000ms);
   ASSERT_TRUE(r.ok()) << r.message;
   const std::vector<std::string> pieces = {"def busboy_st", "op():\n  sto", "pj(2)\nen",
@@ -209,7 +209,7 @@ TEST(PrimaryScriptSplitter, CountsNestedBlocksAndSkipsBlankLines) {
 }
 
 TEST(PrimaryClient, ADroppedClientIsLostWithAReason) {
-  Controller robot;
+  PrimaryController robot;
   PrimaryClient client;
   ASSERT_TRUE(client.connect("127.0.0.1", robot.server.port()).ok());
   ASSERT_TRUE(eventually([&] { return client.robotMode().has_value(); }));

@@ -24,8 +24,8 @@ using test::eventually;
 using ::testing::HasSubstr;
 using namespace std::chrono_literals;
 
-struct Controller {
-  explicit Controller(RtdeGetUrControlVersionReply version = {5, 12, 2, 0})
+struct RtdeController {
+  explicit RtdeController(RtdeGetUrControlVersionReply version = {5, 12, 2, 0})
       : server(
             {0, "127.0.0.1", version, version.major < 5 ? 125.0 : 500.0},
             [this](const std::string& name) -> RtdeValue {
@@ -51,7 +51,7 @@ RtdeClientOptions optionsFor(std::uint16_t port) {
 }
 
 TEST(RtdeClient, StreamsAtTheControllersRateAndSendsInputs) {
-  Controller robot;
+  RtdeController robot;
   RtdeClient client(optionsFor(robot.server.port()));
   const NetResult r = client.connect();
   ASSERT_TRUE(r.ok()) << r.message;
@@ -72,7 +72,7 @@ TEST(RtdeClient, StreamsAtTheControllersRateAndSendsInputs) {
 }
 
 TEST(RtdeClient, AFieldTheControllerDoesNotKnowIsRefusedByName) {
-  Controller robot;
+  RtdeController robot;
   RtdeClientOptions o = optionsFor(robot.server.port());
   o.outputs.push_back("flux_capacitor");
   RtdeClient client(o);
@@ -82,7 +82,7 @@ TEST(RtdeClient, AFieldTheControllerDoesNotKnowIsRefusedByName) {
 }
 
 TEST(RtdeClient, ARateAboveACB3sIsRefused) {
-  Controller cb3(RtdeGetUrControlVersionReply{3, 15, 7, 0});
+  RtdeController cb3(RtdeGetUrControlVersionReply{3, 15, 7, 0});
   RtdeClientOptions o = optionsFor(cb3.server.port());
   o.frequency = 500.0;
   RtdeClient client(o);
@@ -95,7 +95,7 @@ TEST(RtdeClient, ARateAboveACB3sIsRefused) {
 }
 
 TEST(RtdeClient, ADroppedConnectionIsLost) {
-  Controller robot;
+  RtdeController robot;
   RtdeClient client(optionsFor(robot.server.port()));
   ASSERT_TRUE(client.connect().ok());
   ASSERT_TRUE(eventually([&] { return client.packagesReceived() >= 5; }));

@@ -10,6 +10,7 @@
 #include <osg/Group>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "offscreen_renderer.h"
 #include "twin_test_support.h"
@@ -52,6 +53,34 @@ TEST(OffscreenRenderer, AnEmptySceneReadsBackTheClearColourAndFarDepth) {
     ASSERT_NEAR(image.color[3 * i + 2], 153, 1) << "pixel " << i;
     ASSERT_EQ(image.depth[i], 1.0f) << "pixel " << i;
   }
+}
+
+// The console's twin reads back colour only, straight into its own image: rows top first,
+// `row_stride` apart, the padding between them untouched; depth is not read.
+TEST(OffscreenRenderer, AColourOnlyRendererWritesIntoTheCallersRows) {
+  OffscreenRenderer renderer(64, 48, OffscreenRenderer::Readback::Colour);
+  renderer.setClearColour(0.2f, 0.4f, 0.6f);
+  osg::ref_ptr<osg::Group> empty = new osg::Group;
+  const osg::Matrixd projection = pinholeProjection(64, 48, 50.0, 50.0, 31.5, 23.5, 0.1, 3.0);
+  EXPECT_TRUE(renderer.render(empty.get(), osg::Matrixd::identity(), projection).depth.empty());
+
+  const std::size_t stride = 64 * 3 + 5;
+  std::vector<std::uint8_t> rows(stride * 48, 7);
+  renderer.renderColourInto(empty.get(), osg::Matrixd::identity(), projection, rows.data(), stride);
+  for (std::size_t r = 0; r < 48; ++r) {
+    for (std::size_t c = 0; c < 64; ++c) {
+      ASSERT_NEAR(rows[r * stride + 3 * c], 51, 1) << "row " << r << ", column " << c;
+      ASSERT_NEAR(rows[r * stride + 3 * c + 2], 153, 1) << "row " << r << ", column " << c;
+    }
+    for (std::size_t p = std::size_t{64} * 3; p < stride; ++p)
+      ASSERT_EQ(rows[r * stride + p], 7) << "row " << r;
+  }
+  EXPECT_THAT(
+      [&] {
+        renderer.renderColourInto(empty.get(), osg::Matrixd::identity(), projection, rows.data(),
+                                  100);
+      },
+      testing::ThrowsMessage<TwinError>(testing::HasSubstr("rows of at least 192 bytes, got 100")));
 }
 
 TEST(OffscreenRenderer, RejectsAnEmptyImageSize) {

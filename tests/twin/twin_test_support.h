@@ -47,6 +47,7 @@ inline Item spoon(const std::string& id, double x, double y, double theta) {
 // Each stack's items bottom to top.
 inline TableState tableWith(std::vector<std::vector<Item>> stacks) {
   std::vector<Stack> out;
+  out.reserve(stacks.size());
   for (auto& items : stacks) out.push_back(Stack{std::move(items)});
   return TableState(defaultCell().table, std::move(out));
 }
@@ -159,41 +160,41 @@ class TwinTest : public ::testing::Test {
  public:
   static void SetUpTestSuite() {
     UrdfRobot robot = loadCellRobot();
-    home_ = std::make_unique<JointVector>(CellMotion(robot.model, defaultCell()).home());
-    scene_ = std::make_unique<CellScene>(std::move(robot), defaultCell(),
-                                         resourceDirectory() / "meshes" / "tableware");
-    camera_ = std::make_unique<SimulatedCamera>(
+    suite_home = std::make_unique<JointVector>(CellMotion(robot.model, defaultCell()).home());
+    suite_scene = std::make_unique<CellScene>(std::move(robot), defaultCell(),
+                                              resourceDirectory() / "meshes" / "tableware");
+    suite_camera = std::make_unique<SimulatedCamera>(
         CameraIntrinsics{}, overheadCameraPose(defaultCell()), CameraNoise{false});
   }
   static void TearDownTestSuite() {
-    camera_.reset();  // the context first, then the scene whose GL objects it held
-    scene_.reset();
-    home_.reset();
+    suite_camera.reset();  // the context first, then the scene whose GL objects it held
+    suite_scene.reset();
+    suite_home.reset();
   }
 
  protected:
   void SetUp() override {
-    ASSERT_TRUE(scene_ && camera_) << "the suite's scene or camera could not be made";
-    camera_->setNoise(CameraNoise{false});
-    scene_->setArm(*home_, 0.085);
-    scene_->setTable(TableState(defaultCell().table));
+    ASSERT_TRUE(suite_scene && suite_camera) << "the suite's scene or camera could not be made";
+    suite_camera->setNoise(CameraNoise{false});
+    suite_scene->setArm(*suite_home, 0.085);
+    suite_scene->setTable(TableState(defaultCell().table));
   }
 
-  static CellScene& scene() { return *scene_; }
-  static SimulatedCamera& camera() { return *camera_; }
-  static const JointVector& home() { return *home_; }
+  static CellScene& scene() { return *suite_scene; }
+  static SimulatedCamera& camera() { return *suite_camera; }
+  static const JointVector& home() { return *suite_home; }
 
   // The frame of `state` with the arm at home.
   static RgbdFrame shoot(const TableState& state, std::uint64_t seed = 1) {
-    scene_->setTable(state);
+    suite_scene->setTable(state);
     Rng rng(seed);
-    return camera_->capture(*scene_, rng);
+    return suite_camera->capture(*suite_scene, rng);
   }
 
  private:
-  inline static std::unique_ptr<JointVector> home_;
-  inline static std::unique_ptr<CellScene> scene_;
-  inline static std::unique_ptr<SimulatedCamera> camera_;
+  inline static std::unique_ptr<JointVector> suite_home;
+  inline static std::unique_ptr<CellScene> suite_scene;
+  inline static std::unique_ptr<SimulatedCamera> suite_camera;
 };
 
 }  // namespace busboy::test

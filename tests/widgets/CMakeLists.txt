@@ -74,3 +74,4 @@ foreach(test theSimulatedCellCalibratesFromItsOwnFrames theStepsWaitWhileARunGoe
   add_test(NAME CalibrationDock.${test} COMMAND calibration_dock_tests ${test})
   set_tests_properties(CalibrationDock.${test} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=;XDG_RUNTIME_DIR=/tmp")
 endforeach()
+busboy_take_slots()
