@@ -1,10 +1,11 @@
 include(GoogleTest)
 
-# CTest's slots: the test presets run three jobs over a resource of two "cores"
+# CTest's slots: the default test preset runs three jobs over a resource of two "cores"
 # (tests/ctest_slots.json). Every test takes one core, so at most two run at once, as on the
 # machine's two cores; soak.short, which mostly waits on its kills and the emulator's fault
-# timeouts, takes none and runs beside them as the third job. Without the presets' resource file
-# CTest ignores the slots.
+# timeouts, takes none and runs beside them as the third job. Without the preset's resource file
+# CTest ignores the slots. The sanitizer presets run two jobs: there the soak is busy enough that
+# a third job slowed the suite (861 s against 727 s under ASan).
 set(busboy_slot RESOURCE_GROUPS cores:1)
 # Gives every test that add_test() made in the calling directory its core, soak.short excepted.
 function(busboy_take_slots)

@@ -8,5 +8,5 @@ add_dependencies(console_soak busboy)
 add_test(NAME soak.short
          COMMAND console_soak --sim-runs 12 --ursim-runs 10 --fault-every 2 --kills 4 --progress 0
                  --console $<TARGET_FILE:busboy>)
-# It takes none of CTest's two slots (tests/CMakeLists.txt): the presets run it as their third job.
+# It takes none of CTest's two slots (tests/CMakeLists.txt): the default test preset runs it as its third job.
 set_tests_properties(soak.short PROPERTIES TIMEOUT 900 COST 1000 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=;XDG_RUNTIME_DIR=/tmp")
