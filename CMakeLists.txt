@@ -25,6 +25,12 @@ option(BUSBOY_USE_MOLD "Link with mold when it is installed" ON)
 if(BUSBOY_USE_MOLD AND BUSBOY_MOLD)
   add_link_options(-fuse-ld=mold)
 endif()
+# A program records only the shared libraries it calls. busboy's layers are static libraries
+# that declare their dependencies for every program linking them, so without this a test of
+# the model layer loaded all of OpenCV, Qt and OpenSceneGraph (147 libraries, GDAL and GDCM
+# with their start-up work among them): 0.24 s to start under AddressSanitizer against 0.05 s,
+# for each of the suite's thousand test processes.
+add_link_options(LINKER:--as-needed)
 
 # Warnings are set here, once, and every target links this interface target.
 add_library(busboy_warnings INTERFACE)

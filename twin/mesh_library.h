@@ -1,4 +1,5 @@
-// Meshes loaded with assimp into OpenSceneGraph geometry, each file once.
+// Meshes loaded with assimp into OpenSceneGraph geometry: each file read once for the process,
+// each library with geometry of its own.
 #pragma once
 
 #include <filesystem>

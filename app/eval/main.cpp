@@ -60,6 +60,9 @@ std::unique_ptr<TimeModel> makeTimeModel(const EvalOptions& o,
 int calibrate(const EvalOptions& o, const std::vector<SceneSet>& sets, const PlanningModel& model,
               const std::shared_ptr<const CellMotion>& motion, EvaluationSettings settings) {
   settings.policies = {"random"};
+  // The fit reads Random's times only: the optimum of every scene, most of an evaluation's
+  // work, is no part of it.
+  settings.optimum = false;
   KinematicTimeModel::Parameters p;
   p.sensing_s = 0.0;
   const KinematicTimeModel zero(motion, p);

@@ -65,8 +65,14 @@ SoakConsole::SoakConsole(std::function<std::unique_ptr<Station>()> make_station,
                          const std::filesystem::path& dir, Ursim* ursim)
     : db_(dir / "runs.sqlite"), ursim_(ursim) {
   engine_ = std::make_unique<RunEngine>(EngineOptions{std::move(make_station), db_});
-  QObject::connect(engine_.get(), &RunEngine::runStarted, [this] { ++started_; });
-  QObject::connect(engine_.get(), &RunEngine::runEnded, [this] { ++ended_; });
+  // Queued to the engine object, which lives on this thread: the engine emits from its own
+  // thread, and a direct connection would count there, racing with the reads here.
+  QObject::connect(
+      engine_.get(), &RunEngine::runStarted, engine_.get(), [this] { ++started_; },
+      Qt::QueuedConnection);
+  QObject::connect(
+      engine_.get(), &RunEngine::runEnded, engine_.get(), [this] { ++ended_; },
+      Qt::QueuedConnection);
   window_ = std::make_unique<MainWindow>(
       *engine_, WindowOptions{QString::fromStdString((dir / "busboy.ini").string()), true, {}});
   window_->show();

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <numbers>
 
+#include <osg/Geometry>
+
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/robot_model.h"
 #include "mesh_library.h"
@@ -143,6 +145,44 @@ TEST(MeshLibrary, LoadsAFileOnce) {
   ASSERT_TRUE(a.valid());
   EXPECT_GT(a->getNumDrawables(), 0u);
   EXPECT_EQ(meshes.load(fork).get(), a.get());
+}
+
+// Two libraries (the twin view's and the camera rig's) read a file once between them, but each
+// has geometry of its own, since each is drawn by its own renderer's thread.
+TEST(MeshLibrary, TwoLibrariesHaveEqualGeometryOfTheirOwn) {
+  const fs::path fork = resourceDirectory() / "meshes" / "tableware" / "fork.obj";
+  MeshLibrary first;
+  MeshLibrary second;
+  const auto a = first.load(fork);
+  const auto b = second.load(fork);
+  ASSERT_EQ(a->getNumDrawables(), b->getNumDrawables());
+  for (unsigned i = 0; i < a->getNumDrawables(); ++i) {
+    const auto* ga = a->getDrawable(i)->asGeometry();
+    const auto* gb = b->getDrawable(i)->asGeometry();
+    ASSERT_NE(ga, gb);
+    ASSERT_NE(ga->getVertexArray(), gb->getVertexArray());
+    const auto* va = dynamic_cast<const osg::Vec3Array*>(ga->getVertexArray());
+    const auto* vb = dynamic_cast<const osg::Vec3Array*>(gb->getVertexArray());
+    ASSERT_TRUE(va && vb);
+    EXPECT_EQ(va->asVector(), vb->asVector());
+    EXPECT_EQ(ga->getNormalArray()->getNumElements(), va->size());
+  }
+}
+
+// The process keeps what it read by the file's size and time: a mesh rewritten in place is read
+// again by a new library, and one that became garbage is an error again.
+TEST(MeshLibrary, AFileRewrittenInPlaceIsReadAgain) {
+  const test::TempDir dir;
+  const fs::path file = dir.path() / "part.obj";
+  std::ofstream(file) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const auto triangles = [](const osg::ref_ptr<osg::Geode>& g) {
+    return g->getDrawable(0)->asGeometry()->getPrimitiveSet(0)->getNumIndices() / 3;
+  };
+  EXPECT_EQ(triangles(MeshLibrary().load(file)), 1u);
+  std::ofstream(file) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n";
+  EXPECT_EQ(triangles(MeshLibrary().load(file)), 2u);
+  std::ofstream(file) << "this is not a mesh \x01\x02 {{{\n";
+  EXPECT_THROW((void)MeshLibrary().load(file), TwinError);
 }
 
 TEST(CellSceneFiles, ATablewareFolderWithoutTheForkIsAnErrorNamingIt) {

@@ -58,6 +58,29 @@ struct Console {
   std::unique_ptr<MainWindow> window;
 };
 
+// Counts the engine's runEnded where the test reads the count, on the GUI thread. The engine emits
+// it from its own thread, and QSignalSpy appends a cross-thread signal on the emitting thread
+// with no lock, which races with the test's reads (ThreadSanitizer reported it); a queued
+// connection to an object of this thread moves the count here, after the window's own updates.
+class RunEndCount {
+ public:
+  explicit RunEndCount(RunEngine& engine) {
+    QObject::connect(
+        &engine, &RunEngine::runEnded, &receiver_, [this] { ++count_; }, Qt::QueuedConnection);
+  }
+  RunEndCount(const RunEndCount&) = delete;
+  RunEndCount& operator=(const RunEndCount&) = delete;
+  RunEndCount(RunEndCount&&) = delete;
+  RunEndCount& operator=(RunEndCount&&) = delete;
+  ~RunEndCount() = default;
+
+  int count() const { return count_; }
+
+ private:
+  QObject receiver_;
+  int count_ = 0;
+};
+
 inline constexpr int kWaitMs = 60000;  // bounds every wait; a run step takes well under a second
 
 }  // namespace busboy::test

@@ -60,7 +60,7 @@ class ConsoleReplayTest : public QObject {
     window.show();
     window.generateTable(Tier::One, 3);
     window.planPanel()->setChoice(PolicyChoice{"consolidate", 0.0, 60.0, 3, RunMode::Auto, 1.0});
-    QSignalSpy ended(&engine, &RunEngine::runEnded);
+    RunEndCount ended(engine);
     QVERIFY(window.startRun().ok());
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
     engine.waitIdle();
@@ -136,7 +136,7 @@ class ConsoleReplayTest : public QObject {
     Console c(dir);
     c.window->generateTable(Tier::Two, 3);
     c.window->planPanel()->setChoice(PolicyChoice{"consolidate", 0.0, 60.0, 3, RunMode::Auto, 1.0});
-    QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+    RunEndCount ended(*c.engine);
     QVERIFY(c.window->startRun().ok());
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
     const std::int64_t live = c.engine->lastRunId();

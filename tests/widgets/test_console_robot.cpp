@@ -16,6 +16,7 @@ namespace busboy {
 namespace {
 
 using test::kWaitMs;
+using test::RunEndCount;
 
 struct RobotConsole {
   explicit RobotConsole(const QTemporaryDir& dir) : sim(emulator()) {
@@ -74,7 +75,7 @@ class ConsoleRobotTest : public QObject {
     RunMetrics through;
     {
       RobotConsole c(dir);
-      QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+      RunEndCount ended(*c.engine);
       c.start("pull");
       // A fault (none is injected) would wait for an operator: say which, rather than wait.
       QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1 || c.state() == RunState::Faulted, 3 * kWaitMs);
@@ -87,7 +88,7 @@ class ConsoleRobotTest : public QObject {
     QVERIFY2(through.cleared, through.fault ? through.fault->c_str() : "not cleared");
     QTemporaryDir other;
     test::Console simulated(other);
-    QSignalSpy ended(simulated.engine.get(), &RunEngine::runEnded);
+    RunEndCount ended(*simulated.engine);
     simulated.window->generateTable(Tier::One, 1);
     simulated.window->planPanel()->setChoice(
         PolicyChoice{"pull", 0.0, 60.0, 1, RunMode::Auto, 1.0});
@@ -117,7 +118,7 @@ class ConsoleRobotTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == RunState::Paused, kWaitMs);
     QVERIFY(c.sim.controller().snapshot().safety_mode ==
             UrSafetyMode::Normal);  // the unlock was sent
-    QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+    RunEndCount ended(*c.engine);
     QTRY_VERIFY_WITH_TIMEOUT(c.window->planPanel()->pauseButton()->isEnabled(), kWaitMs);
     QTest::mouseClick(c.window->planPanel()->pauseButton(), Qt::LeftButton);  // Resume
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 3 * kWaitMs);
@@ -149,7 +150,7 @@ class ConsoleRobotTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(c.window->banner()->acknowledgeButton()->isEnabled(), kWaitMs);
     QTest::mouseClick(c.window->banner()->acknowledgeButton(), Qt::LeftButton);  // reconnects
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == RunState::Paused, kWaitMs);
-    QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+    RunEndCount ended(*c.engine);
     QTRY_VERIFY_WITH_TIMEOUT(c.window->planPanel()->pauseButton()->isEnabled(), kWaitMs);
     QTest::mouseClick(c.window->planPanel()->pauseButton(), Qt::LeftButton);  // Resume
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 3 * kWaitMs);

@@ -36,7 +36,7 @@ class ConsoleWindowTest : public QObject {
     QTest::keyClick(c.window.get(), key, modifiers);
   }
   static void abortAndWait(Console& c) {
-    QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+    RunEndCount ended(*c.engine);
     QTRY_VERIFY_WITH_TIMEOUT(c.window->planPanel()->abortButton()->isEnabled(), kWaitMs);
     QTest::mouseClick(c.window->planPanel()->abortButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
@@ -146,7 +146,7 @@ class ConsoleWindowTest : public QObject {
   void autoRunEqualsBusboyEval() {
     QTemporaryDir dir;
     Console c(dir);
-    QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+    RunEndCount ended(*c.engine);
     startRun(c, RunMode::Auto);
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
     const RunMetrics console = *c.engine->lastResult();
@@ -300,7 +300,7 @@ class ConsoleWindowTest : public QObject {
       station.pace = 0.0;
       station.record_dir = recordings;
       Console c(dir, station);
-      QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+      RunEndCount ended(*c.engine);
       startRun(c, RunMode::Auto);
       QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
       recorded = *c.engine->lastResult();
@@ -320,7 +320,7 @@ class ConsoleWindowTest : public QObject {
     station.pace = 0.0;
     station.playback = runs.front();
     Console c(again, station);
-    QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+    RunEndCount ended(*c.engine);
     startRun(c, RunMode::Auto);
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
     const RunMetrics played = *c.engine->lastResult();

@@ -218,7 +218,7 @@ class HistoryDockTest : public QObject {
     const auto panel = open(runs.path);
     QComboBox* policy = panel->filterBar()->policyBox();
     policy->setCurrentIndex(policy->findData(QString("consolidate")));
-    const QString file = dir.filePath("shown.csv");
+    QString file = dir.filePath("shown.csv");  // not const: the lambda below returns its copy
     HistoryDialogs dialogs;
     dialogs.confirm = [](const QString&) { return false; };
     dialogs.save_file = [file] { return file; };
@@ -302,7 +302,7 @@ class HistoryDockTest : public QObject {
     QCOMPARE(c.window->historyPanel()->database(), c.db);
     c.window->generateTable(Tier::Cups0, 2);
     c.window->planPanel()->setChoice(PolicyChoice{"consolidate", 0.0, 60.0, 3, RunMode::Auto, 1.0});
-    QSignalSpy ended(c.engine.get(), &RunEngine::runEnded);
+    RunEndCount ended(*c.engine);
     QVERIFY(c.window->startRun().ok());
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kWaitMs);
     QTRY_VERIFY_WITH_TIMEOUT(c.window->historyPanel()->model()->rowCount() == 1 &&

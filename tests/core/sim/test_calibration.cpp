@@ -65,6 +65,7 @@ TEST(Calibration, DefaultOverheadIsTheFitAndMeetsTheTarget) {
   EvaluationSettings settings;
   settings.policies = {"random"};
   settings.threads = 2;
+  settings.optimum = false;  // as busboy-eval --calibrate: the fit reads Random's times only
   KinematicTimeModel::Parameters zero;
   zero.sensing_s = 0.0;
   const Calibration c =
