@@ -1,13 +1,36 @@
 #!/usr/bin/env bash
 # Sets busboy up on Debian 12: installs the packages in debian-packages.txt with apt-get, then
-# configures (preset "default", into build/) and builds. Safe to run again: apt-get skips what
-# is installed and CMake rebuilds only what changed.
+# configures and builds one CMake preset. Safe to run again: apt-get skips what is installed and
+# CMake rebuilds only what changed.
+#
+#   bash packaging/setup.sh [--preset NAME]
+#
+#   --preset NAME  the configure and build preset (CMakePresets.json): "default" (the default,
+#                  into build/: the console and tools) or "debug" (into build-debug/: every test
+#                  under AddressSanitizer and UndefinedBehaviorSanitizer, the README's test
+#                  command); "tsan" and "fuzz" build only their tests or fuzz targets
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$here")"
 
 say() { printf 'setup: %s\n' "$*"; }
+usage() { sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+
+preset=default
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --preset)
+      [ $# -ge 2 ] || { say "--preset needs a name" >&2; usage >&2; exit 2; }
+      preset="$2"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) say "unknown argument $1" >&2; usage >&2; exit 2 ;;
+  esac
+done
+case "$preset" in
+  default|debug|tsan|fuzz) ;;
+  *) say "no preset \"$preset\": default, debug, tsan or fuzz" >&2; exit 2 ;;
+esac
 
 if [ "$(id -u)" -eq 0 ]; then
   as_root=()
@@ -32,8 +55,10 @@ cd "$root"
 werror=OFF
 # CI keeps the tree warning-free: there a warning fails the build.
 if [ "${CI:-}" = "true" ]; then werror=ON; fi
-say "configuring (preset default, warnings as errors: $werror)"
-cmake --preset default -DBUSBOY_WERROR="$werror" >/dev/null
+say "configuring (preset $preset, warnings as errors: $werror)"
+cmake --preset "$preset" -DBUSBOY_WERROR="$werror" >/dev/null
 say "building with $(nproc) jobs"
-cmake --build --preset default -j "$(nproc)"
-say "done: executables are in build/bin"
+cmake --build --preset "$preset" -j "$(nproc)"
+binary_dir=build
+[ "$preset" = default ] || binary_dir="build-$preset"
+say "done: executables are in $binary_dir/bin"
