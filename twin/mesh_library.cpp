@@ -31,7 +31,7 @@ void configure(Assimp::Importer& importer) {
 // One mesh's triangles as assimp read them, before they become OSG geometry: plain arrays that
 // any thread may read, so one read serves every library of the process.
 struct ParsedPart {
-  std::vector<osg::Vec3> vertices;  // in the file's own frame and units, scaled to metres
+  std::vector<osg::Vec3> vertices;  // in the file's frame; metres (Collada scaled by its <unit>)
   std::vector<osg::Vec3> normals;   // one per vertex, or none
   std::vector<unsigned> triangles;  // three vertex indices each
 };
@@ -93,9 +93,9 @@ osg::ref_ptr<osg::Geode> toGeode(const ParsedMesh& mesh) {
 //   twin view's renderer and the engine's camera rig both build a cell scene when the console
 //   starts) race on it, as ThreadSanitizer showed, so reads take turns.
 // - Each read of an OBJ file allocates and clears a buffer of many megabytes whatever the
-//   file's size, so reading a file once for the process, not once per library, is most of a
-//   cell scene's building time (about half of a console test's processor time under
-//   ThreadSanitizer, which checks every byte of that clearing).
+//   file's size (assimp's IOStreamBuffer, 16 MiB), so a file is read once for the process, not
+//   once per library: those reads were about a third of a console test's processor time under
+//   ThreadSanitizer, which checks every byte of that clearing.
 template <typename Read>
 std::shared_ptr<const ParsedMesh> importMesh(const std::string& key, const std::string& name,
                                              const Read& read) {
