@@ -59,14 +59,8 @@ std::unique_ptr<TimeModel> makeTimeModel(const EvalOptions& o,
 
 int calibrate(const EvalOptions& o, const std::vector<SceneSet>& sets, const PlanningModel& model,
               const std::shared_ptr<const CellMotion>& motion, EvaluationSettings settings) {
-  settings.policies = {"random"};
-  // The fit reads Random's times only: the optimum of every scene, most of an evaluation's
-  // work, is no part of it.
-  settings.optimum = false;
-  KinematicTimeModel::Parameters p;
-  p.sensing_s = 0.0;
-  const KinematicTimeModel zero(motion, p);
-  const Calibration c = calibrateActionOverhead(evaluate(sets, settings, model, zero));
+  const Calibration c = calibrateOnRandom(sets, std::move(settings), model, motion);
+  const KinematicTimeModel::Parameters p;  // the fit's own, sensing_s aside
   std::cout << "busboy-eval: calibration of the per-action overhead on Random, " << o.scenes
             << " scenes per tier, seed " << o.seed << ", noise " << (o.noise ? "on" : "off")
             << "\n\n"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/kinematic_time_model.h"
 #include "sim/paper_table.h"
 
 namespace busboy {
@@ -48,6 +49,16 @@ Calibration calibrateActionOverhead(const std::vector<EvaluationRow>& rows) {
     c.tiers.push_back({p.row->tier, predicted, p.paper, predicted / p.paper - 1.0});
   }
   return c;
+}
+
+Calibration calibrateOnRandom(const std::vector<SceneSet>& sets, EvaluationSettings settings,
+                              const PlanningModel& model,
+                              const std::shared_ptr<const CellMotion>& motion) {
+  settings.policies = {"random"};
+  settings.optimum = false;
+  KinematicTimeModel::Parameters zero;
+  zero.sensing_s = 0.0;
+  return calibrateActionOverhead(evaluate(sets, settings, model, KinematicTimeModel(motion, zero)));
 }
 
 }  // namespace busboy

@@ -5,9 +5,11 @@
 // minimises the largest relative error against the paper's Random times over the tiers present.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "execution/cell_motion.h"
 #include "sim/evaluation.h"
 
 namespace busboy {
@@ -28,5 +30,14 @@ struct Calibration {
 // Uses the rows whose policy is "random" and whose tier is in the paper's table; throws
 // std::invalid_argument when there is none.
 Calibration calibrateActionOverhead(const std::vector<EvaluationRow>& zero_overhead_rows);
+
+// busboy-eval --calibrate's fit, whole: Random alone evaluated on `sets` with the kinematic time
+// model's default parameters but no per-action overhead (sensing_s = 0), then the fit above.
+// `settings` gives the noise, threads and episode options; its policies and its optimum are
+// dropped, since the fit reads only Random's times and every scene's optimum would be most of
+// the work.
+Calibration calibrateOnRandom(const std::vector<SceneSet>& sets, EvaluationSettings settings,
+                              const PlanningModel& model,
+                              const std::shared_ptr<const CellMotion>& motion);
 
 }  // namespace busboy

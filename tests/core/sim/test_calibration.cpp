@@ -65,11 +65,8 @@ TEST(Calibration, DefaultOverheadIsTheFitAndMeetsTheTarget) {
   EvaluationSettings settings;
   settings.policies = {"random"};
   settings.threads = 2;
-  settings.optimum = false;  // as busboy-eval --calibrate: the fit reads Random's times only
-  KinematicTimeModel::Parameters zero;
-  zero.sensing_s = 0.0;
-  const Calibration c =
-      calibrateActionOverhead(evaluate(sets, settings, model, KinematicTimeModel(motion, zero)));
+  settings.optimum = false;  // the check below reads Random's times only
+  const Calibration c = calibrateOnRandom(sets, settings, model, motion);
   EXPECT_NEAR(c.overhead_s, KinematicTimeModel::Parameters{}.sensing_s, 0.01);
 
   const auto rows =
