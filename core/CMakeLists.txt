@@ -50,7 +50,7 @@ busboy_layer(planning
   SOURCES planning/action.cpp planning/action_cost.cpp planning/action_json.cpp planning/clearing_planner.cpp
           planning/consolidate_policy.cpp planning/grasp_candidates.cpp planning/nominal_outcome.cpp
           planning/planning_model.cpp planning/policies.cpp planning/rules.cpp planning/rules_check.cpp
-          planning/trip_candidates.cpp
+          planning/trip_candidates.cpp planning/built_trips.cpp planning/trip_dominance.cpp
   PUBLIC busboy::model)
 
 busboy_layer(perception

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "common/check.h"
 #include "planning/nominal_outcome.h"
+#include "planning/trip_dominance.h"
 
 namespace busboy {
 namespace {
@@ -35,7 +38,9 @@ class SubsetSolver {
   SubsetSolver(SubsetSolver&&) = delete;
   SubsetSolver& operator=(SubsetSolver&&) = delete;
   ~SubsetSolver() = default;
-  SubsetSolver(const std::vector<TripCandidate>& all, StackSet universe, PlanObjective objective) {
+  // Over the candidates `useful` (indices into `all`).
+  SubsetSolver(const std::vector<TripCandidate>& all, const std::vector<std::size_t>& useful,
+               StackSet universe, PlanObjective objective) {
     std::vector<int> local(64, -1);
     for (std::size_t k = 0; k < 64; ++k) {
       if (universe & stackBit(k)) local[k] = bits_++;
@@ -51,11 +56,10 @@ class SubsetSolver {
       return out;
     };
     by_lowest_.resize(static_cast<std::size_t>(bits_));
-    for (std::size_t c = 0; c < all.size(); ++c) {
+    for (const std::size_t c : useful) {
       if ((all[c].takes & ~universe) != 0) continue;
       const StackSet takes = compress(all[c].takes);
-      const auto low = static_cast<std::size_t>(std::countr_zero(takes));
-      by_lowest_[low].push_back(
+      by_lowest_[static_cast<std::size_t>(std::countr_zero(takes))].push_back(
           Local{c, takes, compress(all[c].blocked_by), objectiveOf(all[c], objective)});
     }
     const std::size_t states = std::size_t{1} << bits_;
@@ -167,6 +171,7 @@ Vec2 centroid(const TableState& state, StackSet set) {
 // ordered against the blockers.
 std::vector<std::size_t> improveByWindows(const TableState& state,
                                           const std::vector<TripCandidate>& all,
+                                          const std::vector<std::size_t>& useful,
                                           std::vector<std::size_t> trips,
                                           const PlannerOptions& options) {
   for (int pass = 0; pass < options.improvement_passes; ++pass) {
@@ -190,7 +195,7 @@ std::vector<std::size_t> improveByWindows(const TableState& state,
         window |= all[t].takes;
         members.push_back(t);
       }
-      auto [solution, value] = SubsetSolver(all, window, options.objective).solve();
+      auto [solution, value] = SubsetSolver(all, useful, window, options.objective).solve();
       if (!(value < sumObjective(all, members, options.objective) - 1e-9)) continue;
       std::vector<std::size_t> next;
       for (const std::size_t t : trips) {
@@ -243,14 +248,18 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
   const std::size_t n = state.stacks().size();
   Plan plan;
   const StackSet full = allStacks(n);
+  std::vector<double> objectives;
+  objectives.reserve(candidates.size());
+  for (const TripCandidate& c : candidates) objectives.push_back(objectiveOf(c, options.objective));
+  const std::vector<std::size_t> useful = undominatedTrips(candidates, objectives);
   std::vector<std::size_t> order;
   if (static_cast<int>(n) <= options.exact_stack_limit) {
-    order = SubsetSolver(candidates, full, options.objective).solve().first;
+    order = SubsetSolver(candidates, useful, full, options.objective).solve().first;
     plan.exact = true;
     plan.method = "exact";
   } else {
     std::vector<std::size_t> trips = greedyTrips(candidates, full, options.objective);
-    trips = improveByWindows(state, candidates, std::move(trips), options);
+    trips = improveByWindows(state, candidates, useful, std::move(trips), options);
     const auto ordered = executionOrder(candidates, trips);
     BUSBOY_CHECK(ordered.has_value(), "the anytime plan lost its execution order");
     order = *ordered;
@@ -284,14 +293,21 @@ Optimum findOptimum(const TableState& state, const PlanningModel& model, const A
   if (state.empty())
     return Optimum{planClearing(state, model, cost, options),
                    planClearing(state, model, cost, options)};
+  // One set of candidates serves both objectives. On a table the exact search solves, the
+  // widest: every built stack, whatever it costs (the fewest trips are not decided by time, and
+  // a dear bare stack can still pay for the least time), with every stack as a partner. Larger
+  // tables get an anytime plan with a bound either way, over the options' candidates.
+  CandidateOptions candidates = options.candidates;
+  if (static_cast<int>(state.stacks().size()) <= options.exact_stack_limit) {
+    candidates.build_only_when_cheaper = false;
+    candidates.build_partners = static_cast<int>(kMaxPlannedStacks);
+  }
+  const std::vector<TripCandidate> all = tripCandidates(state, model, cost, candidates);
   PlannerOptions fastest = options;
   fastest.objective = PlanObjective::ExpectedTime;
   PlannerOptions fewest = options;
   fewest.objective = PlanObjective::FewestTrips;
-  fewest.candidates.build_only_when_cheaper = false;
-  return Optimum{
-      planFromCandidates(state, tripCandidates(state, model, cost, fastest.candidates), fastest),
-      planFromCandidates(state, tripCandidates(state, model, cost, fewest.candidates), fewest)};
+  return Optimum{planFromCandidates(state, all, fastest), planFromCandidates(state, all, fewest)};
 }
 
 }  // namespace busboy

@@ -75,9 +75,15 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
                         const PlannerOptions& options);
 
 // The optimum of a scene under the same rules and cost: the least expected time and the
-// fewest trips, each with the plan that achieves it (exact over the candidate trips up to
-// exact_stack_limit stacks; the fewest trips also consider every stack built over two
-// actions, not only those that save time).
+// fewest trips, each with the plan that achieves it, exact over the candidate trips up to
+// exact_stack_limit stacks. There its candidates are the widest (trip_candidates.h): every bare
+// stack whatever it costs, every stack a partner. So with noise off no run of the consolidate
+// policy beats it on such a table: every trip consolidate takes at a later state, planned with any
+// options, is one of these candidates, and the plan it takes is a plan of them.
+// With noise on, its expected seconds price in, per action, the outcome model's failure
+// probabilities and one grasp of each failed unit where it stood, plus the drop penalty
+// (sim/time_model_cost.h); not the failures of those retries, nor a replanned rest of the plan,
+// so a run that fails less than expected, or drops items, can come in under it.
 struct Optimum {
   Plan fastest;
   Plan fewest_trips;

@@ -3,7 +3,8 @@
 // (planning/clearing_planner.h) and executes the plan's first step, so a failed stack or a
 // perception surprise is absorbed by the next plan rather than breaking this one. It uses
 // single and multi-object grasps, pull-grasps, stack-grasps, stack-grasps whose grasp takes a
-// neighbouring stack too, and stacks built over several actions (a bare stack first).
+// neighbouring stack too, and trips of two actions (a bare stack or a bare pull first), over
+// the nearest build_partners stacks (planning/trip_candidates.h).
 #pragma once
 
 #include "planning/action_cost.h"
@@ -16,7 +17,7 @@ class ConsolidatePolicy final : public Policy {
  public:
   // `cost` must outlive the policy; it is shared across threads, so it must be thread-safe.
   ConsolidatePolicy(const PlanningModel& model, const ActionCost& cost, PlannerOptions options = {})
-      : model_(model), cost_(cost), options_(std::move(options)) {}
+      : model_(model), cost_(cost), options_(options) {}
   std::string_view name() const override { return "consolidate"; }
   // With choices excluded: the cheapest of the first trips left, each followed by the best plan
   // of what it leaves (over the kExcludedAlternatives cheapest first trips).

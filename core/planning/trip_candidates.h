@@ -3,18 +3,26 @@
 //  - every allowed action that ends in a grasp of whole stacks: single grasp, multi-object
 //    grasp, pull-grasp, stack-grasp, and a stack-grasp whose grasp also takes a stack beside
 //    the result;
-//  - a stack built over two actions: a bare stack of one stack onto another, then a
-//    stack-grasp of a third onto the result (alone or with a neighbour) or a pull-grasp of the
-//    result and a third. For the least time only where the bare stack costs less than carrying
-//    the stacked unit to the bin alone (with the project's time model, when the bin is far:
-//    about 12.5 s against 10.5 s for a trip at no bin delay, 20.5 s at 5 s).
+//  - trips of two actions (built_trips.cpp): a bare stack of i onto j, then with a partner k
+//    of j: k onto the built unit or the built unit onto k (grasped alone or with a neighbour),
+//    a neighbour of j onto k grasped with the built unit, a multi-object grasp of the built
+//    unit and k, or a pull-grasp of the two either way; or a bare pull of i toward j, then a
+//    multi-object grasp of i and a partner k, or k onto i or onto j grasped with the other.
+//    A second action that the other stacks refuse waits for each stack that refuses it alone,
+//    as a first action does.
 //
-// Why this is enough to search over: a trip only removes stacks of the observed table, so every
-// state a plan of trips passes through is the observed table less some of its stacks; the same
-// action keeps the same geometry and cost in each (costs depend on the stacks an action touches
-// only); and a rule that refuses an action because of other items (a pull's corridor, a stacked
-// unit's footprint) refuses it for each blocking stack on its own. A bare pull is left out: a
-// pull is worth its time only when the grasp of the two follows, as a pull-grasp.
+// Why trips over the observed stacks are enough to search over: a trip only removes stacks of
+// the observed table, so every state a plan of trips passes through is the observed table less
+// some of its stacks; the same action keeps the same geometry and cost in each (costs depend
+// on the stacks an action touches only); and a rule that refuses an action because of other
+// items (a pull's corridor, a stacked unit's footprint) refuses it for each blocking stack on
+// its own. So the candidates of any such later state are candidates here, with the stacks they
+// wait for, as long as no partner is cut off as too far: pair_neighbours (13) reaches every
+// other stack of a table the exact search solves (14 stacks at most), and findOptimum takes
+// every stack as a build partner and every bare stack whatever it costs. Not searched at all:
+// grasps of part of a stack, and bare actions that prepare a trip of more than two actions; the
+// tests' exhaustive search (tests/core/planning/ exhaustive_reference.h) finds no generated scene
+// of 5 to 7 items where they pay.
 #pragma once
 
 #include <bit>
@@ -50,12 +58,12 @@ struct CandidateOptions {
   // Each stack is combined with at most this many others, the nearest (so every pair on a
   // table the planner solves exactly; on larger ones a stack is not combined with far ones).
   int pair_neighbours = 13;
-  // Stacks built over two actions (see above), with the built stack's nearest
-  // build_partners stacks as the third.
+  // Trips of two actions (see above), with the build_partners stacks nearest to the built or
+  // pulled stack as the third (findOptimum: every stack).
   bool build_stacks = true;
-  int build_partners = 3;
-  // Build only where the bare stack is cheaper than a single trip of the unit (off for the
-  // fewest trips, which time does not decide).
+  int build_partners = 4;
+  // A bare stack that costs at least a single trip of the stacked unit is followed only by
+  // pull-grasps (see built_trips.cpp; findOptimum turns this off).
   bool build_only_when_cheaper = true;
 };
 

@@ -12,7 +12,9 @@
 
 namespace busboy {
 
-// Readable failure messages: every stack bottom to top, "[id (x, y) ...]".
+// Readable failure messages: every stack bottom to top, "[id (x, y) ...]". GoogleTest finds
+// the printer by this name.
+// NOLINTNEXTLINE(readability-identifier-naming)
 inline void PrintTo(const TableState& state, std::ostream* os) {
   for (const Stack& s : state.stacks()) {
     *os << "[";
@@ -38,6 +40,7 @@ inline Item fork(std::string id, double x, double y, double theta) {
 // Every item its own stack of one.
 inline TableState loose(std::vector<Item> items) {
   std::vector<Stack> stacks;
+  stacks.reserve(items.size());
   for (Item& it : items) stacks.push_back(Stack{{std::move(it)}});
   return TableState(TableSize{}, std::move(stacks));
 }
@@ -45,6 +48,7 @@ inline TableState loose(std::vector<Item> items) {
 // One stack per inner list (bottom to top), in order.
 inline TableState stacks(std::vector<std::vector<Item>> groups) {
   std::vector<Stack> out;
+  out.reserve(groups.size());
   for (auto& g : groups) out.push_back(Stack{std::move(g)});
   return TableState(TableSize{}, std::move(out));
 }

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "common/format.h"
+#include "exhaustive_reference.h"
 #include "model/stack_geometry.h"
 #include "planning/grasp_candidates.h"
 #include "planning/nominal_outcome.h"
@@ -27,9 +28,8 @@ using test::model;
 using ::testing::HasSubstr;
 
 // Every action that ends in a grasp, straight from the rules, with every rim angle of `angles`
-// for every dish grasp and pick, and with `bare_stacks` every stack on its own too: the brute
-// force's moves.
-std::vector<Action> everyTrip(const TableState& s, int angles, bool bare_stacks = false) {
+// for every dish grasp and pick: the brute force's moves.
+std::vector<Action> everyTrip(const TableState& s, int angles) {
   std::vector<Action> out;
   const std::size_t n = s.stacks().size();
   const auto angle = [&](int a) { return 2.0 * std::numbers::pi * a / angles; };
@@ -55,7 +55,6 @@ std::vector<Action> everyTrip(const TableState& s, int angles, bool bare_stacks 
       for (int p = 0; p < angles; ++p) {
         const Result<StackMove> move = planStack(s, {i, 0}, j, angle(p), model());
         if (!move) continue;
-        if (bare_stacks) out.push_back(*move.value);
         const TableState after = applyNominal(s, Action{*move.value});
         const ItemLocation result{requireLocation(after, move.value->moved).stack, 0};
         for (int g = 0; g < angles; ++g) {
@@ -88,16 +87,15 @@ std::string key(const TableState& s) {
 // Least (trip weight * trips + expected seconds) over every sequence of trips, memoised on the
 // state.
 double bruteForce(const TableState& s, const ActionCost& cost, int angles, double trip_weight,
-                  std::map<std::string, double>& memo, bool bare_stacks = false) {
+                  std::map<std::string, double>& memo) {
   if (s.empty()) return 0.0;
   const std::string k = key(s);
   if (const auto it = memo.find(k); it != memo.end()) return it->second;
   double best = std::numeric_limits<double>::infinity();
-  for (const Action& a : everyTrip(s, angles, bare_stacks)) {
+  for (const Action& a : everyTrip(s, angles)) {
     EXPECT_TRUE(isAllowed(a, s, model()).ok()) << describe(a);
     const double c = (finalGrasp(a) ? trip_weight : 0.0) + cost.estimate(a, s)->expected_seconds;
-    best = std::min(
-        best, c + bruteForce(applyNominal(s, a), cost, angles, trip_weight, memo, bare_stacks));
+    best = std::min(best, c + bruteForce(applyNominal(s, a), cost, angles, trip_weight, memo));
   }
   return memo[k] = best;
 }
@@ -158,15 +156,17 @@ TEST(ClearingOptimum, IsCloseToBruteForceOverEveryRimAngleWithTheKinematicModel)
   }
 }
 
-// Stacks built over two actions: never worse than trips of one action, never better than a brute
-// force that may stack anything at any time.
+// Trips of two actions: never worse than trips of one action, never better than the exhaustive
+// search over every action sequence (exhaustive_reference.h).
 TEST(ClearingOptimum, BuiltStacksLieBetweenOneActionTripsAndEveryActionSequence) {
   int better = 0;
   for (const bool fewest_trips : {false, true}) {
     const double weight = fewest_trips ? 1e6 : 0.0;
     for (const TableState& scene : tinyScenes()) {
-      std::map<std::string, double> memo;
-      const double everything = bruteForce(scene, test::simpleCost(false), 1, weight, memo, true);
+      const double everything =
+          test::exhaustiveOptimum(scene, model(), test::simpleCost(false),
+                                  test::minSecondsPerStack(test::simpleTime().parameters()), weight)
+              .value;
       PlannerOptions options;
       options.candidates.rim_angles = 1;
       options.candidates.build_only_when_cheaper = false;
@@ -223,6 +223,7 @@ TEST(ClearingOptimum, PlansABanquetWithABoundOnItsGap) {
 
 TEST(ClearingOptimum, RefusesMoreStacksThanItCanCount) {
   std::vector<Item> cups;
+  cups.reserve(65);
   for (int i = 0; i < 65; ++i) cups.push_back(test::cup("cup-" + std::to_string(i), 0.0, 0.0));
   try {
     (void)planClearing(test::loose(std::move(cups)), model(), test::simpleCost(false));

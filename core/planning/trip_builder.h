@@ -1,0 +1,109 @@
+// The builder behind tripCandidates (planning/trip_candidates.h), shared by its two source files:
+// trip_candidates.cpp makes the trips of one action, built_trips.cpp the trips of a bare stack or
+// pull and the action it prepares. Internal to the planning layer.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/table_state.h"
+#include "planning/action.h"
+#include "planning/action_cost.h"
+#include "planning/planning_model.h"
+#include "planning/trip_candidates.h"
+
+namespace busboy::trip_builder {
+
+// A stack further than this from the line between two stacks cannot touch a pull's corridor
+// or a stacked unit's footprint there: twice the largest footprint radius (a utensil's half
+// length or a bowl's rim, 0.085 m) and a margin.
+constexpr double kBlockerReach = 0.2;
+
+// The second action of a built trip, made in any state that holds the trip's stacks (the
+// observed state after the first action, or the same with only the trip's own stacks), by the
+// ids of their bottom items; nullopt when the rules refuse it there.
+using FinalAction = std::function<std::optional<Action>(const TableState&)>;
+
+double distanceToSegment(Vec2 p, Vec2 a, Vec2 b);
+
+class CandidateBuilder {
+ public:
+  CandidateBuilder(const TableState& state, const PlanningModel& model, const ActionCost& cost,
+                   const CandidateOptions& options);
+  CandidateBuilder(const CandidateBuilder&) = delete;
+  CandidateBuilder& operator=(const CandidateBuilder&) = delete;
+  CandidateBuilder(CandidateBuilder&&) = delete;
+  CandidateBuilder& operator=(CandidateBuilder&&) = delete;
+  ~CandidateBuilder() = default;
+
+  std::vector<TripCandidate> build();
+
+ private:
+  // trip_candidates.cpp: trips of one action.
+  ItemLocation unit(std::size_t k) const;
+  std::optional<TripCandidate> evaluate(Action action, StackSet takes, StackSet blocked_by) const;
+  std::optional<TripCandidate> cheapest(std::vector<Action> ways, StackSet takes,
+                                        StackSet blocked_by) const;
+  void add(std::optional<TripCandidate> candidate);
+  void addSingles(std::size_t k);
+  std::vector<std::vector<bool>> neighbours();
+  // The observed stacks `keep` alone, in that order.
+  TableState only(const std::vector<std::size_t>& keep) const;
+  template <typename Rule>
+  StackSet blockers(std::size_t a, std::size_t b, const Rule& allowed_alone_with) const;
+  void addMulti(std::size_t i, std::size_t j);
+  void addPullGrasp(std::size_t i, std::size_t j);
+  void addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j);
+
+  // built_trips.cpp: a bare stack or pull, then the action it prepares.
+  void addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build, StackSet blocked);
+  void addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull, StackSet blocked);
+  // `first` (costing `first_cost`) then `final`, taking `takes`, as a candidate that waits for
+  // every stack whose presence alone makes the rules refuse `final` (and for `blocked`, the
+  // first action's). A multi-object grasp's rule looks at its two units alone:
+  // `others_can_refuse` false skips the search for such stacks.
+  void addBuilt(const Action& first, const ActionEstimate& first_cost, StackSet takes,
+                StackSet blocked, const FinalAction& final, bool others_can_refuse = true);
+  // Whether observed stack k is near enough to the line between two of `own` to refuse an
+  // action among them.
+  bool withinReach(std::size_t k, const std::vector<std::size_t>& own) const;
+  // `first`, then the stack of (the bottom item) `moved` onto `onto` and a grasp of the result
+  // alone or with one of the observed stacks `partners`.
+  void addBuiltStackGrasps(const Action& first, const ActionEstimate& first_cost, StackSet takes,
+                           StackSet blocked, std::size_t moved, std::size_t onto,
+                           const std::vector<std::size_t>& partners);
+  // The other stacks nearest to observed stack k, up to `limit` of them, none of `used`, each
+  // whole-graspable.
+  std::vector<std::size_t> partners(std::size_t k, std::initializer_list<std::size_t> used,
+                                    int limit) const;
+  // The partners of a built trip's third stack, and of a multi-object grasp.
+  std::vector<std::size_t> buildPartners(std::size_t k,
+                                         std::initializer_list<std::size_t> used) const {
+    return partners(k, used, options_.build_partners);
+  }
+  std::vector<std::size_t> pairPartners(std::size_t k,
+                                        std::initializer_list<std::size_t> used) const {
+    return partners(k, used, options_.pair_neighbours);
+  }
+  std::optional<TripCandidate> evaluateBuilt(const Action& first, const ActionEstimate& first_cost,
+                                             const TableState& after, Action final, StackSet takes,
+                                             StackSet blocked_by) const;
+  const std::string& bottomId(std::size_t k) const { return state_.stack(k).bottom().id; }
+
+  const TableState& state_;
+  const PlanningModel& model_;
+  const ActionCost& cost_;
+  const CandidateOptions& options_;
+  std::size_t n_;
+  std::vector<double> best_angle_;
+  std::vector<double> single_seconds_;  // expected seconds of the best single grasp
+  std::vector<bool> whole_;
+  std::vector<std::vector<std::size_t>> ranked_;  // the other stacks, nearest first
+  std::vector<TripCandidate> out_;
+};
+
+}  // namespace busboy::trip_builder

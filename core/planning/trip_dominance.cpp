@@ -1,0 +1,86 @@
+#include "planning/trip_dominance.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace busboy {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The least objective of never-blocked trips taking exactly a set of stacks, in one trip or
+// several, memoised per set.
+class FreeSplits {
+ public:
+  explicit FreeSplits(std::unordered_map<StackSet, double> one_trip)
+      : one_trip_(std::move(one_trip)) {}
+  FreeSplits(const FreeSplits&) = delete;
+  FreeSplits& operator=(const FreeSplits&) = delete;
+  FreeSplits(FreeSplits&&) = delete;
+  FreeSplits& operator=(FreeSplits&&) = delete;
+  ~FreeSplits() = default;
+
+  // In two trips or more.
+  double split(StackSet set) {
+    if (const auto it = split_.find(set); it != split_.end()) return it->second;
+    double best = kInfinity;
+    const StackSet lowest = set & (~set + 1);
+    // Every part that holds the lowest stack, and the rest after it.
+    for (StackSet part = (set - 1) & set; part != 0; part = (part - 1) & set) {
+      if ((part & lowest) != 0) best = std::min(best, any(part) + any(set & ~part));
+    }
+    split_.emplace(set, best);
+    return best;
+  }
+
+ private:
+  double any(StackSet set) {
+    double best = kInfinity;
+    if (const auto it = one_trip_.find(set); it != one_trip_.end()) best = it->second;
+    if (stackCount(set) > 1) best = std::min(best, split(set));
+    return best;
+  }
+
+  std::unordered_map<StackSet, double> one_trip_;
+  std::unordered_map<StackSet, double> split_;
+};
+
+}  // namespace
+
+std::vector<std::size_t> undominatedTrips(const std::vector<TripCandidate>& all,
+                                          const std::vector<double>& objective) {
+  if (objective.size() != all.size()) {
+    throw std::invalid_argument("undominatedTrips: " + std::to_string(objective.size()) +
+                                " objectives for " + std::to_string(all.size()) + " candidates");
+  }
+  std::unordered_map<StackSet, double> one_trip;
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    if (all[c].blocked_by != 0) continue;
+    auto [it, added] = one_trip.emplace(all[c].takes, objective[c]);
+    if (!added) it->second = std::min(it->second, objective[c]);
+  }
+  FreeSplits splits(std::move(one_trip));
+  // Same stacks taken: cheapest first, so one that another dominates comes after it.
+  std::vector<std::size_t> order(all.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return all[a].takes != all[b].takes ? all[a].takes < all[b].takes : objective[a] < objective[b];
+  });
+  std::vector<std::size_t> kept;
+  std::size_t group = 0;  // where the kept candidates taking the current set begin
+  for (const std::size_t c : order) {
+    if (group < kept.size() && all[kept[group]].takes != all[c].takes) group = kept.size();
+    if (stackCount(all[c].takes) > 1 && !(objective[c] < splits.split(all[c].takes))) continue;
+    const bool same_better =
+        std::any_of(kept.begin() + static_cast<std::ptrdiff_t>(group), kept.end(),
+                    [&](std::size_t k) { return (all[k].blocked_by & ~all[c].blocked_by) == 0; });
+    if (!same_better) kept.push_back(c);
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+}  // namespace busboy

@@ -1,0 +1,24 @@
+// Which candidate trips a plan can do without, so the consolidate planner's exact search
+// (planning/clearing_planner.h) looks at fewer of them and finds the same optimum.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "planning/trip_candidates.h"
+
+namespace busboy {
+
+// The indices of the candidates that no other trips dominate, in their order. `objective[c]` is
+// what the search minimises for candidate c (its expected seconds, plus a weight per trip for
+// the fewest trips), the same size as `all`. A candidate is dominated when
+//  - trips that are never blocked take exactly its stacks, in two or more trips one after the
+//    other, for no more in all; or
+//  - another candidate takes the same stacks for no more and waits for no stack it does not
+//    wait for (of two equal ones the first is kept).
+// Either stands in for it at its place in any plan: its blockers are gone there, and the stacks
+// left afterwards are the same. So a best plan over the rest is a best plan over all.
+std::vector<std::size_t> undominatedTrips(const std::vector<TripCandidate>& all,
+                                          const std::vector<double>& objective);
+
+}  // namespace busboy

@@ -1,0 +1,285 @@
+// findOptimum and the consolidate policy against the tests' own exhaustive search over every
+// action sequence the rules allow (exhaustive_reference.h), on generated scenes of 5 to 7
+// items, noise off, with the simple time model.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "common/format.h"
+#include "common/rng.h"
+#include "exhaustive_reference.h"
+#include "planning/clearing_planner.h"
+#include "planning/consolidate_policy.h"
+#include "planning/grasp_candidates.h"
+#include "planning/nominal_outcome.h"
+#include "planning/rules.h"
+#include "planning_costs.h"
+#include "scenario/tiers.h"
+#include "sim/episode.h"
+#include "sim/evaluation.h"
+#include "sim/outcome_simulator.h"
+
+namespace busboy {
+namespace {
+
+using test::model;
+
+double perStack() { return test::minSecondsPerStack(test::simpleTime().parameters()); }
+
+// 5 to 7 items of every kind on a table small enough that pulls, stacks and multi-object
+// grasps all occur.
+std::vector<TableState> referenceScenes(int per_spec) {
+  CellParameters cell = defaultCell();
+  cell.table = TableSize{0.50, 0.42};
+  const std::vector<TierSpec> specs{
+      {5, 0, 0, 0, 1}, {0, 5, 0, 0, 1}, {0, 0, 6, 0, 1}, {2, 2, 2, 0, 1}, {3, 1, 2, 1, 2},
+      {1, 3, 3, 2, 2}, {2, 3, 0, 1, 2}, {0, 2, 5, 2, 3}, {4, 0, 3, 1, 2}, {2, 2, 3, 3, 3},
+      {3, 3, 0, 0, 1}, {1, 1, 4, 1, 2}, {0, 4, 2, 0, 1}, {3, 2, 2, 2, 2}};
+  std::vector<TableState> scenes;
+  for (int seed = 1; seed <= per_spec; ++seed) {
+    for (std::size_t s = 0; s < specs.size(); ++s)
+      scenes.push_back(generateScene(specs[s], mixSeed(static_cast<std::uint64_t>(seed), s), cell));
+  }
+  return scenes;
+}
+
+TEST(ExhaustiveReference, EveryActionItEnumeratesIsAllowed) {
+  std::size_t checked = 0;
+  for (const TableState& scene : referenceScenes(2)) {
+    for (const Action& a : test::everyAllowedAction(scene, model())) {
+      EXPECT_TRUE(isAllowed(a, scene, model()).ok()) << describe(a);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 500U);
+}
+
+// The reference tries one rim angle: with the simple model every other gives the same cost and
+// the same next state.
+TEST(ExhaustiveReference, RimAnglesChangeNeitherCostNorOutcome) {
+  const ActionCost& cost = test::simpleCost(false);
+  std::size_t compared = 0;
+  for (const TableState& s : referenceScenes(1)) {
+    for (std::size_t i = 0; i < s.stacks().size(); ++i) {
+      for (std::size_t j = 0; j < s.stacks().size(); ++j) {
+        if (i == j) continue;
+        const Result<StackMove> at_zero = planStack(s, {i, 0}, j, 0.0, model());
+        for (int a = 1; a < 8 && at_zero; ++a) {
+          const Result<StackMove> other =
+              planStack(s, {i, 0}, j, a * std::numbers::pi / 4, model());
+          ASSERT_TRUE(other.ok());
+          EXPECT_NEAR(cost.estimate(Action{*other.value}, s)->expected_seconds,
+                      cost.estimate(Action{*at_zero.value}, s)->expected_seconds, 1e-9);
+          EXPECT_EQ(applyNominal(s, Action{*other.value}), applyNominal(s, Action{*at_zero.value}));
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 50U);
+}
+
+// How far a set of results is above the reference, as counts of scenes by gap.
+struct GapCounts {
+  int exact = 0;       // within 1e-6 s
+  int small = 0;       // above, by at most 0.1%
+  int medium = 0;      // by more than 0.1%, at most 0.5%
+  int large = 0;       // by more than 0.5%
+  double worst = 0.0;  // largest gap
+  void add(double value, double reference) {
+    const double gap = value / reference - 1.0;
+    worst = std::max(worst, gap);
+    if (value <= reference + 1e-6) {
+      ++exact;
+    } else if (gap <= 0.001) {
+      ++small;
+    } else if (gap <= 0.005) {
+      ++medium;
+    } else {
+      ++large;
+    }
+  }
+  std::string summary() const {
+    return std::to_string(exact) + " exact, " + std::to_string(small) + " up to 0.1%, " +
+           std::to_string(medium) + " up to 0.5%, " + std::to_string(large) +
+           " above 0.5%; worst " + formatFixed(100.0 * worst, 3) + "%";
+  }
+};
+
+constexpr int kShards = 6;
+constexpr int kScenesPerSpec = 15;  // 14 kinds of scene: 210 in all
+
+// Every sixth of the scenes (so CTest runs the sixths side by side): findOptimum equals the
+// reference, and consolidate, run with noise off, is never below it nor more than 0.5% above.
+class ExhaustiveShard : public ::testing::TestWithParam<int> {};
+
+TEST_P(ExhaustiveShard, FindOptimumIsTheReferenceAndConsolidateWithinHalfAPercent) {
+  const ActionCost& cost = test::simpleCost(false);
+  const OutcomeSimulator simulator(model(), NoiseModel::off());
+  const ConsolidatePolicy consolidate(model(), cost);
+  GapCounts optimum_gaps;
+  GapCounts consolidate_gaps;
+  std::size_t expanded = 0;
+  const std::vector<TableState> scenes = referenceScenes(kScenesPerSpec);
+  for (std::size_t k = static_cast<std::size_t>(GetParam()); k < scenes.size(); k += kShards) {
+    const TableState& scene = scenes[k];
+    const test::ReferenceOptimum reference =
+        test::exhaustiveOptimum(scene, model(), cost, perStack());
+    expanded += reference.states_expanded;
+    const Optimum optimum = findOptimum(scene, model(), cost);
+    EpisodeOptions options;
+    options.record_actions = false;
+    const RunMetrics run =
+        runEpisode(scene, consolidate, simulator, test::simpleTime(), 1, options);
+    ASSERT_TRUE(run.cleared) << "scene " << k;
+    EXPECT_NEAR(optimum.fastest.expected_seconds, reference.expected_seconds, 1e-6)
+        << "scene " << k;
+    EXPECT_GE(run.time_s, reference.expected_seconds - 1e-6) << "scene " << k;
+    EXPECT_LE(run.time_s, 1.005 * reference.expected_seconds) << "scene " << k;
+    optimum_gaps.add(optimum.fastest.expected_seconds, reference.expected_seconds);
+    consolidate_gaps.add(run.time_s, reference.expected_seconds);
+  }
+  std::cout << "shard " << GetParam() << ": " << expanded << " states expanded\n"
+            << "  findOptimum over the reference: " << optimum_gaps.summary() << "\n"
+            << "  consolidate over the reference: " << consolidate_gaps.summary() << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Sixths, ExhaustiveShard, ::testing::Range(0, kShards));
+
+// A bare stack as the reference plays it: dearer than a single trip of the unit it moves.
+bool hasDearBareStack(const TableState& scene, const test::ReferenceOptimum& reference) {
+  const ActionCost& cost = test::simpleCost(false);
+  TableState at = scene;
+  for (const Action& a : reference.actions) {
+    if (const auto* move = std::get_if<StackMove>(&a)) {
+      const Grasp alone = makeSingleGrasp(at, requireLocation(at, move->moved), 0.0, model());
+      if (cost.estimate(a, at)->expected_seconds >=
+          cost.estimate(Action{alone}, at)->expected_seconds)
+        return true;
+    }
+    at = applyNominal(at, a);
+  }
+  return false;
+}
+
+// A bare action of one kind followed at once by a compound one of the other.
+template <typename Bare, typename Compound>
+bool hasOrder(const test::ReferenceOptimum& reference) {
+  for (std::size_t t = 0; t + 1 < reference.actions.size(); ++t) {
+    if (std::holds_alternative<Bare>(reference.actions[t]) &&
+        std::holds_alternative<Compound>(reference.actions[t + 1]))
+      return true;
+  }
+  return false;
+}
+
+// A bare action, then another trip, then the action it prepared, which the rules refuse right
+// after the bare action: the second action waits for the other trip.
+bool hasBlockedSecondAction(const TableState& scene, const test::ReferenceOptimum& reference) {
+  TableState at = scene;
+  for (std::size_t t = 0; t + 2 < reference.actions.size(); ++t) {
+    const Action& a = reference.actions[t];
+    TableState next = applyNominal(at, a);
+    if (!finalGrasp(a) && finalGrasp(reference.actions[t + 1]) &&
+        !isAllowed(reference.actions[t + 2], next, model()).ok())
+      return true;
+    at = std::move(next);
+  }
+  return false;
+}
+
+// The optimum needs a partner beyond the three stacks nearest to one it builds on.
+bool needsFarPartner(const TableState& scene, const test::ReferenceOptimum& reference) {
+  CandidateOptions nearest;
+  nearest.build_only_when_cheaper = false;
+  nearest.build_partners = 3;
+  const Plan plan = planFromCandidates(
+      scene, tripCandidates(scene, model(), test::simpleCost(false), nearest), {});
+  return plan.expected_seconds > reference.expected_seconds + 1e-6;
+}
+
+// A bowl whose grasp height a cup far away lifts into the window of another cup: the bare
+// stack costs more than carrying that cup alone, and pays for the pull-grasp it allows.
+TableState dearStackScene() {
+  return test::loose({test::bowl("bowl-1", 0.05, 0.0), test::cup("cup-1", 0.30, 0.0),
+                      test::cup("cup-2", -0.30, 0.20)});
+}
+
+// The four patterns issue 16 found, each in a scene that is checked to hold it: every one is
+// solved exactly by findOptimum, and by consolidate within 0.5% with noise off.
+TEST(ExhaustiveReference, SolvesTheScenesOfEachPatternExactly) {
+  const std::vector<TableState> generated = referenceScenes(kScenesPerSpec);
+  struct Case {
+    std::string pattern;
+    TableState scene;
+    std::function<bool(const TableState&, const test::ReferenceOptimum&)> holds;
+  };
+  const std::vector<Case> cases{
+      {"a bare stack dearer than a trip", dearStackScene(), hasDearBareStack},
+      {"a bare pull, then a stack-grasp", generated[58],
+       [](const TableState&, const test::ReferenceOptimum& r) {
+         return hasOrder<Pull, StackGrasp>(r);
+       }},
+      {"a bare stack, then a pull-grasp", generated[49],
+       [](const TableState&, const test::ReferenceOptimum& r) {
+         return hasOrder<StackMove, PullGrasp>(r);
+       }},
+      {"a second action blocked until another trip", generated[105], hasBlockedSecondAction},
+      {"a partner beyond the three nearest", generated[107], needsFarPartner},
+  };
+  const ActionCost& cost = test::simpleCost(false);
+  const OutcomeSimulator simulator(model(), NoiseModel::off());
+  const ConsolidatePolicy consolidate(model(), cost);
+  for (const Case& c : cases) {
+    const test::ReferenceOptimum reference =
+        test::exhaustiveOptimum(c.scene, model(), cost, perStack());
+    EXPECT_TRUE(c.holds(c.scene, reference)) << c.pattern << ": the scene no longer holds it";
+    EXPECT_NEAR(findOptimum(c.scene, model(), cost).fastest.expected_seconds,
+                reference.expected_seconds, 1e-6)
+        << c.pattern;
+    const RunMetrics run = runEpisode(c.scene, consolidate, simulator, test::simpleTime(), 1);
+    EXPECT_LE(run.time_s, 1.005 * reference.expected_seconds) << c.pattern;
+  }
+}
+
+// With noise off no policy run beats the optimum column of busboy-eval: consolidate's trips at
+// every later state are candidates of the first (clearing_planner.h says why), over every tier,
+// with both time models.
+TEST(ExhaustiveReference, NoNoiseOffRunBeatsTheOptimumOnAnyTier) {
+  const OutcomeSimulator simulator(model(), NoiseModel::off());
+  struct Model {
+    const TimeModel& time;
+    const ActionCost& cost;
+    int scenes;
+  };
+  const std::vector<Model> models{{test::simpleTime(), test::simpleCost(false), 6},
+                                  {test::kinematicTime(), test::kinematicCost(false), 2}};
+  int runs = 0;
+  for (const Model& m : models) {
+    const ConsolidatePolicy consolidate(model(), m.cost);
+    for (const Tier tier : allTiers()) {
+      const SceneSet set = generateTierScenes(tier, m.scenes, 7);
+      for (std::size_t k = 0; k < set.scenes.size(); ++k) {
+        const Optimum optimum = findOptimum(set.scenes[k], model(), m.cost);
+        ASSERT_TRUE(optimum.fastest.exact) << toString(tier) << " scene " << k;
+        EpisodeOptions options;
+        options.record_actions = false;
+        const RunMetrics run =
+            runEpisode(set.scenes[k], consolidate, simulator, m.time, set.seeds[k], options);
+        EXPECT_GE(run.time_s, optimum.fastest.expected_seconds - 1e-6)
+            << m.time.name() << ", tier " << toString(tier) << ", scene " << k;
+        ++runs;
+      }
+    }
+  }
+  EXPECT_EQ(runs, 40);
+}
+
+}  // namespace
+}  // namespace busboy
