@@ -47,6 +47,8 @@ void addStackGrasps(const StackMove& move, const TableState& after, const Planni
   }
 }
 
+}  // namespace
+
 // The state as a key: every stack bottom to top with its items' exact poses, stacks sorted,
 // so two orders of the same independent actions meet in one state.
 std::string stateKey(const TableState& s) {
@@ -66,8 +68,6 @@ std::string stateKey(const TableState& s) {
   for (const std::string& k : stacks) all += k + "|";
   return all;
 }
-
-}  // namespace
 
 std::vector<Action> everyAllowedAction(const TableState& s, const PlanningModel& model) {
   std::vector<Action> out;

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "model/table_state.h"
@@ -31,6 +32,10 @@
 #include "sim/time_model.h"
 
 namespace busboy::test {
+
+// The state as a memo key: every stack bottom to top with its items' exact poses, stacks
+// sorted, so two orders of the same independent actions meet in one state.
+std::string stateKey(const TableState& state);
 
 // Every action the rules allow in `state` (see above), in a fixed order.
 std::vector<Action> everyAllowedAction(const TableState& state, const PlanningModel& model);

@@ -11,7 +11,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "common/format.h"
 #include "exhaustive_reference.h"
 #include "model/stack_geometry.h"
 #include "planning/grasp_candidates.h"
@@ -71,25 +70,12 @@ std::vector<Action> everyTrip(const TableState& s, int angles) {
   return out;
 }
 
-std::string key(const TableState& s) {
-  std::vector<std::string> stacks;
-  for (const Stack& st : s.stacks()) {
-    std::string k = formatPoint(st.bottom().x, st.bottom().y);
-    for (const Item& it : st.items) k += " " + it.id;
-    stacks.push_back(k);
-  }
-  std::sort(stacks.begin(), stacks.end());
-  std::string all;
-  for (const std::string& k : stacks) all += k + "|";
-  return all;
-}
-
 // Least (trip weight * trips + expected seconds) over every sequence of trips, memoised on the
 // state.
 double bruteForce(const TableState& s, const ActionCost& cost, int angles, double trip_weight,
                   std::map<std::string, double>& memo) {
   if (s.empty()) return 0.0;
-  const std::string k = key(s);
+  const std::string k = test::stateKey(s);
   if (const auto it = memo.find(k); it != memo.end()) return it->second;
   double best = std::numeric_limits<double>::infinity();
   for (const Action& a : everyTrip(s, angles)) {
