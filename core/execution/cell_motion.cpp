@@ -23,7 +23,10 @@ Eigen::Isometry3d toolAt(const Vec3& p, double theta, double z) {
 class Sequencer {
  public:
   explicit Sequencer(const CellMotion& motion)
-      : motion_(motion), q_(motion.home()), width_(motion.gripper().stroke) {}
+      : motion_(motion),
+        q_(motion.home()),
+        pose_(motion.binDropPose()),
+        width_(motion.gripper().stroke) {}
 
   void moveJ(const std::string& label, const Eigen::Isometry3d& target) {
     if (problem_) return;
@@ -36,22 +39,27 @@ class Sequencer {
                   " (tool at " + formatPoint(p.x(), p.y(), p.z()) + ")");
     }
     moveJTo(label, *next);
+    pose_ = target;
   }
 
   void moveJTo(const std::string& label, const JointVector& target) {
     if (problem_) return;
     JointMove move(motion_.robot(), q_, target, motion_.limits());
     add(label, move.duration(), move, target);
+    pose_ = target == motion_.home() ? motion_.binDropPose() : toolPose(motion_.robot(), target);
   }
 
   void moveL(const std::string& label, const Eigen::Isometry3d& target) {
     if (problem_) return;
-    Result<LinearMove> move = LinearMove::plan(motion_.robot(), q_, target, motion_.limits(),
-                                               motion_.checkpointSpacing());
+    // Every joint vector here was solved in the cell's configuration, for the pose last moved
+    // to: the line starts from there without solving for it again.
+    Result<LinearMove> move = LinearMove::plan(motion_.robot(), q_, pose_, motion_.branch(), target,
+                                               motion_.limits(), motion_.checkpointSpacing());
     if (!move) return fail(label + ": " + move.reason);
     const JointVector end = move->to();
     const double duration = move->duration();
     add(label, duration, std::move(*move), end);
+    pose_ = target;
   }
 
   void gripper(const std::string& label, double to_width, bool grasps = false) {
@@ -87,6 +95,7 @@ class Sequencer {
 
   const CellMotion& motion_;
   JointVector q_;
+  Eigen::Isometry3d pose_;  // the tool pose at q_, table frame, as last commanded
   double width_;
   MotionPlan plan_;
   std::optional<std::string> problem_;  // the first step that cannot be reached

@@ -64,7 +64,23 @@ LinearMove::LinearMove(Eigen::Isometry3d start, Eigen::Isometry3d end, Trapezoid
 Result<LinearMove> LinearMove::plan(const RobotModel& model, const JointVector& from,
                                     const Eigen::Isometry3d& to, const MotionLimits& limits,
                                     double checkpoint_spacing) {
-  const Eigen::Isometry3d start = toolPose(model, from);
+  // Stay in the configuration the move starts in; at a singular start, follow the nearest.
+  return planFrom(model, from, toolPose(model, from), branchOf(model, from), to, limits,
+                  checkpoint_spacing);
+}
+
+Result<LinearMove> LinearMove::plan(const RobotModel& model, const JointVector& from,
+                                    const Eigen::Isometry3d& from_pose, const IkBranch& branch,
+                                    const Eigen::Isometry3d& to, const MotionLimits& limits,
+                                    double checkpoint_spacing) {
+  return planFrom(model, from, from_pose, branch, to, limits, checkpoint_spacing);
+}
+
+Result<LinearMove> LinearMove::planFrom(const RobotModel& model, const JointVector& from,
+                                        const Eigen::Isometry3d& start,
+                                        const std::optional<IkBranch>& branch,
+                                        const Eigen::Isometry3d& to, const MotionLimits& limits,
+                                        double checkpoint_spacing) {
   const double length = (to.translation() - start.translation()).norm();
   const double angle = Eigen::AngleAxisd(start.linear().transpose() * to.linear()).angle();
   const Trapezoid translation(length, limits.linear_acceleration, limits.linear_speed);
@@ -74,8 +90,6 @@ Result<LinearMove> LinearMove::plan(const RobotModel& model, const JointVector& 
   const std::size_t n = checkpointCount(length, angle, std::max(checkpoint_spacing, 1e-4));
   move.samples_.reserve(n);
   move.samples_.push_back(from);
-  // Stay in the configuration the move starts in; at a singular start, follow the nearest.
-  const std::optional<IkBranch> branch = branchOf(model, from);
   for (std::size_t k = 1; k < n; ++k) {
     const double s = static_cast<double>(k) / static_cast<double>(n - 1);
     const Eigen::Isometry3d pose = interpolate(start, to, s);

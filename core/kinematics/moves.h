@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "common/result.h"
+#include "kinematics/inverse_kinematics.h"
 #include "kinematics/robot_model.h"
 #include "kinematics/trapezoid.h"
 
@@ -49,6 +50,14 @@ class LinearMove {
   static Result<LinearMove> plan(const RobotModel& model, const JointVector& from,
                                  const Eigen::Isometry3d& to, const MotionLimits& limits,
                                  double checkpoint_spacing = 0.005);
+  // The same line for a caller that knows where it starts: `from` puts the tool at `from_pose`
+  // (table frame) in configuration `branch`, as a sequence of moves in one configuration does.
+  // It saves the forward kinematics and the branch search of the form above, which a planner
+  // timing thousands of moves would otherwise repeat for every one.
+  static Result<LinearMove> plan(const RobotModel& model, const JointVector& from,
+                                 const Eigen::Isometry3d& from_pose, const IkBranch& branch,
+                                 const Eigen::Isometry3d& to, const MotionLimits& limits,
+                                 double checkpoint_spacing = 0.005);
 
   double duration() const { return duration_; }
   double length() const { return (end_.translation() - start_.translation()).norm(); }
@@ -62,6 +71,12 @@ class LinearMove {
   LinearMove(Eigen::Isometry3d start, Eigen::Isometry3d end, Trapezoid translation,
              double duration);
   double fractionAt(double t) const;
+  // Both forms: `branch` is the start's configuration, none at a singular start.
+  static Result<LinearMove> planFrom(const RobotModel& model, const JointVector& from,
+                                     const Eigen::Isometry3d& start,
+                                     const std::optional<IkBranch>& branch,
+                                     const Eigen::Isometry3d& to, const MotionLimits& limits,
+                                     double checkpoint_spacing);
 
   Eigen::Isometry3d start_;
   Eigen::Isometry3d end_;

@@ -96,6 +96,8 @@ double penetrationDepth(const std::vector<Vec2>& a, const std::vector<Vec2>& b) 
 
 // Distance between two hulls when apart, minus the penetration depth when they intersect.
 double hullSignedDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  // Two dish rims, the commonest pair: what the general case below comes to for two points.
+  if (a.size() == 1 && b.size() == 1) return distance(a[0], b[0]);
   if (hullsIntersect(a, b)) return -penetrationDepth(a, b);
   double best = std::numeric_limits<double>::infinity();
   forEachEdge(b, [&](Vec2 b0, Vec2 b1) {

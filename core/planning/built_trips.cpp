@@ -78,22 +78,6 @@ std::vector<std::size_t> CandidateBuilder::partners(std::size_t k,
   return out;
 }
 
-std::optional<TripCandidate> CandidateBuilder::evaluateBuilt(const Action& first,
-                                                             const ActionEstimate& first_cost,
-                                                             const TableState& after, Action final,
-                                                             StackSet takes,
-                                                             StackSet blocked_by) const {
-  const auto e = cost_.estimate(final, after);
-  if (!e) return std::nullopt;
-  const int items = static_cast<int>(whatTheGraspTakes(after, final).lifted.size());
-  return TripCandidate{{first, std::move(final)},
-                       {first_cost, *e},
-                       first_cost.expected_seconds + e->expected_seconds,
-                       takes,
-                       blocked_by,
-                       items};
-}
-
 void CandidateBuilder::addBuilt(const Action& first, const ActionEstimate& first_cost,
                                 StackSet takes, StackSet blocked, const FinalAction& final,
                                 bool others_can_refuse) {
@@ -106,6 +90,15 @@ void CandidateBuilder::addBuilt(const Action& first, const ActionEstimate& first
   const TableState own_after = applyNominal(only(own), first);
   std::optional<Action> f = final(own_after);
   if (!f) return;
+  const auto e = cost_.estimate(*f, own_after);
+  if (!e) return;
+  // Never-blocked trips of one action that take the same stacks for no more make it useless
+  // to a least-time plan whatever it waits for (undominatedTrips): its blockers are not sought.
+  // And so does a trip made before that takes the same stacks for no more and waits for no
+  // stack the first action does not (for any objective: undominatedTrips would keep that one).
+  const double seconds = first_cost.expected_seconds + e->expected_seconds;
+  if (free_splits_ && !(seconds < free_splits_->split(takes))) return;
+  if (alreadyBetter(takes, seconds, blocked)) return;
   StackSet more = 0;
   for (std::size_t k = 0; others_can_refuse && k < n_; ++k) {
     if ((takes & stackBit(k)) != 0 || !withinReach(k, own)) continue;
@@ -113,7 +106,9 @@ void CandidateBuilder::addBuilt(const Action& first, const ActionEstimate& first
     with.push_back(k);
     if (!final(applyNominal(only(with), first))) more |= stackBit(k);
   }
-  add(evaluateBuilt(first, first_cost, own_after, std::move(*f), takes, blocked | more));
+  const int items = static_cast<int>(whatTheGraspTakes(own_after, *f).lifted.size());
+  add(TripCandidate{
+      {first, std::move(*f)}, {first_cost, *e}, seconds, takes, blocked | more, items});
 }
 
 bool CandidateBuilder::withinReach(std::size_t k, const std::vector<std::size_t>& own) const {

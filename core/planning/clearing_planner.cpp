@@ -137,14 +137,16 @@ double sumObjective(const std::vector<TripCandidate>& all, const std::vector<std
   return sum;
 }
 
-// Greedy: the allowed trip with the least objective per stack taken, until the table is clear.
-std::vector<std::size_t> greedyTrips(const std::vector<TripCandidate>& all, StackSet full,
+// Greedy: the allowed trip with the least objective per stack taken, until the table is clear;
+// over the undominated candidates `useful`, as the windows that improve on it.
+std::vector<std::size_t> greedyTrips(const std::vector<TripCandidate>& all,
+                                     const std::vector<std::size_t>& useful, StackSet full,
                                      PlanObjective objective) {
   std::vector<std::size_t> trips;
   for (StackSet mask = full; mask != 0;) {
     std::optional<std::size_t> best;
     double best_share = std::numeric_limits<double>::infinity();
-    for (std::size_t c = 0; c < all.size(); ++c) {
+    for (const std::size_t c : useful) {
       if ((all[c].takes & ~mask) != 0 || (all[c].blocked_by & mask) != 0) continue;
       const double share = objectiveOf(all[c], objective) / stackCount(all[c].takes);
       if (share < best_share) {
@@ -174,6 +176,9 @@ std::vector<std::size_t> improveByWindows(const TableState& state,
                                           const std::vector<std::size_t>& useful,
                                           std::vector<std::size_t> trips,
                                           const PlannerOptions& options) {
+  // A window's best is the same whenever it comes up again, in this pass or a later one (the
+  // candidates do not change); only what it is compared with does.
+  std::unordered_map<StackSet, std::pair<std::vector<std::size_t>, double>> solved;
   for (int pass = 0; pass < options.improvement_passes; ++pass) {
     bool improved = false;
     const std::vector<std::size_t> seeds = trips;
@@ -195,7 +200,11 @@ std::vector<std::size_t> improveByWindows(const TableState& state,
         window |= all[t].takes;
         members.push_back(t);
       }
-      auto [solution, value] = SubsetSolver(all, useful, window, options.objective).solve();
+      auto known = solved.find(window);
+      if (known == solved.end())
+        known = solved.emplace(window, SubsetSolver(all, useful, window, options.objective).solve())
+                    .first;
+      const auto& [solution, value] = known->second;
       if (!(value < sumObjective(all, members, options.objective) - 1e-9)) continue;
       std::vector<std::size_t> next;
       for (const std::size_t t : trips) {
@@ -258,7 +267,7 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
     plan.exact = true;
     plan.method = "exact";
   } else {
-    std::vector<std::size_t> trips = greedyTrips(candidates, full, options.objective);
+    std::vector<std::size_t> trips = greedyTrips(candidates, useful, full, options.objective);
     trips = improveByWindows(state, candidates, useful, std::move(trips), options);
     const auto ordered = executionOrder(candidates, trips);
     BUSBOY_CHECK(ordered.has_value(), "the anytime plan lost its execution order");
@@ -285,7 +294,9 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
 Plan planClearing(const TableState& state, const PlanningModel& model, const ActionCost& cost,
                   const PlannerOptions& options) {
   if (state.empty()) return Plan{{}, 0.0, 0, 0, 0.0, true, "exact"};
-  return planFromCandidates(state, tripCandidates(state, model, cost, options.candidates), options);
+  CandidateOptions candidates = options.candidates;
+  candidates.least_time_only = options.objective == PlanObjective::ExpectedTime;
+  return planFromCandidates(state, tripCandidates(state, model, cost, candidates), options);
 }
 
 Optimum findOptimum(const TableState& state, const PlanningModel& model, const ActionCost& cost,

@@ -7,8 +7,10 @@
 // each trip's blocking stacks are gone before it; its cost is the sum of the trips' expected
 // seconds. With at most exact_stack_limit stacks it is solved exactly by dynamic programming
 // over the subsets of stacks still on the table (memoised on that subset, which is the whole
-// state). Larger tables get an anytime answer: greedy trips by cost per stack, improved by
-// solving windows of nearby stacks exactly, with the lower bound "every stack pays at least
+// state). Both searches see only the candidates no others dominate (planning/trip_dominance.h),
+// which leaves their optimum as it is. Larger tables get an anytime answer: greedy trips by
+// cost per stack, improved by solving windows of nearby stacks exactly (each window once, however
+// often it comes up), with the lower bound "every stack pays at least
 // the cheapest share (cost / stacks taken) of a candidate that takes it", so the plan can say
 // how far from optimal it may be.
 #pragma once
@@ -67,7 +69,9 @@ struct Plan {
 };
 
 // The whole remaining plan for `state`, first step first: what the console shows and what the
-// consolidate policy executes one step of. An empty table gives an empty plan.
+// consolidate policy executes one step of. An empty table gives an empty plan. For the least
+// expected time its candidates leave out, before their blockers are sought, the trips of two
+// actions that the search would leave out (CandidateOptions::least_time_only).
 Plan planClearing(const TableState& state, const PlanningModel& model, const ActionCost& cost,
                   const PlannerOptions& options = {});
 // The same over candidates already built for `state`.

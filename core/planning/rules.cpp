@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -13,15 +14,47 @@
 namespace busboy {
 namespace {
 
-// Everything of the table except the stacks in `skip`.
+// The box around a region's footprints, grown by their radii.
+struct Box {
+  Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Vec2 hi{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  double distance(Vec2 p) const {
+    const double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
+    const double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
+    return std::hypot(dx, dy);
+  }
+};
+
+Box boxAround(const std::vector<Footprint>& region) {
+  Box box;
+  for (const Footprint& f : region) {
+    for (const Vec2& p : f.hull) {
+      box.lo = {std::min(box.lo.x, p.x - f.radius), std::min(box.lo.y, p.y - f.radius)};
+      box.hi = {std::max(box.hi.x, p.x + f.radius), std::max(box.hi.y, p.y + f.radius)};
+    }
+  }
+  return box;
+}
+
+// The gap between everything of the table except the stacks in `skip` and `region`, and in
+// `nearest_id` the item nearest to it.
 double clearance(const TableState& state, const std::vector<Footprint>& region,
                  const std::set<std::size_t>& skip, const TablewareDimensions& dims,
                  std::string* nearest_id) {
   double best = std::numeric_limits<double>::infinity();
+  // An item lies within its bounding circle, so one whose circle is clear of the region's box
+  // by at least the best gap so far cannot be nearer (nor equal and named instead): it is
+  // skipped before its footprint is made, which on a full table is most of them. (Only clear:
+  // the gap of overlapping footprints is their depth, which no such circle bounds.)
+  const Box box = boxAround(region);
+  const double utensil_reach = std::hypot(0.5 * dims.utensil.length, 0.5 * dims.utensil.width);
   for (std::size_t k = 0; k < state.stacks().size(); ++k) {
     if (skip.contains(k)) continue;
     const Stack& s = state.stack(k);
     for (const Item& it : s.items) {
+      const double reach = isDish(it.kind) ? dishDimensions(it, dims).rim_radius : utensil_reach;
+      const double apart = box.distance(it.centre()) - reach;
+      if (apart > 0.0 && apart >= best) continue;
       const Footprint f = itemFootprint(it, dims);
       for (const Footprint& r : region) {
         const double g = gap(f, r);
@@ -35,25 +68,49 @@ double clearance(const TableState& state, const std::vector<Footprint>& region,
   return best;
 }
 
-// Travel of stack A along `path` until it comes within `stop_gap` of stack B, by bisection
-// (the gap shrinks monotonically along the straight approach of two convex shapes).
+// Travel of stack A along `path` until it comes within `stop_gap` of stack B: the largest
+// fraction of the path (to 1e-12 m) at which the gap is still at least stop_gap. The gap shrinks
+// monotonically along the straight approach of two convex shapes, and is smooth between the
+// changes of which edges are nearest, so a false-position search (Illinois: an end kept twice
+// has its value halved) brackets it in about ten probes where bisection took 51. Past 16 probes
+// it bisects, so a bracket that false position closes slowly still closes as bisection would.
 double travelUntilGap(const Stack& a, const Stack& b, Vec2 path, double stop_gap,
                       const TablewareDimensions& dims) {
   const auto prints_b = stackFootprints(b, dims);
-  const auto gap_at = [&](double lambda) {
-    Stack moved = a;
-    for (Item& it : moved.items) {
-      it.x += lambda * path.x;
-      it.y += lambda * path.y;
+  // A footprint moves with its item: A's are made once and translated for each probe.
+  const auto prints_a = stackFootprints(a, dims);
+  auto moved = prints_a;
+  const auto excess_at = [&](double lambda) {
+    const Vec2 shift = lambda * path;
+    for (std::size_t f = 0; f < prints_a.size(); ++f) {
+      for (std::size_t v = 0; v < prints_a[f].hull.size(); ++v)
+        moved[f].hull[v] = prints_a[f].hull[v] + shift;
     }
-    return stackGap(stackFootprints(moved, dims), prints_b);
+    return stackGap(moved, prints_b) - stop_gap;
   };
-  if (gap_at(1.0) >= stop_gap) return 1.0;
+  double f_hi = excess_at(1.0);
+  if (f_hi >= 0.0) return 1.0;
+  double f_lo = excess_at(0.0);
+  if (f_lo < 0.0) return 0.0;
+  const double tolerance = 1e-12 / std::max(norm(path), 1e-12);
   double lo = 0.0;
   double hi = 1.0;
-  for (int i = 0; i < 50; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (gap_at(mid) >= stop_gap ? lo : hi) = mid;
+  int kept = 0;  // +n: lo kept n times in a row, -n: hi
+  for (int probe = 0; probe < 200 && hi - lo > tolerance; ++probe) {
+    double x = probe < 16 ? lo + (hi - lo) * f_lo / (f_lo - f_hi) : 0.5 * (lo + hi);
+    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+    const double f = excess_at(x);
+    if (f >= 0.0) {
+      lo = x;
+      f_lo = f;
+      kept = kept < 0 ? kept - 1 : -1;
+      if (kept <= -2) f_hi *= 0.5;
+    } else {
+      hi = x;
+      f_hi = f;
+      kept = kept > 0 ? kept + 1 : 1;
+      if (kept >= 2) f_lo *= 0.5;
+    }
   }
   return lo;
 }

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "model/table_state.h"
@@ -15,6 +16,7 @@
 #include "planning/action_cost.h"
 #include "planning/planning_model.h"
 #include "planning/trip_candidates.h"
+#include "planning/trip_dominance.h"
 
 namespace busboy::trip_builder {
 
@@ -89,9 +91,6 @@ class CandidateBuilder {
                                         std::initializer_list<std::size_t> used) const {
     return partners(k, used, options_.pair_neighbours);
   }
-  std::optional<TripCandidate> evaluateBuilt(const Action& first, const ActionEstimate& first_cost,
-                                             const TableState& after, Action final, StackSet takes,
-                                             StackSet blocked_by) const;
   const std::string& bottomId(std::size_t k) const { return state_.stack(k).bottom().id; }
 
   const TableState& state_;
@@ -104,6 +103,20 @@ class CandidateBuilder {
   std::vector<bool> whole_;
   std::vector<std::vector<std::size_t>> ranked_;  // the other stacks, nearest first
   std::vector<TripCandidate> out_;
+  // The bare stacks and pulls that start trips of two actions, made after every trip of one
+  // action (so that the least-time filter of addBuilt knows them all).
+  struct BareStart {
+    std::size_t i;
+    std::size_t j;
+    Action first;
+    StackSet blocked;
+  };
+  std::vector<BareStart> bare_starts_;
+  std::optional<FreeSplits> free_splits_;  // of the trips of one action, with least_time_only
+  std::unordered_map<StackSet, std::vector<std::size_t>> by_takes_;  // indices into out_
+  // Whether a candidate made so far takes `takes` for at most `seconds` and waits for no stack
+  // but some of `blocked`.
+  bool alreadyBetter(StackSet takes, double seconds, StackSet blocked) const;
 };
 
 }  // namespace busboy::trip_builder

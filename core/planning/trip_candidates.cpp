@@ -50,6 +50,19 @@ std::vector<TripCandidate> CandidateBuilder::build() {
       addStackGrasps(i, j, near[j]);
     }
   }
+  if (options_.least_time_only) {
+    std::vector<double> seconds;
+    seconds.reserve(out_.size());
+    for (const TripCandidate& c : out_) seconds.push_back(c.expected_seconds);
+    free_splits_.emplace(out_, seconds);
+  }
+  for (const BareStart& start : bare_starts_) {
+    if (const auto* pull = std::get_if<Pull>(&start.first)) {
+      addBuiltPulls(start.i, start.j, *pull, start.blocked);
+    } else {
+      addBuiltStacks(start.i, start.j, std::get<StackMove>(start.first), start.blocked);
+    }
+  }
   return std::move(out_);
 }
 
@@ -78,7 +91,17 @@ std::optional<TripCandidate> CandidateBuilder::cheapest(std::vector<Action> ways
 }
 
 void CandidateBuilder::add(std::optional<TripCandidate> candidate) {
-  if (candidate) out_.push_back(std::move(*candidate));
+  if (!candidate) return;
+  by_takes_[candidate->takes].push_back(out_.size());
+  out_.push_back(std::move(*candidate));
+}
+
+bool CandidateBuilder::alreadyBetter(StackSet takes, double seconds, StackSet blocked) const {
+  const auto same = by_takes_.find(takes);
+  if (same == by_takes_.end()) return false;
+  return std::any_of(same->second.begin(), same->second.end(), [&](std::size_t c) {
+    return out_[c].expected_seconds <= seconds && (out_[c].blocked_by & ~blocked) == 0;
+  });
 }
 
 // Every rim angle for a dish (the arm's motion differs by up to 3 s between them); the best
@@ -165,7 +188,7 @@ void CandidateBuilder::addPullGrasp(std::size_t i, std::size_t j) {
     blocked = blockers(i, j, [&](const TableState& s) { return static_cast<bool>(plan(s)); });
     if (blocked == 0) return;  // refused for a reason no removal changes
   }
-  addBuiltPulls(i, j, *pull.value, blocked);
+  if (options_.build_stacks) bare_starts_.push_back({i, j, Action{*pull.value}, blocked});
   const TableState after = applyNominal(state_, Action{*pull.value});
   Grasp grasp = makeMultiGrasp(after, requireLocation(after, pull.value->moved),
                                requireLocation(after, pull.value->toward), model_);
@@ -203,7 +226,7 @@ void CandidateBuilder::addStackGrasps(std::size_t i, std::size_t j,
     add(evaluate(Action{StackGrasp{*move.value, makeMultiGrasp(after, result, other, model_)}},
                  takes | stackBit(k), blocked));
   }
-  if (options_.build_stacks) addBuiltStacks(i, j, *move.value, blocked);
+  if (options_.build_stacks) bare_starts_.push_back({i, j, Action{*move.value}, blocked});
 }
 
 }  // namespace trip_builder

@@ -19,10 +19,13 @@
 // its own. So the candidates of any such later state are candidates here, with the stacks they
 // wait for, as long as no partner is cut off as too far: pair_neighbours (13) reaches every
 // other stack of a table the exact search solves (14 stacks at most), and findOptimum takes
-// every stack as a build partner and every bare stack whatever it costs. Not searched at all:
-// grasps of part of a stack, and bare actions that prepare a trip of more than two actions; the
-// tests' exhaustive search (tests/core/planning/ exhaustive_reference.h) finds no generated scene
-// of 5 to 7 items where they pay.
+// every stack as a build partner and every bare stack whatever it costs. Not searched at all,
+// restrictions without a proof: grasps of part of a stack, and bare actions that prepare a trip
+// of more than two actions. The tests' exhaustive search (tests/core/planning/
+// exhaustive_reference.h), which has both, finds no scene where they pay among 910 of 4 to 7
+// items: 210 of 14 kinds, 300 dense ones with stacks, and 400 with a cup nested in a bowl beside
+// a loose cup and bowl, built so that the top part alone could pay (its reference plans never
+// take part of a stack).
 #pragma once
 
 #include <bit>
@@ -65,6 +68,11 @@ struct CandidateOptions {
   // A bare stack that costs at least a single trip of the stacked unit is followed only by
   // pull-grasps (see built_trips.cpp; findOptimum turns this off).
   bool build_only_when_cheaper = true;
+  // The candidates serve the least expected time alone (PlanObjective::ExpectedTime): a trip of
+  // two actions is left out when never-blocked trips of one action take its stacks, in two or
+  // more trips, for no more. undominatedTrips would leave it out of such a plan's search anyway;
+  // here its blockers are never sought (planClearing sets it for that objective).
+  bool least_time_only = false;
 };
 
 // Every candidate trip of `state`. Throws std::invalid_argument for more than 64 stacks, and

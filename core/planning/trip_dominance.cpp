@@ -11,58 +11,43 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The least objective of never-blocked trips taking exactly a set of stacks, in one trip or
-// several, memoised per set.
-class FreeSplits {
- public:
-  explicit FreeSplits(std::unordered_map<StackSet, double> one_trip)
-      : one_trip_(std::move(one_trip)) {}
-  FreeSplits(const FreeSplits&) = delete;
-  FreeSplits& operator=(const FreeSplits&) = delete;
-  FreeSplits(FreeSplits&&) = delete;
-  FreeSplits& operator=(FreeSplits&&) = delete;
-  ~FreeSplits() = default;
-
-  // In two trips or more.
-  double split(StackSet set) {
-    if (const auto it = split_.find(set); it != split_.end()) return it->second;
-    double best = kInfinity;
-    const StackSet lowest = set & (~set + 1);
-    // Every part that holds the lowest stack, and the rest after it.
-    for (StackSet part = (set - 1) & set; part != 0; part = (part - 1) & set) {
-      if ((part & lowest) != 0) best = std::min(best, any(part) + any(set & ~part));
-    }
-    split_.emplace(set, best);
-    return best;
-  }
-
- private:
-  double any(StackSet set) {
-    double best = kInfinity;
-    if (const auto it = one_trip_.find(set); it != one_trip_.end()) best = it->second;
-    if (stackCount(set) > 1) best = std::min(best, split(set));
-    return best;
-  }
-
-  std::unordered_map<StackSet, double> one_trip_;
-  std::unordered_map<StackSet, double> split_;
-};
-
 }  // namespace
+
+FreeSplits::FreeSplits(const std::vector<TripCandidate>& trips,
+                       const std::vector<double>& objective) {
+  if (objective.size() != trips.size()) {
+    throw std::invalid_argument("FreeSplits: " + std::to_string(objective.size()) +
+                                " objectives for " + std::to_string(trips.size()) + " candidates");
+  }
+  for (std::size_t c = 0; c < trips.size(); ++c) {
+    if (trips[c].blocked_by != 0) continue;
+    auto [it, added] = one_trip_.emplace(trips[c].takes, objective[c]);
+    if (!added) it->second = std::min(it->second, objective[c]);
+  }
+}
+
+double FreeSplits::split(StackSet set) {
+  if (const auto it = split_.find(set); it != split_.end()) return it->second;
+  double best = kInfinity;
+  const StackSet lowest = set & (~set + 1);
+  // Every part that holds the lowest stack, and the rest after it.
+  for (StackSet part = (set - 1) & set; part != 0; part = (part - 1) & set) {
+    if ((part & lowest) != 0) best = std::min(best, any(part) + any(set & ~part));
+  }
+  split_.emplace(set, best);
+  return best;
+}
+
+double FreeSplits::any(StackSet set) {
+  double best = kInfinity;
+  if (const auto it = one_trip_.find(set); it != one_trip_.end()) best = it->second;
+  if (stackCount(set) > 1) best = std::min(best, split(set));
+  return best;
+}
 
 std::vector<std::size_t> undominatedTrips(const std::vector<TripCandidate>& all,
                                           const std::vector<double>& objective) {
-  if (objective.size() != all.size()) {
-    throw std::invalid_argument("undominatedTrips: " + std::to_string(objective.size()) +
-                                " objectives for " + std::to_string(all.size()) + " candidates");
-  }
-  std::unordered_map<StackSet, double> one_trip;
-  for (std::size_t c = 0; c < all.size(); ++c) {
-    if (all[c].blocked_by != 0) continue;
-    auto [it, added] = one_trip.emplace(all[c].takes, objective[c]);
-    if (!added) it->second = std::min(it->second, objective[c]);
-  }
-  FreeSplits splits(std::move(one_trip));
+  FreeSplits splits(all, objective);
   // Same stacks taken: cheapest first, so one that another dominates comes after it.
   std::vector<std::size_t> order(all.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

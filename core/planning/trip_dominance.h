@@ -3,11 +3,34 @@
 #pragma once
 
 #include <cstddef>
+#include <unordered_map>
 #include <vector>
 
 #include "planning/trip_candidates.h"
 
 namespace busboy {
+
+// The least objective of never-blocked trips that take exactly a set of stacks in two trips or
+// more, one after the other, memoised per set: what undominatedTrips compares a candidate with.
+class FreeSplits {
+ public:
+  // From the never-blocked ones of `trips`, `objective[c]` being candidate c's.
+  FreeSplits(const std::vector<TripCandidate>& trips, const std::vector<double>& objective);
+  FreeSplits(const FreeSplits&) = delete;
+  FreeSplits& operator=(const FreeSplits&) = delete;
+  FreeSplits(FreeSplits&&) = default;
+  FreeSplits& operator=(FreeSplits&&) = default;
+  ~FreeSplits() = default;
+
+  // Infinite when no such trips take `set`.
+  double split(StackSet set);
+
+ private:
+  double any(StackSet set);
+
+  std::unordered_map<StackSet, double> one_trip_;
+  std::unordered_map<StackSet, double> split_;
+};
 
 // The indices of the candidates that no other trips dominate, in their order. `objective[c]` is
 // what the search minimises for candidate c (its expected seconds, plus a weight per trip for

@@ -50,21 +50,21 @@ TEST(Trapezoid, ContinuousWhereTheTriangleBecomesATrapezoid) {
 TEST(Trapezoid, PositionProfile) {
   for (const double d : {0.0, 0.05, 0.1, 1.0, 3.0}) {
     const Trapezoid t(d, 1.4, 1.05);
-    const double T = t.duration();
+    const double total = t.duration();
     EXPECT_DOUBLE_EQ(t.positionAt(0.0), 0.0) << d;
-    EXPECT_NEAR(t.positionAt(T), d, 1e-12) << d;
-    EXPECT_NEAR(t.positionAt(T / 2), d / 2, 1e-12) << d;
+    EXPECT_NEAR(t.positionAt(total), d, 1e-12) << d;
+    EXPECT_NEAR(t.positionAt(total / 2), d / 2, 1e-12) << d;
     EXPECT_DOUBLE_EQ(t.positionAt(-1.0), 0.0) << d;
-    EXPECT_NEAR(t.positionAt(T + 1.0), d, 1e-12) << d;
+    EXPECT_NEAR(t.positionAt(total + 1.0), d, 1e-12) << d;
     double previous = 0.0;
     constexpr int kSamples = 1000;
     for (int k = 1; k <= kSamples; ++k) {
-      const double time = T * k / kSamples;
+      const double time = total * k / kSamples;
       const double s = t.positionAt(time);
       EXPECT_GE(s, previous - 1e-15) << "not monotone at " << time;
       // Never faster than the peak speed.
-      EXPECT_LE(s - previous, t.peakSpeed() * T / kSamples + 1e-12) << time;
-      EXPECT_NEAR(s + t.positionAt(T - time), d, 1e-12) << "not symmetric at " << time;
+      EXPECT_LE(s - previous, t.peakSpeed() * total / kSamples + 1e-12) << time;
+      EXPECT_NEAR(s + t.positionAt(total - time), d, 1e-12) << "not symmetric at " << time;
       previous = s;
     }
   }
@@ -194,6 +194,39 @@ TEST(LinearMove, VerticalDescentOfTenCentimetres) {
     EXPECT_GT(tool.z(), 0.1 - 1e-3);
     EXPECT_LT(tool.z(), 0.2 + 1e-3);
   }
+}
+
+// The form for a caller that knows the start pose and configuration plans the same line as
+// the form that finds them, checkpoint for checkpoint; and it refuses what that one refuses.
+TEST(LinearMove, AKnownStartPlansTheSameLine) {
+  const RobotModel model = defaultCellRobot();
+  const CellMotion motion(model, defaultCell());
+  const Eigen::Vector3d start(0.05, -0.10, 0.15);
+  const JointVector from = topDownStart(model, start);
+  const Eigen::Isometry3d from_pose = topDownToolPose(start, 0.0);
+  for (const Eigen::Vector3d& end :
+       {Eigen::Vector3d(0.25, 0.10, 0.05), Eigen::Vector3d(-0.20, 0.15, 0.30),
+        Eigen::Vector3d(0.05, -0.10, 0.05)}) {
+    // Neither the lines (spaced 0.017 m) nor the turn of 0.73 rad (0.05 rad per checkpoint)
+    // come to a whole number of checkpoints: at a whole number the last digit of the start
+    // pose decides whether one more checkpoint is taken, and the joints between them differ.
+    const Eigen::Isometry3d target = topDownToolPose(end, 0.73);
+    const auto found = LinearMove::plan(model, from, target, MotionLimits{}, 0.017);
+    const auto known =
+        LinearMove::plan(model, from, from_pose, motion.branch(), target, MotionLimits{}, 0.017);
+    ASSERT_TRUE(found.ok()) << found.reason;
+    ASSERT_TRUE(known.ok()) << known.reason;
+    EXPECT_NEAR(known->duration(), found->duration(), 1e-9);
+    EXPECT_NEAR(known->length(), found->length(), 1e-9);
+    for (int k = 0; k <= 20; ++k) {
+      const double t = found->duration() * k / 20.0;
+      for (std::size_t j = 0; j < kArmJoints; ++j)
+        EXPECT_NEAR(known->at(t)[j], found->at(t)[j], 1e-9) << "joint " << j << " at " << t;
+    }
+  }
+  const Eigen::Isometry3d far = topDownToolPose(Eigen::Vector3d(2.0, 0.0, 0.2), 0.0);
+  EXPECT_FALSE(LinearMove::plan(model, from, far, MotionLimits{}).ok());
+  EXPECT_FALSE(LinearMove::plan(model, from, from_pose, motion.branch(), far, MotionLimits{}).ok());
 }
 
 TEST(LinearMove, SidewaysLineStaysOnTheSegment) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -205,6 +206,40 @@ TEST(ClearingOptimum, PlansABanquetWithABoundOnItsGap) {
   EXPECT_LE(plan.lower_bound_seconds, plan.expected_seconds);
   EXPECT_LT(plan.gapToBound(), 0.5);
   EXPECT_GT(plan.objectsPerTrip(), 1.5);
+}
+
+// The trips of two actions that least_time_only leaves out are ones the least-time search
+// leaves out anyway: the plans over the fewer candidates are the plans over all of them, exact
+// on Tier 1 tables and anytime on a banquet.
+TEST(ClearingOptimum, LeavingOutDominatedTripsEarlyChangesNoPlan) {
+  struct Scene {
+    TableState state;
+    const ActionCost& cost;
+  };
+  std::vector<Scene> scenes;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+    scenes.push_back({generateScene(Tier::One, seed), test::kinematicCost(true)});
+  scenes.push_back({generateBanquet(3), test::simpleCost(true)});
+  std::size_t all_count = 0;
+  std::size_t fewer_count = 0;
+  for (const Scene& scene : scenes) {
+    CandidateOptions options;
+    const std::vector<TripCandidate> all =
+        tripCandidates(scene.state, model(), scene.cost, options);
+    options.least_time_only = true;
+    const std::vector<TripCandidate> fewer =
+        tripCandidates(scene.state, model(), scene.cost, options);
+    const Plan from_all = planFromCandidates(scene.state, all, {});
+    const Plan from_fewer = planFromCandidates(scene.state, fewer, {});
+    EXPECT_NEAR(from_fewer.expected_seconds, from_all.expected_seconds, 1e-9) << from_all.method;
+    EXPECT_EQ(from_fewer.steps.size(), from_all.steps.size());
+    EXPECT_EQ(from_fewer.method, from_all.method);
+    EXPECT_LE(fewer.size(), all.size());
+    all_count += all.size();
+    fewer_count += fewer.size();
+  }
+  EXPECT_LT(fewer_count, all_count);  // and it does leave some out
+  std::cout << "  " << fewer_count << " candidates of " << all_count << "\n";
 }
 
 TEST(ClearingOptimum, RefusesMoreStacksThanItCanCount) {

@@ -8,7 +8,9 @@
 #include <functional>
 #include <iostream>
 #include <numbers>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/format.h"
@@ -47,6 +49,64 @@ std::vector<TableState> referenceScenes(int per_spec) {
       scenes.push_back(generateScene(specs[s], mixSeed(static_cast<std::uint64_t>(seed), s), cell));
   }
   return scenes;
+}
+
+// Denser tables (0.34 x 0.30 m) of 5 items, each with a stack, where parts of stacks could
+// pay: 300 of them.
+std::vector<TableState> denseStackScenes() {
+  CellParameters cell = defaultCell();
+  cell.table = TableSize{0.34, 0.30};
+  const std::vector<TierSpec> specs{
+      {2, 2, 1, 3, 2}, {3, 2, 0, 3, 2}, {1, 3, 1, 3, 3}, {2, 3, 0, 4, 2}, {3, 1, 1, 3, 3}};
+  std::vector<TableState> scenes;
+  for (std::uint64_t seed = 1001; seed < 1200 && scenes.size() < 300; ++seed) {
+    for (std::size_t s = 0; s < specs.size(); ++s) {
+      TableState scene = generateScene(specs[s], mixSeed(seed, s), cell);
+      if (std::any_of(scene.stacks().begin(), scene.stacks().end(),
+                      [](const Stack& st) { return st.size() > 1; }))
+        scenes.push_back(std::move(scene));
+    }
+  }
+  return scenes;
+}
+
+// A cup nested in a bowl beside a loose cup and bowl (and every other time a third cup), at
+// random places: the cup alone has the grasp height of the loose one, the bowl under it that of
+// the loose bowl, so grasping the top part first could pay. The 400 draws that overlap nothing.
+Vec2 polarPoint(double radius, double angle) {
+  return {radius * std::cos(angle), radius * std::sin(angle)};
+}
+
+std::vector<TableState> nestedCupScenes() {
+  Rng rng(7);
+  std::vector<TableState> scenes;
+  for (int n = 0; scenes.size() < 400; ++n) {
+    const Vec2 a = polarPoint(rng.uniform(0.06, 0.20), rng.uniform(0.0, 2.0 * std::numbers::pi));
+    const Vec2 b = polarPoint(rng.uniform(0.10, 0.25), rng.uniform(0.0, 2.0 * std::numbers::pi));
+    std::vector<std::vector<Item>> groups{{test::bowl("bowl-1", 0, 0), test::cup("cup-1", 0, 0)},
+                                          {test::cup("cup-2", a.x, a.y)},
+                                          {test::bowl("bowl-2", b.x, b.y)}};
+    if (n % 2 == 1) groups.push_back({test::cup("cup-3", -a.x, b.y)});
+    TableState scene = test::stacks(std::move(groups));
+    if (!findOverlap(scene, model().cell.tableware)) scenes.push_back(std::move(scene));
+  }
+  return scenes;
+}
+
+// Whether some action of the reference's plan grasps or moves a stack's top part alone.
+bool takesPartOfAStack(const TableState& scene, const test::ReferenceOptimum& reference) {
+  TableState at = scene;
+  for (const Action& a : reference.actions) {
+    std::vector<std::string> units;
+    if (const auto* g = std::get_if<Grasp>(&a)) units = g->targets;
+    if (const auto* m = std::get_if<StackMove>(&a)) units = {m->moved};
+    if (const auto* m = std::get_if<StackGrasp>(&a)) units = {m->stack.moved};
+    for (const std::string& id : units) {
+      if (requireLocation(at, id).level > 0) return true;
+    }
+    at = applyNominal(at, a);
+  }
+  return false;
 }
 
 TEST(ExhaustiveReference, EveryActionItEnumeratesIsAllowed) {
@@ -115,7 +175,15 @@ struct GapCounts {
 constexpr int kShards = 6;
 constexpr int kScenesPerSpec = 15;  // 14 kinds of scene: 210 in all
 
-// Every sixth of the scenes (so CTest runs the sixths side by side): findOptimum equals the
+// The 210 scenes of 14 kinds, the 300 dense ones and the 400 nested-cup ones.
+std::vector<TableState> everyCheckedScene() {
+  std::vector<TableState> scenes = referenceScenes(kScenesPerSpec);
+  for (const auto& more : {denseStackScenes(), nestedCupScenes()})
+    scenes.insert(scenes.end(), more.begin(), more.end());
+  return scenes;
+}
+
+// Every sixth of the 910 scenes (so CTest runs the sixths side by side): findOptimum equals the
 // reference, and consolidate, run with noise off, is never below it nor more than 0.5% above.
 class ExhaustiveShard : public ::testing::TestWithParam<int> {};
 
@@ -126,12 +194,14 @@ TEST_P(ExhaustiveShard, FindOptimumIsTheReferenceAndConsolidateWithinHalfAPercen
   GapCounts optimum_gaps;
   GapCounts consolidate_gaps;
   std::size_t expanded = 0;
-  const std::vector<TableState> scenes = referenceScenes(kScenesPerSpec);
+  int parts = 0;
+  const std::vector<TableState> scenes = everyCheckedScene();
   for (std::size_t k = static_cast<std::size_t>(GetParam()); k < scenes.size(); k += kShards) {
     const TableState& scene = scenes[k];
     const test::ReferenceOptimum reference =
         test::exhaustiveOptimum(scene, model(), cost, perStack());
     expanded += reference.states_expanded;
+    parts += takesPartOfAStack(scene, reference) ? 1 : 0;
     const Optimum optimum = findOptimum(scene, model(), cost);
     EpisodeOptions options;
     options.record_actions = false;
@@ -145,7 +215,8 @@ TEST_P(ExhaustiveShard, FindOptimumIsTheReferenceAndConsolidateWithinHalfAPercen
     optimum_gaps.add(optimum.fastest.expected_seconds, reference.expected_seconds);
     consolidate_gaps.add(run.time_s, reference.expected_seconds);
   }
-  std::cout << "shard " << GetParam() << ": " << expanded << " states expanded\n"
+  std::cout << "shard " << GetParam() << ": " << expanded << " states expanded; " << parts
+            << " reference plans take part of a stack alone\n"
             << "  findOptimum over the reference: " << optimum_gaps.summary() << "\n"
             << "  consolidate over the reference: " << consolidate_gaps.summary() << "\n";
 }
@@ -211,39 +282,61 @@ TableState dearStackScene() {
                       test::cup("cup-2", -0.30, 0.20)});
 }
 
+// The first generated scene from `from` on whose reference plan `holds` (a plan of equal cost
+// can replace another when the planner's numbers move in their last digits, so the scene is
+// searched for, not fixed); the reference of each scene tried.
+using Holds = std::function<bool(const TableState&, const test::ReferenceOptimum&)>;
+std::pair<TableState, test::ReferenceOptimum> firstHolding(const std::vector<TableState>& scenes,
+                                                           std::size_t from, const Holds& holds) {
+  for (std::size_t k = from; k < scenes.size() && k < from + 40; ++k) {
+    test::ReferenceOptimum reference =
+        test::exhaustiveOptimum(scenes[k], model(), test::simpleCost(false), perStack());
+    if (holds(scenes[k], reference)) {
+      std::cout << "  generated scene no. " << k << " holds the pattern\n";
+      return {scenes[k], std::move(reference)};
+    }
+  }
+  throw std::runtime_error("no generated scene from no. " + std::to_string(from) +
+                           " on holds the pattern");
+}
+
 // The four patterns issue 16 found, each in a scene that is checked to hold it: every one is
 // solved exactly by findOptimum, and by consolidate within 0.5% with noise off.
 TEST(ExhaustiveReference, SolvesTheScenesOfEachPatternExactly) {
   const std::vector<TableState> generated = referenceScenes(kScenesPerSpec);
   struct Case {
     std::string pattern;
-    TableState scene;
-    std::function<bool(const TableState&, const test::ReferenceOptimum&)> holds;
-  };
-  const std::vector<Case> cases{
-      {"a bare stack dearer than a trip", dearStackScene(), hasDearBareStack},
-      {"a bare pull, then a stack-grasp", generated[58],
-       [](const TableState&, const test::ReferenceOptimum& r) {
-         return hasOrder<Pull, StackGrasp>(r);
-       }},
-      {"a bare stack, then a pull-grasp", generated[49],
-       [](const TableState&, const test::ReferenceOptimum& r) {
-         return hasOrder<StackMove, PullGrasp>(r);
-       }},
-      {"a second action blocked until another trip", generated[105], hasBlockedSecondAction},
-      {"a partner beyond the three nearest", generated[107], needsFarPartner},
+    std::pair<TableState, test::ReferenceOptimum> scene;
   };
   const ActionCost& cost = test::simpleCost(false);
+  const TableState dear = dearStackScene();
+  const test::ReferenceOptimum dear_reference =
+      test::exhaustiveOptimum(dear, model(), cost, perStack());
+  ASSERT_TRUE(hasDearBareStack(dear, dear_reference));
+  const std::vector<Case> cases{
+      {"a bare stack dearer than a trip", {dear, dear_reference}},
+      {"a bare pull, then a stack-grasp",
+       firstHolding(generated, 58,
+                    [](const TableState&, const test::ReferenceOptimum& r) {
+                      return hasOrder<Pull, StackGrasp>(r);
+                    })},
+      {"a bare stack, then a pull-grasp",
+       firstHolding(generated, 49,
+                    [](const TableState&, const test::ReferenceOptimum& r) {
+                      return hasOrder<StackMove, PullGrasp>(r);
+                    })},
+      {"a second action blocked until another trip",
+       firstHolding(generated, 105, hasBlockedSecondAction)},
+      {"a partner beyond the three nearest", firstHolding(generated, 107, needsFarPartner)},
+  };
   const OutcomeSimulator simulator(model(), NoiseModel::off());
   const ConsolidatePolicy consolidate(model(), cost);
   for (const Case& c : cases) {
-    const test::ReferenceOptimum reference =
-        test::exhaustiveOptimum(c.scene, model(), cost, perStack());
-    EXPECT_TRUE(c.holds(c.scene, reference)) << c.pattern << ": the scene no longer holds it";
-    EXPECT_NEAR(findOptimum(c.scene, model(), cost).fastest.expected_seconds,
+    const auto& [scene, reference] = c.scene;
+    EXPECT_NEAR(findOptimum(scene, model(), cost).fastest.expected_seconds,
                 reference.expected_seconds, 1e-6)
         << c.pattern;
-    const RunMetrics run = runEpisode(c.scene, consolidate, simulator, test::simpleTime(), 1);
+    const RunMetrics run = runEpisode(scene, consolidate, simulator, test::simpleTime(), 1);
     EXPECT_LE(run.time_s, 1.005 * reference.expected_seconds) << c.pattern;
   }
 }

@@ -122,6 +122,21 @@ TEST(PullRule, AllowsAFreeCorridorAndEndsPullEndGapFromTheTarget) {
   EXPECT_TRUE(checkMultiGrasp(after, *after.locate("cup-a"), *after.locate("cup-b"), model()));
 }
 
+// A utensil pulled toward another ends pull_end_gap from it too: the travel is found between
+// two rectangles, whose gap along the way is not a circle's.
+TEST(PullRule, AUtensilEndsPullEndGapFromAnother) {
+  for (const double y : {0.0, 0.01, 0.03}) {
+    const TableState s = loose({fork("fork-a", -0.15, y, 0.0), fork("fork-b", 0.12, 0.0, 0.0)});
+    const Result<Pull> p = planPull(s, 0, 1, model());
+    ASSERT_TRUE(p) << p.reason << " at " << y;
+    TableState after = s;
+    applyNominalPull(after, *p.value);
+    const double gap = stackGap(stackFootprints(after.stack(0), model().cell.tableware),
+                                stackFootprints(after.stack(1), model().cell.tableware));
+    EXPECT_NEAR(gap, model().rules.pull_end_gap, 1e-9) << y;
+  }
+}
+
 TEST(PullRule, RefusesACupInBetweenAndNamesIt) {
   const TableState s = pullScene({cup("cup-mid", 0.0, 0.0)});
   const Result<Pull> p = planPull(s, 0, 1, model());
