@@ -22,10 +22,11 @@
 // every stack as a build partner and every bare stack whatever it costs. Not searched at all,
 // restrictions without a proof: grasps of part of a stack, and bare actions that prepare a trip
 // of more than two actions. The tests' exhaustive search (tests/core/planning/
-// exhaustive_reference.h), which has both, finds no scene where they pay among 910 of 4 to 7
-// items: 210 of 14 kinds, 300 dense ones with stacks, and 400 with a cup nested in a bowl beside
-// a loose cup and bowl, built so that the top part alone could pay (its reference plans never
-// take part of a stack).
+// exhaustive_reference.h), which has both, finds no scene where they pay among 1110 of 4 to 7
+// items: 210 of 14 kinds, 300 dense ones with stacks, and 600 with a cup or a fork lying in a
+// bowl beside loose ones of their kinds, built so that the top part alone could pay (no
+// reference plan takes part of a stack). No dominance argument covers them: a stack's top part
+// can have another grasp height, bottom item and stacking radius than the whole stack.
 #pragma once
 
 #include <bit>

@@ -93,6 +93,28 @@ std::vector<TableState> nestedCupScenes() {
   return scenes;
 }
 
+// A fork lying in a bowl beside a loose fork and bowl (and every other time a cup), at random
+// places and angles: the fork alone is grasped at its own height, well below the bowl's rim, so
+// the fork and the bowl could each pair with the loose one of their kind. The 200 draws that
+// overlap nothing.
+std::vector<TableState> nestedForkScenes() {
+  Rng rng(11);
+  std::vector<TableState> scenes;
+  for (int n = 0; scenes.size() < 200; ++n) {
+    const double turn = 2.0 * std::numbers::pi;
+    const Vec2 a = polarPoint(rng.uniform(0.09, 0.22), rng.uniform(0.0, turn));
+    const Vec2 b = polarPoint(rng.uniform(0.15, 0.25), rng.uniform(0.0, turn));
+    std::vector<std::vector<Item>> groups{
+        {test::bowl("bowl-1", 0, 0), test::fork("fork-1", 0, 0, rng.uniform(0.0, turn))},
+        {test::fork("fork-2", a.x, a.y, rng.uniform(0.0, turn))},
+        {test::bowl("bowl-2", b.x, b.y)}};
+    if (n % 2 == 1) groups.push_back({test::cup("cup-1", -a.x, -b.y)});
+    TableState scene = test::stacks(std::move(groups));
+    if (!findOverlap(scene, model().cell.tableware)) scenes.push_back(std::move(scene));
+  }
+  return scenes;
+}
+
 // Whether some action of the reference's plan grasps or moves a stack's top part alone.
 bool takesPartOfAStack(const TableState& scene, const test::ReferenceOptimum& reference) {
   TableState at = scene;
@@ -175,15 +197,15 @@ struct GapCounts {
 constexpr int kShards = 6;
 constexpr int kScenesPerSpec = 15;  // 14 kinds of scene: 210 in all
 
-// The 210 scenes of 14 kinds, the 300 dense ones and the 400 nested-cup ones.
+// The 210 scenes of 14 kinds, the 300 dense ones, the 400 nested-cup and 200 nested-fork ones.
 std::vector<TableState> everyCheckedScene() {
   std::vector<TableState> scenes = referenceScenes(kScenesPerSpec);
-  for (const auto& more : {denseStackScenes(), nestedCupScenes()})
+  for (const auto& more : {denseStackScenes(), nestedCupScenes(), nestedForkScenes()})
     scenes.insert(scenes.end(), more.begin(), more.end());
   return scenes;
 }
 
-// Every sixth of the 910 scenes (so CTest runs the sixths side by side): findOptimum equals the
+// Every sixth of the 1110 scenes (so CTest runs the sixths side by side): findOptimum equals the
 // reference, and consolidate, run with noise off, is never below it nor more than 0.5% above.
 class ExhaustiveShard : public ::testing::TestWithParam<int> {};
 
