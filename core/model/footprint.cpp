@@ -11,14 +11,6 @@ namespace {
 
 constexpr double kContactTolerance = 1e-9;
 
-double pointSegmentDistance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = dot(ab, ab);
-  if (len2 <= 0.0) return distance(p, a);
-  const double t = std::clamp(dot(p - a, ab) / len2, 0.0, 1.0);
-  return distance(p, a + t * ab);
-}
-
 bool segmentsIntersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double d1 = cross(b - a, c - a);
   const double d2 = cross(b - a, d - a);
@@ -101,10 +93,10 @@ double hullSignedDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b
   if (hullsIntersect(a, b)) return -penetrationDepth(a, b);
   double best = std::numeric_limits<double>::infinity();
   forEachEdge(b, [&](Vec2 b0, Vec2 b1) {
-    for (const Vec2& p : a) best = std::min(best, pointSegmentDistance(p, b0, b1));
+    for (const Vec2& p : a) best = std::min(best, distanceToSegment(p, b0, b1));
   });
   forEachEdge(a, [&](Vec2 a0, Vec2 a1) {
-    for (const Vec2& p : b) best = std::min(best, pointSegmentDistance(p, a0, a1));
+    for (const Vec2& p : b) best = std::min(best, distanceToSegment(p, a0, a1));
   });
   return best;
 }

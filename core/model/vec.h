@@ -2,6 +2,7 @@
 // table top, x along the 0.78 m side, y along the 0.61 m side away from the robot, z up. Metres.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace busboy {
@@ -25,6 +26,13 @@ inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 // Unit vector at angle theta (radians) from the x axis.
 inline Vec2 direction(double theta) { return {std::cos(theta), std::sin(theta)}; }
 inline Vec2 perpendicular(Vec2 a) { return {-a.y, a.x}; }
+// Distance from p to the segment from a to b (to the point a when b == a).
+inline double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = dot(ab, ab);
+  if (len2 <= 0.0) return distance(p, a);
+  return distance(p, a + std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) * ab);
+}
 
 struct Vec3 {
   double x = 0.0;

@@ -21,7 +21,7 @@ struct Box {
   double distance(Vec2 p) const {
     const double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
     const double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
-    return std::hypot(dx, dy);
+    return norm({dx, dy});
   }
 };
 
@@ -47,7 +47,7 @@ double clearance(const TableState& state, const std::vector<Footprint>& region,
   // skipped before its footprint is made, which on a full table is most of them. (Only clear:
   // the gap of overlapping footprints is their depth, which no such circle bounds.)
   const Box box = boxAround(region);
-  const double utensil_reach = std::hypot(0.5 * dims.utensil.length, 0.5 * dims.utensil.width);
+  const double utensil_reach = norm({0.5 * dims.utensil.length, 0.5 * dims.utensil.width});
   for (std::size_t k = 0; k < state.stacks().size(); ++k) {
     if (skip.contains(k)) continue;
     const Stack& s = state.stack(k);

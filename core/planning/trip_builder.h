@@ -30,8 +30,6 @@ constexpr double kBlockerReach = 0.2;
 // ids of their bottom items; nullopt when the rules refuse it there.
 using FinalAction = std::function<std::optional<Action>(const TableState&)>;
 
-double distanceToSegment(Vec2 p, Vec2 a, Vec2 b);
-
 class CandidateBuilder {
  public:
   CandidateBuilder(const TableState& state, const PlanningModel& model, const ActionCost& cost,

@@ -20,13 +20,6 @@ double rimAngle(int index, int count) { return 2.0 * std::numbers::pi * index / 
 
 }  // namespace
 
-double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = dot(ab, ab);
-  const double t = len2 > 0.0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, a + t * ab);
-}
-
 CandidateBuilder::CandidateBuilder(const TableState& state, const PlanningModel& model,
                                    const ActionCost& cost, const CandidateOptions& options)
     : state_(state),

@@ -70,45 +70,30 @@ std::vector<TableState> denseStackScenes() {
   return scenes;
 }
 
-// A cup nested in a bowl beside a loose cup and bowl (and every other time a third cup), at
-// random places: the cup alone has the grasp height of the loose one, the bowl under it that of
-// the loose bowl, so grasping the top part first could pay. The 400 draws that overlap nothing.
-Vec2 polarPoint(double radius, double angle) {
-  return {radius * std::cos(angle), radius * std::sin(angle)};
-}
-
-std::vector<TableState> nestedCupScenes() {
-  Rng rng(7);
-  std::vector<TableState> scenes;
-  for (int n = 0; scenes.size() < 400; ++n) {
-    const Vec2 a = polarPoint(rng.uniform(0.06, 0.20), rng.uniform(0.0, 2.0 * std::numbers::pi));
-    const Vec2 b = polarPoint(rng.uniform(0.10, 0.25), rng.uniform(0.0, 2.0 * std::numbers::pi));
-    std::vector<std::vector<Item>> groups{{test::bowl("bowl-1", 0, 0), test::cup("cup-1", 0, 0)},
-                                          {test::cup("cup-2", a.x, a.y)},
-                                          {test::bowl("bowl-2", b.x, b.y)}};
-    if (n % 2 == 1) groups.push_back({test::cup("cup-3", -a.x, b.y)});
-    TableState scene = test::stacks(std::move(groups));
-    if (!findOverlap(scene, model().cell.tableware)) scenes.push_back(std::move(scene));
-  }
-  return scenes;
-}
-
-// A fork lying in a bowl beside a loose fork and bowl (and every other time a cup), at random
-// places and angles: the fork alone is grasped at its own height, well below the bowl's rim, so
-// the fork and the bowl could each pair with the loose one of their kind. The 200 draws that
+// A cup or a fork lying in a bowl beside a loose one of its kind and a loose bowl (and every
+// other time a cup), at random places and angles: the top item alone has its own grasp height
+// (a nested cup that of the loose cup, a fork one well below the bowl's rim), and the bowl under
+// it that of the loose bowl, so grasping the top part first could pay. The `count` draws that
 // overlap nothing.
-std::vector<TableState> nestedForkScenes() {
-  Rng rng(11);
+std::vector<TableState> nestedScenes(Kind top, std::uint64_t seed, std::size_t count) {
+  Rng rng(seed);
+  const double turn = 2.0 * std::numbers::pi;
+  const auto item = [&](const std::string& id, Vec2 at) {
+    return top == Kind::Cup ? test::cup(id, at.x, at.y)
+                            : test::fork(id, at.x, at.y, rng.uniform(0.0, turn));
+  };
+  const std::string kind = top == Kind::Cup ? "cup" : "fork";
   std::vector<TableState> scenes;
-  for (int n = 0; scenes.size() < 200; ++n) {
-    const double turn = 2.0 * std::numbers::pi;
-    const Vec2 a = polarPoint(rng.uniform(0.09, 0.22), rng.uniform(0.0, turn));
-    const Vec2 b = polarPoint(rng.uniform(0.15, 0.25), rng.uniform(0.0, turn));
-    std::vector<std::vector<Item>> groups{
-        {test::bowl("bowl-1", 0, 0), test::fork("fork-1", 0, 0, rng.uniform(0.0, turn))},
-        {test::fork("fork-2", a.x, a.y, rng.uniform(0.0, turn))},
-        {test::bowl("bowl-2", b.x, b.y)}};
-    if (n % 2 == 1) groups.push_back({test::cup("cup-1", -a.x, -b.y)});
+  for (int n = 0; scenes.size() < count; ++n) {
+    // One draw per statement: the operands of one expression are drawn in no fixed order.
+    const double ra = rng.uniform(0.06, 0.22);
+    const Vec2 a = ra * direction(rng.uniform(0.0, turn));
+    const double rb = rng.uniform(0.10, 0.25);
+    const Vec2 b = rb * direction(rng.uniform(0.0, turn));
+    std::vector<std::vector<Item>> groups{{test::bowl("bowl-1", 0, 0), item(kind + "-1", {})},
+                                          {item(kind + "-2", a)},
+                                          {test::bowl("bowl-2", b.x, b.y)}};
+    if (n % 2 == 1) groups.push_back({test::cup("cup-9", -a.x, -b.y)});
     TableState scene = test::stacks(std::move(groups));
     if (!findOverlap(scene, model().cell.tableware)) scenes.push_back(std::move(scene));
   }
@@ -200,7 +185,8 @@ constexpr int kScenesPerSpec = 15;  // 14 kinds of scene: 210 in all
 // The 210 scenes of 14 kinds, the 300 dense ones, the 400 nested-cup and 200 nested-fork ones.
 std::vector<TableState> everyCheckedScene() {
   std::vector<TableState> scenes = referenceScenes(kScenesPerSpec);
-  for (const auto& more : {denseStackScenes(), nestedCupScenes(), nestedForkScenes()})
+  for (const auto& more :
+       {denseStackScenes(), nestedScenes(Kind::Cup, 7, 400), nestedScenes(Kind::Utensil, 11, 200)})
     scenes.insert(scenes.end(), more.begin(), more.end());
   return scenes;
 }
