@@ -81,9 +81,12 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
 // The optimum of a scene under the same rules and cost: the least expected time and the
 // fewest trips, each with the plan that achieves it, exact over the candidate trips up to
 // exact_stack_limit stacks. There its candidates are the widest (trip_candidates.h): every bare
-// stack whatever it costs, every stack a partner. So with noise off no run of the consolidate
-// policy beats it on such a table: every trip consolidate takes at a later state, planned with any
-// options, is one of these candidates, and the plan it takes is a plan of them.
+// stack whatever it costs, every stack a partner. Every trip consolidate takes at a later state
+// that is the table less some of its stacks, planned with any options, is one of these
+// candidates. Not so after a bare stack or pull: consolidate replans there and may start another
+// trip of two actions instead of ending the one it began, a trip of three actions in all, which
+// these candidates lack. Then a run with noise off can beat this optimum: on 23 of 80 random
+// tables of a bowl and four forks it did, by up to 0.79% (trip_candidates.h).
 // With noise on, its expected seconds price in, per action, the outcome model's failure
 // probabilities and one grasp of each failed unit where it stood, plus the drop penalty
 // (sim/time_model_cost.h); not the failures of those retries, nor a replanned rest of the plan,

@@ -21,12 +21,17 @@
 // other stack of a table the exact search solves (14 stacks at most), and findOptimum takes
 // every stack as a build partner and every bare stack whatever it costs. Not searched at all,
 // restrictions without a proof: grasps of part of a stack, and bare actions that prepare a trip
-// of more than two actions. The tests' exhaustive search (tests/core/planning/
-// exhaustive_reference.h), which has both, finds no scene where they pay among 1110 of 4 to 7
-// items: 210 of 14 kinds, 300 dense ones with stacks, and 600 with a cup or a fork lying in a
-// bowl beside loose ones of their kinds, built so that the top part alone could pay (no
-// reference plan takes part of a stack). No dominance argument covers them: a stack's top part
-// can have another grasp height, bottom item and stacking radius than the whole stack.
+// of more than two actions. No dominance argument covers either: a stack's top part can have
+// another grasp height, bottom item and stacking radius than the whole stack, and a bare stack
+// can pay for the grasp height it adds although it costs more than a trip. The second does lose: on
+// a bowl and four forks the least time can stack forks onto forks twice, each stack raising the
+// forks' grasp height by a utensil's thickness, before one stack-grasp that takes the four with the
+// bowl (tests/core/planning/test_bare_chains.cpp): 23 of 80 random such tables are cleared that way
+// faster than by any plan of these candidates, by up to 0.79%. The tests' exhaustive search
+// (tests/core/planning/exhaustive_reference.h), which has both, finds no other scene where they
+// pay among the 1110 it checks, of 4 to 7 items: 210 of 14 kinds, 300 dense ones with stacks,
+// and 600 with a cup or a fork lying in a bowl beside loose ones of their kinds, built so that
+// the top part alone could pay (no reference plan takes part of a stack).
 #pragma once
 
 #include <bit>

@@ -349,9 +349,9 @@ TEST(ExhaustiveReference, SolvesTheScenesOfEachPatternExactly) {
   }
 }
 
-// With noise off no policy run beats the optimum column of busboy-eval: consolidate's trips at
-// every later state are candidates of the first (clearing_planner.h says why), over every tier,
-// with both time models.
+// With noise off no policy run beats the optimum column of busboy-eval on the tiers' tables,
+// with both time models: consolidate's trips at every later state are candidates of the first,
+// but for a trip it begins anew after a bare action (clearing_planner.h).
 TEST(ExhaustiveReference, NoNoiseOffRunBeatsTheOptimumOnAnyTier) {
   const OutcomeSimulator simulator(model(), NoiseModel::off());
   struct Model {
