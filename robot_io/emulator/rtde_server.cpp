@@ -130,11 +130,16 @@ void RtdeServer::serve(TcpConnection& client) {
     }
     if (streaming && Clock::now() >= next_send) {
       RtdeDataPackage out(output);
-      for (const RtdeRecipe::Field& f : output->fields()) {
-        RtdeValue v = outputs_ ? outputs_(f.name) : rtdeDefaultValue(f.type);
-        if (rtdeValueType(v) != f.type) {
+      const std::vector<RtdeRecipe::Field>& fields = output->fields();
+      const std::vector<RtdeValue> values =
+          outputs_ ? outputs_(output->names()) : std::vector<RtdeValue>{};
+      for (std::size_t k = 0; k < fields.size(); ++k) {
+        const RtdeRecipe::Field& f = fields[k];
+        RtdeValue v = rtdeDefaultValue(f.type);
+        if (k < values.size() && rtdeValueType(values[k]) == f.type) {
+          v = values[k];
+        } else if (outputs_) {
           ++wrong_;
-          v = rtdeDefaultValue(f.type);
         }
         out.set(f.name, v);
       }

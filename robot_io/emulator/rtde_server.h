@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "net/client_loop.h"
 #include "rtde/rtde_control.h"
@@ -21,9 +22,12 @@ namespace busboy {
 
 class RtdeServer {
  public:
-  // The value of output field `name` now (of its canonical type; another type is sent as the
-  // type's default and counted in wrongValues()).
-  using Outputs = std::function<RtdeValue(const std::string& name)>;
+  // The values of the output fields `names` now, in that order, all from one sample of the
+  // controller: a controller fills a package in one control cycle, so a package never pairs a
+  // register written at a move's end with joints read before it. Each value of its field's
+  // canonical type (another type, or a missing value, is sent as the type's default and counted
+  // in wrongValues()).
+  using Outputs = std::function<std::vector<RtdeValue>(const std::vector<std::string>& names)>;
   // An input data package the client sent (speed slider, input registers).
   using Inputs = std::function<void(const RtdeDataPackage& inputs)>;
 

@@ -85,7 +85,13 @@ Ursim::Ursim(UrsimOptions options) : options_(std::move(options)) {
   const double max_frequency = e_series ? 500.0 : 125.0;
   rtde_ = std::make_unique<RtdeServer>(
       RtdeServer::Options{options_.ports.rtde, options_.address, version, max_frequency},
-      [this](const std::string& name) { return output(controller_->snapshot(), name); },
+      [this](const std::vector<std::string>& names) {
+        const ControllerSnapshot now = controller_->snapshot();
+        std::vector<RtdeValue> values;
+        values.reserve(names.size());
+        for (const std::string& name : names) values.push_back(output(now, name));
+        return values;
+      },
       [this](const RtdeDataPackage& in) {
         const auto& names = in.recipe().names();
         if (std::find(names.begin(), names.end(), "speed_slider_fraction") != names.end() &&
@@ -107,7 +113,7 @@ Ursim::Ursim(UrsimOptions options) : options_(std::move(options)) {
   v.bugfix = static_cast<std::int32_t>(version.bugfix);
   v.build = static_cast<std::int32_t>(version.build);
   v.build_date = "busboy-ursim";
-  const auto run = [this](std::string program) { controller_->runProgram(program); };
+  const auto run = [this](const std::string& program) { controller_->runProgram(program); };
   primary_ = std::make_unique<PrimaryServer>(
       PrimaryServer::Options{options_.ports.primary, options_.address, v}, snapshot, run);
   // The controller's messages go to the secondary interface, which busboy's driver reads.
@@ -133,7 +139,7 @@ Ursim::Ursim(UrsimOptions options) : options_(std::move(options)) {
                                           options_.faults.protective_stop_after);
   }
   setLatency(options_.faults.latency);
-  scheduler_ = std::jthread([this](std::stop_token stop) { schedule(stop); });
+  scheduler_ = std::jthread([this](const std::stop_token& stop) { schedule(stop); });
 }
 
 Ursim::~Ursim() {
@@ -176,7 +182,7 @@ void Ursim::setLatency(std::chrono::milliseconds latency) {
   gripper_socket_->addedLatency(latency);
 }
 
-void Ursim::schedule(std::stop_token stop) {
+void Ursim::schedule(const std::stop_token& stop) {
   // The timed faults as (simulated time, command), each run once.
   std::vector<std::pair<double, std::string>> timed;
   const UrsimFaults& f = options_.faults;

@@ -75,7 +75,7 @@ class Ursim {
   std::string describe() const;
 
  private:
-  void schedule(std::stop_token stop);
+  void schedule(const std::stop_token& stop);
 
   UrsimOptions options_;
   std::unique_ptr<EmulatedController> controller_;

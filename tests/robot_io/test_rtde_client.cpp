@@ -5,7 +5,9 @@
 #include "rtde/rtde_client.h"
 
 #include <atomic>
+#include <cmath>
 #include <thread>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -28,14 +30,22 @@ struct RtdeController {
   explicit RtdeController(RtdeGetUrControlVersionReply version = {5, 12, 2, 0})
       : server(
             {0, "127.0.0.1", version, version.major < 5 ? 125.0 : 500.0},
-            [this](const std::string& name) -> RtdeValue {
-              if (name == "timestamp") return 0.002 * static_cast<double>(ticks++);
-              if (name == "robot_mode") return std::int32_t{7};
-              if (name == "actual_q")
-                return std::array<double, 6>{0.1, -1.2, 1.3, -1.6, -1.57, 0.25};
-              return std::int32_t{0};
+            [this](const std::vector<std::string>& names) {
+              // One control cycle per package: its tick stamps it and fills register 25.
+              const int tick = ticks++;
+              std::vector<RtdeValue> values;
+              values.reserve(names.size());
+              for (const std::string& name : names) values.push_back(value(name, tick));
+              return values;
             },
             [this](const RtdeDataPackage& in) { slider = in.getDouble("speed_slider_fraction"); }) {
+  }
+  static RtdeValue value(const std::string& name, int tick) {
+    if (name == "timestamp") return 0.002 * static_cast<double>(tick);
+    if (name == "robot_mode") return std::int32_t{7};
+    if (name == "actual_q") return std::array<double, 6>{0.1, -1.2, 1.3, -1.6, -1.57, 0.25};
+    if (name == "output_int_register_25") return std::int32_t{tick};
+    return std::int32_t{0};
   }
   std::atomic<int> ticks{0};
   std::atomic<double> slider{1.0};
@@ -68,6 +78,25 @@ TEST(RtdeClient, StreamsAtTheControllersRateAndSendsInputs) {
   ASSERT_TRUE(client.send(in).ok());
   EXPECT_TRUE(eventually([&] { return robot.slider.load() == 0.3; }));
   EXPECT_FALSE(client.lost());
+  EXPECT_EQ(robot.server.wrongValues(), 0u);
+}
+
+// The server asks for a whole package's values at once, so every field of a package comes from
+// one sample: the register the tick wrote always pairs with that tick's timestamp. (The emulator
+// once read each field from a fresh sample, and a move's "reached" register came with joints
+// read before the move ended.)
+TEST(RtdeClient, EveryPackageIsOneSampleOfTheController) {
+  RtdeController robot;
+  RtdeClient client(optionsFor(robot.server.port()));
+  ASSERT_TRUE(client.connect().ok());
+  ASSERT_TRUE(eventually([&] { return client.packagesReceived() >= 5; }));
+  for (int k = 0; k < 50; ++k) {  // 50 packages, about 100 ms apart in all
+    const auto latest = client.latest();
+    ASSERT_TRUE(latest.has_value());
+    const double stamp = latest->package.getDouble("timestamp");
+    EXPECT_EQ(latest->package.getInt32("output_int_register_25"), std::lround(stamp / 0.002));
+    std::this_thread::sleep_for(2ms);
+  }
   EXPECT_EQ(robot.server.wrongValues(), 0u);
 }
 
