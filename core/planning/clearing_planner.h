@@ -85,8 +85,8 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
 // that is the table less some of its stacks, planned with any options, is one of these
 // candidates. Not so after a bare stack or pull: consolidate replans there and may start another
 // trip of two actions instead of ending the one it began, a trip of three actions in all, which
-// these candidates lack. Then a run with noise off can beat this optimum: on 23 of 80 random
-// tables of a bowl and four forks it did, by up to 0.79% (trip_candidates.h).
+// these candidates lack. Then a run with noise off can beat this optimum (trip_candidates.h
+// says on which tables, and by how much).
 // With noise on, its expected seconds price in, per action, the outcome model's failure
 // probabilities and one grasp of each failed unit where it stood, plus the drop penalty
 // (sim/time_model_cost.h); not the failures of those retries, nor a replanned rest of the plan,

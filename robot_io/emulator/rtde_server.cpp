@@ -34,6 +34,7 @@ RtdeServer::RtdeServer(Options options, Outputs outputs, Inputs inputs)
 void RtdeServer::serve(TcpConnection& client) {
   RtdeStreamReader reader;
   RtdeRecipePtr output;
+  std::vector<std::string> output_names;  // the recipe's, asked of the owner for every package
   std::map<std::uint8_t, RtdeRecipePtr> input_recipes;
   std::uint8_t next_input_id = 1;
   double frequency = options_.max_frequency;
@@ -73,6 +74,7 @@ void RtdeServer::serve(TcpConnection& client) {
               answer.recipe_id = 0;
             if (answer.recipe_id == 1) {
               output = answer.recipeFor(setup.names);
+              output_names = setup.names;
               frequency = setup.frequency;
             }
             ok = reply(answer.serialize());
@@ -132,7 +134,7 @@ void RtdeServer::serve(TcpConnection& client) {
       RtdeDataPackage out(output);
       const std::vector<RtdeRecipe::Field>& fields = output->fields();
       const std::vector<RtdeValue> values =
-          outputs_ ? outputs_(output->names()) : std::vector<RtdeValue>{};
+          outputs_ ? outputs_(output_names) : std::vector<RtdeValue>{};
       for (std::size_t k = 0; k < fields.size(); ++k) {
         const RtdeRecipe::Field& f = fields[k];
         RtdeValue v = rtdeDefaultValue(f.type);
