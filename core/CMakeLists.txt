@@ -50,7 +50,8 @@ busboy_layer(planning
   SOURCES planning/action.cpp planning/action_cost.cpp planning/action_json.cpp planning/clearing_planner.cpp
           planning/consolidate_policy.cpp planning/grasp_candidates.cpp planning/nominal_outcome.cpp
           planning/planning_model.cpp planning/policies.cpp planning/rules.cpp planning/rules_check.cpp
-          planning/trip_candidates.cpp planning/built_trips.cpp planning/trip_dominance.cpp
+          planning/trip_candidates.cpp planning/built_trips.cpp planning/chained_trips.cpp
+          planning/trip_dominance.cpp
   PUBLIC busboy::model)
 
 busboy_layer(perception
@@ -72,7 +73,7 @@ busboy_layer(recording
   PRIVATE opencv_core opencv_imgcodecs opencv_imgproc)
 
 busboy_layer(execution
-  SOURCES execution/action_executor.cpp execution/cell_motion.cpp execution/execution_control.cpp
+  SOURCES execution/action_executor.cpp execution/cell_motion.cpp execution/move_memo.cpp execution/execution_control.cpp
   PUBLIC busboy::devices busboy::kinematics busboy::planning)
 
 busboy_layer(run

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "common/format.h"
+#include "execution/move_memo.h"
 #include "kinematics/inverse_kinematics.h"
 #include "model/stack_geometry.h"
 #include "planning/grasp_candidates.h"
@@ -20,24 +21,40 @@ Eigen::Isometry3d toolAt(const Vec3& p, double theta, double z) {
 
 // Appends moves to a plan, tracking the joints and the finger opening; after the first step that
 // cannot be reached it records why and ignores the rest.
+// With a memo (CellMotion::time) it only times the moves, and takes a move it has timed
+// before from the memo.
 class Sequencer {
  public:
-  explicit Sequencer(const CellMotion& motion)
+  explicit Sequencer(const CellMotion& motion, MoveMemo* memo = nullptr)
       : motion_(motion),
+        memo_(memo),
         q_(motion.home()),
         pose_(motion.binDropPose()),
         width_(motion.gripper().stroke) {}
 
   void moveJ(const std::string& label, const Eigen::Isometry3d& target) {
     if (problem_) return;
-    const auto next = solveInBranch(motion_.robot(), target, motion_.branch(), q_);
-    if (!next) {
-      const Eigen::Vector3d p = target.translation();
-      const std::string reason = inverseKinematics(motion_.robot(), target).reason;
-      return fail(label + ": " +
-                  (reason.empty() ? "unreachable in the arm's configuration" : reason) +
-                  " (tool at " + formatPoint(p.x(), p.y(), p.z()) + ")");
+    if (memo_ != nullptr) {
+      const MoveKey key('J', q_, Eigen::Isometry3d::Identity(), target);
+      std::optional<MoveOutcome> known = memo_->find(key);
+      if (!known) {
+        known = MoveOutcome{};
+        if (const auto next = solveInBranch(motion_.robot(), target, motion_.branch(), q_)) {
+          known->reached = true;
+          known->end = *next;
+          known->duration = JointMove(motion_.robot(), q_, *next, motion_.limits()).duration();
+        } else {
+          known->reason = unreachable(label, target);
+        }
+        memo_->remember(key, *known);
+      }
+      if (!known->reached) return fail(known->reason);
+      timed(known->duration, known->end);
+      pose_ = target;
+      return;
     }
+    const auto next = solveInBranch(motion_.robot(), target, motion_.branch(), q_);
+    if (!next) return fail(unreachable(label, target));
     moveJTo(label, *next);
     pose_ = target;
   }
@@ -45,16 +62,34 @@ class Sequencer {
   void moveJTo(const std::string& label, const JointVector& target) {
     if (problem_) return;
     JointMove move(motion_.robot(), q_, target, motion_.limits());
-    add(label, move.duration(), move, target);
     pose_ = target == motion_.home() ? motion_.binDropPose() : toolPose(motion_.robot(), target);
+    if (memo_ != nullptr) return timed(move.duration(), target);
+    add(label, move.duration(), move, target);
   }
 
   void moveL(const std::string& label, const Eigen::Isometry3d& target) {
     if (problem_) return;
     // Every joint vector here was solved in the cell's configuration, for the pose last moved
     // to: the line starts from there without solving for it again.
-    Result<LinearMove> move = LinearMove::plan(motion_.robot(), q_, pose_, motion_.branch(), target,
-                                               motion_.limits(), motion_.checkpointSpacing());
+    const auto plan = [&] {
+      return LinearMove::plan(motion_.robot(), q_, pose_, motion_.branch(), target,
+                              motion_.limits(), motion_.checkpointSpacing());
+    };
+    if (memo_ != nullptr) {
+      const MoveKey key('L', q_, pose_, target);
+      std::optional<MoveOutcome> known = memo_->find(key);
+      if (!known) {
+        const Result<LinearMove> move = plan();
+        known = move ? MoveOutcome{true, move->duration(), move->to(), {}}
+                     : MoveOutcome{false, 0.0, {}, label + ": " + move.reason};
+        memo_->remember(key, *known);
+      }
+      if (!known->reached) return fail(known->reason);
+      timed(known->duration, known->end);
+      pose_ = target;
+      return;
+    }
+    Result<LinearMove> move = plan();
     if (!move) return fail(label + ": " + move.reason);
     const JointVector end = move->to();
     const double duration = move->duration();
@@ -67,6 +102,7 @@ class Sequencer {
     const GripperStroke stroke{width_, to_width, motion_.gripperSeconds(width_, to_width), false,
                                grasps};
     width_ = to_width;
+    if (memo_ != nullptr) return timed(stroke.duration, q_);
     add(label, stroke.duration, stroke, q_);
   }
 
@@ -75,6 +111,7 @@ class Sequencer {
     if (problem_ || std::abs(width - width_) < 1e-12) return;
     const GripperStroke stroke{width_, width, 0.0, true, false};
     width_ = width;
+    if (memo_ != nullptr) return;
     add("set fingers", 0.0, stroke, q_);
   }
   void binTrip() { ++plan_.bin_trips; }
@@ -85,6 +122,17 @@ class Sequencer {
 
  private:
   void fail(std::string why) { problem_ = std::move(why); }
+  std::string unreachable(const std::string& label, const Eigen::Isometry3d& target) const {
+    const Eigen::Vector3d p = target.translation();
+    const std::string reason = inverseKinematics(motion_.robot(), target).reason;
+    return label + ": " + (reason.empty() ? "unreachable in the arm's configuration" : reason) +
+           " (tool at " + formatPoint(p.x(), p.y(), p.z()) + ")";
+  }
+  // A step of a timed-only plan: its time and where it ends, no trajectory.
+  void timed(double duration, const JointVector& end) {
+    plan_.duration += duration;
+    q_ = end;
+  }
 
   template <typename M>
   void add(const std::string& label, double duration, M motion, const JointVector& end) {
@@ -94,6 +142,7 @@ class Sequencer {
   }
 
   const CellMotion& motion_;
+  MoveMemo* memo_;
   JointVector q_;
   Eigen::Isometry3d pose_;  // the tool pose at q_, table frame, as last commanded
   double width_;
@@ -194,7 +243,8 @@ CellMotion::CellMotion(RobotModel robot, const CellParameters& cell, MotionLimit
       spacing_(checkpoint_spacing),
       workspace_(workspaceOf(cell)),
       bin_drop_(topDownToolPose(
-          Eigen::Vector3d(cell.bin.centre.x, cell.bin.centre.y, clearances.bin_drop_height), 0.0)) {
+          Eigen::Vector3d(cell.bin.centre.x, cell.bin.centre.y, clearances.bin_drop_height), 0.0)),
+      memo_(std::make_shared<MoveMemo>()) {
   // Home: the bin pose with the elbow up, the usual way to work over a table, and of the two
   // shoulder sides the one whose shoulder offset points away from the table, so the upper arm
   // stays out of the camera's view of the table.
@@ -225,7 +275,18 @@ double CellMotion::gripperSeconds(double from_width, double to_width) const {
 }
 
 Result<MotionPlan> CellMotion::expand(const Action& action, const TableState& before) const {
-  Sequencer seq(*this);
+  return sequence(action, before, nullptr);
+}
+
+Result<MotionTiming> CellMotion::time(const Action& action, const TableState& before) const {
+  Result<MotionPlan> plan = sequence(action, before, memo_.get());
+  if (!plan) return Result<MotionTiming>::refused(std::move(plan.reason));
+  return Result<MotionTiming>::success(MotionTiming{plan->duration, plan->bin_trips});
+}
+
+Result<MotionPlan> CellMotion::sequence(const Action& action, const TableState& before,
+                                        MoveMemo* memo) const {
+  Sequencer seq(*this, memo);
   if (const auto* g = std::get_if<Grasp>(&action)) {
     graspSteps(seq, *g, before, *this, planning_);
   } else if (const auto* p = std::get_if<Pull>(&action)) {

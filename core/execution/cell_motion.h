@@ -10,6 +10,7 @@
 // table frame, metres.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -84,6 +85,14 @@ struct MotionPlan {
   int bin_trips = 0;
 };
 
+// A motion's time alone, what a time model needs.
+struct MotionTiming {
+  double duration = 0.0;  // seconds
+  int bin_trips = 0;
+};
+
+class MoveMemo;
+
 class CellMotion {
  public:
   CellMotion(RobotModel robot, const CellParameters& cell, MotionLimits limits = {},
@@ -98,6 +107,11 @@ class CellMotion {
   // The motion of `action` from `before` (the state it was planned in), starting at home;
   // refused, naming the step and the point, when the arm cannot reach some part of it.
   Result<MotionPlan> expand(const Action& action, const TableState& before) const;
+  // The duration of expand's plan, to the bit, or its refusal, without the trajectories. The
+  // moves are remembered by their start and target, shared by the copies of this object, and
+  // one planned before is not planned again: the planner times thousands of actions that share
+  // their first moves. Thread-safe.
+  Result<MotionTiming> time(const Action& action, const TableState& before) const;
 
   const RobotModel& robot() const { return robot_; }
   const JointVector& home() const { return home_; }
@@ -122,6 +136,9 @@ class CellMotion {
   Eigen::Isometry3d bin_drop_;
   JointVector home_{};
   IkBranch branch_{};
+  std::shared_ptr<MoveMemo> memo_;
+
+  Result<MotionPlan> sequence(const Action& action, const TableState& before, MoveMemo* memo) const;
 };
 
 }  // namespace busboy

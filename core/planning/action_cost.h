@@ -4,12 +4,20 @@
 #pragma once
 
 #include <string_view>
+#include <type_traits>
+#include <variant>
 
 #include "common/result.h"
 #include "model/table_state.h"
 #include "planning/action.h"
 
 namespace busboy {
+
+// Action's alternatives, in their order, for ActionCost::leastSeconds.
+enum class ActionKind { Grasp, Pull, Stack, PullGrasp, StackGrasp };
+static_assert(std::is_same_v<std::variant_alternative_t<4, Action>, StackGrasp> &&
+              std::variant_size_v<Action> == 5);
+inline ActionKind kindOf(const Action& action) { return static_cast<ActionKind>(action.index()); }
 
 struct ActionEstimate {
   double seconds = 0.0;              // nominal execution time, sensing and planning included, s
@@ -32,6 +40,10 @@ class ActionCost {
   // The cost of executing `action` from `before`, the state it was planned in; refused with the
   // reason when the cell cannot execute it (the planner then leaves it out).
   virtual Result<ActionEstimate> estimate(const Action& action, const TableState& before) const = 0;
+  // A lower bound on the expected seconds of every action of `kind` in every state, what the
+  // planner prunes with before it plans and costs an action (the candidate builder checks every
+  // estimate against it and throws std::logic_error below it). 0 is always one.
+  virtual double leastSeconds(ActionKind /*kind*/) const { return 0.0; }
 };
 
 // The stand-in when no time model is at hand (a policy made without one): one "second" per
@@ -42,6 +54,7 @@ class TripCountCost final : public ActionCost {
   static constexpr double kPartWeight = 0.01;
   std::string_view name() const override { return "trip-count"; }
   Result<ActionEstimate> estimate(const Action& action, const TableState& before) const override;
+  double leastSeconds(ActionKind kind) const override;
 };
 
 }  // namespace busboy

@@ -79,26 +79,26 @@ std::vector<std::size_t> CandidateBuilder::partners(std::size_t k,
 }
 
 void CandidateBuilder::addBuilt(const Action& first, const ActionEstimate& first_cost,
-                                StackSet takes, StackSet blocked, const FinalAction& final,
-                                bool others_can_refuse) {
+                                StackSet takes, StackSet blocked, ActionKind kind,
+                                const FinalAction& final, bool others_can_refuse) {
   // Made with the trip's stacks alone, then checked against each other stack within reach on
   // its own: the rules refuse an action for other items one item at a time (a clearance or a
   // corridor), so it is refused with every stack there exactly when some one of them refuses
   // it, and it waits for those to be gone. That is cheaper than the whole table, and where
   // nothing refuses it the candidate is the same.
+  // First with the least the final action can cost, before it is planned and costed (most
+  // are left out here), then with what it costs.
+  if (!focused(takes) ||
+      useless(takes, first_cost.expected_seconds + cost_.leastSeconds(kind), blocked))
+    return;
   const std::vector<std::size_t> own = members(takes);
   const TableState own_after = applyNominal(only(own), first);
   std::optional<Action> f = final(own_after);
   if (!f) return;
-  const auto e = cost_.estimate(*f, own_after);
+  const auto e = estimate(*f, own_after);
   if (!e) return;
-  // Never-blocked trips of one action that take the same stacks for no more make it useless
-  // to a least-time plan whatever it waits for (undominatedTrips): its blockers are not sought.
-  // And so does a trip made before that takes the same stacks for no more and waits for no
-  // stack the first action does not (for any objective: undominatedTrips would keep that one).
   const double seconds = first_cost.expected_seconds + e->expected_seconds;
-  if (free_splits_ && !(seconds < free_splits_->split(takes))) return;
-  if (alreadyBetter(takes, seconds, blocked)) return;
+  if (useless(takes, seconds, blocked)) return;
   StackSet more = 0;
   for (std::size_t k = 0; others_can_refuse && k < n_; ++k) {
     if ((takes & stackBit(k)) != 0 || !withinReach(k, own)) continue;
@@ -131,7 +131,7 @@ void CandidateBuilder::addBuiltStackGrasps(const Action& first, const ActionEsti
   const std::string& onto_id = bottomId(onto);
   const double pick = best_angle_[moved];
   const double grasp = best_angle_[onto];
-  addBuilt(first, first_cost, takes, blocked, [&](const TableState& s) {
+  addBuilt(first, first_cost, takes, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
     return stackThenGrasp(s, moved_id, onto_id, pick, grasp, nullptr, model_);
   });
   // Which partners a multi-object grasp can take after the stack: the rule looks at the two
@@ -150,9 +150,10 @@ void CandidateBuilder::addBuiltStackGrasps(const Action& first, const ActionEsti
     const std::size_t at = with.addStack(state_.stack(l).items);
     if (!checkMultiGrasp(with, result, {at, 0}, model_)) continue;
     const std::string& partner = bottomId(l);
-    addBuilt(first, first_cost, takes | stackBit(l), blocked, [&](const TableState& s) {
-      return stackThenGrasp(s, moved_id, onto_id, pick, grasp, &partner, model_);
-    });
+    addBuilt(first, first_cost, takes | stackBit(l), blocked, ActionKind::StackGrasp,
+             [&](const TableState& s) {
+               return stackThenGrasp(s, moved_id, onto_id, pick, grasp, &partner, model_);
+             });
   }
 }
 
@@ -161,13 +162,15 @@ void CandidateBuilder::addBuiltStackGrasps(const Action& first, const ActionEsti
 // grasped with the built unit; a multi-object grasp or a pull-grasp of the built unit and k.
 // With build_only_when_cheaper, a bare stack that costs at least a single trip of i is followed
 // only by the pull-grasps, the pattern that pays most often: the stack lifts j's grasp height
-// into the window of k, which a pull then brings within reach. All of them after such a stack
-// took a Tier 1 decision from 18 ms to 64 ms (bench_consolidate); findOptimum has all.
+// into the window of k, which a pull then brings within reach. It is off by default since the
+// cell's moves are timed once (CellMotion::time) and the final action is pruned before it is
+// planned: all of them after such a stack then cost a Tier 1 decision 7 ms more, not 46 ms,
+// and consolidate needs them to stay within 0.5% of the least time on the tables of a bowl,
+// two cups and a utensil in tests/core/planning/test_bare_chains.cpp.
 void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build,
-                                      StackSet blocked) {
+                                      const ActionEstimate& cost, StackSet blocked) {
   const Action first{build};
-  const auto built = cost_.estimate(first, state_);
-  if (!built) return;
+  const ActionEstimate* built = &cost;
   const bool pulls_only =
       options_.build_only_when_cheaper && !(built->expected_seconds < single_seconds_[i]);
   const std::string& unit_id = bottomId(j);  // the built unit stands on j's bottom item
@@ -182,9 +185,9 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
     const double k_height =
         graspHeight(state_.stack(k), 0, model_.cell.tableware, model_.cell.gripper);
     if (std::abs(unit_height - k_height) <= model_.rules.multi_grasp_height_threshold + 1e-12) {
-      addBuilt(first, *built, with_k, blocked,
+      addBuilt(first, *built, with_k, blocked, ActionKind::PullGrasp,
                [&](const TableState& s) { return pullThenGrasp(s, unit_id, third, model_); });
-      addBuilt(first, *built, with_k, blocked,
+      addBuilt(first, *built, with_k, blocked, ActionKind::PullGrasp,
                [&](const TableState& s) { return pullThenGrasp(s, third, unit_id, model_); });
     }
     if (pulls_only) continue;
@@ -199,12 +202,13 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
          k_reaches_unit ? buildPartners(j, {i, j, k}) : std::vector<std::size_t>{}) {
       const std::string& fourth = bottomId(m);
       const double pick = best_angle_[m];
-      addBuilt(first, *built, with_k | stackBit(m), blocked, [&](const TableState& s) {
-        return stackThenGrasp(s, fourth, third, pick, 0.0, &unit_id, model_);
-      });
+      addBuilt(first, *built, with_k | stackBit(m), blocked, ActionKind::StackGrasp,
+               [&](const TableState& s) {
+                 return stackThenGrasp(s, fourth, third, pick, 0.0, &unit_id, model_);
+               });
     }
     addBuilt(
-        first, *built, with_k, blocked,
+        first, *built, with_k, blocked, ActionKind::Grasp,
         [&](const TableState& s) { return multiGraspOf(s, unit_id, third, model_); }, false);
   }
 }
@@ -212,11 +216,10 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
 // A bare pull of i toward j, then with each of i's nearest partners k: a multi-object grasp of
 // i and k, or k onto i or onto j, grasped with the other of the two.
 void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull,
-                                     StackSet blocked) {
+                                     const ActionEstimate& cost, StackSet blocked) {
   if (!options_.build_stacks) return;
   const Action first{pull};
-  const auto pulled = cost_.estimate(first, state_);
-  if (!pulled) return;
+  const ActionEstimate* pulled = &cost;
   const std::string& moved = bottomId(i);
   const std::string& toward = bottomId(j);
   for (const std::size_t k : buildPartners(i, {i, j})) {
@@ -224,12 +227,12 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
     const double pick = best_angle_[k];
     const StackSet all = stackBit(i) | stackBit(j) | stackBit(k);
     addBuilt(
-        first, *pulled, stackBit(i) | stackBit(k), blocked,
+        first, *pulled, stackBit(i) | stackBit(k), blocked, ActionKind::Grasp,
         [&](const TableState& s) { return multiGraspOf(s, moved, third, model_); }, false);
-    addBuilt(first, *pulled, all, blocked, [&](const TableState& s) {
+    addBuilt(first, *pulled, all, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
       return stackThenGrasp(s, third, moved, pick, 0.0, &toward, model_);
     });
-    addBuilt(first, *pulled, all, blocked, [&](const TableState& s) {
+    addBuilt(first, *pulled, all, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
       return stackThenGrasp(s, third, toward, pick, 0.0, &moved, model_);
     });
   }

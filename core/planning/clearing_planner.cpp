@@ -291,10 +291,17 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
   return plan;
 }
 
+CandidateOptions candidatesFor(const TableState& state, const PlannerOptions& options) {
+  CandidateOptions candidates = options.candidates;
+  if (static_cast<int>(state.stacks().size()) > options.exact_stack_limit)
+    candidates.chain_partners = 0;
+  return candidates;
+}
+
 Plan planClearing(const TableState& state, const PlanningModel& model, const ActionCost& cost,
                   const PlannerOptions& options) {
   if (state.empty()) return Plan{{}, 0.0, 0, 0, 0.0, true, "exact"};
-  CandidateOptions candidates = options.candidates;
+  CandidateOptions candidates = candidatesFor(state, options);
   candidates.least_time_only = options.objective == PlanObjective::ExpectedTime;
   return planFromCandidates(state, tripCandidates(state, model, cost, candidates), options);
 }
@@ -311,7 +318,10 @@ Optimum findOptimum(const TableState& state, const PlanningModel& model, const A
   CandidateOptions candidates = options.candidates;
   if (static_cast<int>(state.stacks().size()) <= options.exact_stack_limit) {
     candidates.build_only_when_cheaper = false;
+    candidates.chain_only_when_cheaper = false;
     candidates.build_partners = static_cast<int>(kMaxPlannedStacks);
+  } else {
+    candidates.chain_partners = 0;
   }
   const std::vector<TripCandidate> all = tripCandidates(state, model, cost, candidates);
   PlannerOptions fastest = options;

@@ -68,6 +68,11 @@ struct Plan {
   double objectsPerTrip() const { return trips > 0 ? static_cast<double>(items) / trips : 0.0; }
 };
 
+// The candidate options of the plans for `state`: the options' own, with no chained trips on a
+// table larger than the exact search solves (they would cost a banquet's decision most of its
+// time, and its anytime search does not need them).
+CandidateOptions candidatesFor(const TableState& state, const PlannerOptions& options);
+
 // The whole remaining plan for `state`, first step first: what the console shows and what the
 // consolidate policy executes one step of. An empty table gives an empty plan. For the least
 // expected time its candidates leave out, before their blockers are sought, the trips of two
@@ -81,12 +86,14 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
 // The optimum of a scene under the same rules and cost: the least expected time and the
 // fewest trips, each with the plan that achieves it, exact over the candidate trips up to
 // exact_stack_limit stacks. There its candidates are the widest (trip_candidates.h): every bare
-// stack whatever it costs, every stack a partner. Every trip consolidate takes at a later state
-// that is the table less some of its stacks, planned with any options, is one of these
-// candidates. Not so after a bare stack or pull: consolidate replans there and may start another
-// trip of two actions instead of ending the one it began, a trip of three actions in all, which
-// these candidates lack. Then a run with noise off can beat this optimum (trip_candidates.h
-// says on which tables, and by how much).
+// stack whatever it costs, every stack a partner, chained trips from every bare stack. Every
+// trip consolidate takes at a later state that is the table less some of its stacks, planned
+// with any options, is one of these candidates; after a bare stack, consolidate's next trip of
+// two actions makes with it a chained trip of these candidates when it takes the unit the bare
+// stack built. So with noise off a run can beat this optimum only with a plan these candidates
+// lack: a chain that starts with a bare pull, is longer than three actions or reaches beyond
+// chain_partners, or a bare action that moves a stack out of another trip's way before its own
+// trip ends (trip_candidates.h says where that was seen).
 // With noise on, its expected seconds price in, per action, the outcome model's failure
 // probabilities and one grasp of each failed unit where it stood, plus the drop penalty
 // (sim/time_model_cost.h); not the failures of those retries, nor a replanned rest of the plan,

@@ -14,7 +14,8 @@ std::optional<Decision> ConsolidatePolicy::propose(const TableState& observed, R
   requireItems(observed);
   if (excluded.empty()) return decideFromPlan(planClearing(observed, model_, cost_, options_));
   // The trips that can go first (nothing blocks them) and do not start with a skipped choice.
-  std::vector<TripCandidate> firsts = tripCandidates(observed, model_, cost_, options_.candidates);
+  std::vector<TripCandidate> firsts =
+      tripCandidates(observed, model_, cost_, candidatesFor(observed, options_));
   std::erase_if(firsts, [&](const TripCandidate& c) {
     return c.blocked_by != 0 || excluded.excludes(c.actions[0]);
   });

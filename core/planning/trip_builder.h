@@ -30,9 +30,30 @@ constexpr double kBlockerReach = 0.2;
 // ids of their bottom items; nullopt when the rules refuse it there.
 using FinalAction = std::function<std::optional<Action>(const TableState&)>;
 
+class CandidateBuilder;
+
+// A chained trip's bare stack, as the builder of the actions after it sees it.
+struct ChainStart {
+  CandidateBuilder* parent = nullptr;    // the builder over the observed state
+  std::vector<std::size_t> as_observed;  // the parent's index of each stack after the bare stack
+  StackSet unit = 0;                     // the stack the bare stack built, after it
+  StackSet moved = 0;                    // the parent's stack it moved onto the unit
+  double seconds = 0.0;                  // its expected seconds
+  StackSet blocked = 0;                  // the parent's stacks it waits for
+  // The parent's stacks of a set of stacks after the bare stack.
+  StackSet asObserved(StackSet set) const;
+};
+
 class CandidateBuilder {
  public:
   CandidateBuilder(const TableState& state, const PlanningModel& model, const ActionCost& cost,
+                   const CandidateOptions& options);
+  // The builder of a chained trip's last two actions (chained_trips.cpp): `state` is the
+  // parent's observed state after the chain's bare stack, with some of its stacks alone. Only
+  // trips that take the built unit are made, none the parent would leave out with the bare
+  // stack before them, and the other stacks' best rim angles and single grasps are the
+  // parent's, as they are the same stacks.
+  CandidateBuilder(const TableState& state, const ChainStart& chain,
                    const CandidateOptions& options);
   CandidateBuilder(const CandidateBuilder&) = delete;
   CandidateBuilder& operator=(const CandidateBuilder&) = delete;
@@ -56,18 +77,36 @@ class CandidateBuilder {
   template <typename Rule>
   StackSet blockers(std::size_t a, std::size_t b, const Rule& allowed_alone_with) const;
   void addMulti(std::size_t i, std::size_t j);
-  void addPullGrasp(std::size_t i, std::size_t j);
-  void addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j);
+  // `grasps` false: only the bare pull or stack is kept, to start trips of two actions.
+  void addPullGrasp(std::size_t i, std::size_t j, bool grasps);
+  void addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j, bool grasps);
+  bool focused(StackSet set) const { return focus_ == 0 || (set & focus_) != 0; }
+  // The cost of an action, checked against the cost's own lower bound.
+  std::optional<ActionEstimate> estimate(const Action& action, const TableState& before) const;
+  // Whether a trip that takes `takes` for `seconds` and waits for `blocked` can be left out:
+  // never-blocked trips of one action take the same stacks for no more (with least_time_only),
+  // which makes it useless to a least-time plan whatever it waits for (undominatedTrips); or a
+  // trip made before takes them for no more and waits for no stack but some of `blocked` (for
+  // any objective: undominatedTrips would keep that one); or, after a chain's bare stack, the
+  // parent would leave out the trip of both.
+  bool useless(StackSet takes, double seconds, StackSet blocked);
 
   // built_trips.cpp: a bare stack or pull, then the action it prepares.
-  void addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build, StackSet blocked);
-  void addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull, StackSet blocked);
-  // `first` (costing `first_cost`) then `final`, taking `takes`, as a candidate that waits for
-  // every stack whose presence alone makes the rules refuse `final` (and for `blocked`, the
-  // first action's). A multi-object grasp's rule looks at its two units alone:
+  void addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build,
+                      const ActionEstimate& built, StackSet blocked);
+  void addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull, const ActionEstimate& pulled,
+                     StackSet blocked);
+  // chained_trips.cpp: a bare stack of i onto j, then a trip of two actions that takes the unit
+  // it built.
+  void addChains(std::size_t i, std::size_t j, const StackMove& build, const ActionEstimate& built,
+                 StackSet blocked);
+  // `first` (costing `first_cost`) then `final`, an action of `kind`, taking `takes`, as a
+  // candidate that waits for every stack whose presence alone makes the rules refuse `final` (and
+  // for `blocked`, the first action's). A multi-object grasp's rule looks at its two units alone:
   // `others_can_refuse` false skips the search for such stacks.
   void addBuilt(const Action& first, const ActionEstimate& first_cost, StackSet takes,
-                StackSet blocked, const FinalAction& final, bool others_can_refuse = true);
+                StackSet blocked, ActionKind kind, const FinalAction& final,
+                bool others_can_refuse = true);
   // Whether observed stack k is near enough to the line between two of `own` to refuse an
   // action among them.
   bool withinReach(std::size_t k, const std::vector<std::size_t>& own) const;
@@ -95,6 +134,8 @@ class CandidateBuilder {
   const PlanningModel& model_;
   const ActionCost& cost_;
   const CandidateOptions& options_;
+  const ChainStart* chain_ = nullptr;
+  StackSet focus_ = 0;  // with chain_, its unit
   std::size_t n_;
   std::vector<double> best_angle_;
   std::vector<double> single_seconds_;  // expected seconds of the best single grasp
@@ -110,6 +151,13 @@ class CandidateBuilder {
     StackSet blocked;
   };
   std::vector<BareStart> bare_starts_;
+  // What each bare start of the observed state costs, by bareKey: a chain's builder takes the
+  // cost of a bare start that leaves its unit alone from here (the same action, the same cost).
+  std::unordered_map<std::size_t, ActionEstimate> bare_costs_;
+  static std::size_t bareKey(std::size_t i, std::size_t j, bool pull) {
+    return (i * kMaxPlannedStacks + j) * 2 + (pull ? 1 : 0);
+  }
+  std::optional<ActionEstimate> bareCost(const BareStart& start);
   std::optional<FreeSplits> free_splits_;  // of the trips of one action, with least_time_only
   std::unordered_map<StackSet, std::vector<std::size_t>> by_takes_;  // indices into out_
   // Whether a candidate made so far takes `takes` for at most `seconds` and waits for no stack

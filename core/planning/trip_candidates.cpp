@@ -32,15 +32,27 @@ CandidateBuilder::CandidateBuilder(const TableState& state, const PlanningModel&
       whole_(n_, false),
       ranked_(n_) {}
 
+CandidateBuilder::CandidateBuilder(const TableState& state, const ChainStart& chain,
+                                   const CandidateOptions& options)
+    : CandidateBuilder(state, chain.parent->model_, chain.parent->cost_, options) {
+  if (chain.as_observed.size() != n_ || chain.unit == 0)
+    throw std::logic_error("a chained trip's builder needs its unit and a parent stack for each");
+  chain_ = &chain;
+  focus_ = chain.unit;
+}
+
 std::vector<TripCandidate> CandidateBuilder::build() {
   for (std::size_t k = 0; k < n_; ++k) addSingles(k);
   const auto near = neighbours();
   for (std::size_t i = 0; i < n_; ++i) {
     for (std::size_t j = 0; j < n_; ++j) {
       if (i == j || !whole_[i] || !whole_[j] || !(near[i][j] || near[j][i])) continue;
-      if (i < j) addMulti(i, j);
-      addPullGrasp(i, j);
-      addStackGrasps(i, j, near[j]);
+      // After a chain's bare stack, trips of one action are trips of two the parent has: only
+      // their bare first parts are kept, to start trips of two.
+      const bool grasps = chain_ == nullptr;
+      if (i < j && grasps) addMulti(i, j);
+      addPullGrasp(i, j, grasps);
+      addStackGrasps(i, j, near[j], grasps);
     }
   }
   if (options_.least_time_only) {
@@ -49,24 +61,76 @@ std::vector<TripCandidate> CandidateBuilder::build() {
     for (const TripCandidate& c : out_) seconds.push_back(c.expected_seconds);
     free_splits_.emplace(out_, seconds);
   }
+  std::vector<std::optional<ActionEstimate>> costs;
+  costs.reserve(bare_starts_.size());
   for (const BareStart& start : bare_starts_) {
+    costs.push_back(bareCost(start));
+    if (!costs.back()) continue;
     if (const auto* pull = std::get_if<Pull>(&start.first)) {
-      addBuiltPulls(start.i, start.j, *pull, start.blocked);
+      addBuiltPulls(start.i, start.j, *pull, *costs.back(), start.blocked);
     } else {
-      addBuiltStacks(start.i, start.j, std::get<StackMove>(start.first), start.blocked);
+      addBuiltStacks(start.i, start.j, std::get<StackMove>(start.first), *costs.back(),
+                     start.blocked);
     }
   }
+  // After every trip of two actions, so that alreadyBetter knows them all.
+  for (std::size_t s = 0; s < bare_starts_.size() && options_.chain_partners > 0; ++s) {
+    const BareStart& start = bare_starts_[s];
+    const auto* move = std::get_if<StackMove>(&start.first);
+    // With chain_only_when_cheaper, only a bare stack cheaper than a single trip of what it
+    // moves starts a chain.
+    if (move == nullptr || !costs[s] ||
+        (options_.chain_only_when_cheaper &&
+         !(costs[s]->expected_seconds < single_seconds_[start.i])))
+      continue;
+    addChains(start.i, start.j, *move, *costs[s], start.blocked);
+  }
   return std::move(out_);
+}
+
+std::optional<ActionEstimate> CandidateBuilder::bareCost(const BareStart& start) {
+  const bool pull = std::holds_alternative<Pull>(start.first);
+  if (chain_ != nullptr && !focused(stackBit(start.i) | stackBit(start.j))) {
+    const auto& known = chain_->parent->bare_costs_;
+    const auto same =
+        known.find(bareKey(chain_->as_observed.at(start.i), chain_->as_observed.at(start.j), pull));
+    if (same != known.end()) return same->second;
+  }
+  std::optional<ActionEstimate> cost = estimate(start.first, state_);
+  if (cost && chain_ == nullptr) bare_costs_.emplace(bareKey(start.i, start.j, pull), *cost);
+  return cost;
 }
 
 ItemLocation CandidateBuilder::unit(std::size_t k) const {
   return {k, lowestGraspableLevel(state_.stack(k), model_.cell.tableware, model_.cell.gripper)};
 }
 
+std::optional<ActionEstimate> CandidateBuilder::estimate(const Action& action,
+                                                         const TableState& before) const {
+  Result<ActionEstimate> e = cost_.estimate(action, before);
+  if (!e) return std::nullopt;
+  const double least = cost_.leastSeconds(kindOf(action));
+  if (e->expected_seconds < least - 1e-9) {
+    throw std::logic_error("the \"" + std::string(cost_.name()) + "\" cost estimated " +
+                           describe(action) + " at " + std::to_string(e->expected_seconds) +
+                           " s, below its own least " + std::to_string(least) + " s");
+  }
+  return *e;
+}
+
+bool CandidateBuilder::useless(StackSet takes, double seconds, StackSet blocked) {
+  if (free_splits_ && !(seconds < free_splits_->split(takes))) return true;
+  if (alreadyBetter(takes, seconds, blocked)) return true;
+  return chain_ != nullptr &&
+         chain_->parent->useless(chain_->asObserved(takes) | chain_->moved,
+                                 chain_->seconds + seconds,
+                                 chain_->blocked | chain_->asObserved(blocked));
+}
+
 // A trip of one action from the observed state.
 std::optional<TripCandidate> CandidateBuilder::evaluate(Action action, StackSet takes,
                                                         StackSet blocked_by) const {
-  const auto e = cost_.estimate(action, state_);
+  const auto e = estimate(action, state_);
   if (!e) return std::nullopt;
   const int items = static_cast<int>(whatTheGraspTakes(state_, action).lifted.size());
   return TripCandidate{{std::move(action)}, {*e}, e->expected_seconds, takes, blocked_by, items};
@@ -102,6 +166,12 @@ bool CandidateBuilder::alreadyBetter(StackSet takes, double seconds, StackSet bl
 void CandidateBuilder::addSingles(std::size_t k) {
   const ItemLocation u = unit(k);
   whole_[k] = u.level == 0;
+  if (chain_ != nullptr) {
+    const std::size_t o = chain_->as_observed.at(k);
+    best_angle_[k] = chain_->parent->best_angle_[o];
+    single_seconds_[k] = chain_->parent->single_seconds_[o];
+    return;
+  }
   const bool dish = isDish(state_.item(u).kind);
   const int angles = dish ? std::max(1, options_.rim_angles) : 1;
   std::vector<Action> ways;
@@ -171,7 +241,7 @@ void CandidateBuilder::addMulti(std::size_t i, std::size_t j) {
                0));
 }
 
-void CandidateBuilder::addPullGrasp(std::size_t i, std::size_t j) {
+void CandidateBuilder::addPullGrasp(std::size_t i, std::size_t j, bool grasps) {
   const auto plan = [&](const TableState& s) { return planPull(s, 0, 1, model_); };
   Result<Pull> pull = planPull(state_, i, j, model_);
   StackSet blocked = 0;
@@ -182,6 +252,7 @@ void CandidateBuilder::addPullGrasp(std::size_t i, std::size_t j) {
     if (blocked == 0) return;  // refused for a reason no removal changes
   }
   if (options_.build_stacks) bare_starts_.push_back({i, j, Action{*pull.value}, blocked});
+  if (!grasps) return;
   const TableState after = applyNominal(state_, Action{*pull.value});
   Grasp grasp = makeMultiGrasp(after, requireLocation(after, pull.value->moved),
                                requireLocation(after, pull.value->toward), model_);
@@ -193,8 +264,8 @@ void CandidateBuilder::addPullGrasp(std::size_t i, std::size_t j) {
 // The pick is at i's best rim angle and the grasp at j's: trying j's angle for the pick too
 // (the wrist turns less between place and grasp) saved 0.1% of the time on Tier 1 for twice
 // the planning time.
-void CandidateBuilder::addStackGrasps(std::size_t i, std::size_t j,
-                                      const std::vector<bool>& near_j) {
+void CandidateBuilder::addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j,
+                                      bool grasps) {
   const auto plan = [&](const TableState& s) {
     return planStack(s, {0, 0}, 1, best_angle_[i], model_);
   };
@@ -206,6 +277,8 @@ void CandidateBuilder::addStackGrasps(std::size_t i, std::size_t j,
     blocked = blockers(i, j, [&](const TableState& s) { return static_cast<bool>(plan(s)); });
     if (blocked == 0) return;
   }
+  if (options_.build_stacks) bare_starts_.push_back({i, j, Action{*move.value}, blocked});
+  if (!grasps) return;
   const StackSet takes = stackBit(i) | stackBit(j);
   const TableState after = applyNominal(state_, Action{*move.value});
   const ItemLocation result{requireLocation(after, move.value->moved).stack, 0};
@@ -219,7 +292,6 @@ void CandidateBuilder::addStackGrasps(std::size_t i, std::size_t j,
     add(evaluate(Action{StackGrasp{*move.value, makeMultiGrasp(after, result, other, model_)}},
                  takes | stackBit(k), blocked));
   }
-  if (options_.build_stacks) bare_starts_.push_back({i, j, Action{*move.value}, blocked});
 }
 
 }  // namespace trip_builder

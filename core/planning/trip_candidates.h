@@ -9,7 +9,11 @@
 //    unit and k, or a pull-grasp of the two either way; or a bare pull of i toward j, then a
 //    multi-object grasp of i and a partner k, or k onto i or onto j grasped with the other.
 //    A second action that the other stacks refuse waits for each stack that refuses it alone,
-//    as a first action does.
+//    as a first action does;
+//  - chained trips of three actions (chained_trips.cpp): a bare stack of i onto j, then any
+//    trip of two actions above, in the state after it, that takes the unit it built, among i,
+//    j and the chain_partners stacks nearest to j (two bare stacks in a chain or side by side,
+//    then the grasp of what they built).
 //
 // Why trips over the observed stacks are enough to search over: a trip only removes stacks of
 // the observed table, so every state a plan of trips passes through is the observed table less
@@ -19,19 +23,37 @@
 // its own. So the candidates of any such later state are candidates here, with the stacks they
 // wait for, as long as no partner is cut off as too far: pair_neighbours (13) reaches every
 // other stack of a table the exact search solves (14 stacks at most), and findOptimum takes
-// every stack as a build partner and every bare stack whatever it costs. Not searched at all,
-// restrictions without a proof: grasps of part of a stack, and bare actions that prepare a trip
-// of more than two actions. No dominance argument covers either: a stack's top part can have
-// another grasp height, bottom item and stacking radius than the whole stack, and a bare stack
-// can pay for the grasp height it adds although it costs more than a trip. The second does lose: on
-// a bowl and four forks the least time can stack forks onto forks twice, each stack raising the
-// forks' grasp height by a utensil's thickness, before one stack-grasp that takes the four with the
-// bowl (tests/core/planning/test_bare_chains.cpp): 23 of 80 random such tables are cleared that way
-// faster than by any plan of these candidates, by up to 0.79%. The tests' exhaustive search
-// (tests/core/planning/exhaustive_reference.h), which has both, finds no other scene where they
-// pay among the 1110 it checks, of 4 to 7 items: 210 of 14 kinds, 300 dense ones with stacks,
-// and 600 with a cup or a fork lying in a bowl beside loose ones of their kinds, built so that
-// the top part alone could pay (no reference plan takes part of a stack).
+// every stack as a build partner and every bare stack whatever it costs.
+//
+// Pruning that keeps the optimum: a trip is left out, before its last action is planned, when
+// another takes the same stacks for no more than the trip's first actions plus the least its
+// last action can cost (ActionCost::leastSeconds, a bound every estimate is checked against)
+// and waits for no stack the trip does not (trip_dominance.h says why such a trip never serves
+// a plan).
+//
+// Not searched, restrictions without a proof, each checked against the tests' exhaustive
+// search (tests/core/planning/exhaustive_reference.h), which has none of them:
+//  - grasps of part of a stack: a stack's top part can have another grasp height, bottom item
+//    and stacking radius than the whole stack, so no dominance argument covers it;
+//  - trips of more than three actions, chains that start with a bare pull, and chain partners
+//    beyond the chain_partners nearest: a bare stack can pay for the grasp height it adds
+//    although it costs more than a trip, so none of these is dominated either;
+//  - a bare action that moves a stack out of the way of another trip, which goes before the
+//    bare action's own trip ends (a cup stacked into a bowl clears the corridor of a fork's
+//    pull, the pull-grasp goes, then the bowl is pulled to a cup): the candidates take a
+//    blocking stack as gone only once its trip is over.
+// Consolidate's own options (chain_only_when_cheaper, build_partners 4) restrict it further,
+// for the time of a decision; findOptimum lifts them.
+// What the chains found: on a bowl and four forks the least time can stack forks onto forks
+// twice, each stack raising the forks' grasp height by a utensil's thickness, before one
+// stack-grasp that takes the four with the bowl; without chained trips 23 of 80 random such
+// tables (tests/core/planning/test_bare_chains.cpp) were cleared faster than by any plan of
+// these candidates, by up to 0.79%, and now none is. The exhaustive search finds no scene where
+// the restrictions lose among the 1110 it checks, of 4 to 7 items (210 of 14 kinds, 300 dense
+// ones with stacks, 600 with a cup or a fork lying in a bowl beside loose ones of their kinds,
+// built so that the top part alone could pay; no reference plan takes part of a stack), nor on
+// those 80 tables. On 4079 random tables of a bowl or two with cups and forks (4 or 5 items
+// within 0.26 m), the last restriction loses on 3, by up to 1.1%, and the others on none.
 #pragma once
 
 #include <bit>
@@ -52,8 +74,9 @@ using StackSet = std::uint64_t;
 constexpr std::size_t kMaxPlannedStacks = 64;
 
 struct TripCandidate {
-  // In execution order: a bare stack that builds the unit (for a built stack), then the action
-  // that ends in the grasp; each with its cost in the state it is executed in.
+  // In execution order: the bare stacks or pull that prepare the grasp (none, one, or for a
+  // chained trip two), then the action that ends in the grasp; each with its cost in the state
+  // it is executed in.
   std::vector<Action> actions;
   std::vector<ActionEstimate> estimates;
   double expected_seconds = 0.0;  // the sum of the estimates' expected seconds
@@ -73,7 +96,14 @@ struct CandidateOptions {
   int build_partners = 4;
   // A bare stack that costs at least a single trip of the stacked unit is followed only by
   // pull-grasps (see built_trips.cpp; findOptimum turns this off).
-  bool build_only_when_cheaper = true;
+  bool build_only_when_cheaper = false;
+  // Nor does such a bare stack start a chained trip (findOptimum turns this off).
+  bool chain_only_when_cheaper = true;
+  // Trips of three actions (chained_trips.cpp): a bare stack of i onto j that costs less than
+  // a single trip of i, then any trip of two actions above that takes the unit it built, among
+  // i, j and the chain_partners stacks nearest to j. 0: none (planClearing makes none on a
+  // table larger than the exact search solves).
+  int chain_partners = 3;
   // The candidates serve the least expected time alone (PlanObjective::ExpectedTime): a trip of
   // two actions is left out when never-blocked trips of one action take its stacks, in two or
   // more trips, for no more. undominatedTrips would leave it out of such a plan's search anyway;

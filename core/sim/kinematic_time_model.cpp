@@ -14,11 +14,17 @@ KinematicTimeModel::KinematicTimeModel(std::shared_ptr<const CellMotion> motion,
 }
 
 Result<double> KinematicTimeModel::seconds(const Action& action, const TableState& before) const {
-  const Result<MotionPlan> plan = motion_->expand(action, before);
+  const Result<MotionTiming> plan = motion_->time(action, before);
   if (!plan)
     return Result<double>::refused("the arm cannot execute " + describe(action) + ": " +
                                    plan.reason);
   return Result<double>::success(p_.actionSeconds(plan->duration, plan->bin_trips));
+}
+
+double KinematicTimeModel::leastSeconds(ActionKind kind) const {
+  const bool trip =
+      kind == ActionKind::Grasp || kind == ActionKind::PullGrasp || kind == ActionKind::StackGrasp;
+  return p_.actionSeconds(0.0, trip ? 1 : 0);
 }
 
 }  // namespace busboy

@@ -26,4 +26,16 @@ Result<double> SimpleTimeModel::seconds(const Action& action, const TableState& 
   return Result<double>::success(t);
 }
 
+double SimpleTimeModel::leastSeconds(ActionKind kind) const {
+  const double grasp = p_.grasp_s + p_.bin_round_trip_s;
+  switch (kind) {
+    case ActionKind::Grasp: return p_.sense_and_plan_s + grasp;
+    case ActionKind::Pull: return p_.sense_and_plan_s + p_.pull_s;
+    case ActionKind::Stack: return p_.sense_and_plan_s + p_.stack_s;
+    case ActionKind::PullGrasp: return p_.sense_and_plan_s + p_.pull_s + grasp;
+    case ActionKind::StackGrasp: return p_.sense_and_plan_s + p_.stack_s + grasp;
+  }
+  return 0.0;
+}
+
 }  // namespace busboy

@@ -7,6 +7,7 @@
 #include "common/result.h"
 #include "model/table_state.h"
 #include "planning/action.h"
+#include "planning/action_cost.h"
 
 namespace busboy {
 
@@ -23,6 +24,8 @@ class TimeModel {
   // Seconds to execute `action` from `before`, including sensing and planning for the decision;
   // refused with the reason when the cell cannot execute it.
   virtual Result<double> seconds(const Action& action, const TableState& before) const = 0;
+  // No action of `kind` takes fewer seconds, in any state (0 is always a bound).
+  virtual double leastSeconds(ActionKind /*kind*/) const { return 0.0; }
 };
 
 // Fixed durations per motion, plus travel on the table at a constant speed. The defaults are
@@ -46,6 +49,8 @@ class SimpleTimeModel final : public TimeModel {
 
   std::string_view name() const override { return "simple"; }
   Result<double> seconds(const Action& action, const TableState& before) const override;
+  // The fixed durations of the kind, with no travel or drag.
+  double leastSeconds(ActionKind kind) const override;
   const Parameters& parameters() const { return p_; }
 
  private:

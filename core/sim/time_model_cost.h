@@ -39,6 +39,8 @@ class TimeModelCost final : public ActionCost {
   std::string_view name() const override { return time_.name(); }
   // Throws std::runtime_error when the time model cannot time the action (out of reach).
   Result<ActionEstimate> estimate(const Action& action, const TableState& before) const override;
+  // The time model's: the expected seconds add only recoveries to its seconds.
+  double leastSeconds(ActionKind kind) const override { return time_.leastSeconds(kind); }
 
  private:
   // Seconds of a single grasp of the unit from `level` up of stack `stack` of `state`.

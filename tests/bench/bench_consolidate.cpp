@@ -17,14 +17,29 @@
 namespace busboy {
 namespace {
 
+// The kinematic model with a cell of its own, so that its memo of moves (CellMotion::time)
+// starts empty.
+std::unique_ptr<TimeModel> freshKinematic(double bin_delay_s) {
+  KinematicTimeModel::Parameters p;
+  p.bin_delay_s = bin_delay_s;
+  return std::make_unique<KinematicTimeModel>(
+      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()), p);
+}
+
+// Each decision cold: the time model is made afresh (untimed) before it, so no move is
+// remembered from an earlier iteration's decision of the same scene.
+template <typename MakeTime>
 void decisions(benchmark::State& state, const std::vector<TableState>& scenes,
-               const TimeModel& time) {
+               const MakeTime& make_time) {
   const PlanningModel& model = defaultPlanningModel();
-  const TimeModelCost cost(time, model, NoiseModel{});
-  const ConsolidatePolicy policy(model, cost);
   Rng rng(1);
   std::size_t i = 0;
   for (auto _ : state) {
+    state.PauseTiming();
+    const std::unique_ptr<TimeModel> time = make_time();
+    const TimeModelCost cost(*time, model, NoiseModel{});
+    const ConsolidatePolicy policy(model, cost);
+    state.ResumeTiming();
     Decision d = policy.decide(scenes[i++ % scenes.size()], rng);
     benchmark::DoNotOptimize(d);
   }
@@ -35,11 +50,6 @@ void decisions(benchmark::State& state, const std::vector<TableState>& scenes,
 // Google Benchmark prints with an "s" suffix).
 void BM_ConsolidateEpisodeTier1(benchmark::State& state) {
   const PlanningModel& model = defaultPlanningModel();
-  const KinematicTimeModel time(
-      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
-      KinematicTimeModel::Parameters{});
-  const TimeModelCost cost(time, model, NoiseModel{});
-  const ConsolidatePolicy policy(model, cost);
   const OutcomeSimulator simulator(model, NoiseModel{});
   const SceneSet scenes = generateTierScenes(Tier::One, 16, 1);
   EpisodeOptions options;
@@ -48,9 +58,15 @@ void BM_ConsolidateEpisodeTier1(benchmark::State& state) {
   double decisions = 0.0;
   std::size_t i = 0;
   for (auto _ : state) {
+    // Each episode with an empty memo of moves, as a run of its own (its decisions share it).
+    state.PauseTiming();
+    const std::unique_ptr<TimeModel> time = freshKinematic(0.0);
+    const TimeModelCost cost(*time, model, NoiseModel{});
+    const ConsolidatePolicy policy(model, cost);
+    state.ResumeTiming();
     const std::size_t k = i++ % scenes.scenes.size();
     const RunMetrics r =
-        runEpisode(scenes.scenes[k], policy, simulator, time, scenes.seeds[k], options);
+        runEpisode(scenes.scenes[k], policy, simulator, *time, scenes.seeds[k], options);
     decisions += r.actions;
   }
   state.counters["ms_per_decision"] = benchmark::Counter(
@@ -58,32 +74,23 @@ void BM_ConsolidateEpisodeTier1(benchmark::State& state) {
 }
 
 void BM_ConsolidateDecisionTier1(benchmark::State& state) {
-  const KinematicTimeModel time(
-      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
-      KinematicTimeModel::Parameters{});
-  decisions(state, generateTierScenes(Tier::One, 16, 1).scenes, time);
+  decisions(state, generateTierScenes(Tier::One, 16, 1).scenes, [] { return freshKinematic(0.0); });
 }
 
 // With the bin 5 s away each way, where stacks built over two actions pay and are searched too.
 void BM_ConsolidateDecisionTier1FarBin(benchmark::State& state) {
-  KinematicTimeModel::Parameters far;
-  far.bin_delay_s = 5.0;
-  const KinematicTimeModel time(
-      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()), far);
-  decisions(state, generateTierScenes(Tier::One, 16, 1).scenes, time);
+  decisions(state, generateTierScenes(Tier::One, 16, 1).scenes, [] { return freshKinematic(5.0); });
 }
 
 void BM_ConsolidateDecisionTier2(benchmark::State& state) {
-  const KinematicTimeModel time(
-      std::make_shared<const CellMotion>(defaultCellRobot(), defaultCell()),
-      KinematicTimeModel::Parameters{});
-  decisions(state, generateTierScenes(Tier::Two, 16, 1).scenes, time);
+  decisions(state, generateTierScenes(Tier::Two, 16, 1).scenes, [] { return freshKinematic(0.0); });
 }
 
 void BM_ConsolidateDecisionBanquet(benchmark::State& state) {
   std::vector<TableState> scenes;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) scenes.push_back(generateBanquet(seed));
-  decisions(state, scenes, SimpleTimeModel{});
+  decisions(state, scenes,
+            [] { return std::unique_ptr<TimeModel>(std::make_unique<SimpleTimeModel>()); });
 }
 
 BENCHMARK(BM_ConsolidateDecisionTier1)

@@ -1,8 +1,9 @@
-// Trips with two bare actions before the grasp, which the planner's candidates lack
-// (planning/trip_candidates.h): the tests' exhaustive search finds them on tables of a bowl and
-// four forks, and how much findOptimum and consolidate lose there is held to a bound.
+// Trips with two bare actions before the grasp, the planner's chained trips
+// (planning/trip_candidates.h): the tests' exhaustive search finds that they pay on tables of a
+// bowl and four forks, and findOptimum and consolidate must find the same least time there.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -15,6 +16,7 @@
 #include "planning/clearing_planner.h"
 #include "planning/consolidate_policy.h"
 #include "planning/nominal_outcome.h"
+#include "planning/rules.h"
 #include "planning_costs.h"
 #include "sim/episode.h"
 #include "sim/outcome_simulator.h"
@@ -27,28 +29,6 @@ using test::model;
 // The reference's bound per stack for the simple time model.
 double simpleBound() { return test::minSecondsPerStack(test::simpleTime().parameters()); }
 
-// A bowl and four forks at random places (within 0.24 m of the table's centre) and angles,
-// `count` tables that have no overlap.
-std::vector<TableState> bowlAndFourForks(std::uint64_t seed, std::size_t count) {
-  Rng rng(seed);
-  const double turn = 2.0 * std::numbers::pi;
-  std::vector<TableState> tables;
-  while (tables.size() < count) {
-    std::vector<Item> items;
-    for (int k = 0; k < 5; ++k) {
-      // One draw per statement: the operands of one expression are drawn in no fixed order.
-      const double r = rng.uniform(0.0, 0.24);
-      const Vec2 at = r * direction(rng.uniform(0.0, turn));
-      const double theta = rng.uniform(0.0, turn);
-      items.push_back(k == 0 ? test::bowl("bowl-1", at.x, at.y)
-                             : test::fork("fork-" + std::to_string(k), at.x, at.y, theta));
-    }
-    TableState table = test::loose(std::move(items));
-    if (!findOverlap(table, model().cell.tableware)) tables.push_back(std::move(table));
-  }
-  return tables;
-}
-
 // The longest run of bare actions in a plan.
 int longestBareRun(const std::vector<Action>& actions) {
   int run = 0;
@@ -60,11 +40,67 @@ int longestBareRun(const std::vector<Action>& actions) {
   return longest;
 }
 
+// Items of `kinds` ('b' bowl, 'c' cup, 'f' fork) at random places within `radius` of the
+// table's centre and at random angles, `count` tables that have no overlap.
+std::vector<TableState> randomTables(std::uint64_t seed, std::size_t count,
+                                     const std::string& kinds, double radius) {
+  Rng rng(seed);
+  const double turn = 2.0 * std::numbers::pi;
+  std::vector<TableState> tables;
+  while (tables.size() < count) {
+    std::vector<Item> items;
+    for (std::size_t k = 0; k < kinds.size(); ++k) {
+      // One draw per statement: the operands of one expression are drawn in no fixed order.
+      const double r = rng.uniform(0.0, radius);
+      const Vec2 at = r * direction(rng.uniform(0.0, turn));
+      const double theta = rng.uniform(0.0, turn);
+      const std::string id = std::string(1, kinds[k]) + std::to_string(k);
+      items.push_back(kinds[k] == 'b'   ? test::bowl(id, at.x, at.y)
+                      : kinds[k] == 'c' ? test::cup(id, at.x, at.y)
+                                        : test::fork(id, at.x, at.y, theta));
+    }
+    TableState table = test::loose(std::move(items));
+    if (!findOverlap(table, model().cell.tableware)) tables.push_back(std::move(table));
+  }
+  return tables;
+}
+
+// On each of `tables`, noise off: findOptimum is the reference's least time, no run of
+// consolidate beats it, and every run is within 0.5% of it; and at least `chained` of them are
+// cleared fastest with two bare actions in a row.
+void expectTheLeastTime(const std::string& what, const std::vector<TableState>& tables,
+                        int chained) {
+  const ActionCost& cost = test::simpleCost(false);
+  const OutcomeSimulator simulator(model(), NoiseModel::off());
+  const ConsolidatePolicy consolidate(model(), cost);
+  int with_chains = 0;
+  double worst_consolidate = 0.0;
+  for (std::size_t k = 0; k < tables.size(); ++k) {
+    const test::ReferenceOptimum reference =
+        test::exhaustiveOptimum(tables[k], model(), cost, simpleBound());
+    const double best = reference.expected_seconds;
+    const double optimum = findOptimum(tables[k], model(), cost).fastest.expected_seconds;
+    EpisodeOptions options;
+    options.record_actions = false;
+    const double run =
+        runEpisode(tables[k], consolidate, simulator, test::simpleTime(), 1, options).time_s;
+    EXPECT_NEAR(optimum, best, 1e-6) << what << ", table " << k;
+    EXPECT_GE(run, optimum - 1e-6) << what << ", table " << k;
+    EXPECT_LE(run, 1.005 * best) << what << ", table " << k;
+    with_chains += longestBareRun(reference.actions) >= 2 ? 1 : 0;
+    worst_consolidate = std::max(worst_consolidate, run / best - 1.0);
+  }
+  EXPECT_GE(with_chains, chained) << what;
+  std::cout << tables.size() << " tables of " << what << ": " << with_chains
+            << " cleared fastest with two bare actions in a row; consolidate at most "
+            << 100.0 * worst_consolidate << "% above the least time\n";
+}
+
 // One of those tables: the least time stacks one fork onto another, a third onto those two,
 // and the three onto the fourth, and grasps them with the bowl, whose grasp height the stack of
-// four has risen to: five items in one trip of three actions (findOptimum's best is 0.6%
-// slower).
-TEST(BareChains, TheReferenceFindsATripOfTwoBareStacksAndAStackGrasp) {
+// four has risen to: five items in one trip of three actions. Without chained trips
+// findOptimum's best was 0.6% slower; now it is the same trip.
+TEST(BareChains, TheReferenceAndFindOptimumTakeTheFiveItemsInOneTripOfThreeActions) {
   const TableState scene = test::loose(
       {test::bowl("bowl-1", 0x1.15d1a8c2a338dp-5, -0x1.25d8b9dc18971p-3),
        test::fork("fork-1", -0x1.4b89faf624b94p-3, 0x1.420e29dc517a2p-4, 0x1.5a924222ff849p+1),
@@ -81,49 +117,77 @@ TEST(BareChains, TheReferenceFindsATripOfTwoBareStacksAndAStackGrasp) {
   TableState at = scene;
   for (std::size_t a = 0; a < 2; ++a) at = applyNominal(at, reference.actions[a]);
   EXPECT_EQ(whatTheGraspTakes(at, reference.actions[2]).lifted.size(), 5u);
+  const Plan fastest = findOptimum(scene, model(), test::simpleCost(false)).fastest;
+  EXPECT_NEAR(fastest.expected_seconds, reference.expected_seconds, 1e-6);
+  EXPECT_EQ(fastest.trips, 1);
+  ASSERT_EQ(fastest.steps.size(), 3u);
+  EXPECT_EQ(fastest.steps[2].binned.size(), 5u);
+  // Consolidate plans the same trip from the start.
+  const Plan plan = planClearing(scene, model(), test::simpleCost(false));
+  EXPECT_NEAR(plan.expected_seconds, reference.expected_seconds, 1e-6);
+  EXPECT_EQ(plan.trips, 1);
 }
 
-// On 80 such tables, noise off: the reference is never above findOptimum nor above a run of
-// consolidate (it is the least time). How far above it they come where it needs those trips is
-// held to 1%: findOptimum lacks them, and consolidate, which replans after each bare stack,
-// chains two where its plan after the first shows the second.
-TEST(BareChains, WhatTheTripsOfThreeActionsAreWorthOnABowlAndFourForks) {
-  const ActionCost& cost = test::simpleCost(false);
-  const OutcomeSimulator simulator(model(), NoiseModel::off());
-  const ConsolidatePolicy consolidate(model(), cost);
-  int chained = 0;
-  int optimum_above = 0;
-  int consolidate_below_optimum = 0;
-  double worst_optimum = 0.0;
-  double worst_consolidate = 0.0;
-  double most_below_optimum = 0.0;
-  const std::vector<TableState> tables = bowlAndFourForks(31, 80);
-  for (std::size_t k = 0; k < tables.size(); ++k) {
-    const test::ReferenceOptimum reference =
-        test::exhaustiveOptimum(tables[k], model(), cost, simpleBound());
-    const double best = reference.expected_seconds;
-    const double optimum = findOptimum(tables[k], model(), cost).fastest.expected_seconds;
-    EpisodeOptions options;
-    options.record_actions = false;
-    const double run =
-        runEpisode(tables[k], consolidate, simulator, test::simpleTime(), 1, options).time_s;
-    EXPECT_GE(optimum, best - 1e-6) << "table " << k;
-    EXPECT_LE(optimum, 1.01 * best) << "table " << k;
-    EXPECT_GE(run, best - 1e-6) << "table " << k;
-    EXPECT_LE(run, 1.01 * best) << "table " << k;
-    chained += longestBareRun(reference.actions) >= 2 ? 1 : 0;
-    optimum_above += optimum > best + 1e-6 ? 1 : 0;
-    consolidate_below_optimum += run < optimum - 1e-6 ? 1 : 0;
-    worst_optimum = std::max(worst_optimum, optimum / best - 1.0);
-    worst_consolidate = std::max(worst_consolidate, run / best - 1.0);
-    most_below_optimum = std::max(most_below_optimum, 1.0 - run / optimum);
-  }
-  std::cout << tables.size() << " tables: " << chained
-            << " with two bare actions in a row in the least-time plan; findOptimum above it on "
-            << optimum_above << " (worst " << 100.0 * worst_optimum << "%), consolidate below "
-            << "findOptimum on " << consolidate_below_optimum << " (by up to "
-            << 100.0 * most_below_optimum << "%), above the least time by at most "
-            << 100.0 * worst_consolidate << "%\n";
+// Chained trips are for tables the exact search solves: on a larger one a decision would spend
+// most of its time on them (a banquet's), and the anytime search goes without.
+TEST(BareChains, NoChainedTripsOnATableLargerThanTheExactSearchSolves) {
+  PlannerOptions options;
+  options.exact_stack_limit = 4;
+  std::vector<Item> items;
+  items.reserve(5);
+  for (int k = 0; k < 5; ++k) items.push_back(test::cup("cup-" + std::to_string(k), 0.15 * k, 0));
+  EXPECT_EQ(candidatesFor(test::loose(items), options).chain_partners, 0);
+  items.pop_back();
+  EXPECT_EQ(candidatesFor(test::loose(items), options).chain_partners,
+            options.candidates.chain_partners);
+  EXPECT_GT(options.candidates.chain_partners, 0);
+}
+
+// On 80 such tables: without chained trips findOptimum was above the least time on 23 of them,
+// by up to 0.79%, and consolidate below findOptimum.
+TEST(BareChains, FindOptimumAndConsolidateFindTheLeastTimeOnABowlAndFourForks) {
+  expectTheLeastTime("a bowl and four forks", randomTables(31, 80, "bffff", 0.24), 20);
+}
+
+// A chain whose second bare action is a pull: a cup stacked into the bowl, the other cup pulled
+// to it, then the fork stacked onto the first cup and grasped with the bowl and the pulled cup.
+// With chains only from bare stacks cheaper than a trip, findOptimum lost on 16 of 583 such
+// tables (within 0.26 m), by up to 0.8%.
+TEST(BareChains, FindOptimumAndConsolidateFindTheLeastTimeOnABowlTwoCupsAndAFork) {
+  expectTheLeastTime("a bowl, two cups and a fork", randomTables(5, 150, "bccf", 0.26), 3);
+}
+
+// A plan the candidates lack (trip_candidates.h): the cup c0 blocks the fork f2's pull toward
+// f4, and the least time stacks c0 into the bowl b1, which clears the way, pull-grasps the two
+// forks, and only then ends the bowl's trip with a pull-grasp of it and c3. The candidates count
+// c0 in the way until its trip is over, so findOptimum's best is 1.1% slower; this holds the
+// loss, and the reason, where they are.
+TEST(BareChains, ABareStackThatClearsAnotherTripsWayBeforeItsOwnTripEndsIsMissed) {
+  const TableState scene = test::loose(
+      {test::cup("c0", -0x1.b80906139e9b2p-6, -0x1.16bbd197272bcp-3),
+       test::bowl("b1", -0x1.0eae5fc93f5d2p-3, 0x1.642ca8853e59fp-4),
+       test::fork("f2", -0x1.87e47b9786f5cp-4, -0x1.15221ac90f7bcp-3, 0x1.1d7ef450c212bp+2),
+       test::cup("c3", 0x1.bad6800255fb4p-4, 0x1.0ab2002cf29aep-4),
+       test::fork("f4", -0x1.4155161c2c504p-6, 0x1.0e061071ae23cp-7, 0x1.1f11a022b5ba1p+2)});
+  const std::size_t f2 = requireLocation(scene, "f2").stack;
+  const std::size_t f4 = requireLocation(scene, "f4").stack;
+  EXPECT_FALSE(planPull(scene, f2, f4, model())) << "c0 should be in the fork's way";
+  const Result<StackMove> clear = planStack(scene, requireLocation(scene, "c0"),
+                                            requireLocation(scene, "b1").stack, 0.0, model());
+  ASSERT_TRUE(clear);
+  const TableState cleared = applyNominal(scene, Action{*clear.value});
+  EXPECT_TRUE(planPull(cleared, requireLocation(cleared, "f2").stack,
+                       requireLocation(cleared, "f4").stack, model()));
+  const test::ReferenceOptimum reference =
+      test::exhaustiveOptimum(scene, model(), test::simpleCost(false), simpleBound());
+  ASSERT_EQ(reference.actions.size(), 3u);
+  EXPECT_TRUE(std::holds_alternative<StackMove>(reference.actions[0]));
+  EXPECT_TRUE(std::holds_alternative<PullGrasp>(reference.actions[1]));
+  EXPECT_TRUE(std::holds_alternative<PullGrasp>(reference.actions[2]));
+  const double optimum =
+      findOptimum(scene, model(), test::simpleCost(false)).fastest.expected_seconds;
+  EXPECT_GT(optimum, reference.expected_seconds + 0.1);
+  EXPECT_LT(optimum, 1.015 * reference.expected_seconds);
 }
 
 }  // namespace

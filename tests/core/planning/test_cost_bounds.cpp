@@ -1,0 +1,121 @@
+// The least seconds an action of each kind can cost (ActionCost::leastSeconds), which the
+// candidate builder prunes with before it plans and costs an action: every estimate is at or
+// above it, and a cost that claims more than it estimates is caught with the action named.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "planning/action_cost.h"
+#include "planning/grasp_candidates.h"
+#include "planning/trip_candidates.h"
+#include "planning_costs.h"
+#include "scenario/tiers.h"
+
+namespace busboy {
+namespace {
+
+using test::model;
+
+constexpr ActionKind kEveryKind[] = {ActionKind::Grasp, ActionKind::Pull, ActionKind::Stack,
+                                     ActionKind::PullGrasp, ActionKind::StackGrasp};
+
+// The candidates findOptimum builds on a table the exact search solves, chained trips included.
+CandidateOptions widest() {
+  CandidateOptions o;
+  o.build_only_when_cheaper = false;
+  o.chain_only_when_cheaper = false;
+  o.build_partners = static_cast<int>(kMaxPlannedStacks);
+  return o;
+}
+
+TEST(CostBounds, EveryCandidateActionCostsAtLeastTheLeastOfItsKind) {
+  const std::vector<const ActionCost*> costs{&test::simpleCost(false), &test::simpleCost(true),
+                                             &test::kinematicCost(false),
+                                             &test::kinematicCost(true), &test::farBinCost()};
+  for (const ActionCost* cost : costs) {
+    std::map<ActionKind, int> seen;
+    for (const Tier tier : {Tier::One, Tier::Two}) {
+      const TableState scene = generateScene(tier, 2);
+      for (const TripCandidate& c : tripCandidates(scene, model(), *cost, widest())) {
+        for (std::size_t a = 0; a < c.actions.size(); ++a) {
+          const ActionKind kind = kindOf(c.actions[a]);
+          ++seen[kind];
+          EXPECT_GE(c.estimates[a].expected_seconds, cost->leastSeconds(kind))
+              << cost->name() << ": " << describe(c.actions[a]);
+        }
+      }
+    }
+    // Every kind was checked, and the bounds are not the trivial 0.
+    for (const ActionKind kind : kEveryKind) {
+      EXPECT_GT(seen[kind], 0) << cost->name() << " kind " << static_cast<int>(kind);
+      EXPECT_GT(cost->leastSeconds(kind), 0.0) << cost->name();
+    }
+  }
+}
+
+// The simple model's fixed durations, with no travel or drag: a single grasp costs exactly its
+// kind's least.
+TEST(CostBounds, TheSimpleModelsLeastIsItsFixedDurations) {
+  const SimpleTimeModel::Parameters p;
+  const SimpleTimeModel& time = test::simpleTime();
+  EXPECT_DOUBLE_EQ(time.leastSeconds(ActionKind::Grasp),
+                   p.sense_and_plan_s + p.grasp_s + p.bin_round_trip_s);
+  EXPECT_DOUBLE_EQ(time.leastSeconds(ActionKind::Pull), p.sense_and_plan_s + p.pull_s);
+  EXPECT_DOUBLE_EQ(time.leastSeconds(ActionKind::Stack), p.sense_and_plan_s + p.stack_s);
+  EXPECT_DOUBLE_EQ(time.leastSeconds(ActionKind::StackGrasp),
+                   p.sense_and_plan_s + p.stack_s + p.grasp_s + p.bin_round_trip_s);
+  const TableState scene = test::loose({test::cup("cup-1", 0.1, 0.0)});
+  const auto grasp = time.seconds(Action{makeSingleGrasp(scene, {0, 0}, 0.0, model())}, scene);
+  ASSERT_TRUE(grasp);
+  EXPECT_DOUBLE_EQ(*grasp, time.leastSeconds(ActionKind::Grasp));
+}
+
+TEST(CostBounds, TheKinematicModelsLeastIsItsOverheadsAndBinDelays) {
+  const KinematicTimeModel::Parameters p = test::farBinTime().parameters();
+  const double overheads = p.sensing_s + p.planning_s;
+  EXPECT_DOUBLE_EQ(test::farBinTime().leastSeconds(ActionKind::Pull), overheads);
+  EXPECT_DOUBLE_EQ(test::farBinTime().leastSeconds(ActionKind::PullGrasp),
+                   overheads + 2.0 * p.bin_delay_s);
+  EXPECT_DOUBLE_EQ(test::farBinCost().leastSeconds(ActionKind::Grasp),
+                   overheads + 2.0 * p.bin_delay_s);
+}
+
+TEST(CostBounds, TheTripCountsLeastIsWhatItCharges) {
+  const TripCountCost cost;
+  const TableState scene = test::loose({test::cup("cup-1", 0.0, 0.0), test::cup("cup-2", 0.2, 0)});
+  for (const TripCandidate& c : tripCandidates(scene, model(), cost, widest())) {
+    for (std::size_t a = 0; a < c.actions.size(); ++a)
+      EXPECT_DOUBLE_EQ(c.estimates[a].expected_seconds, cost.leastSeconds(kindOf(c.actions[a])));
+  }
+}
+
+// A cost that claims a bound above what it estimates would let the builder leave out trips a
+// plan needs: the builder refuses it at the first estimate below the bound.
+class OverclaimingCost final : public ActionCost {
+ public:
+  std::string_view name() const override { return "overclaiming"; }
+  Result<ActionEstimate> estimate(const Action& action, const TableState& before) const override {
+    return test::simpleCost(false).estimate(action, before);
+  }
+  double leastSeconds(ActionKind /*kind*/) const override { return 1000.0; }
+};
+
+TEST(CostBounds, ACostBelowItsOwnBoundIsRefusedNamingTheAction) {
+  const OverclaimingCost cost;
+  const TableState scene = test::loose({test::cup("cup-1", 0.1, 0.0)});
+  try {
+    (void)tripCandidates(scene, model(), cost, CandidateOptions{});
+    FAIL() << "expected std::logic_error";
+  } catch (const std::logic_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the \"overclaiming\" cost estimated"), std::string::npos) << what;
+    EXPECT_NE(what.find("cup-1"), std::string::npos) << what;
+    EXPECT_NE(what.find("below its own least 1000"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace busboy
