@@ -35,23 +35,19 @@ class Sequencer {
   void moveJ(const std::string& label, const Eigen::Isometry3d& target) {
     if (problem_) return;
     if (memo_ != nullptr) {
-      const MoveKey key('J', q_, Eigen::Isometry3d::Identity(), target);
-      std::optional<MoveOutcome> known = memo_->find(key);
-      if (!known) {
-        known = MoveOutcome{};
-        if (const auto next = solveInBranch(motion_.robot(), target, motion_.branch(), q_)) {
-          known->reached = true;
-          known->end = *next;
-          known->duration = JointMove(motion_.robot(), q_, *next, motion_.limits()).duration();
-        } else {
-          known->reason = unreachable(label, target);
-        }
-        memo_->remember(key, *known);
-      }
-      if (!known->reached) return fail(known->reason);
-      timed(known->duration, known->end);
-      pose_ = target;
-      return;
+      return timedMove(
+          memo_->recall(MoveKey('J', q_, Eigen::Isometry3d::Identity(), target),
+                        [&] {
+                          const auto next =
+                              solveInBranch(motion_.robot(), target, motion_.branch(), q_);
+                          if (!next) return MoveOutcome{false, 0.0, {}, unreachable(label, target)};
+                          return MoveOutcome{
+                              true,
+                              JointMove(motion_.robot(), q_, *next, motion_.limits()).duration(),
+                              *next,
+                              {}};
+                        }),
+          target);
     }
     const auto next = solveInBranch(motion_.robot(), target, motion_.branch(), q_);
     if (!next) return fail(unreachable(label, target));
@@ -76,18 +72,14 @@ class Sequencer {
                               motion_.limits(), motion_.checkpointSpacing());
     };
     if (memo_ != nullptr) {
-      const MoveKey key('L', q_, pose_, target);
-      std::optional<MoveOutcome> known = memo_->find(key);
-      if (!known) {
-        const Result<LinearMove> move = plan();
-        known = move ? MoveOutcome{true, move->duration(), move->to(), {}}
-                     : MoveOutcome{false, 0.0, {}, label + ": " + move.reason};
-        memo_->remember(key, *known);
-      }
-      if (!known->reached) return fail(known->reason);
-      timed(known->duration, known->end);
-      pose_ = target;
-      return;
+      return timedMove(
+          memo_->recall(MoveKey('L', q_, pose_, target),
+                        [&] {
+                          const Result<LinearMove> move = plan();
+                          return move ? MoveOutcome{true, move->duration(), move->to(), {}}
+                                      : MoveOutcome{false, 0.0, {}, label + ": " + move.reason};
+                        }),
+          target);
     }
     Result<LinearMove> move = plan();
     if (!move) return fail(label + ": " + move.reason);
@@ -132,6 +124,12 @@ class Sequencer {
   void timed(double duration, const JointVector& end) {
     plan_.duration += duration;
     q_ = end;
+  }
+  // A remembered arm move to `target`, or the reason it cannot be made.
+  void timedMove(const MoveOutcome& move, const Eigen::Isometry3d& target) {
+    if (!move.reached) return fail(move.reason);
+    timed(move.duration, move.end);
+    pose_ = target;
   }
 
   template <typename M>

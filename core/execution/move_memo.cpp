@@ -26,6 +26,13 @@ std::size_t MoveKeyHash::operator()(const MoveKey& key) const {
   return static_cast<std::size_t>(h ^ (h >> 32));
 }
 
+MoveOutcome MoveMemo::recall(const MoveKey& key, const std::function<MoveOutcome()>& plan) {
+  if (std::optional<MoveOutcome> known = find(key)) return std::move(*known);
+  MoveOutcome outcome = plan();
+  remember(key, outcome);
+  return outcome;
+}
+
 std::optional<MoveOutcome> MoveMemo::find(const MoveKey& key) const {
   const std::lock_guard lock(mutex_);
   const auto it = moves_.find(key);

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -50,6 +51,9 @@ class MoveMemo {
   MoveMemo& operator=(MoveMemo&&) = delete;
   ~MoveMemo() = default;
 
+  // The outcome remembered for `key`, else `plan()`'s, remembered (planned outside the lock:
+  // two threads may both plan a new move, and both get the same outcome).
+  MoveOutcome recall(const MoveKey& key, const std::function<MoveOutcome()>& plan);
   std::optional<MoveOutcome> find(const MoveKey& key) const;
   void remember(const MoveKey& key, MoveOutcome outcome);
   std::size_t size() const;

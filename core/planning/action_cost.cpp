@@ -4,15 +4,13 @@ namespace busboy {
 
 Result<ActionEstimate> TripCountCost::estimate(const Action& action,
                                                const TableState& /*before*/) const {
-  double cost = finalGrasp(action) ? 1.0 : 0.0;
-  if (!std::holds_alternative<Grasp>(action)) cost += kPartWeight;
+  const double cost = leastSeconds(kindOf(action));
   return Result<ActionEstimate>::success(ActionEstimate{cost, 0.0, cost});
 }
 
+// What it charges depends on the kind alone, so its least is what it charges.
 double TripCountCost::leastSeconds(ActionKind kind) const {
-  const bool grasp =
-      kind == ActionKind::Grasp || kind == ActionKind::PullGrasp || kind == ActionKind::StackGrasp;
-  return (grasp ? 1.0 : 0.0) + (kind == ActionKind::Grasp ? 0.0 : kPartWeight);
+  return (endsInGrasp(kind) ? 1.0 : 0.0) + (kind == ActionKind::Grasp ? 0.0 : kPartWeight);
 }
 
 }  // namespace busboy

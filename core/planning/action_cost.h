@@ -18,6 +18,11 @@ enum class ActionKind { Grasp, Pull, Stack, PullGrasp, StackGrasp };
 static_assert(std::is_same_v<std::variant_alternative_t<4, Action>, StackGrasp> &&
               std::variant_size_v<Action> == 5);
 inline ActionKind kindOf(const Action& action) { return static_cast<ActionKind>(action.index()); }
+// Whether an action of `kind` ends in a grasp and a trip to the bin (finalGrasp, by kind).
+inline bool endsInGrasp(ActionKind kind) {
+  return kind == ActionKind::Grasp || kind == ActionKind::PullGrasp ||
+         kind == ActionKind::StackGrasp;
+}
 
 struct ActionEstimate {
   double seconds = 0.0;              // nominal execution time, sensing and planning included, s

@@ -168,11 +168,10 @@ void CandidateBuilder::addBuiltStackGrasps(const Action& first, const ActionEsti
 // and consolidate needs them to stay within 0.5% of the least time on the tables of a bowl,
 // two cups and a utensil in tests/core/planning/test_bare_chains.cpp.
 void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build,
-                                      const ActionEstimate& cost, StackSet blocked) {
+                                      const ActionEstimate& built, StackSet blocked) {
   const Action first{build};
-  const ActionEstimate* built = &cost;
   const bool pulls_only =
-      options_.build_only_when_cheaper && !(built->expected_seconds < single_seconds_[i]);
+      options_.build_only_when_cheaper && !(built.expected_seconds < single_seconds_[i]);
   const std::string& unit_id = bottomId(j);  // the built unit stands on j's bottom item
   const StackSet takes = stackBit(i) | stackBit(j);
   // A pull needs the two grasp heights within the multi-object threshold: the built unit's is
@@ -185,14 +184,14 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
     const double k_height =
         graspHeight(state_.stack(k), 0, model_.cell.tableware, model_.cell.gripper);
     if (std::abs(unit_height - k_height) <= model_.rules.multi_grasp_height_threshold + 1e-12) {
-      addBuilt(first, *built, with_k, blocked, ActionKind::PullGrasp,
+      addBuilt(first, built, with_k, blocked, ActionKind::PullGrasp,
                [&](const TableState& s) { return pullThenGrasp(s, unit_id, third, model_); });
-      addBuilt(first, *built, with_k, blocked, ActionKind::PullGrasp,
+      addBuilt(first, built, with_k, blocked, ActionKind::PullGrasp,
                [&](const TableState& s) { return pullThenGrasp(s, third, unit_id, model_); });
     }
     if (pulls_only) continue;
-    addBuiltStackGrasps(first, *built, with_k, blocked, k, j, pairPartners(j, {i, j, k}));
-    addBuiltStackGrasps(first, *built, with_k, blocked, j, k, pairPartners(k, {i, j, k}));
+    addBuiltStackGrasps(first, built, with_k, blocked, k, j, pairPartners(j, {i, j, k}));
+    addBuiltStackGrasps(first, built, with_k, blocked, j, k, pairPartners(k, {i, j, k}));
     // A stack onto k keeps k's bottom item, which alone places a multi-object grasp's jaws:
     // too far from the built unit now, too far after any stack onto k.
     const bool k_reaches_unit =
@@ -202,13 +201,13 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
          k_reaches_unit ? buildPartners(j, {i, j, k}) : std::vector<std::size_t>{}) {
       const std::string& fourth = bottomId(m);
       const double pick = best_angle_[m];
-      addBuilt(first, *built, with_k | stackBit(m), blocked, ActionKind::StackGrasp,
+      addBuilt(first, built, with_k | stackBit(m), blocked, ActionKind::StackGrasp,
                [&](const TableState& s) {
                  return stackThenGrasp(s, fourth, third, pick, 0.0, &unit_id, model_);
                });
     }
     addBuilt(
-        first, *built, with_k, blocked, ActionKind::Grasp,
+        first, built, with_k, blocked, ActionKind::Grasp,
         [&](const TableState& s) { return multiGraspOf(s, unit_id, third, model_); }, false);
   }
 }
@@ -216,10 +215,9 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
 // A bare pull of i toward j, then with each of i's nearest partners k: a multi-object grasp of
 // i and k, or k onto i or onto j, grasped with the other of the two.
 void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull,
-                                     const ActionEstimate& cost, StackSet blocked) {
+                                     const ActionEstimate& pulled, StackSet blocked) {
   if (!options_.build_stacks) return;
   const Action first{pull};
-  const ActionEstimate* pulled = &cost;
   const std::string& moved = bottomId(i);
   const std::string& toward = bottomId(j);
   for (const std::size_t k : buildPartners(i, {i, j})) {
@@ -227,12 +225,12 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
     const double pick = best_angle_[k];
     const StackSet all = stackBit(i) | stackBit(j) | stackBit(k);
     addBuilt(
-        first, *pulled, stackBit(i) | stackBit(k), blocked, ActionKind::Grasp,
+        first, pulled, stackBit(i) | stackBit(k), blocked, ActionKind::Grasp,
         [&](const TableState& s) { return multiGraspOf(s, moved, third, model_); }, false);
-    addBuilt(first, *pulled, all, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
+    addBuilt(first, pulled, all, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
       return stackThenGrasp(s, third, moved, pick, 0.0, &toward, model_);
     });
-    addBuilt(first, *pulled, all, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
+    addBuilt(first, pulled, all, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
       return stackThenGrasp(s, third, toward, pick, 0.0, &moved, model_);
     });
   }

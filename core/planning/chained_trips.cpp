@@ -53,7 +53,7 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const StackMove& 
     if (r.actions.size() != 2 || (r.takes & chain.unit) == 0) continue;
     const StackSet takes = chain.asObserved(r.takes) | chain.moved;
     const double seconds = chain.seconds + r.expected_seconds;
-    StackSet waits = blocked | chain.asObserved(r.blocked_by);
+    StackSet waits = chain.blocked | chain.asObserved(r.blocked_by);
     if (useless(takes, seconds, waits)) continue;  // it can only wait for more below
     // The stacks left out of `after` may refuse the last two actions, each on its own.
     for (std::size_t k = 0; k < n_; ++k) {

@@ -80,7 +80,9 @@ class CandidateBuilder {
   // `grasps` false: only the bare pull or stack is kept, to start trips of two actions.
   void addPullGrasp(std::size_t i, std::size_t j, bool grasps);
   void addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j, bool grasps);
-  bool focused(StackSet set) const { return focus_ == 0 || (set & focus_) != 0; }
+  // Whether a trip taking `set` can serve: after a chain's bare stack, only one that takes its
+  // unit.
+  bool focused(StackSet set) const { return chain_ == nullptr || (set & chain_->unit) != 0; }
   // The cost of an action, checked against the cost's own lower bound.
   std::optional<ActionEstimate> estimate(const Action& action, const TableState& before) const;
   // Whether a trip that takes `takes` for `seconds` and waits for `blocked` can be left out:
@@ -134,8 +136,7 @@ class CandidateBuilder {
   const PlanningModel& model_;
   const ActionCost& cost_;
   const CandidateOptions& options_;
-  const ChainStart* chain_ = nullptr;
-  StackSet focus_ = 0;  // with chain_, its unit
+  const ChainStart* chain_ = nullptr;  // for a chained trip's builder
   std::size_t n_;
   std::vector<double> best_angle_;
   std::vector<double> single_seconds_;  // expected seconds of the best single grasp
@@ -151,13 +152,6 @@ class CandidateBuilder {
     StackSet blocked;
   };
   std::vector<BareStart> bare_starts_;
-  // What each bare start of the observed state costs, by bareKey: a chain's builder takes the
-  // cost of a bare start that leaves its unit alone from here (the same action, the same cost).
-  std::unordered_map<std::size_t, ActionEstimate> bare_costs_;
-  static std::size_t bareKey(std::size_t i, std::size_t j, bool pull) {
-    return (i * kMaxPlannedStacks + j) * 2 + (pull ? 1 : 0);
-  }
-  std::optional<ActionEstimate> bareCost(const BareStart& start);
   std::optional<FreeSplits> free_splits_;  // of the trips of one action, with least_time_only
   std::unordered_map<StackSet, std::vector<std::size_t>> by_takes_;  // indices into out_
   // Whether a candidate made so far takes `takes` for at most `seconds` and waits for no stack

@@ -38,7 +38,6 @@ CandidateBuilder::CandidateBuilder(const TableState& state, const ChainStart& ch
   if (chain.as_observed.size() != n_ || chain.unit == 0)
     throw std::logic_error("a chained trip's builder needs its unit and a parent stack for each");
   chain_ = &chain;
-  focus_ = chain.unit;
 }
 
 std::vector<TripCandidate> CandidateBuilder::build() {
@@ -64,7 +63,7 @@ std::vector<TripCandidate> CandidateBuilder::build() {
   std::vector<std::optional<ActionEstimate>> costs;
   costs.reserve(bare_starts_.size());
   for (const BareStart& start : bare_starts_) {
-    costs.push_back(bareCost(start));
+    costs.push_back(estimate(start.first, state_));
     if (!costs.back()) continue;
     if (const auto* pull = std::get_if<Pull>(&start.first)) {
       addBuiltPulls(start.i, start.j, *pull, *costs.back(), start.blocked);
@@ -86,19 +85,6 @@ std::vector<TripCandidate> CandidateBuilder::build() {
     addChains(start.i, start.j, *move, *costs[s], start.blocked);
   }
   return std::move(out_);
-}
-
-std::optional<ActionEstimate> CandidateBuilder::bareCost(const BareStart& start) {
-  const bool pull = std::holds_alternative<Pull>(start.first);
-  if (chain_ != nullptr && !focused(stackBit(start.i) | stackBit(start.j))) {
-    const auto& known = chain_->parent->bare_costs_;
-    const auto same =
-        known.find(bareKey(chain_->as_observed.at(start.i), chain_->as_observed.at(start.j), pull));
-    if (same != known.end()) return same->second;
-  }
-  std::optional<ActionEstimate> cost = estimate(start.first, state_);
-  if (cost && chain_ == nullptr) bare_costs_.emplace(bareKey(start.i, start.j, pull), *cost);
-  return cost;
 }
 
 ItemLocation CandidateBuilder::unit(std::size_t k) const {

@@ -22,9 +22,7 @@ Result<double> KinematicTimeModel::seconds(const Action& action, const TableStat
 }
 
 double KinematicTimeModel::leastSeconds(ActionKind kind) const {
-  const bool trip =
-      kind == ActionKind::Grasp || kind == ActionKind::PullGrasp || kind == ActionKind::StackGrasp;
-  return p_.actionSeconds(0.0, trip ? 1 : 0);
+  return p_.actionSeconds(0.0, endsInGrasp(kind) ? 1 : 0);
 }
 
 }  // namespace busboy
