@@ -8,6 +8,7 @@
 #include "common/format.h"
 #include "execution/move_memo.h"
 #include "kinematics/inverse_kinematics.h"
+#include "kinematics/trapezoid.h"
 #include "model/stack_geometry.h"
 #include "planning/grasp_candidates.h"
 #include "planning/nominal_outcome.h"
@@ -215,6 +216,25 @@ void stackSteps(Sequencer& seq, const StackMove& s, const TableState& state,
   seq.moveL("retreat", toolAt(s.place, s.theta_place, transfer_z));
 }
 
+// See CellMotion::homeLegSeconds.
+double leastHomeLeg(const RobotModel& robot, const CellParameters& cell, const MotionLimits& limits,
+                    const Eigen::Vector3d& bin_drop) {
+  const double m = CellMotion::kTableReachMargin;
+  const double dx = std::max(std::abs(bin_drop.x()) - (cell.table.x / 2.0 + m), 0.0);
+  const double dy = std::max(std::abs(bin_drop.y()) - (cell.table.y / 2.0 + m), 0.0);
+  const double travel = std::hypot(dx, dy);
+  const UrParameters& ur = robot.parameters();
+  double lever = 0.0;  // the sum of the six r
+  for (std::size_t j = 0; j < kArmJoints; ++j) {
+    double after = robot.toolOffset();
+    for (std::size_t k = j; k < kArmJoints; ++k) after += std::abs(ur.d[k]) + std::abs(ur.a[k]);
+    lever += after;
+  }
+  const double speed =
+      std::min(limits.joint_speed, *std::min_element(ur.max_speed.begin(), ur.max_speed.end()));
+  return Trapezoid(travel / lever, limits.joint_acceleration, speed).duration();
+}
+
 }  // namespace
 
 Workspace workspaceOf(const CellParameters& cell, double margin) {
@@ -266,10 +286,37 @@ CellMotion::CellMotion(RobotModel robot, const CellParameters& cell, MotionLimit
     home_ = ik.solutions[i];
     branch_ = ik.branches[i];
   }
+  home_leg_s_ = leastHomeLeg(robot_, cell, limits_, bin_drop_.translation());
 }
 
 double CellMotion::gripperSeconds(double from_width, double to_width) const {
   return std::abs(to_width - from_width) / gripper_.speed + gripper_.settle_s;
+}
+
+double CellMotion::leastDuration(ActionKind kind) const {
+  // Every such move spans approach_height or more, up to rounding in its length; a trapezoid
+  // takes longer the longer its way.
+  const double straight = Trapezoid(std::max(clearances_.approach_height - 1e-9, 0.0),
+                                    limits_.linear_acceleration, limits_.linear_speed)
+                              .duration();
+  // A close ends at a width of at most max_opening, and the release opens from it to the stroke.
+  const double stroke =
+      std::max(gripper_.stroke - planning_.cell.gripper.max_opening, 0.0) / gripper_.speed +
+      gripper_.settle_s;
+  const double grasp = 2.0 * straight + 2.0 * stroke;  // descend, close, lift, release
+  const double pull = 2.0 * straight;                  // descend, lift
+  const double stack = 4.0 * straight + 2.0 * stroke;  // descend, close, lift, place, release,
+                                                       // retreat
+  // Every action leaves home and comes back to it once.
+  const double legs = 2.0 * home_leg_s_;
+  switch (kind) {
+    case ActionKind::Grasp: return legs + grasp;
+    case ActionKind::Pull: return legs + pull;
+    case ActionKind::Stack: return legs + stack;
+    case ActionKind::PullGrasp: return legs + pull + grasp;
+    case ActionKind::StackGrasp: return legs + stack + grasp;
+  }
+  return 0.0;
 }
 
 Result<MotionPlan> CellMotion::expand(const Action& action, const TableState& before) const {

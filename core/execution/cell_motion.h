@@ -22,6 +22,7 @@
 #include "model/cell_parameters.h"
 #include "model/table_state.h"
 #include "planning/action.h"
+#include "planning/action_cost.h"
 #include "planning/planning_model.h"
 
 namespace busboy {
@@ -124,6 +125,20 @@ class CellMotion {
   double checkpointSpacing() const { return spacing_; }
   const Workspace& workspace() const { return workspace_; }
   double gripperSeconds(double from_width, double to_width) const;
+  // The least expand's plan of an action of `kind` can take, wherever on the table it is,
+  // seconds: its straight moves of known length (every descend, lift, place and retreat spans
+  // at least approach_height) at the linear limits, every finger stroke's settling and the part
+  // of the stroke no closed width can spare, and its two joint moves from and back to home at
+  // homeLegSeconds each. Its other joint moves and its drags are bounded by zero. A planner
+  // prunes with it before it plans an action.
+  double leastDuration(ActionKind kind) const;
+  // The least a joint move takes between home and a pose whose tool centre point is above the
+  // table grown by kTableReachMargin: the tool travels at least the bin drop point's distance
+  // from there, and a joint that turns by dq moves it by at most r dq, r the link lengths after
+  // the joint and the tool offset added up; so the leading joint turns by at least that
+  // distance over the sum of the six r. Seconds; 0 when the bin is over the table.
+  double homeLegSeconds() const { return home_leg_s_; }
+  static constexpr double kTableReachMargin = 0.10;  // m, for items whose rim overhangs
 
  private:
   RobotModel robot_;
@@ -136,6 +151,7 @@ class CellMotion {
   Eigen::Isometry3d bin_drop_;
   JointVector home_{};
   IkBranch branch_{};
+  double home_leg_s_ = 0.0;
   std::shared_ptr<MoveMemo> memo_;
 
   Result<MotionPlan> sequence(const Action& action, const TableState& before, MoveMemo* memo) const;

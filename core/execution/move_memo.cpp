@@ -15,15 +15,16 @@ MoveKey::MoveKey(char kind, const JointVector& from, const Eigen::Isometry3d& fr
       for (int c = 0; c < 4; ++c) bits[k++] = std::bit_cast<std::uint64_t>(m(r, c));
     }
   }
-}
-
-std::size_t MoveKeyHash::operator()(const MoveKey& key) const {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the words
-  for (const std::uint64_t w : key.bits) {
+  // FNV-1a over the kind, the start joints and the target: the start pose is nearly the
+  // joints' (the key still compares it), and a shorter hash is a quicker lookup.
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](std::uint64_t w) {
     h ^= w;
     h *= 1099511628211ULL;
-  }
-  return static_cast<std::size_t>(h ^ (h >> 32));
+  };
+  for (std::size_t w = 0; w < 1 + kArmJoints; ++w) mix(bits[w]);
+  for (std::size_t w = 1 + kArmJoints + 12; w < bits.size(); ++w) mix(bits[w]);
+  hash = static_cast<std::size_t>(h ^ (h >> 29));
 }
 
 MoveOutcome MoveMemo::recall(const MoveKey& key, const std::function<MoveOutcome()>& plan) {
@@ -34,21 +35,27 @@ MoveOutcome MoveMemo::recall(const MoveKey& key, const std::function<MoveOutcome
 }
 
 std::optional<MoveOutcome> MoveMemo::find(const MoveKey& key) const {
-  const std::lock_guard lock(mutex_);
-  const auto it = moves_.find(key);
-  if (it == moves_.end()) return std::nullopt;
+  const Shard& shard = shardOf(key);
+  const std::lock_guard lock(shard.mutex);
+  const auto it = shard.moves.find(key);
+  if (it == shard.moves.end()) return std::nullopt;
   return it->second;
 }
 
 void MoveMemo::remember(const MoveKey& key, MoveOutcome outcome) {
-  const std::lock_guard lock(mutex_);
-  if (moves_.size() >= kMaxMoves) moves_.clear();
-  moves_.emplace(key, std::move(outcome));
+  Shard& shard = shardOf(key);
+  const std::lock_guard lock(shard.mutex);
+  if (shard.moves.size() >= kMaxMoves / kShards) shard.moves.clear();
+  shard.moves.emplace(key, std::move(outcome));
 }
 
 std::size_t MoveMemo::size() const {
-  const std::lock_guard lock(mutex_);
-  return moves_.size();
+  std::size_t total = 0;
+  for (const Shard& shard : shards_) {
+    const std::lock_guard lock(shard.mutex);
+    total += shard.moves.size();
+  }
+  return total;
 }
 
 }  // namespace busboy

@@ -23,13 +23,14 @@ namespace busboy {
 // from) and its target tool pose, compared bit for bit.
 struct MoveKey {
   std::array<std::uint64_t, 1 + kArmJoints + 12 + 12> bits{};
+  std::size_t hash = 0;  // of the bits, made once: it picks the memo's shard and bucket
   MoveKey(char kind, const JointVector& from, const Eigen::Isometry3d& from_pose,
           const Eigen::Isometry3d& to);
-  bool operator==(const MoveKey& other) const = default;
+  bool operator==(const MoveKey& other) const { return bits == other.bits; }
 };
 
 struct MoveKeyHash {
-  std::size_t operator()(const MoveKey& key) const;
+  std::size_t operator()(const MoveKey& key) const { return key.hash; }
 };
 
 struct MoveOutcome {
@@ -39,10 +40,13 @@ struct MoveOutcome {
   std::string reason;  // why not, when not reached
 };
 
+// Split into shards by the key's hash, each with its own lock, so that the threads of an
+// evaluation sharing one cell seldom wait for each other.
 class MoveMemo {
  public:
-  // Past this many moves the memo starts afresh, which bounds its memory (about 100 MB).
+  // At most this many moves, about 100 MB: a shard that fills up starts afresh.
   static constexpr std::size_t kMaxMoves = std::size_t{1} << 18;
+  static constexpr std::size_t kShards = 64;
 
   MoveMemo() = default;
   MoveMemo(const MoveMemo&) = delete;
@@ -59,8 +63,15 @@ class MoveMemo {
   std::size_t size() const;
 
  private:
-  mutable std::mutex mutex_;
-  std::unordered_map<MoveKey, MoveOutcome, MoveKeyHash> moves_;
+  struct Shard {
+    mutable std::mutex mutex;
+    std::unordered_map<MoveKey, MoveOutcome, MoveKeyHash> moves;
+  };
+  // The hash's high bits: its low bits pick the bucket within the shard.
+  Shard& shardOf(const MoveKey& key) { return shards_[(key.hash >> 58) % kShards]; }
+  const Shard& shardOf(const MoveKey& key) const { return shards_[(key.hash >> 58) % kShards]; }
+
+  std::array<Shard, kShards> shards_;
 };
 
 }  // namespace busboy

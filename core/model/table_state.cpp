@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "common/check.h"
 
@@ -157,19 +158,25 @@ void TableState::checkStack(const Stack& s) const {
 }
 
 void TableState::checkNewIds(const std::vector<Item>& items) const {
-  std::set<std::string_view> seen;
-  for (const Item& it : items) {
-    BUSBOY_CHECK(seen.insert(it.id).second && !locate(it.id), "duplicate item id '" + it.id + "'");
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const bool repeated = std::any_of(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(k),
+                                      [&](const Item& before) { return before.id == items[k].id; });
+    BUSBOY_CHECK(!repeated && !locate(items[k].id), "duplicate item id '" + items[k].id + "'");
   }
 }
 
+// Sorted views rather than a set: the planner makes thousands of states from a valid one, and
+// one allocation checks each.
 void TableState::checkUniqueIds() const {
-  std::set<std::string_view> seen;
+  std::vector<std::string_view> ids;
+  ids.reserve(itemCount());
   for (const Stack& s : stacks_) {
-    for (const Item& it : s.items) {
-      BUSBOY_CHECK(seen.insert(it.id).second, "duplicate item id '" + it.id + "'");
-    }
+    for (const Item& it : s.items) ids.emplace_back(it.id);
   }
+  std::sort(ids.begin(), ids.end());
+  const auto twice = std::adjacent_find(ids.begin(), ids.end());
+  BUSBOY_CHECK(twice == ids.end(),
+               "duplicate item id '" + std::string(twice == ids.end() ? "" : *twice) + "'");
 }
 
 std::vector<Footprint> stackFootprints(const Stack& s, const TablewareDimensions& dims) {

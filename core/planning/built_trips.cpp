@@ -57,6 +57,15 @@ std::optional<Action> multiGraspOf(const TableState& s, const std::string& a, co
   return Action{makeMultiGrasp(s, ua, ub, model)};
 }
 
+// A cheap rule a recipe's final action is refused by, checked before it is planned (most are),
+// with the multi-object grasp's height window (trip_builder.h): the stacking radius of what moves
+// against what it would stand on. It does not depend on the other stacks, so what it refuses is
+// refused with any of them present too.
+bool mayStandOn(const Item& moved, const Item& below, const PlanningModel& model) {
+  return !(stackingRadius(moved, model.cell.tableware) >
+           stackingRadius(below, model.cell.tableware));
+}
+
 std::vector<std::size_t> members(StackSet set) {
   std::vector<std::size_t> out;
   for (StackSet rest = set; rest != 0; rest &= rest - 1)
@@ -78,8 +87,14 @@ std::vector<std::size_t> CandidateBuilder::partners(std::size_t k,
   return out;
 }
 
-void CandidateBuilder::addBuilt(const Action& first, const ActionEstimate& first_cost,
-                                StackSet takes, StackSet blocked, ActionKind kind,
+const TableState& CandidateBuilder::ownAfter(BuiltStart& start, StackSet takes) const {
+  auto known = start.own_after.find(takes);
+  if (known == start.own_after.end())
+    known = start.own_after.emplace(takes, applyNominal(only(members(takes)), start.first)).first;
+  return known->second;
+}
+
+void CandidateBuilder::addBuilt(BuiltStart& start, StackSet takes, ActionKind kind,
                                 const FinalAction& final, bool others_can_refuse) {
   // Made with the trip's stacks alone, then checked against each other stack within reach on
   // its own: the rules refuse an action for other items one item at a time (a clearance or a
@@ -88,27 +103,27 @@ void CandidateBuilder::addBuilt(const Action& first, const ActionEstimate& first
   // nothing refuses it the candidate is the same.
   // First with the least the final action can cost, before it is planned and costed (most
   // are left out here), then with what it costs.
-  if (!focused(takes) ||
-      useless(takes, first_cost.expected_seconds + cost_.leastSeconds(kind), blocked))
+  const double first_seconds = start.cost.expected_seconds;
+  if (!focused(takes) || useless(takes, first_seconds + cost_.leastSeconds(kind), start.blocked))
     return;
-  const std::vector<std::size_t> own = members(takes);
-  const TableState own_after = applyNominal(only(own), first);
+  const TableState& own_after = ownAfter(start, takes);
   std::optional<Action> f = final(own_after);
   if (!f) return;
   const auto e = estimate(*f, own_after);
   if (!e) return;
-  const double seconds = first_cost.expected_seconds + e->expected_seconds;
-  if (useless(takes, seconds, blocked)) return;
+  const double seconds = first_seconds + e->expected_seconds;
+  if (useless(takes, seconds, start.blocked)) return;
+  const std::vector<std::size_t> own = members(takes);
   StackSet more = 0;
   for (std::size_t k = 0; others_can_refuse && k < n_; ++k) {
     if ((takes & stackBit(k)) != 0 || !withinReach(k, own)) continue;
     std::vector<std::size_t> with = own;
     with.push_back(k);
-    if (!final(applyNominal(only(with), first))) more |= stackBit(k);
+    if (!final(applyNominal(only(with), start.first))) more |= stackBit(k);
   }
   const int items = static_cast<int>(whatTheGraspTakes(own_after, *f).lifted.size());
   add(TripCandidate{
-      {first, std::move(*f)}, {first_cost, *e}, seconds, takes, blocked | more, items});
+      {start.first, std::move(*f)}, {start.cost, *e}, seconds, takes, start.blocked | more, items});
 }
 
 bool CandidateBuilder::withinReach(std::size_t k, const std::vector<std::size_t>& own) const {
@@ -123,26 +138,30 @@ bool CandidateBuilder::withinReach(std::size_t k, const std::vector<std::size_t>
   return false;
 }
 
-void CandidateBuilder::addBuiltStackGrasps(const Action& first, const ActionEstimate& first_cost,
-                                           StackSet takes, StackSet blocked, std::size_t moved,
+void CandidateBuilder::addBuiltStackGrasps(BuiltStart& start, StackSet takes, std::size_t moved,
                                            std::size_t onto,
                                            const std::vector<std::size_t>& partners) {
   const std::string& moved_id = bottomId(moved);
   const std::string& onto_id = bottomId(onto);
+  const TableState& own_after = ownAfter(start, takes);
+  const Stack& moved_after = own_after.stack(requireLocation(own_after, moved_id).stack);
+  const Stack& onto_after = own_after.stack(requireLocation(own_after, onto_id).stack);
+  if (!mayStandOn(moved_after.bottom(), onto_after.top(), model_)) return;
   const double pick = best_angle_[moved];
   const double grasp = best_angle_[onto];
-  addBuilt(first, first_cost, takes, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
+  addBuilt(start, takes, ActionKind::StackGrasp, [&](const TableState& s) {
     return stackThenGrasp(s, moved_id, onto_id, pick, grasp, nullptr, model_);
   });
   // Which partners a multi-object grasp can take after the stack: the rule looks at the two
   // units alone, so it is checked on the trip's stacks alone with the partner added.
-  const TableState own_after = applyNominal(only(members(takes)), first);
   Result<StackMove> move = planStack(own_after, wholeStackOf(own_after, moved_id),
                                      requireLocation(own_after, onto_id).stack, pick, model_);
   if (!move) return;
   const TableState stacked = applyNominal(own_after, Action{*move.value});
   const ItemLocation result = wholeStackOf(stacked, moved_id);
+  const double result_height = unitGraspHeight(stacked, result, model_);
   for (const std::size_t l : partners) {
+    if (!withinHeightWindow(result_height, wholeHeight(state_.stack(l), model_), model_)) continue;
     if (!(multiGraspGeometry(state_, {onto, 0}, {l, 0}, model_).lateral_distance <
           model_.rules.grasp_opening))
       continue;  // the result stands on onto's bottom item, which places the jaws
@@ -150,10 +169,9 @@ void CandidateBuilder::addBuiltStackGrasps(const Action& first, const ActionEsti
     const std::size_t at = with.addStack(state_.stack(l).items);
     if (!checkMultiGrasp(with, result, {at, 0}, model_)) continue;
     const std::string& partner = bottomId(l);
-    addBuilt(first, first_cost, takes | stackBit(l), blocked, ActionKind::StackGrasp,
-             [&](const TableState& s) {
-               return stackThenGrasp(s, moved_id, onto_id, pick, grasp, &partner, model_);
-             });
+    addBuilt(start, takes | stackBit(l), ActionKind::StackGrasp, [&](const TableState& s) {
+      return stackThenGrasp(s, moved_id, onto_id, pick, grasp, &partner, model_);
+    });
   }
 }
 
@@ -170,28 +188,28 @@ void CandidateBuilder::addBuiltStackGrasps(const Action& first, const ActionEsti
 void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build,
                                       const ActionEstimate& built, StackSet blocked) {
   const Action first{build};
+  BuiltStart start{first, built, blocked};
   const bool pulls_only =
       options_.build_only_when_cheaper && !(built.expected_seconds < single_seconds_[i]);
   const std::string& unit_id = bottomId(j);  // the built unit stands on j's bottom item
   const StackSet takes = stackBit(i) | stackBit(j);
-  // A pull needs the two grasp heights within the multi-object threshold: the built unit's is
-  // known before any pull is planned.
-  const double unit_height =
-      graspHeight(stackedResult(state_, unit(i), j), 0, model_.cell.tableware, model_.cell.gripper);
+  // A pull or a multi-object grasp needs the two grasp heights within the multi-object
+  // threshold: the built unit's is known before any of them is planned.
+  const double unit_height = wholeHeight(stackedResult(state_, unit(i), j), model_);
   for (const std::size_t k : buildPartners(j, {i, j})) {
     const std::string& third = bottomId(k);
     const StackSet with_k = takes | stackBit(k);
-    const double k_height =
-        graspHeight(state_.stack(k), 0, model_.cell.tableware, model_.cell.gripper);
-    if (std::abs(unit_height - k_height) <= model_.rules.multi_grasp_height_threshold + 1e-12) {
-      addBuilt(first, built, with_k, blocked, ActionKind::PullGrasp,
+    const bool pairs =
+        withinHeightWindow(unit_height, wholeHeight(state_.stack(k), model_), model_);
+    if (pairs) {
+      addBuilt(start, with_k, ActionKind::PullGrasp,
                [&](const TableState& s) { return pullThenGrasp(s, unit_id, third, model_); });
-      addBuilt(first, built, with_k, blocked, ActionKind::PullGrasp,
+      addBuilt(start, with_k, ActionKind::PullGrasp,
                [&](const TableState& s) { return pullThenGrasp(s, third, unit_id, model_); });
     }
     if (pulls_only) continue;
-    addBuiltStackGrasps(first, built, with_k, blocked, k, j, pairPartners(j, {i, j, k}));
-    addBuiltStackGrasps(first, built, with_k, blocked, j, k, pairPartners(k, {i, j, k}));
+    addBuiltStackGrasps(start, with_k, k, j, pairPartners(j, {i, j, k}));
+    addBuiltStackGrasps(start, with_k, j, k, pairPartners(k, {i, j, k}));
     // A stack onto k keeps k's bottom item, which alone places a multi-object grasp's jaws:
     // too far from the built unit now, too far after any stack onto k.
     const bool k_reaches_unit =
@@ -199,16 +217,21 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
         model_.rules.grasp_opening;
     for (const std::size_t m :
          k_reaches_unit ? buildPartners(j, {i, j, k}) : std::vector<std::size_t>{}) {
+      if (!mayStandOn(state_.stack(m).bottom(), state_.stack(k).top(), model_) ||
+          !withinHeightWindow(wholeHeight(stackedResult(state_, {m, 0}, k), model_), unit_height,
+                              model_))
+        continue;
       const std::string& fourth = bottomId(m);
       const double pick = best_angle_[m];
-      addBuilt(first, built, with_k | stackBit(m), blocked, ActionKind::StackGrasp,
-               [&](const TableState& s) {
-                 return stackThenGrasp(s, fourth, third, pick, 0.0, &unit_id, model_);
-               });
+      addBuilt(start, with_k | stackBit(m), ActionKind::StackGrasp, [&](const TableState& s) {
+        return stackThenGrasp(s, fourth, third, pick, 0.0, &unit_id, model_);
+      });
     }
-    addBuilt(
-        first, built, with_k, blocked, ActionKind::Grasp,
-        [&](const TableState& s) { return multiGraspOf(s, unit_id, third, model_); }, false);
+    if (pairs) {
+      addBuilt(
+          start, with_k, ActionKind::Grasp,
+          [&](const TableState& s) { return multiGraspOf(s, unit_id, third, model_); }, false);
+    }
   }
 }
 
@@ -218,21 +241,36 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
                                      const ActionEstimate& pulled, StackSet blocked) {
   if (!options_.build_stacks) return;
   const Action first{pull};
+  BuiltStart start{first, pulled, blocked};
   const std::string& moved = bottomId(i);
   const std::string& toward = bottomId(j);
+  // A pull moves a stack and changes no grasp height.
+  const double moved_height = wholeHeight(state_.stack(i), model_);
+  const double toward_height = wholeHeight(state_.stack(j), model_);
   for (const std::size_t k : buildPartners(i, {i, j})) {
     const std::string& third = bottomId(k);
     const double pick = best_angle_[k];
     const StackSet all = stackBit(i) | stackBit(j) | stackBit(k);
-    addBuilt(
-        first, pulled, stackBit(i) | stackBit(k), blocked, ActionKind::Grasp,
-        [&](const TableState& s) { return multiGraspOf(s, moved, third, model_); }, false);
-    addBuilt(first, pulled, all, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
-      return stackThenGrasp(s, third, moved, pick, 0.0, &toward, model_);
-    });
-    addBuilt(first, pulled, all, blocked, ActionKind::StackGrasp, [&](const TableState& s) {
-      return stackThenGrasp(s, third, toward, pick, 0.0, &moved, model_);
-    });
+    const Item& k_bottom = state_.stack(k).bottom();
+    if (withinHeightWindow(moved_height, wholeHeight(state_.stack(k), model_), model_)) {
+      addBuilt(
+          start, stackBit(i) | stackBit(k), ActionKind::Grasp,
+          [&](const TableState& s) { return multiGraspOf(s, moved, third, model_); }, false);
+    }
+    if (mayStandOn(k_bottom, state_.stack(i).top(), model_) &&
+        withinHeightWindow(wholeHeight(stackedResult(state_, {k, 0}, i), model_), toward_height,
+                           model_)) {
+      addBuilt(start, all, ActionKind::StackGrasp, [&](const TableState& s) {
+        return stackThenGrasp(s, third, moved, pick, 0.0, &toward, model_);
+      });
+    }
+    if (mayStandOn(k_bottom, state_.stack(j).top(), model_) &&
+        withinHeightWindow(wholeHeight(stackedResult(state_, {k, 0}, j), model_), moved_height,
+                           model_)) {
+      addBuilt(start, all, ActionKind::StackGrasp, [&](const TableState& s) {
+        return stackThenGrasp(s, third, toward, pick, 0.0, &moved, model_);
+      });
+    }
   }
 }
 

@@ -26,6 +26,27 @@ bool allowedAfter(const TableState& before, const Action& first, const Action& s
 
 }  // namespace
 
+bool CandidateBuilder::cannotPay(const std::vector<std::size_t>& own, double bare_seconds,
+                                 StackSet blocked) {
+  // The bare stack, then a second bare stack or pull and a final grasp, each at its least.
+  const double least =
+      bare_seconds +
+      std::min(cost_.leastSeconds(ActionKind::Stack), cost_.leastSeconds(ActionKind::Pull)) +
+      std::min({cost_.leastSeconds(ActionKind::Grasp), cost_.leastSeconds(ActionKind::PullGrasp),
+                cost_.leastSeconds(ActionKind::StackGrasp)});
+  // The trip takes the bare stack's two stacks (own[0] and own[1]) and one or more others.
+  const StackSet pair = stackBit(own[0]) | stackBit(own[1]);
+  const std::size_t others = own.size() - 2;
+  for (std::size_t pick = 1; pick < (std::size_t{1} << others); ++pick) {
+    StackSet takes = pair;
+    for (std::size_t o = 0; o < others; ++o) {
+      if ((pick >> o & 1U) != 0) takes |= stackBit(own[2 + o]);
+    }
+    if (!useless(takes, least, blocked)) return false;
+  }
+  return true;
+}
+
 StackSet ChainStart::asObserved(StackSet set) const {
   StackSet out = 0;
   for (std::size_t s = 0; s < as_observed.size(); ++s) {
@@ -39,6 +60,7 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const StackMove& 
   const Action first{build};
   std::vector<std::size_t> own{i, j};
   for (const std::size_t k : partners(j, {i, j}, options_.chain_partners)) own.push_back(k);
+  if (cannotPay(own, built.expected_seconds, blocked)) return;
   const TableState after = applyNominal(only(own), first);
   // The stacks of `after` as observed stacks, by their bottom items (the unit stands on j's).
   std::unordered_map<std::string, std::size_t> observed;

@@ -316,6 +316,8 @@ Optimum findOptimum(const TableState& state, const PlanningModel& model, const A
   // a dear bare stack can still pay for the least time), with every stack as a partner. Larger
   // tables get an anytime plan with a bound either way, over the options' candidates.
   CandidateOptions candidates = options.candidates;
+  candidates.least_time_only = true;
+  candidates.count_trips_too = true;
   if (static_cast<int>(state.stacks().size()) <= options.exact_stack_limit) {
     candidates.build_only_when_cheaper = false;
     candidates.chain_only_when_cheaper = false;

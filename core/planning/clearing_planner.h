@@ -86,14 +86,19 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
 // The optimum of a scene under the same rules and cost: the least expected time and the
 // fewest trips, each with the plan that achieves it, exact over the candidate trips up to
 // exact_stack_limit stacks. There its candidates are the widest (trip_candidates.h): every bare
-// stack whatever it costs, every stack a partner, chained trips from every bare stack. Every
-// trip consolidate takes at a later state that is the table less some of its stacks, planned
-// with any options, is one of these candidates; after a bare stack, consolidate's next trip of
+// stack whatever it costs, every stack a partner, chained trips from every bare stack, less
+// those the least time does without (least_time_only, the rule undominatedTrips applies) unless
+// no other trip takes their stacks (count_trips_too). Every trip consolidate takes at a later
+// state that is the table less some of its stacks, planned with any options, is one of these
+// candidates or has one that stands in for it; after a bare stack, consolidate's next trip of
 // two actions makes with it a chained trip of these candidates when it takes the unit the bare
 // stack built. So with noise off a run can beat this optimum only with a plan these candidates
 // lack: a chain that starts with a bare pull, is longer than three actions or reaches beyond
 // chain_partners, or a bare action that moves a stack out of another trip's way before its own
 // trip ends (trip_candidates.h says where that was seen).
+// fewest_trips has the fewest trips over the same candidates; its time is the least among the
+// plans of that many trips that the pruned candidates leave, which may be above the least among
+// all of them.
 // With noise on, its expected seconds price in, per action, the outcome model's failure
 // probabilities and one grasp of each failed unit where it stood, plus the drop penalty
 // (sim/time_model_cost.h); not the failures of those retries, nor a replanned rest of the plan,

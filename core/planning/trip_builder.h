@@ -3,6 +3,7 @@
 // pull and the action it prepares. Internal to the planning layer.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <initializer_list>
@@ -11,6 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "model/stack_geometry.h"
 #include "model/table_state.h"
 #include "planning/action.h"
 #include "planning/action_cost.h"
@@ -24,6 +26,16 @@ namespace busboy::trip_builder {
 // or a stacked unit's footprint there: twice the largest footprint radius (a utensil's half
 // length or a bowl's rim, 0.085 m) and a margin.
 constexpr double kBlockerReach = 0.2;
+
+// The multi-object grasp's height window (and a pull's, which such a grasp follows), checked
+// before a rule that would refuse for it is asked, as most are refused there and the rules say
+// why in words the builder does not read. It looks at the two units alone.
+inline bool withinHeightWindow(double a, double b, const PlanningModel& model) {
+  return std::abs(a - b) <= model.rules.multi_grasp_height_threshold + 1e-12;
+}
+inline double wholeHeight(const Stack& s, const PlanningModel& model) {
+  return graspHeight(s, 0, model.cell.tableware, model.cell.gripper);
+}
 
 // The second action of a built trip, made in any state that holds the trip's stacks (the
 // observed state after the first action, or the same with only the trip's own stacks), by the
@@ -85,12 +97,13 @@ class CandidateBuilder {
   bool focused(StackSet set) const { return chain_ == nullptr || (set & chain_->unit) != 0; }
   // The cost of an action, checked against the cost's own lower bound.
   std::optional<ActionEstimate> estimate(const Action& action, const TableState& before) const;
-  // Whether a trip that takes `takes` for `seconds` and waits for `blocked` can be left out:
-  // never-blocked trips of one action take the same stacks for no more (with least_time_only),
-  // which makes it useless to a least-time plan whatever it waits for (undominatedTrips); or a
+  // Whether a trip that takes `takes` for `seconds` and waits for `blocked` can be left out: a
   // trip made before takes them for no more and waits for no stack but some of `blocked` (for
-  // any objective: undominatedTrips would keep that one); or, after a chain's bare stack, the
-  // parent would leave out the trip of both.
+  // any objective: undominatedTrips would keep that one); or never-blocked trips made before
+  // take the same stacks in two or more trips for no more (with least_time_only), which makes
+  // it useless to a least-time plan whatever it waits for (undominatedTrips), and with
+  // count_trips_too a trip made before takes them and waits for no more; or, after a chain's
+  // bare stack, the parent would leave out the trip of both.
   bool useless(StackSet takes, double seconds, StackSet blocked);
 
   // built_trips.cpp: a bare stack or pull, then the action it prepares.
@@ -102,20 +115,33 @@ class CandidateBuilder {
   // it built.
   void addChains(std::size_t i, std::size_t j, const StackMove& build, const ActionEstimate& built,
                  StackSet blocked);
-  // `first` (costing `first_cost`) then `final`, an action of `kind`, taking `takes`, as a
-  // candidate that waits for every stack whose presence alone makes the rules refuse `final` (and
-  // for `blocked`, the first action's). A multi-object grasp's rule looks at its two units alone:
-  // `others_can_refuse` false skips the search for such stacks.
-  void addBuilt(const Action& first, const ActionEstimate& first_cost, StackSet takes,
-                StackSet blocked, ActionKind kind, const FinalAction& final,
+  // Whether every chained trip after a bare stack of own[0] onto own[1] (costing bare_seconds,
+  // waiting for `blocked`) among the stacks `own` is useless even at the least its last two
+  // actions can cost, whichever of own's other stacks it takes: then none is built.
+  bool cannotPay(const std::vector<std::size_t>& own, double bare_seconds, StackSet blocked);
+  // A bare stack or pull that starts trips of two actions: the action, its cost, the stacks it
+  // waits for, and the states after it with only a trip's own stacks, made once for each set of
+  // stacks (the recipes after one first action share most of their sets).
+  struct BuiltStart {
+    const Action& first;
+    const ActionEstimate& cost;
+    StackSet blocked;
+    std::unordered_map<StackSet, TableState> own_after{};
+  };
+  // The observed stacks `takes` alone, after start.first.
+  const TableState& ownAfter(BuiltStart& start, StackSet takes) const;
+  // start.first then `final`, an action of `kind`, taking `takes`, as a candidate that waits for
+  // every stack whose presence alone makes the rules refuse `final` (and for the first action's).
+  // A multi-object grasp's rule looks at its two units alone: `others_can_refuse` false skips
+  // the search for such stacks.
+  void addBuilt(BuiltStart& start, StackSet takes, ActionKind kind, const FinalAction& final,
                 bool others_can_refuse = true);
   // Whether observed stack k is near enough to the line between two of `own` to refuse an
   // action among them.
   bool withinReach(std::size_t k, const std::vector<std::size_t>& own) const;
-  // `first`, then the stack of (the bottom item) `moved` onto `onto` and a grasp of the result
-  // alone or with one of the observed stacks `partners`.
-  void addBuiltStackGrasps(const Action& first, const ActionEstimate& first_cost, StackSet takes,
-                           StackSet blocked, std::size_t moved, std::size_t onto,
+  // start.first, then the stack of (the bottom item) `moved` onto `onto` and a grasp of the
+  // result alone or with one of the observed stacks `partners`.
+  void addBuiltStackGrasps(BuiltStart& start, StackSet takes, std::size_t moved, std::size_t onto,
                            const std::vector<std::size_t>& partners);
   // The other stacks nearest to observed stack k, up to `limit` of them, none of `used`, each
   // whole-graspable.
@@ -152,11 +178,15 @@ class CandidateBuilder {
     StackSet blocked;
   };
   std::vector<BareStart> bare_starts_;
-  std::optional<FreeSplits> free_splits_;  // of the trips of one action, with least_time_only
+  // With least_time_only: of the trips of one action, then of those of two before the chained
+  // trips are made.
+  std::optional<FreeSplits> free_splits_;
   std::unordered_map<StackSet, std::vector<std::size_t>> by_takes_;  // indices into out_
   // Whether a candidate made so far takes `takes` for at most `seconds` and waits for no stack
   // but some of `blocked`.
   bool alreadyBetter(StackSet takes, double seconds, StackSet blocked) const;
+  // The same whatever the candidate costs: for the count of trips (count_trips_too).
+  bool alreadyTaken(StackSet takes, StackSet blocked) const;
 };
 
 }  // namespace busboy::trip_builder

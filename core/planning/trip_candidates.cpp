@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -72,7 +73,14 @@ std::vector<TripCandidate> CandidateBuilder::build() {
                      start.blocked);
     }
   }
-  // After every trip of two actions, so that alreadyBetter knows them all.
+  // After every trip of two actions, so that alreadyBetter knows them all; with
+  // least_time_only, so do the splits (the same rule undominatedTrips applies to all of them).
+  if (options_.least_time_only && options_.chain_partners > 0) {
+    std::vector<double> seconds;
+    seconds.reserve(out_.size());
+    for (const TripCandidate& c : out_) seconds.push_back(c.expected_seconds);
+    free_splits_.emplace(out_, seconds);
+  }
   for (std::size_t s = 0; s < bare_starts_.size() && options_.chain_partners > 0; ++s) {
     const BareStart& start = bare_starts_[s];
     const auto* move = std::get_if<StackMove>(&start.first);
@@ -105,8 +113,10 @@ std::optional<ActionEstimate> CandidateBuilder::estimate(const Action& action,
 }
 
 bool CandidateBuilder::useless(StackSet takes, double seconds, StackSet blocked) {
-  if (free_splits_ && !(seconds < free_splits_->split(takes))) return true;
   if (alreadyBetter(takes, seconds, blocked)) return true;
+  if (free_splits_ && !(seconds < free_splits_->split(takes)) &&
+      (!options_.count_trips_too || alreadyTaken(takes, blocked)))
+    return true;
   return chain_ != nullptr &&
          chain_->parent->useless(chain_->asObserved(takes) | chain_->moved,
                                  chain_->seconds + seconds,
@@ -145,6 +155,10 @@ bool CandidateBuilder::alreadyBetter(StackSet takes, double seconds, StackSet bl
   return std::any_of(same->second.begin(), same->second.end(), [&](std::size_t c) {
     return out_[c].expected_seconds <= seconds && (out_[c].blocked_by & ~blocked) == 0;
   });
+}
+
+bool CandidateBuilder::alreadyTaken(StackSet takes, StackSet blocked) const {
+  return alreadyBetter(takes, std::numeric_limits<double>::infinity(), blocked);
 }
 
 // Every rim angle for a dish (the arm's motion differs by up to 3 s between them); the best
@@ -222,13 +236,19 @@ StackSet CandidateBuilder::blockers(std::size_t a, std::size_t b,
 }
 
 void CandidateBuilder::addMulti(std::size_t i, std::size_t j) {
-  if (!checkMultiGrasp(state_, unit(i), unit(j), model_)) return;
+  if (!withinHeightWindow(unitGraspHeight(state_, unit(i), model_),
+                          unitGraspHeight(state_, unit(j), model_), model_) ||
+      !checkMultiGrasp(state_, unit(i), unit(j), model_))
+    return;
   add(evaluate(Action{makeMultiGrasp(state_, unit(i), unit(j), model_)}, stackBit(i) | stackBit(j),
                0));
 }
 
 void CandidateBuilder::addPullGrasp(std::size_t i, std::size_t j, bool grasps) {
   const auto plan = [&](const TableState& s) { return planPull(s, 0, 1, model_); };
+  if (!withinHeightWindow(wholeHeight(state_.stack(i), model_),
+                          wholeHeight(state_.stack(j), model_), model_))
+    return;  // refused with or without any other stack
   Result<Pull> pull = planPull(state_, i, j, model_);
   StackSet blocked = 0;
   if (!pull) {
@@ -271,8 +291,10 @@ void CandidateBuilder::addStackGrasps(std::size_t i, std::size_t j, const std::v
   add(evaluate(
       Action{StackGrasp{*move.value, makeSingleGrasp(after, result, best_angle_[j], model_)}},
       takes, blocked));
+  const double result_height = unitGraspHeight(after, result, model_);
   for (std::size_t k = 0; k < n_; ++k) {
     if (k == i || k == j || !near_j[k] || !whole_[k]) continue;
+    if (!withinHeightWindow(result_height, wholeHeight(state_.stack(k), model_), model_)) continue;
     const ItemLocation other = requireLocation(after, state_.stack(k).bottom().id);
     if (!checkMultiGrasp(after, result, other, model_)) continue;
     add(evaluate(Action{StackGrasp{*move.value, makeMultiGrasp(after, result, other, model_)}},

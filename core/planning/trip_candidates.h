@@ -106,9 +106,17 @@ struct CandidateOptions {
   int chain_partners = 3;
   // The candidates serve the least expected time alone (PlanObjective::ExpectedTime): a trip of
   // two actions is left out when never-blocked trips of one action take its stacks, in two or
-  // more trips, for no more. undominatedTrips would leave it out of such a plan's search anyway;
-  // here its blockers are never sought (planClearing sets it for that objective).
+  // more trips, for no more, and a chained trip when never-blocked trips of one or two actions
+  // do. undominatedTrips would leave it out of such a plan's search anyway; here its blockers
+  // are never sought, and mostly it is not even planned: a trip whose actions cost their kinds'
+  // least already could not pay (planClearing sets it for that objective).
   bool least_time_only = false;
+  // With least_time_only, the candidates also serve the fewest trips (findOptimum): a trip that
+  // least_time_only would leave out is kept when no trip made before it takes the same stacks
+  // and waits for no stack but some of those it waits for, whatever either costs. For the count
+  // of trips any such trip stands in for it, so the fewest trips over these candidates are the
+  // fewest over all of them; the least time among plans of that many trips is not kept.
+  bool count_trips_too = false;
 };
 
 // Every candidate trip of `state`. Throws std::invalid_argument for more than 64 stacks, and

@@ -22,7 +22,7 @@ Result<double> KinematicTimeModel::seconds(const Action& action, const TableStat
 }
 
 double KinematicTimeModel::leastSeconds(ActionKind kind) const {
-  return p_.actionSeconds(0.0, endsInGrasp(kind) ? 1 : 0);
+  return p_.actionSeconds(motion_->leastDuration(kind), endsInGrasp(kind) ? 1 : 0);
 }
 
 }  // namespace busboy

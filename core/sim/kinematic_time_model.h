@@ -31,7 +31,7 @@ class KinematicTimeModel final : public TimeModel {
   std::string_view name() const override { return "kinematic"; }
   // Refused, naming the step, when the arm cannot execute the action.
   Result<double> seconds(const Action& action, const TableState& before) const override;
-  // The overheads, and the bin delays of a trip: the motion's least time is not bounded here.
+  // The overheads, the bin delays of a trip, and the motion's least (CellMotion::leastDuration).
   double leastSeconds(ActionKind kind) const override;
   const Parameters& parameters() const { return p_; }
   const CellMotion& motion() const { return *motion_; }

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -13,11 +13,10 @@
 namespace busboy {
 namespace {
 
-// The shortest text that reads back as exactly `value`.
-std::string exactText(double value) {
-  std::array<char, 32> buffer{};
-  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value).ptr;
-  return std::string(buffer.data(), end);
+// The bits of `value`, as bytes a key compares exactly.
+void appendBits(std::string& key, double value) {
+  const auto bits = std::bit_cast<std::array<char, sizeof(double)>>(value);
+  key.append(bits.data(), bits.size());
 }
 
 }  // namespace
@@ -33,8 +32,13 @@ double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit
   // What is grasped and where decides the time: the ids of the unit and its exact place (a
   // rounded one would make the cached value depend on which nearby place came first).
   const Stack& s = state.stack(unit.stack);
-  std::string key = exactText(s.bottom().x) + " " + exactText(s.bottom().y);
-  for (std::size_t level = unit.level; level < s.size(); ++level) key += " " + s.items[level].id;
+  std::string key;
+  appendBits(key, s.bottom().x);
+  appendBits(key, s.bottom().y);
+  for (std::size_t level = unit.level; level < s.size(); ++level) {
+    appendBits(key, static_cast<double>(s.items[level].id.size()));  // then the id
+    key += s.items[level].id;
+  }
   {
     const std::lock_guard lock(cache_mutex_);
     if (const auto it = recovery_cache_.find(key); it != recovery_cache_.end()) return it->second;

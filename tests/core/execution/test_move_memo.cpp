@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <thread>
@@ -117,20 +118,26 @@ TEST(MoveMemo, KeysCompareBitForBit) {
   EXPECT_NE(a, MoveKey('L', negative_zero, pose, pose));
 }
 
-TEST(MoveMemo, StartsAfreshPastItsBound) {
+TEST(MoveMemo, NeverHoldsMoreThanItsBoundAndKeepsWhatItWasJustTold) {
   MoveMemo memo;
   const Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  for (std::size_t k = 0; k < MoveMemo::kMaxMoves; ++k) {
-    const JointVector q{static_cast<double>(k), 0, 0, 0, 0, 0};
-    memo.remember(MoveKey('J', q, pose, pose), MoveOutcome{true, 1.0, q, {}});
+  std::size_t most = 0;
+  bool emptied = false;  // some shard filled up and started afresh
+  for (std::size_t k = 0; k < 2 * MoveMemo::kMaxMoves; ++k) {
+    const double seconds = static_cast<double>(k);
+    const JointVector q{seconds, 0, 0, 0, 0, 0};
+    memo.remember(MoveKey('J', q, pose, pose), MoveOutcome{true, seconds, q, {}});
+    if (k % 4096 != 0) continue;
+    const std::size_t now = memo.size();
+    emptied = emptied || now < most;
+    most = std::max(most, now);
+    const auto found = memo.find(MoveKey('J', q, pose, pose));
+    ASSERT_TRUE(found.has_value()) << "move " << k;
+    EXPECT_EQ(found->duration, seconds);
   }
-  EXPECT_EQ(memo.size(), MoveMemo::kMaxMoves);
-  const JointVector last{-1.0, 0, 0, 0, 0, 0};
-  memo.remember(MoveKey('J', last, pose, pose), MoveOutcome{true, 2.0, last, {}});
-  EXPECT_EQ(memo.size(), 1u);
-  const auto found = memo.find(MoveKey('J', last, pose, pose));
-  ASSERT_TRUE(found.has_value());
-  EXPECT_EQ(found->duration, 2.0);
+  EXPECT_LE(most, MoveMemo::kMaxMoves);
+  EXPECT_GT(most, MoveMemo::kMaxMoves / 2);
+  EXPECT_TRUE(emptied);
 }
 
 }  // namespace

@@ -3,12 +3,16 @@
 // above it, and a cost that claims more than it estimates is caught with the action named.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "execution/cell_motion.h"
 #include "planning/action_cost.h"
+#include "planning/clearing_planner.h"
 #include "planning/grasp_candidates.h"
 #include "planning/trip_candidates.h"
 #include "planning_costs.h"
@@ -73,14 +77,61 @@ TEST(CostBounds, TheSimpleModelsLeastIsItsFixedDurations) {
   EXPECT_DOUBLE_EQ(*grasp, time.leastSeconds(ActionKind::Grasp));
 }
 
-TEST(CostBounds, TheKinematicModelsLeastIsItsOverheadsAndBinDelays) {
-  const KinematicTimeModel::Parameters p = test::farBinTime().parameters();
+TEST(CostBounds, TheKinematicModelsLeastIsItsOverheadsBinDelaysAndLeastMotion) {
+  const KinematicTimeModel& time = test::farBinTime();
+  const KinematicTimeModel::Parameters p = time.parameters();
   const double overheads = p.sensing_s + p.planning_s;
-  EXPECT_DOUBLE_EQ(test::farBinTime().leastSeconds(ActionKind::Pull), overheads);
-  EXPECT_DOUBLE_EQ(test::farBinTime().leastSeconds(ActionKind::PullGrasp),
-                   overheads + 2.0 * p.bin_delay_s);
+  const CellMotion& motion = time.motion();
+  EXPECT_DOUBLE_EQ(time.leastSeconds(ActionKind::Pull),
+                   overheads + motion.leastDuration(ActionKind::Pull));
+  EXPECT_DOUBLE_EQ(time.leastSeconds(ActionKind::PullGrasp),
+                   overheads + 2.0 * p.bin_delay_s + motion.leastDuration(ActionKind::PullGrasp));
   EXPECT_DOUBLE_EQ(test::farBinCost().leastSeconds(ActionKind::Grasp),
-                   overheads + 2.0 * p.bin_delay_s);
+                   overheads + 2.0 * p.bin_delay_s + motion.leastDuration(ActionKind::Grasp));
+  // The design's bin stands 0.11 m beyond the table grown by its margin, so each way between
+  // home and the table takes time: the leading joint turns by 0.11 m over the arm's levers.
+  EXPECT_GT(motion.homeLegSeconds(), 0.2);
+  // A compound action is its two parts less one way back home and out again.
+  for (const auto& [compound, first] : {std::pair{ActionKind::PullGrasp, ActionKind::Pull},
+                                        std::pair{ActionKind::StackGrasp, ActionKind::Stack}}) {
+    EXPECT_NEAR(motion.leastDuration(compound),
+                motion.leastDuration(first) + motion.leastDuration(ActionKind::Grasp) -
+                    2.0 * motion.homeLegSeconds(),
+                1e-12);
+  }
+}
+
+// findOptimum's candidates leave out what the least time does without, but keep a trip for
+// every set of stacks some trip takes (count_trips_too): the same least time and the same
+// fewest trips as over every candidate.
+TEST(CostBounds, TheOptimumsPrunedCandidatesKeepTheLeastTimeAndTheFewestTrips) {
+  int pruned = 0;
+  for (const Tier tier : {Tier::Utensils0, Tier::One, Tier::Two}) {
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      const TableState scene = generateScene(tier, seed);
+      ASSERT_LE(static_cast<int>(scene.stacks().size()), PlannerOptions{}.exact_stack_limit);
+      const Optimum optimum = findOptimum(scene, model(), test::kinematicCost(false));
+      const std::vector<TripCandidate> every =
+          tripCandidates(scene, model(), test::kinematicCost(false), widest());
+      PlannerOptions fastest;
+      fastest.objective = PlanObjective::ExpectedTime;
+      PlannerOptions fewest;
+      fewest.objective = PlanObjective::FewestTrips;
+      const Plan least = planFromCandidates(scene, every, fastest);
+      EXPECT_NEAR(optimum.fastest.expected_seconds, least.expected_seconds, 1e-9)
+          << toString(tier) << " seed " << seed;
+      EXPECT_EQ(optimum.fewest_trips.trips, planFromCandidates(scene, every, fewest).trips)
+          << toString(tier) << " seed " << seed;
+      CandidateOptions leaner = widest();
+      leaner.least_time_only = true;
+      leaner.count_trips_too = true;
+      pruned +=
+          tripCandidates(scene, model(), test::kinematicCost(false), leaner).size() < every.size()
+              ? 1
+              : 0;
+    }
+  }
+  EXPECT_GT(pruned, 0);  // the pruning left something out
 }
 
 TEST(CostBounds, TheTripCountsLeastIsWhatItCharges) {
