@@ -44,8 +44,11 @@ struct MoveOutcome {
 // evaluation sharing one cell seldom wait for each other.
 class MoveMemo {
  public:
-  // At most this many moves, about 100 MB: a shard that fills up starts afresh.
-  static constexpr std::size_t kMaxMoves = std::size_t{1} << 18;
+  // At most this many moves, about 13 MB: a shard that fills up starts afresh. Small on
+  // purpose: the moves a planner repeats are those of the table it is on, and a larger memo
+  // only costs cache misses and clearing (2^18 moves made the 2000-episode evaluation 1.5 s
+  // slower than 2^15, and 2^14 to 2^16 were all within its noise).
+  static constexpr std::size_t kMaxMoves = std::size_t{1} << 15;
   static constexpr std::size_t kShards = 64;
 
   MoveMemo() = default;

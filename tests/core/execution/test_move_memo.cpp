@@ -127,7 +127,7 @@ TEST(MoveMemo, NeverHoldsMoreThanItsBoundAndKeepsWhatItWasJustTold) {
     const double seconds = static_cast<double>(k);
     const JointVector q{seconds, 0, 0, 0, 0, 0};
     memo.remember(MoveKey('J', q, pose, pose), MoveOutcome{true, seconds, q, {}});
-    if (k % 4096 != 0) continue;
+    if (k % 1024 != 0) continue;
     const std::size_t now = memo.size();
     emptied = emptied || now < most;
     most = std::max(most, now);
