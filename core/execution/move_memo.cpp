@@ -1,6 +1,8 @@
 #include "execution/move_memo.h"
 
+#include <atomic>
 #include <bit>
+#include <vector>
 
 namespace busboy {
 
@@ -27,11 +29,40 @@ MoveKey::MoveKey(char kind, const JointVector& from, const Eigen::Isometry3d& fr
   hash = static_cast<std::size_t>(h ^ (h >> 29));
 }
 
+namespace {
+
+// A thread's own table of the reached moves it recalled last (MoveMemo::recall).
+struct RecentMove {
+  std::uint64_t memo = 0;  // the memo's id; 0: empty
+  std::size_t hash = 0;
+  std::array<std::uint64_t, MoveKey::kWords> bits{};
+  double duration = 0.0;
+  JointVector end{};
+};
+constexpr std::size_t kRecentMoves = 4096;  // about 1.3 MB per thread
+
+std::vector<RecentMove>& recentMoves() {
+  thread_local std::vector<RecentMove> recent(kRecentMoves);
+  return recent;
+}
+
+std::atomic<std::uint64_t> next_memo_id{1};
+
+}  // namespace
+
+MoveMemo::MoveMemo() : id_(next_memo_id.fetch_add(1)) {}
+
 MoveOutcome MoveMemo::recall(const MoveKey& key, const std::function<MoveOutcome()>& plan) {
-  if (std::optional<MoveOutcome> known = find(key)) return std::move(*known);
-  MoveOutcome outcome = plan();
-  remember(key, outcome);
-  return outcome;
+  RecentMove& recent = recentMoves()[key.hash % kRecentMoves];
+  if (recent.memo == id_ && recent.hash == key.hash && recent.bits == key.bits)
+    return MoveOutcome{true, recent.duration, recent.end, {}};
+  std::optional<MoveOutcome> known = find(key);
+  if (!known) {
+    known = plan();
+    remember(key, *known);
+  }
+  if (known->reached) recent = RecentMove{id_, key.hash, key.bits, known->duration, known->end};
+  return std::move(*known);
 }
 
 std::optional<MoveOutcome> MoveMemo::find(const MoveKey& key) const {

@@ -22,7 +22,8 @@ namespace busboy {
 // A move by its kind, its start (joints, and the commanded tool pose a straight line starts
 // from) and its target tool pose, compared bit for bit.
 struct MoveKey {
-  std::array<std::uint64_t, 1 + kArmJoints + 12 + 12> bits{};
+  static constexpr std::size_t kWords = 1 + kArmJoints + 12 + 12;
+  std::array<std::uint64_t, kWords> bits{};
   std::size_t hash = 0;  // of the bits, made once: it picks the memo's shard and bucket
   MoveKey(char kind, const JointVector& from, const Eigen::Isometry3d& from_pose,
           const Eigen::Isometry3d& to);
@@ -51,7 +52,7 @@ class MoveMemo {
   static constexpr std::size_t kMaxMoves = std::size_t{1} << 15;
   static constexpr std::size_t kShards = 64;
 
-  MoveMemo() = default;
+  MoveMemo();
   MoveMemo(const MoveMemo&) = delete;
   MoveMemo& operator=(const MoveMemo&) = delete;
   MoveMemo(MoveMemo&&) = delete;
@@ -59,7 +60,9 @@ class MoveMemo {
   ~MoveMemo() = default;
 
   // The outcome remembered for `key`, else `plan()`'s, remembered (planned outside the lock:
-  // two threads may both plan a new move, and both get the same outcome).
+  // two threads may both plan a new move, and both get the same outcome). Each thread also
+  // keeps the reached moves it recalled last in a small table of its own, by the key's hash,
+  // which it reads without a lock.
   MoveOutcome recall(const MoveKey& key, const std::function<MoveOutcome()>& plan);
   std::optional<MoveOutcome> find(const MoveKey& key) const;
   void remember(const MoveKey& key, MoveOutcome outcome);
@@ -75,6 +78,7 @@ class MoveMemo {
   const Shard& shardOf(const MoveKey& key) const { return shards_[(key.hash >> 58) % kShards]; }
 
   std::array<Shard, kShards> shards_;
+  std::uint64_t id_;  // tells this memo's moves in a thread's own table from another's
 };
 
 }  // namespace busboy

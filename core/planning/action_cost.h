@@ -49,6 +49,11 @@ class ActionCost {
   // planner prunes with before it plans and costs an action (the candidate builder checks every
   // estimate against it and throws std::logic_error below it). 0 is always one.
   virtual double leastSeconds(ActionKind /*kind*/) const { return 0.0; }
+  // A lower bound on estimate(action, before)'s expected seconds, cheaper than the estimate:
+  // what the planner prunes with once it has planned an action, before it costs it.
+  virtual double leastSecondsOf(const Action& action, const TableState& /*before*/) const {
+    return leastSeconds(kindOf(action));
+  }
 };
 
 // The stand-in when no time model is at hand (a policy made without one): one "second" per

@@ -66,13 +66,6 @@ bool mayStandOn(const Item& moved, const Item& below, const PlanningModel& model
            stackingRadius(below, model.cell.tableware));
 }
 
-std::vector<std::size_t> members(StackSet set) {
-  std::vector<std::size_t> out;
-  for (StackSet rest = set; rest != 0; rest &= rest - 1)
-    out.push_back(static_cast<std::size_t>(std::countr_zero(rest)));
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::size_t> CandidateBuilder::partners(std::size_t k,
@@ -104,15 +97,20 @@ void CandidateBuilder::addBuilt(BuiltStart& start, StackSet takes, ActionKind ki
   // First with the least the final action can cost, before it is planned and costed (most
   // are left out here), then with what it costs.
   const double first_seconds = start.cost.expected_seconds;
-  if (!focused(takes) || useless(takes, first_seconds + cost_.leastSeconds(kind), start.blocked))
+  const StackSet needs = start.toward & ~takes;
+  if (!focused(takes) ||
+      useless(takes, first_seconds + cost_.leastSeconds(kind), start.blocked, needs))
     return;
   const TableState& own_after = ownAfter(start, takes);
   std::optional<Action> f = final(own_after);
   if (!f) return;
+  // Then with the least this action can cost, which is quicker to know than what it costs.
+  if (useless(takes, first_seconds + cost_.leastSecondsOf(*f, own_after), start.blocked, needs))
+    return;
   const auto e = estimate(*f, own_after);
   if (!e) return;
   const double seconds = first_seconds + e->expected_seconds;
-  if (useless(takes, seconds, start.blocked)) return;
+  if (useless(takes, seconds, start.blocked, needs)) return;
   const std::vector<std::size_t> own = members(takes);
   StackSet more = 0;
   for (std::size_t k = 0; others_can_refuse && k < n_; ++k) {
@@ -122,8 +120,14 @@ void CandidateBuilder::addBuilt(BuiltStart& start, StackSet takes, ActionKind ki
     if (!final(applyNominal(only(with), start.first))) more |= stackBit(k);
   }
   const int items = static_cast<int>(whatTheGraspTakes(own_after, *f).lifted.size());
-  add(TripCandidate{
-      {start.first, std::move(*f)}, {start.cost, *e}, seconds, takes, start.blocked | more, items});
+  add(TripCandidate{{start.first, std::move(*f)},
+                    {start.cost, *e},
+                    seconds,
+                    takes,
+                    start.blocked | more,
+                    items,
+                    1,
+                    needs});
 }
 
 bool CandidateBuilder::withinReach(std::size_t k, const std::vector<std::size_t>& own) const {
@@ -236,12 +240,15 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
 }
 
 // A bare pull of i toward j, then with each of i's nearest partners k: a multi-object grasp of
-// i and k, or k onto i or onto j, grasped with the other of the two.
+// i and k, a pull-grasp of i and k either way, or k onto i or onto j, grasped with the other of
+// the two. The pull-grasp after the pull takes i from where the pull left it: out of the way of
+// a trip that goes between the two (interleaved_trips.cpp), where the least time on a table of
+// forks was found to pull one fork twice.
 void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull,
                                      const ActionEstimate& pulled, StackSet blocked) {
   if (!options_.build_stacks) return;
   const Action first{pull};
-  BuiltStart start{first, pulled, blocked};
+  BuiltStart start{first, pulled, blocked, stackBit(j)};
   const std::string& moved = bottomId(i);
   const std::string& toward = bottomId(j);
   // A pull moves a stack and changes no grasp height.
@@ -253,9 +260,14 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
     const StackSet all = stackBit(i) | stackBit(j) | stackBit(k);
     const Item& k_bottom = state_.stack(k).bottom();
     if (withinHeightWindow(moved_height, wholeHeight(state_.stack(k), model_), model_)) {
+      const StackSet pair = stackBit(i) | stackBit(k);
       addBuilt(
-          start, stackBit(i) | stackBit(k), ActionKind::Grasp,
+          start, pair, ActionKind::Grasp,
           [&](const TableState& s) { return multiGraspOf(s, moved, third, model_); }, false);
+      addBuilt(start, pair, ActionKind::PullGrasp,
+               [&](const TableState& s) { return pullThenGrasp(s, moved, third, model_); });
+      addBuilt(start, pair, ActionKind::PullGrasp,
+               [&](const TableState& s) { return pullThenGrasp(s, third, moved, model_); });
     }
     if (mayStandOn(k_bottom, state_.stack(i).top(), model_) &&
         withinHeightWindow(wholeHeight(stackedResult(state_, {k, 0}, i), model_), toward_height,

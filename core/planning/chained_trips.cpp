@@ -9,22 +9,9 @@
 #include <vector>
 
 #include "planning/nominal_outcome.h"
-#include "planning/rules.h"
 #include "planning/trip_builder.h"
 
 namespace busboy::trip_builder {
-namespace {
-
-// Whether `second` then `third` are allowed after `first` from `before`.
-bool allowedAfter(const TableState& before, const Action& first, const Action& second,
-                  const Action& third, const PlanningModel& model) {
-  TableState at = applyNominal(before, first);
-  if (!isAllowed(second, at, model)) return false;
-  at = applyNominal(at, second);
-  return static_cast<bool>(isAllowed(third, at, model));
-}
-
-}  // namespace
 
 bool CandidateBuilder::cannotPay(const std::vector<std::size_t>& own, double bare_seconds,
                                  StackSet blocked) {
@@ -76,22 +63,25 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const StackMove& 
     const StackSet takes = chain.asObserved(r.takes) | chain.moved;
     const double seconds = chain.seconds + r.expected_seconds;
     StackSet waits = chain.blocked | chain.asObserved(r.blocked_by);
-    if (useless(takes, seconds, waits)) continue;  // it can only wait for more below
+    const StackSet needs = chain.asObserved(r.needs) & ~takes;
+    if (useless(takes, seconds, waits, needs)) continue;  // it can only wait for more below
     // The stacks left out of `after` may refuse the last two actions, each on its own.
     for (std::size_t k = 0; k < n_; ++k) {
       if (std::find(own.begin(), own.end(), k) != own.end() || !withinReach(k, own)) continue;
       std::vector<std::size_t> with = own;
       with.push_back(k);
-      if (!allowedAfter(only(with), first, r.actions[0], r.actions[1], model_))
+      if (!allowedInOrder(only(with), {first, r.actions[0], r.actions[1]}, model_))
         waits |= stackBit(k);
     }
-    if (useless(takes, seconds, waits)) continue;
+    if (useless(takes, seconds, waits, needs)) continue;
     add(TripCandidate{{first, r.actions[0], r.actions[1]},
                       {built, r.estimates[0], r.estimates[1]},
                       seconds,
                       takes,
                       waits,
-                      r.items});
+                      r.items,
+                      1,
+                      needs});
   }
 }
 

@@ -23,14 +23,21 @@ constexpr int kMaxExactStacks = 20;
 constexpr double kTripWeight = 1e6;
 
 double objectiveOf(const TripCandidate& c, PlanObjective objective) {
-  return (objective == PlanObjective::FewestTrips ? kTripWeight : 0.0) + c.expected_seconds;
+  return (objective == PlanObjective::FewestTrips ? kTripWeight * c.trips : 0.0) +
+         c.expected_seconds;
 }
 
 StackSet allStacks(std::size_t n) { return n >= 64 ? ~StackSet{0} : (StackSet{1} << n) - 1; }
 
+// Whether a trip can go while `present` are on the table: its stacks are, so are the others
+// it needs, and none it waits for is.
+bool canGo(StackSet takes, StackSet blocked_by, StackSet needs, StackSet present) {
+  return (takes & ~present) == 0 && (blocked_by & present) == 0 && (needs & ~present) == 0;
+}
+
 // Exact dynamic programming over the subsets of `universe` still on the table, with the
-// candidates that take only stacks of it. Blockers outside the universe are ignored here; the
-// caller orders the trips against them.
+// candidates that take only stacks of it. Blockers and needed stacks outside the universe are
+// ignored here; the caller orders the trips against them.
 class SubsetSolver {
  public:
   SubsetSolver(const SubsetSolver&) = delete;
@@ -60,7 +67,8 @@ class SubsetSolver {
       if ((all[c].takes & ~universe) != 0) continue;
       const StackSet takes = compress(all[c].takes);
       by_lowest_[static_cast<std::size_t>(std::countr_zero(takes))].push_back(
-          Local{c, takes, compress(all[c].blocked_by), objectiveOf(all[c], objective)});
+          Local{c, takes, compress(all[c].blocked_by), compress(all[c].needs),
+                objectiveOf(all[c], objective)});
     }
     const std::size_t states = std::size_t{1} << bits_;
     value_.assign(states, std::numeric_limits<double>::quiet_NaN());
@@ -83,6 +91,7 @@ class SubsetSolver {
     std::size_t index;
     StackSet takes;
     StackSet blocked_by;
+    StackSet needs;
     double objective;
   };
 
@@ -92,7 +101,7 @@ class SubsetSolver {
     const Local* chosen = nullptr;
     for (StackSet rest = mask; rest != 0; rest &= rest - 1) {
       for (const Local& c : by_lowest_[static_cast<std::size_t>(std::countr_zero(rest))]) {
-        if ((c.takes & ~mask) != 0 || (c.blocked_by & mask) != 0) continue;
+        if (!canGo(c.takes, c.blocked_by, c.needs, mask)) continue;
         const double v = c.objective + best(mask & ~c.takes);
         if (v < result) {
           result = v;
@@ -112,7 +121,8 @@ class SubsetSolver {
   std::vector<const Local*> choice_;
 };
 
-// An order of the trips in which each one's blockers are gone before it, or nullopt.
+// An order of the trips in which each one's blockers are gone before it and the stacks it
+// needs are not, or nullopt.
 std::optional<std::vector<std::size_t>> executionOrder(const std::vector<TripCandidate>& all,
                                                        std::vector<std::size_t> trips) {
   StackSet remaining = 0;
@@ -120,7 +130,7 @@ std::optional<std::vector<std::size_t>> executionOrder(const std::vector<TripCan
   std::vector<std::size_t> order;
   while (!trips.empty()) {
     const auto ready = std::find_if(trips.begin(), trips.end(), [&](std::size_t t) {
-      return (all[t].blocked_by & remaining) == 0;
+      return canGo(all[t].takes, all[t].blocked_by, all[t].needs, remaining);
     });
     if (ready == trips.end()) return std::nullopt;
     order.push_back(*ready);
@@ -147,7 +157,7 @@ std::vector<std::size_t> greedyTrips(const std::vector<TripCandidate>& all,
     std::optional<std::size_t> best;
     double best_share = std::numeric_limits<double>::infinity();
     for (const std::size_t c : useful) {
-      if ((all[c].takes & ~mask) != 0 || (all[c].blocked_by & mask) != 0) continue;
+      if (!canGo(all[c].takes, all[c].blocked_by, all[c].needs, mask)) continue;
       const double share = objectiveOf(all[c], objective) / stackCount(all[c].takes);
       if (share < best_share) {
         best_share = share;
@@ -284,7 +294,7 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
     }
     plan.expected_seconds += trip.expected_seconds;
     plan.items += trip.items;
-    ++plan.trips;
+    plan.trips += trip.trips;
   }
   const bool proven = plan.exact && options.objective == PlanObjective::ExpectedTime;
   plan.lower_bound_seconds = proven ? plan.expected_seconds : shareBound(candidates, n);
@@ -293,8 +303,10 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
 
 CandidateOptions candidatesFor(const TableState& state, const PlannerOptions& options) {
   CandidateOptions candidates = options.candidates;
-  if (static_cast<int>(state.stacks().size()) > options.exact_stack_limit)
+  if (static_cast<int>(state.stacks().size()) > options.exact_stack_limit) {
     candidates.chain_partners = 0;
+    candidates.interleave = false;
+  }
   return candidates;
 }
 
@@ -324,6 +336,7 @@ Optimum findOptimum(const TableState& state, const PlanningModel& model, const A
     candidates.build_partners = static_cast<int>(kMaxPlannedStacks);
   } else {
     candidates.chain_partners = 0;
+    candidates.interleave = false;
   }
   const std::vector<TripCandidate> all = tripCandidates(state, model, cost, candidates);
   PlannerOptions fastest = options;

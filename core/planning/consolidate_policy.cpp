@@ -35,7 +35,7 @@ std::optional<Decision> ConsolidatePolicy::propose(const TableState& observed, R
     const Plan rest = planClearing(after, model_, cost_, options_);
     whole.steps.insert(whole.steps.end(), rest.steps.begin(), rest.steps.end());
     whole.expected_seconds = first.expected_seconds + rest.expected_seconds;
-    whole.trips = 1 + rest.trips;
+    whole.trips = first.trips + rest.trips;
     whole.items = first.items + rest.items;
     whole.lower_bound_seconds = whole.expected_seconds;
     whole.exact = false;

@@ -3,6 +3,7 @@
 // pull and the action it prepares. Internal to the planning layer.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -36,6 +37,17 @@ inline bool withinHeightWindow(double a, double b, const PlanningModel& model) {
 inline double wholeHeight(const Stack& s, const PlanningModel& model) {
   return graspHeight(s, 0, model.cell.tableware, model.cell.gripper);
 }
+
+// The stacks of a set, lowest index first.
+inline std::vector<std::size_t> members(StackSet set) {
+  std::vector<std::size_t> out;
+  for (StackSet rest = set; rest != 0; rest &= rest - 1)
+    out.push_back(static_cast<std::size_t>(std::countr_zero(rest)));
+  return out;
+}
+
+// Whether the rules allow `actions`, one after the other, from `at` (interleaved_trips.cpp).
+bool allowedInOrder(TableState at, const std::vector<Action>& actions, const PlanningModel& model);
 
 // The second action of a built trip, made in any state that holds the trip's stacks (the
 // observed state after the first action, or the same with only the trip's own stacks), by the
@@ -104,7 +116,8 @@ class CandidateBuilder {
   // it useless to a least-time plan whatever it waits for (undominatedTrips), and with
   // count_trips_too a trip made before takes them and waits for no more; or, after a chain's
   // bare stack, the parent would leave out the trip of both.
-  bool useless(StackSet takes, double seconds, StackSet blocked);
+  // `needs`: the stacks besides `takes` it needs on the table (TripCandidate::needs).
+  bool useless(StackSet takes, double seconds, StackSet blocked, StackSet needs = 0);
 
   // built_trips.cpp: a bare stack or pull, then the action it prepares.
   void addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build,
@@ -115,6 +128,13 @@ class CandidateBuilder {
   // it built.
   void addChains(std::size_t i, std::size_t j, const StackMove& build, const ActionEstimate& built,
                  StackSet blocked);
+  // interleaved_trips.cpp: bare start s's action, then a whole trip it clears the way for, then
+  // the rest of a trip bare start s begins, which that trip's stacks were in the way of; the
+  // trips that may go between are `goes_between` (indices into out_): those that the stack the bare
+  // action moves blocks, and those that take the stack it goes onto or toward.
+  void addInterleaved(std::size_t s, const std::vector<std::size_t>& goes_between);
+  // The splits of the trips made so far (least_time_only).
+  void makeSplits();
   // Whether every chained trip after a bare stack of own[0] onto own[1] (costing bare_seconds,
   // waiting for `blocked`) among the stacks `own` is useless even at the least its last two
   // actions can cost, whichever of own's other stacks it takes: then none is built.
@@ -126,6 +146,7 @@ class CandidateBuilder {
     const Action& first;
     const ActionEstimate& cost;
     StackSet blocked;
+    StackSet toward = 0;  // a bare pull's stack it goes toward, which a trip needs if not taken
     std::unordered_map<StackSet, TableState> own_after{};
   };
   // The observed stacks `takes` alone, after start.first.
@@ -178,15 +199,35 @@ class CandidateBuilder {
     StackSet blocked;
   };
   std::vector<BareStart> bare_starts_;
+  // The candidates each bare start begins, by its index: the trips an interleaved pair of trips
+  // ends with (interleaved_trips.cpp). While a bare start's trips are made, starting_ is its
+  // index.
+  static constexpr std::size_t kNoStart = ~std::size_t{0};
+  std::size_t starting_ = kNoStart;
+  std::unordered_map<std::size_t, std::vector<std::size_t>> by_start_;
+  class StartedBy {
+   public:
+    StartedBy(CandidateBuilder& builder, std::size_t start) : builder_(builder) {
+      builder_.starting_ = start;
+    }
+    StartedBy(const StartedBy&) = delete;
+    StartedBy& operator=(const StartedBy&) = delete;
+    StartedBy(StartedBy&&) = delete;
+    StartedBy& operator=(StartedBy&&) = delete;
+    ~StartedBy() { builder_.starting_ = kNoStart; }
+
+   private:
+    CandidateBuilder& builder_;
+  };
   // With least_time_only: of the trips of one action, then of those of two before the chained
   // trips are made.
   std::optional<FreeSplits> free_splits_;
   std::unordered_map<StackSet, std::vector<std::size_t>> by_takes_;  // indices into out_
   // Whether a candidate made so far takes `takes` for at most `seconds` and waits for no stack
   // but some of `blocked`.
-  bool alreadyBetter(StackSet takes, double seconds, StackSet blocked) const;
+  bool alreadyBetter(StackSet takes, double seconds, StackSet blocked, StackSet needs = 0) const;
   // The same whatever the candidate costs: for the count of trips (count_trips_too).
-  bool alreadyTaken(StackSet takes, StackSet blocked) const;
+  bool alreadyTaken(StackSet takes, StackSet blocked, StackSet needs = 0) const;
 };
 
 }  // namespace busboy::trip_builder

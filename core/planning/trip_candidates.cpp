@@ -55,17 +55,14 @@ std::vector<TripCandidate> CandidateBuilder::build() {
       addStackGrasps(i, j, near[j], grasps);
     }
   }
-  if (options_.least_time_only) {
-    std::vector<double> seconds;
-    seconds.reserve(out_.size());
-    for (const TripCandidate& c : out_) seconds.push_back(c.expected_seconds);
-    free_splits_.emplace(out_, seconds);
-  }
+  if (options_.least_time_only) makeSplits();
   std::vector<std::optional<ActionEstimate>> costs;
   costs.reserve(bare_starts_.size());
-  for (const BareStart& start : bare_starts_) {
+  for (std::size_t s = 0; s < bare_starts_.size(); ++s) {
+    const BareStart& start = bare_starts_[s];
     costs.push_back(estimate(start.first, state_));
     if (!costs.back()) continue;
+    const StartedBy started(*this, s);
     if (const auto* pull = std::get_if<Pull>(&start.first)) {
       addBuiltPulls(start.i, start.j, *pull, *costs.back(), start.blocked);
     } else {
@@ -75,12 +72,7 @@ std::vector<TripCandidate> CandidateBuilder::build() {
   }
   // After every trip of two actions, so that alreadyBetter knows them all; with
   // least_time_only, so do the splits (the same rule undominatedTrips applies to all of them).
-  if (options_.least_time_only && options_.chain_partners > 0) {
-    std::vector<double> seconds;
-    seconds.reserve(out_.size());
-    for (const TripCandidate& c : out_) seconds.push_back(c.expected_seconds);
-    free_splits_.emplace(out_, seconds);
-  }
+  if (options_.least_time_only && options_.chain_partners > 0) makeSplits();
   for (std::size_t s = 0; s < bare_starts_.size() && options_.chain_partners > 0; ++s) {
     const BareStart& start = bare_starts_[s];
     const auto* move = std::get_if<StackMove>(&start.first);
@@ -90,7 +82,27 @@ std::vector<TripCandidate> CandidateBuilder::build() {
         (options_.chain_only_when_cheaper &&
          !(costs[s]->expected_seconds < single_seconds_[start.i])))
       continue;
+    const StartedBy started(*this, s);
     addChains(start.i, start.j, *move, *costs[s], start.blocked);
+  }
+  if (options_.interleave && chain_ == nullptr) {
+    // The trips that can go between, by the stacks that block them and that they take.
+    std::vector<std::vector<std::size_t>> blocked_by(n_);
+    std::vector<std::vector<std::size_t>> taking(n_);
+    for (std::size_t t = 0; t < out_.size(); ++t) {
+      if (out_[t].trips != 1) continue;
+      for (const std::size_t k : members(out_[t].blocked_by)) blocked_by[k].push_back(t);
+      for (const std::size_t k : members(out_[t].takes)) taking[k].push_back(t);
+    }
+    for (std::size_t s = 0; s < bare_starts_.size(); ++s) {
+      if (!costs[s]) continue;
+      std::vector<std::size_t> between = blocked_by[bare_starts_[s].i];
+      const std::vector<std::size_t>& more = taking[bare_starts_[s].j];
+      between.insert(between.end(), more.begin(), more.end());
+      std::sort(between.begin(), between.end());
+      between.erase(std::unique(between.begin(), between.end()), between.end());
+      addInterleaved(s, between);
+    }
   }
   return std::move(out_);
 }
@@ -112,15 +124,16 @@ std::optional<ActionEstimate> CandidateBuilder::estimate(const Action& action,
   return *e;
 }
 
-bool CandidateBuilder::useless(StackSet takes, double seconds, StackSet blocked) {
-  if (alreadyBetter(takes, seconds, blocked)) return true;
+bool CandidateBuilder::useless(StackSet takes, double seconds, StackSet blocked, StackSet needs) {
+  if (alreadyBetter(takes, seconds, blocked, needs)) return true;
   if (free_splits_ && !(seconds < free_splits_->split(takes)) &&
-      (!options_.count_trips_too || alreadyTaken(takes, blocked)))
+      (!options_.count_trips_too || alreadyTaken(takes, blocked, needs)))
     return true;
-  return chain_ != nullptr &&
-         chain_->parent->useless(chain_->asObserved(takes) | chain_->moved,
-                                 chain_->seconds + seconds,
-                                 chain_->blocked | chain_->asObserved(blocked));
+  if (chain_ == nullptr) return false;
+  const StackSet chain_takes = chain_->asObserved(takes) | chain_->moved;
+  return chain_->parent->useless(chain_takes, chain_->seconds + seconds,
+                                 chain_->blocked | chain_->asObserved(blocked),
+                                 chain_->asObserved(needs) & ~chain_takes);
 }
 
 // A trip of one action from the observed state.
@@ -146,19 +159,29 @@ std::optional<TripCandidate> CandidateBuilder::cheapest(std::vector<Action> ways
 void CandidateBuilder::add(std::optional<TripCandidate> candidate) {
   if (!candidate) return;
   by_takes_[candidate->takes].push_back(out_.size());
+  if (starting_ != kNoStart) by_start_[starting_].push_back(out_.size());
   out_.push_back(std::move(*candidate));
 }
 
-bool CandidateBuilder::alreadyBetter(StackSet takes, double seconds, StackSet blocked) const {
+void CandidateBuilder::makeSplits() {
+  std::vector<double> seconds;
+  seconds.reserve(out_.size());
+  for (const TripCandidate& c : out_) seconds.push_back(c.expected_seconds);
+  free_splits_.emplace(out_, seconds);
+}
+
+bool CandidateBuilder::alreadyBetter(StackSet takes, double seconds, StackSet blocked,
+                                     StackSet needs) const {
   const auto same = by_takes_.find(takes);
   if (same == by_takes_.end()) return false;
   return std::any_of(same->second.begin(), same->second.end(), [&](std::size_t c) {
-    return out_[c].expected_seconds <= seconds && (out_[c].blocked_by & ~blocked) == 0;
+    return out_[c].expected_seconds <= seconds && (out_[c].blocked_by & ~blocked) == 0 &&
+           (out_[c].needs & ~needs) == 0;
   });
 }
 
-bool CandidateBuilder::alreadyTaken(StackSet takes, StackSet blocked) const {
-  return alreadyBetter(takes, std::numeric_limits<double>::infinity(), blocked);
+bool CandidateBuilder::alreadyTaken(StackSet takes, StackSet blocked, StackSet needs) const {
+  return alreadyBetter(takes, std::numeric_limits<double>::infinity(), blocked, needs);
 }
 
 // Every rim angle for a dish (the arm's motion differs by up to 3 s between them); the best

@@ -7,13 +7,17 @@
 //    of j: k onto the built unit or the built unit onto k (grasped alone or with a neighbour),
 //    a neighbour of j onto k grasped with the built unit, a multi-object grasp of the built
 //    unit and k, or a pull-grasp of the two either way; or a bare pull of i toward j, then a
-//    multi-object grasp of i and a partner k, or k onto i or onto j grasped with the other.
-//    A second action that the other stacks refuse waits for each stack that refuses it alone,
-//    as a first action does;
+//    multi-object grasp of i and a partner k, a pull-grasp of i and k either way, or k onto i
+//    or onto j grasped with the other. A second action that the other stacks refuse waits for
+//    each stack that refuses it alone, as a first action does; a trip after a bare pull that
+//    does not take j needs it on the table (TripCandidate::needs);
 //  - chained trips of three actions (chained_trips.cpp): a bare stack of i onto j, then any
 //    trip of two actions above, in the state after it, that takes the unit it built, among i,
 //    j and the chain_partners stacks nearest to j (two bare stacks in a chain or side by side,
-//    then the grasp of what they built).
+//    then the grasp of what they built);
+//  - interleaved pairs of two trips (interleaved_trips.cpp): a bare stack or pull, a whole trip
+//    that it clears the way for or that takes the stack a bare pull went toward, then the rest
+//    of the bare action's own trip, which that trip's stacks were in the way of.
 //
 // Why trips over the observed stacks are enough to search over: a trip only removes stacks of
 // the observed table, so every state a plan of trips passes through is the observed table less
@@ -38,12 +42,13 @@
 //  - trips of more than three actions, chains that start with a bare pull, and chain partners
 //    beyond the chain_partners nearest: a bare stack can pay for the grasp height it adds
 //    although it costs more than a trip, so none of these is dominated either;
-//  - a bare action that moves a stack out of the way of another trip, which goes before the
-//    bare action's own trip ends (a cup stacked into a bowl clears the corridor of a fork's
-//    pull, the pull-grasp goes, then the bowl is pulled to a cup): the candidates take a
-//    blocking stack as gone only once its trip is over.
+//  - more than one trip between a bare action and the rest of its trip, and a trip between
+//    that itself starts with a bare action of a trip still to end.
 // Consolidate's own options (chain_only_when_cheaper, build_partners 4) restrict it further,
-// for the time of a decision; findOptimum lifts them.
+// for the time of a decision; findOptimum lifts them. On the 3554 random tables below,
+// consolidate came in 0.62% above the least time on one: a chain that starts with a bare stack
+// dearer than a trip (a fork stacked into a cup 0.27 m away), which chain_only_when_cheaper
+// leaves out; lifting it for consolidate made the 2000-episode evaluation take 16 s, not 10 s.
 // What the chains found: on a bowl and four forks the least time can stack forks onto forks
 // twice, each stack raising the forks' grasp height by a utensil's thickness, before one
 // stack-grasp that takes the four with the bowl; without chained trips 23 of 80 random such
@@ -52,8 +57,13 @@
 // the restrictions lose among the 1110 it checks, of 4 to 7 items (210 of 14 kinds, 300 dense
 // ones with stacks, 600 with a cup or a fork lying in a bowl beside loose ones of their kinds,
 // built so that the top part alone could pay; no reference plan takes part of a stack), nor on
-// those 80 tables. On 4079 random tables of a bowl or two with cups and forks (4 or 5 items
-// within 0.26 m), the last restriction loses on 3, by up to 1.1%, and the others on none.
+// those 80 tables. Where the least time needs an interleaved pair: a cup stacked into a bowl
+// clears the corridor of a fork's pull, the pull-grasp goes, then the bowl is pulled to a cup
+// (found on 3 of 4079 random tables, up to 1.1% faster than any plan without pairs); a fork
+// pulled toward another, that other fork's trip, then the first one's pull-grasp with a third
+// from where it was pulled to (0.80% faster on 1 of another 3554 random tables of a bowl or two
+// with cups and forks, 4 or 5 items within 0.26 m). On all 3554 findOptimum now finds the
+// least time.
 #pragma once
 
 #include <bit>
@@ -83,6 +93,12 @@ struct TripCandidate {
   StackSet takes = 0;             // the stacks the trip lifts into the bin
   StackSet blocked_by = 0;        // stacks whose presence makes the rules refuse it
   int items = 0;                  // items it lifts
+  // Trips to the bin: 2 for an interleaved pair (interleaved_trips.cpp), a bare action, a whole
+  // trip it clears the way for, then the rest of the bare action's own trip.
+  int trips = 1;
+  // Stacks it does not take that must still be on the table when it goes: the stack a bare pull
+  // goes toward, when the grasp after it takes other stacks.
+  StackSet needs = 0;
 };
 
 struct CandidateOptions {
@@ -104,6 +120,10 @@ struct CandidateOptions {
   // i, j and the chain_partners stacks nearest to j. 0: none (planClearing makes none on a
   // table larger than the exact search solves).
   int chain_partners = 3;
+  // Interleaved pairs of trips (interleaved_trips.cpp): a bare stack or pull that moves a stack
+  // out of another trip's way, that trip, then the rest of the bare action's trip, which the
+  // other trip's stacks were in the way of. Off beyond the exact search, like the chains.
+  bool interleave = true;
   // The candidates serve the least expected time alone (PlanObjective::ExpectedTime): a trip of
   // two actions is left out when never-blocked trips of one action take its stacks, in two or
   // more trips, for no more, and a chained trip when never-blocked trips of one or two actions

@@ -20,7 +20,7 @@ FreeSplits::FreeSplits(const std::vector<TripCandidate>& trips,
                                 " objectives for " + std::to_string(trips.size()) + " candidates");
   }
   for (std::size_t c = 0; c < trips.size(); ++c) {
-    if (trips[c].blocked_by != 0) continue;
+    if (trips[c].blocked_by != 0 || trips[c].needs != 0) continue;
     auto [it, added] = one_trip_.emplace(trips[c].takes, objective[c]);
     if (!added) it->second = std::min(it->second, objective[c]);
   }
@@ -59,9 +59,11 @@ std::vector<std::size_t> undominatedTrips(const std::vector<TripCandidate>& all,
   for (const std::size_t c : order) {
     if (group < kept.size() && all[kept[group]].takes != all[c].takes) group = kept.size();
     if (stackCount(all[c].takes) > 1 && !(objective[c] < splits.split(all[c].takes))) continue;
-    const bool same_better =
-        std::any_of(kept.begin() + static_cast<std::ptrdiff_t>(group), kept.end(),
-                    [&](std::size_t k) { return (all[k].blocked_by & ~all[c].blocked_by) == 0; });
+    const bool same_better = std::any_of(kept.begin() + static_cast<std::ptrdiff_t>(group),
+                                         kept.end(), [&](std::size_t k) {
+                                           return (all[k].blocked_by & ~all[c].blocked_by) == 0 &&
+                                                  (all[k].needs & ~all[c].needs) == 0;
+                                         });
     if (!same_better) kept.push_back(c);
   }
   std::sort(kept.begin(), kept.end());

@@ -10,8 +10,9 @@
 
 namespace busboy {
 
-// The least objective of never-blocked trips that take exactly a set of stacks in two trips or
-// more, one after the other, memoised per set: what undominatedTrips compares a candidate with.
+// The least objective of never-blocked trips (that need no other stack either) that take
+// exactly a set of stacks in two trips or more, one after the other, memoised per set: what
+// undominatedTrips compares a candidate with.
 class FreeSplits {
  public:
   // From the never-blocked ones of `trips`, `objective[c]` being candidate c's.
@@ -37,8 +38,8 @@ class FreeSplits {
 // the fewest trips), the same size as `all`. A candidate is dominated when
 //  - trips that are never blocked take exactly its stacks, in two or more trips one after the
 //    other, for no more in all; or
-//  - another candidate takes the same stacks for no more and waits for no stack it does not
-//    wait for (of two equal ones the first is kept).
+//  - another candidate takes the same stacks for no more, waits for no stack it does not wait
+//    for and needs no stack it does not need (of two equal ones the first is kept).
 // Either stands in for it at its place in any plan: its blockers are gone there, and the stacks
 // left afterwards are the same. So a best plan over the rest is a best plan over all.
 std::vector<std::size_t> undominatedTrips(const std::vector<TripCandidate>& all,

@@ -59,6 +59,11 @@ double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit
   return seconds;
 }
 
+double TimeModelCost::leastSecondsOf(const Action& action, const TableState& before) const {
+  const Result<double> nominal = time_.seconds(action, before);
+  return nominal ? *nominal : leastSeconds(kindOf(action));
+}
+
 Result<ActionEstimate> TimeModelCost::estimate(const Action& action,
                                                const TableState& before) const {
   const Result<double> nominal = time_.seconds(action, before);

@@ -41,6 +41,9 @@ class TimeModelCost final : public ActionCost {
   Result<ActionEstimate> estimate(const Action& action, const TableState& before) const override;
   // The time model's: the expected seconds add only recoveries to its seconds.
   double leastSeconds(ActionKind kind) const override { return time_.leastSeconds(kind); }
+  // The time model's seconds, which the failures' recoveries only add to (and the kind's least
+  // where the time model cannot time it: estimate refuses it then).
+  double leastSecondsOf(const Action& action, const TableState& before) const override;
 
  private:
   // Seconds of a single grasp of the unit from `level` up of stack `stack` of `state`.

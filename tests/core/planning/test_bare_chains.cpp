@@ -157,12 +157,12 @@ TEST(BareChains, FindOptimumAndConsolidateFindTheLeastTimeOnABowlTwoCupsAndAFork
   expectTheLeastTime("a bowl, two cups and a fork", randomTables(5, 150, "bccf", 0.26), 3);
 }
 
-// A plan the candidates lack (trip_candidates.h): the cup c0 blocks the fork f2's pull toward
-// f4, and the least time stacks c0 into the bowl b1, which clears the way, pull-grasps the two
-// forks, and only then ends the bowl's trip with a pull-grasp of it and c3. The candidates count
-// c0 in the way until its trip is over, so findOptimum's best is 1.1% slower; this holds the
-// loss, and the reason, where they are.
-TEST(BareChains, ABareStackThatClearsAnotherTripsWayBeforeItsOwnTripEndsIsMissed) {
+// An interleaved pair of trips (planning/trip_candidates.h): the cup c0 blocks the fork f2's
+// pull toward f4, and the least time stacks c0 into the bowl b1, which clears the way,
+// pull-grasps the two forks, and only then ends the bowl's trip with a pull-grasp of it and c3,
+// which the forks were in the way of. Without such pairs findOptimum's best was 1.1% slower;
+// now it is this plan, and consolidate makes it.
+TEST(BareChains, ABareStackThatClearsAnotherTripsWayBeforeItsOwnTripEndsIsFound) {
   const TableState scene = test::loose(
       {test::cup("c0", -0x1.b80906139e9b2p-6, -0x1.16bbd197272bcp-3),
        test::bowl("b1", -0x1.0eae5fc93f5d2p-3, 0x1.642ca8853e59fp-4),
@@ -184,10 +184,59 @@ TEST(BareChains, ABareStackThatClearsAnotherTripsWayBeforeItsOwnTripEndsIsMissed
   EXPECT_TRUE(std::holds_alternative<StackMove>(reference.actions[0]));
   EXPECT_TRUE(std::holds_alternative<PullGrasp>(reference.actions[1]));
   EXPECT_TRUE(std::holds_alternative<PullGrasp>(reference.actions[2]));
-  const double optimum =
-      findOptimum(scene, model(), test::simpleCost(false)).fastest.expected_seconds;
-  EXPECT_GT(optimum, reference.expected_seconds + 0.1);
-  EXPECT_LT(optimum, 1.015 * reference.expected_seconds);
+  const Plan fastest = findOptimum(scene, model(), test::simpleCost(false)).fastest;
+  EXPECT_NEAR(fastest.expected_seconds, reference.expected_seconds, 1e-6);
+  EXPECT_EQ(fastest.trips, 2);
+  ASSERT_EQ(fastest.steps.size(), 3u);
+  EXPECT_TRUE(std::holds_alternative<StackMove>(fastest.steps[0].action));
+  EXPECT_EQ(std::get<PullGrasp>(fastest.steps[1].action).pull.moved, "f2");
+  // Consolidate plans it from the start, and its run, noise off, takes the least time.
+  const Plan plan = planClearing(scene, model(), test::simpleCost(false));
+  EXPECT_NEAR(plan.expected_seconds, reference.expected_seconds, 1e-6);
+  EXPECT_EQ(plan.trips, 2);
+  const OutcomeSimulator simulator(model(), NoiseModel::off());
+  const ConsolidatePolicy consolidate(model(), test::simpleCost(false));
+  EpisodeOptions options;
+  options.record_actions = false;
+  const RunMetrics run = runEpisode(scene, consolidate, simulator, test::simpleTime(), 1, options);
+  EXPECT_NEAR(run.time_s, reference.expected_seconds, 1e-6);
+  EXPECT_EQ(run.trips, 2);
+}
+
+// The other interleaved pair: the fork f1 is pulled toward f3, f3 goes with f2 in a pull-grasp,
+// and then f1 is pull-grasped with f4 from where it was pulled to (from where it lay, f2 was in
+// that pull's way). The trip of f1's two pulls needs f3 on the table for its first: with no
+// record of that, the search once planned f3's trip first, then a pull toward f3 gone, and came
+// in below the reference; without the pair it was 0.80% above it.
+TEST(BareChains, APullTowardAForkThatGoesBeforeThePullsOwnTripEnds) {
+  const TableState scene = test::loose(
+      {test::bowl("b0", 0x1.6f3f713aadcd5p-3, -0x1.02e25c825664fp-3),
+       test::fork("f1", -0x1.72d4749c0d678p-6, 0x1.dd0d5e85fe529p-5, 0x1.8bbc0fd47a40dp-2),
+       test::fork("f2", -0x1.717189c7dd355p-3, 0x1.24ec73fcde529p-3, 0x1.89e97cb55ec2p+0),
+       test::fork("f3", -0x1.849fab19708ep-4, 0x1.a7e2e60b5b9edp-3, 0x1.22d33e385891ep+0),
+       test::fork("f4", -0x1.e23f5e267a41cp-4, -0x1.1f49aa3d84127p-7, 0x1.8b30884056e7ep+1)});
+  const ActionCost& cost = test::simpleCost(false);
+  const test::ReferenceOptimum reference =
+      test::exhaustiveOptimum(scene, model(), cost, simpleBound());
+  ASSERT_EQ(reference.actions.size(), 4u);
+  ASSERT_TRUE(std::holds_alternative<Pull>(reference.actions[0]));
+  EXPECT_EQ(std::get<Pull>(reference.actions[0]).moved, "f1");
+  const Plan fastest = findOptimum(scene, model(), cost).fastest;
+  EXPECT_NEAR(fastest.expected_seconds, reference.expected_seconds, 1e-6);
+  // Every step of the plan is allowed where it goes.
+  TableState at = scene;
+  for (const PlanStep& step : fastest.steps) {
+    const Result<void> allowed = isAllowed(step.action, at, model());
+    ASSERT_TRUE(allowed) << describe(step.action) << ": " << allowed.reason;
+    at = applyNominal(at, step.action);
+  }
+  EXPECT_TRUE(at.empty());
+  const OutcomeSimulator simulator(model(), NoiseModel::off());
+  const ConsolidatePolicy consolidate(model(), cost);
+  EpisodeOptions options;
+  options.record_actions = false;
+  EXPECT_LE(runEpisode(scene, consolidate, simulator, test::simpleTime(), 1, options).time_s,
+            1.005 * reference.expected_seconds);
 }
 
 }  // namespace

@@ -134,6 +134,28 @@ TEST(CostBounds, TheOptimumsPrunedCandidatesKeepTheLeastTimeAndTheFewestTrips) {
   EXPECT_GT(pruned, 0);  // the pruning left something out
 }
 
+// The bound for one planned action, which the builder prunes with before it costs the action:
+// the time model's seconds, at or below the estimate, equal to it with noise off.
+TEST(CostBounds, AnActionsOwnLeastIsItsTimeAndAtMostItsEstimate) {
+  const TableState scene = generateScene(Tier::One, 4);
+  int checked = 0;
+  for (const bool noise : {false, true}) {
+    const ActionCost& cost = test::kinematicCost(noise);
+    for (const TripCandidate& c : tripCandidates(scene, model(), cost, widest())) {
+      if (c.actions.size() != 1) continue;  // costed in the observed state
+      const double least = cost.leastSecondsOf(c.actions[0], scene);
+      EXPECT_GE(least, cost.leastSeconds(kindOf(c.actions[0])) - 1e-9);
+      if (noise) {
+        EXPECT_LE(least, c.expected_seconds + 1e-9) << describe(c.actions[0]);
+      } else {
+        EXPECT_DOUBLE_EQ(least, c.expected_seconds) << describe(c.actions[0]);
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 40);
+}
+
 TEST(CostBounds, TheTripCountsLeastIsWhatItCharges) {
   const TripCountCost cost;
   const TableState scene = test::loose({test::cup("cup-1", 0.0, 0.0), test::cup("cup-2", 0.2, 0)});

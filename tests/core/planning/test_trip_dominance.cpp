@@ -57,6 +57,26 @@ TEST(TripDominance, ABlockedTripNeverStandsInForAnother) {
   EXPECT_THAT(undominatedTrips(all, secondsOf(all)), ElementsAre(0, 1, 2));
 }
 
+TripCandidate needing(StackSet takes, StackSet needs, double seconds) {
+  TripCandidate c = trip(takes, 0, seconds);
+  c.needs = needs;
+  return c;
+}
+
+TEST(TripDominance, ATripThatNeedsAStackStandsInForNoneThatDoesNot) {
+  // Stack 0 for 5 s while stack 2 is there, or for 6 s whenever: both kept. Stacks 0 and 1 for
+  // 11.5 s: no split of never-blocked trips that need nothing is as cheap (the 5 s one may find
+  // stack 2 gone), so it is kept too.
+  const std::vector<TripCandidate> all{needing(0b001, 0b100, 5.0), trip(0b001, 0, 6.0),
+                                       trip(0b010, 0, 6.0), trip(0b011, 0, 11.5),
+                                       trip(0b100, 0, 1.0)};
+  EXPECT_THAT(undominatedTrips(all, secondsOf(all)), ElementsAre(0, 1, 2, 3, 4));
+  // The other way round, the trip that needs nothing stands in for the one that does.
+  const std::vector<TripCandidate> reverse{trip(0b001, 0, 5.0), needing(0b001, 0b100, 6.0),
+                                           trip(0b100, 0, 1.0)};
+  EXPECT_THAT(undominatedTrips(reverse, secondsOf(reverse)), ElementsAre(0, 2));
+}
+
 TEST(TripDominance, RefusesObjectivesOfAnotherLength) {
   const std::vector<TripCandidate> all{trip(0b1, 0, 1.0)};
   try {
