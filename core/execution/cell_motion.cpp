@@ -230,9 +230,8 @@ double leastHomeLeg(const RobotModel& robot, const CellParameters& cell, const M
     for (std::size_t k = j; k < kArmJoints; ++k) after += std::abs(ur.d[k]) + std::abs(ur.a[k]);
     lever += after;
   }
-  const double speed =
-      std::min(limits.joint_speed, *std::min_element(ur.max_speed.begin(), ur.max_speed.end()));
-  return Trapezoid(travel / lever, limits.joint_acceleration, speed).duration();
+  return Trapezoid(travel / lever, limits.joint_acceleration, jointMoveSpeed(robot, limits))
+      .duration();
 }
 
 }  // namespace

@@ -39,14 +39,17 @@ double leadingDistance(const JointVector& from, const JointVector& to) {
 
 }  // namespace
 
+double jointMoveSpeed(const RobotModel& model, const MotionLimits& limits) {
+  const JointVector& limit = model.parameters().max_speed;
+  return std::min(limits.joint_speed, *std::min_element(limit.begin(), limit.end()));
+}
+
 JointMove::JointMove(const RobotModel& model, const JointVector& from, const JointVector& to,
                      const MotionLimits& limits)
     : from_(from),
       to_(to),
-      profile_(
-          leadingDistance(from, to), limits.joint_acceleration,
-          std::min(limits.joint_speed, *std::min_element(model.parameters().max_speed.begin(),
-                                                         model.parameters().max_speed.end()))) {}
+      profile_(leadingDistance(from, to), limits.joint_acceleration,
+               jointMoveSpeed(model, limits)) {}
 
 JointVector JointMove::at(double t) const {
   const double lead = profile_.distance();

@@ -25,6 +25,9 @@ struct MotionLimits {
   double linear_speed = 0.25;        // movel v, m/s
 };
 
+// The speed a movej's leading axis cruises at: v, or the slowest joint's limit if that is lower.
+double jointMoveSpeed(const RobotModel& model, const MotionLimits& limits);
+
 class JointMove {
  public:
   JointMove(const RobotModel& model, const JointVector& from, const JointVector& to,

@@ -14,6 +14,7 @@
 // dominated is stood in for, in the pair too, by what dominates it (never-blocked trips that
 // can go at any time, or one that takes the same stacks for no more, waits for no more and
 // needs nothing).
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -31,7 +32,28 @@ bool allowedInOrder(TableState at, const std::vector<Action>& actions, const Pla
   return true;
 }
 
-void CandidateBuilder::addInterleaved(std::size_t s, const std::vector<std::size_t>& goes_between) {
+void CandidateBuilder::addInterleaved(const std::vector<std::optional<ActionEstimate>>& costs) {
+  // The trips that can go between, by the stacks that block them and that they take.
+  std::vector<std::vector<std::size_t>> blocked_by(n_);
+  std::vector<std::vector<std::size_t>> taking(n_);
+  for (std::size_t t = 0; t < out_.size(); ++t) {
+    if (out_[t].trips != 1) continue;
+    for (const std::size_t k : members(out_[t].blocked_by)) blocked_by[k].push_back(t);
+    for (const std::size_t k : members(out_[t].takes)) taking[k].push_back(t);
+  }
+  for (std::size_t s = 0; s < bare_starts_.size(); ++s) {
+    if (!costs[s]) continue;
+    std::vector<std::size_t> between = blocked_by[bare_starts_[s].i];
+    const std::vector<std::size_t>& more = taking[bare_starts_[s].j];
+    between.insert(between.end(), more.begin(), more.end());
+    std::sort(between.begin(), between.end());
+    between.erase(std::unique(between.begin(), between.end()), between.end());
+    addInterleavedAfter(s, between);
+  }
+}
+
+void CandidateBuilder::addInterleavedAfter(std::size_t s,
+                                           const std::vector<std::size_t>& goes_between) {
   const auto begun = by_start_.find(s);
   if (begun == by_start_.end()) return;
   const std::vector<std::size_t> ends = begun->second;  // add() below grows out_
@@ -39,23 +61,22 @@ void CandidateBuilder::addInterleaved(std::size_t s, const std::vector<std::size
   const StackSet moved = stackBit(start.i);
   const StackSet pair = moved | stackBit(start.j);
   for (const std::size_t t : goes_between) {
-    // The whole trips that i was in the way of, or that take j, and that can go once i has
-    // moved: they must not take a stack the bare action waits for, nor i; j they may take
-    // after a pull (whose trip need not take it), else it stays where it is until end's last
-    // action and must not be in their way, as i must not be where the bare action puts it
-    // (checked last, once some pair could pay).
+    // Trips that i blocks or that take j (goes_between), and that can go once i has moved:
+    // they must not take a stack the bare action waits for, nor i; j they may take after a
+    // pull (whose trip need not take it), else it stays where it is until end's last action
+    // and must not be in their way, as i must not be where the bare action puts it (checked
+    // last, once some pair could pay).
+    const StackSet between_takes = out_[t].takes;
+    const StackSet between_waits = out_[t].blocked_by & ~moved;
     const bool clears_i = (out_[t].blocked_by & moved) != 0;
-    if (out_[t].trips != 1 || !(clears_i || (out_[t].takes & stackBit(start.j)) != 0) ||
-        (out_[t].takes & moved) != 0 || (out_[t].takes & start.blocked) != 0 ||
+    if ((between_takes & moved) != 0 || (between_takes & start.blocked) != 0 ||
         (out_[t].needs & pair) != 0)
       continue;
-    if ((out_[t].takes & pair) == 0 && (out_[t].blocked_by & stackBit(start.j)) != 0) continue;
+    if ((between_takes & pair) == 0 && (out_[t].blocked_by & stackBit(start.j)) != 0) continue;
     std::optional<bool> goes;  // whether between goes after the bare action
     for (const std::size_t u : ends) {
       const StackSet end_takes = out_[u].takes;
       const StackSet end_waits = out_[u].blocked_by;
-      const StackSet between_takes = out_[t].takes;
-      const StackSet between_waits = out_[t].blocked_by & ~moved;
       // Only when end waits for between's stacks (else end then between serves) and between
       // waits for i or takes what end needs (else between then end serves); and between must
       // not wait for end's other stacks, which stay until end is over.

@@ -128,11 +128,14 @@ class CandidateBuilder {
   // it built.
   void addChains(std::size_t i, std::size_t j, const StackMove& build, const ActionEstimate& built,
                  StackSet blocked);
-  // interleaved_trips.cpp: bare start s's action, then a whole trip it clears the way for, then
-  // the rest of a trip bare start s begins, which that trip's stacks were in the way of; the
-  // trips that may go between are `goes_between` (indices into out_): those that the stack the bare
-  // action moves blocks, and those that take the stack it goes onto or toward.
-  void addInterleaved(std::size_t s, const std::vector<std::size_t>& goes_between);
+  // interleaved_trips.cpp: after each bare start that `costs` (one per bare start) could cost,
+  // its action, then a whole trip it clears the way for, then the rest of a trip it begins,
+  // which that trip's stacks were in the way of.
+  void addInterleaved(const std::vector<std::optional<ActionEstimate>>& costs);
+  // The pairs of bare start s, with `goes_between` (indices into out_, trips of one trip each):
+  // those that the stack the bare action moves blocks, and those that take the stack it goes
+  // onto or toward.
+  void addInterleavedAfter(std::size_t s, const std::vector<std::size_t>& goes_between);
   // The splits of the trips made so far (least_time_only).
   void makeSplits();
   // Whether every chained trip after a bare stack of own[0] onto own[1] (costing bare_seconds,

@@ -85,25 +85,7 @@ std::vector<TripCandidate> CandidateBuilder::build() {
     const StartedBy started(*this, s);
     addChains(start.i, start.j, *move, *costs[s], start.blocked);
   }
-  if (options_.interleave && chain_ == nullptr) {
-    // The trips that can go between, by the stacks that block them and that they take.
-    std::vector<std::vector<std::size_t>> blocked_by(n_);
-    std::vector<std::vector<std::size_t>> taking(n_);
-    for (std::size_t t = 0; t < out_.size(); ++t) {
-      if (out_[t].trips != 1) continue;
-      for (const std::size_t k : members(out_[t].blocked_by)) blocked_by[k].push_back(t);
-      for (const std::size_t k : members(out_[t].takes)) taking[k].push_back(t);
-    }
-    for (std::size_t s = 0; s < bare_starts_.size(); ++s) {
-      if (!costs[s]) continue;
-      std::vector<std::size_t> between = blocked_by[bare_starts_[s].i];
-      const std::vector<std::size_t>& more = taking[bare_starts_[s].j];
-      between.insert(between.end(), more.begin(), more.end());
-      std::sort(between.begin(), between.end());
-      between.erase(std::unique(between.begin(), between.end()), between.end());
-      addInterleaved(s, between);
-    }
-  }
+  if (options_.interleave && chain_ == nullptr) addInterleaved(costs);
   return std::move(out_);
 }
 
