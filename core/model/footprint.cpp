@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "common/check.h"
 
@@ -101,7 +103,68 @@ double hullSignedDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b
   return best;
 }
 
+// The least lambda >= 0 at which lambda * v lies within r of c; +infinity when it never does.
+double discEntry(Vec2 v, Vec2 c, double r) {
+  const double cc = dot(c, c) - r * r;
+  if (cc <= 0.0) return 0.0;
+  const double vv = dot(v, v);
+  const double cv = dot(c, v);
+  const double disc = cv * cv - vv * cc;
+  if (vv <= 0.0 || cv <= 0.0 || disc < 0.0) return std::numeric_limits<double>::infinity();
+  // The nearer root, in the form that does not cancel: cc / (cv + sqrt(disc)).
+  return cc / (cv + std::sqrt(disc));
+}
+
+// The least lambda >= 0 at which lambda * v lies in the band of half-width r along the segment
+// from e0 to e1 (between the normals at its ends); +infinity when it never does.
+double bandEntry(Vec2 v, Vec2 e0, Vec2 e1, double r) {
+  const Vec2 d = e1 - e0;
+  const double length = norm(d);
+  if (length <= 0.0) return std::numeric_limits<double>::infinity();
+  const Vec2 u = (1.0 / length) * d;
+  const Vec2 n = perpendicular(u);
+  // Liang-Barsky: lambda * v - e0 has the coordinate a + lambda * b in [lo, hi] along u, then n.
+  double enter = 0.0;
+  double leave = std::numeric_limits<double>::infinity();
+  const auto clip = [&](double a, double b, double lo, double hi) {
+    if (b == 0.0) {
+      if (a < lo || a > hi) leave = -1.0;
+      return;
+    }
+    const double t0 = (lo - a) / b;
+    const double t1 = (hi - a) / b;
+    enter = std::max(enter, std::min(t0, t1));
+    leave = std::min(leave, std::max(t0, t1));
+  };
+  clip(-dot(e0, u), dot(v, u), 0.0, length);
+  clip(-dot(e0, n), dot(v, n), -r, r);
+  return enter <= leave ? enter : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
+
+double contactAlong(const Footprint& moving, const Footprint& fixed, Vec2 path, double within) {
+  BUSBOY_CHECK(!moving.hull.empty() && !fixed.hull.empty(), "contact of an empty footprint");
+  if (!(within >= 0.0)) {
+    throw std::invalid_argument("contactAlong needs a distance of at least 0 m, not " +
+                                std::to_string(within) + " m");
+  }
+  std::vector<Vec2> difference;
+  difference.reserve(moving.hull.size() * fixed.hull.size());
+  for (const Vec2& f : fixed.hull)
+    for (const Vec2& m : moving.hull) difference.push_back(f - m);
+  const std::vector<Vec2> k = convexHull(std::move(difference));
+  const double r = within + moving.radius + fixed.radius;
+  // Within reach of the polygon is within r of one of its edges (or of its one point), or
+  // inside it; a line from outside reaches an edge's rounded band before the inside.
+  double first = std::numeric_limits<double>::infinity();
+  if (k.size() >= 3 && insidePolygon({0.0, 0.0}, k)) return 0.0;
+  forEachEdge(k, [&](Vec2 e0, Vec2 e1) {
+    first = std::min(
+        {first, discEntry(path, e0, r), discEntry(path, e1, r), bandEntry(path, e0, e1, r)});
+  });
+  return first;
+}
 
 std::vector<Vec2> convexHull(std::vector<Vec2> points) {
   std::sort(points.begin(), points.end(),

@@ -26,6 +26,12 @@ std::vector<Vec2> convexHull(std::vector<Vec2> points);
 // Separation between two footprints in metres: positive when apart, zero when touching,
 // negative when they overlap (minus the penetration depth along the best separating axis).
 double gap(const Footprint& a, const Footprint& b);
+// The least lambda >= 0 at which `moving`, translated by lambda * path (metres, table frame),
+// comes within `within` (>= 0, metres; less is std::invalid_argument) of `fixed`: 0 when it
+// already is, +infinity when it never does. In closed form: `moving` is within reach of `fixed`
+// where lambda * path lies within `within` plus both radii of the hulls' Minkowski difference,
+// a convex polygon whose rounded edges a straight line enters once.
+double contactAlong(const Footprint& moving, const Footprint& fixed, Vec2 path, double within);
 // Overlap beyond a 1e-9 m contact tolerance, so exactly touching items do not overlap.
 bool overlaps(const Footprint& a, const Footprint& b);
 // Signed margin to the table's edges: >= 0 when the whole footprint lies on the table.

@@ -144,7 +144,7 @@ bool CandidateBuilder::withinReach(std::size_t k, const std::vector<std::size_t>
 
 void CandidateBuilder::addBuiltStackGrasps(BuiltStart& start, StackSet takes, std::size_t moved,
                                            std::size_t onto,
-                                           const std::vector<std::size_t>& partners) {
+                                           const std::vector<std::size_t>& partners, bool alone) {
   const std::string& moved_id = bottomId(moved);
   const std::string& onto_id = bottomId(onto);
   const TableState& own_after = ownAfter(start, takes);
@@ -153,22 +153,39 @@ void CandidateBuilder::addBuiltStackGrasps(BuiltStart& start, StackSet takes, st
   if (!mayStandOn(moved_after.bottom(), onto_after.top(), model_)) return;
   const double pick = best_angle_[moved];
   const double grasp = best_angle_[onto];
-  addBuilt(start, takes, ActionKind::StackGrasp, [&](const TableState& s) {
-    return stackThenGrasp(s, moved_id, onto_id, pick, grasp, nullptr, model_);
-  });
+  if (alone) {
+    addBuilt(start, takes, ActionKind::StackGrasp, [&](const TableState& s) {
+      return stackThenGrasp(s, moved_id, onto_id, pick, grasp, nullptr, model_);
+    });
+  }
   // Which partners a multi-object grasp can take after the stack: the rule looks at the two
-  // units alone, so it is checked on the trip's stacks alone with the partner added.
-  Result<StackMove> move = planStack(own_after, wholeStackOf(own_after, moved_id),
-                                     requireLocation(own_after, onto_id).stack, pick, model_);
+  // units alone, so it is checked on the trip's stacks alone with the partner added. Not even
+  // the stack is planned when no trip with a partner could pay (addBuilt's first test).
+  // Nor when none is within the grasp height window of the result, known before the stack is.
+  const ItemLocation moved_unit = wholeStackOf(own_after, moved_id);
+  const std::size_t onto_at = requireLocation(own_after, onto_id).stack;
+  const double result_height = wholeHeight(stackedResult(own_after, moved_unit, onto_at), model_);
+  // And the result stands on onto's bottom item, where the start left it, which places the
+  // jaws of a multi-object grasp (multiGraspGeometry).
+  const Vec2 onto_centre = onto_after.bottom().centre();
+  const double onto_radius = unitGraspRadius(own_after, {onto_at, 0}, model_);
+  const double least = start.cost.expected_seconds + cost_.leastSeconds(ActionKind::StackGrasp);
+  std::vector<std::size_t> paying;
+  for (const std::size_t l : partners) {
+    const StackSet with_l = takes | stackBit(l);
+    const double lateral = distance(onto_centre, state_.stack(l).bottom().centre()) - onto_radius -
+                           unitGraspRadius(state_, {l, 0}, model_);
+    if (withinHeightWindow(result_height, wholeHeight(state_.stack(l), model_), model_) &&
+        lateral < model_.rules.grasp_opening &&
+        !useless(with_l, least, start.blocked, start.toward & ~with_l))
+      paying.push_back(l);
+  }
+  if (paying.empty()) return;
+  Result<StackMove> move = planStack(own_after, moved_unit, onto_at, pick, model_);
   if (!move) return;
   const TableState stacked = applyNominal(own_after, Action{*move.value});
   const ItemLocation result = wholeStackOf(stacked, moved_id);
-  const double result_height = unitGraspHeight(stacked, result, model_);
-  for (const std::size_t l : partners) {
-    if (!withinHeightWindow(result_height, wholeHeight(state_.stack(l), model_), model_)) continue;
-    if (!(multiGraspGeometry(state_, {onto, 0}, {l, 0}, model_).lateral_distance <
-          model_.rules.grasp_opening))
-      continue;  // the result stands on onto's bottom item, which places the jaws
+  for (const std::size_t l : paying) {
     TableState with = stacked;
     const std::size_t at = with.addStack(state_.stack(l).items);
     if (!checkMultiGrasp(with, result, {at, 0}, model_)) continue;
@@ -241,9 +258,12 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
 
 // A bare pull of i toward j, then with each of i's nearest partners k: a multi-object grasp of
 // i and k, a pull-grasp of i and k either way, or k onto i or onto j, grasped with the other of
-// the two. The pull-grasp after the pull takes i from where the pull left it: out of the way of
-// a trip that goes between the two (interleaved_trips.cpp), where the least time on a table of
-// forks was found to pull one fork twice.
+// the two; or j onto i where the pull left it, grasped with a partner of i (found on 2 of 5391
+// random tables: a bowl pulled toward another, which is then stacked into it where the first
+// now stands beside a cup, and the two bowls grasped with the cup). The
+// pull-grasp after the pull takes i from where the pull left it: out of the way of a trip that
+// goes between the two (interleaved_trips.cpp), where the least time on a table of forks was
+// found to pull one fork twice.
 void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull,
                                      const ActionEstimate& pulled, StackSet blocked) {
   if (!options_.build_stacks) return;
@@ -284,6 +304,12 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
       });
     }
   }
+  // j onto i, where the pull brought them together, grasped with a partner near i. Grasped
+  // alone, or with i onto j, they never paid on the tables checked, where a stack-grasp takes
+  // the same two without the pull; they are left out for the time of a decision (it cost the
+  // 2000-episode evaluation 0.6 s), a restriction without a proof (trip_candidates.h).
+  const StackSet pair = stackBit(i) | stackBit(j);
+  addBuiltStackGrasps(start, pair, j, i, pairPartners(i, {i, j}), false);
 }
 
 }  // namespace busboy::trip_builder

@@ -1,11 +1,13 @@
-// Trips of three actions: a bare stack of i onto j, then a trip of two actions (built_trips.cpp)
-// that takes the unit it built (see planning/trip_candidates.h). The trip of two actions is
-// made by a builder of its own over the state after the bare stack, with i, j and j's nearest
-// stacks alone, which is where the second bare action and the grasp find their partners; its
-// stacks are then mapped back onto the observed state's by their bottom items.
+// Trips of three actions: a bare stack of i onto j, or a bare pull of i toward j, then a trip of
+// two actions (built_trips.cpp) that takes the unit the stack built or the stack the pull moved
+// (see planning/trip_candidates.h). The trip of two actions is made by a builder of its own
+// over the state after the bare action, with i, j and j's nearest stacks alone, which is where
+// the second bare action and the grasp find their partners; its stacks are then mapped back
+// onto the observed state's by their bottom items.
 #include <algorithm>
 #include <string>
 #include <unordered_map>
+#include <variant>
 #include <vector>
 
 #include "planning/nominal_outcome.h"
@@ -13,23 +15,21 @@
 
 namespace busboy::trip_builder {
 
-bool CandidateBuilder::cannotPay(const std::vector<std::size_t>& own, double bare_seconds,
-                                 StackSet blocked) {
-  // The bare stack, then a second bare stack or pull and a final grasp, each at its least.
+bool CandidateBuilder::cannotPay(StackSet taken, const std::vector<std::size_t>& others,
+                                 double bare_seconds, StackSet blocked, StackSet needs) {
+  // The bare action, then a second bare stack or pull and a final grasp, each at its least.
   const double least =
       bare_seconds +
       std::min(cost_.leastSeconds(ActionKind::Stack), cost_.leastSeconds(ActionKind::Pull)) +
       std::min({cost_.leastSeconds(ActionKind::Grasp), cost_.leastSeconds(ActionKind::PullGrasp),
                 cost_.leastSeconds(ActionKind::StackGrasp)});
-  // The trip takes the bare stack's two stacks (own[0] and own[1]) and one or more others.
-  const StackSet pair = stackBit(own[0]) | stackBit(own[1]);
-  const std::size_t others = own.size() - 2;
-  for (std::size_t pick = 1; pick < (std::size_t{1} << others); ++pick) {
-    StackSet takes = pair;
-    for (std::size_t o = 0; o < others; ++o) {
-      if ((pick >> o & 1U) != 0) takes |= stackBit(own[2 + o]);
+  // The trip takes `taken` and one or more of the others.
+  for (std::size_t pick = 1; pick < (std::size_t{1} << others.size()); ++pick) {
+    StackSet takes = taken;
+    for (std::size_t o = 0; o < others.size(); ++o) {
+      if ((pick >> o & 1U) != 0) takes |= stackBit(others[o]);
     }
-    if (!useless(takes, least, blocked)) return false;
+    if (!useless(takes, least, blocked, needs & ~takes)) return false;
   }
   return true;
 }
@@ -42,19 +42,30 @@ StackSet ChainStart::asObserved(StackSet set) const {
   return out;
 }
 
-void CandidateBuilder::addChains(std::size_t i, std::size_t j, const StackMove& build,
+void CandidateBuilder::addChains(std::size_t i, std::size_t j, const Action& first,
                                  const ActionEstimate& built, StackSet blocked) {
-  const Action first{build};
-  std::vector<std::size_t> own{i, j};
-  for (const std::size_t k : partners(j, {i, j}, options_.chain_partners)) own.push_back(k);
-  if (cannotPay(own, built.expected_seconds, blocked)) return;
+  // A bare stack builds a unit on j's bottom item, which the trip takes with i in it; a bare
+  // pull leaves i beside j, and the trip takes i and needs j on the table if it does not take it.
+  const bool pull = std::holds_alternative<Pull>(first);
+  std::vector<std::size_t> others = partners(j, {i, j}, options_.chain_partners);
+  if (pull) others.insert(others.begin(), j);
+  const StackSet taken = pull ? stackBit(i) : stackBit(i) | stackBit(j);
+  const StackSet needs = pull ? stackBit(j) : 0;
+  if (cannotPay(taken, others, built.expected_seconds, blocked, needs)) return;
+  std::vector<std::size_t> own{i};
+  if (!pull) own.push_back(j);
+  own.insert(own.end(), others.begin(), others.end());
   const TableState after = applyNominal(only(own), first);
-  // The stacks of `after` as observed stacks, by their bottom items (the unit stands on j's).
+  // The stacks of `after` as observed stacks, by their bottom items.
   std::unordered_map<std::string, std::size_t> observed;
   for (const std::size_t k : own) observed.emplace(bottomId(k), k);
-  ChainStart chain{this, {}, 0, stackBit(i), built.expected_seconds, blocked};
+  ChainStart chain{this, {}, 0, pull ? 0 : stackBit(i), built.expected_seconds, blocked, needs};
   for (const Stack& s : after.stacks()) chain.as_observed.push_back(observed.at(s.bottom().id));
-  chain.unit = stackBit(requireLocation(after, bottomId(j)).stack);
+  chain.unit = stackBit(requireLocation(after, bottomId(pull ? i : j)).stack);
+  if (pull) {
+    chain.second_stack.emplace(requireLocation(after, bottomId(j)).stack,
+                               requireLocation(after, bottomId(i)).stack);
+  }
   CandidateOptions options = options_;
   options.chain_partners = 0;
   const std::vector<TripCandidate> rest = CandidateBuilder(after, chain, options).build();
@@ -63,8 +74,8 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const StackMove& 
     const StackSet takes = chain.asObserved(r.takes) | chain.moved;
     const double seconds = chain.seconds + r.expected_seconds;
     StackSet waits = chain.blocked | chain.asObserved(r.blocked_by);
-    const StackSet needs = chain.asObserved(r.needs) & ~takes;
-    if (useless(takes, seconds, waits, needs)) continue;  // it can only wait for more below
+    const StackSet r_needs = (chain.asObserved(r.needs) | needs) & ~takes;
+    if (useless(takes, seconds, waits, r_needs)) continue;  // it can only wait for more below
     // The stacks left out of `after` may refuse the last two actions, each on its own.
     for (std::size_t k = 0; k < n_; ++k) {
       if (std::find(own.begin(), own.end(), k) != own.end() || !withinReach(k, own)) continue;
@@ -73,7 +84,7 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const StackMove& 
       if (!allowedInOrder(only(with), {first, r.actions[0], r.actions[1]}, model_))
         waits |= stackBit(k);
     }
-    if (useless(takes, seconds, waits, needs)) continue;
+    if (useless(takes, seconds, waits, r_needs)) continue;
     add(TripCandidate{{first, r.actions[0], r.actions[1]},
                       {built, r.estimates[0], r.estimates[1]},
                       seconds,
@@ -81,7 +92,7 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const StackMove& 
                       waits,
                       r.items,
                       1,
-                      needs});
+                      r_needs});
   }
 }
 

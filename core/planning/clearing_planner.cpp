@@ -333,6 +333,7 @@ Optimum findOptimum(const TableState& state, const PlanningModel& model, const A
   if (static_cast<int>(state.stacks().size()) <= options.exact_stack_limit) {
     candidates.build_only_when_cheaper = false;
     candidates.chain_only_when_cheaper = false;
+    candidates.chain_pulls = true;
     candidates.build_partners = static_cast<int>(kMaxPlannedStacks);
   } else {
     candidates.chain_partners = 0;

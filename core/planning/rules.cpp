@@ -68,51 +68,18 @@ double clearance(const TableState& state, const std::vector<Footprint>& region,
   return best;
 }
 
-// Travel of stack A along `path` until it comes within `stop_gap` of stack B: the largest
-// fraction of the path (to 1e-12 m) at which the gap is still at least stop_gap. The gap shrinks
-// monotonically along the straight approach of two convex shapes, and is smooth between the
-// changes of which edges are nearest, so a false-position search (Illinois: an end kept twice
-// has its value halved) brackets it in about ten probes where bisection took 51. Past 16 probes
-// it bisects, so a bracket that false position closes slowly still closes as bisection would.
+// Travel of stack A along `path` until it first comes within `stop_gap` of stack B, as a
+// fraction of the path: the least at which some footprint of A reaches one of B's (each pair
+// in closed form, contactAlong), 1 when none does on the way, 0 when one already is.
 double travelUntilGap(const Stack& a, const Stack& b, Vec2 path, double stop_gap,
                       const TablewareDimensions& dims) {
-  const auto prints_b = stackFootprints(b, dims);
-  // A footprint moves with its item: A's are made once and translated for each probe.
   const auto prints_a = stackFootprints(a, dims);
-  auto moved = prints_a;
-  const auto excess_at = [&](double lambda) {
-    const Vec2 shift = lambda * path;
-    for (std::size_t f = 0; f < prints_a.size(); ++f) {
-      for (std::size_t v = 0; v < prints_a[f].hull.size(); ++v)
-        moved[f].hull[v] = prints_a[f].hull[v] + shift;
-    }
-    return stackGap(moved, prints_b) - stop_gap;
-  };
-  double f_hi = excess_at(1.0);
-  if (f_hi >= 0.0) return 1.0;
-  double f_lo = excess_at(0.0);
-  if (f_lo < 0.0) return 0.0;
-  const double tolerance = 1e-12 / std::max(norm(path), 1e-12);
-  double lo = 0.0;
-  double hi = 1.0;
-  int kept = 0;  // +n: lo kept n times in a row, -n: hi
-  for (int probe = 0; probe < 200 && hi - lo > tolerance; ++probe) {
-    double x = probe < 16 ? lo + (hi - lo) * f_lo / (f_lo - f_hi) : 0.5 * (lo + hi);
-    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
-    const double f = excess_at(x);
-    if (f >= 0.0) {
-      lo = x;
-      f_lo = f;
-      kept = kept < 0 ? kept - 1 : -1;
-      if (kept <= -2) f_hi *= 0.5;
-    } else {
-      hi = x;
-      f_hi = f;
-      kept = kept > 0 ? kept + 1 : 1;
-      if (kept >= 2) f_lo *= 0.5;
-    }
-  }
-  return lo;
+  const auto prints_b = stackFootprints(b, dims);
+  double first = 1.0;
+  for (const Footprint& fa : prints_a)
+    for (const Footprint& fb : prints_b)
+      first = std::min(first, contactAlong(fa, fb, path, stop_gap));
+  return first;
 }
 
 }  // namespace
@@ -222,7 +189,8 @@ Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::siz
   const double lateral = multiGraspGeometry(after, ua, ub, model).lateral_distance;
   if (!(lateral < rules.grasp_opening)) {
     return Planned::refused("after the pull \"" + ida + "\" and \"" + idb + "\" would still be " +
-                            formatMetres(lateral) + " apart");
+                            formatMetres(lateral) + " apart" +
+                            (lambda < 1.0 ? ", as the drag meets \"" + idb + "\" on the way" : ""));
   }
   Pull pull;
   pull.moved = ida;

@@ -25,7 +25,10 @@ namespace busboy {
 Result<void> checkGraspUnit(const TableState& state, ItemLocation unit, const PlanningModel& model);
 Result<void> checkMultiGrasp(const TableState& state, ItemLocation a, ItemLocation b,
                              const PlanningModel& model);
-// Drag the whole stack `moved_stack` until it rests pull_end_gap from `toward_stack`.
+// Drag the whole stack `moved_stack` straight toward its place beside `toward_stack` (dishes:
+// on the line of centres; a utensil: alongside the other, axis kept) until it first comes to
+// rest pull_end_gap from it. A drag that meets it on the way stops there, and is refused when
+// the two are then too far apart for a multi-object grasp.
 Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::size_t toward_stack,
                       const PlanningModel& model);
 // Lift `moved` (and what is above it), grasped at rim_angle, onto the top of `onto_stack`.

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "model/stack_geometry.h"
@@ -64,6 +65,9 @@ struct ChainStart {
   StackSet moved = 0;                    // the parent's stack it moved onto the unit
   double seconds = 0.0;                  // its expected seconds
   StackSet blocked = 0;                  // the parent's stacks it waits for
+  StackSet needs = 0;                    // the parent's stack a bare pull went toward
+  // After a bare pull of i toward j, the one second action: j onto i (indices after the pull).
+  std::optional<std::pair<std::size_t, std::size_t>> second_stack{};
   // The parent's stacks of a set of stacks after the bare stack.
   StackSet asObserved(StackSet set) const;
 };
@@ -90,6 +94,11 @@ class CandidateBuilder {
  private:
   // trip_candidates.cpp: trips of one action.
   ItemLocation unit(std::size_t k) const;
+  // Whether a bare stack of i onto j opens the multi-object grasp window to the unit it builds
+  // for one of the chain_partners stacks nearest to j: a height of that stack, alone or after
+  // one of its build_partners is stacked onto it, within the window of the unit's and not of
+  // j's alone.
+  bool opensGraspWindow(std::size_t i, std::size_t j) const;
   std::optional<TripCandidate> evaluate(Action action, StackSet takes, StackSet blocked_by) const;
   std::optional<TripCandidate> cheapest(std::vector<Action> ways, StackSet takes,
                                         StackSet blocked_by) const;
@@ -124,9 +133,9 @@ class CandidateBuilder {
                       const ActionEstimate& built, StackSet blocked);
   void addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull, const ActionEstimate& pulled,
                      StackSet blocked);
-  // chained_trips.cpp: a bare stack of i onto j, then a trip of two actions that takes the unit
-  // it built.
-  void addChains(std::size_t i, std::size_t j, const StackMove& build, const ActionEstimate& built,
+  // chained_trips.cpp: a bare stack of i onto j or pull of i toward j (`first`), then a trip of
+  // two actions that takes the unit it built or the stack it moved.
+  void addChains(std::size_t i, std::size_t j, const Action& first, const ActionEstimate& built,
                  StackSet blocked);
   // interleaved_trips.cpp: after each bare start that `costs` (one per bare start) could cost,
   // its action, then a whole trip it clears the way for, then the rest of a trip it begins,
@@ -138,10 +147,11 @@ class CandidateBuilder {
   void addInterleavedAfter(std::size_t s, const std::vector<std::size_t>& goes_between);
   // The splits of the trips made so far (least_time_only).
   void makeSplits();
-  // Whether every chained trip after a bare stack of own[0] onto own[1] (costing bare_seconds,
-  // waiting for `blocked`) among the stacks `own` is useless even at the least its last two
-  // actions can cost, whichever of own's other stacks it takes: then none is built.
-  bool cannotPay(const std::vector<std::size_t>& own, double bare_seconds, StackSet blocked);
+  // Whether every chained trip after a bare action (costing bare_seconds, waiting for
+  // `blocked`, needing `needs`) that takes `taken` and one or more of `others` is useless even
+  // at the least its last two actions can cost: then none is built.
+  bool cannotPay(StackSet taken, const std::vector<std::size_t>& others, double bare_seconds,
+                 StackSet blocked, StackSet needs);
   // A bare stack or pull that starts trips of two actions: the action, its cost, the stacks it
   // waits for, and the states after it with only a trip's own stacks, made once for each set of
   // stacks (the recipes after one first action share most of their sets).
@@ -164,9 +174,9 @@ class CandidateBuilder {
   // action among them.
   bool withinReach(std::size_t k, const std::vector<std::size_t>& own) const;
   // start.first, then the stack of (the bottom item) `moved` onto `onto` and a grasp of the
-  // result alone or with one of the observed stacks `partners`.
+  // result alone (unless `alone` is false) or with one of the observed stacks `partners`.
   void addBuiltStackGrasps(BuiltStart& start, StackSet takes, std::size_t moved, std::size_t onto,
-                           const std::vector<std::size_t>& partners);
+                           const std::vector<std::size_t>& partners, bool alone = true);
   // The other stacks nearest to observed stack k, up to `limit` of them, none of `used`, each
   // whole-graspable.
   std::vector<std::size_t> partners(std::size_t k, std::initializer_list<std::size_t> used,

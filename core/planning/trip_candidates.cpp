@@ -44,14 +44,16 @@ CandidateBuilder::CandidateBuilder(const TableState& state, const ChainStart& ch
 std::vector<TripCandidate> CandidateBuilder::build() {
   for (std::size_t k = 0; k < n_; ++k) addSingles(k);
   const auto near = neighbours();
+  const auto& second = chain_ != nullptr ? chain_->second_stack : std::nullopt;
   for (std::size_t i = 0; i < n_; ++i) {
     for (std::size_t j = 0; j < n_; ++j) {
       if (i == j || !whole_[i] || !whole_[j] || !(near[i][j] || near[j][i])) continue;
+      if (second && (i != second->first || j != second->second)) continue;
       // After a chain's bare stack, trips of one action are trips of two the parent has: only
       // their bare first parts are kept, to start trips of two.
       const bool grasps = chain_ == nullptr;
       if (i < j && grasps) addMulti(i, j);
-      addPullGrasp(i, j, grasps);
+      if (!second) addPullGrasp(i, j, grasps);
       addStackGrasps(i, j, near[j], grasps);
     }
   }
@@ -75,18 +77,37 @@ std::vector<TripCandidate> CandidateBuilder::build() {
   if (options_.least_time_only && options_.chain_partners > 0) makeSplits();
   for (std::size_t s = 0; s < bare_starts_.size() && options_.chain_partners > 0; ++s) {
     const BareStart& start = bare_starts_[s];
-    const auto* move = std::get_if<StackMove>(&start.first);
-    // With chain_only_when_cheaper, only a bare stack cheaper than a single trip of what it
-    // moves starts a chain.
-    if (move == nullptr || !costs[s] ||
-        (options_.chain_only_when_cheaper &&
-         !(costs[s]->expected_seconds < single_seconds_[start.i])))
+    const bool pull = std::holds_alternative<Pull>(start.first);
+    // With chain_only_when_cheaper, a bare stack that costs at least a single trip of what it
+    // moves starts a chain only where it opens a multi-object grasp window: where the rest of
+    // the chain could go as well with j as it was, i's own trip and that rest cost no more.
+    if (!costs[s] || (pull && !options_.chain_pulls) ||
+        (!pull && options_.chain_only_when_cheaper &&
+         !(costs[s]->expected_seconds < single_seconds_[start.i]) &&
+         !opensGraspWindow(start.i, start.j)))
       continue;
     const StartedBy started(*this, s);
-    addChains(start.i, start.j, *move, *costs[s], start.blocked);
+    addChains(start.i, start.j, start.first, *costs[s], start.blocked);
   }
   if (options_.interleave && chain_ == nullptr) addInterleaved(costs);
   return std::move(out_);
+}
+
+bool CandidateBuilder::opensGraspWindow(std::size_t i, std::size_t j) const {
+  const double before = wholeHeight(state_.stack(j), model_);
+  const double after = wholeHeight(stackedResult(state_, unit(i), j), model_);
+  if (std::abs(after - before) <= 1e-9) return false;
+  const auto opens = [&](double partner) {
+    return withinHeightWindow(after, partner, model_) &&
+           !withinHeightWindow(before, partner, model_);
+  };
+  for (const std::size_t k : partners(j, {i, j}, options_.chain_partners)) {
+    if (opens(wholeHeight(state_.stack(k), model_))) return true;
+    for (const std::size_t m : partners(k, {i, j, k}, options_.build_partners)) {
+      if (opens(wholeHeight(stackedResult(state_, unit(m), k), model_))) return true;
+    }
+  }
+  return false;
 }
 
 ItemLocation CandidateBuilder::unit(std::size_t k) const {
@@ -115,7 +136,7 @@ bool CandidateBuilder::useless(StackSet takes, double seconds, StackSet blocked,
   const StackSet chain_takes = chain_->asObserved(takes) | chain_->moved;
   return chain_->parent->useless(chain_takes, chain_->seconds + seconds,
                                  chain_->blocked | chain_->asObserved(blocked),
-                                 chain_->asObserved(needs) & ~chain_takes);
+                                 (chain_->asObserved(needs) | chain_->needs) & ~chain_takes);
 }
 
 // A trip of one action from the observed state.

@@ -7,14 +7,16 @@
 //    of j: k onto the built unit or the built unit onto k (grasped alone or with a neighbour),
 //    a neighbour of j onto k grasped with the built unit, a multi-object grasp of the built
 //    unit and k, or a pull-grasp of the two either way; or a bare pull of i toward j, then a
-//    multi-object grasp of i and a partner k, a pull-grasp of i and k either way, or k onto i
-//    or onto j grasped with the other. A second action that the other stacks refuse waits for
-//    each stack that refuses it alone, as a first action does; a trip after a bare pull that
-//    does not take j needs it on the table (TripCandidate::needs);
+//    multi-object grasp of i and a partner k, a pull-grasp of i and k either way, k onto i
+//    or onto j grasped with the other, or j onto i grasped with a neighbour of i. A second
+//    action that the other stacks refuse waits for each stack that refuses it alone, as a
+//    first action does; a trip after a bare pull that does not take j needs it on the table
+//    (TripCandidate::needs);
 //  - chained trips of three actions (chained_trips.cpp): a bare stack of i onto j, then any
 //    trip of two actions above, in the state after it, that takes the unit it built, among i,
 //    j and the chain_partners stacks nearest to j (two bare stacks in a chain or side by side,
-//    then the grasp of what they built);
+//    then the grasp of what they built); and, with chain_pulls, a bare pull of i toward j, then
+//    j stacked onto i where the pull left it, then any grasp that takes the result;
 //  - interleaved pairs of two trips (interleaved_trips.cpp): a bare stack or pull, a whole trip
 //    that it clears the way for or that takes the stack a bare pull went toward, then the rest
 //    of the bare action's own trip, which that trip's stacks were in the way of.
@@ -39,16 +41,21 @@
 // search (tests/core/planning/exhaustive_reference.h), which has none of them:
 //  - grasps of part of a stack: a stack's top part can have another grasp height, bottom item
 //    and stacking radius than the whole stack, so no dominance argument covers it;
-//  - trips of more than three actions, chains that start with a bare pull, and chain partners
-//    beyond the chain_partners nearest: a bare stack can pay for the grasp height it adds
-//    although it costs more than a trip, so none of these is dominated either;
+//  - trips of more than three actions, chains that start with a bare pull but for the one
+//    above, and chain partners beyond the chain_partners nearest: a bare stack can pay for the
+//    grasp height it adds although it costs more than a trip, so none of these is dominated
+//    either; after a bare pull of i toward j, j onto i grasped alone and i onto j;
 //  - more than one trip between a bare action and the rest of its trip, and a trip between
 //    that itself starts with a bare action of a trip still to end.
 // Consolidate's own options (chain_only_when_cheaper, build_partners 4) restrict it further,
-// for the time of a decision; findOptimum lifts them. On the 3554 random tables below,
-// consolidate came in 0.62% above the least time on one: a chain that starts with a bare stack
-// dearer than a trip (a fork stacked into a cup 0.27 m away), which chain_only_when_cheaper
-// leaves out; lifting it for consolidate made the 2000-episode evaluation take 16 s, not 10 s.
+// for the time of a decision; findOptimum lifts them. chain_only_when_cheaper lets a bare stack
+// that costs at least a trip of what it moves start a chain only where it opens a multi-object
+// grasp window: when the rest of the chain could go as well with j as it was, i's own trip and
+// that rest cost no more; the window is where that fails. On one of the 3554 random tables
+// below, a cup stacked into a bowl (dearer than the cup's trip) raised the bowl's grasp height
+// to a cup's, and the least time took all four items in that one trip; consolidate had been
+// 0.62% slower without it (tests/core/planning/test_bare_chains.cpp). Lifting the rule whole
+// made the 2000-episode evaluation take 16 s, not 10 s; the exception costs it about 0.5 s.
 // What the chains found: on a bowl and four forks the least time can stack forks onto forks
 // twice, each stack raising the forks' grasp height by a utensil's thickness, before one
 // stack-grasp that takes the four with the bowl; without chained trips 23 of 80 random such
@@ -62,8 +69,12 @@
 // (found on 3 of 4079 random tables, up to 1.1% faster than any plan without pairs); a fork
 // pulled toward another, that other fork's trip, then the first one's pull-grasp with a third
 // from where it was pulled to (0.80% faster on 1 of another 3554 random tables of a bowl or two
-// with cups and forks, 4 or 5 items within 0.26 m). On all 3554 findOptimum now finds the
-// least time.
+// with cups and forks, 4 or 5 items within 0.26 m). Where it needs a pull before a stack: on
+// 2 of 5391 such tables within 0.30 m, a bowl pulled toward another, which is then stacked
+// into it and grasped with a cup (0.43% faster), and on 2 of 7321 within 0.34 m the same pull
+// and stack, then a fork stacked onto them and grasped with the cup (0.37% faster; consolidate
+// found it by replanning after the pull and came in below findOptimum). On all 19816 tables of
+// those four draws findOptimum now finds the least time, and consolidate takes it.
 #pragma once
 
 #include <bit>
@@ -113,13 +124,18 @@ struct CandidateOptions {
   // A bare stack that costs at least a single trip of the stacked unit is followed only by
   // pull-grasps (see built_trips.cpp; findOptimum turns this off).
   bool build_only_when_cheaper = false;
-  // Nor does such a bare stack start a chained trip (findOptimum turns this off).
+  // Nor does such a bare stack start a chained trip, unless it opens a multi-object grasp
+  // window to the unit it builds for one of j's chain_partners (above; findOptimum turns this
+  // off).
   bool chain_only_when_cheaper = true;
-  // Trips of three actions (chained_trips.cpp): a bare stack of i onto j that costs less than
-  // a single trip of i, then any trip of two actions above that takes the unit it built, among
-  // i, j and the chain_partners stacks nearest to j. 0: none (planClearing makes none on a
+  // Trips of three actions (chained_trips.cpp): a bare stack of i onto j (see
+  // chain_only_when_cheaper), then any trip of two actions above that takes the unit it built,
+  // among i, j and the chain_partners stacks nearest to j. 0: none (planClearing makes none on a
   // table larger than the exact search solves).
   int chain_partners = 3;
+  // Chained trips that start with a bare pull of i toward j, then any trip of two actions that
+  // takes i from where the pull left it (findOptimum turns this on).
+  bool chain_pulls = false;
   // Interleaved pairs of trips (interleaved_trips.cpp): a bare stack or pull that moves a stack
   // out of another trip's way, that trip, then the rest of the bare action's trip, which the
   // other trip's stacks were in the way of. Off beyond the exact search, like the chains.

@@ -13,8 +13,10 @@
 
 #include "common/rng.h"
 #include "exhaustive_reference.h"
+#include "model/stack_geometry.h"
 #include "planning/clearing_planner.h"
 #include "planning/consolidate_policy.h"
+#include "planning/grasp_candidates.h"
 #include "planning/nominal_outcome.h"
 #include "planning/rules.h"
 #include "planning_costs.h"
@@ -203,6 +205,29 @@ TEST(BareChains, ABareStackThatClearsAnotherTripsWayBeforeItsOwnTripEndsIsFound)
   EXPECT_EQ(run.trips, 2);
 }
 
+// The reference's plan on `scene`: findOptimum takes its time with steps the rules allow in
+// order, and consolidate, noise off, neither beats it nor is more than 0.5% above it.
+void expectTheReferencesTime(const TableState& scene, const test::ReferenceOptimum& reference) {
+  const ActionCost& cost = test::simpleCost(false);
+  const Plan fastest = findOptimum(scene, model(), cost).fastest;
+  EXPECT_NEAR(fastest.expected_seconds, reference.expected_seconds, 1e-6);
+  TableState at = scene;
+  for (const PlanStep& step : fastest.steps) {
+    const Result<void> allowed = isAllowed(step.action, at, model());
+    ASSERT_TRUE(allowed) << describe(step.action) << ": " << allowed.reason;
+    at = applyNominal(at, step.action);
+  }
+  EXPECT_TRUE(at.empty());
+  const OutcomeSimulator simulator(model(), NoiseModel::off());
+  const ConsolidatePolicy consolidate(model(), cost);
+  EpisodeOptions options;
+  options.record_actions = false;
+  const double run =
+      runEpisode(scene, consolidate, simulator, test::simpleTime(), 1, options).time_s;
+  EXPECT_GE(run, fastest.expected_seconds - 1e-6);
+  EXPECT_LE(run, 1.005 * reference.expected_seconds);
+}
+
 // The other interleaved pair: the fork f1 is pulled toward f3, f3 goes with f2 in a pull-grasp,
 // and then f1 is pull-grasped with f4 from where it was pulled to (from where it lay, f2 was in
 // that pull's way). The trip of f1's two pulls needs f3 on the table for its first: with no
@@ -215,28 +240,114 @@ TEST(BareChains, APullTowardAForkThatGoesBeforeThePullsOwnTripEnds) {
        test::fork("f2", -0x1.717189c7dd355p-3, 0x1.24ec73fcde529p-3, 0x1.89e97cb55ec2p+0),
        test::fork("f3", -0x1.849fab19708ep-4, 0x1.a7e2e60b5b9edp-3, 0x1.22d33e385891ep+0),
        test::fork("f4", -0x1.e23f5e267a41cp-4, -0x1.1f49aa3d84127p-7, 0x1.8b30884056e7ep+1)});
-  const ActionCost& cost = test::simpleCost(false);
   const test::ReferenceOptimum reference =
-      test::exhaustiveOptimum(scene, model(), cost, simpleBound());
+      test::exhaustiveOptimum(scene, model(), test::simpleCost(false), simpleBound());
   ASSERT_EQ(reference.actions.size(), 4u);
   ASSERT_TRUE(std::holds_alternative<Pull>(reference.actions[0]));
   EXPECT_EQ(std::get<Pull>(reference.actions[0]).moved, "f1");
-  const Plan fastest = findOptimum(scene, model(), cost).fastest;
-  EXPECT_NEAR(fastest.expected_seconds, reference.expected_seconds, 1e-6);
-  // Every step of the plan is allowed where it goes.
-  TableState at = scene;
-  for (const PlanStep& step : fastest.steps) {
-    const Result<void> allowed = isAllowed(step.action, at, model());
-    ASSERT_TRUE(allowed) << describe(step.action) << ": " << allowed.reason;
-    at = applyNominal(at, step.action);
+  expectTheReferencesTime(scene, reference);
+}
+
+// A chain that starts with a bare stack dearer than a trip of what it moves: c1 stacked into the
+// bowl b0 costs more than c1's own trip, but it raises b0's grasp height into the multi-object
+// window of c2's, and then one trip takes all four: f3 stacked into c2, and a pull-grasp of the
+// two units. Consolidate leaves out the chains of such dear stacks but where one opens a window
+// like this; before it made this exception it cleared the table 0.62% slower.
+TEST(BareChains, ADearBareStackThatOpensAGraspWindowStartsConsolidatesChain) {
+  const TableState scene = test::loose(
+      {test::bowl("b0", 0x1.1125adff6c5ebp-3, 0x1.9c4bad91d3511p-3),
+       test::cup("c1", 0x1.ffd603aa35f71p-3, -0x1.7ea69f141f5afp-5),
+       test::cup("c2", -0x1.b12f2a44f9d18p-4, 0x1.1c01815899015p-5),
+       test::fork("f3", -0x1.f8e8fb9500c43p-7, -0x1.c9a115bf986f5p-3, 0x1.9d3d514371b8bp-2)});
+  const ActionCost& cost = test::simpleCost(false);
+  const auto& cell = model().cell;
+  const auto height = [&](const Stack& s) {
+    return graspHeight(s, 0, cell.tableware, cell.gripper);
+  };
+  const std::size_t b0 = requireLocation(scene, "b0").stack;
+  const std::size_t c1 = requireLocation(scene, "c1").stack;
+  const std::size_t c2 = requireLocation(scene, "c2").stack;
+  const double window = model().rules.multi_grasp_height_threshold;
+  EXPECT_GT(std::abs(height(scene.stack(b0)) - height(scene.stack(c2))), window);
+  EXPECT_LE(std::abs(height(stackedResult(scene, {c1, 0}, b0)) - height(scene.stack(c2))), window);
+  // Dear at every rim angle the planner tries.
+  double least_stack = INFINITY;
+  double least_trip = INFINITY;
+  for (int k = 0; k < 8; ++k) {
+    const double angle = k * std::numbers::pi / 4.0;
+    const Result<StackMove> stack = planStack(scene, {c1, 0}, b0, angle, model());
+    if (stack) {
+      const Result<ActionEstimate> e = cost.estimate(Action{*stack.value}, scene);
+      if (e) least_stack = std::min(least_stack, e->expected_seconds);
+    }
+    const Result<ActionEstimate> trip =
+        cost.estimate(Action{makeSingleGrasp(scene, {c1, 0}, angle, model())}, scene);
+    if (trip) least_trip = std::min(least_trip, trip->expected_seconds);
   }
-  EXPECT_TRUE(at.empty());
+  ASSERT_TRUE(std::isfinite(least_stack) && std::isfinite(least_trip));
+  EXPECT_GE(least_stack, least_trip);
+
+  const test::ReferenceOptimum reference =
+      test::exhaustiveOptimum(scene, model(), cost, simpleBound());
+  EXPECT_EQ(reference.trips, 1);
+  EXPECT_EQ(longestBareRun(reference.actions), 2);
+  EXPECT_NEAR(findOptimum(scene, model(), cost).fastest.expected_seconds,
+              reference.expected_seconds, 1e-6);
+  const Plan plan = planClearing(scene, model(), cost);
+  EXPECT_NEAR(plan.expected_seconds, reference.expected_seconds, 1e-6);
   const OutcomeSimulator simulator(model(), NoiseModel::off());
   const ConsolidatePolicy consolidate(model(), cost);
   EpisodeOptions options;
   options.record_actions = false;
-  EXPECT_LE(runEpisode(scene, consolidate, simulator, test::simpleTime(), 1, options).time_s,
-            1.005 * reference.expected_seconds);
+  const RunMetrics run = runEpisode(scene, consolidate, simulator, test::simpleTime(), 1, options);
+  EXPECT_NEAR(run.time_s, reference.expected_seconds, 1e-6);
+  EXPECT_EQ(run.trips, 1);
+}
+
+// A bowl pulled toward another, which is then stacked into it where it now stands beside the
+// cup, and the two bowls grasped with the cup: a stack-grasp after a bare pull of the two it
+// stacks (found on 2 of 5391 random tables of two bowls, a cup and a fork within 0.30 m, where
+// findOptimum was up to 0.43% above the least time without it).
+TEST(BareChains, APulledBowlIsStackedOntoWhereItNowStandsAndGraspedWithACup) {
+  const TableState scene = test::loose(
+      {test::bowl("b0", 0x1.b1eebb170d4bfp-3, 0x1.5c8964c387271p-4),
+       test::bowl("b1", -0x1.5dfa1abd607d2p-5, -0x1.29dc2b06b53dep-2),
+       test::cup("c2", 0x1.b2b818c2dc1b7p-4, -0x1.1f365a9f807f8p-2),
+       test::fork("f3", -0x1.ffa7e34ef003ep-5, -0x1.69754287d5acep-4, 0x1.4f40969d435bep+1)});
+  const test::ReferenceOptimum reference =
+      test::exhaustiveOptimum(scene, model(), test::simpleCost(false), simpleBound());
+  ASSERT_EQ(reference.actions.size(), 3u);
+  ASSERT_TRUE(std::holds_alternative<Pull>(reference.actions[1]));
+  EXPECT_EQ(std::get<Pull>(reference.actions[1]).moved, "b0");
+  ASSERT_TRUE(std::holds_alternative<StackGrasp>(reference.actions[2]));
+  EXPECT_EQ(std::get<StackGrasp>(reference.actions[2]).stack.moved, "b1");
+  expectTheReferencesTime(scene, reference);
+}
+
+// The same pull, then the stack of the other bowl into the pulled one, then the fork stacked
+// onto those and grasped with the cup: one trip of four actions from a bare pull, a chain that
+// starts with a pull (CandidateOptions::chain_pulls). On 2 of 7321 random tables within 0.34 m
+// findOptimum was up to 0.37% above the least time without it, and consolidate, which found it
+// by replanning after the pull, came in below findOptimum.
+TEST(BareChains, APullThenTheOtherBowlStackedIntoItThenAStackGraspIsOneTrip) {
+  const TableState scene = test::loose(
+      {test::bowl("b0", -0x1.63245b2a359e6p-3, 0x1.98a23f02af4cp-4),
+       test::bowl("b1", 0x1.f97c047cd73dp-4, -0x1.f86b01bc94063p-3),
+       test::cup("c2", -0x1.e4c17e8f89885p-5, -0x1.0bbc67792043p-2),
+       test::fork("f3", 0x1.b68e2e9054006p-4, 0x1.6a3437e1ab202p-5, 0x1.486692edddb3p+2)});
+  const test::ReferenceOptimum reference =
+      test::exhaustiveOptimum(scene, model(), test::simpleCost(false), simpleBound());
+  EXPECT_EQ(reference.trips, 1);
+  ASSERT_EQ(reference.actions.size(), 3u);
+  ASSERT_TRUE(std::holds_alternative<Pull>(reference.actions[0]));
+  ASSERT_TRUE(std::holds_alternative<StackMove>(reference.actions[1]));
+  EXPECT_EQ(std::get<StackMove>(reference.actions[1]).moved, "b1");
+  expectTheReferencesTime(scene, reference);
+}
+
+// Wider tables of two bowls, a cup and a fork, where those two patterns were found.
+TEST(BareChains, FindOptimumAndConsolidateFindTheLeastTimeOnTwoBowlsACupAndAFork) {
+  expectTheLeastTime("two bowls, a cup and a fork", randomTables(34, 150, "bbcf", 0.34), 10);
 }
 
 }  // namespace

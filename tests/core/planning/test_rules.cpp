@@ -125,7 +125,7 @@ TEST(PullRule, AllowsAFreeCorridorAndEndsPullEndGapFromTheTarget) {
 // A utensil pulled toward another ends pull_end_gap from it too: the travel is found between
 // two rectangles, whose gap along the way is not a circle's.
 TEST(PullRule, AUtensilEndsPullEndGapFromAnother) {
-  for (const double y : {0.0, 0.01, 0.03}) {
+  for (const double y : {0.03, -0.03, 0.1}) {
     const TableState s = loose({fork("fork-a", -0.15, y, 0.0), fork("fork-b", 0.12, 0.0, 0.0)});
     const Result<Pull> p = planPull(s, 0, 1, model());
     ASSERT_TRUE(p) << p.reason << " at " << y;
@@ -134,6 +134,17 @@ TEST(PullRule, AUtensilEndsPullEndGapFromAnother) {
     const double gap = stackGap(stackFootprints(after.stack(0), model().cell.tableware),
                                 stackFootprints(after.stack(1), model().cell.tableware));
     EXPECT_NEAR(gap, model().rules.pull_end_gap, 1e-9) << y;
+  }
+}
+
+// In line, a straight drag to its place alongside would run fork-a's end into fork-b's: it
+// stops where they meet, end to end, too far apart to be grasped together.
+TEST(PullRule, AUtensilDragThatMeetsTheOtherOnTheWayIsRefused) {
+  for (const double y : {0.0, 0.01}) {
+    const TableState s = loose({fork("fork-a", -0.15, y, 0.0), fork("fork-b", 0.12, 0.0, 0.0)});
+    const Result<Pull> p = planPull(s, 0, 1, model());
+    ASSERT_FALSE(p) << y;
+    EXPECT_THAT(p.reason, HasSubstr("the drag meets \"fork-b\" on the way")) << p.reason;
   }
 }
 
