@@ -167,14 +167,15 @@ void CandidateBuilder::addBuiltStackGrasps(BuiltStart& start, StackSet takes, st
   const double result_height = wholeHeight(stackedResult(own_after, moved_unit, onto_at), model_);
   // And the result stands on onto's bottom item, where the start left it, which places the
   // jaws of a multi-object grasp (multiGraspGeometry).
-  const Vec2 onto_centre = onto_after.bottom().centre();
+  const Vec2 onto_centre = unitCentre(own_after, {onto_at, 0});
   const double onto_radius = unitGraspRadius(own_after, {onto_at, 0}, model_);
   const double least = start.cost.expected_seconds + cost_.leastSeconds(ActionKind::StackGrasp);
   std::vector<std::size_t> paying;
   for (const std::size_t l : partners) {
     const StackSet with_l = takes | stackBit(l);
-    const double lateral = distance(onto_centre, state_.stack(l).bottom().centre()) - onto_radius -
-                           unitGraspRadius(state_, {l, 0}, model_);
+    const double lateral = multiGraspGeometry(onto_centre, onto_radius, unitCentre(state_, {l, 0}),
+                                              unitGraspRadius(state_, {l, 0}, model_))
+                               .lateral_distance;
     if (withinHeightWindow(result_height, wholeHeight(state_.stack(l), model_), model_) &&
         lateral < model_.rules.grasp_opening &&
         !useless(with_l, least, start.blocked, start.toward & ~with_l))

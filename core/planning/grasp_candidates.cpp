@@ -35,12 +35,13 @@ GraspPose singleGraspPose(const TableState& state, ItemLocation unit, double rim
 
 MultiGraspGeometry multiGraspGeometry(const TableState& state, ItemLocation a, ItemLocation b,
                                       const PlanningModel& model) {
-  const Vec2 ca = unitCentre(state, a);
-  const Vec2 cb = unitCentre(state, b);
+  return multiGraspGeometry(unitCentre(state, a), unitGraspRadius(state, a, model),
+                            unitCentre(state, b), unitGraspRadius(state, b, model));
+}
+
+MultiGraspGeometry multiGraspGeometry(Vec2 ca, double ra, Vec2 cb, double rb) {
   const double d = distance(ca, cb);
   const Vec2 u = d > 0.0 ? (1.0 / d) * (cb - ca) : Vec2{1.0, 0.0};
-  const double ra = unitGraspRadius(state, a, model);
-  const double rb = unitGraspRadius(state, b, model);
   MultiGraspGeometry g;
   g.point_a = ca + ra * u;
   g.point_b = cb - rb * u;

@@ -29,6 +29,9 @@ struct MultiGraspGeometry {
 };
 MultiGraspGeometry multiGraspGeometry(const TableState& state, ItemLocation a, ItemLocation b,
                                       const PlanningModel& model);
+// The same from the two units' centres and grasp radii (unitCentre, unitGraspRadius; metres,
+// table frame), for units that stand in different states.
+MultiGraspGeometry multiGraspGeometry(Vec2 ca, double ra, Vec2 cb, double rb);
 // Centred between the facing grasp points, jaws closing along the line joining them, at the
 // lower of the two grasp heights.
 GraspPose multiGraspPose(const TableState& state, ItemLocation a, ItemLocation b,
