@@ -311,6 +311,42 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
   // 2000-episode evaluation 0.6 s), a restriction without a proof (trip_candidates.h).
   const StackSet pair = stackBit(i) | stackBit(j);
   addBuiltStackGrasps(start, pair, j, i, pairPartners(i, {i, j}), false);
+  if (options_.stacks_beside_pull) addStacksBesidePull(start, i, j, pull);
+}
+
+// Each stack k onto another m, grasped with i where the pull left it. A stack onto m keeps m's
+// bottom item, which places the jaws of that grasp: the m near enough to i are known before any
+// k is.
+void CandidateBuilder::addStacksBesidePull(BuiltStart& start, std::size_t i, std::size_t j,
+                                           const Pull& pull) {
+  const Vec2 pulled_centre = unitCentre(state_, {i, 0}) + pull.displacement;
+  const double moved_radius = unitGraspRadius(state_, {i, 0}, model_);
+  const double moved_height = wholeHeight(state_.stack(i), model_);
+  std::vector<std::size_t> beside;
+  for (const std::size_t m : buildPartners(i, {i, j})) {
+    if (multiGraspGeometry(pulled_centre, moved_radius, unitCentre(state_, {m, 0}),
+                           unitGraspRadius(state_, {m, 0}, model_))
+            .lateral_distance < model_.rules.grasp_opening)
+      beside.push_back(m);
+  }
+  if (beside.empty()) return;
+  const std::string& moved = bottomId(i);
+  for (const std::size_t k : buildPartners(i, {i, j})) {
+    const std::string& third = bottomId(k);
+    const double pick = best_angle_[k];
+    const Item& k_bottom = state_.stack(k).bottom();
+    for (const std::size_t m : beside) {
+      if (m == k || !mayStandOn(k_bottom, state_.stack(m).top(), model_) ||
+          !withinHeightWindow(wholeHeight(stackedResult(state_, {k, 0}, m), model_), moved_height,
+                              model_))
+        continue;
+      const std::string& onto = bottomId(m);
+      addBuilt(start, stackBit(i) | stackBit(k) | stackBit(m), ActionKind::StackGrasp,
+               [&](const TableState& s) {
+                 return stackThenGrasp(s, third, onto, pick, 0.0, &moved, model_);
+               });
+    }
+  }
 }
 
 }  // namespace busboy::trip_builder

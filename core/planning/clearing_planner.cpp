@@ -334,6 +334,7 @@ Optimum findOptimum(const TableState& state, const PlanningModel& model, const A
     candidates.build_only_when_cheaper = false;
     candidates.chain_only_when_cheaper = false;
     candidates.chain_pulls = true;
+    candidates.stacks_beside_pull = true;
     candidates.build_partners = static_cast<int>(kMaxPlannedStacks);
   } else {
     candidates.chain_partners = 0;

@@ -164,6 +164,9 @@ class CandidateBuilder {
   };
   // The observed stacks `takes` alone, after start.first.
   const TableState& ownAfter(BuiltStart& start, StackSet takes) const;
+  // After the bare pull of i toward j that `start` begins with, a stack of k onto m grasped
+  // with i (CandidateOptions::stacks_beside_pull).
+  void addStacksBesidePull(BuiltStart& start, std::size_t i, std::size_t j, const Pull& pull);
   // start.first then `final`, an action of `kind`, taking `takes`, as a candidate that waits for
   // every stack whose presence alone makes the rules refuse `final` (and for the first action's).
   // A multi-object grasp's rule looks at its two units alone: `others_can_refuse` false skips

@@ -8,9 +8,10 @@
 //    a neighbour of j onto k grasped with the built unit, a multi-object grasp of the built
 //    unit and k, or a pull-grasp of the two either way; or a bare pull of i toward j, then a
 //    multi-object grasp of i and a partner k, a pull-grasp of i and k either way, k onto i
-//    or onto j grasped with the other, or j onto i grasped with a neighbour of i. A second
-//    action that the other stacks refuse waits for each stack that refuses it alone, as a
-//    first action does; a trip after a bare pull that does not take j needs it on the table
+//    or onto j grasped with the other, or j onto i grasped with a neighbour of i, and with
+//    stacks_beside_pull any k onto another stack m, grasped with i where the pull left it. A
+//    second action that the other stacks refuse waits for each stack that refuses it alone, as
+//    a first action does; a trip after a bare pull that does not take j needs it on the table
 //    (TripCandidate::needs);
 //  - chained trips of three actions (chained_trips.cpp): a bare stack of i onto j, then any
 //    trip of two actions above, in the state after it, that takes the unit it built, among i,
@@ -75,6 +76,19 @@
 // and stack, then a fork stacked onto them and grasped with the cup (0.37% faster; consolidate
 // found it by replanning after the pull and came in below findOptimum). On all 19816 tables of
 // those four draws findOptimum now finds the least time, and consolidate takes it.
+// The restrictions do lose on other tables. tests/core/planning/optimum_scan.cpp runs the same
+// checks on as many random tables as asked. On 1000 tables of six items (seed 1, within 0.26 m)
+// findOptimum is above the least time on 5, by up to 4.1%: the least time pulls a bowl toward
+// the fourth-nearest stack of a fork that two others are stacked onto (chain partners beyond
+// the chain_partners nearest). On 5000 tables with a cup or fork lying in a dish (seed 4,
+// within 0.30 m) it is above on 9, by up to 3.2%: the least time grasps or moves the top part
+// of a stack (a cup taken out of its bowl onto another cup and grasped with a third, the bowl
+// then grasped with a bowl). On 5000 loose tables within 0.38 m (seed 5) consolidate came in
+// 0.036% below findOptimum on one, with a trip of four actions (two bare stacks, a pull, a
+// stack-grasp) that it found by replanning after the first. stacks_beside_pull paid on 2 of
+// 1000 six-item tables of an earlier draw within 0.34 m, up to 1.5% faster
+// (tests/core/planning/test_bare_chains.cpp), and on the scan's 1000 within 0.34 m (seed 2) it
+// took consolidate from 5.3% and 2.0% above the least time to it on two.
 #pragma once
 
 #include <bit>
@@ -136,6 +150,10 @@ struct CandidateOptions {
   // Chained trips that start with a bare pull of i toward j, then any trip of two actions that
   // takes i from where the pull left it (findOptimum turns this on).
   bool chain_pulls = false;
+  // After a bare pull of i toward j, also a stack of k onto m, two other stacks, grasped with i
+  // where the pull left it (findOptimum turns this on whatever the options say). It cost the
+  // 2000-episode evaluation 0.27 s and a Tier 1 decision nothing measurable.
+  bool stacks_beside_pull = true;
   // Interleaved pairs of trips (interleaved_trips.cpp): a bare stack or pull that moves a stack
   // out of another trip's way, that trip, then the rest of the bare action's trip, which the
   // other trip's stacks were in the way of. Off beyond the exact search, like the chains.

@@ -11,7 +11,6 @@
 #include <variant>
 #include <vector>
 
-#include "common/rng.h"
 #include "exhaustive_reference.h"
 #include "model/stack_geometry.h"
 #include "planning/clearing_planner.h"
@@ -20,6 +19,7 @@
 #include "planning/nominal_outcome.h"
 #include "planning/rules.h"
 #include "planning_costs.h"
+#include "random_tables.h"
 #include "sim/episode.h"
 #include "sim/outcome_simulator.h"
 
@@ -27,6 +27,7 @@ namespace busboy {
 namespace {
 
 using test::model;
+using test::randomTables;
 
 // The reference's bound per stack for the simple time model.
 double simpleBound() { return test::minSecondsPerStack(test::simpleTime().parameters()); }
@@ -40,31 +41,6 @@ int longestBareRun(const std::vector<Action>& actions) {
     longest = std::max(longest, run);
   }
   return longest;
-}
-
-// Items of `kinds` ('b' bowl, 'c' cup, 'f' fork) at random places within `radius` of the
-// table's centre and at random angles, `count` tables that have no overlap.
-std::vector<TableState> randomTables(std::uint64_t seed, std::size_t count,
-                                     const std::string& kinds, double radius) {
-  Rng rng(seed);
-  const double turn = 2.0 * std::numbers::pi;
-  std::vector<TableState> tables;
-  while (tables.size() < count) {
-    std::vector<Item> items;
-    for (std::size_t k = 0; k < kinds.size(); ++k) {
-      // One draw per statement: the operands of one expression are drawn in no fixed order.
-      const double r = rng.uniform(0.0, radius);
-      const Vec2 at = r * direction(rng.uniform(0.0, turn));
-      const double theta = rng.uniform(0.0, turn);
-      const std::string id = std::string(1, kinds[k]) + std::to_string(k);
-      items.push_back(kinds[k] == 'b'   ? test::bowl(id, at.x, at.y)
-                      : kinds[k] == 'c' ? test::cup(id, at.x, at.y)
-                                        : test::fork(id, at.x, at.y, theta));
-    }
-    TableState table = test::loose(std::move(items));
-    if (!findOverlap(table, model().cell.tableware)) tables.push_back(std::move(table));
-  }
-  return tables;
 }
 
 // On each of `tables`, noise off: findOptimum is the reference's least time, no run of
@@ -205,11 +181,10 @@ TEST(BareChains, ABareStackThatClearsAnotherTripsWayBeforeItsOwnTripEndsIsFound)
   EXPECT_EQ(run.trips, 2);
 }
 
-// The reference's plan on `scene`: findOptimum takes its time with steps the rules allow in
-// order, and consolidate, noise off, neither beats it nor is more than 0.5% above it.
-void expectTheReferencesTime(const TableState& scene, const test::ReferenceOptimum& reference) {
-  const ActionCost& cost = test::simpleCost(false);
-  const Plan fastest = findOptimum(scene, model(), cost).fastest;
+// findOptimum takes the reference's time on `scene` with steps the rules allow in order.
+void expectFindOptimumTakesTheReferencesTime(const TableState& scene,
+                                             const test::ReferenceOptimum& reference) {
+  const Plan fastest = findOptimum(scene, model(), test::simpleCost(false)).fastest;
   EXPECT_NEAR(fastest.expected_seconds, reference.expected_seconds, 1e-6);
   TableState at = scene;
   for (const PlanStep& step : fastest.steps) {
@@ -218,6 +193,13 @@ void expectTheReferencesTime(const TableState& scene, const test::ReferenceOptim
     at = applyNominal(at, step.action);
   }
   EXPECT_TRUE(at.empty());
+}
+
+// That, and consolidate, noise off, neither beats it nor is more than 0.5% above it.
+void expectTheReferencesTime(const TableState& scene, const test::ReferenceOptimum& reference) {
+  const ActionCost& cost = test::simpleCost(false);
+  expectFindOptimumTakesTheReferencesTime(scene, reference);
+  const Plan fastest = findOptimum(scene, model(), cost).fastest;
   const OutcomeSimulator simulator(model(), NoiseModel::off());
   const ConsolidatePolicy consolidate(model(), cost);
   EpisodeOptions options;
@@ -348,6 +330,34 @@ TEST(BareChains, APullThenTheOtherBowlStackedIntoItThenAStackGraspIsOneTrip) {
 // Wider tables of two bowls, a cup and a fork, where those two patterns were found.
 TEST(BareChains, FindOptimumAndConsolidateFindTheLeastTimeOnTwoBowlsACupAndAFork) {
   expectTheLeastTime("two bowls, a cup and a fork", randomTables(34, 150, "bbcf", 0.34), 10);
+}
+
+// A bowl pulled toward another, then a trip of that other with a third bowl, then a fork stacked
+// onto another and a third onto those, grasped with the pulled bowl where it now stands: the
+// stack-grasp after a bare pull takes neither stack of the pull
+// (CandidateOptions::stacks_beside_pull). Found on 2 of 1000 random tables of three bowls and
+// three forks within 0.34 m, where findOptimum was up to 1.5% above the least time without it.
+// Consolidate, with the restrictions of its own, is still 1.5% above the least time here.
+TEST(BareChains, AForkStackIsGraspedWithAPulledBowlAfterATripOfTheBowlItWasPulledToward) {
+  const TableState scene = test::loose(
+      {test::bowl("b0", -0x1.48ee740451a27p-2, -0x1.660405ae98b1fp-5),
+       test::bowl("b1", -0x1.6f2dfd6beb811p-7, -0x1.1c6601351a469p-8),
+       test::bowl("b2", 0x1.e37cf8dfe2a4fp-3, 0x1.2853763d2d963p-6),
+       test::fork("f3", -0x1.13107b3bc33ecp-3, 0x1.c702688945771p-4, 0x1.6759749566b64p+1),
+       test::fork("f4", -0x1.cdac9b5983809p-3, 0x1.bec6972614213p-3, 0x1.0b636a1cc714ap+2),
+       test::fork("f5", -0x1.309e1ce3ebb1dp-3, -0x1.3871df2d0d1e1p-2, 0x1.4dc3f20200aafp+1)});
+  const test::ReferenceOptimum reference =
+      test::exhaustiveOptimum(scene, model(), test::simpleCost(false), simpleBound());
+  EXPECT_EQ(reference.trips, 2);
+  ASSERT_TRUE(std::holds_alternative<Pull>(reference.actions.front()));
+  EXPECT_EQ(std::get<Pull>(reference.actions.front()).moved, "b0");
+  const auto* last = std::get_if<StackGrasp>(&reference.actions.back());
+  ASSERT_NE(last, nullptr);
+  EXPECT_NE(std::find(last->grasp.targets.begin(), last->grasp.targets.end(), "b0"),
+            last->grasp.targets.end());
+  expectFindOptimumTakesTheReferencesTime(scene, reference);
+  EXPECT_GE(planClearing(scene, model(), test::simpleCost(false)).expected_seconds,
+            reference.expected_seconds - 1e-6);
 }
 
 }  // namespace

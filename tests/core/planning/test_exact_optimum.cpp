@@ -16,6 +16,7 @@
 #include "common/format.h"
 #include "common/rng.h"
 #include "exhaustive_reference.h"
+#include "gap_counts.h"
 #include "planning/clearing_planner.h"
 #include "planning/consolidate_policy.h"
 #include "planning/grasp_candidates.h"
@@ -30,6 +31,7 @@
 namespace busboy {
 namespace {
 
+using test::GapCounts;
 using test::model;
 
 double perStack() { return test::minSecondsPerStack(test::simpleTime().parameters()); }
@@ -151,33 +153,6 @@ TEST(ExhaustiveReference, RimAnglesChangeNeitherCostNorOutcome) {
   }
   EXPECT_GT(compared, 50U);
 }
-
-// How far a set of results is above the reference, as counts of scenes by gap.
-struct GapCounts {
-  int exact = 0;       // within 1e-6 s
-  int small = 0;       // above, by at most 0.1%
-  int medium = 0;      // by more than 0.1%, at most 0.5%
-  int large = 0;       // by more than 0.5%
-  double worst = 0.0;  // largest gap
-  void add(double value, double reference) {
-    const double gap = value / reference - 1.0;
-    worst = std::max(worst, gap);
-    if (value <= reference + 1e-6) {
-      ++exact;
-    } else if (gap <= 0.001) {
-      ++small;
-    } else if (gap <= 0.005) {
-      ++medium;
-    } else {
-      ++large;
-    }
-  }
-  std::string summary() const {
-    return std::to_string(exact) + " exact, " + std::to_string(small) + " up to 0.1%, " +
-           std::to_string(medium) + " up to 0.5%, " + std::to_string(large) +
-           " above 0.5%; worst " + formatFixed(100.0 * worst, 3) + "%";
-  }
-};
 
 constexpr int kShards = 6;
 constexpr int kScenesPerSpec = 15;  // 14 kinds of scene: 210 in all
