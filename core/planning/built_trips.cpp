@@ -322,8 +322,9 @@ void CandidateBuilder::addStacksBesidePull(BuiltStart& start, std::size_t i, std
   const Vec2 pulled_centre = unitCentre(state_, {i, 0}) + pull.displacement;
   const double moved_radius = unitGraspRadius(state_, {i, 0}, model_);
   const double moved_height = wholeHeight(state_.stack(i), model_);
+  const std::vector<std::size_t> others = buildPartners(i, {i, j});
   std::vector<std::size_t> beside;
-  for (const std::size_t m : buildPartners(i, {i, j})) {
+  for (const std::size_t m : others) {
     if (multiGraspGeometry(pulled_centre, moved_radius, unitCentre(state_, {m, 0}),
                            unitGraspRadius(state_, {m, 0}, model_))
             .lateral_distance < model_.rules.grasp_opening)
@@ -331,7 +332,7 @@ void CandidateBuilder::addStacksBesidePull(BuiltStart& start, std::size_t i, std
   }
   if (beside.empty()) return;
   const std::string& moved = bottomId(i);
-  for (const std::size_t k : buildPartners(i, {i, j})) {
+  for (const std::size_t k : others) {
     const std::string& third = bottomId(k);
     const double pick = best_angle_[k];
     const Item& k_bottom = state_.stack(k).bottom();

@@ -8,20 +8,17 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cli/command_line.h"
 #include "cli/value_readers.h"
 #include "common/rng.h"
-#include "exhaustive_reference.h"
 #include "gap_counts.h"
-#include "planning/clearing_planner.h"
-#include "planning/consolidate_policy.h"
-#include "planning_costs.h"
 #include "random_tables.h"
-#include "sim/episode.h"
-#include "sim/outcome_simulator.h"
+#include "reference_comparison.h"
 
 namespace {
 
@@ -68,10 +65,7 @@ void printTable(const TableState& table, const test::ReferenceOptimum& reference
 }
 
 int scan(const Options& o) {
-  const ActionCost& cost = test::simpleCost(false);
-  const double per_stack = test::minSecondsPerStack(test::simpleTime().parameters());
-  const OutcomeSimulator simulator(test::model(), NoiseModel::off());
-  const ConsolidatePolicy consolidate(test::model(), cost);
+  const test::ReferenceChecker checker;
   const std::vector<std::string>& kinds = mixes().at(o.mix);
   Rng rng(o.seed);
   test::GapCounts optimum_gaps;
@@ -84,28 +78,24 @@ int scan(const Options& o) {
         test::randomTable(rng, kinds[draw % kinds.size()], o.radius);
     if (!table) continue;
     if (++done % 100 == 0) std::fprintf(stderr, "optimum_scan: %d of %d tables\r", done, o.tables);
-    test::ReferenceOptimum reference;
+    std::optional<test::ReferenceComparison> c;
     try {
-      reference = test::exhaustiveOptimum(*table, test::model(), cost, per_stack, 0.0, 400000);
-    } catch (const std::runtime_error& e) {
+      c = checker.compare(*table, 400000);
+    } catch (const std::runtime_error&) {
       ++skipped;  // the search's own limit: counted, not judged
       continue;
     }
-    const double optimum = findOptimum(*table, test::model(), cost).fastest.expected_seconds;
-    EpisodeOptions episode;
-    episode.record_actions = false;
-    const double run =
-        runEpisode(*table, consolidate, simulator, test::simpleTime(), 1, episode).time_s;
-    optimum_gaps.add(optimum, reference.expected_seconds);
-    consolidate_gaps.add(run, reference.expected_seconds);
+    const double least = c->reference.expected_seconds;
+    const double optimum = c->optimum.fastest.expected_seconds;
+    const double run = c->consolidate.time_s;
+    optimum_gaps.add(optimum, least);
+    consolidate_gaps.add(run, least);
     below += run < optimum - 1e-6 ? 1 : 0;
-    if (optimum > reference.expected_seconds + 1e-6 || run > reference.expected_seconds + 1e-6) {
+    if (optimum > least + 1e-6 || run > least + 1e-6) {
       std::printf(
           "draw %zu: least %.4f s, findOptimum %.4f s (+%.3f%%), consolidate %.4f s (+%.3f%%)\n",
-          draw, reference.expected_seconds, optimum,
-          100.0 * (optimum / reference.expected_seconds - 1.0), run,
-          100.0 * (run / reference.expected_seconds - 1.0));
-      printTable(*table, reference);
+          draw, least, optimum, 100.0 * (optimum / least - 1.0), run, 100.0 * (run / least - 1.0));
+      printTable(*table, c->reference);
     }
   }
   std::fprintf(stderr, "\n");

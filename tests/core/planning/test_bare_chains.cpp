@@ -20,6 +20,7 @@
 #include "planning/rules.h"
 #include "planning_costs.h"
 #include "random_tables.h"
+#include "reference_comparison.h"
 #include "sim/episode.h"
 #include "sim/outcome_simulator.h"
 
@@ -48,20 +49,15 @@ int longestBareRun(const std::vector<Action>& actions) {
 // cleared fastest with two bare actions in a row.
 void expectTheLeastTime(const std::string& what, const std::vector<TableState>& tables,
                         int chained) {
-  const ActionCost& cost = test::simpleCost(false);
-  const OutcomeSimulator simulator(model(), NoiseModel::off());
-  const ConsolidatePolicy consolidate(model(), cost);
+  const test::ReferenceChecker checker;
   int with_chains = 0;
   double worst_consolidate = 0.0;
   for (std::size_t k = 0; k < tables.size(); ++k) {
-    const test::ReferenceOptimum reference =
-        test::exhaustiveOptimum(tables[k], model(), cost, simpleBound());
+    const test::ReferenceComparison c = checker.compare(tables[k]);
+    const test::ReferenceOptimum& reference = c.reference;
     const double best = reference.expected_seconds;
-    const double optimum = findOptimum(tables[k], model(), cost).fastest.expected_seconds;
-    EpisodeOptions options;
-    options.record_actions = false;
-    const double run =
-        runEpisode(tables[k], consolidate, simulator, test::simpleTime(), 1, options).time_s;
+    const double optimum = c.optimum.fastest.expected_seconds;
+    const double run = c.consolidate.time_s;
     EXPECT_NEAR(optimum, best, 1e-6) << what << ", table " << k;
     EXPECT_GE(run, optimum - 1e-6) << what << ", table " << k;
     EXPECT_LE(run, 1.005 * best) << what << ", table " << k;
@@ -181,10 +177,10 @@ TEST(BareChains, ABareStackThatClearsAnotherTripsWayBeforeItsOwnTripEndsIsFound)
   EXPECT_EQ(run.trips, 2);
 }
 
-// findOptimum takes the reference's time on `scene` with steps the rules allow in order.
-void expectFindOptimumTakesTheReferencesTime(const TableState& scene,
+// findOptimum's `fastest` plan for `scene` takes the reference's time with steps the rules
+// allow in order.
+void expectFindOptimumTakesTheReferencesTime(const TableState& scene, const Plan& fastest,
                                              const test::ReferenceOptimum& reference) {
-  const Plan fastest = findOptimum(scene, model(), test::simpleCost(false)).fastest;
   EXPECT_NEAR(fastest.expected_seconds, reference.expected_seconds, 1e-6);
   TableState at = scene;
   for (const PlanStep& step : fastest.steps) {
@@ -198,8 +194,8 @@ void expectFindOptimumTakesTheReferencesTime(const TableState& scene,
 // That, and consolidate, noise off, neither beats it nor is more than 0.5% above it.
 void expectTheReferencesTime(const TableState& scene, const test::ReferenceOptimum& reference) {
   const ActionCost& cost = test::simpleCost(false);
-  expectFindOptimumTakesTheReferencesTime(scene, reference);
   const Plan fastest = findOptimum(scene, model(), cost).fastest;
+  expectFindOptimumTakesTheReferencesTime(scene, fastest, reference);
   const OutcomeSimulator simulator(model(), NoiseModel::off());
   const ConsolidatePolicy consolidate(model(), cost);
   EpisodeOptions options;
@@ -355,7 +351,8 @@ TEST(BareChains, AForkStackIsGraspedWithAPulledBowlAfterATripOfTheBowlItWasPulle
   ASSERT_NE(last, nullptr);
   EXPECT_NE(std::find(last->grasp.targets.begin(), last->grasp.targets.end(), "b0"),
             last->grasp.targets.end());
-  expectFindOptimumTakesTheReferencesTime(scene, reference);
+  expectFindOptimumTakesTheReferencesTime(
+      scene, findOptimum(scene, model(), test::simpleCost(false)).fastest, reference);
   EXPECT_GE(planClearing(scene, model(), test::simpleCost(false)).expected_seconds,
             reference.expected_seconds - 1e-6);
 }

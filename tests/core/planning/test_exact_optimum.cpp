@@ -23,6 +23,7 @@
 #include "planning/nominal_outcome.h"
 #include "planning/rules.h"
 #include "planning_costs.h"
+#include "reference_comparison.h"
 #include "scenario/tiers.h"
 #include "sim/episode.h"
 #include "sim/evaluation.h"
@@ -171,9 +172,7 @@ std::vector<TableState> everyCheckedScene() {
 class ExhaustiveShard : public ::testing::TestWithParam<int> {};
 
 TEST_P(ExhaustiveShard, FindOptimumIsTheReferenceAndConsolidateWithinHalfAPercent) {
-  const ActionCost& cost = test::simpleCost(false);
-  const OutcomeSimulator simulator(model(), NoiseModel::off());
-  const ConsolidatePolicy consolidate(model(), cost);
+  const test::ReferenceChecker checker;
   GapCounts optimum_gaps;
   GapCounts consolidate_gaps;
   std::size_t expanded = 0;
@@ -181,15 +180,12 @@ TEST_P(ExhaustiveShard, FindOptimumIsTheReferenceAndConsolidateWithinHalfAPercen
   const std::vector<TableState> scenes = everyCheckedScene();
   for (std::size_t k = static_cast<std::size_t>(GetParam()); k < scenes.size(); k += kShards) {
     const TableState& scene = scenes[k];
-    const test::ReferenceOptimum reference =
-        test::exhaustiveOptimum(scene, model(), cost, perStack());
+    const test::ReferenceComparison c = checker.compare(scene);
+    const test::ReferenceOptimum& reference = c.reference;
     expanded += reference.states_expanded;
     parts += takesPartOfAStack(scene, reference) ? 1 : 0;
-    const Optimum optimum = findOptimum(scene, model(), cost);
-    EpisodeOptions options;
-    options.record_actions = false;
-    const RunMetrics run =
-        runEpisode(scene, consolidate, simulator, test::simpleTime(), 1, options);
+    const Optimum& optimum = c.optimum;
+    const RunMetrics& run = c.consolidate;
     ASSERT_TRUE(run.cleared) << "scene " << k;
     EXPECT_NEAR(optimum.fastest.expected_seconds, reference.expected_seconds, 1e-6)
         << "scene " << k;
