@@ -6,7 +6,10 @@
 // to a third, then that other fork's trip, then the pull-grasp with the third). The subset
 // search takes a blocking stack as gone only once its trip is over, and a needed one as there
 // until then, so it cannot order them; as one candidate of two trips, which takes both trips'
-// stacks and costs both, it can.
+// stacks and costs both, it can. The pair's `needs` hold when it starts; between may take the
+// stack end's first action, a bare pull, went toward, but not one a later bare pull of end goes
+// toward, which must still be there when that pull goes (tests/core/planning/
+// test_plan_validity.cpp: such a pair once made findOptimum's plan one the rules refuse).
 //
 // Why these are all the pairs a plan needs: when end does not wait for between's stacks, end
 // then between goes wherever the pair goes, for the same time, and when between neither waits
@@ -16,6 +19,7 @@
 // needs nothing).
 #include <algorithm>
 #include <optional>
+#include <variant>
 #include <vector>
 
 #include "planning/nominal_outcome.h"
@@ -52,6 +56,15 @@ void CandidateBuilder::addInterleaved(const std::vector<std::optional<ActionEsti
   }
 }
 
+StackSet CandidateBuilder::neededAfterFirst(const TripCandidate& trip) const {
+  StackSet out = 0;
+  for (std::size_t a = 1; a < trip.actions.size(); ++a) {
+    if (const auto* pull = std::get_if<Pull>(&trip.actions[a]))
+      out |= stackBit(requireLocation(state_, pull->toward).stack);
+  }
+  return out;
+}
+
 void CandidateBuilder::addInterleavedAfter(std::size_t s,
                                            const std::vector<std::size_t>& goes_between) {
   const auto begun = by_start_.find(s);
@@ -80,9 +93,10 @@ void CandidateBuilder::addInterleavedAfter(std::size_t s,
       // Only when end waits for between's stacks (else end then between serves) and between
       // waits for i or takes what end needs (else between then end serves); and between must
       // not wait for end's other stacks, which stay until end is over.
+      // Nor may between take a stack that a bare pull of end's after the first goes toward.
       const bool between_first = !clears_i && (between_takes & out_[u].needs) == 0;
       if ((end_takes & between_takes) != 0 || (end_waits & between_takes) == 0 || between_first ||
-          (between_waits & end_takes) != 0)
+          (between_waits & end_takes) != 0 || (between_takes & neededAfterFirst(out_[u])) != 0)
         continue;
       const StackSet takes = end_takes | between_takes;
       const StackSet waits = (end_waits | between_waits) & ~takes;

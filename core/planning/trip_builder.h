@@ -94,10 +94,11 @@ class CandidateBuilder {
  private:
   // trip_candidates.cpp: trips of one action.
   ItemLocation unit(std::size_t k) const;
-  // Whether a bare stack of i onto j opens the multi-object grasp window to the unit it builds
-  // for one of the chain_partners stacks nearest to j: a height of that stack, alone or after
-  // one of its build_partners is stacked onto it, within the window of the unit's and not of
-  // j's alone.
+  // Whether a bare stack of i onto j opens a multi-object grasp window for one of the
+  // chain_partners stacks nearest to j: a height of that stack, alone or after one of its
+  // build_partners is stacked onto it, within the window of the unit's and not of j's alone; or
+  // the height of the unit stacked onto one of them within the window of another, and that of j
+  // alone on it not.
   bool opensGraspWindow(std::size_t i, std::size_t j) const;
   std::optional<TripCandidate> evaluate(Action action, StackSet takes, StackSet blocked_by) const;
   std::optional<TripCandidate> cheapest(std::vector<Action> ways, StackSet takes,
@@ -145,6 +146,9 @@ class CandidateBuilder {
   // those that the stack the bare action moves blocks, and those that take the stack it goes
   // onto or toward.
   void addInterleavedAfter(std::size_t s, const std::vector<std::size_t>& goes_between);
+  // The observed stacks that a bare pull of `trip` after its first action goes toward, which
+  // must still be on the table then.
+  StackSet neededAfterFirst(const TripCandidate& trip) const;
   // The splits of the trips made so far (least_time_only).
   void makeSplits();
   // Whether every chained trip after a bare action (costing bare_seconds, waiting for

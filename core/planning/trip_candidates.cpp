@@ -94,17 +94,33 @@ std::vector<TripCandidate> CandidateBuilder::build() {
 }
 
 bool CandidateBuilder::opensGraspWindow(std::size_t i, std::size_t j) const {
+  const Stack built = stackedResult(state_, unit(i), j);
   const double before = wholeHeight(state_.stack(j), model_);
-  const double after = wholeHeight(stackedResult(state_, unit(i), j), model_);
+  const double after = wholeHeight(built, model_);
   if (std::abs(after - before) <= 1e-9) return false;
   const auto opens = [&](double partner) {
     return withinHeightWindow(after, partner, model_) &&
            !withinHeightWindow(before, partner, model_);
   };
-  for (const std::size_t k : partners(j, {i, j}, options_.chain_partners)) {
+  const std::vector<std::size_t> near = partners(j, {i, j}, options_.chain_partners);
+  for (const std::size_t k : near) {
     if (opens(wholeHeight(state_.stack(k), model_))) return true;
     for (const std::size_t m : partners(k, {i, j, k}, options_.build_partners)) {
       if (opens(wholeHeight(stackedResult(state_, unit(m), k), model_))) return true;
+    }
+  }
+  // Or the unit stacked onto one of them, k, and grasped with another, l: the unit on k within
+  // l's window, and j alone on k not (a fork stacked onto a fork, the two onto a third, and the
+  // three grasped with a bowl).
+  for (const std::size_t k : near) {
+    const TableState built_beside_k(state_, {built, state_.stack(k)});
+    const double on_k = wholeHeight(stackedResult(built_beside_k, {0, 0}, 1), model_);
+    const double j_on_k = wholeHeight(stackedResult(state_, unit(j), k), model_);
+    for (const std::size_t l : near) {
+      const double other = wholeHeight(state_.stack(l), model_);
+      if (l != k && withinHeightWindow(on_k, other, model_) &&
+          !withinHeightWindow(j_on_k, other, model_))
+        return true;
     }
   }
   return false;
@@ -160,7 +176,10 @@ std::optional<TripCandidate> CandidateBuilder::cheapest(std::vector<Action> ways
 }
 
 void CandidateBuilder::add(std::optional<TripCandidate> candidate) {
-  if (!candidate) return;
+  // A trip that waits for a stack it takes can never go (a pull whose corridor the stack it
+  // later stacks lies in); nor can a pair of trips made of it (interleaved_trips.cpp), whose
+  // waits leave out the stacks the pair takes.
+  if (!candidate || (candidate->blocked_by & candidate->takes) != 0) return;
   by_takes_[candidate->takes].push_back(out_.size());
   if (starting_ != kNoStart) by_start_[starting_].push_back(out_.size());
   out_.push_back(std::move(*candidate));

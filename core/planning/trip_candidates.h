@@ -57,6 +57,11 @@
 // to a cup's, and the least time took all four items in that one trip; consolidate had been
 // 0.62% slower without it (tests/core/planning/test_bare_chains.cpp). Lifting the rule whole
 // made the 2000-episode evaluation take 16 s, not 10 s; the exception costs it about 0.5 s.
+// The window can also open on the unit's way: on a table of three bowls and three forks (found
+// by tests/core/planning/optimum_scan.cpp, six items, seed 2, within 0.34 m) a fork stacked onto
+// another went with it onto a third fork, and the three were grasped with a bowl pulled beside
+// them, whose window two forks on the third did not reach; consolidate had been 6.2% above the
+// least time without that case, and is now at findOptimum's time (0.1 s of the evaluation).
 // What the chains found: on a bowl and four forks the least time can stack forks onto forks
 // twice, each stack raising the forks' grasp height by a utensil's thickness, before one
 // stack-grasp that takes the four with the bowl; without chained trips 23 of 80 random such
@@ -88,7 +93,12 @@
 // stack-grasp) that it found by replanning after the first. stacks_beside_pull paid on 2 of
 // 1000 six-item tables of an earlier draw within 0.34 m, up to 1.5% faster
 // (tests/core/planning/test_bare_chains.cpp), and on the scan's 1000 within 0.34 m (seed 2) it
-// took consolidate from 5.3% and 2.0% above the least time to it on two.
+// took consolidate from 5.3% and 2.0% above the least time to it on two. The same scan found
+// findOptimum's plans refused by the rules on 5 of its 1000 six-item tables (seed 1), each an
+// interleaved pair: its trip between took the stack a later bare pull went toward, or its end
+// was a trip that waits for a stack it takes itself (interleaved_trips.cpp, add() in
+// trip_candidates.cpp); tests/core/planning/test_plan_validity.cpp plays every plan the tests
+// check, step by step, against the rules.
 #pragma once
 
 #include <bit>
@@ -139,8 +149,8 @@ struct CandidateOptions {
   // pull-grasps (see built_trips.cpp; findOptimum turns this off).
   bool build_only_when_cheaper = false;
   // Nor does such a bare stack start a chained trip, unless it opens a multi-object grasp
-  // window to the unit it builds for one of j's chain_partners (above; findOptimum turns this
-  // off).
+  // window for one of j's chain_partners, to the unit it builds or to that unit stacked onto
+  // another of them (above; findOptimum turns this off).
   bool chain_only_when_cheaper = true;
   // Trips of three actions (chained_trips.cpp): a bare stack of i onto j (see
   // chain_only_when_cheaper), then any trip of two actions above that takes the unit it built,

@@ -64,6 +64,11 @@ void printTable(const TableState& table, const test::ReferenceOptimum& reference
   for (const Action& a : reference.actions) std::printf("   %s\n", describe(a).c_str());
 }
 
+void printPlan(const char* what, const Plan& plan) {
+  std::printf("   %s:\n", what);
+  for (const PlanStep& step : plan.steps) std::printf("     %s\n", describe(step.action).c_str());
+}
+
 int scan(const Options& o) {
   const test::ReferenceChecker checker;
   const std::vector<std::string>& kinds = mixes().at(o.mix);
@@ -71,6 +76,7 @@ int scan(const Options& o) {
   test::GapCounts optimum_gaps;
   test::GapCounts consolidate_gaps;
   int below = 0;
+  int refused = 0;  // tables where the rules refuse a step of findOptimum's plans
   int skipped = 0;
   int done = 0;  // tables drawn with no overlap
   for (std::size_t draw = 0; done < o.tables; ++draw) {
@@ -91,6 +97,14 @@ int scan(const Options& o) {
     optimum_gaps.add(optimum, least);
     consolidate_gaps.add(run, least);
     below += run < optimum - 1e-6 ? 1 : 0;
+    if (!c->optimum_refused.empty()) {
+      ++refused;
+      std::printf("draw %zu: the rules refuse findOptimum's plan at %s\n", draw,
+                  c->optimum_refused.c_str());
+      printTable(*table, c->reference);
+      printPlan("findOptimum's fastest plan", c->optimum.fastest);
+      printPlan("findOptimum's plan of the fewest trips", c->optimum.fewest_trips);
+    }
     if (optimum > least + 1e-6 || run > least + 1e-6) {
       std::printf(
           "draw %zu: least %.4f s, findOptimum %.4f s (+%.3f%%), consolidate %.4f s (+%.3f%%)\n",
@@ -105,6 +119,7 @@ int scan(const Options& o) {
   std::printf("  findOptimum over the least time: %s\n", optimum_gaps.summary().c_str());
   std::printf("  consolidate over the least time: %s\n", consolidate_gaps.summary().c_str());
   std::printf("  consolidate below findOptimum: %d\n", below);
+  std::printf("  findOptimum's plans refused by the rules: %d\n", refused);
   return 0;
 }
 

@@ -1,8 +1,22 @@
 #include "reference_comparison.h"
 
+#include "planning/nominal_outcome.h"
+#include "planning/rules.h"
 #include "planning_costs.h"
 
 namespace busboy::test {
+
+std::string firstRefusedStep(const TableState& table, const Plan& plan) {
+  TableState at = table;
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const Action& action = plan.steps[k].action;
+    const Result<void> allowed = isAllowed(action, at, model());
+    if (!allowed)
+      return "step " + std::to_string(k + 1) + ", " + describe(action) + ": " + allowed.reason;
+    at = applyNominal(at, action);
+  }
+  return {};
+}
 
 ReferenceChecker::ReferenceChecker()
     : simulator_(model(), NoiseModel::off()), consolidate_(model(), simpleCost(false)) {}
@@ -14,7 +28,11 @@ ReferenceComparison ReferenceChecker::compare(const TableState& table,
       exhaustiveOptimum(table, model(), cost, minSecondsPerStack(simpleTime().parameters()), 0.0,
                         max_expanded),
       findOptimum(table, model(), cost),
+      {},
       {}};
+  for (const Plan* plan : {&out.optimum.fastest, &out.optimum.fewest_trips}) {
+    if (out.optimum_refused.empty()) out.optimum_refused = firstRefusedStep(table, *plan);
+  }
   EpisodeOptions options;
   options.record_actions = false;
   out.consolidate = runEpisode(table, consolidate_, simulator_, simpleTime(), 1, options);

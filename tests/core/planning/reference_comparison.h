@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 #include "exhaustive_reference.h"
 #include "planning/clearing_planner.h"
@@ -18,7 +19,14 @@ struct ReferenceComparison {
   ReferenceOptimum reference;
   Optimum optimum;
   RunMetrics consolidate;  // noise off, without the action records
+  // The first step of findOptimum's plans that the rules refuse where the plan puts it, with
+  // why; empty when they allow every step.
+  std::string optimum_refused;
 };
+
+// The first step of `plan` that the rules refuse in the state the steps before it leave from
+// `table`, described with the rules' reason; empty when they allow every step.
+std::string firstRefusedStep(const TableState& table, const Plan& plan);
 
 class ReferenceChecker {
  public:

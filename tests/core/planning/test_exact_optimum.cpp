@@ -167,8 +167,9 @@ std::vector<TableState> everyCheckedScene() {
   return scenes;
 }
 
-// Every sixth of the 1110 scenes (so CTest runs the sixths side by side): findOptimum equals the
-// reference, and consolidate, run with noise off, is never below it nor more than 0.5% above.
+// Every sixth of the 1110 scenes (so CTest runs the sixths side by side): findOptimum's plans are
+// allowed step by step and it equals the reference, and consolidate, run with noise off, is never
+// below it nor more than 0.5% above.
 class ExhaustiveShard : public ::testing::TestWithParam<int> {};
 
 TEST_P(ExhaustiveShard, FindOptimumIsTheReferenceAndConsolidateWithinHalfAPercent) {
@@ -187,6 +188,7 @@ TEST_P(ExhaustiveShard, FindOptimumIsTheReferenceAndConsolidateWithinHalfAPercen
     const Optimum& optimum = c.optimum;
     const RunMetrics& run = c.consolidate;
     ASSERT_TRUE(run.cleared) << "scene " << k;
+    EXPECT_EQ(c.optimum_refused, "") << "scene " << k;
     EXPECT_NEAR(optimum.fastest.expected_seconds, reference.expected_seconds, 1e-6)
         << "scene " << k;
     EXPECT_GE(run.time_s, reference.expected_seconds - 1e-6) << "scene " << k;
