@@ -173,11 +173,9 @@ void CandidateBuilder::addBuiltStackGrasps(BuiltStart& start, StackSet takes, st
   std::vector<std::size_t> paying;
   for (const std::size_t l : partners) {
     const StackSet with_l = takes | stackBit(l);
-    const double lateral = multiGraspGeometry(onto_centre, onto_radius, unitCentre(state_, {l, 0}),
-                                              unitGraspRadius(state_, {l, 0}, model_))
-                               .lateral_distance;
     if (withinHeightWindow(result_height, wholeHeight(state_.stack(l), model_), model_) &&
-        lateral < model_.rules.grasp_opening &&
+        withinJawReach(onto_centre, onto_radius, unitCentre(state_, {l, 0}),
+                       unitGraspRadius(state_, {l, 0}, model_), model_) &&
         !useless(with_l, least, start.blocked, start.toward & ~with_l))
       paying.push_back(l);
   }
@@ -325,9 +323,8 @@ void CandidateBuilder::addStacksBesidePull(BuiltStart& start, std::size_t i, std
   const std::vector<std::size_t> others = buildPartners(i, {i, j});
   std::vector<std::size_t> beside;
   for (const std::size_t m : others) {
-    if (multiGraspGeometry(pulled_centre, moved_radius, unitCentre(state_, {m, 0}),
-                           unitGraspRadius(state_, {m, 0}, model_))
-            .lateral_distance < model_.rules.grasp_opening)
+    if (withinJawReach(pulled_centre, moved_radius, unitCentre(state_, {m, 0}),
+                       unitGraspRadius(state_, {m, 0}, model_), model_))
       beside.push_back(m);
   }
   if (beside.empty()) return;

@@ -70,6 +70,9 @@ void CandidateBuilder::addInterleavedAfter(std::size_t s,
   const auto begun = by_start_.find(s);
   if (begun == by_start_.end()) return;
   const std::vector<std::size_t> ends = begun->second;  // add() below grows out_
+  std::vector<StackSet> needed_later;  // by each end, the stacks it needs after its first action
+  needed_later.reserve(ends.size());
+  for (const std::size_t u : ends) needed_later.push_back(neededAfterFirst(out_[u]));
   const BareStart& start = bare_starts_[s];
   const StackSet moved = stackBit(start.i);
   const StackSet pair = moved | stackBit(start.j);
@@ -87,7 +90,8 @@ void CandidateBuilder::addInterleavedAfter(std::size_t s,
       continue;
     if ((between_takes & pair) == 0 && (out_[t].blocked_by & stackBit(start.j)) != 0) continue;
     std::optional<bool> goes;  // whether between goes after the bare action
-    for (const std::size_t u : ends) {
+    for (std::size_t e = 0; e < ends.size(); ++e) {
+      const std::size_t u = ends[e];
       const StackSet end_takes = out_[u].takes;
       const StackSet end_waits = out_[u].blocked_by;
       // Only when end waits for between's stacks (else end then between serves) and between
@@ -96,7 +100,7 @@ void CandidateBuilder::addInterleavedAfter(std::size_t s,
       // Nor may between take a stack that a bare pull of end's after the first goes toward.
       const bool between_first = !clears_i && (between_takes & out_[u].needs) == 0;
       if ((end_takes & between_takes) != 0 || (end_waits & between_takes) == 0 || between_first ||
-          (between_waits & end_takes) != 0 || (between_takes & neededAfterFirst(out_[u])) != 0)
+          (between_waits & end_takes) != 0 || (between_takes & needed_later[e]) != 0)
         continue;
       const StackSet takes = end_takes | between_takes;
       const StackSet waits = (end_waits | between_waits) & ~takes;

@@ -11,13 +11,16 @@ ItemLocation requireLocation(const TableState& state, const std::string& id) {
 }
 
 Stack stackedResult(const TableState& state, ItemLocation moved, std::size_t onto_stack) {
-  Stack merged = state.stack(onto_stack);
+  return stackedResult(state.stack(moved.stack), moved.level, state.stack(onto_stack));
+}
+
+Stack stackedResult(const Stack& source, std::size_t from_level, const Stack& onto) {
+  Stack merged = onto;
   const Item target = merged.top();  // a copy: the push_backs below may reallocate merged.items
-  const Stack& source = state.stack(moved.stack);
-  const Item& lowest = source.items[moved.level];
+  const Item& lowest = source.items.at(from_level);
   const Vec2 delta = target.centre() - lowest.centre();
   const bool align_axis = lowest.kind == Kind::Utensil && target.kind == Kind::Utensil;
-  for (std::size_t level = moved.level; level < source.items.size(); ++level) {
+  for (std::size_t level = from_level; level < source.items.size(); ++level) {
     Item it = source.items[level];
     it.x += delta.x;
     it.y += delta.y;

@@ -15,6 +15,8 @@ namespace busboy {
 // the moved items translate so the moved item is centred on the top item; a utensil put on a
 // utensil also takes its axis.
 Stack stackedResult(const TableState& state, ItemLocation moved, std::size_t onto_stack);
+// The same for the items of `source` from `from_level` up, put onto `onto`, wherever they stand.
+Stack stackedResult(const Stack& source, std::size_t from_level, const Stack& onto);
 
 // Removes the grasped units; returns the items lifted, in target order, each bottom to top.
 std::vector<Item> applyNominalGrasp(TableState& state, const Grasp& grasp);

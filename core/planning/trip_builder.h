@@ -18,6 +18,7 @@
 #include "model/table_state.h"
 #include "planning/action.h"
 #include "planning/action_cost.h"
+#include "planning/grasp_candidates.h"
 #include "planning/planning_model.h"
 #include "planning/trip_candidates.h"
 #include "planning/trip_dominance.h"
@@ -34,6 +35,12 @@ constexpr double kBlockerReach = 0.2;
 // why in words the builder does not read. It looks at the two units alone.
 inline bool withinHeightWindow(double a, double b, const PlanningModel& model) {
   return std::abs(a - b) <= model.rules.multi_grasp_height_threshold + 1e-12;
+}
+// Whether the jaws of a multi-object grasp reach across two units standing at `ca` and `cb`
+// with grasp radii `ra` and `rb` (metres): the rule's own test of the opening
+// (multiGraspGeometry), before the rest of it is asked.
+inline bool withinJawReach(Vec2 ca, double ra, Vec2 cb, double rb, const PlanningModel& model) {
+  return multiGraspGeometry(ca, ra, cb, rb).lateral_distance < model.rules.grasp_opening;
 }
 inline double wholeHeight(const Stack& s, const PlanningModel& model) {
   return graspHeight(s, 0, model.cell.tableware, model.cell.gripper);

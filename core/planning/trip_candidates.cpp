@@ -103,8 +103,12 @@ bool CandidateBuilder::opensGraspWindow(std::size_t i, std::size_t j) const {
            !withinHeightWindow(before, partner, model_);
   };
   const std::vector<std::size_t> near = partners(j, {i, j}, options_.chain_partners);
-  for (const std::size_t k : near) {
-    if (opens(wholeHeight(state_.stack(k), model_))) return true;
+  std::vector<double> heights;  // of each of `near`, as it stands
+  heights.reserve(near.size());
+  for (const std::size_t k : near) heights.push_back(wholeHeight(state_.stack(k), model_));
+  for (std::size_t a = 0; a < near.size(); ++a) {
+    const std::size_t k = near[a];
+    if (opens(heights[a])) return true;
     for (const std::size_t m : partners(k, {i, j, k}, options_.build_partners)) {
       if (opens(wholeHeight(stackedResult(state_, unit(m), k), model_))) return true;
     }
@@ -112,14 +116,13 @@ bool CandidateBuilder::opensGraspWindow(std::size_t i, std::size_t j) const {
   // Or the unit stacked onto one of them, k, and grasped with another, l: the unit on k within
   // l's window, and j alone on k not (a fork stacked onto a fork, the two onto a third, and the
   // three grasped with a bowl).
-  for (const std::size_t k : near) {
-    const TableState built_beside_k(state_, {built, state_.stack(k)});
-    const double on_k = wholeHeight(stackedResult(built_beside_k, {0, 0}, 1), model_);
+  for (std::size_t a = 0; a < near.size(); ++a) {
+    const std::size_t k = near[a];
+    const double on_k = wholeHeight(stackedResult(built, 0, state_.stack(k)), model_);
     const double j_on_k = wholeHeight(stackedResult(state_, unit(j), k), model_);
-    for (const std::size_t l : near) {
-      const double other = wholeHeight(state_.stack(l), model_);
-      if (l != k && withinHeightWindow(on_k, other, model_) &&
-          !withinHeightWindow(j_on_k, other, model_))
+    for (std::size_t b = 0; b < near.size(); ++b) {
+      if (b != a && withinHeightWindow(on_k, heights[b], model_) &&
+          !withinHeightWindow(j_on_k, heights[b], model_))
         return true;
     }
   }

@@ -94,7 +94,7 @@
 // 1000 six-item tables of an earlier draw within 0.34 m, up to 1.5% faster
 // (tests/core/planning/test_bare_chains.cpp), and on the scan's 1000 within 0.34 m (seed 2) it
 // took consolidate from 5.3% and 2.0% above the least time to it on two. The same scan found
-// findOptimum's plans refused by the rules on 5 of its 1000 six-item tables (seed 1), each an
+// findOptimum's plans refused by the rules on 6 of its 1000 six-item tables (seed 1), each an
 // interleaved pair: its trip between took the stack a later bare pull went toward, or its end
 // was a trip that waits for a stack it takes itself (interleaved_trips.cpp, add() in
 // trip_candidates.cpp); tests/core/planning/test_plan_validity.cpp plays every plan the tests

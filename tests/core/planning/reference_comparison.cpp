@@ -15,6 +15,8 @@ std::string firstRefusedStep(const TableState& table, const Plan& plan) {
       return "step " + std::to_string(k + 1) + ", " + describe(action) + ": " + allowed.reason;
     at = applyNominal(at, action);
   }
+  if (!at.empty())
+    return "the plan leaves " + std::to_string(at.stacks().size()) + " stack(s) on the table";
   return {};
 }
 

@@ -20,12 +20,13 @@ struct ReferenceComparison {
   Optimum optimum;
   RunMetrics consolidate;  // noise off, without the action records
   // The first step of findOptimum's plans that the rules refuse where the plan puts it, with
-  // why; empty when they allow every step.
+  // why, or what a plan leaves on the table (firstRefusedStep); empty when neither.
   std::string optimum_refused;
 };
 
 // The first step of `plan` that the rules refuse in the state the steps before it leave from
-// `table`, described with the rules' reason; empty when they allow every step.
+// `table`, described with the rules' reason, or what the plan leaves on the table; empty when
+// the rules allow every step and the steps clear the table.
 std::string firstRefusedStep(const TableState& table, const Plan& plan);
 
 class ReferenceChecker {

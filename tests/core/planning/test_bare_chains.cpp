@@ -183,13 +183,7 @@ TEST(BareChains, ABareStackThatClearsAnotherTripsWayBeforeItsOwnTripEndsIsFound)
 void expectFindOptimumTakesTheReferencesTime(const TableState& scene, const Plan& fastest,
                                              const test::ReferenceOptimum& reference) {
   EXPECT_NEAR(fastest.expected_seconds, reference.expected_seconds, 1e-6);
-  TableState at = scene;
-  for (const PlanStep& step : fastest.steps) {
-    const Result<void> allowed = isAllowed(step.action, at, model());
-    ASSERT_TRUE(allowed) << describe(step.action) << ": " << allowed.reason;
-    at = applyNominal(at, step.action);
-  }
-  EXPECT_TRUE(at.empty());
+  EXPECT_EQ(test::firstRefusedStep(scene, fastest), "");
 }
 
 // That, and consolidate, noise off, neither beats it nor is more than 0.5% above it.
