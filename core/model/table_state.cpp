@@ -157,6 +157,28 @@ void TableState::checkStack(const Stack& s) const {
                               (unstable ? s.items[*unstable].id : std::string()) + "'");
 }
 
+void TableState::restack(ItemLocation moved, std::size_t onto, Stack merged) {
+  (void)item(moved);  // range check
+  BUSBOY_CHECK(onto < stacks_.size() && onto != moved.stack,
+               "restack: no other stack " + std::to_string(onto));
+  const std::vector<Item>& below = stacks_[onto].items;
+  const std::vector<Item>& source = stacks_[moved.stack].items;
+  const std::size_t part = source.size() - moved.level;
+  BUSBOY_CHECK(merged.items.size() == below.size() + part,
+               "restack: " + std::to_string(merged.items.size()) + " items for " +
+                   std::to_string(below.size()) + " and " + std::to_string(part));
+  for (std::size_t k = 0; k < merged.items.size(); ++k) {
+    const Item& was = k < below.size() ? below[k] : source[moved.level + k - below.size()];
+    BUSBOY_CHECK(merged.items[k].id == was.id,
+                 "restack: item '" + merged.items[k].id + "' where '" + was.id + "' belongs");
+  }
+  checkStack(merged);
+  stacks_[onto] = std::move(merged);
+  Stack& from = stacks_[moved.stack];
+  from.items.erase(from.items.begin() + static_cast<std::ptrdiff_t>(moved.level), from.items.end());
+  if (from.items.empty()) stacks_.erase(stacks_.begin() + static_cast<std::ptrdiff_t>(moved.stack));
+}
+
 void TableState::checkNewIds(const std::vector<Item>& items) const {
   for (std::size_t k = 0; k < items.size(); ++k) {
     const bool repeated = std::any_of(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(k),

@@ -85,6 +85,11 @@ class TableState {
   void moveStack(std::size_t stack_index, Vec2 delta);
   // Replaces a stack in place (same index); the new one must keep the invariants.
   void replaceStack(std::size_t stack_index, Stack stack);
+  // The items of `moved` and above, stacked onto stack `onto` as `merged` (its items, then
+  // those, by id in that order, placed where the stacking put them): `merged` replaces `onto`
+  // and the items leave their stack, which disappears when left empty (as takeFrom). What a
+  // planner does thousands of times per decision: no id can repeat, so none is looked up.
+  void restack(ItemLocation moved, std::size_t onto, Stack merged);
 
   // Same table and the same stacks; the dimensions are not compared.
   friend bool operator==(const TableState& a, const TableState& b) {

@@ -2,6 +2,15 @@
 
 namespace busboy {
 
+std::optional<ActionEstimate> ActionCost::estimateUnless(
+    const Action& action, const TableState& before,
+    const std::function<bool(double least)>& too_dear) const {
+  if (too_dear(leastSecondsOf(action, before))) return std::nullopt;
+  Result<ActionEstimate> e = estimate(action, before);
+  if (!e) return std::nullopt;
+  return *e;
+}
+
 Result<ActionEstimate> TripCountCost::estimate(const Action& action,
                                                const TableState& /*before*/) const {
   const double cost = leastSeconds(kindOf(action));

@@ -3,6 +3,8 @@
 // sim/time_model_cost.h adapts them (with the outcome model's failure probabilities).
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string_view>
 #include <type_traits>
 #include <variant>
@@ -54,6 +56,13 @@ class ActionCost {
   virtual double leastSecondsOf(const Action& action, const TableState& /*before*/) const {
     return leastSeconds(kindOf(action));
   }
+  // estimate(action, before), unless `too_dear` says true of leastSecondsOf(action, before):
+  // nullopt then, and when the cell cannot execute it. What the planner calls once it has
+  // planned an action, as a cost can then share the work of the two (the time model's seconds
+  // are both the bound and the estimate's start).
+  virtual std::optional<ActionEstimate> estimateUnless(
+      const Action& action, const TableState& before,
+      const std::function<bool(double least)>& too_dear) const;
 };
 
 // The stand-in when no time model is at hand (a policy made without one): one "second" per

@@ -105,9 +105,9 @@ void CandidateBuilder::addBuilt(BuiltStart& start, StackSet takes, ActionKind ki
   std::optional<Action> f = final(own_after);
   if (!f) return;
   // Then with the least this action can cost, which is quicker to know than what it costs.
-  if (useless(takes, first_seconds + cost_.leastSecondsOf(*f, own_after), start.blocked, needs))
-    return;
-  const auto e = estimate(*f, own_after);
+  const auto e = estimate(*f, own_after, [&](double least) {
+    return useless(takes, first_seconds + least, start.blocked, needs);
+  });
   if (!e) return;
   const double seconds = first_seconds + e->expected_seconds;
   if (useless(takes, seconds, start.blocked, needs)) return;

@@ -93,9 +93,9 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
 // candidates or has one that stands in for it; after a bare stack, consolidate's next trip of
 // two actions makes with it a chained trip of these candidates when it takes the unit the bare
 // stack built. So with noise off a run can beat this optimum only with a plan these candidates
-// lack: a chain that starts with a bare pull, is longer than three actions or reaches beyond
-// chain_partners, or a bare action that moves a stack out of another trip's way before its own
-// trip ends (trip_candidates.h says where that was seen).
+// lack: a chain that goes on after a bare pull other than with chain_pulls' second actions, is
+// longer than three actions or reaches beyond chain_partners, or a bare action that moves a stack
+// out of another trip's way before its own trip ends (trip_candidates.h says where that was seen).
 // fewest_trips has the fewest trips over the same candidates; its time is the least among the
 // plans of that many trips that the pruned candidates leave, which may be above the least among
 // all of them.

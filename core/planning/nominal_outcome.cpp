@@ -54,14 +54,7 @@ void applyNominalStack(TableState& state, const StackMove& stack) {
     throw std::invalid_argument("stack: \"" + stack.moved + "\" and \"" + stack.onto +
                                 "\" are in the same stack");
   }
-  Stack merged = stackedResult(state, moved, onto.stack);
-  const std::string onto_id = stack.onto;
-  state.takeFrom(moved);
-  const ItemLocation target = requireLocation(state, onto_id);
-  const std::size_t keep = state.stack(target.stack).size();
-  state.placeOnTop(target.stack,
-                   std::vector<Item>(merged.items.begin() + static_cast<std::ptrdiff_t>(keep),
-                                     merged.items.end()));
+  state.restack(moved, onto.stack, stackedResult(state, moved, onto.stack));
 }
 
 GraspTake whatTheGraspTakes(const TableState& state, const Action& action) {

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
-#include <set>
 
 #include "common/format.h"
 #include "model/stack_geometry.h"
@@ -39,7 +39,7 @@ Box boxAround(const std::vector<Footprint>& region) {
 // The gap between everything of the table except the stacks in `skip` and `region`, and in
 // `nearest_id` the item nearest to it.
 double clearance(const TableState& state, const std::vector<Footprint>& region,
-                 const std::set<std::size_t>& skip, const TablewareDimensions& dims,
+                 std::initializer_list<std::size_t> skip, const TablewareDimensions& dims,
                  std::string* nearest_id) {
   double best = std::numeric_limits<double>::infinity();
   // An item lies within its bounding circle, so one whose circle is clear of the region's box
@@ -49,7 +49,7 @@ double clearance(const TableState& state, const std::vector<Footprint>& region,
   const Box box = boxAround(region);
   const double utensil_reach = norm({0.5 * dims.utensil.length, 0.5 * dims.utensil.width});
   for (std::size_t k = 0; k < state.stacks().size(); ++k) {
-    if (skip.contains(k)) continue;
+    if (std::find(skip.begin(), skip.end(), k) != skip.end()) continue;
     const Stack& s = state.stack(k);
     for (const Item& it : s.items) {
       const double reach = isDish(it.kind) ? dishDimensions(it, dims).rim_radius : utensil_reach;
@@ -184,9 +184,11 @@ Result<Pull> planPull(const TableState& state, std::size_t moved_stack, std::siz
     return Planned::refused("\"" + blocker + "\" lies in the corridor from \"" + ida + "\" to \"" +
                             idb + "\" (" + formatMetres(std::max(free, 0.0)) + " from it)");
   }
-  TableState after = state;
-  after.moveStack(moved_stack, displacement);
-  const double lateral = multiGraspGeometry(after, ua, ub, model).lateral_distance;
+  // The moved stack's unit after the pull, without a copy of the table to move it on.
+  const double lateral =
+      multiGraspGeometry(unitCentre(state, ua) + displacement, unitGraspRadius(state, ua, model),
+                         unitCentre(state, ub), unitGraspRadius(state, ub, model))
+          .lateral_distance;
   if (!(lateral < rules.grasp_opening)) {
     return Planned::refused("after the pull \"" + ida + "\" and \"" + idb + "\" would still be " +
                             formatMetres(lateral) + " apart" +
@@ -251,12 +253,19 @@ Result<StackMove> planStack(const TableState& state, ItemLocation moved, std::si
       return Planned::refused("\"" + lowest.id + "\" would stick out over the table's edge");
     }
   }
-  // The moved part leaves its old place; what stays below it still counts as an obstacle.
-  TableState without = state;
-  without.takeFrom(moved);
-  const auto onto_after = without.locate(target.id);
+  // The moved part leaves its old place; what stays below it still counts as an obstacle. A
+  // whole stack that moves is skipped where it stands, not taken off a copy of the table (the
+  // others keep their order, so the same blocker is named).
   std::string blocker;
-  const double free = clearance(without, prints, {onto_after->stack}, dims, &blocker);
+  double free = 0.0;
+  if (moved.level == 0) {
+    free = clearance(state, prints, {onto_stack, moved.stack}, dims, &blocker);
+  } else {
+    TableState without = state;
+    without.takeFrom(moved);
+    const auto onto_after = without.locate(target.id);
+    free = clearance(without, prints, {onto_after->stack}, dims, &blocker);
+  }
   if (free < -1e-9) {
     return Planned::refused("\"" + lowest.id + "\" on \"" + target.id + "\" would overlap \"" +
                             blocker + "\"");

@@ -20,6 +20,7 @@
 #include "planning/action_cost.h"
 #include "planning/grasp_candidates.h"
 #include "planning/planning_model.h"
+#include "planning/stack_set_map.h"
 #include "planning/trip_candidates.h"
 #include "planning/trip_dominance.h"
 
@@ -73,7 +74,8 @@ struct ChainStart {
   double seconds = 0.0;                  // its expected seconds
   StackSet blocked = 0;                  // the parent's stacks it waits for
   StackSet needs = 0;                    // the parent's stack a bare pull went toward
-  // After a bare pull of i toward j, the one second action: j onto i (indices after the pull).
+  // After a bare pull of i toward j, the second action j onto i (indices after the pull), or a
+  // stack beside i (CandidateBuilder::besidePulled).
   std::optional<std::pair<std::size_t, std::size_t>> second_stack{};
   // The parent's stacks of a set of stacks after the bare stack.
   StackSet asObserved(StackSet set) const;
@@ -107,6 +109,9 @@ class CandidateBuilder {
   // the height of the unit stacked onto one of them within the window of another, and that of j
   // alone on it not.
   bool opensGraspWindow(std::size_t i, std::size_t j) const;
+  // After a chain's bare pull: whether i onto j can be its second action as a stack beside the
+  // pulled stack, which neither is: j within the jaws' reach of it, where it now stands.
+  bool besidePulled(std::size_t i, std::size_t j) const;
   std::optional<TripCandidate> evaluate(Action action, StackSet takes, StackSet blocked_by) const;
   std::optional<TripCandidate> cheapest(std::vector<Action> ways, StackSet takes,
                                         StackSet blocked_by) const;
@@ -126,6 +131,11 @@ class CandidateBuilder {
   bool focused(StackSet set) const { return chain_ == nullptr || (set & chain_->unit) != 0; }
   // The cost of an action, checked against the cost's own lower bound.
   std::optional<ActionEstimate> estimate(const Action& action, const TableState& before) const;
+  // The same, unless `too_dear` says true of the least it can cost (ActionCost::estimateUnless).
+  std::optional<ActionEstimate> estimate(const Action& action, const TableState& before,
+                                         const std::function<bool(double least)>& too_dear) const;
+  // `e`, checked against the least of its kind: throws std::logic_error below it.
+  ActionEstimate checked(const Action& action, const ActionEstimate& e) const;
   // Whether a trip that takes `takes` for `seconds` and waits for `blocked` can be left out: a
   // trip made before takes them for no more and waits for no stack but some of `blocked` (for
   // any objective: undominatedTrips would keep that one); or never-blocked trips made before
@@ -249,7 +259,7 @@ class CandidateBuilder {
   // With least_time_only: of the trips of one action, then of those of two before the chained
   // trips are made.
   std::optional<FreeSplits> free_splits_;
-  std::unordered_map<StackSet, std::vector<std::size_t>> by_takes_;  // indices into out_
+  StackSetMap<std::vector<std::size_t>> by_takes_;  // indices into out_
   // Whether a candidate made so far takes `takes` for at most `seconds` and waits for no stack
   // but some of `blocked`.
   bool alreadyBetter(StackSet takes, double seconds, StackSet blocked, StackSet needs = 0) const;

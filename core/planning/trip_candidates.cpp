@@ -1,6 +1,7 @@
 #include "planning/trip_candidates.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -48,7 +49,7 @@ std::vector<TripCandidate> CandidateBuilder::build() {
   for (std::size_t i = 0; i < n_; ++i) {
     for (std::size_t j = 0; j < n_; ++j) {
       if (i == j || !whole_[i] || !whole_[j] || !(near[i][j] || near[j][i])) continue;
-      if (second && (i != second->first || j != second->second)) continue;
+      if (second && (i != second->first || j != second->second) && !besidePulled(i, j)) continue;
       // After a chain's bare stack, trips of one action are trips of two the parent has: only
       // their bare first parts are kept, to start trips of two.
       const bool grasps = chain_ == nullptr;
@@ -91,6 +92,15 @@ std::vector<TripCandidate> CandidateBuilder::build() {
   }
   if (options_.interleave && chain_ == nullptr) addInterleaved(costs);
   return std::move(out_);
+}
+
+bool CandidateBuilder::besidePulled(std::size_t i, std::size_t j) const {
+  const std::size_t pulled = static_cast<std::size_t>(std::countr_zero(chain_->unit));
+  if (i == pulled || j == pulled) return false;
+  const ItemLocation at{pulled, 0};
+  const ItemLocation onto{j, 0};
+  return withinJawReach(unitCentre(state_, at), unitGraspRadius(state_, at, model_),
+                        unitCentre(state_, onto), unitGraspRadius(state_, onto, model_), model_);
 }
 
 bool CandidateBuilder::opensGraspWindow(std::size_t i, std::size_t j) const {
@@ -137,13 +147,25 @@ std::optional<ActionEstimate> CandidateBuilder::estimate(const Action& action,
                                                          const TableState& before) const {
   Result<ActionEstimate> e = cost_.estimate(action, before);
   if (!e) return std::nullopt;
+  return checked(action, *e);
+}
+
+std::optional<ActionEstimate> CandidateBuilder::estimate(
+    const Action& action, const TableState& before,
+    const std::function<bool(double least)>& too_dear) const {
+  const std::optional<ActionEstimate> e = cost_.estimateUnless(action, before, too_dear);
+  if (!e) return std::nullopt;
+  return checked(action, *e);
+}
+
+ActionEstimate CandidateBuilder::checked(const Action& action, const ActionEstimate& e) const {
   const double least = cost_.leastSeconds(kindOf(action));
-  if (e->expected_seconds < least - 1e-9) {
+  if (e.expected_seconds < least - 1e-9) {
     throw std::logic_error("the \"" + std::string(cost_.name()) + "\" cost estimated " +
-                           describe(action) + " at " + std::to_string(e->expected_seconds) +
+                           describe(action) + " at " + std::to_string(e.expected_seconds) +
                            " s, below its own least " + std::to_string(least) + " s");
   }
-  return *e;
+  return e;
 }
 
 bool CandidateBuilder::useless(StackSet takes, double seconds, StackSet blocked, StackSet needs) {
@@ -183,7 +205,7 @@ void CandidateBuilder::add(std::optional<TripCandidate> candidate) {
   // later stacks lies in); nor can a pair of trips made of it (interleaved_trips.cpp), whose
   // waits leave out the stacks the pair takes.
   if (!candidate || (candidate->blocked_by & candidate->takes) != 0) return;
-  by_takes_[candidate->takes].push_back(out_.size());
+  by_takes_.emplace(candidate->takes, {}).first->push_back(out_.size());
   if (starting_ != kNoStart) by_start_[starting_].push_back(out_.size());
   out_.push_back(std::move(*candidate));
 }
@@ -197,9 +219,9 @@ void CandidateBuilder::makeSplits() {
 
 bool CandidateBuilder::alreadyBetter(StackSet takes, double seconds, StackSet blocked,
                                      StackSet needs) const {
-  const auto same = by_takes_.find(takes);
-  if (same == by_takes_.end()) return false;
-  return std::any_of(same->second.begin(), same->second.end(), [&](std::size_t c) {
+  const std::vector<std::size_t>* same = by_takes_.find(takes);
+  if (same == nullptr) return false;
+  return std::any_of(same->begin(), same->end(), [&](std::size_t c) {
     return out_[c].expected_seconds <= seconds && (out_[c].blocked_by & ~blocked) == 0 &&
            (out_[c].needs & ~needs) == 0;
   });
@@ -263,7 +285,7 @@ TableState CandidateBuilder::only(const std::vector<std::size_t>& keep) const {
   std::vector<Stack> stacks;
   stacks.reserve(keep.size());
   for (const std::size_t k : keep) stacks.push_back(state_.stack(k));
-  return TableState(state_.table(), std::move(stacks), model_.cell.tableware);
+  return TableState(state_, std::move(stacks));
 }
 
 // The stacks that make a rule refuse what it allows for stacks a and b alone (indices 0 and 1

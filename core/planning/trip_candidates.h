@@ -17,7 +17,8 @@
 //    trip of two actions above, in the state after it, that takes the unit it built, among i,
 //    j and the chain_partners stacks nearest to j (two bare stacks in a chain or side by side,
 //    then the grasp of what they built); and, with chain_pulls, a bare pull of i toward j, then
-//    j stacked onto i where the pull left it, then any grasp that takes the result;
+//    j stacked onto i where the pull left it or a stack of k onto m, two others, where m lies
+//    within the jaws' reach of i, then any grasp that takes i with the result;
 //  - interleaved pairs of two trips (interleaved_trips.cpp): a bare stack or pull, a whole trip
 //    that it clears the way for or that takes the stack a bare pull went toward, then the rest
 //    of the bare action's own trip, which that trip's stacks were in the way of.
@@ -42,7 +43,7 @@
 // search (tests/core/planning/exhaustive_reference.h), which has none of them:
 //  - grasps of part of a stack: a stack's top part can have another grasp height, bottom item
 //    and stacking radius than the whole stack, so no dominance argument covers it;
-//  - trips of more than three actions, chains that start with a bare pull but for the one
+//  - trips of more than three actions, chains that start with a bare pull but for the ones
 //    above, and chain partners beyond the chain_partners nearest: a bare stack can pay for the
 //    grasp height it adds although it costs more than a trip, so none of these is dominated
 //    either; after a bare pull of i toward j, j onto i grasped alone and i onto j;
@@ -83,17 +84,21 @@
 // those four draws findOptimum now finds the least time, and consolidate takes it.
 // The restrictions do lose on other tables. tests/core/planning/optimum_scan.cpp runs the same
 // checks on as many random tables as asked. On 1000 tables of six items (seed 1, within 0.26 m)
-// findOptimum is above the least time on 5, by up to 4.1%: the least time pulls a bowl toward
-// the fourth-nearest stack of a fork that two others are stacked onto (chain partners beyond
-// the chain_partners nearest). On 5000 tables with a cup or fork lying in a dish (seed 4,
-// within 0.30 m) it is above on 9, by up to 3.2%: the least time grasps or moves the top part
-// of a stack (a cup taken out of its bowl onto another cup and grasped with a third, the bowl
-// then grasped with a bowl). On 5000 loose tables within 0.38 m (seed 5) consolidate came in
-// 0.036% below findOptimum on one, with a trip of four actions (two bare stacks, a pull, a
-// stack-grasp) that it found by replanning after the first. stacks_beside_pull paid on 2 of
-// 1000 six-item tables of an earlier draw within 0.34 m, up to 1.5% faster
-// (tests/core/planning/test_bare_chains.cpp), and on the scan's 1000 within 0.34 m (seed 2) it
-// took consolidate from 5.3% and 2.0% above the least time to it on two. The same scan found
+// findOptimum was above the least time on 5, by up to 4.1%, where the least time pulls a bowl,
+// stacks a fork onto another that the bowl now reaches, then a third onto those, and grasps the
+// three with the bowl; with that chain after a pull it is above on 4, by up to 1.8% (three bare
+// actions of two trips interleaved: a bowl pulled toward another, a fork stacked onto a fork, a
+// third bowl pulled toward the pulled one, the two bowls grasped, then the forks' stack-grasp
+// with the third bowl). Consolidate, which makes no chains after a pull, is still 4.1% above the
+// least time on that one table (tests/core/planning/test_pull_chains.cpp). On 5000 tables with
+// a cup or fork lying in a dish (seed 4, within 0.30 m) findOptimum is above on 9, by up to
+// 3.2%: the least time grasps or moves the top part of a stack (a cup taken out of its bowl onto
+// another cup and grasped with a third, the bowl then grasped with a bowl). On 5000 loose tables
+// within 0.38 m (seed 5) consolidate came in 0.036% below findOptimum on one, with a trip of four
+// actions (two bare stacks, a pull, a stack-grasp) that it found by replanning after the first.
+// stacks_beside_pull paid on 2 of 1000 six-item tables of an earlier draw within 0.34 m, up to 1.5%
+// faster (tests/core/planning/test_bare_chains.cpp), and on the scan's 1000 within 0.34 m (seed 2)
+// it took consolidate from 5.3% and 2.0% above the least time to it on two. The same scan found
 // findOptimum's plans refused by the rules on 6 of its 1000 six-item tables (seed 1), each an
 // interleaved pair: its trip between took the stack a later bare pull went toward, or its end
 // was a trip that waits for a stack it takes itself (interleaved_trips.cpp, add() in
@@ -157,8 +162,9 @@ struct CandidateOptions {
   // among i, j and the chain_partners stacks nearest to j. 0: none (planClearing makes none on a
   // table larger than the exact search solves).
   int chain_partners = 3;
-  // Chained trips that start with a bare pull of i toward j, then any trip of two actions that
-  // takes i from where the pull left it (findOptimum turns this on).
+  // Chained trips that start with a bare pull of i toward j, then j onto i or a stack beside i
+  // (above), then any grasp that takes i from where the pull left it (findOptimum turns this on;
+  // in consolidate it cost a Tier 1 decision 15% and changed no run of the evaluation's tables).
   bool chain_pulls = false;
   // After a bare pull of i toward j, also a stack of k onto m, two other stacks, grasped with i
   // where the pull left it (findOptimum turns this on whatever the options say). It cost the

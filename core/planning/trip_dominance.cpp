@@ -4,7 +4,6 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <unordered_map>
 
 namespace busboy {
 namespace {
@@ -21,13 +20,13 @@ FreeSplits::FreeSplits(const std::vector<TripCandidate>& trips,
   }
   for (std::size_t c = 0; c < trips.size(); ++c) {
     if (trips[c].blocked_by != 0 || trips[c].needs != 0) continue;
-    auto [it, added] = one_trip_.emplace(trips[c].takes, objective[c]);
-    if (!added) it->second = std::min(it->second, objective[c]);
+    auto [value, added] = one_trip_.emplace(trips[c].takes, objective[c]);
+    if (!added) *value = std::min(*value, objective[c]);
   }
 }
 
 double FreeSplits::split(StackSet set) {
-  if (const auto it = split_.find(set); it != split_.end()) return it->second;
+  if (const double* known = split_.find(set)) return *known;
   double best = kInfinity;
   const StackSet lowest = set & (~set + 1);
   // Every part that holds the lowest stack, and the rest after it.
@@ -40,7 +39,7 @@ double FreeSplits::split(StackSet set) {
 
 double FreeSplits::any(StackSet set) {
   double best = kInfinity;
-  if (const auto it = one_trip_.find(set); it != one_trip_.end()) best = it->second;
+  if (const double* one = one_trip_.find(set)) best = *one;
   if (stackCount(set) > 1) best = std::min(best, split(set));
   return best;
 }

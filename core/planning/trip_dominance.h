@@ -3,9 +3,9 @@
 #pragma once
 
 #include <cstddef>
-#include <unordered_map>
 #include <vector>
 
+#include "planning/stack_set_map.h"
 #include "planning/trip_candidates.h"
 
 namespace busboy {
@@ -29,8 +29,8 @@ class FreeSplits {
  private:
   double any(StackSet set);
 
-  std::unordered_map<StackSet, double> one_trip_;
-  std::unordered_map<StackSet, double> split_;
+  StackSetMap<double> one_trip_;
+  StackSetMap<double> split_;
 };
 
 // The indices of the candidates that no other trips dominate, in their order. `objective[c]` is

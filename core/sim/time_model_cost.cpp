@@ -68,11 +68,24 @@ Result<ActionEstimate> TimeModelCost::estimate(const Action& action,
                                                const TableState& before) const {
   const Result<double> nominal = time_.seconds(action, before);
   if (!nominal) return Result<ActionEstimate>::refused(nominal.reason);
+  return Result<ActionEstimate>::success(estimateFrom(*nominal, action, before));
+}
+
+std::optional<ActionEstimate> TimeModelCost::estimateUnless(
+    const Action& action, const TableState& before,
+    const std::function<bool(double least)>& too_dear) const {
+  const Result<double> nominal = time_.seconds(action, before);
+  if (!nominal || too_dear(*nominal)) return std::nullopt;
+  return estimateFrom(*nominal, action, before);
+}
+
+ActionEstimate TimeModelCost::estimateFrom(double nominal, const Action& action,
+                                           const TableState& before) const {
   ActionEstimate e;
-  e.seconds = *nominal;
+  e.seconds = nominal;
   e.expected_seconds = e.seconds;
   const NoiseModel& noise = outcomes_.noise();
-  if (noise.isOff()) return Result<ActionEstimate>::success(e);
+  if (noise.isOff()) return e;
   double success = 1.0;
   const auto charge = [&](double p, const TableState& state, ItemLocation unit) {
     p = std::clamp(p, 0.0, 1.0);
@@ -106,7 +119,7 @@ Result<ActionEstimate> TimeModelCost::estimate(const Action& action,
     }
   }
   e.failure_probability = 1.0 - success;
-  return Result<ActionEstimate>::success(e);
+  return e;
 }
 
 }  // namespace busboy

@@ -44,8 +44,14 @@ class TimeModelCost final : public ActionCost {
   // The time model's seconds, which the failures' recoveries only add to (and the kind's least
   // where the time model cannot time it: estimate refuses it then).
   double leastSecondsOf(const Action& action, const TableState& before) const override;
+  // Times the action once for both.
+  std::optional<ActionEstimate> estimateUnless(
+      const Action& action, const TableState& before,
+      const std::function<bool(double least)>& too_dear) const override;
 
  private:
+  // The estimate of an action the time model times at `nominal` seconds.
+  ActionEstimate estimateFrom(double nominal, const Action& action, const TableState& before) const;
   // Seconds of a single grasp of the unit from `level` up of stack `stack` of `state`.
   double recoverySeconds(const TableState& state, ItemLocation unit) const;
 

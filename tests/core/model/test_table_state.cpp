@@ -29,6 +29,7 @@ TableState sampleState() {
 
 std::vector<std::string> ids(const std::vector<Item>& items) {
   std::vector<std::string> out;
+  out.reserve(items.size());
   for (const Item& it : items) out.push_back(it.id);
   return out;
 }
@@ -164,6 +165,49 @@ TEST(TableState, DuplicateIdPlacementThrowsAndChangesNothing) {
                InternalError);
   EXPECT_EQ(state, before);
   EXPECT_EQ(state.stack(1).size(), 1u);
+}
+
+TEST(TableState, RestackMovesTheItemsOntoTheOtherStackAndDropsAStackLeftEmpty) {
+  TableState state = sampleState();
+  // The spoon (stack 2) onto the fork that tops bowl-1's stack.
+  Stack merged = state.stack(0);
+  merged.items.push_back(makeUtensil("spoon-1", -0.2, 0.0, 0.3, UtensilVariant::Spoon));
+  state.restack({2, 0}, 0, merged);
+  ASSERT_EQ(state.stacks().size(), 2u);
+  EXPECT_EQ(state.stack(0), merged);
+  EXPECT_EQ(state.locate("cup-2"), (ItemLocation{1, 0}));
+  // Then the top part of that stack, the fork and the spoon, into cup-2: the stack keeps its
+  // bowl and cup.
+  Stack into_cup = state.stack(1);
+  into_cup.items.push_back(makeUtensil("fork-1", 0.0, 0.1, 0.3));
+  into_cup.items.push_back(makeUtensil("spoon-1", 0.0, 0.1, 0.3, UtensilVariant::Spoon));
+  state.restack({0, 2}, 1, into_cup);
+  EXPECT_EQ(state.stack(0).size(), 2u);
+  EXPECT_EQ(state.stack(1), into_cup);
+  // A cup onto a spoon is unstable: refused, and nothing changes.
+  const TableState before = state;
+  Stack unstable = state.stack(1);
+  unstable.items.push_back(makeCup("cup-1", 0.0, 0.1));
+  EXPECT_THROW(state.restack({0, 1}, 1, unstable), InternalError);
+  EXPECT_EQ(state, before);
+}
+
+TEST(TableState, RestackRefusesAMergedStackOfOtherItemsNamingThem) {
+  TableState state = sampleState();
+  const TableState before = state;
+  Stack wrong = state.stack(1);
+  wrong.items.push_back(makeUtensil("fork-9", 0.0, 0.1, 0.0));
+  try {
+    state.restack({2, 0}, 1, wrong);
+    FAIL() << "expected InternalError";
+  } catch (const InternalError& e) {
+    EXPECT_NE(std::string(e.what()).find("item 'fork-9' where 'spoon-1' belongs"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(state.restack({2, 0}, 1, state.stack(1)), InternalError);  // the spoon left out
+  EXPECT_THROW(state.restack({1, 0}, 1, state.stack(1)), InternalError);  // onto its own stack
+  EXPECT_EQ(state, before);
 }
 
 TEST(TableState, AddStackAppendsAndChecks) {
