@@ -5,6 +5,7 @@
 // layer.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -19,35 +20,40 @@ namespace busboy {
 template <typename T>
 class StackSetMap {
  public:
-  StackSetMap() : slots_(kFirstCapacity) {}
+  StackSetMap() = default;
   StackSetMap(const StackSetMap&) = default;
   StackSetMap& operator=(const StackSetMap&) = default;
-  StackSetMap(StackSetMap&&) noexcept = default;
-  StackSetMap& operator=(StackSetMap&&) noexcept = default;
+  // A map moved from is empty, and can be used as such.
+  StackSetMap(StackSetMap&& other) noexcept
+      : slots_(std::exchange(other.slots_, {})), size_(std::exchange(other.size_, 0)) {}
+  StackSetMap& operator=(StackSetMap&& other) noexcept {
+    slots_ = std::exchange(other.slots_, {});
+    size_ = std::exchange(other.size_, 0);
+    return *this;
+  }
   ~StackSetMap() = default;
 
   // The value of `key`, or nullptr; valid until the next emplace.
   T* find(StackSet key) {
+    if (size_ == 0) return nullptr;
     Slot& slot = slots_[probe(key)];
     return slot.value ? &*slot.value : nullptr;
   }
   const T* find(StackSet key) const {
+    if (size_ == 0) return nullptr;
     const Slot& slot = slots_[probe(key)];
     return slot.value ? &*slot.value : nullptr;
   }
   // The value of `key`, made from `value` if it has none; and whether it was made.
   std::pair<T*, bool> emplace(StackSet key, T value) {
-    std::size_t at = probe(key);
-    if (slots_[at].value) return {&*slots_[at].value, false};
-    // At most half full, so that a probe ends soon at an empty slot.
-    if (2 * (size_ + 1) > slots_.size()) {
-      grow();
-      at = probe(key);
-    }
-    slots_[at].key = key;
-    slots_[at].value.emplace(std::move(value));
+    if (T* known = find(key)) return {known, false};
+    // At most half full, so that a probe ends soon at a free slot.
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    Slot& slot = slots_[probe(key)];
+    slot.key = key;
+    slot.value.emplace(std::move(value));
     ++size_;
-    return {&*slots_[at].value, true};
+    return {&*slot.value, true};
   }
   std::size_t size() const { return size_; }
 
@@ -58,18 +64,21 @@ class StackSetMap {
     std::optional<T> value;  // empty: a free slot
   };
 
-  // The slot that holds `key`, or the free one where it would go.
+  // The slot that holds `key`, or the free one where it would go (there is one: at most half
+  // of the slots hold a value).
   std::size_t probe(StackSet key) const {
     const std::size_t mask = slots_.size() - 1;
-    // Fibonacci hashing: sets that differ in a low bit land far apart.
+    // Fibonacci hashing: the high bits of the product, so sets that differ in a low bit land
+    // far apart.
     std::size_t at = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >>
                                               (64 - std::countr_zero(slots_.size())));
     while (slots_[at].value && slots_[at].key != key) at = (at + 1) & mask;
     return at;
   }
+  // Twice the slots (a power of two), each value moved to where it now probes.
   void grow() {
-    std::vector<Slot> old = std::move(slots_);
-    slots_ = std::vector<Slot>(2 * old.size());
+    std::vector<Slot> old =
+        std::exchange(slots_, std::vector<Slot>(std::max(kFirstCapacity, 2 * slots_.size())));
     for (Slot& slot : old) {
       if (!slot.value) continue;
       Slot& to = slots_[probe(slot.key)];
@@ -78,7 +87,7 @@ class StackSetMap {
     }
   }
 
-  std::vector<Slot> slots_;
+  std::vector<Slot> slots_;  // none until the first value
   std::size_t size_ = 0;
 };
 
