@@ -57,15 +57,6 @@ std::optional<Action> multiGraspOf(const TableState& s, const std::string& a, co
   return Action{makeMultiGrasp(s, ua, ub, model)};
 }
 
-// A cheap rule a recipe's final action is refused by, checked before it is planned (most are),
-// with the multi-object grasp's height window (trip_builder.h): the stacking radius of what moves
-// against what it would stand on. It does not depend on the other stacks, so what it refuses is
-// refused with any of them present too.
-bool mayStandOn(const Item& moved, const Item& below, const PlanningModel& model) {
-  return !(stackingRadius(moved, model.cell.tableware) >
-           stackingRadius(below, model.cell.tableware));
-}
-
 }  // namespace
 
 std::vector<std::size_t> CandidateBuilder::partners(std::size_t k,

@@ -43,6 +43,14 @@ inline bool withinHeightWindow(double a, double b, const PlanningModel& model) {
 inline bool withinJawReach(Vec2 ca, double ra, Vec2 cb, double rb, const PlanningModel& model) {
   return multiGraspGeometry(ca, ra, cb, rb).lateral_distance < model.rules.grasp_opening;
 }
+// A cheap rule a recipe's final action is refused by, checked before it is planned (most are),
+// with the multi-object grasp's height window: the stacking radius of what moves against what it
+// would stand on. It does not depend on the other stacks, so what it refuses is refused with any
+// of them present too.
+inline bool mayStandOn(const Item& moved, const Item& below, const PlanningModel& model) {
+  return !(stackingRadius(moved, model.cell.tableware) >
+           stackingRadius(below, model.cell.tableware));
+}
 inline double wholeHeight(const Stack& s, const PlanningModel& model) {
   return graspHeight(s, 0, model.cell.tableware, model.cell.gripper);
 }
@@ -112,6 +120,11 @@ class CandidateBuilder {
   // After a chain's bare pull: whether i onto j can be its second action as a stack beside the
   // pulled stack, which neither is: j within the jaws' reach of it, where it now stands.
   bool besidePulled(std::size_t i, std::size_t j) const;
+  // Whether a bare pull of i toward j (`start`) could be followed by a stack of one of j's
+  // chain_partners onto another m that i now reaches, and maybe a third onto those, with the
+  // result's grasp height within i's window: consolidate makes chains after a pull only then.
+  struct BareStart;
+  bool pullOpensGraspWindow(const BareStart& start) const;
   std::optional<TripCandidate> evaluate(Action action, StackSet takes, StackSet blocked_by) const;
   std::optional<TripCandidate> cheapest(std::vector<Action> ways, StackSet takes,
                                         StackSet blocked_by) const;

@@ -82,7 +82,7 @@ std::vector<TripCandidate> CandidateBuilder::build() {
     // With chain_only_when_cheaper, a bare stack that costs at least a single trip of what it
     // moves starts a chain only where it opens a multi-object grasp window: where the rest of
     // the chain could go as well with j as it was, i's own trip and that rest cost no more.
-    if (!costs[s] || (pull && !options_.chain_pulls) ||
+    if (!costs[s] || (pull && !options_.chain_pulls && !pullOpensGraspWindow(start)) ||
         (!pull && options_.chain_only_when_cheaper &&
          !(costs[s]->expected_seconds < single_seconds_[start.i]) &&
          !opensGraspWindow(start.i, start.j)))
@@ -92,6 +92,35 @@ std::vector<TripCandidate> CandidateBuilder::build() {
   }
   if (options_.interleave && chain_ == nullptr) addInterleaved(costs);
   return std::move(out_);
+}
+
+bool CandidateBuilder::pullOpensGraspWindow(const BareStart& start) const {
+  const Pull& pull = std::get<Pull>(start.first);
+  const Vec2 pulled = unitCentre(state_, {start.i, 0}) + pull.displacement;
+  const double radius = unitGraspRadius(state_, {start.i, 0}, model_);
+  const double height = wholeHeight(state_.stack(start.i), model_);
+  const std::vector<std::size_t> near =
+      partners(start.j, {start.i, start.j}, options_.chain_partners);
+  for (const std::size_t m : near) {
+    // Where m alone is within the window already, the chain opens none: a restriction for the
+    // time of a decision, as chain_only_when_cheaper's (findOptimum makes every chain).
+    if (withinHeightWindow(wholeHeight(state_.stack(m), model_), height, model_) ||
+        !withinJawReach(pulled, radius, unitCentre(state_, {m, 0}),
+                        unitGraspRadius(state_, {m, 0}, model_), model_))
+      continue;
+    for (const std::size_t k : near) {
+      if (k == m || !mayStandOn(state_.stack(k).bottom(), state_.stack(m).top(), model_)) continue;
+      const Stack km = stackedResult(state_.stack(k), 0, state_.stack(m));
+      if (withinHeightWindow(wholeHeight(km, model_), height, model_)) return true;
+      for (const std::size_t l : near) {
+        if (l == k || l == m || !mayStandOn(state_.stack(l).bottom(), km.top(), model_)) continue;
+        if (withinHeightWindow(wholeHeight(stackedResult(state_.stack(l), 0, km), model_), height,
+                               model_))
+          return true;
+      }
+    }
+  }
+  return false;
 }
 
 bool CandidateBuilder::besidePulled(std::size_t i, std::size_t j) const {

@@ -49,15 +49,15 @@
 //    either; after a bare pull of i toward j, j onto i grasped alone and i onto j;
 //  - more than one trip between a bare action and the rest of its trip, and a trip between
 //    that itself starts with a bare action of a trip still to end.
-// Consolidate's own options (chain_only_when_cheaper, build_partners 4) restrict it further,
-// for the time of a decision; findOptimum lifts them. chain_only_when_cheaper lets a bare stack
-// that costs at least a trip of what it moves start a chain only where it opens a multi-object
-// grasp window: when the rest of the chain could go as well with j as it was, i's own trip and
-// that rest cost no more; the window is where that fails. On one of the 3554 random tables
-// below, a cup stacked into a bowl (dearer than the cup's trip) raised the bowl's grasp height
-// to a cup's, and the least time took all four items in that one trip; consolidate had been
-// 0.62% slower without it (tests/core/planning/test_bare_chains.cpp). Lifting the rule whole
-// made the 2000-episode evaluation take 16 s, not 10 s; the exception costs it about 0.5 s.
+// Consolidate's own options (chain_only_when_cheaper, chain_pulls off, build_partners 4) restrict
+// it further, for the time of a decision; findOptimum lifts them. chain_only_when_cheaper lets a
+// bare stack that costs at least a trip of what it moves start a chain only where it opens a
+// multi-object grasp window: when the rest of the chain could go as well with j as it was, i's own
+// trip and that rest cost no more; the window is where that fails. On one of the 3554 random tables
+// below, a cup stacked into a bowl (dearer than the cup's trip) raised the bowl's grasp height to a
+// cup's, and the least time took all four items in that one trip; consolidate had been 0.62% slower
+// without it (tests/core/planning/test_bare_chains.cpp). Lifting the rule whole made the
+// 2000-episode evaluation take 16 s, not 10 s; the exception costs it about 0.5 s.
 // The window can also open on the unit's way: on a table of three bowls and three forks (found
 // by tests/core/planning/optimum_scan.cpp, six items, seed 2, within 0.34 m) a fork stacked onto
 // another went with it onto a third fork, and the three were grasped with a bowl pulled beside
@@ -89,8 +89,9 @@
 // three with the bowl; with that chain after a pull it is above on 4, by up to 1.8% (three bare
 // actions of two trips interleaved: a bowl pulled toward another, a fork stacked onto a fork, a
 // third bowl pulled toward the pulled one, the two bowls grasped, then the forks' stack-grasp
-// with the third bowl). Consolidate, which makes no chains after a pull, is still 4.1% above the
-// least time on that one table (tests/core/planning/test_pull_chains.cpp). On 5000 tables with
+// with the third bowl). Consolidate, which then made no chains after a pull, was 4.1% above the
+// least time on that table; it now makes them where they open a grasp window (chain_pulls) and
+// takes the least time there (tests/core/planning/test_pull_chains.cpp). On 5000 tables with
 // a cup or fork lying in a dish (seed 4, within 0.30 m) findOptimum is above on 9, by up to
 // 3.2%: the least time grasps or moves the top part of a stack (a cup taken out of its bowl onto
 // another cup and grasped with a third, the bowl then grasped with a bowl). On 5000 loose tables
@@ -163,8 +164,12 @@ struct CandidateOptions {
   // table larger than the exact search solves).
   int chain_partners = 3;
   // Chained trips that start with a bare pull of i toward j, then j onto i or a stack beside i
-  // (above), then any grasp that takes i from where the pull left it (findOptimum turns this on;
-  // in consolidate it cost a Tier 1 decision 15% and changed no run of the evaluation's tables).
+  // (above), then any grasp that takes i from where the pull left it (findOptimum turns this
+  // on). Off, a pull still starts them where it opens a multi-object grasp window: a stack of
+  // one of j's chain_partners onto another m that i then reaches, and maybe a third onto those,
+  // reaches i's grasp height window, and m alone does not. Every pull's chains cost a Tier 1
+  // decision 15% and the 2000-episode evaluation about 1 s and changed none of its runs; the
+  // window costs a decision nothing measurable and the evaluation 0.14 s.
   bool chain_pulls = false;
   // After a bare pull of i toward j, also a stack of k onto m, two other stacks, grasped with i
   // where the pull left it (findOptimum turns this on whatever the options say). It cost the

@@ -1,6 +1,7 @@
 // Chained trips that start with a bare pull (CandidateOptions::chain_pulls, which findOptimum
-// turns on): the pull, a second action where the pulled stack now stands, then a grasp that takes
-// the pulled stack with what the second action built.
+// turns on, and consolidate makes where they open a grasp window): the pull, a second action
+// where the pulled stack now stands, then a grasp that takes the pulled stack with what the
+// second action built.
 #include <gtest/gtest.h>
 
 #include <variant>
@@ -39,9 +40,8 @@ TEST(PullChains, AForkStackBesideAPulledBowlIsBuiltThenGraspedWithTheBowl) {
   EXPECT_EQ(second->onto, "f5");
   EXPECT_EQ(c.optimum_refused, "");
   EXPECT_NEAR(c.optimum.fastest.expected_seconds, c.reference.expected_seconds, 1e-6);
-  // Consolidate makes no chains after a pull (they cost its decision 15%); it must not beat the
-  // optimum either way.
-  EXPECT_GE(c.consolidate.time_s, c.optimum.fastest.expected_seconds - 1e-6);
+  // Consolidate makes a chain after a pull where it opens a grasp window (pullOpensGraspWindow).
+  EXPECT_NEAR(c.consolidate.time_s, c.optimum.fastest.expected_seconds, 1e-6);
 }
 
 }  // namespace
