@@ -122,7 +122,8 @@ class CandidateBuilder {
   bool besidePulled(std::size_t i, std::size_t j) const;
   // Whether a bare pull of i toward j (`start`) could be followed by a stack of one of j's
   // chain_partners onto another m that i now reaches, and maybe a third onto those, with the
-  // result's grasp height within i's window: consolidate makes chains after a pull only then.
+  // result's grasp height within i's window and m's alone not: consolidate makes chains after a
+  // pull only then (CandidateOptions::chain_pulls).
   struct BareStart;
   bool pullOpensGraspWindow(const BareStart& start) const;
   std::optional<TripCandidate> evaluate(Action action, StackSet takes, StackSet blocked_by) const;
