@@ -308,15 +308,11 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
 // k is.
 void CandidateBuilder::addStacksBesidePull(BuiltStart& start, std::size_t i, std::size_t j,
                                            const Pull& pull) {
-  const Vec2 pulled_centre = unitCentre(state_, {i, 0}) + pull.displacement;
-  const double moved_radius = unitGraspRadius(state_, {i, 0}, model_);
   const double moved_height = wholeHeight(state_.stack(i), model_);
   const std::vector<std::size_t> others = buildPartners(i, {i, j});
   std::vector<std::size_t> beside;
   for (const std::size_t m : others) {
-    if (withinJawReach(pulled_centre, moved_radius, unitCentre(state_, {m, 0}),
-                       unitGraspRadius(state_, {m, 0}, model_), model_))
-      beside.push_back(m);
+    if (reachesPulled(i, pull.displacement, m)) beside.push_back(m);
   }
   if (beside.empty()) return;
   const std::string& moved = bottomId(i);

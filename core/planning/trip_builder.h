@@ -120,6 +120,9 @@ class CandidateBuilder {
   // After a chain's bare pull: whether i onto j can be its second action as a stack beside the
   // pulled stack, which neither is: j within the jaws' reach of it, where it now stands.
   bool besidePulled(std::size_t i, std::size_t j) const;
+  // Whether the jaws of a multi-object grasp reach across stack i, moved by `displacement` (a
+  // pull's, metres; zero for where it stands), and stack m where it stands.
+  bool reachesPulled(std::size_t i, Vec2 displacement, std::size_t m) const;
   // Whether a bare pull of i toward j (`start`) could be followed by a stack of one of j's
   // chain_partners onto another m that i now reaches, and maybe a third onto those, with the
   // result's grasp height within i's window and m's alone not: consolidate makes chains after a

@@ -95,9 +95,7 @@ std::vector<TripCandidate> CandidateBuilder::build() {
 }
 
 bool CandidateBuilder::pullOpensGraspWindow(const BareStart& start) const {
-  const Pull& pull = std::get<Pull>(start.first);
-  const Vec2 pulled = unitCentre(state_, {start.i, 0}) + pull.displacement;
-  const double radius = unitGraspRadius(state_, {start.i, 0}, model_);
+  const Vec2 displacement = std::get<Pull>(start.first).displacement;
   const double height = wholeHeight(state_.stack(start.i), model_);
   const std::vector<std::size_t> near =
       partners(start.j, {start.i, start.j}, options_.chain_partners);
@@ -105,8 +103,7 @@ bool CandidateBuilder::pullOpensGraspWindow(const BareStart& start) const {
     // Where m alone is within the window already, the chain opens none: a restriction for the
     // time of a decision, as chain_only_when_cheaper's (findOptimum makes every chain).
     if (withinHeightWindow(wholeHeight(state_.stack(m), model_), height, model_) ||
-        !withinJawReach(pulled, radius, unitCentre(state_, {m, 0}),
-                        unitGraspRadius(state_, {m, 0}, model_), model_))
+        !reachesPulled(start.i, displacement, m))
       continue;
     for (const std::size_t k : near) {
       if (k == m || !mayStandOn(state_.stack(k).bottom(), state_.stack(m).top(), model_)) continue;
@@ -125,11 +122,13 @@ bool CandidateBuilder::pullOpensGraspWindow(const BareStart& start) const {
 
 bool CandidateBuilder::besidePulled(std::size_t i, std::size_t j) const {
   const std::size_t pulled = static_cast<std::size_t>(std::countr_zero(chain_->unit));
-  if (i == pulled || j == pulled) return false;
-  const ItemLocation at{pulled, 0};
-  const ItemLocation onto{j, 0};
-  return withinJawReach(unitCentre(state_, at), unitGraspRadius(state_, at, model_),
-                        unitCentre(state_, onto), unitGraspRadius(state_, onto, model_), model_);
+  return i != pulled && j != pulled && reachesPulled(pulled, {0.0, 0.0}, j);
+}
+
+bool CandidateBuilder::reachesPulled(std::size_t i, Vec2 displacement, std::size_t m) const {
+  return withinJawReach(unitCentre(state_, {i, 0}) + displacement,
+                        unitGraspRadius(state_, {i, 0}, model_), unitCentre(state_, {m, 0}),
+                        unitGraspRadius(state_, {m, 0}, model_), model_);
 }
 
 bool CandidateBuilder::opensGraspWindow(std::size_t i, std::size_t j) const {
