@@ -51,6 +51,7 @@ busboy_layer(planning
           planning/consolidate_policy.cpp planning/grasp_candidates.cpp planning/nominal_outcome.cpp
           planning/planning_model.cpp planning/policies.cpp planning/rules.cpp planning/rules_check.cpp
           planning/trip_candidates.cpp planning/built_trips.cpp planning/chained_trips.cpp
+          planning/part_trips.cpp
           planning/interleaved_trips.cpp
           planning/trip_dominance.cpp
   PUBLIC busboy::model)

@@ -136,6 +136,11 @@ bool CandidateBuilder::withinReach(std::size_t k, const std::vector<std::size_t>
 void CandidateBuilder::addBuiltStackGrasps(BuiltStart& start, StackSet takes, std::size_t moved,
                                            std::size_t onto,
                                            const std::vector<std::size_t>& partners, bool alone) {
+  // Only trips that take a focus serve (CandidateBuilder::focused): none, with no partner.
+  const bool own = focused(takes);
+  if (!own && std::none_of(partners.begin(), partners.end(),
+                           [&](std::size_t l) { return focused(takes | stackBit(l)); }))
+    return;
   const std::string& moved_id = bottomId(moved);
   const std::string& onto_id = bottomId(onto);
   const TableState& own_after = ownAfter(start, takes);
@@ -164,7 +169,8 @@ void CandidateBuilder::addBuiltStackGrasps(BuiltStart& start, StackSet takes, st
   std::vector<std::size_t> paying;
   for (const std::size_t l : partners) {
     const StackSet with_l = takes | stackBit(l);
-    if (withinHeightWindow(result_height, wholeHeight(state_.stack(l), model_), model_) &&
+    if (focused(with_l) &&
+        withinHeightWindow(result_height, wholeHeight(state_.stack(l), model_), model_) &&
         withinJawReach(onto_centre, onto_radius, unitCentre(state_, {l, 0}),
                        unitGraspRadius(state_, {l, 0}, model_), model_) &&
         !useless(with_l, least, start.blocked, start.toward & ~with_l))
@@ -207,9 +213,37 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
   // A pull or a multi-object grasp needs the two grasp heights within the multi-object
   // threshold: the built unit's is known before any of them is planned.
   const double unit_height = wholeHeight(stackedResult(state_, unit(i), j), model_);
-  for (const std::size_t k : buildPartners(j, {i, j})) {
+  const std::vector<std::size_t> others = partners(j, {i, j}, static_cast<int>(n_));
+  const std::size_t near =
+      std::min(others.size(), static_cast<std::size_t>(std::max(0, options_.build_partners)));
+  // The built unit onto a stack beyond j's build_partners nearest, grasped with one near it
+  // (CandidateOptions::far_stacks). Only where one is within the result's height window and
+  // the jaws' reach: the result stands on k's bottom item, so both are known before the state
+  // after the bare stack is made.
+  const Stack built_unit = stackedResult(state_, unit(i), j);
+  for (std::size_t r = near; r < others.size() && options_.far_stacks && !pulls_only; ++r) {
+    const std::size_t k = others[r];
+    // The unit stands on j's bottom item, and only what stands no wider goes onto k.
+    if (!mayStandOn(state_.stack(j).bottom(), state_.stack(k).top(), model_) ||
+        (focus_ != 0 && !focused(takes | stackBit(k))))
+      continue;
+    const double on_k = wholeHeight(stackedResult(built_unit, 0, state_.stack(k)), model_);
+    const std::vector<std::size_t> near_k = pairPartners(k, {i, j, k});
+    const double least = built.expected_seconds + cost_.leastSeconds(ActionKind::StackGrasp);
+    if (std::none_of(near_k.begin(), near_k.end(), [&](std::size_t l) {
+          return withinHeightWindow(on_k, wholeHeight(state_.stack(l), model_), model_) &&
+                 reachesPulled(k, {0.0, 0.0}, l) &&
+                 !useless(takes | stackBit(k) | stackBit(l), least, blocked);
+        }))
+      continue;
+    addBuiltStackGrasps(start, takes | stackBit(k), j, k, near_k, false);
+  }
+  for (const std::size_t k : std::vector<std::size_t>(
+           others.begin(), others.begin() + static_cast<std::ptrdiff_t>(near))) {
     const std::string& third = bottomId(k);
     const StackSet with_k = takes | stackBit(k);
+    // A rest's builder (part_trips.cpp) takes its focus as one of the first three stacks only.
+    if (focus_ != 0 && !focused(with_k)) continue;
     const bool pairs =
         withinHeightWindow(unit_height, wholeHeight(state_.stack(k), model_), model_);
     if (pairs) {
@@ -268,6 +302,7 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
     const std::string& third = bottomId(k);
     const double pick = best_angle_[k];
     const StackSet all = stackBit(i) | stackBit(j) | stackBit(k);
+    if (focus_ != 0 && !focused(all)) continue;  // as in addBuiltStacks
     const Item& k_bottom = state_.stack(k).bottom();
     if (withinHeightWindow(moved_height, wholeHeight(state_.stack(k), model_), model_)) {
       const StackSet pair = stackBit(i) | stackBit(k);
@@ -316,7 +351,10 @@ void CandidateBuilder::addStacksBesidePull(BuiltStart& start, std::size_t i, std
   }
   if (beside.empty()) return;
   const std::string& moved = bottomId(i);
-  for (const std::size_t k : others) {
+  // The stack moved onto m from anywhere on the table (CandidateOptions::far_stacks).
+  const std::vector<std::size_t> movers =
+      options_.far_stacks ? partners(i, {i, j}, static_cast<int>(n_)) : others;
+  for (const std::size_t k : movers) {
     const std::string& third = bottomId(k);
     const double pick = best_angle_[k];
     const Item& k_bottom = state_.stack(k).bottom();

@@ -5,11 +5,13 @@
 // the second bare action and the grasp find their partners; its stacks are then mapped back
 // onto the observed state's by their bottom items.
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <unordered_map>
 #include <variant>
 #include <vector>
 
+#include "planning/grasp_candidates.h"
 #include "planning/nominal_outcome.h"
 #include "planning/trip_builder.h"
 
@@ -34,6 +36,80 @@ bool CandidateBuilder::cannotPay(StackSet taken, const std::vector<std::size_t>&
   return true;
 }
 
+// Whether a bare action starts chains at all, where the options restrict them.
+bool CandidateBuilder::pullOpensGraspWindow(const BareStart& start) const {
+  const Vec2 displacement = std::get<Pull>(start.first).displacement;
+  const double height = wholeHeight(state_.stack(start.i), model_);
+  const std::vector<std::size_t> near =
+      partners(start.j, {start.i, start.j}, options_.chain_partners);
+  for (const std::size_t m : near) {
+    // Where m alone is within the window already, the chain opens none: a restriction for the
+    // time of a decision, as chain_only_when_cheaper's (findOptimum makes every chain).
+    if (withinHeightWindow(wholeHeight(state_.stack(m), model_), height, model_) ||
+        !reachesPulled(start.i, displacement, m))
+      continue;
+    for (const std::size_t k : near) {
+      if (k == m || !mayStandOn(state_.stack(k).bottom(), state_.stack(m).top(), model_)) continue;
+      const Stack km = stackedResult(state_.stack(k), 0, state_.stack(m));
+      if (withinHeightWindow(wholeHeight(km, model_), height, model_)) return true;
+      for (const std::size_t l : near) {
+        if (l == k || l == m || !mayStandOn(state_.stack(l).bottom(), km.top(), model_)) continue;
+        if (withinHeightWindow(wholeHeight(stackedResult(state_.stack(l), 0, km), model_), height,
+                               model_))
+          return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool CandidateBuilder::besidePulled(std::size_t i, std::size_t j) const {
+  const std::size_t pulled = static_cast<std::size_t>(std::countr_zero(chain_->unit));
+  return i != pulled && j != pulled && reachesPulled(pulled, {0.0, 0.0}, j);
+}
+
+bool CandidateBuilder::reachesPulled(std::size_t i, Vec2 displacement, std::size_t m) const {
+  return withinJawReach(unitCentre(state_, {i, 0}) + displacement,
+                        unitGraspRadius(state_, {i, 0}, model_), unitCentre(state_, {m, 0}),
+                        unitGraspRadius(state_, {m, 0}, model_), model_);
+}
+
+bool CandidateBuilder::opensGraspWindow(std::size_t i, std::size_t j) const {
+  const Stack built = stackedResult(state_, unit(i), j);
+  const double before = wholeHeight(state_.stack(j), model_);
+  const double after = wholeHeight(built, model_);
+  if (std::abs(after - before) <= 1e-9) return false;
+  const auto opens = [&](double partner) {
+    return withinHeightWindow(after, partner, model_) &&
+           !withinHeightWindow(before, partner, model_);
+  };
+  const std::vector<std::size_t> near = partners(j, {i, j}, options_.chain_partners);
+  std::vector<double> heights;  // of each of `near`, as it stands
+  heights.reserve(near.size());
+  for (const std::size_t k : near) heights.push_back(wholeHeight(state_.stack(k), model_));
+  for (std::size_t a = 0; a < near.size(); ++a) {
+    const std::size_t k = near[a];
+    if (opens(heights[a])) return true;
+    for (const std::size_t m : partners(k, {i, j, k}, options_.build_partners)) {
+      if (opens(wholeHeight(stackedResult(state_, unit(m), k), model_))) return true;
+    }
+  }
+  // Or the unit stacked onto one of them, k, and grasped with another, l: the unit on k within
+  // l's window, and j alone on k not (a fork stacked onto a fork, the two onto a third, and the
+  // three grasped with a bowl).
+  for (std::size_t a = 0; a < near.size(); ++a) {
+    const std::size_t k = near[a];
+    const double on_k = wholeHeight(stackedResult(built, 0, state_.stack(k)), model_);
+    const double j_on_k = wholeHeight(stackedResult(state_, unit(j), k), model_);
+    for (std::size_t b = 0; b < near.size(); ++b) {
+      if (b != a && withinHeightWindow(on_k, heights[b], model_) &&
+          !withinHeightWindow(j_on_k, heights[b], model_))
+        return true;
+    }
+  }
+  return false;
+}
+
 StackSet ChainStart::asObserved(StackSet set) const {
   StackSet out = 0;
   for (std::size_t s = 0; s < as_observed.size(); ++s) {
@@ -49,6 +125,11 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const Action& fir
   const bool pull = std::holds_alternative<Pull>(first);
   std::vector<std::size_t> others = partners(j, {i, j}, options_.chain_partners);
   if (pull) others.insert(others.begin(), j);
+  if (focus_ != 0) {  // the trip takes i, and some of j and the others
+    StackSet own_stacks = stackBit(i) | stackBit(j);
+    for (const std::size_t o : others) own_stacks |= stackBit(o);
+    if ((own_stacks & focus_) == 0) return;
+  }
   const StackSet taken = pull ? stackBit(i) : stackBit(i) | stackBit(j);
   const StackSet needs = pull ? stackBit(j) : 0;
   if (cannotPay(taken, others, built.expected_seconds, blocked, needs)) return;

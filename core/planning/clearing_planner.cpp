@@ -17,7 +17,7 @@ namespace busboy {
 namespace {
 
 // The exact search keeps a value per subset: 2^20 of them at most.
-constexpr int kMaxExactStacks = 20;
+constexpr int kMaxExactStacks = static_cast<int>(kMaxPartBits);
 
 // FewestTrips: one trip outweighs any difference in time.
 constexpr double kTripWeight = 1e6;
@@ -231,10 +231,12 @@ std::vector<std::size_t> improveByWindows(const TableState& state,
   return trips;
 }
 
-// Every stack pays at least the cheapest share of a candidate that takes it.
-double shareBound(const std::vector<TripCandidate>& all, std::size_t stacks) {
+// Every stack (and top part) of `full` pays at least the cheapest share of a candidate that
+// takes it.
+double shareBound(const std::vector<TripCandidate>& all, StackSet full) {
   double bound = 0.0;
-  for (std::size_t k = 0; k < stacks; ++k) {
+  for (StackSet rest = full; rest != 0; rest &= rest - 1) {
+    const std::size_t k = static_cast<std::size_t>(std::countr_zero(rest));
     double cheapest = std::numeric_limits<double>::infinity();
     for (const TripCandidate& c : all) {
       if (c.takes & stackBit(k))
@@ -266,7 +268,9 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
   }
   const std::size_t n = state.stacks().size();
   Plan plan;
-  const StackSet full = allStacks(n);
+  // The stacks, and the top parts of those the candidates split (CandidateOptions::part_grasps).
+  StackSet full = allStacks(n);
+  for (const TripCandidate& c : candidates) full |= c.takes;
   std::vector<double> objectives;
   objectives.reserve(candidates.size());
   for (const TripCandidate& c : candidates) objectives.push_back(objectiveOf(c, options.objective));
@@ -277,6 +281,14 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
     plan.exact = true;
     plan.method = "exact";
   } else {
+    // Its greedy trips and windows count stacks, and a split stack's top part would count as one.
+    if (full != allStacks(n)) {
+      throw std::invalid_argument(
+          "the anytime search plans whole stacks only, but the candidates split some into top "
+          "and rest (CandidateOptions::part_grasps, which candidatesFor turns off beyond " +
+          std::to_string(options.exact_stack_limit) + " stacks; the table has " +
+          std::to_string(n) + ")");
+    }
     std::vector<std::size_t> trips = greedyTrips(candidates, useful, full, options.objective);
     trips = improveByWindows(state, candidates, useful, std::move(trips), options);
     const auto ordered = executionOrder(candidates, trips);
@@ -297,7 +309,7 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
     plan.trips += trip.trips;
   }
   const bool proven = plan.exact && options.objective == PlanObjective::ExpectedTime;
-  plan.lower_bound_seconds = proven ? plan.expected_seconds : shareBound(candidates, n);
+  plan.lower_bound_seconds = proven ? plan.expected_seconds : shareBound(candidates, full);
   return plan;
 }
 
@@ -306,6 +318,8 @@ CandidateOptions candidatesFor(const TableState& state, const PlannerOptions& op
   if (static_cast<int>(state.stacks().size()) > options.exact_stack_limit) {
     candidates.chain_partners = 0;
     candidates.interleave = false;
+    candidates.part_grasps = false;
+    candidates.far_stacks = false;
   }
   return candidates;
 }
@@ -339,6 +353,8 @@ Optimum findOptimum(const TableState& state, const PlanningModel& model, const A
   } else {
     candidates.chain_partners = 0;
     candidates.interleave = false;
+    candidates.part_grasps = false;
+    candidates.far_stacks = false;
   }
   const std::vector<TripCandidate> all = tripCandidates(state, model, cost, candidates);
   PlannerOptions fastest = options;

@@ -94,11 +94,14 @@ Plan planFromCandidates(const TableState& state, const std::vector<TripCandidate
 // two actions makes with it a chained trip of these candidates when it takes the unit the bare
 // stack built. So with noise off a run can beat this optimum only with a plan these candidates
 // lack: a chain that goes on after a bare pull other than with chain_pulls' second actions, is
-// longer than three actions or reaches beyond chain_partners, or a bare action that moves a stack
-// out of another trip's way before its own trip ends (trip_candidates.h says where that was seen).
+// longer than three actions or reaches beyond chain_partners, a bare action that moves a stack
+// out of another trip's way before its own trip ends (trip_candidates.h says where that was seen),
+// a grasp of part of a stack other than part_grasps' trips, or, once a stack's top is gone, a trip
+// of its rest of more than one action (the state is then the table less a top, whose trips of
+// the rest findOptimum has of one action: rest_trips_of_two is off).
 // fewest_trips has the fewest trips over the same candidates; its time is the least among the
 // plans of that many trips that the pruned candidates leave, which may be above the least among
-// all of them.
+// all of them (and the trips of a rest are pruned for the least time alone).
 // With noise on, its expected seconds price in, per action, the outcome model's failure
 // probabilities and one grasp of each failed unit where it stood, plus the drop penalty
 // (sim/time_model_cost.h); not the failures of those retries, nor a replanned rest of the plan,

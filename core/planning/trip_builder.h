@@ -73,6 +73,19 @@ using FinalAction = std::function<std::optional<Action>(const TableState&)>;
 
 class CandidateBuilder;
 
+// The stacks split into a top part and the rest (CandidateOptions::part_grasps, part_trips.cpp).
+struct StackParts {
+  std::vector<std::size_t> level;  // by observed stack: the level its top part starts at, or 0
+  std::vector<StackSet> top;       // by observed stack: its top part's bit, or 0
+  bool any() const;
+  // `set` with the top part of each of its split stacks, but those of `bottoms_only`: a trip
+  // planned with such a stack as observed takes, or needs, the whole of it.
+  StackSet whole(StackSet set, StackSet bottoms_only = 0) const;
+};
+// The split of the stacks of `state` under `options`.
+StackParts splitStacks(const TableState& state, const PlanningModel& model,
+                       const CandidateOptions& options);
+
 // A chained trip's bare stack, as the builder of the actions after it sees it.
 struct ChainStart {
   CandidateBuilder* parent = nullptr;    // the builder over the observed state
@@ -91,8 +104,11 @@ struct ChainStart {
 
 class CandidateBuilder {
  public:
+  // With `parts`, also the trips that take a split stack's top part (part_trips.cpp); with
+  // `focus`, only trips of two actions or more that take one of its stacks are sought.
   CandidateBuilder(const TableState& state, const PlanningModel& model, const ActionCost& cost,
-                   const CandidateOptions& options);
+                   const CandidateOptions& options, const StackParts* parts = nullptr,
+                   StackSet focus = 0);
   // The builder of a chained trip's last two actions (chained_trips.cpp): `state` is the
   // parent's observed state after the chain's bare stack, with some of its stacks alone. Only
   // trips that take the built unit are made, none the parent would leave out with the bare
@@ -107,15 +123,29 @@ class CandidateBuilder {
   ~CandidateBuilder() = default;
 
   std::vector<TripCandidate> build();
+  // Never-blocked trips made elsewhere that are trips of this table too (of the stacks a rest's
+  // builder shares with the observed table), each as the stacks it takes and its expected
+  // seconds: with least_time_only, they split the trips this builder makes as its own do.
+  void seedSplits(std::vector<std::pair<StackSet, double>> seeds) {
+    split_seeds_ = std::move(seeds);
+  }
+  // The single grasps of every stack but `except` are those `from` made, a builder with parts
+  // over the same stacks, after its build().
+  void reuseSingles(const CandidateBuilder& from, std::size_t except) {
+    if (from.singles_.size() != n_)
+      throw std::logic_error("reuseSingles: the builder has no single grasps of these stacks");
+    singles_from_ = &from;
+    singles_except_ = except;
+  }
 
  private:
   // trip_candidates.cpp: trips of one action.
   ItemLocation unit(std::size_t k) const;
-  // Whether a bare stack of i onto j opens a multi-object grasp window for one of the
-  // chain_partners stacks nearest to j: a height of that stack, alone or after one of its
-  // build_partners is stacked onto it, within the window of the unit's and not of j's alone; or
-  // the height of the unit stacked onto one of them within the window of another, and that of j
-  // alone on it not.
+  // chained_trips.cpp, which bare actions start chains: whether a bare stack of i onto j opens a
+  // multi-object grasp window for one of the chain_partners stacks nearest to j: a height of
+  // that stack, alone or after one of its build_partners is stacked onto it, within the window
+  // of the unit's and not of j's alone; or the height of the unit stacked onto one of them within
+  // the window of another, and that of j alone on it not.
   bool opensGraspWindow(std::size_t i, std::size_t j) const;
   // After a chain's bare pull: whether i onto j can be its second action as a stack beside the
   // pulled stack, which neither is: j within the jaws' reach of it, where it now stands.
@@ -145,7 +175,9 @@ class CandidateBuilder {
   void addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j, bool grasps);
   // Whether a trip taking `set` can serve: after a chain's bare stack, only one that takes its
   // unit.
-  bool focused(StackSet set) const { return chain_ == nullptr || (set & chain_->unit) != 0; }
+  bool focused(StackSet set) const {
+    return (chain_ == nullptr || (set & chain_->unit) != 0) && (focus_ == 0 || (set & focus_) != 0);
+  }
   // The cost of an action, checked against the cost's own lower bound.
   std::optional<ActionEstimate> estimate(const Action& action, const TableState& before) const;
   // The same, unless `too_dear` says true of the least it can cost (ActionCost::estimateUnless).
@@ -162,6 +194,39 @@ class CandidateBuilder {
   // bare stack, the parent would leave out the trip of both.
   // `needs`: the stacks besides `takes` it needs on the table (TripCandidate::needs).
   bool useless(StackSet takes, double seconds, StackSet blocked, StackSet needs = 0);
+
+  // The stack of `moved` onto stack `onto`, picked at `angle`, and the stacks it waits for: planned
+  // on the observed state, or where other stacks refuse it there, on the two stacks alone, with
+  // each other stack that refuses it on its own; nullopt when the two alone refuse it, or
+  // nothing that a removal changes does.
+  std::optional<std::pair<StackMove, StackSet>> stackWithBlockers(ItemLocation moved,
+                                                                  std::size_t onto,
+                                                                  double angle) const;
+  // After `move` of a unit onto split stack j (taking `takes` and waiting for `blocked`), a grasp
+  // of the result from j's top part up, alone or with a stack of `partners` (part_trips.cpp).
+  void addTopGraspsAfter(const StackMove& move, const TableState& after, std::size_t j,
+                         StackSet takes, StackSet blocked,
+                         const std::vector<std::size_t>& partners);
+  // part_trips.cpp: split stack k's top part grasped alone, every rim angle tried (top_angle_
+  // keeps the best), then with another stack, and stacked onto one and grasped with it.
+  void addTopSingle(std::size_t k);
+  void addTopPairs(std::size_t k);
+  ItemLocation topOf(std::size_t k) const { return {k, parts_->level[k]}; }
+  bool split(std::size_t k) const { return parts_ != nullptr && parts_->level[k] != 0; }
+  // The partners a multi-object grasp of `result` in `after` (the observed state after a stack
+  // that left the stacks `near` where they stand, but for the rest of `rest_of` if it moved that
+  // one's top part) can take: each of `near` that is whole, and with `tops` each one's top part if
+  // it is split, within the result's height window and the rule's reach; each as its unit in
+  // `after` and the bits it adds to a trip's.
+  static constexpr std::size_t kNone = ~std::size_t{0};
+  std::vector<std::pair<ItemLocation, StackSet>> graspPartners(const TableState& after,
+                                                               ItemLocation result,
+                                                               const std::vector<std::size_t>& near,
+                                                               bool tops,
+                                                               std::size_t rest_of = kNone) const;
+  // The cheapest single grasp of unit `u` over the rim angles, as a trip taking `takes`, and
+  // the angle it grasps at.
+  std::optional<TripCandidate> bestSingle(ItemLocation u, StackSet takes, double& angle) const;
 
   // built_trips.cpp: a bare stack or pull, then the action it prepares.
   void addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build,
@@ -238,9 +303,12 @@ class CandidateBuilder {
   const ActionCost& cost_;
   const CandidateOptions& options_;
   const ChainStart* chain_ = nullptr;  // for a chained trip's builder
+  const StackParts* parts_ = nullptr;  // the split stacks whose top parts it takes too
+  StackSet focus_ = 0;
   std::size_t n_;
   std::vector<double> best_angle_;
   std::vector<double> single_seconds_;  // expected seconds of the best single grasp
+  std::vector<double> top_angle_;       // the best rim angle of each split stack's top part
   std::vector<bool> whole_;
   std::vector<std::vector<std::size_t>> ranked_;  // the other stacks, nearest first
   std::vector<TripCandidate> out_;
@@ -276,6 +344,10 @@ class CandidateBuilder {
   // With least_time_only: of the trips of one action, then of those of two before the chained
   // trips are made.
   std::optional<FreeSplits> free_splits_;
+  std::vector<std::pair<StackSet, double>> split_seeds_;
+  std::vector<TripCandidate> singles_;  // with parts: each stack's single grasp, for reuseSingles
+  const CandidateBuilder* singles_from_ = nullptr;
+  std::size_t singles_except_ = 0;
   StackSetMap<std::vector<std::size_t>> by_takes_;  // indices into out_
   // Whether a candidate made so far takes `takes` for at most `seconds` and waits for no stack
   // but some of `blocked`.
@@ -283,5 +355,12 @@ class CandidateBuilder {
   // The same whatever the candidate costs: for the count of trips (count_trips_too).
   bool alreadyTaken(StackSet takes, StackSet blocked, StackSet needs = 0) const;
 };
+
+// To `out`, the trips that clear the rest of each split stack once its top part is gone: every
+// trip of the table with that top removed that takes the rest, waiting for the top's bit (of
+// one action, or with rest_trips_of_two of two). `observed` built the table's own trips, `out`.
+void addBottomTrips(const TableState& state, const PlanningModel& model, const ActionCost& cost,
+                    const CandidateOptions& options, const StackParts& parts,
+                    const CandidateBuilder& observed, std::vector<TripCandidate>& out);
 
 }  // namespace busboy::trip_builder

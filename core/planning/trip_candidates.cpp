@@ -23,16 +23,23 @@ double rimAngle(int index, int count) { return 2.0 * std::numbers::pi * index / 
 }  // namespace
 
 CandidateBuilder::CandidateBuilder(const TableState& state, const PlanningModel& model,
-                                   const ActionCost& cost, const CandidateOptions& options)
+                                   const ActionCost& cost, const CandidateOptions& options,
+                                   const StackParts* parts, StackSet focus)
     : state_(state),
       model_(model),
       cost_(cost),
       options_(options),
+      parts_(parts != nullptr && parts->any() ? parts : nullptr),
+      focus_(focus),
       n_(state.stacks().size()),
       best_angle_(n_, 0.0),
       single_seconds_(n_, 0.0),
+      top_angle_(n_, 0.0),
       whole_(n_, false),
-      ranked_(n_) {}
+      ranked_(n_) {
+  if (parts_ != nullptr && (parts_->level.size() != n_ || parts_->top.size() != n_))
+    throw std::logic_error("the candidate builder's split of the stacks is not of its table");
+}
 
 CandidateBuilder::CandidateBuilder(const TableState& state, const ChainStart& chain,
                                    const CandidateOptions& options)
@@ -44,6 +51,9 @@ CandidateBuilder::CandidateBuilder(const TableState& state, const ChainStart& ch
 
 std::vector<TripCandidate> CandidateBuilder::build() {
   for (std::size_t k = 0; k < n_; ++k) addSingles(k);
+  for (std::size_t k = 0; k < n_; ++k) {
+    if (split(k)) addTopSingle(k);
+  }
   const auto near = neighbours();
   const auto& second = chain_ != nullptr ? chain_->second_stack : std::nullopt;
   for (std::size_t i = 0; i < n_; ++i) {
@@ -57,6 +67,9 @@ std::vector<TripCandidate> CandidateBuilder::build() {
       if (!second) addPullGrasp(i, j, grasps);
       addStackGrasps(i, j, near[j], grasps);
     }
+  }
+  for (std::size_t k = 0; k < n_; ++k) {
+    if (split(k)) addTopPairs(k);
   }
   if (options_.least_time_only) makeSplits();
   std::vector<std::optional<ActionEstimate>> costs;
@@ -92,79 +105,6 @@ std::vector<TripCandidate> CandidateBuilder::build() {
   }
   if (options_.interleave && chain_ == nullptr) addInterleaved(costs);
   return std::move(out_);
-}
-
-bool CandidateBuilder::pullOpensGraspWindow(const BareStart& start) const {
-  const Vec2 displacement = std::get<Pull>(start.first).displacement;
-  const double height = wholeHeight(state_.stack(start.i), model_);
-  const std::vector<std::size_t> near =
-      partners(start.j, {start.i, start.j}, options_.chain_partners);
-  for (const std::size_t m : near) {
-    // Where m alone is within the window already, the chain opens none: a restriction for the
-    // time of a decision, as chain_only_when_cheaper's (findOptimum makes every chain).
-    if (withinHeightWindow(wholeHeight(state_.stack(m), model_), height, model_) ||
-        !reachesPulled(start.i, displacement, m))
-      continue;
-    for (const std::size_t k : near) {
-      if (k == m || !mayStandOn(state_.stack(k).bottom(), state_.stack(m).top(), model_)) continue;
-      const Stack km = stackedResult(state_.stack(k), 0, state_.stack(m));
-      if (withinHeightWindow(wholeHeight(km, model_), height, model_)) return true;
-      for (const std::size_t l : near) {
-        if (l == k || l == m || !mayStandOn(state_.stack(l).bottom(), km.top(), model_)) continue;
-        if (withinHeightWindow(wholeHeight(stackedResult(state_.stack(l), 0, km), model_), height,
-                               model_))
-          return true;
-      }
-    }
-  }
-  return false;
-}
-
-bool CandidateBuilder::besidePulled(std::size_t i, std::size_t j) const {
-  const std::size_t pulled = static_cast<std::size_t>(std::countr_zero(chain_->unit));
-  return i != pulled && j != pulled && reachesPulled(pulled, {0.0, 0.0}, j);
-}
-
-bool CandidateBuilder::reachesPulled(std::size_t i, Vec2 displacement, std::size_t m) const {
-  return withinJawReach(unitCentre(state_, {i, 0}) + displacement,
-                        unitGraspRadius(state_, {i, 0}, model_), unitCentre(state_, {m, 0}),
-                        unitGraspRadius(state_, {m, 0}, model_), model_);
-}
-
-bool CandidateBuilder::opensGraspWindow(std::size_t i, std::size_t j) const {
-  const Stack built = stackedResult(state_, unit(i), j);
-  const double before = wholeHeight(state_.stack(j), model_);
-  const double after = wholeHeight(built, model_);
-  if (std::abs(after - before) <= 1e-9) return false;
-  const auto opens = [&](double partner) {
-    return withinHeightWindow(after, partner, model_) &&
-           !withinHeightWindow(before, partner, model_);
-  };
-  const std::vector<std::size_t> near = partners(j, {i, j}, options_.chain_partners);
-  std::vector<double> heights;  // of each of `near`, as it stands
-  heights.reserve(near.size());
-  for (const std::size_t k : near) heights.push_back(wholeHeight(state_.stack(k), model_));
-  for (std::size_t a = 0; a < near.size(); ++a) {
-    const std::size_t k = near[a];
-    if (opens(heights[a])) return true;
-    for (const std::size_t m : partners(k, {i, j, k}, options_.build_partners)) {
-      if (opens(wholeHeight(stackedResult(state_, unit(m), k), model_))) return true;
-    }
-  }
-  // Or the unit stacked onto one of them, k, and grasped with another, l: the unit on k within
-  // l's window, and j alone on k not (a fork stacked onto a fork, the two onto a third, and the
-  // three grasped with a bowl).
-  for (std::size_t a = 0; a < near.size(); ++a) {
-    const std::size_t k = near[a];
-    const double on_k = wholeHeight(stackedResult(built, 0, state_.stack(k)), model_);
-    const double j_on_k = wholeHeight(stackedResult(state_, unit(j), k), model_);
-    for (std::size_t b = 0; b < near.size(); ++b) {
-      if (b != a && withinHeightWindow(on_k, heights[b], model_) &&
-          !withinHeightWindow(j_on_k, heights[b], model_))
-        return true;
-    }
-  }
-  return false;
 }
 
 ItemLocation CandidateBuilder::unit(std::size_t k) const {
@@ -243,6 +183,7 @@ void CandidateBuilder::makeSplits() {
   seconds.reserve(out_.size());
   for (const TripCandidate& c : out_) seconds.push_back(c.expected_seconds);
   free_splits_.emplace(out_, seconds);
+  for (const auto& [takes, trip_seconds] : split_seeds_) free_splits_->addTrip(takes, trip_seconds);
 }
 
 bool CandidateBuilder::alreadyBetter(StackSet takes, double seconds, StackSet blocked,
@@ -270,23 +211,38 @@ void CandidateBuilder::addSingles(std::size_t k) {
     single_seconds_[k] = chain_->parent->single_seconds_[o];
     return;
   }
+  // A rest's builder: the stacks but the rest are the observed table's, grasped the same way.
+  if (singles_from_ != nullptr && k != singles_except_) {
+    best_angle_[k] = singles_from_->best_angle_[k];
+    single_seconds_[k] = singles_from_->single_seconds_[k];
+    out_.push_back(singles_from_->singles_[k]);
+    return;
+  }
+  std::optional<TripCandidate> best = bestSingle(u, stackBit(k), best_angle_[k]);
+  if (!best) {
+    throw std::runtime_error("the cell cannot grasp \"" + state_.item(u).id +
+                             "\" at any rim point");
+  }
+  single_seconds_[k] = best->expected_seconds;
+  if (parts_ != nullptr) singles_.push_back(*best);  // for the rests' builders
+  // A stack that is not whole-graspable leaves its lower part behind: still a trip.
+  out_.push_back(std::move(*best));
+}
+
+std::optional<TripCandidate> CandidateBuilder::bestSingle(ItemLocation u, StackSet takes,
+                                                          double& angle) const {
   const bool dish = isDish(state_.item(u).kind);
   const int angles = dish ? std::max(1, options_.rim_angles) : 1;
   std::vector<Action> ways;
   ways.reserve(static_cast<std::size_t>(angles));
   for (int a = 0; a < angles; ++a)
     ways.push_back(makeSingleGrasp(state_, u, rimAngle(a, angles), model_));
-  std::optional<TripCandidate> best = cheapest(std::move(ways), stackBit(k), 0);
-  if (!best) {
-    throw std::runtime_error("the cell cannot grasp \"" + state_.item(u).id +
-                             "\" at any rim point");
-  }
+  std::optional<TripCandidate> best = cheapest(std::move(ways), takes, 0);
+  if (!best) return best;
   const Vec2 at =
       planar(std::get<Grasp>(best->actions.front()).pose.point) - state_.item(u).centre();
-  best_angle_[k] = dish ? std::atan2(at.y, at.x) : 0.0;
-  single_seconds_[k] = best->expected_seconds;
-  // A stack that is not whole-graspable leaves its lower part behind: still a trip.
-  out_.push_back(std::move(*best));
+  angle = dish ? std::atan2(at.y, at.x) : 0.0;
+  return best;
 }
 
 // near[i][j]: j is among the pair_neighbours stacks nearest to i.
@@ -334,6 +290,7 @@ StackSet CandidateBuilder::blockers(std::size_t a, std::size_t b,
 }
 
 void CandidateBuilder::addMulti(std::size_t i, std::size_t j) {
+  if (!focused(stackBit(i) | stackBit(j))) return;
   if (!withinHeightWindow(unitGraspHeight(state_, unit(i), model_),
                           unitGraspHeight(state_, unit(j), model_), model_) ||
       !checkMultiGrasp(state_, unit(i), unit(j), model_))
@@ -356,7 +313,7 @@ void CandidateBuilder::addPullGrasp(std::size_t i, std::size_t j, bool grasps) {
     if (blocked == 0) return;  // refused for a reason no removal changes
   }
   if (options_.build_stacks) bare_starts_.push_back({i, j, Action{*pull.value}, blocked});
-  if (!grasps) return;
+  if (!grasps || !focused(stackBit(i) | stackBit(j))) return;
   const TableState after = applyNominal(state_, Action{*pull.value});
   Grasp grasp = makeMultiGrasp(after, requireLocation(after, pull.value->moved),
                                requireLocation(after, pull.value->toward), model_);
@@ -370,34 +327,74 @@ void CandidateBuilder::addPullGrasp(std::size_t i, std::size_t j, bool grasps) {
 // the planning time.
 void CandidateBuilder::addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j,
                                       bool grasps) {
-  const auto plan = [&](const TableState& s) {
-    return planStack(s, {0, 0}, 1, best_angle_[i], model_);
-  };
-  Result<StackMove> move = planStack(state_, unit(i), j, best_angle_[i], model_);
-  StackSet blocked = 0;
-  if (!move) {
-    move = plan(only({i, j}));
-    if (!move) return;
-    blocked = blockers(i, j, [&](const TableState& s) { return static_cast<bool>(plan(s)); });
-    if (blocked == 0) return;
-  }
-  if (options_.build_stacks) bare_starts_.push_back({i, j, Action{*move.value}, blocked});
+  const auto planned = stackWithBlockers(unit(i), j, best_angle_[i]);
+  if (!planned) return;
+  const auto& [move, blocked] = *planned;
+  if (options_.build_stacks) bare_starts_.push_back({i, j, Action{move}, blocked});
   if (!grasps) return;
   const StackSet takes = stackBit(i) | stackBit(j);
-  const TableState after = applyNominal(state_, Action{*move.value});
-  const ItemLocation result{requireLocation(after, move.value->moved).stack, 0};
-  add(evaluate(
-      Action{StackGrasp{*move.value, makeSingleGrasp(after, result, best_angle_[j], model_)}},
-      takes, blocked));
-  const double result_height = unitGraspHeight(after, result, model_);
+  // With a focus that is neither i nor j, only a partner that is one can serve.
+  const bool own = focused(takes);
+  std::vector<std::size_t> near;
   for (std::size_t k = 0; k < n_; ++k) {
-    if (k == i || k == j || !near_j[k] || !whole_[k]) continue;
-    if (!withinHeightWindow(result_height, wholeHeight(state_.stack(k), model_), model_)) continue;
-    const ItemLocation other = requireLocation(after, state_.stack(k).bottom().id);
-    if (!checkMultiGrasp(after, result, other, model_)) continue;
-    add(evaluate(Action{StackGrasp{*move.value, makeMultiGrasp(after, result, other, model_)}},
-                 takes | stackBit(k), blocked));
+    if (k != i && k != j && near_j[k] && (own || focused(stackBit(k)))) near.push_back(k);
   }
+  if (!own && near.empty()) return;
+  const TableState after = applyNominal(state_, Action{move});
+  const ItemLocation result{requireLocation(after, move.moved).stack, 0};
+  if (own) {
+    add(evaluate(Action{StackGrasp{move, makeSingleGrasp(after, result, best_angle_[j], model_)}},
+                 takes, blocked));
+  }
+  for (const auto& [other, bits] : graspPartners(after, result, near, parts_ != nullptr)) {
+    add(evaluate(Action{StackGrasp{move, makeMultiGrasp(after, result, other, model_)}},
+                 takes | bits, blocked));
+  }
+  if (split(j)) addTopGraspsAfter(move, after, j, stackBit(i) | parts_->top[j], blocked, near);
+}
+
+std::optional<std::pair<StackMove, StackSet>> CandidateBuilder::stackWithBlockers(
+    ItemLocation moved, std::size_t onto, double angle) const {
+  Result<StackMove> move = planStack(state_, moved, onto, angle, model_);
+  if (move) return std::pair{std::move(*move.value), StackSet{0}};
+  const auto plan = [&](const TableState& s) {
+    return planStack(s, {0, moved.level}, 1, angle, model_);
+  };
+  move = plan(only({moved.stack, onto}));
+  if (!move) return std::nullopt;
+  const StackSet blocked =
+      blockers(moved.stack, onto, [&](const TableState& s) { return static_cast<bool>(plan(s)); });
+  if (blocked == 0) return std::nullopt;  // refused for a reason no removal changes
+  return std::pair{std::move(*move.value), blocked};
+}
+
+std::vector<std::pair<ItemLocation, StackSet>> CandidateBuilder::graspPartners(
+    const TableState& after, ItemLocation result, const std::vector<std::size_t>& near, bool tops,
+    std::size_t rest_of) const {
+  std::vector<std::pair<ItemLocation, StackSet>> out;
+  const double result_height = unitGraspHeight(after, result, model_);
+  const auto fits = [&](double height) {
+    return withinHeightWindow(result_height, height, model_);
+  };
+  for (const std::size_t k : near) {
+    if (!whole_[k]) continue;
+    // The heights are the observed stack's, but for the rest of one that lost its top part.
+    const Stack& observed = state_.stack(k);
+    const bool whole_fits = k == rest_of || fits(wholeHeight(observed, model_));
+    const bool top_fits =
+        tops && split(k) &&
+        fits(graspHeight(observed, parts_->level[k], model_.cell.tableware, model_.cell.gripper));
+    if (!whole_fits && !top_fits) continue;
+    const std::size_t at = requireLocation(after, bottomId(k)).stack;
+    const ItemLocation whole{at, 0};
+    if (whole_fits && (k != rest_of || fits(unitGraspHeight(after, whole, model_))) &&
+        checkMultiGrasp(after, result, whole, model_))
+      out.emplace_back(whole, stackBit(k));
+    const ItemLocation top{at, top_fits ? parts_->level[k] : 0};
+    if (top_fits && checkMultiGrasp(after, result, top, model_))
+      out.emplace_back(top, parts_->top[k]);
+  }
+  return out;
 }
 
 }  // namespace trip_builder
@@ -408,7 +405,17 @@ std::vector<TripCandidate> tripCandidates(const TableState& state, const Plannin
     throw std::invalid_argument("the planner handles at most " + std::to_string(kMaxPlannedStacks) +
                                 " stacks, the table has " + std::to_string(state.stacks().size()));
   }
-  return trip_builder::CandidateBuilder(state, model, cost, options).build();
+  const trip_builder::StackParts parts = trip_builder::splitStacks(state, model, options);
+  trip_builder::CandidateBuilder builder(state, model, cost, options, &parts);
+  std::vector<TripCandidate> all = builder.build();
+  if (!parts.any()) return all;
+  // A trip planned with a split stack as observed takes (or needs) the whole of it.
+  for (TripCandidate& c : all) {
+    c.takes = parts.whole(c.takes);
+    c.needs = parts.whole(c.needs);
+  }
+  trip_builder::addBottomTrips(state, model, cost, options, parts, builder, all);
+  return all;
 }
 
 }  // namespace busboy

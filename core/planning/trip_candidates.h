@@ -21,17 +21,25 @@
 //    within the jaws' reach of i, then any grasp that takes i with the result;
 //  - interleaved pairs of two trips (interleaved_trips.cpp): a bare stack or pull, a whole trip
 //    that it clears the way for or that takes the stack a bare pull went toward, then the rest
-//    of the bare action's own trip, which that trip's stacks were in the way of.
+//    of the bare action's own trip, which that trip's stacks were in the way of;
+//  - with part_grasps, trips of part of a stack (part_trips.cpp): each stack of two items or more
+//    is split into its top item and the rest, each with a bit of its own (a trip of the whole
+//    stack takes both). The top is grasped alone, with another stack, stacked onto another and
+//    grasped with it (alone, with a stack near it, or with the rest it came from), grasped from
+//    the top after a stack onto it, or taken as the partner of a stack-grasp; the rest is
+//    cleared by the trips of one action (two with rest_trips_of_two) of the table without its
+//    top, which wait for the top's bit.
 //
 // Why trips over the observed stacks are enough to search over: a trip only removes stacks of
-// the observed table, so every state a plan of trips passes through is the observed table less
-// some of its stacks; the same action keeps the same geometry and cost in each (costs depend
-// on the stacks an action touches only); and a rule that refuses an action because of other
-// items (a pull's corridor, a stacked unit's footprint) refuses it for each blocking stack on
-// its own. So the candidates of any such later state are candidates here, with the stacks they
-// wait for, as long as no partner is cut off as too far: pair_neighbours (13) reaches every
-// other stack of a table the exact search solves (14 stacks at most), and findOptimum takes
-// every stack as a build partner and every bare stack whatever it costs.
+// the observed table (or a split stack's top, part_trips.cpp says why its bit is enough), so
+// every state a plan of trips passes through is the observed table less some of its stacks; the
+// same action keeps the same geometry and cost in each (costs depend on the stacks an action
+// touches only); and a rule that refuses an action because of other items (a pull's corridor, a
+// stacked unit's footprint) refuses it for each blocking stack on its own. So the candidates of any
+// such later state are candidates here, with the stacks they wait for, as long as no partner is cut
+// off as too far: pair_neighbours (13) reaches every other stack of a table the exact search solves
+// (14 stacks at most), and findOptimum takes every stack as a build partner and every bare stack
+// whatever it costs.
 //
 // Pruning that keeps the optimum: a trip is left out, before its last action is planned, when
 // another takes the same stacks for no more than the trip's first actions plus the least its
@@ -41,8 +49,10 @@
 //
 // Not searched, restrictions without a proof, each checked against the tests' exhaustive
 // search (tests/core/planning/exhaustive_reference.h), which has none of them:
-//  - grasps of part of a stack: a stack's top part can have another grasp height, bottom item
-//    and stacking radius than the whole stack, so no dominance argument covers it;
+//  - of part of a stack, all but the trips above: a split below the top item, a top part in a
+//    trip of more than one action or pulled, a rest split again, the rest's trips of two
+//    actions unless rest_trips_of_two, and a stack that refuses a trip only by its top while
+//    its rest stays (its rest's bit waits as the whole stack did);
 //  - trips of more than three actions, chains that start with a bare pull but for the ones
 //    above, and chain partners beyond the chain_partners nearest: a bare stack can pay for the
 //    grasp height it adds although it costs more than a trip, so none of these is dominated
@@ -50,21 +60,25 @@
 //  - more than one trip between a bare action and the rest of its trip, and a trip between
 //    that itself starts with a bare action of a trip still to end.
 // Consolidate's own options (chain_only_when_cheaper, chain_pulls off, build_partners 4) restrict
-// it further, for the time of a decision; findOptimum lifts them. chain_only_when_cheaper lets a
-// bare stack that costs at least a trip of what it moves start a chain only where it opens a
-// multi-object grasp window: when the rest of the chain could go as well with j as it was, i's own
-// trip and that rest cost no more; the window is where that fails. On one of the 3554 random tables
-// below, a cup stacked into a bowl (dearer than the cup's trip) raised the bowl's grasp height to a
-// cup's, and the least time took all four items in that one trip; consolidate had been 0.62% slower
-// without it (tests/core/planning/test_bare_chains.cpp). Lifting the rule whole made the
-// 2000-episode evaluation take 16 s, not 10 s; the exception costs it about 0.5 s.
-// The window can also open on the unit's way: on a table of three bowls and three forks (found
-// by tests/core/planning/optimum_scan.cpp, six items, seed 2, within 0.34 m) a fork stacked onto
-// another went with it onto a third fork, and the three were grasped with a bowl pulled beside
-// them, whose window two forks on the third did not reach; consolidate had been 6.2% above the
-// least time without that case, and is now at findOptimum's time (0.1 s of the evaluation).
-// What the chains found: on a bowl and four forks the least time can stack forks onto forks
-// twice, each stack raising the forks' grasp height by a utensil's thickness, before one
+// it further, for the time of a decision; findOptimum lifts them. far_stacks keeps the partners
+// of build_partners from mattering where the evaluation found they did: with noise off,
+// consolidate had been above findOptimum by more than 0.5% on 6 of the 400 runs of Tiers 1 and
+// 2 (100 scenes each, both time models), by up to 4.6%, each with a stack moved onto another
+// from beyond the four nearest; with it, on none (tests/core/planning/test_far_stacks.cpp).
+// chain_only_when_cheaper lets a bare stack that costs at least a trip of what it moves start a
+// chain only where it opens a multi-object grasp window: when the rest of the chain could go as
+// well with j as it was, i's own trip and that rest cost no more; the window is where that fails.
+// On one of the 3554 random tables below, a cup stacked into a bowl (dearer than the cup's trip)
+// raised the bowl's grasp height to a cup's, and the least time took all four items in that one
+// trip; consolidate had been 0.62% slower without it (tests/core/planning/test_bare_chains.cpp).
+// Lifting the rule whole made the 2000-episode evaluation take 16 s, not 10 s; the exception costs
+// it about 0.5 s. The window can also open on the unit's way: on a table of three bowls and three
+// forks (found by tests/core/planning/optimum_scan.cpp, six items, seed 2, within 0.34 m) a fork
+// stacked onto another went with it onto a third fork, and the three were grasped with a bowl
+// pulled beside them, whose window two forks on the third did not reach; consolidate had been 6.2%
+// above the least time without that case, and is now at findOptimum's time (0.1 s of the
+// evaluation). What the chains found: on a bowl and four forks the least time can stack forks onto
+// forks twice, each stack raising the forks' grasp height by a utensil's thickness, before one
 // stack-grasp that takes the four with the bowl; without chained trips 23 of 80 random such
 // tables (tests/core/planning/test_bare_chains.cpp) were cleared faster than by any plan of
 // these candidates, by up to 0.79%, and now none is. The exhaustive search finds no scene where
@@ -92,9 +106,11 @@
 // with the third bowl). Consolidate, which then made no chains after a pull, was 4.1% above the
 // least time on that table; it now makes them where they open a grasp window (chain_pulls) and
 // takes the least time there (tests/core/planning/test_pull_chains.cpp). On 5000 tables with
-// a cup or fork lying in a dish (seed 4, within 0.30 m) findOptimum is above on 9, by up to
+// a cup or fork lying in a dish (seed 4, within 0.30 m) findOptimum was above on 9, by up to
 // 3.2%: the least time grasps or moves the top part of a stack (a cup taken out of its bowl onto
-// another cup and grasped with a third, the bowl then grasped with a bowl). On 5000 loose tables
+// another cup and grasped with a third, the bowl then grasped with a bowl); with part_grasps it
+// is exact on all of them, and on the 5000 of seed 3 within 0.22 m, and consolidate too
+// (tests/core/planning/test_part_grasps.cpp). On 5000 loose tables
 // within 0.38 m (seed 5) consolidate came in 0.036% below findOptimum on one, with a trip of four
 // actions (two bare stacks, a pull, a stack-grasp) that it found by replanning after the first.
 // stacks_beside_pull paid on 2 of 1000 six-item tables of an earlier draw within 0.34 m, up to 1.5%
@@ -151,6 +167,11 @@ struct CandidateOptions {
   // pulled stack as the third (findOptimum: every stack).
   bool build_stacks = true;
   int build_partners = 4;
+  // A stack moved onto another where the trip's grasp takes it may come from anywhere on the
+  // table, beyond the build_partners nearest: after a bare stack, the unit it built onto any
+  // other stack, grasped alone or with a stack near that one; after a bare pull, any stack onto
+  // one the pulled stack now reaches (stacks_beside_pull). Off beyond the exact search.
+  bool far_stacks = true;
   // A bare stack that costs at least a single trip of the stacked unit is followed only by
   // pull-grasps (see built_trips.cpp; findOptimum turns this off).
   bool build_only_when_cheaper = false;
@@ -192,7 +213,26 @@ struct CandidateOptions {
   // of trips any such trip stands in for it, so the fewest trips over these candidates are the
   // fewest over all of them; the least time among plans of that many trips is not kept.
   bool count_trips_too = false;
+  // Grasps of part of a stack (part_trips.cpp): each stack of two items or more that can be
+  // grasped whole is split into its top item and the rest below, each with a bit of its own
+  // (the rest keeps the stack's bit; the top takes the next free one), while the bits stay within
+  // kMaxPartBits. Its top is then also grasped alone, with another stack, stacked onto another
+  // stack and grasped with it (and with a third, or with the rest it came from), grasped with a
+  // stack just stacked onto it, or grasped as the partner of a stack-grasp; and the rest is
+  // cleared by any trip of the table without the top, which waits for the top's bit. A trip of
+  // the whole stack takes both bits. planClearing turns it off beyond the exact search.
+  bool part_grasps = true;
+  // The trips of a split stack's rest are of one action, and with this also of two: a builder of
+  // its own over the table without the top makes them, taking the rest as one of the first three
+  // stacks. findOptimum leaves it off too: on the 10,000 nested tables of optimum_scan and the 200
+  // noise-off runs of Tier 2 it changed no optimum, and it cost the 2000-episode evaluation
+  // 0.27 s (the optimum of each scene).
+  bool rest_trips_of_two = false;
 };
+
+// The bits of a table's stacks and their top parts that the planner's exact search can hold (it
+// keeps a value for each subset).
+constexpr std::size_t kMaxPartBits = 20;
 
 // Every candidate trip of `state`. Throws std::invalid_argument for more than 64 stacks, and
 // std::runtime_error when some stack cannot even be grasped on its own.

@@ -1,6 +1,7 @@
 #include "planning/trip_dominance.h"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -20,18 +21,32 @@ FreeSplits::FreeSplits(const std::vector<TripCandidate>& trips,
   }
   for (std::size_t c = 0; c < trips.size(); ++c) {
     if (trips[c].blocked_by != 0 || trips[c].needs != 0) continue;
-    auto [value, added] = one_trip_.emplace(trips[c].takes, objective[c]);
-    if (!added) *value = std::min(*value, objective[c]);
+    addTrip(trips[c].takes, objective[c]);
   }
 }
 
+void FreeSplits::addTrip(StackSet set, double objective) {
+  if (split_.size() != 0)
+    throw std::logic_error("FreeSplits: a trip added after splits were memoised");
+  auto [value, added] = one_trip_.emplace(set, objective);
+  if (added) sets_.push_back(set);
+  if (!added) *value = std::min(*value, objective);
+}
+
 double FreeSplits::split(StackSet set) {
+  if (set == 0) return kInfinity;
   if (const double* known = split_.find(set)) return *known;
+  if (!indexed_) {
+    for (const StackSet s : sets_)
+      by_lowest_[static_cast<std::size_t>(std::countr_zero(s))].emplace_back(s, *one_trip_.find(s));
+    indexed_ = true;
+  }
   double best = kInfinity;
-  const StackSet lowest = set & (~set + 1);
-  // Every part that holds the lowest stack, and the rest after it.
-  for (StackSet part = (set - 1) & set; part != 0; part = (part - 1) & set) {
-    if ((part & lowest) != 0) best = std::min(best, any(part) + any(set & ~part));
+  // Every trip that takes the lowest stack and others of the set but not all, and the rest
+  // after it.
+  for (const auto& [part, objective] :
+       by_lowest_[static_cast<std::size_t>(std::countr_zero(set))]) {
+    if (part != set && (part & ~set) == 0) best = std::min(best, objective + any(set & ~part));
   }
   split_.emplace(set, best);
   return best;

@@ -2,7 +2,9 @@
 // (planning/clearing_planner.h) looks at fewer of them and finds the same optimum.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "planning/stack_set_map.h"
@@ -25,12 +27,21 @@ class FreeSplits {
 
   // Infinite when no such trips take `set`.
   double split(StackSet set);
+  // One more never-blocked trip, taking `set` for `objective`: before the first split only
+  // (std::logic_error after it, whose memo it would change).
+  void addTrip(StackSet set, double objective);
 
  private:
   double any(StackSet set);
 
   StackSetMap<double> one_trip_;
   StackSetMap<double> split_;
+  // The sets of one_trip_ with each one's least objective, by their lowest stack, made at the
+  // first split: a split is the trip that takes the set's lowest stack and the rest after it,
+  // and there are far fewer such trips than parts of a set of many stacks.
+  std::vector<StackSet> sets_;
+  std::array<std::vector<std::pair<StackSet, double>>, 64> by_lowest_{};
+  bool indexed_ = false;
 };
 
 // The indices of the candidates that no other trips dominate, in their order. `objective[c]` is

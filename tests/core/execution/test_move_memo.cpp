@@ -33,8 +33,12 @@ std::vector<Timed> candidateActions() {
   std::vector<Timed> out;
   for (const Tier tier : {Tier::One, Tier::Two}) {
     const TableState scene = generateScene(tier, 4);
+    const StackSet stacks = (StackSet{1} << scene.stacks().size()) - 1;
     for (const TripCandidate& c :
          tripCandidates(scene, defaultPlanningModel(), cost, CandidateOptions{})) {
+      // Not a trip of a stack's rest, which waits for its top part (a bit beyond the stacks'):
+      // it goes from the table without that top (CandidateOptions::part_grasps).
+      if ((c.blocked_by & ~stacks) != 0) continue;
       TableState at = scene;
       for (const Action& a : c.actions) {
         out.push_back({a, at});

@@ -2,7 +2,8 @@ busboy_add_gtest(core_planning_tests test_rules.cpp test_grasp_candidates.cpp te
                  test_consolidate_policy.cpp test_clearing_optimum.cpp test_banquet_scene.cpp test_action_json.cpp
                  test_exact_optimum.cpp exhaustive_reference.cpp random_tables.cpp reference_comparison.cpp
                  test_trip_dominance.cpp test_bare_chains.cpp test_cost_bounds.cpp test_plan_validity.cpp
-                 test_pull_chains.cpp test_stack_set_map.cpp)
+                 test_pull_chains.cpp test_stack_set_map.cpp test_part_grasps.cpp
+                 test_far_stacks.cpp)
 
 # The same checks on as many random tables as asked, printed: figures for the notes, and tables
 # to make tests of (optimum_scan.cpp). Built with the tests, run by hand.

@@ -172,9 +172,13 @@ TEST(ClearingOptimum, BuiltStacksLieBetweenOneActionTripsAndEveryActionSequence)
 
 TEST(ClearingOptimum, AnytimePlanIsNoBetterThanTheExactOneAndItsBoundNoWorse) {
   const ActionCost& cost = test::kinematicCost(false);
+  // Whole stacks only, as candidatesFor gives the anytime search (no part grasps).
+  CandidateOptions whole_stacks;
+  whole_stacks.part_grasps = false;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const TableState scene = generateScene(Tier::Two, seed);
-    const std::vector<TripCandidate> candidates = tripCandidates(scene, model(), cost, {});
+    const std::vector<TripCandidate> candidates =
+        tripCandidates(scene, model(), cost, whole_stacks);
     const Plan exact = planFromCandidates(scene, candidates, {});
     PlannerOptions anytime_options;
     anytime_options.exact_stack_limit = 2;

@@ -4,7 +4,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
+#include <vector>
+
+#include "common/rng.h"
 
 namespace busboy {
 namespace {
@@ -84,6 +89,61 @@ TEST(TripDominance, RefusesObjectivesOfAnotherLength) {
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("0 objectives for 1 candidates"));
+  }
+}
+
+// The least objective over every way of taking `set` in two or more of `one` (by set, the
+// least single trip of it), tried by brute force over the part that holds its lowest stack.
+double bruteSplit(StackSet set, const std::vector<double>& one, bool whole_too) {
+  double best = std::numeric_limits<double>::infinity();
+  if (whole_too) best = one[set];
+  const StackSet lowest = set & (~set + 1);
+  for (StackSet part = (set - 1) & set; part != 0; part = (part - 1) & set) {
+    if ((part & lowest) != 0)
+      best = std::min(best, bruteSplit(part, one, true) + bruteSplit(set & ~part, one, true));
+  }
+  return best;
+}
+
+// FreeSplits picks the trip that takes the set's lowest stack and splits the rest; that is the
+// least over every partition into trips, which this checks against every part of the set.
+TEST(FreeSplits, IsTheLeastOverEveryWayOfTakingASetInTwoTripsOrMore) {
+  Rng rng(7);
+  for (int table = 0; table < 20; ++table) {
+    constexpr StackSet kAll = 0b111111;
+    std::vector<double> one(kAll + 1, std::numeric_limits<double>::infinity());
+    std::vector<TripCandidate> trips;
+    for (StackSet set = 1; set <= kAll; ++set) {
+      // Every single stack, and about a third of the larger sets, some twice.
+      if (stackCount(set) > 1 && rng.below(3) != 0) continue;
+      for (std::uint64_t copy = 0; copy <= rng.below(2); ++copy) {
+        const double seconds = 5.0 * stackCount(set) + 4.0 * rng.uniform01();
+        trips.push_back(trip(set, 0, seconds));
+        one[set] = std::min(one[set], seconds);
+      }
+    }
+    trips.push_back(trip(0b11, 0b100, 0.1));  // blocked: splits nothing
+    FreeSplits splits(trips, secondsOf(trips));
+    for (StackSet set = 1; set <= kAll; ++set) {
+      if (stackCount(set) == 1) {  // a single stack has no split
+        EXPECT_EQ(splits.split(set), std::numeric_limits<double>::infinity());
+        continue;
+      }
+      EXPECT_NEAR(splits.split(set), bruteSplit(set, one, false), 1e-9)
+          << "table " << table << ", set " << set;
+    }
+  }
+}
+
+TEST(FreeSplits, RefusesATripAddedOnceItHasSplitASet) {
+  FreeSplits splits({trip(0b01, 0, 1.0), trip(0b10, 0, 1.0)}, {1.0, 1.0});
+  splits.addTrip(0b100, 2.0);  // before any split: counted
+  EXPECT_DOUBLE_EQ(splits.split(0b111), 4.0);
+  try {
+    splits.addTrip(0b11, 0.5);
+    FAIL() << "expected std::logic_error";
+  } catch (const std::logic_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("added after splits were memoised"));
   }
 }
 
