@@ -105,7 +105,8 @@ struct ChainStart {
 class CandidateBuilder {
  public:
   // With `parts`, also the trips that take a split stack's top part (part_trips.cpp); with
-  // `focus`, only trips of two actions or more that take one of its stacks are sought.
+  // `focus` (a rest's builder), only trips that take one of its stacks are sought, besides the
+  // single grasp of every stack.
   CandidateBuilder(const TableState& state, const PlanningModel& model, const ActionCost& cost,
                    const CandidateOptions& options, const StackParts* parts = nullptr,
                    StackSet focus = 0);
@@ -174,7 +175,7 @@ class CandidateBuilder {
   void addPullGrasp(std::size_t i, std::size_t j, bool grasps);
   void addStackGrasps(std::size_t i, std::size_t j, const std::vector<bool>& near_j, bool grasps);
   // Whether a trip taking `set` can serve: after a chain's bare stack, only one that takes its
-  // unit.
+  // unit; in a builder with a focus, only one that takes some of it.
   bool focused(StackSet set) const {
     return (chain_ == nullptr || (set & chain_->unit) != 0) && (focus_ == 0 || (set & focus_) != 0);
   }
