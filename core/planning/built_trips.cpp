@@ -212,7 +212,8 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
   const StackSet takes = stackBit(i) | stackBit(j);
   // A pull or a multi-object grasp needs the two grasp heights within the multi-object
   // threshold: the built unit's is known before any of them is planned.
-  const double unit_height = wholeHeight(stackedResult(state_, unit(i), j), model_);
+  const Stack built_unit = stackedResult(state_, unit(i), j);
+  const double unit_height = wholeHeight(built_unit, model_);
   const std::vector<std::size_t> others = partners(j, {i, j}, static_cast<int>(n_));
   const std::size_t near =
       std::min(others.size(), static_cast<std::size_t>(std::max(0, options_.build_partners)));
@@ -220,7 +221,6 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
   // (CandidateOptions::far_stacks). Only where one is within the result's height window and
   // the jaws' reach: the result stands on k's bottom item, so both are known before the state
   // after the bare stack is made.
-  const Stack built_unit = stackedResult(state_, unit(i), j);
   for (std::size_t r = near; r < others.size() && options_.far_stacks && !pulls_only; ++r) {
     const std::size_t k = others[r];
     // The unit stands on j's bottom item, and only what stands no wider goes onto k.

@@ -27,8 +27,6 @@ double objectiveOf(const TripCandidate& c, PlanObjective objective) {
          c.expected_seconds;
 }
 
-StackSet allStacks(std::size_t n) { return n >= 64 ? ~StackSet{0} : (StackSet{1} << n) - 1; }
-
 // Whether a trip can go while `present` are on the table: its stacks are, so are the others
 // it needs, and none it waits for is.
 bool canGo(StackSet takes, StackSet blocked_by, StackSet needs, StackSet present) {

@@ -41,7 +41,7 @@ void CandidateBuilder::addInterleaved(const std::vector<std::optional<ActionEsti
   std::vector<std::vector<std::size_t>> blocked_by(n_);
   std::vector<std::vector<std::size_t>> taking(n_);
   // Not the trips of a split stack's top part (part_trips.cpp), whose bits no stack has.
-  const StackSet observed = n_ >= 64 ? ~StackSet{0} : (StackSet{1} << n_) - 1;
+  const StackSet observed = allStacks(n_);
   for (std::size_t t = 0; t < out_.size(); ++t) {
     if (out_[t].trips != 1 || (out_[t].takes & ~observed) != 0) continue;
     for (const std::size_t k : members(out_[t].blocked_by)) blocked_by[k].push_back(t);

@@ -72,6 +72,14 @@ void addBottomTrips(const TableState& state, const PlanningModel& model, const A
   for (std::size_t k = 0; k < parts.top.size(); ++k) {
     if (parts.top[k] == 0) unsplit |= stackBit(k);
   }
+  // The observed table's never-blocked trips of stacks none of which is split are trips of each
+  // table without a top too, for the same time: they split its trips as well.
+  std::vector<std::pair<StackSet, double>> seeds;
+  for (std::size_t c = 0; c < observed_trips; ++c) {
+    const TripCandidate& t = out[c];
+    if (t.blocked_by == 0 && t.needs == 0 && (t.takes & ~unsplit) == 0)
+      seeds.emplace_back(t.takes, t.expected_seconds);
+  }
   for (std::size_t k = 0; k < parts.level.size(); ++k) {
     if (parts.level[k] == 0) continue;
     std::vector<Stack> stacks = state.stacks();
@@ -79,15 +87,7 @@ void addBottomTrips(const TableState& state, const PlanningModel& model, const A
     const TableState without_top(state, std::move(stacks));
     const StackSet rest = stackBit(k);
     CandidateBuilder builder(without_top, model, cost, rest_options, nullptr, rest);
-    // The observed table's never-blocked trips of other stacks, none of them split, are trips of
-    // this one too, for the same time: they split its trips as well.
-    std::vector<std::pair<StackSet, double>> seeds;
-    for (std::size_t c = 0; c < observed_trips; ++c) {
-      const TripCandidate& t = out[c];
-      if (t.blocked_by == 0 && t.needs == 0 && (t.takes & ~unsplit) == 0)
-        seeds.emplace_back(t.takes, t.expected_seconds);
-    }
-    builder.seedSplits(std::move(seeds));
+    builder.seedSplits(seeds);
     builder.reuseSingles(observed, k);
     for (TripCandidate& c : builder.build()) {
       if ((c.takes & rest) == 0) continue;
@@ -120,26 +120,8 @@ void CandidateBuilder::addTopPairs(std::size_t k) {
     const auto& [move, blocked] = *planned;
     const TableState after = applyNominal(state_, Action{move});
     const ItemLocation result{requireLocation(after, move.moved).stack, 0};
-    const StackSet takes = top_bit | stackBit(m);
-    add(evaluate(Action{StackGrasp{move, makeSingleGrasp(after, result, best_angle_[m], model_)}},
-                 takes, blocked));
-    for (const auto& [other, bits] : graspPartners(after, result, pairPartners(m, {m}), false, k)) {
-      add(evaluate(Action{StackGrasp{move, makeMultiGrasp(after, result, other, model_)}},
-                   takes | bits, blocked));
-    }
-  }
-}
-
-void CandidateBuilder::addTopGraspsAfter(const StackMove& move, const TableState& after,
-                                         std::size_t j, StackSet takes, StackSet blocked,
-                                         const std::vector<std::size_t>& partners) {
-  const ItemLocation from_top{requireLocation(after, move.moved).stack, parts_->level[j]};
-  if (!checkGraspUnit(after, from_top, model_)) return;
-  add(evaluate(Action{StackGrasp{move, makeSingleGrasp(after, from_top, top_angle_[j], model_)}},
-               takes, blocked));
-  for (const auto& [other, bits] : graspPartners(after, from_top, partners, false)) {
-    add(evaluate(Action{StackGrasp{move, makeMultiGrasp(after, from_top, other, model_)}},
-                 takes | bits, blocked));
+    addGraspsAfter(move, after, result, best_angle_[m], top_bit | stackBit(m), blocked,
+                   graspPartners(after, result, pairPartners(m, {m}), false, k));
   }
 }
 

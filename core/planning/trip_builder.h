@@ -203,11 +203,13 @@ class CandidateBuilder {
   std::optional<std::pair<StackMove, StackSet>> stackWithBlockers(ItemLocation moved,
                                                                   std::size_t onto,
                                                                   double angle) const;
-  // After `move` of a unit onto split stack j (taking `takes` and waiting for `blocked`), a grasp
-  // of the result from j's top part up, alone or with a stack of `partners` (part_trips.cpp).
-  void addTopGraspsAfter(const StackMove& move, const TableState& after, std::size_t j,
-                         StackSet takes, StackSet blocked,
-                         const std::vector<std::size_t>& partners);
+  // After `move` (taking `takes` and waiting for `blocked`), a stack-grasp of `result` in `after`
+  // alone (unless `alone` is false, at rim angle `angle`) and with each of `partners`
+  // (graspPartners), each adding its bits.
+  void addGraspsAfter(const StackMove& move, const TableState& after, ItemLocation result,
+                      double angle, StackSet takes, StackSet blocked,
+                      const std::vector<std::pair<ItemLocation, StackSet>>& partners,
+                      bool alone = true);
   // part_trips.cpp: split stack k's top part grasped alone, every rim angle tried (top_angle_
   // keeps the best), then with another stack, and stacked onto one and grasped with it.
   void addTopSingle(std::size_t k);

@@ -342,15 +342,28 @@ void CandidateBuilder::addStackGrasps(std::size_t i, std::size_t j, const std::v
   if (!own && near.empty()) return;
   const TableState after = applyNominal(state_, Action{move});
   const ItemLocation result{requireLocation(after, move.moved).stack, 0};
-  if (own) {
-    add(evaluate(Action{StackGrasp{move, makeSingleGrasp(after, result, best_angle_[j], model_)}},
-                 takes, blocked));
+  addGraspsAfter(move, after, result, best_angle_[j], takes, blocked,
+                 graspPartners(after, result, near, parts_ != nullptr), own);
+  if (!split(j)) return;
+  // The result grasped from j's top part up too, leaving j's rest (part_trips.cpp).
+  const ItemLocation from_top{result.stack, parts_->level[j]};
+  if (checkGraspUnit(after, from_top, model_))
+    addGraspsAfter(move, after, from_top, top_angle_[j], stackBit(i) | parts_->top[j], blocked,
+                   graspPartners(after, from_top, near, false));
+}
+
+void CandidateBuilder::addGraspsAfter(
+    const StackMove& move, const TableState& after, ItemLocation result, double angle,
+    StackSet takes, StackSet blocked,
+    const std::vector<std::pair<ItemLocation, StackSet>>& partners, bool alone) {
+  if (alone) {
+    add(evaluate(Action{StackGrasp{move, makeSingleGrasp(after, result, angle, model_)}}, takes,
+                 blocked));
   }
-  for (const auto& [other, bits] : graspPartners(after, result, near, parts_ != nullptr)) {
+  for (const auto& [other, bits] : partners) {
     add(evaluate(Action{StackGrasp{move, makeMultiGrasp(after, result, other, model_)}},
                  takes | bits, blocked));
   }
-  if (split(j)) addTopGraspsAfter(move, after, j, stackBit(i) | parts_->top[j], blocked, near);
 }
 
 std::optional<std::pair<StackMove, StackSet>> CandidateBuilder::stackWithBlockers(

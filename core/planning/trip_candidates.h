@@ -241,5 +241,9 @@ std::vector<TripCandidate> tripCandidates(const TableState& state, const Plannin
 
 inline int stackCount(StackSet set) { return std::popcount(set); }
 inline StackSet stackBit(std::size_t stack) { return StackSet{1} << stack; }
+// The first n stacks (all 64 for n of 64 or more).
+inline StackSet allStacks(std::size_t n) {
+  return n >= kMaxPlannedStacks ? ~StackSet{0} : (StackSet{1} << n) - 1;
+}
 
 }  // namespace busboy

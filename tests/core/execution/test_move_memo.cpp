@@ -33,7 +33,7 @@ std::vector<Timed> candidateActions() {
   std::vector<Timed> out;
   for (const Tier tier : {Tier::One, Tier::Two}) {
     const TableState scene = generateScene(tier, 4);
-    const StackSet stacks = (StackSet{1} << scene.stacks().size()) - 1;
+    const StackSet stacks = allStacks(scene.stacks().size());
     for (const TripCandidate& c :
          tripCandidates(scene, defaultPlanningModel(), cost, CandidateOptions{})) {
       // Not a trip of a stack's rest, which waits for its top part (a bit beyond the stacks'):
