@@ -65,7 +65,9 @@ std::vector<std::size_t> CandidateBuilder::partners(std::size_t k,
   std::vector<std::size_t> out;
   for (const std::size_t p : ranked_[k]) {
     if (static_cast<int>(out.size()) >= limit) break;
-    if (std::find(used.begin(), used.end(), p) != used.end() || !whole_[p]) continue;
+    if (std::find(used.begin(), used.end(), p) != used.end() || !whole_[p] ||
+        (chain_ != nullptr && (chain_->far & stackBit(p)) != 0))
+      continue;
     out.push_back(p);
   }
   return out;
@@ -298,6 +300,19 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
   // A pull moves a stack and changes no grasp height.
   const double moved_height = wholeHeight(state_.stack(i), model_);
   const double toward_height = wholeHeight(state_.stack(j), model_);
+  // A chain's far pull (CandidateOptions::far_pulls) is followed only by what it was sought
+  // for: a grasp of the unit, where it stands or stacked onto a stack i now reaches, with i.
+  if (chain_ != nullptr && ((stackBit(i) | stackBit(j)) & chain_->far) != 0) {
+    const std::size_t u = static_cast<std::size_t>(std::countr_zero(chain_->unit));
+    const std::string& built = bottomId(u);
+    if (withinHeightWindow(moved_height, wholeHeight(state_.stack(u), model_), model_)) {
+      addBuilt(
+          start, stackBit(i) | stackBit(u), ActionKind::Grasp,
+          [&](const TableState& s) { return multiGraspOf(s, moved, built, model_); }, false);
+    }
+    addStacksBesidePull(start, i, j, pull);
+    return;
+  }
   for (const std::size_t k : buildPartners(i, {i, j})) {
     const std::string& third = bottomId(k);
     const double pick = best_angle_[k];

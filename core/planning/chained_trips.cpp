@@ -118,8 +118,65 @@ StackSet ChainStart::asObserved(StackSet set) const {
   return out;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> CandidateBuilder::farPulls(
+    const BareStart& stack, const ActionEstimate& stacked, const std::vector<std::size_t>& near,
+    const std::vector<std::optional<ActionEstimate>>& costs) {
+  const std::size_t i = stack.i;
+  const std::size_t j = stack.j;
+  // Where the unit can stand, each with the grasp height of what it builds there.
+  const Stack built = stackedResult(state_, unit(i), j);
+  std::vector<std::pair<std::size_t, double>> places{{j, wholeHeight(built, model_)}};
+  for (const std::size_t m : near) {
+    if (mayStandOn(built.bottom(), state_.stack(m).top(), model_))
+      places.emplace_back(m, wholeHeight(stackedResult(built, 0, state_.stack(m)), model_));
+  }
+  const auto chained = [&](std::size_t k) {
+    return k == j || std::find(near.begin(), near.end(), k) != near.end();
+  };
+  const double least_grasp =
+      std::min({cost_.leastSeconds(ActionKind::Grasp), cost_.leastSeconds(ActionKind::PullGrasp),
+                cost_.leastSeconds(ActionKind::StackGrasp)});
+  std::vector<std::pair<std::pair<std::size_t, std::size_t>, double>> out;  // and its seconds
+  for (std::size_t s = 0; s < bare_starts_.size(); ++s) {
+    const BareStart& start = bare_starts_[s];
+    const auto* pull = std::get_if<Pull>(&start.first);
+    const std::size_t p = start.i;
+    const std::size_t q = start.j;
+    // A pull that costs as much as p's own trip cannot pay for p's place in the grasp.
+    if (pull == nullptr || !costs[s] || p == i || p == j || q == i || (chained(p) && chained(q)) ||
+        !(costs[s]->expected_seconds < single_seconds_[p]))
+      continue;
+    const double height = wholeHeight(state_.stack(p), model_);
+    // The stack, the pull, and a grasp of the unit with p where it stands, at their least.
+    const double least = stacked.expected_seconds + costs[s]->expected_seconds + least_grasp;
+    const StackSet blocked = stack.blocked | start.blocked;
+    if (std::none_of(places.begin(), places.end(), [&](const auto& place) {
+          const StackSet takes = stackBit(i) | stackBit(j) | stackBit(p) | stackBit(place.first);
+          return place.first != p && withinHeightWindow(place.second, height, model_) &&
+                 reachesPulled(p, pull->displacement, place.first) &&
+                 !reachesPulled(p, {0.0, 0.0}, place.first) &&
+                 !alreadyBetter(takes, least, blocked, stackBit(q) & ~takes) &&
+                 (!free_splits_ || least < free_splits_->split(takes));
+        }))
+      continue;
+    // Of the pulls of one stack, the cheapest.
+    const auto same =
+        std::find_if(out.begin(), out.end(), [&](const auto& o) { return o.first.first == p; });
+    if (same == out.end()) {
+      out.push_back({{p, q}, costs[s]->expected_seconds});
+    } else if (costs[s]->expected_seconds < same->second) {
+      *same = {{p, q}, costs[s]->expected_seconds};
+    }
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> pulls;
+  pulls.reserve(out.size());
+  for (const auto& o : out) pulls.push_back(o.first);
+  return pulls;
+}
+
 void CandidateBuilder::addChains(std::size_t i, std::size_t j, const Action& first,
-                                 const ActionEstimate& built, StackSet blocked) {
+                                 const ActionEstimate& built, StackSet blocked,
+                                 const std::vector<std::pair<std::size_t, std::size_t>>& far) {
   // A bare stack builds a unit on j's bottom item, which the trip takes with i in it; a bare
   // pull leaves i beside j, and the trip takes i and needs j on the table if it does not take it.
   const bool pull = std::holds_alternative<Pull>(first);
@@ -132,7 +189,18 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const Action& fir
   }
   const StackSet taken = pull ? stackBit(i) : stackBit(i) | stackBit(j);
   const StackSet needs = pull ? stackBit(j) : 0;
-  if (cannotPay(taken, others, built.expected_seconds, blocked, needs)) return;
+  // Where no trip among the nearest can pay, only those that start with a far pull are sought
+  // (farPulls kept the pulls after which one can).
+  const bool far_only = cannotPay(taken, others, built.expected_seconds, blocked, needs);
+  if (far_only && far.empty()) return;
+  // The far pulls' stacks, each once: beyond `others`.
+  StackSet far_stacks = 0;
+  for (const auto& [p, q] : far) far_stacks |= stackBit(p) | stackBit(q);
+  for (const std::size_t o : others) far_stacks &= ~stackBit(o);
+  far_stacks &= ~(stackBit(i) | stackBit(j));
+  for (std::size_t k = 0; k < n_; ++k) {
+    if ((far_stacks & stackBit(k)) != 0) others.push_back(k);
+  }
   std::vector<std::size_t> own{i};
   if (!pull) own.push_back(j);
   own.insert(own.end(), others.begin(), others.end());
@@ -143,6 +211,12 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const Action& fir
   ChainStart chain{this, {}, 0, pull ? 0 : stackBit(i), built.expected_seconds, blocked, needs};
   for (const Stack& s : after.stacks()) chain.as_observed.push_back(observed.at(s.bottom().id));
   chain.unit = stackBit(requireLocation(after, bottomId(pull ? i : j)).stack);
+  const auto at = [&](std::size_t k) { return requireLocation(after, bottomId(k)).stack; };
+  for (std::size_t k = 0; k < n_; ++k) {
+    if ((far_stacks & stackBit(k)) != 0) chain.far |= stackBit(at(k));
+  }
+  for (const auto& [p, q] : far) chain.far_pulls.emplace_back(at(p), at(q));
+  chain.far_only = far_only;
   if (pull) {
     chain.second_stack.emplace(requireLocation(after, bottomId(j)).stack,
                                requireLocation(after, bottomId(i)).stack);

@@ -318,6 +318,7 @@ CandidateOptions candidatesFor(const TableState& state, const PlannerOptions& op
     candidates.interleave = false;
     candidates.part_grasps = false;
     candidates.far_stacks = false;
+    candidates.far_pulls = false;
   }
   return candidates;
 }
@@ -330,15 +331,10 @@ Plan planClearing(const TableState& state, const PlanningModel& model, const Act
   return planFromCandidates(state, tripCandidates(state, model, cost, candidates), options);
 }
 
-Optimum findOptimum(const TableState& state, const PlanningModel& model, const ActionCost& cost,
-                    const PlannerOptions& options) {
-  if (state.empty())
-    return Optimum{planClearing(state, model, cost, options),
-                   planClearing(state, model, cost, options)};
-  // One set of candidates serves both objectives. On a table the exact search solves, the
-  // widest: every built stack, whatever it costs (the fewest trips are not decided by time, and
-  // a dear bare stack can still pay for the least time), with every stack as a partner. Larger
-  // tables get an anytime plan with a bound either way, over the options' candidates.
+CandidateOptions optimumCandidates(const TableState& state, const PlannerOptions& options) {
+  // The widest on a table the exact search solves: a dear bare stack can still pay for the least
+  // time, and the fewest trips are not decided by time at all. Larger tables get an anytime plan
+  // with a bound either way, over the options' candidates.
   CandidateOptions candidates = options.candidates;
   candidates.least_time_only = true;
   candidates.count_trips_too = true;
@@ -347,13 +343,24 @@ Optimum findOptimum(const TableState& state, const PlanningModel& model, const A
     candidates.chain_only_when_cheaper = false;
     candidates.chain_pulls = true;
     candidates.stacks_beside_pull = true;
+    candidates.far_pulls = true;
     candidates.build_partners = static_cast<int>(kMaxPlannedStacks);
   } else {
     candidates.chain_partners = 0;
     candidates.interleave = false;
     candidates.part_grasps = false;
     candidates.far_stacks = false;
+    candidates.far_pulls = false;
   }
+  return candidates;
+}
+
+Optimum findOptimum(const TableState& state, const PlanningModel& model, const ActionCost& cost,
+                    const PlannerOptions& options) {
+  if (state.empty())
+    return Optimum{planClearing(state, model, cost, options),
+                   planClearing(state, model, cost, options)};
+  const CandidateOptions candidates = optimumCandidates(state, options);
   const std::vector<TripCandidate> all = tripCandidates(state, model, cost, candidates);
   PlannerOptions fastest = options;
   fastest.objective = PlanObjective::ExpectedTime;

@@ -72,6 +72,11 @@ struct Plan {
 // table larger than the exact search solves (they would cost a banquet's decision most of its
 // time, and its anytime search does not need them).
 CandidateOptions candidatesFor(const TableState& state, const PlannerOptions& options);
+// findOptimum's candidates for `state`: on a table the exact search solves, `options` widened to
+// every built stack, whatever it costs, with every stack as a partner, chains after pulls and
+// far pulls; on a larger one, without chains, interleaved pairs, part grasps or far stacks.
+// Both least_time_only and count_trips_too, since one set serves both objectives.
+CandidateOptions optimumCandidates(const TableState& state, const PlannerOptions& options);
 
 // The whole remaining plan for `state`, first step first: what the console shows and what the
 // consolidate policy executes one step of. An empty table gives an empty plan. For the least

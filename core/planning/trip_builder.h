@@ -98,6 +98,12 @@ struct ChainStart {
   // After a bare pull of i toward j, the second action j onto i (indices after the pull), or a
   // stack beside i (CandidateBuilder::besidePulled).
   std::optional<std::pair<std::size_t, std::size_t>> second_stack{};
+  // After a bare stack, the stacks there only for the far pulls (indices after it;
+  // CandidateOptions::far_pulls): each is a partner of nothing, and goes into a trip only
+  // through one of `far_pulls`, a bare pull (pulled, toward) that starts the trip's rest.
+  StackSet far = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> far_pulls{};
+  bool far_only = false;  // only the trips that start with one of them can pay
   // The parent's stacks of a set of stacks after the bare stack.
   StackSet asObserved(StackSet set) const;
 };
@@ -160,6 +166,15 @@ class CandidateBuilder {
   // pull only then (CandidateOptions::chain_pulls).
   struct BareStart;
   bool pullOpensGraspWindow(const BareStart& start) const;
+  // The far pulls that may follow a bare stack of i onto j (`stack`) in a chain, beyond
+  // `near` (j's chain_partners nearest) (CandidateOptions::far_pulls): each bare pull of a stack p
+  // toward q of this builder that leaves p within the jaws' reach of j, or of one of `near` the
+  // unit can stand on, with p's grasp height within the window of the unit's there, and p or q not
+  // among `near`. `stacked`: the bare stack's estimate; `costs`: each bare start's, as build() made
+  // them. Only pulls after which such a trip could still pay, at its least, are kept.
+  std::vector<std::pair<std::size_t, std::size_t>> farPulls(
+      const BareStart& stack, const ActionEstimate& stacked, const std::vector<std::size_t>& near,
+      const std::vector<std::optional<ActionEstimate>>& costs);
   std::optional<TripCandidate> evaluate(Action action, StackSet takes, StackSet blocked_by) const;
   std::optional<TripCandidate> cheapest(std::vector<Action> ways, StackSet takes,
                                         StackSet blocked_by) const;
@@ -237,9 +252,10 @@ class CandidateBuilder {
   void addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull, const ActionEstimate& pulled,
                      StackSet blocked);
   // chained_trips.cpp: a bare stack of i onto j or pull of i toward j (`first`), then a trip of
-  // two actions that takes the unit it built or the stack it moved.
+  // two actions that takes the unit it built or the stack it moved, among i, j and the chain
+  // partners nearest to j, or that starts with one of `far` (farPulls).
   void addChains(std::size_t i, std::size_t j, const Action& first, const ActionEstimate& built,
-                 StackSet blocked);
+                 StackSet blocked, const std::vector<std::pair<std::size_t, std::size_t>>& far);
   // interleaved_trips.cpp: after each bare start that `costs` (one per bare start) could cost,
   // its action, then a whole trip it clears the way for, then the rest of a trip it begins,
   // which that trip's stacks were in the way of.

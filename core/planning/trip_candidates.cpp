@@ -60,6 +60,13 @@ std::vector<TripCandidate> CandidateBuilder::build() {
     for (std::size_t j = 0; j < n_; ++j) {
       if (i == j || !whole_[i] || !whole_[j] || !(near[i][j] || near[j][i])) continue;
       if (second && (i != second->first || j != second->second) && !besidePulled(i, j)) continue;
+      if (chain_ != nullptr &&
+          (chain_->far_only || ((stackBit(i) | stackBit(j)) & chain_->far) != 0)) {
+        const auto& far = chain_->far_pulls;
+        if (std::find(far.begin(), far.end(), std::pair{i, j}) != far.end())
+          addPullGrasp(i, j, false);
+        continue;
+      }
       // After a chain's bare stack, trips of one action are trips of two the parent has: only
       // their bare first parts are kept, to start trips of two.
       const bool grasps = chain_ == nullptr;
@@ -95,13 +102,18 @@ std::vector<TripCandidate> CandidateBuilder::build() {
     // With chain_only_when_cheaper, a bare stack that costs at least a single trip of what it
     // moves starts a chain only where it opens a multi-object grasp window: where the rest of
     // the chain could go as well with j as it was, i's own trip and that rest cost no more.
-    if (!costs[s] || (pull && !options_.chain_pulls && !pullOpensGraspWindow(start)) ||
-        (!pull && options_.chain_only_when_cheaper &&
-         !(costs[s]->expected_seconds < single_seconds_[start.i]) &&
-         !opensGraspWindow(start.i, start.j)))
+    if (!costs[s] || (pull && !options_.chain_pulls && !pullOpensGraspWindow(start))) continue;
+    if (!pull && options_.chain_only_when_cheaper &&
+        !(costs[s]->expected_seconds < single_seconds_[start.i]) &&
+        !opensGraspWindow(start.i, start.j))
       continue;
+    const auto far =
+        !pull && options_.far_pulls
+            ? farPulls(start, *costs[s],
+                       partners(start.j, {start.i, start.j}, options_.chain_partners), costs)
+            : std::vector<std::pair<std::size_t, std::size_t>>{};
     const StartedBy started(*this, s);
-    addChains(start.i, start.j, start.first, *costs[s], start.blocked);
+    addChains(start.i, start.j, start.first, *costs[s], start.blocked, far);
   }
   if (options_.interleave && chain_ == nullptr) addInterleaved(costs);
   return std::move(out_);

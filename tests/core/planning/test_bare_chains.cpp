@@ -352,33 +352,5 @@ TEST(BareChains, AForkStackIsGraspedWithAPulledBowlAfterATripOfTheBowlItWasPulle
             reference.expected_seconds - 1e-6);
 }
 
-// A fork stacked onto another for more than the fork's own trip, where the two then go onto a
-// third fork and the three are grasped with a bowl pulled beside it: with two forks on it the
-// third fork's stack is not within the bowl's grasp height window, with three it is.
-// Consolidate's rule for such dear stacks (chain_only_when_cheaper) did not see that window and
-// cleared the table 6.2% above the least time (found by optimum_scan, six items, seed 2, within
-// 0.34 m); now it takes findOptimum's plan. Both stay 0.94% above the least time, which pulls
-// the bowl and then a second one before the trip (two bare actions before a trip between).
-TEST(BareChains, ADearForkStackStartsAChainWhenTheForksItBuildsReachAPulledBowlsWindow) {
-  const TableState scene = test::loose(
-      {test::bowl("b0", 0x1.dc3de1642608fp-3, 0x1.3172c0a6bd4b6p-4),
-       test::bowl("b1", -0x1.a3003b3a114p-4, 0x1.3bcef5639e1dfp-2),
-       test::bowl("b2", 0x1.4d850b8a3233ap-3, -0x1.18a892d06b0ecp-2),
-       test::fork("f3", -0x1.4cc7e9c86554dp-2, 0x1.4a2496b80a369p-4, 0x1.1924b52009545p+1),
-       test::fork("f4", 0x1.06b39f260505dp-4, 0x1.679479b63f805p-7, 0x1.036429f7e8dc3p+2),
-       test::fork("f5", -0x1.a077c98efc19ap-5, -0x1.b1d7b83662175p-4, 0x1.2a4b254334aep-4)});
-  const test::ReferenceComparison c = test::ReferenceChecker().compare(scene);
-  const Plan& fastest = c.optimum.fastest;
-  ASSERT_GE(fastest.steps.size(), 3u);
-  const auto* bare = std::get_if<StackMove>(&fastest.steps[0].action);
-  ASSERT_NE(bare, nullptr);
-  EXPECT_GT(fastest.steps[0].estimate.expected_seconds,
-            planClearing(test::loose({scene.stack(5).bottom()}), model(), test::simpleCost(false))
-                .expected_seconds)
-      << "the first bare stack should cost more than the moved fork's own trip";
-  EXPECT_NEAR(c.consolidate.time_s, fastest.expected_seconds, 1e-6);
-  EXPECT_LT(fastest.expected_seconds, 1.01 * c.reference.expected_seconds);
-}
-
 }  // namespace
 }  // namespace busboy

@@ -1,0 +1,100 @@
+// A bare pull from beyond a chain's nearest stacks (CandidateOptions::far_pulls), on a table
+// found by optimum_scan (six items, seed 2, within 0.34 m, draw 623), where findOptimum was
+// 0.94% above the least time without it.
+#include <gtest/gtest.h>
+
+#include <variant>
+
+#include "planning/clearing_planner.h"
+#include "planning/trip_candidates.h"
+#include "planning_costs.h"
+#include "reference_comparison.h"
+#include "scene_builders.h"
+
+namespace busboy {
+namespace {
+
+using test::model;
+
+// Three bowls and three forks. The least time stacks f3 onto f5, pulls the far bowl b1 toward
+// b0, which leaves it beside f4, pull-grasps b2 toward b0 with b0, then stacks the two forks onto
+// f4 and grasps the three with b1: 49.131 s. b1 is the fifth stack nearest to f5, beyond the
+// chain's three; without it the least was 49.593 s.
+TableState farBowl() {
+  return test::stacks(
+      {{test::bowl("b0", 0x1.dc3de1642608fp-3, 0x1.3172c0a6bd4b6p-4)},
+       {test::bowl("b1", -0x1.a3003b3a114p-4, 0x1.3bcef5639e1dfp-2)},
+       {test::bowl("b2", 0x1.4d850b8a3233ap-3, -0x1.18a892d06b0ecp-2)},
+       {test::fork("f3", -0x1.4cc7e9c86554dp-2, 0x1.4a2496b80a369p-4, 0x1.1924b52009545p+1)},
+       {test::fork("f4", 0x1.06b39f260505dp-4, 0x1.679479b63f805p-7, 0x1.036429f7e8dc3p+2)},
+       {test::fork("f5", -0x1.a077c98efc19ap-5, -0x1.b1d7b83662175p-4, 0x1.2a4b254334aep-4)}});
+}
+
+// findOptimum's candidates for the table, with far pulls or without.
+CandidateOptions widest(bool far_pulls) {
+  CandidateOptions options = optimumCandidates(farBowl(), PlannerOptions{});
+  options.far_pulls = far_pulls;
+  return options;
+}
+
+// The trip of three actions that stacks f3 onto f5, pulls b1 toward b0 and ends with a grasp
+// that takes b1.
+bool hasTheFarPullTrip(const std::vector<TripCandidate>& trips) {
+  for (const TripCandidate& t : trips) {
+    if (t.actions.size() != 3) continue;
+    const auto* stack = std::get_if<StackMove>(&t.actions[0]);
+    const auto* pull = std::get_if<Pull>(&t.actions[1]);
+    if (stack != nullptr && pull != nullptr && stack->moved == "f3" && stack->onto == "f5" &&
+        pull->moved == "b1" && pull->toward == "b0" && (t.takes & stackBit(1)) != 0)
+      return true;
+  }
+  return false;
+}
+
+TEST(FarPulls, AFarBowlPulledTowardAnotherIsGraspedWithAStackOfForks) {
+  const test::ReferenceComparison c = test::ReferenceChecker().compare(farBowl());
+  ASSERT_GE(c.reference.actions.size(), 2u);
+  const auto* pull = std::get_if<Pull>(&c.reference.actions[1]);
+  ASSERT_NE(pull, nullptr) << describe(c.reference.actions[1]);
+  EXPECT_EQ(pull->moved, "b1");
+  EXPECT_EQ(c.optimum_refused, "");
+  EXPECT_NEAR(c.optimum.fastest.expected_seconds, c.reference.expected_seconds, 1e-6);
+  EXPECT_NEAR(c.reference.expected_seconds, 49.1306, 1e-4);
+  // Consolidate (far pulls off, for the time of a decision) is no better than the least.
+  EXPECT_GE(c.consolidate.time_s, c.reference.expected_seconds - 1e-6);
+}
+
+// The first bare stack costs more than f3's own trip: with two forks on it f4 is not within the
+// bowl's grasp height window, with three it is. Consolidate's rule for such dear stacks
+// (chain_only_when_cheaper) did not see that window and cleared the table 6.2% above the least
+// time; it now starts the chain, though without far pulls it stays 0.94% above.
+TEST(FarPulls, ADearForkStackStartsAChainWhenTheForksItBuildsReachAPulledBowlsWindow) {
+  const TableState scene = farBowl();
+  const test::ReferenceComparison c = test::ReferenceChecker().compare(scene);
+  const Plan& fastest = c.optimum.fastest;
+  ASSERT_GE(fastest.steps.size(), 3u);
+  const auto* bare = std::get_if<StackMove>(&fastest.steps[0].action);
+  ASSERT_NE(bare, nullptr);
+  const Item& moved = scene.item(*scene.locate(bare->moved));
+  EXPECT_GT(fastest.steps[0].estimate.expected_seconds,
+            planClearing(test::loose({moved}), model(), test::simpleCost(false)).expected_seconds)
+      << "the first bare stack should cost more than the moved fork's own trip";
+  EXPECT_LT(c.consolidate.time_s, 1.01 * c.reference.expected_seconds);
+}
+
+TEST(FarPulls, OnlyTheFarPullsMakeTheTripAndItsLeastTime) {
+  const TableState scene = farBowl();
+  const ActionCost& cost = test::simpleCost(false);
+  EXPECT_TRUE(hasTheFarPullTrip(tripCandidates(scene, model(), cost, widest(true))));
+  EXPECT_FALSE(hasTheFarPullTrip(tripCandidates(scene, model(), cost, widest(false))));
+  PlannerOptions with;
+  with.candidates = widest(true);
+  PlannerOptions without;
+  without.candidates = widest(false);
+  const double least = planClearing(scene, model(), cost, with).expected_seconds;
+  EXPECT_NEAR(least, findOptimum(scene, model(), cost).fastest.expected_seconds, 1e-6);
+  EXPECT_GT(planClearing(scene, model(), cost, without).expected_seconds, least + 0.4);
+}
+
+}  // namespace
+}  // namespace busboy
