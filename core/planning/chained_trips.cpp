@@ -190,9 +190,9 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const Action& fir
   const StackSet taken = pull ? stackBit(i) : stackBit(i) | stackBit(j);
   const StackSet needs = pull ? stackBit(j) : 0;
   // Where no trip among the nearest can pay, only those that start with a far pull are sought
-  // (farPulls kept the pulls after which one can).
+  // (farPulls kept the pulls after which one can); with chain_only_when_cheaper, none.
   const bool far_only = cannotPay(taken, others, built.expected_seconds, blocked, needs);
-  if (far_only && far.empty()) return;
+  if (far_only && (far.empty() || options_.chain_only_when_cheaper)) return;
   // The far pulls' stacks, each once: beyond `others`.
   StackSet far_stacks = 0;
   for (const auto& [p, q] : far) far_stacks |= stackBit(p) | stackBit(q);

@@ -176,10 +176,11 @@ struct CandidateOptions {
   // beyond j's chain_partners nearest, toward any q, that leaves p within the jaws' reach of the
   // unit, or of one of those stacks the unit then goes onto, within one height window with the
   // result: a far bowl pulled toward another, across the table, to be grasped with a stack of
-  // forks (CandidateBuilder::farPulls). findOptimum turns it on, within the exact search. It
-  // changed none of the 2000-episode evaluation's runs and cost its consolidate 0.2-0.3 s,
-  // to find the least time on 1 of the 17,000 scan tables (tests/core/planning/test_far_pulls.cpp).
-  bool far_pulls = false;
+  // forks (CandidateBuilder::farPulls). With chain_only_when_cheaper, only in the chains that a
+  // trip among the nearest could pay for: far pulls alone start none (they cost consolidate
+  // 0.3 s of the 2000-episode evaluation, for none of its runs; within those chains, nothing
+  // measurable). Off beyond the exact search.
+  bool far_pulls = true;
   // A bare stack that costs at least a single trip of the stacked unit is followed only by
   // pull-grasps (see built_trips.cpp; findOptimum turns this off).
   bool build_only_when_cheaper = false;

@@ -1,6 +1,6 @@
 // A bare pull from beyond a chain's nearest stacks (CandidateOptions::far_pulls), on a table
-// found by optimum_scan (six items, seed 2, within 0.34 m, draw 623), where findOptimum was
-// 0.94% above the least time without it.
+// found by optimum_scan (six items, seed 2, within 0.34 m, draw 623), where findOptimum and
+// consolidate were 0.94% above the least time without it.
 #include <gtest/gtest.h>
 
 #include <variant>
@@ -60,14 +60,13 @@ TEST(FarPulls, AFarBowlPulledTowardAnotherIsGraspedWithAStackOfForks) {
   EXPECT_EQ(c.optimum_refused, "");
   EXPECT_NEAR(c.optimum.fastest.expected_seconds, c.reference.expected_seconds, 1e-6);
   EXPECT_NEAR(c.reference.expected_seconds, 49.1306, 1e-4);
-  // Consolidate (far pulls off, for the time of a decision) is no better than the least.
-  EXPECT_GE(c.consolidate.time_s, c.reference.expected_seconds - 1e-6);
+  EXPECT_NEAR(c.consolidate.time_s, c.reference.expected_seconds, 1e-6);
 }
 
 // The first bare stack costs more than f3's own trip: with two forks on it f4 is not within the
 // bowl's grasp height window, with three it is. Consolidate's rule for such dear stacks
 // (chain_only_when_cheaper) did not see that window and cleared the table 6.2% above the least
-// time; it now starts the chain, though without far pulls it stays 0.94% above.
+// time; it now starts the chain.
 TEST(FarPulls, ADearForkStackStartsAChainWhenTheForksItBuildsReachAPulledBowlsWindow) {
   const TableState scene = farBowl();
   const test::ReferenceComparison c = test::ReferenceChecker().compare(scene);
@@ -79,7 +78,7 @@ TEST(FarPulls, ADearForkStackStartsAChainWhenTheForksItBuildsReachAPulledBowlsWi
   EXPECT_GT(fastest.steps[0].estimate.expected_seconds,
             planClearing(test::loose({moved}), model(), test::simpleCost(false)).expected_seconds)
       << "the first bare stack should cost more than the moved fork's own trip";
-  EXPECT_LT(c.consolidate.time_s, 1.01 * c.reference.expected_seconds);
+  EXPECT_NEAR(c.consolidate.time_s, c.reference.expected_seconds, 1e-6);
 }
 
 TEST(FarPulls, OnlyTheFarPullsMakeTheTripAndItsLeastTime) {
@@ -94,6 +93,11 @@ TEST(FarPulls, OnlyTheFarPullsMakeTheTripAndItsLeastTime) {
   const double least = planClearing(scene, model(), cost, with).expected_seconds;
   EXPECT_NEAR(least, findOptimum(scene, model(), cost).fastest.expected_seconds, 1e-6);
   EXPECT_GT(planClearing(scene, model(), cost, without).expected_seconds, least + 0.4);
+  // Consolidate's own candidates.
+  PlannerOptions consolidate;
+  EXPECT_NEAR(planClearing(scene, model(), cost, consolidate).expected_seconds, least, 1e-6);
+  consolidate.candidates.far_pulls = false;
+  EXPECT_GT(planClearing(scene, model(), cost, consolidate).expected_seconds, least + 0.4);
 }
 
 }  // namespace
