@@ -39,7 +39,9 @@ struct RecentMove {
   double duration = 0.0;
   JointVector end{};
 };
-constexpr std::size_t kRecentMoves = 4096;  // about 1.3 MB per thread
+// About 5.2 MB per thread: 2^14 made the 2000-episode evaluation 0.1 s faster than 2^12, and 2^16
+// 0.1 s slower (cache misses).
+constexpr std::size_t kRecentMoves = 16384;
 
 std::vector<RecentMove>& recentMoves() {
   thread_local std::vector<RecentMove> recent(kRecentMoves);

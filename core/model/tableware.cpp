@@ -46,18 +46,12 @@ double stackingRadius(const Item& item, const TablewareDimensions& dims) {
   return dishDimensions(item, dims).rim_radius;
 }
 
-const std::vector<DishDimensions>& dishModels(Kind kind, const TablewareDimensions& dims) {
-  BUSBOY_CHECK(kind != Kind::Utensil, "a utensil has no dish models");
-  return kind == Kind::Cup ? dims.cups : dims.bowls;
-}
-
-const DishDimensions& dishDimensions(DishModel dish, const TablewareDimensions& dims) {
-  const std::vector<DishDimensions>& models = dishModels(dish.kind, dims);
-  BUSBOY_CHECK(dish.model >= 0 && static_cast<std::size_t>(dish.model) < models.size(),
-               "the catalogue has " + std::to_string(models.size()) + " " +
-                   std::string(toString(dish.kind)) + " model(s); there is no model " +
-                   std::to_string(dish.model));
-  return models[static_cast<std::size_t>(dish.model)];
+void throwNoSuchDishModel(DishModel dish, const TablewareDimensions& dims) {
+  const std::size_t models = dishModels(dish.kind, dims).size();
+  throwInternalError("dish.model < models.size()", __FILE__, __LINE__,
+                     "the catalogue has " + std::to_string(models) + " " +
+                         std::string(toString(dish.kind)) + " model(s); there is no model " +
+                         std::to_string(dish.model));
 }
 
 std::optional<DishModel> findDishModel(std::string_view name, const TablewareDimensions& dims) {
@@ -73,6 +67,7 @@ std::string catalogueName(const Item& item, const TablewareDimensions& dims) {
 
 std::vector<DishModel> allDishModels(const TablewareDimensions& dims) {
   std::vector<DishModel> out;
+  out.reserve(dims.cups.size() + dims.bowls.size());
   for (int m = 0; m < static_cast<int>(dims.cups.size()); ++m) out.push_back({Kind::Cup, m});
   for (int m = 0; m < static_cast<int>(dims.bowls.size()); ++m) out.push_back({Kind::Bowl, m});
   return out;

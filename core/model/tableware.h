@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/check.h"
 #include "model/cell_parameters.h"
 
 namespace busboy {
@@ -51,10 +52,21 @@ inline DishModel dishModel(const Item& item) { return {item.kind, item.model}; }
 // The radius the paper's stability rule compares (r_a <= r_b): rim radius for dishes, the
 // utensil's width for utensils (the paper's r_u).
 double stackingRadius(const Item& item, const TablewareDimensions& dims);
-// The catalogue's models of a dish kind (cups or bowls); kind must not be Utensil.
-const std::vector<DishDimensions>& dishModels(Kind kind, const TablewareDimensions& dims);
+// The catalogue's models of a dish kind (cups or bowls); kind must not be Utensil. Inline, with
+// the next: the planner's geometry asks for a dish's dimensions hundreds of millions of times
+// in an evaluation (out of line, the two calls were 2% of its time).
+inline const std::vector<DishDimensions>& dishModels(Kind kind, const TablewareDimensions& dims) {
+  BUSBOY_CHECK(kind != Kind::Utensil, "a utensil has no dish models");
+  return kind == Kind::Cup ? dims.cups : dims.bowls;
+}
 // The dimensions of a dish model; throws when the catalogue has no such model.
-const DishDimensions& dishDimensions(DishModel dish, const TablewareDimensions& dims);
+[[noreturn]] void throwNoSuchDishModel(DishModel dish, const TablewareDimensions& dims);
+inline const DishDimensions& dishDimensions(DishModel dish, const TablewareDimensions& dims) {
+  const std::vector<DishDimensions>& models = dishModels(dish.kind, dims);
+  if (dish.model < 0 || static_cast<std::size_t>(dish.model) >= models.size())
+    throwNoSuchDishModel(dish, dims);
+  return models[static_cast<std::size_t>(dish.model)];
+}
 inline const DishDimensions& dishDimensions(const Item& item, const TablewareDimensions& dims) {
   return dishDimensions(dishModel(item), dims);
 }

@@ -32,7 +32,9 @@ double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit
   // What is grasped and where decides the time: the ids of the unit and its exact place (a
   // rounded one would make the cached value depend on which nearby place came first).
   const Stack& s = state.stack(unit.stack);
-  std::string key;
+  // Built in a buffer of the thread's own, which keeps its capacity: a lookup allocates nothing.
+  thread_local std::string key;
+  key.clear();
   appendBits(key, s.bottom().x);
   appendBits(key, s.bottom().y);
   for (std::size_t level = unit.level; level < s.size(); ++level) {
@@ -55,7 +57,7 @@ double TimeModelCost::recoverySeconds(const TableState& state, ItemLocation unit
     break;
   }
   const std::lock_guard lock(cache_mutex_);
-  recovery_cache_.emplace(std::move(key), seconds);
+  recovery_cache_.emplace(key, seconds);
   return seconds;
 }
 
