@@ -310,7 +310,7 @@ void CandidateBuilder::addBuiltPulls(std::size_t i, std::size_t j, const Pull& p
           start, stackBit(i) | stackBit(u), ActionKind::Grasp,
           [&](const TableState& s) { return multiGraspOf(s, moved, built, model_); }, false);
     }
-    addStacksBesidePull(start, i, j, pull);
+    if (options_.stacks_beside_pull) addStacksBesidePull(start, i, j, pull);
     return;
   }
   for (const std::size_t k : buildPartners(i, {i, j})) {

@@ -13,10 +13,14 @@
 //
 // Why these are all the pairs a plan needs: when end does not wait for between's stacks, end
 // then between goes wherever the pair goes, for the same time, and when between neither waits
-// for i nor takes what end needs, between then end does; and a trip the builder left out as
-// dominated is stood in for, in the pair too, by what dominates it (never-blocked trips that
-// can go at any time, or one that takes the same stacks for no more, waits for no more and
-// needs nothing).
+// for i nor takes what end needs, between then end does. Not a proof, for two cases (restrictions
+// without a proof, trip_candidates.h): end may take a stack that between needs, which neither
+// order allows; and a trip the builder left out as dominated (one that takes the same stacks for
+// no more, waits for no more and needs nothing) is not stood in for in a pair by what dominates
+// it, whose bare action may not clear between's way (optimum_scan, six items, seed 4, within
+// 0.30 m, draw 5718: f5 stacked onto f3 out of a bowl's pull toward b2, the pull, f4 onto the
+// two and the three grasped with b2, then the bowl's grasp; findOptimum is 2.8% above it;
+// f4 onto f3 first, then f5 onto f4, dominates that fork trip).
 #include <algorithm>
 #include <optional>
 #include <variant>

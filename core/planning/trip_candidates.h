@@ -16,9 +16,10 @@
 //  - chained trips of three actions (chained_trips.cpp): a bare stack of i onto j, then any
 //    trip of two actions above, in the state after it, that takes the unit it built, among i,
 //    j and the chain_partners stacks nearest to j (two bare stacks in a chain or side by side,
-//    then the grasp of what they built); and, with chain_pulls, a bare pull of i toward j, then
-//    j stacked onto i where the pull left it or a stack of k onto m, two others, where m lies
-//    within the jaws' reach of i, then any grasp that takes i with the result;
+//    then the grasp of what they built), or, with far_pulls, that starts with a bare pull of a
+//    stack from beyond them which then reaches the unit; and, with chain_pulls, a bare pull of i
+//    toward j, then j stacked onto i where the pull left it or a stack of k onto m, two others,
+//    where m lies within the jaws' reach of i, then any grasp that takes i with the result;
 //  - interleaved pairs of two trips (interleaved_trips.cpp): a bare stack or pull, a whole trip
 //    that it clears the way for or that takes the stack a bare pull went toward, then the rest
 //    of the bare action's own trip, which that trip's stacks were in the way of;
@@ -54,11 +55,15 @@
 //    actions unless rest_trips_of_two, and a stack that refuses a trip only by its top while
 //    its rest stays (its rest's bit waits as the whole stack did);
 //  - trips of more than three actions, chains that start with a bare pull but for the ones
-//    above, and chain partners beyond the chain_partners nearest: a bare stack can pay for the
-//    grasp height it adds although it costs more than a trip, so none of these is dominated
-//    either; after a bare pull of i toward j, j onto i grasped alone and i onto j;
-//  - more than one trip between a bare action and the rest of its trip, and a trip between
-//    that itself starts with a bare action of a trip still to end.
+//    above, and chain partners beyond the chain_partners nearest but far pulls: a bare stack can
+//    pay for the grasp height it adds although it costs more than a trip, so none of these is
+//    dominated either; after a bare pull of i toward j, j onto i grasped alone and i onto j;
+//  - more than one trip between a bare action and the rest of its trip, a trip between that
+//    itself starts with a bare action of a trip still to end, and a trip planned where another
+//    trip's bare action has moved a stack (a bowl pulled toward another where a bare pull of a
+//    second trip left that one: 1.8% on one of the 17,000 scan tables); and pairs whose end
+//    takes a stack that between needs, or whose end is dominated on its own
+//    (interleaved_trips.cpp: 2.8% on one of 1000 fresh six-item tables).
 // Consolidate's own options (chain_only_when_cheaper, chain_pulls off, build_partners 4) restrict
 // it further, for the time of a decision; findOptimum lifts them. far_stacks keeps the partners
 // of build_partners from mattering where the evaluation found they did: with noise off,
