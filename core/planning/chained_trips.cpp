@@ -142,7 +142,8 @@ std::vector<std::pair<std::size_t, std::size_t>> CandidateBuilder::farPulls(
     const auto* pull = std::get_if<Pull>(&start.first);
     const std::size_t p = start.i;
     const std::size_t q = start.j;
-    // A pull that costs as much as p's own trip cannot pay for p's place in the grasp.
+    // A pull that costs at least p's own trip pays only where the grasp costs less with p than
+    // without it: left out (far pulls are a restriction without a proof either way).
     if (pull == nullptr || !costs[s] || p == i || p == j || q == i || (chained(p) && chained(q)) ||
         !(costs[s]->expected_seconds < single_seconds_[p]))
       continue;
