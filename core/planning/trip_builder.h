@@ -209,7 +209,9 @@ class CandidateBuilder {
   // count_trips_too a trip made before takes them and waits for no more; or, after a chain's
   // bare stack, the parent would leave out the trip of both.
   // `needs`: the stacks besides `takes` it needs on the table (TripCandidate::needs).
+  // While pair ends are made (addPairEnds), whether no pair with it could pay instead.
   bool useless(StackSet takes, double seconds, StackSet blocked, StackSet needs = 0);
+  bool uselessAlone(StackSet takes, double seconds, StackSet blocked, StackSet needs);
 
   // The stack of `moved` onto stack `onto`, picked at `angle`, and the stacks it waits for: planned
   // on the observed state, or where other stacks refuse it there, on the two stacks alone, with
@@ -260,10 +262,31 @@ class CandidateBuilder {
   // its action, then a whole trip it clears the way for, then the rest of a trip it begins,
   // which that trip's stacks were in the way of.
   void addInterleaved(const std::vector<std::optional<ActionEstimate>>& costs);
-  // The pairs of bare start s, with `goes_between` (indices into out_, trips of one trip each):
-  // those that the stack the bare action moves blocks, and those that take the stack it goes
-  // onto or toward.
-  void addInterleavedAfter(std::size_t s, const std::vector<std::size_t>& goes_between);
+  // The pairs of bare start s (which costs `cost`), with `goes_between` (indices into out_,
+  // trips of one trip each): those that the stack the bare action moves blocks, and those that
+  // take the stack it goes onto or toward.
+  void addInterleavedAfter(std::size_t s, const std::vector<std::size_t>& goes_between,
+                           const ActionEstimate& cost);
+  // Of `goes_between`, the trips that can go between bare start s and the rest of its trips.
+  std::vector<std::size_t> pairBetween(std::size_t s,
+                                       const std::vector<std::size_t>& goes_between) const;
+  // With CandidateOptions::pair_ends, the trips of two actions bare start s begins that the
+  // builder left out as useless on their own, to `made`: each one that some pair with one of
+  // `between` (pairBetween) could pay for. A trip of the same start that stands in for one
+  // (takes the same stacks for no more, and waits for and needs no more) keeps it out.
+  void addPairEnds(std::size_t s, const std::vector<std::size_t>& between,
+                   const ActionEstimate& cost, std::vector<TripCandidate>& made);
+  // While addPairEnds makes them: the bare start, the trips that can go between, and the ends.
+  struct PairEnds {
+    std::size_t start;
+    const std::vector<std::size_t>* between;
+    std::vector<TripCandidate> made;
+  };
+  PairEnds* pair_ends_ = nullptr;
+  // Whether a pair of one of pair_ends_->between and an end that takes `takes` for `seconds`,
+  // waiting for `blocked` and needing `needs`, could pay: useless() while pair ends are made.
+  bool endCouldPay(StackSet takes, double seconds, StackSet blocked, StackSet needs);
+  void addPairEnd(TripCandidate candidate);
   // The observed stacks that a bare pull of `trip` after its first action goes toward, which
   // must still be on the table then.
   StackSet neededAfterFirst(const TripCandidate& trip) const;

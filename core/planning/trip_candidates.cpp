@@ -149,6 +149,12 @@ ActionEstimate CandidateBuilder::checked(const Action& action, const ActionEstim
 }
 
 bool CandidateBuilder::useless(StackSet takes, double seconds, StackSet blocked, StackSet needs) {
+  if (pair_ends_ != nullptr) return !endCouldPay(takes, seconds, blocked, needs);
+  return uselessAlone(takes, seconds, blocked, needs);
+}
+
+bool CandidateBuilder::uselessAlone(StackSet takes, double seconds, StackSet blocked,
+                                    StackSet needs) {
   if (alreadyBetter(takes, seconds, blocked, needs)) return true;
   if (free_splits_ && !(seconds < free_splits_->split(takes)) &&
       (!options_.count_trips_too || alreadyTaken(takes, blocked, needs)))
@@ -185,6 +191,10 @@ void CandidateBuilder::add(std::optional<TripCandidate> candidate) {
   // later stacks lies in); nor can a pair of trips made of it (interleaved_trips.cpp), whose
   // waits leave out the stacks the pair takes.
   if (!candidate || (candidate->blocked_by & candidate->takes) != 0) return;
+  if (pair_ends_ != nullptr) {
+    addPairEnd(std::move(*candidate));
+    return;
+  }
   by_takes_.emplace(candidate->takes, {}).first->push_back(out_.size());
   if (starting_ != kNoStart) by_start_[starting_].push_back(out_.size());
   out_.push_back(std::move(*candidate));

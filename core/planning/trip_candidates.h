@@ -61,9 +61,9 @@
 //  - more than one trip between a bare action and the rest of its trip, a trip between that
 //    itself starts with a bare action of a trip still to end, and a trip planned where another
 //    trip's bare action has moved a stack (a bowl pulled toward another where a bare pull of a
-//    second trip left that one: 1.8% on one of the 17,000 scan tables); and pairs whose end
-//    takes a stack that between needs, or whose end is dominated on its own
-//    (interleaved_trips.cpp: 2.8% on one of 1000 fresh six-item tables).
+//    second trip left that one: 1.8% on one of the 17,000 scan tables); and a pair whose end
+//    is dominated on its own, waits for between's stacks and takes none that between needs
+//    (pair_ends builds the ends that take one, interleaved_trips.cpp).
 // Consolidate's own options (chain_only_when_cheaper, chain_pulls off, build_partners 4) restrict
 // it further, for the time of a decision; findOptimum lifts them. far_stacks keeps the partners
 // of build_partners from mattering where the evaluation found they did: with noise off,
@@ -214,6 +214,13 @@ struct CandidateOptions {
   // out of another trip's way, that trip, then the rest of the bare action's trip, which the
   // other trip's stacks were in the way of. Off beyond the exact search, like the chains.
   bool interleave = true;
+  // The ends of those pairs include the trips of two actions a bare start begins that are left
+  // out on their own as another trip takes the same stacks for no more, and waits for and needs
+  // no more: that one starts with another bare action, which may not clear the trip between's
+  // way (interleaved_trips.cpp). Only where the trip between waits for the stack the bare action
+  // moves and needs one the end takes. They cost the 2000-episode evaluation about 0.2 s (the
+  // optimum of each scene) and a Tier 1 decision nothing measurable.
+  bool pair_ends = true;
   // The candidates serve the least expected time alone (PlanObjective::ExpectedTime): a trip of
   // two actions is left out when never-blocked trips of one action take its stacks, in two or
   // more trips, for no more, and a chained trip when never-blocked trips of one or two actions

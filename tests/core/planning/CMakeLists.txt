@@ -3,7 +3,7 @@ busboy_add_gtest(core_planning_tests test_rules.cpp test_grasp_candidates.cpp te
                  test_exact_optimum.cpp exhaustive_reference.cpp random_tables.cpp reference_comparison.cpp
                  test_trip_dominance.cpp test_bare_chains.cpp test_cost_bounds.cpp test_plan_validity.cpp
                  test_pull_chains.cpp test_stack_set_map.cpp test_part_grasps.cpp
-                 test_far_stacks.cpp test_far_pulls.cpp)
+                 test_far_stacks.cpp test_far_pulls.cpp test_pair_ends.cpp)
 
 # The same checks on as many random tables as asked, printed: figures for the notes, and tables
 # to make tests of (optimum_scan.cpp). Built with the tests, run by hand.

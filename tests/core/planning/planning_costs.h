@@ -6,6 +6,7 @@
 
 #include "kinematics/robot_model.h"
 #include "planning/action_cost.h"
+#include "planning/clearing_planner.h"
 #include "scene_builders.h"
 #include "sim/kinematic_time_model.h"
 #include "sim/time_model_cost.h"
@@ -43,6 +44,13 @@ inline const TimeModelCost& simpleCost(bool noise) {
   static const TimeModelCost on(simpleTime(), model(), NoiseModel{});
   static const TimeModelCost off(simpleTime(), model(), NoiseModel::off());
   return noise ? on : off;
+}
+
+// The least time planClearing finds over `candidates`, with the simple time model and noise off.
+inline double leastSeconds(const TableState& scene, const CandidateOptions& candidates) {
+  PlannerOptions options;
+  options.candidates = candidates;
+  return planClearing(scene, model(), simpleCost(false), options).expected_seconds;
 }
 
 }  // namespace busboy::test

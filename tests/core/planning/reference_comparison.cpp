@@ -1,5 +1,8 @@
 #include "reference_comparison.h"
 
+#include <cmath>
+#include <string>
+
 #include "planning/nominal_outcome.h"
 #include "planning/rules.h"
 #include "planning_costs.h"
@@ -39,6 +42,20 @@ ReferenceComparison ReferenceChecker::compare(const TableState& table,
   options.record_actions = false;
   out.consolidate = runEpisode(table, consolidate_, simulator_, simpleTime(), 1, options);
   return out;
+}
+
+std::string offTheLeastTime(const ReferenceComparison& c) {
+  if (!c.optimum_refused.empty())
+    return "the rules refuse findOptimum's plan: " + c.optimum_refused;
+  const double least = c.reference.expected_seconds;
+  const auto off = [&](const char* who, double seconds) {
+    return std::abs(seconds - least) > 1e-6
+               ? std::string(who) + " takes " + std::to_string(seconds) + " s, the least is " +
+                     std::to_string(least) + " s"
+               : std::string();
+  };
+  const std::string optimum = off("findOptimum", c.optimum.fastest.expected_seconds);
+  return optimum.empty() ? off("consolidate", c.consolidate.time_s) : optimum;
 }
 
 }  // namespace busboy::test

@@ -29,6 +29,11 @@ struct ReferenceComparison {
 // the rules allow every step and the steps clear the table.
 std::string firstRefusedStep(const TableState& table, const Plan& plan);
 
+// What keeps a comparison from being exact: findOptimum's plans refused by the rules, or
+// findOptimum's fastest plan or consolidate's run above or below the least time by more than
+// 1e-6 s, with the figures; empty when neither.
+std::string offTheLeastTime(const ReferenceComparison& c);
+
 class ReferenceChecker {
  public:
   ReferenceChecker();

@@ -57,10 +57,8 @@ TEST(FarPulls, AFarBowlPulledTowardAnotherIsGraspedWithAStackOfForks) {
   const auto* pull = std::get_if<Pull>(&c.reference.actions[1]);
   ASSERT_NE(pull, nullptr) << describe(c.reference.actions[1]);
   EXPECT_EQ(pull->moved, "b1");
-  EXPECT_EQ(c.optimum_refused, "");
-  EXPECT_NEAR(c.optimum.fastest.expected_seconds, c.reference.expected_seconds, 1e-6);
   EXPECT_NEAR(c.reference.expected_seconds, 49.1306, 1e-4);
-  EXPECT_NEAR(c.consolidate.time_s, c.reference.expected_seconds, 1e-6);
+  EXPECT_EQ(test::offTheLeastTime(c), "");
 }
 
 // The first bare stack costs more than f3's own trip: with two forks on it f4 is not within the
@@ -86,18 +84,14 @@ TEST(FarPulls, OnlyTheFarPullsMakeTheTripAndItsLeastTime) {
   const ActionCost& cost = test::simpleCost(false);
   EXPECT_TRUE(hasTheFarPullTrip(tripCandidates(scene, model(), cost, widest(true))));
   EXPECT_FALSE(hasTheFarPullTrip(tripCandidates(scene, model(), cost, widest(false))));
-  PlannerOptions with;
-  with.candidates = widest(true);
-  PlannerOptions without;
-  without.candidates = widest(false);
-  const double least = planClearing(scene, model(), cost, with).expected_seconds;
+  const double least = test::leastSeconds(scene, widest(true));
   EXPECT_NEAR(least, findOptimum(scene, model(), cost).fastest.expected_seconds, 1e-6);
-  EXPECT_GT(planClearing(scene, model(), cost, without).expected_seconds, least + 0.4);
+  EXPECT_GT(test::leastSeconds(scene, widest(false)), least + 0.4);
   // Consolidate's own candidates.
-  PlannerOptions consolidate;
-  EXPECT_NEAR(planClearing(scene, model(), cost, consolidate).expected_seconds, least, 1e-6);
-  consolidate.candidates.far_pulls = false;
-  EXPECT_GT(planClearing(scene, model(), cost, consolidate).expected_seconds, least + 0.4);
+  CandidateOptions consolidate;
+  EXPECT_NEAR(test::leastSeconds(scene, consolidate), least, 1e-6);
+  consolidate.far_pulls = false;
+  EXPECT_GT(test::leastSeconds(scene, consolidate), least + 0.4);
 }
 
 }  // namespace

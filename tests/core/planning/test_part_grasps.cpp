@@ -38,9 +38,7 @@ TEST(PartGrasps, ACupTakenOutOfItsBowlIsGraspedWithTwoCupsAndTheBowlWithABowl) {
   const auto* first = std::get_if<StackGrasp>(&c.reference.actions[0]);
   ASSERT_NE(first, nullptr) << describe(c.reference.actions[0]);
   EXPECT_EQ(first->stack.moved, "b0t");
-  EXPECT_EQ(c.optimum_refused, "");
-  EXPECT_NEAR(c.optimum.fastest.expected_seconds, c.reference.expected_seconds, 1e-6);
-  EXPECT_NEAR(c.consolidate.time_s, c.reference.expected_seconds, 1e-6);
+  EXPECT_EQ(test::offTheLeastTime(c), "");
   EXPECT_NEAR(c.reference.expected_seconds, 29.5637, 1e-4);
 }
 
@@ -61,9 +59,7 @@ TEST(PartGrasps, AForkStackedOntoTheForkInACupIsGraspedFromTheTopWithABowl) {
   ASSERT_NE(first, nullptr) << describe(c.reference.actions[0]);
   EXPECT_EQ(first->stack.moved, "f1");
   EXPECT_EQ(first->grasp.targets.front(), "c0t");  // from the top part up
-  EXPECT_EQ(c.optimum_refused, "");
-  EXPECT_NEAR(c.optimum.fastest.expected_seconds, c.reference.expected_seconds, 1e-6);
-  EXPECT_NEAR(c.consolidate.time_s, c.reference.expected_seconds, 1e-6);
+  EXPECT_EQ(test::offTheLeastTime(c), "");
 }
 
 TEST(PartGrasps, TheTopHasABitOfItsOwnAndTheRestWaitsForIt) {
