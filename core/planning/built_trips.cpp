@@ -208,6 +208,10 @@ void CandidateBuilder::addBuiltStacks(std::size_t i, std::size_t j, const StackM
                                       const ActionEstimate& built, StackSet blocked) {
   const Action first{build};
   BuiltStart start{first, built, blocked};
+  if (chain_ != nullptr && (stackBit(i) & chain_->far) != 0) {
+    addFarStackGrasps(start, i, j);
+    return;
+  }
   const bool pulls_only =
       options_.build_only_when_cheaper && !(built.expected_seconds < single_seconds_[i]);
   const std::string& unit_id = bottomId(j);  // the built unit stands on j's bottom item
@@ -385,6 +389,23 @@ void CandidateBuilder::addStacksBesidePull(BuiltStart& start, std::size_t i, std
                });
     }
   }
+}
+
+void CandidateBuilder::addFarStackGrasps(BuiltStart& start, std::size_t i, std::size_t j) {
+  // What farStacks sought it for: the result within the unit's height window.
+  const std::size_t u = static_cast<std::size_t>(std::countr_zero(chain_->unit));
+  const double result_height = wholeHeight(stackedResult(state_, unit(i), j), model_);
+  if (!withinHeightWindow(result_height, wholeHeight(state_.stack(u), model_), model_)) return;
+  const std::string& result_id = bottomId(j);
+  const std::string& unit_id = bottomId(u);
+  const StackSet takes = stackBit(i) | stackBit(j) | stackBit(u);
+  addBuilt(start, takes, ActionKind::PullGrasp,
+           [&](const TableState& s) { return pullThenGrasp(s, result_id, unit_id, model_); });
+  addBuilt(start, takes, ActionKind::PullGrasp,
+           [&](const TableState& s) { return pullThenGrasp(s, unit_id, result_id, model_); });
+  addBuilt(
+      start, takes, ActionKind::Grasp,
+      [&](const TableState& s) { return multiGraspOf(s, result_id, unit_id, model_); }, false);
 }
 
 }  // namespace busboy::trip_builder

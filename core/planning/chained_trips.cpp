@@ -136,7 +136,7 @@ std::vector<std::pair<std::size_t, std::size_t>> CandidateBuilder::farPulls(
   const double least_grasp =
       std::min({cost_.leastSeconds(ActionKind::Grasp), cost_.leastSeconds(ActionKind::PullGrasp),
                 cost_.leastSeconds(ActionKind::StackGrasp)});
-  std::vector<std::pair<std::pair<std::size_t, std::size_t>, double>> out;  // and its seconds
+  std::vector<std::pair<std::size_t, double>> kept;  // bare starts, with their seconds
   for (std::size_t s = 0; s < bare_starts_.size(); ++s) {
     const BareStart& start = bare_starts_[s];
     const auto* pull = std::get_if<Pull>(&start.first);
@@ -160,28 +160,72 @@ std::vector<std::pair<std::size_t, std::size_t>> CandidateBuilder::farPulls(
                  (!free_splits_ || least < free_splits_->split(takes));
         }))
       continue;
-    // Of the pulls of one stack, the cheapest.
+    kept.emplace_back(s, costs[s]->expected_seconds);
+  }
+  return cheapestOfEach(kept);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> CandidateBuilder::cheapestOfEach(
+    const std::vector<std::pair<std::size_t, double>>& starts) const {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  std::vector<double> seconds;  // of each of `out`
+  for (const auto& [s, cost] : starts) {
+    const std::size_t p = bare_starts_[s].i;
     const auto same =
-        std::find_if(out.begin(), out.end(), [&](const auto& o) { return o.first.first == p; });
+        std::find_if(out.begin(), out.end(), [&](const auto& o) { return o.first == p; });
+    const auto at = static_cast<std::size_t>(same - out.begin());
     if (same == out.end()) {
-      out.push_back({{p, q}, costs[s]->expected_seconds});
-    } else if (costs[s]->expected_seconds < same->second) {
-      *same = {{p, q}, costs[s]->expected_seconds};
+      out.emplace_back(p, bare_starts_[s].j);
+      seconds.push_back(cost);
+    } else if (cost < seconds[at]) {
+      *same = {p, bare_starts_[s].j};
+      seconds[at] = cost;
     }
   }
-  std::vector<std::pair<std::size_t, std::size_t>> pulls;
-  pulls.reserve(out.size());
-  for (const auto& o : out) pulls.push_back(o.first);
-  return pulls;
+  return out;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> CandidateBuilder::farStacks(
+    const BareStart& stack, const ActionEstimate& stacked, const std::vector<std::size_t>& near,
+    const std::vector<std::optional<ActionEstimate>>& costs) {
+  const std::size_t i = stack.i;
+  const std::size_t j = stack.j;
+  const double unit_height = wholeHeight(stackedResult(state_, unit(i), j), model_);
+  const auto among = [&](std::size_t k) {
+    return std::find(near.begin(), near.end(), k) != near.end();
+  };
+  const double least_grasp =
+      std::min(cost_.leastSeconds(ActionKind::Grasp), cost_.leastSeconds(ActionKind::PullGrasp));
+  std::vector<std::pair<std::size_t, double>> kept;  // bare starts, with their seconds
+  for (std::size_t s = 0; s < bare_starts_.size(); ++s) {
+    const BareStart& start = bare_starts_[s];
+    const std::size_t p = start.i;
+    const std::size_t q = start.j;
+    // As with the far pulls, one that costs at least p's own trip is left out.
+    if (!std::holds_alternative<StackMove>(start.first) || !costs[s] || p == i || p == j ||
+        among(p) || !among(q) || !(costs[s]->expected_seconds < single_seconds_[p]))
+      continue;
+    const double on_q = wholeHeight(stackedResult(state_, unit(p), q), model_);
+    if (!withinHeightWindow(on_q, unit_height, model_)) continue;
+    // The stack, the far stack and a grasp of the two results, at their least.
+    const double least = stacked.expected_seconds + costs[s]->expected_seconds + least_grasp;
+    const StackSet takes = stackBit(i) | stackBit(j) | stackBit(p) | stackBit(q);
+    const StackSet blocked = stack.blocked | start.blocked;
+    if (alreadyBetter(takes, least, blocked) ||
+        (free_splits_ && !(least < free_splits_->split(takes))))
+      continue;
+    kept.emplace_back(s, costs[s]->expected_seconds);
+  }
+  return cheapestOfEach(kept);
 }
 
 void CandidateBuilder::addChains(std::size_t i, std::size_t j, const Action& first,
                                  const ActionEstimate& built, StackSet blocked,
-                                 const std::vector<std::pair<std::size_t, std::size_t>>& far) {
+                                 const std::vector<std::size_t>& near, const FarStarts& far) {
   // A bare stack builds a unit on j's bottom item, which the trip takes with i in it; a bare
   // pull leaves i beside j, and the trip takes i and needs j on the table if it does not take it.
   const bool pull = std::holds_alternative<Pull>(first);
-  std::vector<std::size_t> others = partners(j, {i, j}, options_.chain_partners);
+  std::vector<std::size_t> others = near;
   if (pull) others.insert(others.begin(), j);
   if (focus_ != 0) {  // the trip takes i, and some of j and the others
     StackSet own_stacks = stackBit(i) | stackBit(j);
@@ -193,14 +237,16 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const Action& fir
   // Where no trip among the nearest can pay, only those that start with a far pull are sought
   // (farPulls kept the pulls after which one can); with chain_only_when_cheaper, none.
   const bool far_only = cannotPay(taken, others, built.expected_seconds, blocked, needs);
-  if (far_only && (far.empty() || options_.chain_only_when_cheaper)) return;
-  // The far pulls' stacks, each once: beyond `others`.
-  StackSet far_stacks = 0;
-  for (const auto& [p, q] : far) far_stacks |= stackBit(p) | stackBit(q);
-  for (const std::size_t o : others) far_stacks &= ~stackBit(o);
-  far_stacks &= ~(stackBit(i) | stackBit(j));
+  const bool none_far = far.pulls.empty() && far.stacks.empty();
+  if (far_only && (none_far || options_.chain_only_when_cheaper)) return;
+  // The far starts' stacks, each once: beyond `others`.
+  StackSet far_bits = 0;
+  for (const auto& [p, q] : far.pulls) far_bits |= stackBit(p) | stackBit(q);
+  for (const auto& [p, q] : far.stacks) far_bits |= stackBit(p) | stackBit(q);
+  for (const std::size_t o : others) far_bits &= ~stackBit(o);
+  far_bits &= ~(stackBit(i) | stackBit(j));
   for (std::size_t k = 0; k < n_; ++k) {
-    if ((far_stacks & stackBit(k)) != 0) others.push_back(k);
+    if ((far_bits & stackBit(k)) != 0) others.push_back(k);
   }
   std::vector<std::size_t> own{i};
   if (!pull) own.push_back(j);
@@ -214,9 +260,10 @@ void CandidateBuilder::addChains(std::size_t i, std::size_t j, const Action& fir
   chain.unit = stackBit(requireLocation(after, bottomId(pull ? i : j)).stack);
   const auto at = [&](std::size_t k) { return requireLocation(after, bottomId(k)).stack; };
   for (std::size_t k = 0; k < n_; ++k) {
-    if ((far_stacks & stackBit(k)) != 0) chain.far |= stackBit(at(k));
+    if ((far_bits & stackBit(k)) != 0) chain.far |= stackBit(at(k));
   }
-  for (const auto& [p, q] : far) chain.far_pulls.emplace_back(at(p), at(q));
+  for (const auto& [p, q] : far.pulls) chain.far_pulls.emplace_back(at(p), at(q));
+  for (const auto& [p, q] : far.stacks) chain.far_stacks.emplace_back(at(p), at(q));
   chain.far_only = far_only;
   if (pull) {
     chain.second_stack.emplace(requireLocation(after, bottomId(j)).stack,

@@ -344,6 +344,7 @@ CandidateOptions optimumCandidates(const TableState& state, const PlannerOptions
     candidates.chain_pulls = true;
     candidates.stacks_beside_pull = true;
     candidates.far_pulls = true;
+    candidates.far_chain_stacks = true;
     candidates.build_partners = static_cast<int>(kMaxPlannedStacks);
   } else {
     candidates.chain_partners = 0;

@@ -101,8 +101,11 @@ struct ChainStart {
   // After a bare stack, the stacks there only for the far pulls (indices after it;
   // CandidateOptions::far_pulls): each is a partner of nothing, and goes into a trip only
   // through one of `far_pulls`, a bare pull (pulled, toward) that starts the trip's rest.
+  // With CandidateOptions::far_chain_stacks, also through one of `far_stacks`, a bare stack
+  // (moved, onto) of a far stack onto one of the nearest.
   StackSet far = 0;
   std::vector<std::pair<std::size_t, std::size_t>> far_pulls{};
+  std::vector<std::pair<std::size_t, std::size_t>> far_stacks{};
   bool far_only = false;  // only the trips that start with one of them can pay
   // The parent's stacks of a set of stacks after the bare stack.
   StackSet asObserved(StackSet set) const;
@@ -175,6 +178,17 @@ class CandidateBuilder {
   std::vector<std::pair<std::size_t, std::size_t>> farPulls(
       const BareStart& stack, const ActionEstimate& stacked, const std::vector<std::size_t>& near,
       const std::vector<std::optional<ActionEstimate>>& costs);
+  // The far stacks that may follow the same bare stack (CandidateOptions::far_chain_stacks): each
+  // bare stack of a stack p from beyond `near` onto q, one of them, after which q's grasp height
+  // is within the window of the unit's. Only those cheaper than p's own trip after which a trip
+  // of the four could still pay, at its least, and of each p the cheapest.
+  std::vector<std::pair<std::size_t, std::size_t>> farStacks(
+      const BareStart& stack, const ActionEstimate& stacked, const std::vector<std::size_t>& near,
+      const std::vector<std::optional<ActionEstimate>>& costs);
+  // Of `pulls` (indices into bare_starts_, with each one's seconds), the cheapest of each moved
+  // stack, as (moved, toward or onto).
+  std::vector<std::pair<std::size_t, std::size_t>> cheapestOfEach(
+      const std::vector<std::pair<std::size_t, double>>& starts) const;
   std::optional<TripCandidate> evaluate(Action action, StackSet takes, StackSet blocked_by) const;
   std::optional<TripCandidate> cheapest(std::vector<Action> ways, StackSet takes,
                                         StackSet blocked_by) const;
@@ -254,10 +268,14 @@ class CandidateBuilder {
   void addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull, const ActionEstimate& pulled,
                      StackSet blocked);
   // chained_trips.cpp: a bare stack of i onto j or pull of i toward j (`first`), then a trip of
-  // two actions that takes the unit it built or the stack it moved, among i, j and the chain
-  // partners nearest to j, or that starts with one of `far` (farPulls).
+  // two actions that takes the unit it built or the stack it moved, among i, j and `near` (the
+  // chain partners nearest to j), or that starts with one of `far` (farPulls, farStacks).
+  struct FarStarts {
+    std::vector<std::pair<std::size_t, std::size_t>> pulls;
+    std::vector<std::pair<std::size_t, std::size_t>> stacks;
+  };
   void addChains(std::size_t i, std::size_t j, const Action& first, const ActionEstimate& built,
-                 StackSet blocked, const std::vector<std::pair<std::size_t, std::size_t>>& far);
+                 StackSet blocked, const std::vector<std::size_t>& near, const FarStarts& far);
   // interleaved_trips.cpp: after each bare start that `costs` (one per bare start) could cost,
   // its action, then a whole trip it clears the way for, then the rest of a trip it begins,
   // which that trip's stacks were in the way of.
@@ -312,6 +330,9 @@ class CandidateBuilder {
   // After the bare pull of i toward j that `start` begins with, a stack of k onto m grasped
   // with i (CandidateOptions::stacks_beside_pull).
   void addStacksBesidePull(BuiltStart& start, std::size_t i, std::size_t j, const Pull& pull);
+  // After a chain's far stack of i onto j (farStacks): the grasps of the result with the unit,
+  // a pull-grasp either way or a multi-object grasp.
+  void addFarStackGrasps(BuiltStart& start, std::size_t i, std::size_t j);
   // start.first then `final`, an action of `kind`, taking `takes`, as a candidate that waits for
   // every stack whose presence alone makes the rules refuse `final` (and for the first action's).
   // A multi-object grasp's rule looks at its two units alone: `others_can_refuse` false skips

@@ -62,9 +62,12 @@ std::vector<TripCandidate> CandidateBuilder::build() {
       if (second && (i != second->first || j != second->second) && !besidePulled(i, j)) continue;
       if (chain_ != nullptr &&
           (chain_->far_only || ((stackBit(i) | stackBit(j)) & chain_->far) != 0)) {
-        const auto& far = chain_->far_pulls;
-        if (std::find(far.begin(), far.end(), std::pair{i, j}) != far.end())
+        const auto& pulls = chain_->far_pulls;
+        if (std::find(pulls.begin(), pulls.end(), std::pair{i, j}) != pulls.end())
           addPullGrasp(i, j, false);
+        const auto& stacks = chain_->far_stacks;
+        if (std::find(stacks.begin(), stacks.end(), std::pair{i, j}) != stacks.end())
+          addStackGrasps(i, j, near[j], false);
         continue;
       }
       // After a chain's bare stack, trips of one action are trips of two the parent has: only
@@ -107,13 +110,14 @@ std::vector<TripCandidate> CandidateBuilder::build() {
         !(costs[s]->expected_seconds < single_seconds_[start.i]) &&
         !opensGraspWindow(start.i, start.j))
       continue;
-    const auto far =
-        !pull && options_.far_pulls
-            ? farPulls(start, *costs[s],
-                       partners(start.j, {start.i, start.j}, options_.chain_partners), costs)
-            : std::vector<std::pair<std::size_t, std::size_t>>{};
+    const std::vector<std::size_t> nearest =
+        partners(start.j, {start.i, start.j}, options_.chain_partners);
+    FarStarts far;
+    if (!pull && options_.far_pulls) far.pulls = farPulls(start, *costs[s], nearest, costs);
+    if (!pull && options_.far_chain_stacks)
+      far.stacks = farStacks(start, *costs[s], nearest, costs);
     const StartedBy started(*this, s);
-    addChains(start.i, start.j, start.first, *costs[s], start.blocked, far);
+    addChains(start.i, start.j, start.first, *costs[s], start.blocked, nearest, far);
   }
   if (options_.interleave && chain_ == nullptr) addInterleaved(costs);
   return std::move(out_);

@@ -17,9 +17,10 @@
 //    trip of two actions above, in the state after it, that takes the unit it built, among i,
 //    j and the chain_partners stacks nearest to j (two bare stacks in a chain or side by side,
 //    then the grasp of what they built), or, with far_pulls, that starts with a bare pull of a
-//    stack from beyond them which then reaches the unit; and, with chain_pulls, a bare pull of i
-//    toward j, then j stacked onto i where the pull left it or a stack of k onto m, two others,
-//    where m lies within the jaws' reach of i, then any grasp that takes i with the result;
+//    stack from beyond them which then reaches the unit, or, with far_chain_stacks, a bare stack
+//    of one from beyond them onto one of them, grasped with the unit; and, with chain_pulls, a bare
+//    pull of i toward j, then j stacked onto i where the pull left it or a stack of k onto m, two
+//    others, where m lies within the jaws' reach of i, then any grasp that takes i with the result;
 //  - interleaved pairs of two trips (interleaved_trips.cpp): a bare stack or pull, a whole trip
 //    that it clears the way for or that takes the stack a bare pull went toward, then the rest
 //    of the bare action's own trip, which that trip's stacks were in the way of;
@@ -55,9 +56,11 @@
 //    actions unless rest_trips_of_two, and a stack that refuses a trip only by its top while
 //    its rest stays (its rest's bit waits as the whole stack did);
 //  - trips of more than three actions, chains that start with a bare pull but for the ones
-//    above, and chain partners beyond the chain_partners nearest but far pulls: a bare stack can
-//    pay for the grasp height it adds although it costs more than a trip, so none of these is
-//    dominated either; after a bare pull of i toward j, j onto i grasped alone and i onto j;
+//    above, and chain partners beyond the chain_partners nearest but far pulls and stacks (each
+//    only where it costs less than its stack's own trip, and after a far stack only the grasps
+//    of the two): a bare stack can pay for the grasp height it adds although it costs more than
+//    a trip, so none of these is dominated either; after a bare pull of i toward j, j onto i
+//    grasped alone and i onto j;
 //  - more than one trip between a bare action and the rest of its trip, a trip between that
 //    itself starts with a bare action of a trip still to end, and a trip planned where another
 //    trip's bare action has moved a stack (a bowl pulled toward another where a bare pull of a
@@ -120,7 +123,12 @@
 // actions (two bare stacks, a pull, a stack-grasp) that it found by replanning after the first.
 // stacks_beside_pull paid on 2 of 1000 six-item tables of an earlier draw within 0.34 m, up to 1.5%
 // faster (tests/core/planning/test_bare_chains.cpp), and on the scan's 1000 within 0.34 m (seed 2)
-// it took consolidate from 5.3% and 2.0% above the least time to it on two. The same scan found
+// it took consolidate from 5.3% and 2.0% above the least time to it on two. On 1000 six-item
+// tables within 0.30 m (seed 4) an interleaved pair whose end is dominated on its own
+// (pair_ends) took findOptimum and consolidate from 2.8% above the least time to it
+// (tests/core/planning/test_pair_ends.cpp), and a cup stacked into a cup from beyond a chain's
+// nearest (far_chain_stacks) took findOptimum from 0.20% above to it (test_far_pulls.cpp);
+// findOptimum is exact on all 1000 of seed 4 and of seed 2 (within 0.34 m). The same scan found
 // findOptimum's plans refused by the rules on 6 of its 1000 six-item tables (seed 1), each an
 // interleaved pair: its trip between took the stack a later bare pull went toward, or its end
 // was a trip that waits for a stack it takes itself (interleaved_trips.cpp, add() in
@@ -186,6 +194,12 @@ struct CandidateOptions {
   // 0.3 s of the 2000-episode evaluation, for none of its runs; within those chains, nothing
   // measurable). Off beyond the exact search.
   bool far_pulls = true;
+  // And by a bare stack of a stack p from beyond those nearest onto one of them, q, that leaves
+  // q's grasp height within the window of the unit's, then a grasp of the two, a pull-grasp
+  // either way or a multi-object grasp (CandidateBuilder::farStacks): a cup stacked into a cup
+  // across the table, and the cup with a fork in it pulled toward the two. findOptimum turns it
+  // on; for consolidate it changed none of the 2000-episode evaluation's runs and cost it 0.08 s.
+  bool far_chain_stacks = false;
   // A bare stack that costs at least a single trip of the stacked unit is followed only by
   // pull-grasps (see built_trips.cpp; findOptimum turns this off).
   bool build_only_when_cheaper = false;

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <variant>
 
 #include "exhaustive_reference.h"
 #include "planning/clearing_planner.h"
@@ -33,6 +34,12 @@ std::string firstRefusedStep(const TableState& table, const Plan& plan);
 // findOptimum's fastest plan or consolidate's run above or below the least time by more than
 // 1e-6 s, with the figures; empty when neither.
 std::string offTheLeastTime(const ReferenceComparison& c);
+
+// The reference plan's action `index` if it is a T, else nullptr (also when the plan is shorter).
+template <typename T>
+const T* referenceAction(const ReferenceComparison& c, std::size_t index) {
+  return index < c.reference.actions.size() ? std::get_if<T>(&c.reference.actions[index]) : nullptr;
+}
 
 class ReferenceChecker {
  public:

@@ -1,6 +1,8 @@
 // A bare pull from beyond a chain's nearest stacks (CandidateOptions::far_pulls), on a table
 // found by optimum_scan (six items, seed 2, within 0.34 m, draw 623), where findOptimum and
-// consolidate were 0.94% above the least time without it.
+// consolidate were 0.94% above the least time without it; and a bare stack from beyond them
+// (CandidateOptions::far_chain_stacks), on another (six items, seed 4, within 0.30 m, draw
+// 1712), where findOptimum was 0.20% above it.
 #include <gtest/gtest.h>
 
 #include <variant>
@@ -53,9 +55,8 @@ bool hasTheFarPullTrip(const std::vector<TripCandidate>& trips) {
 
 TEST(FarPulls, AFarBowlPulledTowardAnotherIsGraspedWithAStackOfForks) {
   const test::ReferenceComparison c = test::ReferenceChecker().compare(farBowl());
-  ASSERT_GE(c.reference.actions.size(), 2u);
-  const auto* pull = std::get_if<Pull>(&c.reference.actions[1]);
-  ASSERT_NE(pull, nullptr) << describe(c.reference.actions[1]);
+  const auto* pull = test::referenceAction<Pull>(c, 1);
+  ASSERT_NE(pull, nullptr);
   EXPECT_EQ(pull->moved, "b1");
   EXPECT_NEAR(c.reference.expected_seconds, 49.1306, 1e-4);
   EXPECT_EQ(test::offTheLeastTime(c), "");
@@ -92,6 +93,33 @@ TEST(FarPulls, OnlyTheFarPullsMakeTheTripAndItsLeastTime) {
   EXPECT_NEAR(test::leastSeconds(scene, consolidate), least, 1e-6);
   consolidate.far_pulls = false;
   EXPECT_GT(test::leastSeconds(scene, consolidate), least + 0.4);
+}
+
+// Three cups and three forks. The least time stacks f3 into c0, stacks c1 into c2, pull-grasps
+// c0 toward c2 with c2, then pull-grasps f4 toward f5: 48.754 s. c1 is the fifth stack nearest
+// to c0, beyond the chain's three; the two cups alone are not within the window of the cup with
+// a fork in it.
+TableState farCup() {
+  return test::stacks(
+      {{test::cup("c0", 0x1.4c333c93c6c57p-3, 0x1.a254ccf57fbf7p-3)},
+       {test::cup("c1", 0x1.5b72f5bf1e0f3p-5, -0x1.182c6ef059379p-2)},
+       {test::cup("c2", -0x1.91cb24e10e4a6p-5, -0x1.832d89174137p-4)},
+       {test::fork("f3", 0x1.117833ed5fe11p-2, 0x1.f2f69a28e4ba4p-4, 0x1.db986d4289915p+1)},
+       {test::fork("f4", -0x1.6051bf981b24ap-4, -0x1.687866ba1915fp-3, 0x1.7d474597e4667p+2)},
+       {test::fork("f5", -0x1.1a671cab7ecd8p-3, 0x1.ac50ba9020a48p-5, 0x1.acf05fe76481cp+1)}});
+}
+
+TEST(FarPulls, AFarCupStackedIntoANearOneIsPulledTogetherWithTheChainsUnit) {
+  const TableState scene = farCup();
+  const test::ReferenceComparison c = test::ReferenceChecker().compare(scene);
+  const auto* second = test::referenceAction<StackMove>(c, 1);
+  ASSERT_NE(second, nullptr);
+  EXPECT_EQ(second->moved, "c1");
+  EXPECT_NEAR(c.reference.expected_seconds, 48.7535, 1e-4);
+  EXPECT_EQ(test::offTheLeastTime(c), "");
+  CandidateOptions without = optimumCandidates(scene, PlannerOptions{});
+  without.far_chain_stacks = false;
+  EXPECT_GT(test::leastSeconds(scene, without), c.reference.expected_seconds + 0.05);
 }
 
 }  // namespace

@@ -57,9 +57,8 @@ bool hasThePair(const std::vector<TripCandidate>& trips) {
 
 TEST(PairEnds, AForkStackedOutOfABowlsPullIsTheStartOfAPair) {
   const test::ReferenceComparison c = test::ReferenceChecker().compare(forkInThePull());
-  ASSERT_GE(c.reference.actions.size(), 2u);
-  const auto* bare = std::get_if<StackMove>(&c.reference.actions[0]);
-  ASSERT_NE(bare, nullptr) << describe(c.reference.actions[0]);
+  const auto* bare = test::referenceAction<StackMove>(c, 0);
+  ASSERT_NE(bare, nullptr);
   EXPECT_EQ(bare->moved, "f5");
   EXPECT_NEAR(c.reference.expected_seconds, 44.2511, 1e-4);
   EXPECT_EQ(test::offTheLeastTime(c), "");

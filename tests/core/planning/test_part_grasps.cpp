@@ -34,9 +34,8 @@ TableState cupInABowl() {
 
 TEST(PartGrasps, ACupTakenOutOfItsBowlIsGraspedWithTwoCupsAndTheBowlWithABowl) {
   const test::ReferenceComparison c = test::ReferenceChecker().compare(cupInABowl());
-  ASSERT_FALSE(c.reference.actions.empty());
-  const auto* first = std::get_if<StackGrasp>(&c.reference.actions[0]);
-  ASSERT_NE(first, nullptr) << describe(c.reference.actions[0]);
+  const auto* first = test::referenceAction<StackGrasp>(c, 0);
+  ASSERT_NE(first, nullptr);
   EXPECT_EQ(first->stack.moved, "b0t");
   EXPECT_EQ(test::offTheLeastTime(c), "");
   EXPECT_NEAR(c.reference.expected_seconds, 29.5637, 1e-4);
@@ -54,9 +53,8 @@ TEST(PartGrasps, AForkStackedOntoTheForkInACupIsGraspedFromTheTopWithABowl) {
        {test::cup("c2", 0x1.75b3d2cf0c74dp-3, -0x1.044b8d88f78c6p-6)},
        {test::bowl("b3", 0x1.1576e386843e8p-4, -0x1.224b2f866a6f2p-2)}});
   const test::ReferenceComparison c = test::ReferenceChecker().compare(scene);
-  ASSERT_FALSE(c.reference.actions.empty());
-  const auto* first = std::get_if<StackGrasp>(&c.reference.actions[0]);
-  ASSERT_NE(first, nullptr) << describe(c.reference.actions[0]);
+  const auto* first = test::referenceAction<StackGrasp>(c, 0);
+  ASSERT_NE(first, nullptr);
   EXPECT_EQ(first->stack.moved, "f1");
   EXPECT_EQ(first->grasp.targets.front(), "c0t");  // from the top part up
   EXPECT_EQ(test::offTheLeastTime(c), "");
