@@ -73,6 +73,14 @@ std::vector<std::size_t> CandidateBuilder::partners(std::size_t k,
   return out;
 }
 
+void CandidateBuilder::addBuiltTrips(const BareStart& start, const ActionEstimate& cost) {
+  if (const auto* pull = std::get_if<Pull>(&start.first)) {
+    addBuiltPulls(start.i, start.j, *pull, cost, start.blocked);
+  } else {
+    addBuiltStacks(start.i, start.j, std::get<StackMove>(start.first), cost, start.blocked);
+  }
+}
+
 const TableState& CandidateBuilder::ownAfter(BuiltStart& start, StackSet takes) const {
   auto known = start.own_after.find(takes);
   if (known == start.own_after.end())

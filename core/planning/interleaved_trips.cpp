@@ -131,12 +131,7 @@ void CandidateBuilder::addPairEnds(std::size_t s, const std::vector<std::size_t>
                                    const ActionEstimate& cost, std::vector<TripCandidate>& made) {
   PairEnds ends{s, &between, {}};
   pair_ends_ = &ends;
-  const BareStart& start = bare_starts_[s];
-  if (const auto* pull = std::get_if<Pull>(&start.first)) {
-    addBuiltPulls(start.i, start.j, *pull, cost, start.blocked);
-  } else {
-    addBuiltStacks(start.i, start.j, std::get<StackMove>(start.first), cost, start.blocked);
-  }
+  addBuiltTrips(bare_starts_[s], cost);
   pair_ends_ = nullptr;
   made = std::move(ends.made);
 }

@@ -262,7 +262,9 @@ class CandidateBuilder {
   // the angle it grasps at.
   std::optional<TripCandidate> bestSingle(ItemLocation u, StackSet takes, double& angle) const;
 
-  // built_trips.cpp: a bare stack or pull, then the action it prepares.
+  // built_trips.cpp: a bare stack or pull, then the action it prepares: addBuiltTrips makes
+  // those of one bare start, which costs `cost`, by its kind.
+  void addBuiltTrips(const BareStart& start, const ActionEstimate& cost);
   void addBuiltStacks(std::size_t i, std::size_t j, const StackMove& build,
                       const ActionEstimate& built, StackSet blocked);
   void addBuiltPulls(std::size_t i, std::size_t j, const Pull& pull, const ActionEstimate& pulled,

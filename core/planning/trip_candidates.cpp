@@ -89,12 +89,7 @@ std::vector<TripCandidate> CandidateBuilder::build() {
     costs.push_back(estimate(start.first, state_));
     if (!costs.back()) continue;
     const StartedBy started(*this, s);
-    if (const auto* pull = std::get_if<Pull>(&start.first)) {
-      addBuiltPulls(start.i, start.j, *pull, *costs.back(), start.blocked);
-    } else {
-      addBuiltStacks(start.i, start.j, std::get<StackMove>(start.first), *costs.back(),
-                     start.blocked);
-    }
+    addBuiltTrips(start, *costs.back());
   }
   // After every trip of two actions, so that alreadyBetter knows them all; with
   // least_time_only, so do the splits (the same rule undominatedTrips applies to all of them).
